@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.20)
+project(raymite VERSION 0.1.0 LANGUAGES C)
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_C_FLAGS_RELEASE "-O2 -g")
+
+option(RAYMITE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(RAYMITE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Warnings are errors in project code; link this into every project target.
+add_library(raymite_warnings INTERFACE)
+target_compile_options(raymite_warnings INTERFACE
+  -Wall -Wextra -Werror -Wshadow -Wstrict-prototypes -Wmissing-prototypes)
+
+enable_testing()
+
+# Data the build and the tests need lives in the repository (see README).
+set(RAYMITE_DATA_DIR ${CMAKE_SOURCE_DIR}/data)
+
+# Each folder owns its own CMakeLists.txt.
+foreach(dir src/engine src/basic src/gfx src/platform src/bind src/cli bench
+            tests/engine tests/basic tests/gfx tests/bind tests/e2e
+            tests/fuzz port/picomite)
+  if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

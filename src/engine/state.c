@@ -1,0 +1,142 @@
+/* Engine lifecycle (init, open with defaults, close), status texts and the
+ * small numeric helpers every other engine file uses. */
+#include "internal.h"
+
+#include <float.h>
+#include <string.h>
+
+_Static_assert(sizeof(ray_state) < 1024, "ray_state must stay under 1 KB");
+
+static const char *const status_texts[RAY_STATUS_COUNT] = {
+    [RAY_OK] = "ok",
+    [RAY_ERR_NOT_INITIALISED] = "raycaster not initialised",
+    [RAY_ERR_NO_MAP] = "no map defined",
+    [RAY_ERR_NO_MEMORY] = "not enough memory",
+    [RAY_ERR_NOT_FINITE] = "number is not finite",
+    [RAY_ERR_MAP_SIZE] = "map size outside 1..256",
+    [RAY_ERR_MAP_TOO_SMALL] = "map array too small",
+    [RAY_ERR_MAP_VALUE] = "map value outside 0..31",
+    [RAY_ERR_MAP_ROWS] = "too few map rows",
+    [RAY_ERR_MAP_ROW_SHORT] = "map row too short",
+    [RAY_ERR_MAP_CHAR] = "invalid map character",
+    [RAY_ERR_CELL_X] = "cell x outside the map",
+    [RAY_ERR_CELL_Y] = "cell y outside the map",
+    [RAY_ERR_CELL_VALUE] = "cell value outside 0..31",
+    [RAY_ERR_WALL_TYPE] = "wall type outside 1..31",
+    [RAY_ERR_COLOUR] = "colour outside 0..15",
+    [RAY_ERR_PATTERN] = "pattern outside 0..31",
+    [RAY_ERR_DOOR_FLAG] = "door flag not 0 or 1",
+    [RAY_ERR_DEFINE_FIELD] = "definition field outside 0..3",
+    [RAY_ERR_NOT_A_DOOR] = "cell is not a door",
+    [RAY_ERR_TOO_MANY_DOORS] = "too many active doors",
+    [RAY_ERR_SPRITE_ID] = "sprite id outside 0..31",
+    [RAY_ERR_SPRITE_BUFFER] = "sprite buffer outside 1..64",
+    [RAY_ERR_SPRITE_NOT_LOADED] = "sprite buffer not loaded",
+    [RAY_ERR_NO_FRAMEBUFFER] = "no framebuffer",
+    [RAY_ERR_FB_SIZE] = "framebuffer size invalid",
+    [RAY_ERR_MINIMAP_SIZE] = "minimap size outside 4..256",
+    [RAY_ERR_COLUMN] = "column outside the last render",
+};
+
+const char *ray_status_text(ray_status status)
+{
+    if ((unsigned)status >= RAY_STATUS_COUNT || !status_texts[status])
+        return "unknown status";
+    return status_texts[status];
+}
+
+void ray_init(ray_state *st, const ray_alloc *mem)
+{
+    memset(st, 0, sizeof *st);
+    if (mem)
+        st->mem = *mem;
+}
+
+void ray_default_walls(ray_state *st)
+{
+    for (int t = 1; t <= RAY_WALL_TYPES; t++) {
+        bool door = t >= 16;
+        st->walls[t].fg = door ? 14 : 6;
+        st->walls[t].bg = door ? 12 : 4;
+        st->walls[t].pattern = (uint8_t)(t - 1);
+        st->walls[t].door = door;
+    }
+}
+
+void ray_open_defaults(ray_state *st)
+{
+    ray_alloc mem = st->mem;
+    memset(st, 0, sizeof *st);
+    st->mem = mem;
+    st->open = true;
+    st->fov = RAY_FOV_DEFAULT;
+    st->floor_fg = st->floor_bg = 0; /* solid BLACK */
+    st->ceil_fg = st->ceil_bg = 7;   /* solid CYAN */
+    ray_default_walls(st);
+}
+
+void ray_close(ray_state *st)
+{
+    if (st->cells && st->mem.release)
+        st->mem.release(st->mem.ctx, st->cells);
+    if (st->columns && st->mem.release)
+        st->mem.release(st->mem.ctx, st->columns);
+    ray_alloc mem = st->mem;
+    memset(st, 0, sizeof *st);
+    st->mem = mem;
+}
+
+bool ray_is_open(const ray_state *st)
+{
+    return st->open;
+}
+
+uint8_t ray_dim_colour(uint8_t colour)
+{
+    unsigned green = (colour >> 1) & 3u;
+    if (green)
+        green--;
+    return (uint8_t)((colour & 9u) | (green << 1));
+}
+
+float ray_to_float(double v)
+{
+    if (v > FLT_MAX)
+        return FLT_MAX;
+    if (v < -FLT_MAX)
+        return -FLT_MAX;
+    return (float)v;
+}
+
+float ray_wrap_degrees(double deg)
+{
+    double d = fmod(deg, 360.0);
+    if (d < 0)
+        d += 360.0;
+    float f = (float)d;
+    /* a value just below 360 can round up to 360.0f */
+    return f >= 360.0f ? 0.0f : f;
+}
+
+const ray_door_slot *ray_find_door(const ray_state *st, int x, int y)
+{
+    for (int i = 0; i < RAY_MAX_DOORS; i++) {
+        const ray_door_slot *d = &st->doors[i];
+        if (d->active && d->x == x && d->y == y)
+            return d;
+    }
+    return NULL;
+}
+
+bool ray_cell_blocks(const ray_state *st, int x, int y)
+{
+    if (!cell_in_map(st, x, y))
+        return true;
+    int t = *map_at(st, x, y);
+    if (t == 0)
+        return false;
+    if (!st->walls[t].door)
+        return true;
+    const ray_door_slot *d = ray_find_door(st, x, y);
+    return !(d && d->offset >= 1.0f);
+}

@@ -1,0 +1,33 @@
+# CTest helper: every *.scene in DIR starts with `# expect LINE: TEXT`; the
+# tool must exit with status 2 and print `FILE:LINE: ...TEXT...` on stderr.
+# Usage: cmake -DTOOL=... -DDIR=... -P check_bad_scenes.cmake
+file(GLOB files ${DIR}/*.scene)
+list(LENGTH files count)
+if(count EQUAL 0)
+  message(FATAL_ERROR "no bad scenes in ${DIR}")
+endif()
+set(failures 0)
+foreach(f IN LISTS files)
+  file(STRINGS ${f} first LIMIT_COUNT 1)
+  if(NOT first MATCHES "^# expect ([0-9]+): (.*)$")
+    message(SEND_ERROR "${f}: first line must be '# expect LINE: TEXT'")
+    math(EXPR failures "${failures} + 1")
+    continue()
+  endif()
+  set(line ${CMAKE_MATCH_1})
+  set(text "${CMAKE_MATCH_2}")
+  execute_process(COMMAND ${TOOL} ${f} RESULT_VARIABLE rc
+                  OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  string(FIND "${err}" "${f}:${line}: " at_line)
+  string(FIND "${err}" "${text}" at_text)
+  if(NOT rc EQUAL 2 OR at_line LESS 0 OR at_text LESS 0)
+    message(SEND_ERROR "${f}: want status 2 and '${f}:${line}: ...${text}...', "
+                       "got status ${rc}: ${err}")
+    math(EXPR failures "${failures} + 1")
+  else()
+    message(STATUS "ok ${err}")
+  endif()
+endforeach()
+if(failures GREATER 0)
+  message(FATAL_ERROR "${failures} of ${count} bad scenes not refused as expected")
+endif()

@@ -1,0 +1,332 @@
+/* The display model: modes, the buffers N/F/L/T/2, the write target,
+ * FRAMEBUFFER COPY/CLOSE, BLIT FRAMEBUFFER and compositing for
+ * presentation. Owns every buffer allocation of gfx. */
+#include "internal.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+static void *std_alloc(void *ctx, size_t bytes)
+{
+    (void)ctx;
+    return malloc(bytes);
+}
+
+static void std_release(void *ctx, void *block)
+{
+    (void)ctx;
+    free(block);
+}
+
+static const char *const status_text[GFX_STATUS_COUNT] = {
+    [GFX_OK] = "ok",
+    [GFX_ERR_NO_MEMORY] = "not enough memory",
+    [GFX_ERR_MODE] = "mode outside 1 to 3",
+    [GFX_ERR_RANGE] = "argument out of range",
+    [GFX_ERR_BAD_BUFFER] = "buffer code not allowed here",
+    [GFX_ERR_FB_EXISTS] = "framebuffer already exists",
+    [GFX_ERR_FB2_EXISTS] = "framebuffer 2 already exists",
+    [GFX_ERR_NO_F] = "frame buffer not created",
+    [GFX_ERR_NO_L] = "layer not created",
+    [GFX_ERR_NO_T] = "top layer not created",
+    [GFX_ERR_NO_2] = "framebuffer 2 not created",
+    [GFX_ERR_SAME_BUFFER] = "source and destination are the same buffer",
+    [GFX_ERR_NO_FONT] = "no such font",
+    [GFX_ERR_JUSTIFY] = "bad justification",
+    [GFX_ERR_MONO] = "the display mode has 1 bit a pixel",
+    [GFX_ERR_SPRITE_IN_USE] = "sprite buffer already in use",
+    [GFX_ERR_SPRITE_NOT_IN_USE] = "sprite buffer not in use",
+    [GFX_ERR_SPRITE_MAX] = "more than 64 sprite buffers",
+    [GFX_ERR_SPR_SYNTAX] = "bad sprite file header",
+    [GFX_ERR_SPR_SIZE] = "sprite size out of range",
+    [GFX_ERR_SPR_SHORT] = "sprite file too short",
+    [GFX_ERR_FILE_NOT_FOUND] = "file not found",
+    [GFX_ERR_FILE_READ] = "file cannot be read",
+};
+
+const char *gfx_status_text(gfx_status status)
+{
+    if ((unsigned)status >= GFX_STATUS_COUNT || !status_text[status])
+        return "unknown status";
+    return status_text[status];
+}
+
+gfx_status gfx_buf_from_char(char c, gfx_buf *out)
+{
+    switch (c) {
+    case 'N': case 'n': *out = GFX_BUF_N; return GFX_OK;
+    case 'F': case 'f': *out = GFX_BUF_F; return GFX_OK;
+    case 'L': case 'l': *out = GFX_BUF_L; return GFX_OK;
+    case 'T': case 't': *out = GFX_BUF_T; return GFX_OK;
+    case '2': *out = GFX_BUF_2; return GFX_OK;
+    default: return GFX_ERR_BAD_BUFFER;
+    }
+}
+
+static void release(gfx_state *gs, gfx_buf b)
+{
+    if (gs->buf[b]) {
+        gs->mem.release(gs->mem.ctx, gs->buf[b]);
+        gs->buf[b] = NULL;
+    }
+}
+
+/* A new zeroed buffer of the current mode's size, or NULL. */
+static uint8_t *fresh(gfx_state *gs, size_t bytes)
+{
+    uint8_t *p = gs->mem.alloc(gs->mem.ctx, bytes);
+    if (p)
+        memset(p, 0, bytes);
+    return p;
+}
+
+static void geometry(int n, int *w, int *h, int *bpp)
+{
+    *w = n == 2 ? 320 : 640;
+    *h = n == 2 ? 240 : 480;
+    *bpp = n == 1 ? 1 : 4;
+}
+
+gfx_status gfx_init(gfx_state *gs, const ray_alloc *mem)
+{
+    memset(gs, 0, sizeof *gs);
+    if (mem && mem->alloc && mem->release) {
+        gs->mem = *mem;
+    } else {
+        gs->mem.alloc = std_alloc;
+        gs->mem.release = std_release;
+    }
+    return gfx_mode(gs, GFX_MODE_BOOT);
+}
+
+void gfx_free(gfx_state *gs)
+{
+    if (!gs->mem.release)
+        return;
+    for (int b = 0; b < GFX_BUF_COUNT; b++)
+        release(gs, (gfx_buf)b);
+}
+
+gfx_status gfx_mode(gfx_state *gs, int n)
+{
+    if (n < GFX_MODE_MIN || n > GFX_MODE_MAX)
+        return GFX_ERR_MODE;
+    int w, h, bpp;
+    geometry(n, &w, &h, &bpp);
+    int stride = bpp == 1 ? w / 8 : w / 2;
+    size_t bytes = (size_t)stride * (size_t)h;
+    uint8_t *display = fresh(gs, bytes);
+    if (!display)
+        return GFX_ERR_NO_MEMORY;
+    for (int b = 0; b < GFX_BUF_COUNT; b++)
+        release(gs, (gfx_buf)b);
+    gs->buf[GFX_BUF_N] = display;
+    gs->mode = n;
+    gs->hres = w;
+    gs->vres = h;
+    gs->bpp = bpp;
+    gs->stride = stride;
+    gs->bytes = bytes;
+    gs->target = GFX_BUF_N;
+    memset(gs->transparent, 0, sizeof gs->transparent);
+    gs->fg = 0xFFFFFF;
+    gs->bg = 0x000000;
+    gs->font = n == 2 ? 7 : 1;
+    gs->font_scale = 1;
+    gs->cursor_x = gs->cursor_y = 0;
+    gs->last_x = gs->last_y = 0;
+    gs->n_drawn = true;
+    return GFX_OK;
+}
+
+gfx_status gfx_fb_create(gfx_state *gs, gfx_buf which)
+{
+    if (which != GFX_BUF_F && which != GFX_BUF_2)
+        return GFX_ERR_BAD_BUFFER;
+    if (gs->buf[which])
+        return which == GFX_BUF_F ? GFX_ERR_FB_EXISTS : GFX_ERR_FB2_EXISTS;
+    gs->buf[which] = fresh(gs, gs->bytes);
+    return gs->buf[which] ? GFX_OK : GFX_ERR_NO_MEMORY;
+}
+
+gfx_status gfx_fb_layer(gfx_state *gs, bool top, int transparent)
+{
+    gfx_buf which = top ? GFX_BUF_T : GFX_BUF_L;
+    if (transparent < 0 || transparent > 15)
+        return GFX_ERR_RANGE;
+    if (gs->buf[which])
+        return GFX_ERR_FB_EXISTS;
+    uint8_t *p = fresh(gs, gs->bytes);
+    if (!p)
+        return GFX_ERR_NO_MEMORY;
+    gs->buf[which] = p;
+    gs->transparent[which] = (uint8_t)transparent;
+    gfx_surf s = gfx_surf_of(gs, which);
+    gfx_surf_rect(&s, 0, 0, s.w - 1, s.h - 1,
+                  gfx_surf_ink(&s, (uint8_t)transparent));
+    return GFX_OK;
+}
+
+gfx_status gfx_fb_write(gfx_state *gs, gfx_buf which)
+{
+    static const gfx_status missing[GFX_BUF_COUNT] = {
+        GFX_OK, GFX_ERR_NO_F, GFX_ERR_NO_L, GFX_ERR_NO_T, GFX_ERR_NO_2};
+    if ((unsigned)which >= GFX_BUF_COUNT)
+        return GFX_ERR_BAD_BUFFER;
+    if (!gs->buf[which])
+        return missing[which];
+    gs->target = which;
+    return GFX_OK;
+}
+
+gfx_buf gfx_fb_resolve(const gfx_state *gs, gfx_buf which)
+{
+    if ((unsigned)which >= GFX_BUF_COUNT || !gs->buf[which])
+        return GFX_BUF_N;
+    return which;
+}
+
+gfx_status gfx_fb_copy(gfx_state *gs, gfx_buf from, gfx_buf to, bool *to_n)
+{
+    gfx_buf src = gfx_fb_resolve(gs, from), dst = gfx_fb_resolve(gs, to);
+    if (to_n)
+        *to_n = false;
+    if (src == dst)
+        return GFX_ERR_SAME_BUFFER;
+    memcpy(gs->buf[dst], gs->buf[src], gs->bytes);
+    if (gfx_buf_shown(dst))
+        gs->n_drawn = true;
+    if (dst == GFX_BUF_N) {
+        gs->copies_to_n++;
+        if (to_n)
+            *to_n = true;
+    }
+    return GFX_OK;
+}
+
+gfx_status gfx_fb_close(gfx_state *gs, gfx_buf which)
+{
+    if ((unsigned)which >= GFX_BUF_COUNT || which == GFX_BUF_N)
+        return GFX_ERR_BAD_BUFFER;
+    if (gs->buf[which] && (which == GFX_BUF_L || which == GFX_BUF_T))
+        gs->n_drawn = true; /* the screen loses a layer */
+    release(gs, which);
+    if (gs->target == which)
+        gs->target = GFX_BUF_N;
+    return GFX_OK;
+}
+
+void gfx_fb_close_all(gfx_state *gs)
+{
+    for (int b = GFX_BUF_F; b < GFX_BUF_COUNT; b++)
+        gfx_fb_close(gs, (gfx_buf)b);
+    gs->target = GFX_BUF_N;
+}
+
+/* Clips one axis of a blit: shifts both starts and shortens the length so
+ * that [in, in + len) fits [0, in_max) and [out, out + len) fits
+ * [0, out_max). Works in long long so no int can overflow. */
+static bool clip_axis(long long *in, long long *out, long long *len,
+                      int in_max, int out_max)
+{
+    long long d = 0;
+    if (*in < 0)
+        d = -*in;
+    if (*out + d < 0)
+        d = -*out;
+    *in += d;
+    *out += d;
+    *len -= d;
+    if (*in + *len > in_max)
+        *len = in_max - *in;
+    if (*out + *len > out_max)
+        *len = out_max - *out;
+    return *len > 0;
+}
+
+gfx_status gfx_blit(gfx_state *gs, gfx_buf from, gfx_buf to, int xin, int yin,
+                    int xout, int yout, int w, int h, int skip)
+{
+    if (skip > 15)
+        return GFX_ERR_RANGE;
+    gfx_buf sb = gfx_fb_resolve(gs, from), db = gfx_fb_resolve(gs, to);
+    gfx_surf s = gfx_surf_of(gs, sb), d = gfx_surf_of(gs, db);
+    long long x0 = xin, y0 = yin, x1 = xout, y1 = yout, cw = w, ch = h;
+    if (w <= 0 || h <= 0 || !clip_axis(&x0, &x1, &cw, s.w, d.w) ||
+        !clip_axis(&y0, &y1, &ch, s.h, d.h))
+        return GFX_OK;
+    if (gfx_buf_shown(db))
+        gs->n_drawn = true;
+    int skipv = skip < 0 ? -1 : gfx_surf_ink(&s, (uint8_t)skip);
+    /* Same buffer: walk away from the overlap so no source pixel is
+     * overwritten before it is read. */
+    bool back_y = sb == db && y1 > y0;
+    bool back_x = sb == db && y1 == y0 && x1 > x0;
+    for (long long j = 0; j < ch; j++) {
+        long long jj = back_y ? ch - 1 - j : j;
+        for (long long i = 0; i < cw; i++) {
+            long long ii = back_x ? cw - 1 - i : i;
+            uint8_t v = gfx_surf_get(&s, (int)(x0 + ii), (int)(y0 + jj));
+            if (v != skipv)
+                gfx_surf_put(&d, (int)(x1 + ii), (int)(y1 + jj), v);
+        }
+    }
+    return GFX_OK;
+}
+
+gfx_status gfx_target_view(gfx_state *gs, ray_fb *out)
+{
+    if (gs->bpp != 4)
+        return GFX_ERR_MONO;
+    if (gfx_buf_shown(gs->target))
+        gs->n_drawn = true;
+    out->pixels = gs->buf[gs->target];
+    out->width = gs->hres;
+    out->height = gs->vres;
+    out->stride = gs->stride;
+    return GFX_OK;
+}
+
+size_t gfx_composite_bytes(const gfx_state *gs)
+{
+    return (size_t)(gs->hres / 2) * (size_t)gs->vres;
+}
+
+void gfx_composite(const gfx_state *gs, uint8_t *out)
+{
+    size_t row_bytes = (size_t)(gs->hres / 2);
+    if (gs->bpp == 1) {
+        gfx_surf n = gfx_surf_of(gs, GFX_BUF_N);
+        for (int y = 0; y < gs->vres; y++)
+            for (int x = 0; x < gs->hres; x += 2) {
+                uint8_t a = gfx_surf_get(&n, x, y) ? 15 : 0;
+                uint8_t b = gfx_surf_get(&n, x + 1, y) ? 15 : 0;
+                out[(size_t)y * row_bytes + (size_t)(x / 2)] =
+                    (uint8_t)(a | b << 4);
+            }
+        return;
+    }
+    memcpy(out, gs->buf[GFX_BUF_N], gs->bytes);
+    const gfx_buf layers[2] = {GFX_BUF_L, GFX_BUF_T};
+    for (int k = 0; k < 2; k++) {
+        const uint8_t *lp = gs->buf[layers[k]];
+        if (!lp)
+            continue;
+        uint8_t tr = gs->transparent[layers[k]];
+        for (size_t i = 0; i < gs->bytes; i++) {
+            uint8_t v = lp[i], o = out[i];
+            if ((v & 15) != tr)
+                o = (uint8_t)((o & 0xF0) | (v & 15));
+            if ((v >> 4) != tr)
+                o = (uint8_t)((o & 0x0F) | (v & 0xF0));
+            out[i] = o;
+        }
+    }
+}
+
+bool gfx_take_n_drawn(gfx_state *gs)
+{
+    bool d = gs->n_drawn;
+    gs->n_drawn = false;
+    return d;
+}

@@ -1,0 +1,64 @@
+/* gfx internals shared by the gfx files: a surface (one buffer seen as
+ * pixels) and the only code that knows how pixels are packed (surface.c). */
+#ifndef RAYMITE_GFX_INTERNAL_H
+#define RAYMITE_GFX_INTERNAL_H
+
+#include "gfx.h"
+
+/* One buffer as pixels. bpp 4: two pixels a byte, even x in the low
+ * nibble. bpp 1: eight pixels a byte, x & 7 = bit number (bit 0 leftmost,
+ * the same "lower x, lower bits" order as the nibbles). */
+typedef struct gfx_surf {
+    uint8_t *p;
+    int w, h, stride, bpp;
+} gfx_surf;
+
+/* Whether drawing into b changes what the screen shows (N and the layers
+ * composited over it). */
+static inline bool gfx_buf_shown(gfx_buf b)
+{
+    return b == GFX_BUF_N || b == GFX_BUF_L || b == GFX_BUF_T;
+}
+
+/* The surface of buffer `b` (which must exist). */
+gfx_surf gfx_surf_of(const gfx_state *gs, gfx_buf b);
+/* The write target's surface; marks N drawn when the target is shown. */
+gfx_surf gfx_surf_target(gfx_state *gs);
+
+/* Index as stored: a 4-bit index, or 0/1 on a 1-bit surface. */
+static inline uint8_t gfx_surf_ink(const gfx_surf *s, uint8_t idx)
+{
+    return s->bpp == 1 ? (uint8_t)(idx != 0) : (uint8_t)(idx & 15);
+}
+
+/* Stored value at (x, y), which must be on the surface. */
+uint8_t gfx_surf_get(const gfx_surf *s, int x, int y);
+/* Sets (x, y) to stored value v when it is on the surface. */
+void gfx_surf_put(const gfx_surf *s, int x, int y, uint8_t v);
+/* Fills the inclusive rectangle (x0..x1, y0..y1), corners in any order,
+ * clipped, with stored value v. */
+void gfx_surf_rect(const gfx_surf *s, int x0, int y0, int x1, int y1,
+                   uint8_t v);
+/* Moves rows [dy, h) up to [0, h - dy) and fills the bottom dy rows with v
+ * (dy >= h fills everything). */
+void gfx_surf_scroll_up(const gfx_surf *s, int dy, uint8_t v);
+
+/* The stored value for an RGB888 colour on s. */
+static inline uint8_t gfx_surf_colour(const gfx_surf *s, int32_t rgb)
+{
+    return gfx_surf_ink(s, gfx_rgb121((uint32_t)rgb));
+}
+
+/* Font access (text.c). */
+typedef struct gfx_font_info {
+    int w, h, first, count;
+    const uint8_t *bits; /* glyph k at bit k * w * h, MSB first */
+} gfx_font_info;
+bool gfx_font_info_get(int n, gfx_font_info *out);
+/* Draws glyph code `ch` of font f scaled by `scale` with its top-left at
+ * (x, y), rotated by orientation o ('N', 'I', 'U', 'D'); bc < 0 is
+ * transparent. Returns false (nothing drawn) when ch is not in the font. */
+bool gfx_draw_glyph(const gfx_surf *s, const gfx_font_info *f, int ch, int x,
+                    int y, int scale, char o, uint8_t fg, int bg);
+
+#endif

@@ -1,0 +1,96 @@
+/* Pixel access to one buffer: the only gfx code that packs pixels into
+ * bytes (4-bit nibbles or 1-bit MODE 1 bits). Everything here clips. */
+#include "internal.h"
+
+#include <string.h>
+
+gfx_surf gfx_surf_of(const gfx_state *gs, gfx_buf b)
+{
+    gfx_surf s = {gs->buf[b], gs->hres, gs->vres, gs->stride, gs->bpp};
+    return s;
+}
+
+gfx_surf gfx_surf_target(gfx_state *gs)
+{
+    if (gfx_buf_shown(gs->target))
+        gs->n_drawn = true;
+    return gfx_surf_of(gs, gs->target);
+}
+
+uint8_t gfx_surf_get(const gfx_surf *s, int x, int y)
+{
+    const uint8_t *row = s->p + (size_t)y * (size_t)s->stride;
+    if (s->bpp == 1)
+        return (uint8_t)((row[x >> 3] >> (x & 7)) & 1);
+    uint8_t b = row[x >> 1];
+    return (x & 1) ? (uint8_t)(b >> 4) : (uint8_t)(b & 15);
+}
+
+void gfx_surf_put(const gfx_surf *s, int x, int y, uint8_t v)
+{
+    if (x < 0 || y < 0 || x >= s->w || y >= s->h)
+        return;
+    uint8_t *row = s->p + (size_t)y * (size_t)s->stride;
+    if (s->bpp == 1) {
+        uint8_t m = (uint8_t)(1u << (x & 7));
+        row[x >> 3] = v ? (uint8_t)(row[x >> 3] | m) : (uint8_t)(row[x >> 3] & ~m);
+    } else if (x & 1) {
+        row[x >> 1] = (uint8_t)((row[x >> 1] & 0x0F) | (v << 4));
+    } else {
+        row[x >> 1] = (uint8_t)((row[x >> 1] & 0xF0) | (v & 15));
+    }
+}
+
+/* One clipped row x0..x1 (x0 <= x1, both on the surface): whole bytes in
+ * the middle with memset, the partial ends pixel by pixel. */
+static void span(const gfx_surf *s, int x0, int x1, int y, uint8_t v)
+{
+    uint8_t *row = s->p + (size_t)y * (size_t)s->stride;
+    int ppb = s->bpp == 1 ? 8 : 2;
+    uint8_t fill = s->bpp == 1 ? (v ? 0xFF : 0x00) : (uint8_t)(v * 0x11);
+    while (x0 <= x1 && x0 % ppb)
+        gfx_surf_put(s, x0++, y, v);
+    while (x1 >= x0 && (x1 + 1) % ppb)
+        gfx_surf_put(s, x1--, y, v);
+    if (x0 <= x1)
+        memset(row + x0 / ppb, fill, (size_t)((x1 - x0 + 1) / ppb));
+}
+
+void gfx_surf_rect(const gfx_surf *s, int x0, int y0, int x1, int y1,
+                   uint8_t v)
+{
+    if (x0 > x1) {
+        int t = x0;
+        x0 = x1;
+        x1 = t;
+    }
+    if (y0 > y1) {
+        int t = y0;
+        y0 = y1;
+        y1 = t;
+    }
+    if (x1 < 0 || y1 < 0 || x0 >= s->w || y0 >= s->h)
+        return;
+    if (x0 < 0)
+        x0 = 0;
+    if (y0 < 0)
+        y0 = 0;
+    if (x1 >= s->w)
+        x1 = s->w - 1;
+    if (y1 >= s->h)
+        y1 = s->h - 1;
+    for (int y = y0; y <= y1; y++)
+        span(s, x0, x1, y, v);
+}
+
+void gfx_surf_scroll_up(const gfx_surf *s, int dy, uint8_t v)
+{
+    if (dy <= 0)
+        return;
+    if (dy < s->h)
+        memmove(s->p, s->p + (size_t)dy * (size_t)s->stride,
+                (size_t)(s->h - dy) * (size_t)s->stride);
+    else
+        dy = s->h;
+    gfx_surf_rect(s, 0, s->h - dy, s->w - 1, s->h - 1, v);
+}

@@ -1,0 +1,182 @@
+/* Fonts, glyph drawing, FONT and TEXT (spec 8.10, 8.12): justification,
+ * the five orientations, scale and transparent background. */
+#include "internal.h"
+
+#include "font_data.h"
+
+bool gfx_font_info_get(int n, gfx_font_info *out)
+{
+    if (n < 1 || n > GFX_FONT_SLOTS || !gfx_font_data[n])
+        return false;
+    const uint8_t *d = gfx_font_data[n];
+    out->w = d[0];
+    out->h = d[1];
+    out->first = d[2];
+    out->count = d[3];
+    out->bits = d + 4;
+    return true;
+}
+
+bool gfx_font_cell(int n, int *w, int *h)
+{
+    gfx_font_info f;
+    if (!gfx_font_info_get(n, &f))
+        return false;
+    *w = f.w;
+    *h = f.h;
+    return true;
+}
+
+gfx_status gfx_font(gfx_state *gs, int n, int scale)
+{
+    gfx_font_info f;
+    if (!gfx_font_info_get(n, &f))
+        return GFX_ERR_NO_FONT;
+    if (scale < 1 || scale > GFX_SCALE_MAX)
+        return GFX_ERR_RANGE;
+    gs->font = n;
+    gs->font_scale = scale;
+    return GFX_OK;
+}
+
+int gfx_font_width(const gfx_state *gs)
+{
+    gfx_font_info f;
+    return gfx_font_info_get(gs->font, &f) ? f.w * gs->font_scale : 0;
+}
+
+int gfx_font_height(const gfx_state *gs)
+{
+    gfx_font_info f;
+    return gfx_font_info_get(gs->font, &f) ? f.h * gs->font_scale : 0;
+}
+
+static bool glyph_bit(const gfx_font_info *f, int k, int gx, int gy)
+{
+    long bit = (long)k * f->w * f->h + (long)gy * f->w + gx;
+    return (f->bits[bit >> 3] >> (7 - (bit & 7))) & 1;
+}
+
+bool gfx_draw_glyph(const gfx_surf *s, const gfx_font_info *f, int ch, int x,
+                    int y, int scale, char o, uint8_t fg, int bg)
+{
+    int k = ch - f->first;
+    if (k < 0 || k >= f->count)
+        return false;
+    bool turned = o == 'U' || o == 'D';
+    long long cw = (long long)(turned ? f->h : f->w) * scale;
+    long long chh = (long long)(turned ? f->w : f->h) * scale;
+    if ((long long)x + cw <= 0 || (long long)y + chh <= 0 || x >= s->w ||
+        y >= s->h)
+        return true; /* entirely off the surface */
+    for (int gy = 0; gy < f->h; gy++) {
+        for (int gx = 0; gx < f->w; gx++) {
+            bool on = glyph_bit(f, k, gx, gy);
+            if (!on && bg < 0)
+                continue;
+            int ox, oy; /* the glyph pixel's place in the turned cell */
+            switch (o) {
+            case 'I': ox = f->w - 1 - gx; oy = f->h - 1 - gy; break;
+            case 'U': ox = gy; oy = f->w - 1 - gx; break;
+            case 'D': ox = f->h - 1 - gy; oy = gx; break;
+            default: ox = gx; oy = gy; break;
+            }
+            long long px = (long long)x + (long long)ox * scale;
+            long long py = (long long)y + (long long)oy * scale;
+            if (px + scale <= 0 || py + scale <= 0 || px >= s->w || py >= s->h)
+                continue;
+            gfx_surf_rect(s, (int)(px < 0 ? 0 : px), (int)(py < 0 ? 0 : py),
+                          (int)(px + scale - 1), (int)(py + scale - 1),
+                          on ? fg : (uint8_t)bg);
+        }
+    }
+    return true;
+}
+
+void gfx_text_style_default(const gfx_state *gs, gfx_text_style *st)
+{
+    st->h = 'L';
+    st->v = 'T';
+    st->o = 'N';
+    st->font = gs->font;
+    st->scale = gs->font_scale;
+    st->fc = gs->fg;
+    st->bc = gs->bg;
+}
+
+static char upper(char c)
+{
+    return c >= 'a' && c <= 'z' ? (char)(c - 'a' + 'A') : c;
+}
+
+static bool one_of(char c, const char *set)
+{
+    for (; *set; set++)
+        if (c == *set)
+            return true;
+    return false;
+}
+
+gfx_status gfx_text_justify(gfx_text_style *st, const char *just, size_t len)
+{
+    static const char *const sets[3] = {"LCR", "TMB", "NVIUD"};
+    char got[3] = {st->h, st->v, st->o};
+    if (len > 3)
+        return GFX_ERR_JUSTIFY;
+    for (size_t i = 0; i < len; i++) {
+        char c = upper(just[i]);
+        if (c == ' ')
+            continue; /* a blank keeps the default */
+        if (!one_of(c, sets[i]))
+            return GFX_ERR_JUSTIFY;
+        got[i] = c;
+    }
+    st->h = got[0];
+    st->v = got[1];
+    st->o = got[2];
+    return GFX_OK;
+}
+
+gfx_status gfx_text(gfx_state *gs, int x, int y, const char *s, size_t len,
+                    const gfx_text_style *st)
+{
+    gfx_font_info f;
+    if (!gfx_font_info_get(st->font, &f))
+        return GFX_ERR_NO_FONT;
+    if (st->scale < 1 || st->scale > GFX_SCALE_MAX)
+        return GFX_ERR_RANGE;
+    if (!one_of(st->h, "LCR") || !one_of(st->v, "TMB") ||
+        !one_of(st->o, "NVIUD"))
+        return GFX_ERR_JUSTIFY;
+    if (len == 0)
+        return GFX_OK;
+    gfx_surf sf = gfx_surf_target(gs);
+    long long n = (long long)len, sc = st->scale;
+    long long cw = f.w * sc, ch = f.h * sc; /* one upright cell */
+    long long bw, bh, stepx = 0, stepy = 0; /* box and per-character step */
+    char o = st->o;
+    switch (o) {
+    case 'V': bw = cw; bh = n * ch; stepy = ch; break;
+    case 'U': case 'D': bw = ch; bh = n * cw; stepy = cw; break;
+    default: bw = n * cw; bh = ch; stepx = cw; break;
+    }
+    long long left = x - (st->h == 'C' ? bw / 2 : st->h == 'R' ? bw : 0);
+    long long top = y - (st->v == 'M' ? bh / 2 : st->v == 'B' ? bh : 0);
+    /* Inverted text reads right to left and U text bottom to top, so
+     * their first character sits at the far end of the box. */
+    bool reverse = o == 'I' || o == 'U';
+    uint8_t fg = gfx_surf_colour(&sf, st->fc);
+    int bg = st->bc < 0 ? -1 : gfx_surf_colour(&sf, st->bc);
+    char glyph_o = o == 'V' ? 'N' : o;
+    for (long long i = 0; i < n; i++) {
+        long long slot = reverse ? n - 1 - i : i;
+        long long px = left + slot * stepx, py = top + slot * stepy;
+        if (px >= sf.w || py >= sf.h)
+            continue;
+        if (px < -(long long)GFX_MAX_W * 16 || py < -(long long)GFX_MAX_H * 16)
+            continue; /* far off: cannot reach the surface */
+        gfx_draw_glyph(&sf, &f, (unsigned char)s[i], (int)px, (int)py,
+                       st->scale, glyph_o, fg, bg);
+    }
+    return GFX_OK;
+}

@@ -26,10 +26,13 @@ enable_testing()
 # Data the build and the tests need lives in the repository (see README).
 set(RAYMITE_DATA_DIR ${CMAKE_SOURCE_DIR}/data)
 
-# Each folder owns its own CMakeLists.txt.
-foreach(dir src/engine src/basic src/gfx src/platform src/bind src/cli bench
-            tests/engine tests/basic tests/gfx tests/bind tests/e2e
-            tests/fuzz port/picomite)
+# Each folder owns its own CMakeLists.txt. RAYMITE_DIRS can narrow the set
+# (e.g. -DRAYMITE_DIRS="src/engine;tests/engine") for focused work.
+set(RAYMITE_ALL_DIRS src/engine src/basic src/gfx src/platform src/bind
+    src/cli bench tests/engine tests/basic tests/gfx tests/bind tests/e2e
+    tests/fuzz port/picomite)
+set(RAYMITE_DIRS "${RAYMITE_ALL_DIRS}" CACHE STRING "Folders to build")
+foreach(dir ${RAYMITE_DIRS})
   if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -1,0 +1,15 @@
+# Engine unit tests (cmocka), one executable per engine module.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
+
+add_library(engine_test_helpers STATIC helpers.c)
+target_link_libraries(engine_test_helpers PUBLIC raymite_engine PkgConfig::CMOCKA
+                      PRIVATE raymite_warnings)
+
+file(GLOB ENGINE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.c)
+foreach(src ${ENGINE_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(engine_${name} ${src})
+  target_link_libraries(engine_${name} PRIVATE engine_test_helpers raymite_warnings)
+  add_test(NAME engine/${name} COMMAND engine_${name})
+endforeach()

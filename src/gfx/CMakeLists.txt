@@ -4,5 +4,5 @@ add_library(raymite_gfx STATIC
   colour.c surface.c display.c draw.c text.c console.c font_data.c
   sprite.c spr_parse.c spr_file.c)
 target_include_directories(raymite_gfx PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
-                                              ${CMAKE_SOURCE_DIR}/include)
+                                              ${CMAKE_CURRENT_SOURCE_DIR}/../../include)
 target_link_libraries(raymite_gfx PUBLIC m PRIVATE raymite_warnings)

@@ -47,6 +47,20 @@ gfx_status gfx_pixel_get(const gfx_state *gs, int x, int y, uint32_t *rgb)
     return GFX_OK;
 }
 
+static int clamp_int(long long v)
+{
+    return v < INT32_MIN ? INT32_MIN : v > INT32_MAX ? INT32_MAX : (int)v;
+}
+
+static void rect_ll(const gfx_surf *s, long long x0, long long y0,
+                    long long x1, long long y1, uint8_t v)
+{
+    if (x0 > x1 || y0 > y1)
+        return;
+    gfx_surf_rect(s, clamp_int(x0), clamp_int(y0), clamp_int(x1),
+                  clamp_int(y1), v);
+}
+
 /* round(i * dm / d) with halves rounded up, exactly, for 0 <= i, dm <= d
  * < 2^33, without a 128-bit type: a floating estimate, then the remainder
  * computed modulo 2^64 (exact because it is small) corrects it. */
@@ -72,32 +86,33 @@ static long long muldiv_round(long long i, long long dm, long long d)
 static void thick_line(const gfx_surf *s, long long x1, long long y1,
                        long long x2, long long y2, int off, int n, uint8_t v)
 {
-    long long dx = x2 - x1, dy = y2 - y1;
-    bool steep = llabs(dy) > llabs(dx); /* mostly vertical: runs go along x */
+    bool steep = llabs(y2 - y1) > llabs(x2 - x1); /* runs go along x */
     long long maj0 = steep ? y1 : x1, min0 = steep ? x1 : y1;
-    long long dmaj = steep ? dy : dx, dmin = steep ? dx : dy;
-    long long d = llabs(dmaj), dm = llabs(dmin);
-    int smaj = dmaj < 0 ? -1 : 1, smin = dmin < 0 ? -1 : 1;
-    long long size = steep ? s->h : s->w;
-    /* steps i with 0 <= maj0 + smaj * i < size */
-    long long lo = smaj > 0 ? -maj0 : maj0 - (size - 1);
-    long long hi = smaj > 0 ? size - 1 - maj0 : maj0;
-    if (lo < 0)
-        lo = 0;
-    if (hi > d)
-        hi = d;
+    long long maj1 = steep ? y2 : x2, min1 = steep ? x2 : y2;
+    if (maj1 < maj0) { /* walk up the major axis: both directions agree */
+        long long t = maj0;
+        maj0 = maj1;
+        maj1 = t;
+        t = min0;
+        min0 = min1;
+        min1 = t;
+    }
+    long long d = maj1 - maj0, dm = llabs(min1 - min0);
+    int smin = min1 < min0 ? -1 : 1;
+    long long size = steep ? s->h : s->w, across = steep ? s->w : s->h;
+    long long lo = -maj0 > 0 ? -maj0 : 0;           /* maj0 + i >= 0 */
+    long long hi = size - 1 - maj0 < d ? size - 1 - maj0 : d;
     for (long long i = lo; i <= hi; i++) {
-        long long maj = maj0 + smaj * i;
+        long long maj = maj0 + i;
         long long mn = min0 + smin * (d ? muldiv_round(i, dm, d) : 0);
         long long a = mn + off, b = mn + off + n - 1;
-        if (b < 0 || a >= (steep ? s->w : s->h))
+        if (b < 0 || a >= across)
             continue;
+        int ca = (int)(a < 0 ? 0 : a), cb = (int)(b >= across ? across - 1 : b);
         if (steep)
-            gfx_surf_rect(s, (int)(a < 0 ? 0 : a), (int)maj,
-                          (int)(b >= s->w ? s->w - 1 : b), (int)maj, v);
+            gfx_surf_rect(s, ca, (int)maj, cb, (int)maj, v);
         else
-            gfx_surf_rect(s, (int)maj, (int)(a < 0 ? 0 : a), (int)maj,
-                          (int)(b >= s->h ? s->h - 1 : b), v);
+            gfx_surf_rect(s, (int)maj, ca, (int)maj, cb, v);
     }
 }
 
@@ -113,15 +128,13 @@ gfx_status gfx_line(gfx_state *gs, int x1, int y1, int x2, int y2, int lw,
     gfx_surf s = gfx_surf_target(gs);
     uint8_t v = gfx_surf_colour(&s, c);
     if (y1 == y2 && lw > 0) {
-        gfx_surf_rect(&s, x1, y1, x2, (int)((long long)y1 + lw - 1 > INT32_MAX
-                                                ? INT32_MAX
-                                                : y1 + lw - 1), v);
+        rect_ll(&s, x1 < x2 ? x1 : x2, y1, x1 < x2 ? x2 : x1,
+                (long long)y1 + lw - 1, v);
         return GFX_OK;
     }
     if (x1 == x2 && lw > 0) {
-        gfx_surf_rect(&s, x1, y1, (int)((long long)x1 + lw - 1 > INT32_MAX
-                                            ? INT32_MAX
-                                            : x1 + lw - 1), y2, v);
+        rect_ll(&s, x1, y1 < y2 ? y1 : y2, (long long)x1 + lw - 1,
+                y1 < y2 ? y2 : y1, v);
         return GFX_OK;
     }
     int n = abs(lw);
@@ -140,20 +153,6 @@ static void box_span(int p, int len, long long *lo, long long *hi)
         *lo = (long long)p + len + 1;
         *hi = p;
     }
-}
-
-static int clamp_int(long long v)
-{
-    return v < INT32_MIN ? INT32_MIN : v > INT32_MAX ? INT32_MAX : (int)v;
-}
-
-static void rect_ll(const gfx_surf *s, long long x0, long long y0,
-                    long long x1, long long y1, uint8_t v)
-{
-    if (x0 > x1 || y0 > y1)
-        return;
-    gfx_surf_rect(s, clamp_int(x0), clamp_int(y0), clamp_int(x1),
-                  clamp_int(y1), v);
 }
 
 gfx_status gfx_box(gfx_state *gs, int x, int y, int w, int h, int lw,

@@ -1,0 +1,12 @@
+# tests/gfx: cmocka tests of src/gfx and src/platform.
+find_library(CMOCKA_LIB cmocka REQUIRED)
+function(raymite_gfx_test name)
+  add_executable(${name} ${name}.c ${ARGN})
+  target_link_libraries(${name} PRIVATE raymite_gfx ${CMOCKA_LIB}
+                        raymite_warnings)
+  add_test(NAME gfx_${name} COMMAND ${name})
+endfunction()
+
+raymite_gfx_test(test_colour)
+raymite_gfx_test(test_display)
+raymite_gfx_test(test_draw)

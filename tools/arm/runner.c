@@ -131,7 +131,10 @@ static calibration calibrate(void)
 
 /* ---- frames --------------------------------------------------------------- */
 
-static uint8_t pixels[RAY_SCREEN_MAX / 2 * 480];
+/* Frame buffers for scenes up to 1 MB a frame (the benchmark's 320x240 is
+ * 38,400 bytes); bigger scenes are refused, not overrun. */
+#define FRAME_BYTES_MAX (1u << 20)
+static uint8_t pixels[FRAME_BYTES_MAX];
 static uint8_t dist_bytes[RAY_SCREEN_MAX * 4];
 static uint8_t walls[RAY_SCREEN_MAX];
 
@@ -183,7 +186,7 @@ static int run_scene(const scene_entry *e, const calibration *cal)
 {
     const scene *sc = &e->sc;
     size_t bytes = scene_frame_bytes(sc);
-    if (bytes > sizeof pixels || sc->screen_w > RAY_SCREEN_MAX)
+    if (bytes > sizeof pixels)
         return fail(e->name, "scene too large for the runner's buffers", RAY_OK);
     arena_used = 0;
     ray_alloc mem = {arena_alloc, arena_release, NULL};

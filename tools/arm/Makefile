@@ -28,7 +28,15 @@ RUNNER_OBJ := $(addprefix $(OUT)/obj/, startup.o semihost.o systick.o \
               runner.o scene_run.o scenes.o)
 
 .PHONY: all clean
-all: $(OUT)/runner.elf
+all: $(OUT)/runner.elf $(OUT)/libm_probe.elf $(OUT)/libm_probe_host
+
+# The libm probe, for the target and for the host (see libm_probe.c).
+$(OUT)/libm_probe.elf: $(addprefix $(OUT)/obj/, startup.o semihost.o libm_probe.o) $(ROOT)/tools/arm/mps2_an505.ld
+	$(CC) $(LDFLAGS:runner.map=libm_probe.map) -o $@ $(filter %.o,$^) -lm -lc -lgcc
+
+$(OUT)/libm_probe_host: $(ROOT)/tools/arm/libm_probe.c
+	@mkdir -p $(OUT)
+	$(HOSTCC) -std=c11 -O2 $(WARN) -DPROBE_HOST -o $@ $< -lm
 
 $(OUT)/runner.elf: $(ENGINE_OBJ) $(RUNNER_OBJ) $(ROOT)/tools/arm/mps2_an505.ld
 	$(CC) $(LDFLAGS) -o $@ $(RUNNER_OBJ) $(ENGINE_OBJ) -lm -lc -lgcc

@@ -2,7 +2,7 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
 
-add_library(engine_test_helpers STATIC helpers.c)
+add_library(engine_test_helpers STATIC helpers.c ref_render.c)
 target_link_libraries(engine_test_helpers PUBLIC raymite_engine PkgConfig::CMOCKA
                       PRIVATE raymite_warnings)
 

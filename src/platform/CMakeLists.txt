@@ -4,3 +4,14 @@ find_package(PNG REQUIRED)
 add_library(raymite_png STATIC png_out.c)
 target_include_directories(raymite_png PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(raymite_png PUBLIC PNG::PNG PRIVATE raymite_warnings)
+
+find_package(GIF REQUIRED)
+find_package(SDL2 REQUIRED)
+# The platform interface (plat.h) with both implementations; the CLI links
+# this and picks one at run time.
+add_library(raymite_platform STATIC
+  plat.c keys.c keyscript.c gif_out.c headless.c sdl.c)
+target_include_directories(raymite_platform PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(raymite_platform
+  PUBLIC raymite_gfx raymite_png
+  PRIVATE GIF::GIF SDL2::SDL2 m raymite_warnings)

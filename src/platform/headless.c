@@ -1,0 +1,265 @@
+/* The headless platform: a virtual clock (PAUSE, frame waits and 5 us a
+ * statement), the key script, the frame rules (a COPY to N, or the end of
+ * a 1/60 s tick in which N was drawn on) and PNG/GIF capture. */
+#define _POSIX_C_SOURCE 200809L
+#include "plat_internal.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "gif_out.h"
+#include "keyscript.h"
+#include "png_out.h"
+
+/* The clock counts thirds of a microsecond, so a 1/60 s tick (16 666.67
+ * us) is a whole number and no rounding ever drifts. */
+#define T_PER_MS 3000
+#define T_PER_TICK 50000   /* 1e6 / 60 * 3 */
+#define T_PER_STMT 15      /* 5 us */
+#define T_PER_CS 30000     /* GIF's 1/100 s */
+#define T_MAX (INT64_MAX / 4)
+
+typedef struct held_key {
+    int id;
+    long release; /* tick at which it is let go */
+} held_key;
+
+typedef struct headless {
+    int64_t explicit_t; /* from PAUSE and frame waits */
+    plat_count_fn stmts;
+    void *stmts_ctx;
+    uint64_t stmt0;
+    int64_t tick_done;  /* ticks [0, tick_done) have ended */
+    plat_key_script script;
+    size_t next_event;
+    held_key holds[PLAT_HELD_MAX];
+    int nholds;
+    long max_frames;
+    char *shot;
+    int shot_scale;
+    plat_gif *gif;
+    uint8_t *frame;     /* last presented frame (4 bpp) */
+    size_t frame_cap;
+    int fw, fh;
+    bool has_frame;
+    int64_t last_frame_t;
+} headless;
+
+static headless *H(plat *p)
+{
+    return p->impl;
+}
+
+static int64_t now_t(plat *p)
+{
+    headless *h = H(p);
+    uint64_t n = h->stmts ? h->stmts(h->stmts_ctx) - h->stmt0 : 0;
+    if (n > (uint64_t)(T_MAX / T_PER_STMT))
+        n = (uint64_t)(T_MAX / T_PER_STMT);
+    int64_t t = h->explicit_t + (int64_t)n * T_PER_STMT;
+    return t > T_MAX ? T_MAX : t;
+}
+
+static int64_t cs_of(int64_t t)
+{
+    return (t + T_PER_CS / 2) / T_PER_CS;
+}
+
+/* Takes the current display as a presented frame at time t. */
+static void present(plat *p, int64_t t)
+{
+    headless *h = H(p);
+    if (p->stop == PLAT_STOP_FRAMES)
+        return; /* the requested frames are complete */
+    size_t need = gfx_composite_bytes(p->gfx);
+    if (need > h->frame_cap) {
+        uint8_t *f = realloc(h->frame, need);
+        if (!f)
+            return; /* keeps the previous frame; nothing else to do */
+        h->frame = f;
+        h->frame_cap = need;
+    }
+    gfx_composite(p->gfx, h->frame);
+    h->fw = p->gfx->hres;
+    h->fh = p->gfx->vres;
+    h->has_frame = true;
+    h->last_frame_t = t;
+    if (h->gif)
+        plat_gif_frame(h->gif, h->frame, h->fw, h->fh, h->fw / 2, cs_of(t));
+    p->frames++;
+    if (h->max_frames > 0 && p->frames >= h->max_frames)
+        p->stop = PLAT_STOP_FRAMES;
+}
+
+/* Brings frames and keys up to the clock. */
+static void sync(plat *p)
+{
+    headless *h = H(p);
+    int64_t t = now_t(p);
+    int64_t tick_now = t / T_PER_TICK;
+    if (h->tick_done < tick_now) {
+        /* Only the first boundary crossed can follow drawing: nothing ran
+         * between the later ones. */
+        if (gfx_take_n_drawn(p->gfx))
+            present(p, (h->tick_done + 1) * T_PER_TICK);
+        h->tick_done = tick_now;
+    }
+    while (h->next_event < h->script.count &&
+           h->script.events[h->next_event].tick <= tick_now) {
+        const plat_key_event *ev = &h->script.events[h->next_event];
+        int id = (int)h->next_event++;
+        plat_keys_push(&p->keys, ev->code);
+        if (h->nholds < PLAT_HELD_MAX) {
+            plat_keys_press(&p->keys, id, ev->code);
+            h->holds[h->nholds].id = id;
+            h->holds[h->nholds].release = ev->tick + ev->hold;
+            h->nholds++;
+        }
+    }
+    for (int i = 0; i < h->nholds;) {
+        if (h->holds[i].release <= tick_now) {
+            plat_keys_release(&p->keys, h->holds[i].id);
+            h->holds[i] = h->holds[--h->nholds];
+        } else {
+            i++;
+        }
+    }
+    if (plat_sigint_seen() && p->stop == PLAT_RUNNING)
+        p->stop = PLAT_STOP_BREAK;
+}
+
+static double hl_now_ms(plat *p)
+{
+    sync(p);
+    return (double)now_t(p) / T_PER_MS;
+}
+
+static void hl_pause(plat *p, double ms)
+{
+    headless *h = H(p);
+    double t = ms * T_PER_MS;
+    int64_t add = t >= (double)T_MAX ? T_MAX : (int64_t)llround(t);
+    h->explicit_t = h->explicit_t > T_MAX - add ? T_MAX : h->explicit_t + add;
+    sync(p);
+}
+
+static void hl_poll(plat *p)
+{
+    sync(p);
+}
+
+static void hl_frame_wait(plat *p)
+{
+    headless *h = H(p);
+    int64_t t = now_t(p);
+    int64_t next = (t / T_PER_TICK + 1) * T_PER_TICK;
+    if (next <= T_MAX)
+        h->explicit_t += next - t;
+    sync(p);
+}
+
+static void hl_copy_to_n(plat *p)
+{
+    /* The copy is this frame: a tick that ends now must not present the
+     * same picture a second time. */
+    gfx_take_n_drawn(p->gfx);
+    sync(p);
+    present(p, now_t(p));
+}
+
+static int hl_finish(plat *p, char *err, size_t err_len)
+{
+    headless *h = H(p);
+    sync(p);
+    int rc = 0;
+    if (h->gif) {
+        int64_t end = now_t(p);
+        if (h->has_frame && end < h->last_frame_t + T_PER_TICK)
+            end = h->last_frame_t + T_PER_TICK; /* the last frame shows a tick */
+        rc = plat_gif_close(h->gif, cs_of(end), err, err_len);
+        h->gif = NULL;
+    }
+    if (h->shot && rc == 0) {
+        if (!h->has_frame) { /* nothing presented: what the screen shows */
+            size_t need = gfx_composite_bytes(p->gfx);
+            uint8_t *f = realloc(h->frame, need);
+            if (!f) {
+                plat_say(err, err_len, "cannot write %s: out of memory", h->shot);
+                return -1;
+            }
+            h->frame = f;
+            h->frame_cap = need;
+            gfx_composite(p->gfx, h->frame);
+            h->fw = p->gfx->hres;
+            h->fh = p->gfx->vres;
+        }
+        rc = plat_png_write_4bpp(h->shot, h->frame, h->fw, h->fh, h->fw / 2,
+                                 plat_palette_display, h->shot_scale, err,
+                                 err_len);
+    }
+    return rc;
+}
+
+static void hl_destroy(plat *p)
+{
+    headless *h = H(p);
+    plat_gif_abort(h->gif);
+    plat_key_script_free(&h->script);
+    free(h->shot);
+    free(h->frame);
+    free(h);
+}
+
+static void hl_sync_keys(plat *p)
+{
+    sync(p);
+}
+
+static const plat_ops headless_ops = {
+    hl_now_ms, hl_pause, hl_poll, hl_frame_wait, hl_copy_to_n, hl_sync_keys,
+    hl_finish, hl_destroy,
+};
+
+int plat_headless_open(plat *p, const plat_config *cfg, char *err,
+                       size_t err_len)
+{
+    headless *h = calloc(1, sizeof *h);
+    if (!h) {
+        plat_say(err, err_len, "out of memory");
+        return -1;
+    }
+    if (plat_key_script_parse(cfg->keys, &h->script, err, err_len) != 0) {
+        free(h);
+        return -1;
+    }
+    h->stmts = cfg->statements;
+    h->stmts_ctx = cfg->statements_ctx;
+    h->stmt0 = h->stmts ? h->stmts(h->stmts_ctx) : 0;
+    h->max_frames = cfg->max_frames;
+    h->shot_scale = cfg->screenshot_scale > 0 ? cfg->screenshot_scale : 1;
+    if (cfg->screenshot) {
+        if (plat_check_output(cfg->screenshot, err, err_len) != 0)
+            goto fail;
+        h->shot = malloc(strlen(cfg->screenshot) + 1);
+        if (!h->shot) {
+            plat_say(err, err_len, "out of memory");
+            goto fail;
+        }
+        strcpy(h->shot, cfg->screenshot);
+    }
+    if (cfg->record) {
+        h->gif = plat_gif_open(cfg->record, cfg->scale > 0 ? cfg->scale : 1,
+                               err, err_len);
+        if (!h->gif)
+            goto fail;
+    }
+    p->impl = h;
+    p->ops = &headless_ops;
+    return 0;
+fail:
+    plat_key_script_free(&h->script);
+    free(h->shot);
+    free(h);
+    return -1;
+}

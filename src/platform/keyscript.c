@@ -1,0 +1,155 @@
+/* Parser of the headless key script (see keyscript.h). */
+#include "keyscript.h"
+
+#include <ctype.h>
+#include <stdbool.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+typedef struct key_name {
+    const char *name;
+    int code;
+} key_name;
+
+/* Codes of spec 11.1. */
+static const key_name names[] = {
+    {"ESC", 27},      {"ENTER", 13},   {"SPACE", 32},  {"TAB", 9},
+    {"BACKSPACE", 8}, {"UP", 128},     {"DOWN", 129},  {"LEFT", 130},
+    {"RIGHT", 131},   {"INSERT", 132}, {"HOME", 134},  {"END", 135},
+    {"PGUP", 136},    {"PGDN", 137},   {"DELETE", 127}, {"F1", 145},
+    {"F2", 146},      {"F3", 147},     {"F4", 148},    {"F5", 149},
+    {"F6", 150},      {"F7", 151},     {"F8", 152},    {"F9", 153},
+    {"F10", 154},     {"F11", 155},    {"F12", 156},
+};
+
+static void bad(char *err, size_t err_len, const char *item, size_t len,
+                const char *why)
+{
+    if (err && err_len)
+        snprintf(err, err_len, "bad key script item '%.*s': %s",
+                 (int)(len > 60 ? 60 : len), item, why);
+}
+
+/* A decimal number of s[0..len) into *v (at most max); false otherwise. */
+static bool number(const char *s, size_t len, long max, long *v)
+{
+    if (len == 0)
+        return false;
+    long x = 0;
+    for (size_t i = 0; i < len; i++) {
+        if (!isdigit((unsigned char)s[i]))
+            return false;
+        x = x * 10 + (s[i] - '0');
+        if (x > max)
+            return false;
+    }
+    *v = x;
+    return true;
+}
+
+static int compare(const void *a, const void *b)
+{
+    const plat_key_event *x = a, *y = b;
+    if (x->tick != y->tick)
+        return x->tick < y->tick ? -1 : 1;
+    /* equal ticks keep script order: the hold field carries no order, so
+     * the index is stashed in code's high bits during the sort */
+    int i = x->code >> 16, j = y->code >> 16;
+    return i < j ? -1 : i > j;
+}
+
+static int item(const char *s, size_t len, plat_key_event *ev, char *err,
+                size_t err_len)
+{
+    const char *colon = memchr(s, ':', len);
+    if (!colon)
+        return bad(err, err_len, s, len, "expected T:KEY"), -1;
+    size_t tlen = (size_t)(colon - s);
+    if (!number(s, tlen, 100000000L, &ev->tick))
+        return bad(err, err_len, s, len, "T must be a number of ticks"), -1;
+    const char *k = colon + 1;
+    size_t klen = len - tlen - 1;
+    if (klen == 0)
+        return bad(err, err_len, s, len, "missing key"), -1;
+    /* The key is one character (which may itself be '*') or a name; an
+     * optional *N follows. */
+    size_t key_len;
+    const char *star = klen > 1 ? memchr(k + 1, '*', klen - 1) : NULL;
+    key_len = star ? (size_t)(star - k) : klen;
+    ev->hold = 1;
+    if (star && !number(star + 1, klen - key_len - 1, 1000000L, &ev->hold))
+        return bad(err, err_len, s, len, "*N must be a number of ticks"), -1;
+    if (star && ev->hold < 1)
+        return bad(err, err_len, s, len, "*N must be at least 1"), -1;
+    if (key_len == 1) {
+        unsigned char c = (unsigned char)k[0];
+        if (c < 33 || c > 126)
+            return bad(err, err_len, s, len, "unknown key"), -1;
+        ev->code = c;
+        return 0;
+    }
+    for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
+        if (strlen(names[i].name) == key_len &&
+            strncasecmp(names[i].name, k, key_len) == 0) {
+            ev->code = names[i].code;
+            return 0;
+        }
+    return bad(err, err_len, s, len, "unknown key"), -1;
+}
+
+int plat_key_script_parse(const char *text, plat_key_script *out, char *err,
+                          size_t err_len)
+{
+    out->events = NULL;
+    out->count = 0;
+    size_t cap = 0;
+    const char *p = text ? text : "";
+    for (;;) {
+        while (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r')
+            p++;
+        if (!*p)
+            break;
+        const char *start = p;
+        while (*p && *p != ' ' && *p != '\t' && *p != '\n' && *p != '\r')
+            p++;
+        if (out->count == cap) {
+            size_t ncap = cap ? cap * 2 : 16;
+            plat_key_event *ne = realloc(out->events, ncap * sizeof *ne);
+            if (!ne) {
+                plat_key_script_free(out);
+                if (err && err_len)
+                    snprintf(err, err_len, "key script: out of memory");
+                return -1;
+            }
+            out->events = ne;
+            cap = ncap;
+        }
+        plat_key_event ev;
+        if (item(start, (size_t)(p - start), &ev, err, err_len) != 0) {
+            plat_key_script_free(out);
+            return -1;
+        }
+        if (out->count >= 32768) {
+            plat_key_script_free(out);
+            if (err && err_len)
+                snprintf(err, err_len, "key script: more than 32768 items");
+            return -1;
+        }
+        ev.code |= (int)out->count << 16;
+        out->events[out->count++] = ev;
+    }
+    if (out->count)
+        qsort(out->events, out->count, sizeof *out->events, compare);
+    for (size_t i = 0; i < out->count; i++)
+        out->events[i].code &= 0xFFFF;
+    return 0;
+}
+
+void plat_key_script_free(plat_key_script *s)
+{
+    free(s->events);
+    s->events = NULL;
+    s->count = 0;
+}

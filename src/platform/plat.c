@@ -1,0 +1,180 @@
+/* The platform front door: picks the implementation, dispatches through
+ * its operation table, owns the SIGINT flag (the one global the platform
+ * needs: a signal handler cannot reach anything else). */
+#define _POSIX_C_SOURCE 200809L
+#include "plat_internal.h"
+
+#include <errno.h>
+#include <signal.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+static volatile sig_atomic_t sigint_flag;
+static struct sigaction old_sigint;
+static int sigint_users;
+
+static void on_sigint(int sig)
+{
+    (void)sig;
+    sigint_flag = 1;
+}
+
+bool plat_sigint_seen(void)
+{
+    return sigint_flag != 0;
+}
+
+void plat_say(char *err, size_t err_len, const char *fmt, ...)
+{
+    if (!err || !err_len)
+        return;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(err, err_len, fmt, ap);
+    va_end(ap);
+}
+
+int plat_check_output(const char *path, char *err, size_t err_len)
+{
+    struct stat st;
+    if (!path || !*path) {
+        plat_say(err, err_len, "cannot write an empty file name");
+        return -1;
+    }
+    if (stat(path, &st) == 0 && S_ISDIR(st.st_mode)) {
+        plat_say(err, err_len, "cannot write %s: it is a directory", path);
+        return -1;
+    }
+    /* the folder must exist: try the folder part */
+    const char *slash = strrchr(path, '/');
+    if (slash && slash != path) {
+        size_t n = (size_t)(slash - path);
+        char *dir = malloc(n + 1);
+        if (!dir) {
+            plat_say(err, err_len, "cannot write %s: out of memory", path);
+            return -1;
+        }
+        memcpy(dir, path, n);
+        dir[n] = 0;
+        int ok = stat(dir, &st) == 0 && S_ISDIR(st.st_mode);
+        int e = errno;
+        free(dir);
+        if (!ok) {
+            plat_say(err, err_len, "cannot write %s: %s", path,
+                     strerror(e ? e : ENOTDIR));
+            return -1;
+        }
+    }
+    return 0;
+}
+
+plat *plat_create(const plat_config *cfg, gfx_state *gfx, char *err,
+                  size_t err_len)
+{
+    plat *p = calloc(1, sizeof *p);
+    if (!p) {
+        plat_say(err, err_len, "out of memory");
+        return NULL;
+    }
+    p->gfx = gfx;
+    plat_kind kind = cfg->kind;
+    if (kind == PLAT_AUTO)
+        kind = plat_display_available() ? PLAT_WINDOW : PLAT_HEADLESS;
+    int rc = kind == PLAT_WINDOW ? plat_sdl_open(p, cfg, err, err_len)
+                                 : plat_headless_open(p, cfg, err, err_len);
+    if (rc != 0) {
+        free(p);
+        return NULL;
+    }
+    p->kind = kind;
+    if (sigint_users++ == 0) {
+        struct sigaction sa;
+        memset(&sa, 0, sizeof sa);
+        sa.sa_handler = on_sigint;
+        sigemptyset(&sa.sa_mask);
+        sigint_flag = 0;
+        sigaction(SIGINT, &sa, &old_sigint);
+    }
+    return p;
+}
+
+int plat_finish(plat *p, char *err, size_t err_len)
+{
+    return p->ops->finish(p, err, err_len);
+}
+
+void plat_destroy(plat *p)
+{
+    if (!p)
+        return;
+    p->ops->destroy(p);
+    if (--sigint_users == 0)
+        sigaction(SIGINT, &old_sigint, NULL);
+    free(p);
+}
+
+plat_kind plat_kind_of(const plat *p)
+{
+    return p->kind;
+}
+
+double plat_now_ms(plat *p)
+{
+    return p->ops->now_ms(p);
+}
+
+void plat_pause(plat *p, double ms)
+{
+    p->ops->pause(p, ms > 0 ? ms : 0);
+}
+
+void plat_poll(plat *p)
+{
+    p->ops->poll(p);
+}
+
+void plat_frame_wait(plat *p)
+{
+    p->ops->frame_wait(p);
+}
+
+void plat_copy_to_n(plat *p)
+{
+    p->ops->copy_to_n(p);
+}
+
+int plat_key_pop(plat *p)
+{
+    if (p->ops->sync_keys)
+        p->ops->sync_keys(p);
+    return plat_keys_pop(&p->keys);
+}
+
+void plat_key_flush(plat *p)
+{
+    plat_keys_flush(&p->keys);
+}
+
+int plat_keydown(plat *p, int n)
+{
+    if (p->ops->sync_keys)
+        p->ops->sync_keys(p);
+    return plat_keys_down(&p->keys, n);
+}
+
+plat_stop plat_stop_reason(plat *p)
+{
+    if (p->stop == PLAT_RUNNING && plat_sigint_seen()) {
+        p->stop = PLAT_STOP_BREAK;
+        plat_keys_flush(&p->keys);
+    }
+    return p->stop;
+}
+
+long plat_frames(const plat *p)
+{
+    return p->frames;
+}

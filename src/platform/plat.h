@@ -1,0 +1,128 @@
+/* raymite platform: the host side of a running program — clock, pauses,
+ * presentation of the display, keyboard, break — behind one small
+ * interface with two implementations: an SDL2 window (sdl.c) and a
+ * headless run with a virtual clock, scripted keys and PNG/GIF capture
+ * (headless.c). Nothing here prints except F12's screenshot notice. */
+#ifndef RAYMITE_PLAT_H
+#define RAYMITE_PLAT_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include "gfx.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct plat plat;
+
+typedef enum plat_kind {
+    PLAT_AUTO = 0,  /* the window when a display is available, else headless */
+    PLAT_WINDOW,    /* the window; plat_create fails without a display */
+    PLAT_HEADLESS,
+} plat_kind;
+
+/* Why the program should stop (checked by the interpreter between
+ * statements). */
+typedef enum plat_stop {
+    PLAT_RUNNING = 0,
+    PLAT_STOP_BREAK,  /* Ctrl-C (window or SIGINT) or the window was closed:
+                         end the program as a break */
+    PLAT_STOP_FRAMES, /* headless: the requested number of frames has been
+                         presented; end normally, exit status 0 */
+} plat_stop;
+
+/* The number of BASIC statements executed so far (monotonic). */
+typedef uint64_t (*plat_count_fn)(void *ctx);
+
+typedef struct plat_config {
+    plat_kind kind;
+    /* Window: pixels per display pixel (default 3 when 0). Headless: the
+     * GIF's pixel size (default 1 when 0). */
+    int scale;
+    /* Headless options (ignored by the window). */
+    const char *keys;       /* key script, "T:KEY[*N] ..." (NULL: none) */
+    long max_frames;        /* stop after this many presented frames (0: no
+                               limit) */
+    const char *screenshot; /* PNG of the last presented frame, written by
+                               plat_finish (NULL: none) */
+    int screenshot_scale;   /* its pixel size (default 1 when 0) */
+    const char *record;     /* animated GIF of every presented frame (NULL:
+                               none) */
+    /* The statement counter for the headless clock (5 us a statement);
+     * NULL counts nothing. */
+    plat_count_fn statements;
+    void *statements_ctx;
+} plat_config;
+
+/* Whether an SDL window can be opened here (a display is reachable). */
+bool plat_display_available(void);
+
+/* Opens the platform for `gfx` (not owned; it must outlive the plat). The
+ * config's strings are copied. Returns NULL with a one-line reason in err
+ * (may be NULL): a malformed key script names the bad item ("bad key
+ * script item '30:xyz': unknown key"), an output path that is a directory
+ * or cannot be created is refused, PLAT_WINDOW without a display fails.
+ * Installs a SIGINT handler (restored by plat_destroy). */
+plat *plat_create(const plat_config *cfg, gfx_state *gfx, char *err,
+                  size_t err_len);
+
+/* Finishes the outputs: the headless screenshot and GIF are completed and
+ * renamed into place. Returns 0, or -1 with one line per the first failure
+ * ("cannot write shot.png: No space left on device"). Call once, before
+ * plat_destroy; without it the outputs are discarded. */
+int plat_finish(plat *p, char *err, size_t err_len);
+
+/* Closes the window / frees everything; temporary files left by an
+ * unfinished recording are removed. NULL is allowed. */
+void plat_destroy(plat *p);
+
+/* Which implementation runs (PLAT_WINDOW or PLAT_HEADLESS). */
+plat_kind plat_kind_of(const plat *p);
+
+/* TIMER: milliseconds since plat_create (window: real time with
+ * microsecond resolution; headless: the virtual clock). */
+double plat_now_ms(plat *p);
+
+/* PAUSE ms (ms >= 0; the caller range-checks): returns after ms, or
+ * earlier when a break or window close becomes pending. Presents frames
+ * that fall due meanwhile. */
+void plat_pause(plat *p, double ms);
+
+/* Called every few hundred statements: pumps window events, presents when
+ * a frame is due, advances the headless clock's frame and key events. */
+void plat_poll(plat *p);
+
+/* FRAMEBUFFER WAIT and COPY ..., B: waits until the next 1/60 s refresh
+ * starts (headless: the clock moves to the next tick boundary). */
+void plat_frame_wait(plat *p);
+
+/* Tells the platform that FRAMEBUFFER COPY just wrote N (gfx_fb_copy's
+ * to_n). Headless: presents the frame now. */
+void plat_copy_to_n(plat *p);
+
+/* INKEY$: the next key code of spec 11.1 (1..255), or -1 when none. */
+int plat_key_pop(plat *p);
+
+/* Empties the INKEY$ queue (every KEYDOWN call does this). */
+void plat_key_flush(plat *p);
+
+/* KEYDOWN(n), n 0..8 (else 0): 0 = number of held keys (up to six), 1..6 =
+ * the n-th held key's code in press order (0 if none), 7 = modifier bits
+ * (1 left Alt, 2 left Ctrl, 4 left GUI, 8 left Shift, 16/32/64/128 the
+ * right ones), 8 = lock bits (1 Caps, 2 Num, 4 Scroll). */
+int plat_keydown(plat *p, int n);
+
+/* Whether the program should stop, and why. */
+plat_stop plat_stop_reason(plat *p);
+
+/* Frames presented so far (headless: COPY-to-N events plus ticks in which
+ * N was drawn on; window: refreshes that showed a changed display). */
+long plat_frames(const plat *p);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,424 @@
+/* The window platform over SDL2: shows N (composited with L and T) scaled
+ * by an integer factor and letterboxed, refreshes at 60 Hz, real-time
+ * clock, keyboard to the key queue and held list, F12 screenshots. The
+ * only code that calls SDL. */
+#define _POSIX_C_SOURCE 200809L
+#include "plat_internal.h"
+
+#include <SDL.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+
+#include "png_out.h"
+
+#define FRAME_US (1000000.0 / 60.0)
+
+typedef struct window {
+    SDL_Window *win;
+    SDL_Renderer *ren;
+    SDL_Texture *tex;
+    int tex_w, tex_h;
+    int scale;
+    bool user_sized;   /* the user resized: keep their size on MODE */
+    struct timespec t0;
+    double next_frame_us;
+    uint8_t *frame;    /* composited 4 bpp display */
+    size_t frame_cap;
+    uint32_t *argb;    /* the frame in display colours */
+    size_t argb_cap;
+    int shots;         /* last screenshot number tried */
+} window;
+
+static window *W(plat *p)
+{
+    return p->impl;
+}
+
+static double now_us(const window *w)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)(t.tv_sec - w->t0.tv_sec) * 1e6 +
+           (double)(t.tv_nsec - w->t0.tv_nsec) / 1e3;
+}
+
+bool plat_display_available(void)
+{
+    SDL_SetHint(SDL_HINT_NO_SIGNAL_HANDLERS, "1");
+    if (SDL_InitSubSystem(SDL_INIT_VIDEO) != 0)
+        return false;
+    const char *drv = SDL_GetCurrentVideoDriver();
+    bool ok = SDL_GetNumVideoDisplays() > 0 && drv &&
+              strcmp(drv, "dummy") != 0 && strcmp(drv, "offscreen") != 0;
+    SDL_QuitSubSystem(SDL_INIT_VIDEO);
+    return ok;
+}
+
+/* The largest scale <= wanted at which a w x h picture fits the desktop. */
+static int fitting_scale(int w, int h, int wanted)
+{
+    SDL_Rect r;
+    int s = wanted;
+    if (SDL_GetDisplayUsableBounds(0, &r) == 0)
+        while (s > 1 && (w * s > r.w || h * s > r.h))
+            s--;
+    return s;
+}
+
+static int ensure_frame(plat *p)
+{
+    window *w = W(p);
+    size_t need = gfx_composite_bytes(p->gfx);
+    size_t px = (size_t)p->gfx->hres * (size_t)p->gfx->vres;
+    if (need > w->frame_cap) {
+        uint8_t *f = realloc(w->frame, need);
+        if (!f)
+            return -1;
+        w->frame = f;
+        w->frame_cap = need;
+    }
+    if (px > w->argb_cap) {
+        uint32_t *a = realloc(w->argb, px * sizeof *a);
+        if (!a)
+            return -1;
+        w->argb = a;
+        w->argb_cap = px;
+    }
+    gfx_composite(p->gfx, w->frame);
+    return 0;
+}
+
+/* Shows the display now. */
+static void present(plat *p)
+{
+    window *w = W(p);
+    int dw = p->gfx->hres, dh = p->gfx->vres;
+    if (ensure_frame(p) != 0)
+        return;
+    if (!w->tex || w->tex_w != dw || w->tex_h != dh) {
+        if (w->tex)
+            SDL_DestroyTexture(w->tex);
+        w->tex = SDL_CreateTexture(w->ren, SDL_PIXELFORMAT_ARGB8888,
+                                   SDL_TEXTUREACCESS_STREAMING, dw, dh);
+        if (!w->tex)
+            return;
+        if (w->tex_w && !w->user_sized) { /* MODE changed the size */
+            int s = fitting_scale(dw, dh, w->scale);
+            SDL_SetWindowSize(w->win, dw * s, dh * s);
+        }
+        w->tex_w = dw;
+        w->tex_h = dh;
+    }
+    for (int y = 0; y < dh; y++)
+        for (int x = 0; x < dw; x++) {
+            uint8_t b = w->frame[(size_t)y * (size_t)(dw / 2) + (size_t)(x / 2)];
+            int v = (x & 1) ? b >> 4 : b & 15;
+            const uint8_t *c = plat_palette_display[v];
+            w->argb[(size_t)y * (size_t)dw + (size_t)x] =
+                0xFF000000u | (uint32_t)c[0] << 16 | (uint32_t)c[1] << 8 | c[2];
+        }
+    SDL_UpdateTexture(w->tex, NULL, w->argb, dw * 4);
+    int ww, wh;
+    SDL_GetRendererOutputSize(w->ren, &ww, &wh);
+    /* Integer scale when it fits, otherwise the aspect-keeping fit. */
+    int s = ww / dw < wh / dh ? ww / dw : wh / dh;
+    SDL_Rect dst;
+    if (s >= 1) {
+        dst.w = dw * s;
+        dst.h = dh * s;
+    } else if ((long)ww * dh < (long)wh * dw) {
+        dst.w = ww;
+        dst.h = (int)((long)ww * dh / dw);
+    } else {
+        dst.h = wh;
+        dst.w = (int)((long)wh * dw / dh);
+    }
+    dst.x = (ww - dst.w) / 2;
+    dst.y = (wh - dst.h) / 2;
+    SDL_SetRenderDrawColor(w->ren, 0, 0, 0, 255);
+    SDL_RenderClear(w->ren);
+    SDL_RenderCopy(w->ren, w->tex, NULL, &dst);
+    SDL_RenderPresent(w->ren);
+    if (gfx_take_n_drawn(p->gfx))
+        p->frames++;
+}
+
+static void screenshot(plat *p)
+{
+    window *w = W(p);
+    if (ensure_frame(p) != 0)
+        return;
+    char name[32];
+    struct stat st;
+    do {
+        snprintf(name, sizeof name, "raymite-%04d.png", ++w->shots);
+    } while (stat(name, &st) == 0 && w->shots < 9999);
+    char err[256];
+    if (plat_png_write_4bpp(name, w->frame, p->gfx->hres, p->gfx->vres,
+                            p->gfx->hres / 2, plat_palette_display, 1, err,
+                            sizeof err) == 0)
+        fprintf(stderr, "raymite: screenshot saved to ./%s\n", name);
+    else
+        fprintf(stderr, "raymite: %s\n", err);
+}
+
+/* Codes of spec 11.1 for keys that are not text. */
+static int special_code(SDL_Keycode k, bool shift)
+{
+    switch (k) {
+    case SDLK_BACKSPACE: return 8;
+    case SDLK_TAB: return shift ? 159 : 9;
+    case SDLK_RETURN: case SDLK_KP_ENTER: return 13;
+    case SDLK_ESCAPE: return 27;
+    case SDLK_DELETE: return shift ? 160 : 127;
+    case SDLK_UP: return 128;
+    case SDLK_DOWN: return shift ? 161 : 129;
+    case SDLK_LEFT: return 130;
+    case SDLK_RIGHT: return shift ? 163 : 131;
+    case SDLK_INSERT: return 132;
+    case SDLK_HOME: return 134;
+    case SDLK_END: return 135;
+    case SDLK_PAGEUP: return 136;
+    case SDLK_PAGEDOWN: return 137;
+    case SDLK_PRINTSCREEN: return 157;
+    case SDLK_PAUSE: return 158;
+    default: break;
+    }
+    if (k >= SDLK_F1 && k <= SDLK_F12)
+        return 145 + (int)(k - SDLK_F1) + (shift ? 64 : 0);
+    return 0;
+}
+
+/* US-layout shifted characters, for the held-key codes (INKEY$ gets the
+ * real text from SDL_TEXTINPUT). */
+static int shifted(int c)
+{
+    static const char from[] = "`1234567890-=[]\\;',./";
+    static const char to[] = "~!@#$%^&*()_+{}|:\"<>?";
+    if (c >= 'a' && c <= 'z')
+        return c - 'a' + 'A';
+    const char *f = strchr(from, c);
+    return f && c ? to[f - from] : c;
+}
+
+static int modifier_bits(SDL_Keymod m)
+{
+    return (m & KMOD_LALT ? 1 : 0) | (m & KMOD_LCTRL ? 2 : 0) |
+           (m & KMOD_LGUI ? 4 : 0) | (m & KMOD_LSHIFT ? 8 : 0) |
+           (m & KMOD_RALT ? 16 : 0) | (m & KMOD_RCTRL ? 32 : 0) |
+           (m & KMOD_RGUI ? 64 : 0) | (m & KMOD_RSHIFT ? 128 : 0);
+}
+
+static void key_event(plat *p, const SDL_KeyboardEvent *e)
+{
+    SDL_Keymod m = (SDL_Keymod)e->keysym.mod;
+    bool shift = m & KMOD_SHIFT, ctrl = m & KMOD_CTRL;
+    SDL_Keycode k = e->keysym.sym;
+    p->keys.modifiers = modifier_bits(SDL_GetModState());
+    p->keys.locks = (m & KMOD_CAPS ? 1 : 0) | (m & KMOD_NUM ? 2 : 0) |
+                    (m & KMOD_SCROLL ? 4 : 0);
+    if (e->type == SDL_KEYUP) {
+        plat_keys_release(&p->keys, (int)e->keysym.scancode);
+        return;
+    }
+    if (k == SDLK_F12 && !e->repeat) {
+        screenshot(p); /* F12 is the screenshot key, not a code */
+        return;
+    }
+    int code = special_code(k, shift);
+    if (ctrl && k >= SDLK_a && k <= SDLK_z) {
+        if (k == SDLK_c) { /* the break key is never queued */
+            p->stop = PLAT_STOP_BREAK;
+            plat_keys_flush(&p->keys);
+            return;
+        }
+        code = (int)(k - SDLK_a) + 1;
+    }
+    if (code)
+        plat_keys_push(&p->keys, code); /* text keys come as TEXTINPUT */
+    if (e->repeat)
+        return;
+    int held = code;
+    if (!held && k >= 32 && k < 127) {
+        bool caps = (m & KMOD_CAPS) && k >= 'a' && k <= 'z';
+        held = (shift != caps) ? shifted((int)k) : (int)k;
+    }
+    if (held)
+        plat_keys_press(&p->keys, (int)e->keysym.scancode, held);
+}
+
+static void pump(plat *p)
+{
+    window *w = W(p);
+    SDL_Event e;
+    while (SDL_PollEvent(&e)) {
+        switch (e.type) {
+        case SDL_QUIT:
+            p->stop = PLAT_STOP_BREAK;
+            break;
+        case SDL_WINDOWEVENT:
+            if (e.window.event == SDL_WINDOWEVENT_CLOSE)
+                p->stop = PLAT_STOP_BREAK;
+            else if (e.window.event == SDL_WINDOWEVENT_RESIZED)
+                w->user_sized = true;
+            else if (e.window.event == SDL_WINDOWEVENT_EXPOSED)
+                present(p);
+            break;
+        case SDL_KEYDOWN:
+        case SDL_KEYUP:
+            key_event(p, &e.key);
+            break;
+        case SDL_TEXTINPUT:
+            if (!(SDL_GetModState() & KMOD_CTRL))
+                for (const char *c = e.text.text; *c; c++)
+                    if ((unsigned char)*c >= 32 && (unsigned char)*c < 127)
+                        plat_keys_push(&p->keys, (unsigned char)*c);
+            break;
+        default:
+            break;
+        }
+    }
+    if (plat_sigint_seen() && p->stop == PLAT_RUNNING)
+        p->stop = PLAT_STOP_BREAK;
+    if (p->stop == PLAT_STOP_BREAK)
+        plat_keys_flush(&p->keys);
+}
+
+/* Presents when a 60 Hz refresh is due. */
+static void refresh(plat *p)
+{
+    window *w = W(p);
+    double t = now_us(w);
+    if (t >= w->next_frame_us) {
+        present(p);
+        /* the next refresh boundary after now, on the 60 Hz grid */
+        w->next_frame_us = (floor(t / FRAME_US) + 1) * FRAME_US;
+    }
+}
+
+static double sdl_now_ms(plat *p)
+{
+    return now_us(W(p)) / 1000.0;
+}
+
+/* Waits until time `until_us`, pumping events and refreshing, or until a
+ * break. */
+static void wait_until(plat *p, double until_us)
+{
+    window *w = W(p);
+    for (;;) {
+        pump(p);
+        refresh(p);
+        if (p->stop != PLAT_RUNNING)
+            return;
+        double t = now_us(w);
+        if (t >= until_us)
+            return;
+        double next = until_us < w->next_frame_us ? until_us : w->next_frame_us;
+        double us = next - t;
+        if (us >= 1000.0) {
+            SDL_WaitEventTimeout(NULL, (int)(us / 1000.0));
+        } else if (us > 0) {
+            struct timespec ts = {0, (long)(us * 1000.0)};
+            nanosleep(&ts, NULL);
+        }
+    }
+}
+
+static void sdl_pause(plat *p, double ms)
+{
+    if (ms < 0.002)
+        return;
+    wait_until(p, now_us(W(p)) + ms * 1000.0);
+}
+
+static void sdl_poll(plat *p)
+{
+    pump(p);
+    refresh(p);
+}
+
+static void sdl_frame_wait(plat *p)
+{
+    window *w = W(p);
+    double t = now_us(w);
+    wait_until(p, (floor(t / FRAME_US) + 1) * FRAME_US);
+}
+
+static void sdl_copy_to_n(plat *p)
+{
+    (void)p; /* the 60 Hz refresh shows N */
+}
+
+static int sdl_finish(plat *p, char *err, size_t err_len)
+{
+    (void)p;
+    (void)err;
+    (void)err_len;
+    return 0;
+}
+
+static void sdl_destroy(plat *p)
+{
+    window *w = W(p);
+    if (w->tex)
+        SDL_DestroyTexture(w->tex);
+    if (w->ren)
+        SDL_DestroyRenderer(w->ren);
+    if (w->win)
+        SDL_DestroyWindow(w->win);
+    SDL_QuitSubSystem(SDL_INIT_VIDEO | SDL_INIT_EVENTS);
+    free(w->frame);
+    free(w->argb);
+    free(w);
+}
+
+static const plat_ops sdl_ops = {
+    sdl_now_ms, sdl_pause, sdl_poll, sdl_frame_wait, sdl_copy_to_n, NULL,
+    sdl_finish, sdl_destroy,
+};
+
+int plat_sdl_open(plat *p, const plat_config *cfg, char *err, size_t err_len)
+{
+    window *w = calloc(1, sizeof *w);
+    if (!w) {
+        plat_say(err, err_len, "out of memory");
+        return -1;
+    }
+    /* Our SIGINT handler reports Ctrl-C as a break; SDL's would turn it
+     * into a quit event only while events are pumped. */
+    SDL_SetHint(SDL_HINT_NO_SIGNAL_HANDLERS, "1");
+    if (SDL_InitSubSystem(SDL_INIT_VIDEO | SDL_INIT_EVENTS) != 0) {
+        plat_say(err, err_len, "cannot open a window: %s", SDL_GetError());
+        free(w);
+        return -1;
+    }
+    w->scale = cfg->scale > 0 ? cfg->scale : 3;
+    int dw = p->gfx->hres, dh = p->gfx->vres;
+    int s = fitting_scale(dw, dh, w->scale);
+    w->win = SDL_CreateWindow("raymite", SDL_WINDOWPOS_CENTERED,
+                              SDL_WINDOWPOS_CENTERED, dw * s, dh * s,
+                              SDL_WINDOW_RESIZABLE);
+    if (w->win)
+        w->ren = SDL_CreateRenderer(w->win, -1, SDL_RENDERER_ACCELERATED);
+    if (w->win && !w->ren)
+        w->ren = SDL_CreateRenderer(w->win, -1, SDL_RENDERER_SOFTWARE);
+    if (!w->win || !w->ren) {
+        plat_say(err, err_len, "cannot open a window: %s", SDL_GetError());
+        if (w->win)
+            SDL_DestroyWindow(w->win);
+        SDL_QuitSubSystem(SDL_INIT_VIDEO | SDL_INIT_EVENTS);
+        free(w);
+        return -1;
+    }
+    SDL_StartTextInput();
+    clock_gettime(CLOCK_MONOTONIC, &w->t0);
+    p->impl = w;
+    p->ops = &sdl_ops;
+    present(p);
+    return 0;
+}

@@ -1,0 +1,104 @@
+/* The headless key script: items, names, holds, order, and the one-line
+ * errors naming the bad item. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+#include <string.h>
+
+#include "keyscript.h"
+
+static void script_of_the_brief_parses(void **state)
+{
+    (void)state;
+    plat_key_script s;
+    char err[128] = "";
+    assert_int_equal(plat_key_script_parse("30:w 31:w*10 60:ESC", &s, err,
+                                           sizeof err), 0);
+    assert_int_equal(s.count, 3);
+    assert_int_equal(s.events[0].tick, 30);
+    assert_int_equal(s.events[0].code, 'w');
+    assert_int_equal(s.events[0].hold, 1);
+    assert_int_equal(s.events[1].tick, 31);
+    assert_int_equal(s.events[1].hold, 10);
+    assert_int_equal(s.events[2].code, 27);
+    plat_key_script_free(&s);
+    assert_null(s.events);
+}
+
+static void names_any_case_and_special_characters(void **state)
+{
+    (void)state;
+    plat_key_script s;
+    char err[128];
+    assert_int_equal(plat_key_script_parse(
+                         "0:enter 1:Space 2:TAB 3:backspace 4:UP 5:down "
+                         "6:left 7:right 8:F1 9:f12 10:* 11:**3 12::  13:W "
+                         "14:delete 15:home 16:End 17:pgup 18:PGDN 19:insert",
+                         &s, err, sizeof err), 0);
+    const int codes[20] = {13,  32,  9,   8,   128, 129, 130, 131, 145, 156,
+                           '*', '*', ':', 'W', 127, 134, 135, 136, 137, 132};
+    assert_int_equal(s.count, 20);
+    for (int i = 0; i < 20; i++)
+        assert_int_equal(s.events[i].code, codes[i]);
+    assert_int_equal(s.events[11].hold, 3);
+    plat_key_script_free(&s);
+}
+
+static void items_are_sorted_by_tick_keeping_script_order(void **state)
+{
+    (void)state;
+    plat_key_script s;
+    assert_int_equal(plat_key_script_parse("9:a 2:b 9:c 2:d\n0:e", &s, NULL, 0),
+                     0);
+    const char want[6] = "ebdac";
+    for (int i = 0; i < 5; i++)
+        assert_int_equal(s.events[i].code, want[i]);
+    plat_key_script_free(&s);
+    assert_int_equal(plat_key_script_parse("", &s, NULL, 0), 0);
+    assert_int_equal(s.count, 0);
+    assert_int_equal(plat_key_script_parse(NULL, &s, NULL, 0), 0);
+    assert_int_equal(s.count, 0);
+}
+
+static void bad_items_are_named_in_one_line(void **state)
+{
+    (void)state;
+    plat_key_script s;
+    char err[128];
+    const struct {
+        const char *script, *msg;
+    } cases[] = {
+        {"30:w 31:xyz", "bad key script item '31:xyz': unknown key"},
+        {"w", "bad key script item 'w': expected T:KEY"},
+        {"x:w", "bad key script item 'x:w': T must be a number of ticks"},
+        {"-1:w", "bad key script item '-1:w': T must be a number of ticks"},
+        {"5:", "bad key script item '5:': missing key"},
+        {"5:w*", "bad key script item '5:w*': *N must be a number of ticks"},
+        {"5:w*0", "bad key script item '5:w*0': *N must be at least 1"},
+        {"5:w*x", "bad key script item '5:w*x': *N must be a number of ticks"},
+        {"5:F13", "bad key script item '5:F13': unknown key"},
+        {"5:\x01", "bad key script item '5:\x01': unknown key"},
+        {"99999999999:w",
+         "bad key script item '99999999999:w': T must be a number of ticks"},
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        err[0] = 0;
+        assert_int_equal(plat_key_script_parse(cases[i].script, &s, err,
+                                               sizeof err), -1);
+        assert_string_equal(err, cases[i].msg);
+        assert_null(s.events);
+    }
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(script_of_the_brief_parses),
+        cmocka_unit_test(names_any_case_and_special_characters),
+        cmocka_unit_test(items_are_sorted_by_tick_keeping_script_order),
+        cmocka_unit_test(bad_items_are_named_in_one_line),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

@@ -22,3 +22,16 @@ function(raymite_plat_test name)
 endfunction()
 raymite_plat_test(test_keyscript)
 raymite_plat_test(test_headless)
+raymite_plat_test(test_pngout)
+
+# The window under a virtual X server. SDL and the X libraries are not
+# sanitizer-clean, hence the label.
+find_package(SDL2 REQUIRED)
+find_program(XVFB_RUN xvfb-run)
+add_executable(test_sdl test_sdl.c)
+target_link_libraries(test_sdl PRIVATE raymite_platform SDL2::SDL2
+                      ${CMOCKA_LIB} raymite_warnings)
+if(XVFB_RUN)
+  add_test(NAME gfx_test_sdl COMMAND ${XVFB_RUN} -a $<TARGET_FILE:test_sdl>)
+  set_tests_properties(gfx_test_sdl PROPERTIES LABELS no-sanitize)
+endif()

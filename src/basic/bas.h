@@ -1,0 +1,242 @@
+/* bas.h - public interface of the raymite MMBasic interpreter core.
+ * The core knows nothing of graphics, files or the terminal: the embedder
+ * supplies output, clocks and input through bas_host, and adds commands and
+ * functions (RAY, FRAMEBUFFER, RGB(), INKEY$ ...) through the extension API. */
+#ifndef RAYMITE_BAS_H
+#define RAYMITE_BAS_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#if defined(__GNUC__)
+#define BAS_PRINTF(f, a) __attribute__((format(printf, f, a)))
+#else
+#define BAS_PRINTF(f, a)
+#endif
+
+typedef struct bas_vm bas_vm;
+typedef struct bas_args bas_args;
+
+/* Result of bas_load and bas_run. */
+typedef enum bas_status {
+    BAS_OK = 0,     /* loaded, or the program ended (END or last line) */
+    BAS_ERROR = 1,  /* a BASIC error was reported through host->err */
+    BAS_BREAK = 2,  /* stopped by bas_break (Ctrl-C) */
+    BAS_BUDGET = 3, /* the statement budget ran out */
+    BAS_NOMEM = 4   /* the host ran out of memory outside any BASIC error */
+} bas_status;
+
+/* Calendar time handed in by the host (local time, no time zone). */
+typedef struct bas_datetime {
+    int year;   /* e.g. 2024 */
+    int month;  /* 1..12 */
+    int day;    /* 1..31 */
+    int hour;   /* 0..23 */
+    int minute; /* 0..59 */
+    int second; /* 0..59 */
+} bas_datetime;
+
+/* Everything the interpreter needs from the outside world. Every member is
+ * optional: a NULL callback gets the default named beside it. ctx is passed
+ * back unchanged. The struct is copied by bas_new. */
+typedef struct bas_host {
+    void *ctx;
+    /* PRINT output, bytes as produced (lines end in "\n"). Default: dropped. */
+    void (*out)(void *ctx, const char *text, size_t len);
+    /* Error reports (two lines, each ending in "\n"). Default: dropped. */
+    void (*err)(void *ctx, const char *text, size_t len);
+    /* PRINT @(x, y): move the screen text cursor to pixel x, y before the
+     * following text. Default: ignored (the text still goes to out). */
+    void (*print_at)(void *ctx, int x_px, int y_px);
+    /* 0-based column where the next output byte lands, for TAB(); return
+     * a negative number to let the core track columns itself (default). */
+    int (*column)(void *ctx);
+    /* Milliseconds on a monotonic clock, any origin, microsecond resolution
+     * (TIMER). Default: the C library's real-time clock. */
+    double (*now_ms)(void *ctx);
+    /* PAUSE: wait or advance a virtual clock by ms (>= 0). Should return
+     * early once bas_break was called. Default: real sleep in short slices. */
+    void (*pause_ms)(void *ctx, double ms);
+    /* Current calendar time for DATE$ / TIME$. Default: local time. */
+    void (*calendar)(void *ctx, bas_datetime *now);
+    /* A seed for RND, asked for at every RUN and by RANDOMIZE without an
+     * argument. Default: derived from the real-time clock. */
+    uint64_t (*seed)(void *ctx);
+    /* Called every BAS_POLL_INTERVAL statements, so the embedder can pump
+     * window events and present frames. It may call bas_break. */
+    void (*poll)(void *ctx);
+} bas_host;
+
+#define BAS_POLL_INTERVAL 256
+
+/* ---- lifecycle --------------------------------------------------------- */
+
+/* A new interpreter; NULL when out of memory. host may be NULL (all
+ * defaults). Each VM is independent: no state is shared between VMs. */
+bas_vm *bas_new(const bas_host *host);
+void bas_free(bas_vm *vm);
+
+/* Load program text (any bytes; len bytes, no terminator needed). name is
+ * used in messages only and may be NULL. Problems found before the first
+ * statement runs (line too long, duplicate SUB names, a SUB without END)
+ * are reported through host->err in the firmware's pre-run form and give
+ * BAS_ERROR. Loading replaces any earlier program. */
+bas_status bas_load(bas_vm *vm, const char *src, size_t len, const char *name);
+
+/* Run the loaded program from its first line, with RUN's fresh state
+ * (variables, options, DATA pointer, error trapping). Returns BAS_OK on END
+ * or the last line, BAS_ERROR after an untrapped error (already reported
+ * through host->err), BAS_BREAK after bas_break, BAS_BUDGET when the budget
+ * ran out. May be called again to run the program again. */
+bas_status bas_run(bas_vm *vm);
+
+/* Stop after this many statements in total (0 = no limit, the default). */
+void bas_set_budget(bas_vm *vm, uint64_t max_statements);
+/* Statements executed since the current/last bas_run began. A headless
+ * host advances its virtual clock 5 us per statement from this. */
+uint64_t bas_statements(const bas_vm *vm);
+
+/* Ask the running program to stop at the next statement boundary (also
+ * during PAUSE). Async-signal-safe: it only stores a flag. */
+void bas_break(bas_vm *vm);
+
+/* Interpreter switches, set before bas_load / bas_run. */
+typedef enum bas_option {
+    /* OPTION CONTINUATION LINES: join a line ending in " _" with the next
+     * one at load time. Default off, as in the firmware. */
+    BAS_OPT_CONTINUATION = 1,
+    /* Reject raymite extensions (arr() = v, v, ...) as the firmware does
+     * (with "Dimensions"). Default off. */
+    BAS_OPT_STRICT = 2
+} bas_option;
+void bas_set_option(bas_vm *vm, bas_option opt, int on);
+
+/* Text of the last error ("Index out of bounds") and the program line it was
+ * reported at (1-based, 0 if none); valid until the next load/run. */
+const char *bas_error_message(const bas_vm *vm);
+int bas_error_line(const bas_vm *vm);
+
+/* A pointer for the embedder, reachable from every handler. */
+void bas_set_userdata(bas_vm *vm, void *user);
+void *bas_userdata(const bas_vm *vm);
+
+/* ---- values ------------------------------------------------------------ */
+
+typedef enum bas_type {
+    BAS_INTEGER = 1, /* int64_t */
+    BAS_FLOAT = 2,   /* double */
+    BAS_STRING = 4   /* up to 255 bytes, any values, no terminator */
+} bas_type;
+
+/* A BASIC value. For strings s points at len bytes that stay valid until the
+ * end of the current statement (argument values) or that the handler owns
+ * until it returns (return values: the core copies them). */
+typedef struct bas_value {
+    bas_type type;
+    int64_t i;
+    double f;
+    const char *s;
+    size_t len;
+} bas_value;
+
+bas_value bas_int(int64_t v);
+bas_value bas_float(double v);
+bas_value bas_string(const char *s, size_t len);
+
+/* ---- extensions -------------------------------------------------------- */
+
+/* A command handler: runs "NAME arguments" (the arguments are in args).
+ * Errors are raised with bas_error or the bas_arg_* helpers; a handler must
+ * not hold resources across those calls, as they do not return. */
+typedef void (*bas_cmd_fn)(bas_vm *vm, bas_args *args, void *ud);
+/* A function handler: returns the value of NAME(arguments) or of a bare
+ * NAME. A string result longer than 255 bytes raises "String too long". */
+typedef bas_value (*bas_fun_fn)(bas_vm *vm, bas_args *args, void *ud);
+
+/* Function flags. */
+#define BAS_FN_BRACKETS 1u /* called as NAME(...), e.g. RGB(r, g, b), RAY(DIST 5) */
+#define BAS_FN_BARE 2u     /* called as a bare word, e.g. INKEY$, MM.HRES */
+
+/* Register NAME (case-insensitive; letters, digits, '_' and '.', optional
+ * type suffix for functions such as "INKEY$"). A name may be both a command
+ * and a function. Registering before or after bas_load works; registering a
+ * name twice replaces the handler. Returns 0, or -1 for an invalid name or
+ * when out of memory. A statement whose first word is not a known command,
+ * SUB or assignment fails with "Unknown command" only when it runs. */
+int bas_add_command(bas_vm *vm, const char *name, bas_cmd_fn fn, void *ud);
+int bas_add_function(bas_vm *vm, const char *name, bas_fun_fn fn, void *ud,
+                     unsigned flags);
+
+/* ---- argument access for handlers --------------------------------------
+ * args covers the tokens after the command word (or inside the brackets of a
+ * function call). Arguments are comma separated at bracket depth 0; empty
+ * ones count ("LINE 0,0,100,100,,RGB(RED)" has 6, the 5th empty). Index i
+ * is 0-based and counts from the first argument after any words consumed
+ * with bas_arg_word. Every helper that fails raises the BASIC error itself
+ * and does not return. */
+
+/* If the next token is the word (case-insensitive), consume it, return 1. */
+int bas_arg_word(bas_args *a, const char *word);
+/* 1 if no tokens are left (after consumed words). */
+int bas_arg_empty(bas_args *a);
+/* Number of comma-separated arguments left (0 when nothing is left). */
+int bas_arg_count(bas_args *a);
+/* Raise "Argument count" unless min <= count <= max; returns the count. */
+int bas_arg_check(bas_args *a, int min, int max);
+/* 1 if argument i exists and is not empty. */
+int bas_arg_present(bas_args *a, int i);
+/* Argument i as an integer in lo..hi; a float is rounded half away from
+ * zero first. Raises "Expected a number", "Number too large" (beyond int64)
+ * or "V is invalid (valid is LO to HI)". An absent argument raises
+ * "Argument count". A leading '#' is skipped. */
+int64_t bas_arg_int(bas_args *a, int i, int64_t lo, int64_t hi);
+/* Argument i as a float (integers converted). NaN and infinities are
+ * returned as they are. */
+double bas_arg_float(bas_args *a, int i);
+/* Argument i as a string; *len gets its length. Valid until the end of the
+ * statement. Raises "Expected a string". */
+const char *bas_arg_str(bas_args *a, int i, size_t *len);
+/* Argument i of any type. */
+bas_value bas_arg_value(bas_args *a, int i);
+/* 1 if argument i starts with '#' (SPRITE LOADARRAY #1, ...). */
+int bas_arg_hash(bas_args *a, int i);
+/* The source text of argument i as written (trimmed); NULL and *len = 0 if
+ * absent. Not terminated; valid while the program is loaded. */
+const char *bas_arg_text(bas_args *a, int i, size_t *len);
+/* 1 if argument i is exactly one bare word (a name without brackets), as in
+ * TEXT x, y, s$, CM or FRAMEBUFFER WRITE F or RGB(RED). */
+int bas_arg_is_word(bas_args *a, int i);
+
+/* A whole array passed as NAME(). */
+typedef struct bas_array {
+    bas_type type;
+    const char *name; /* upper case, without suffix; NUL-terminated */
+    int ndim;         /* 1..5 */
+    int dim[5];       /* elements in each dimension (first varies fastest) */
+    int base;         /* OPTION BASE: subscript of the first element */
+    size_t count;     /* total elements */
+    int64_t *ints;    /* BAS_INTEGER: count elements */
+    double *floats;   /* BAS_FLOAT: count elements */
+    /* BAS_STRING: element k is at strings + k * stride; its byte 0 is the
+     * length, then up to stride - 1 bytes (the LENGTH capacity). */
+    unsigned char *strings;
+    size_t stride;
+} bas_array;
+
+/* If argument i has the form NAME() fill *out (pointers into the live array,
+ * valid until the array is erased) and return 1; return 0 if it is not of
+ * that form. An undeclared NAME raises "NAME is not declared"; a scalar
+ * raises "Array dimensions". */
+int bas_arg_array(bas_args *a, int i, bas_array *out);
+/* Read / write element k of a string array. Writing more than the capacity
+ * raises "String too long". */
+const char *bas_array_str(const bas_array *arr, size_t k, size_t *len);
+void bas_array_set_str(bas_vm *vm, const bas_array *arr, size_t k,
+                       const char *s, size_t len);
+
+/* Raise a BASIC error with a printf-style message (cut to 63 characters). It
+ * is trapped by ON ERROR like any other error and otherwise reported as
+ * "[N] line" / "Error : message". Never returns. */
+_Noreturn void bas_error(bas_vm *vm, const char *fmt, ...) BAS_PRINTF(2, 3);
+
+#endif

@@ -1,0 +1,472 @@
+/* bas_int.h - the interpreter's internal types: tokens, symbols, variables,
+ * frames and the bas_vm instance that holds all state (the core has no
+ * global or static mutable data). Not for use outside src/basic. */
+#ifndef RAYMITE_BAS_INT_H
+#define RAYMITE_BAS_INT_H
+
+#include "bas.h"
+
+#include <setjmp.h>
+#include <signal.h>
+#include <stdint.h>
+
+/* ---- limits (firmware values for the RP2350 VGA/HDMI builds) ---------- */
+#define MAXSTR 255          /* string length */
+#define MAXNAME 32          /* identifier length */
+#define MAXDIM 5            /* array dimensions */
+#define MAXFOR 20           /* nested FOR loops */
+#define MAXDO 20            /* nested DO loops */
+#define MAXGOSUB 50         /* nested GOSUB */
+#define MAXCALL 50          /* nested SUB/FUNCTION calls */
+#define MAXARGS 80          /* arguments of one command */
+#define MAXPARAMS 40        /* parameters of one SUB/FUNCTION */
+#define MAXLOCALS 2048      /* local variables alive at once */
+#define MAXLINE 255         /* physical line length after tab expansion */
+#define MAXDEPTH 200        /* expression nesting (brackets, unary ops) */
+#define MAXLINENO 65001     /* largest line number */
+#define MAXERRMSG 63        /* error message length */
+
+/* ---- value types: bit flags so masks can be tested in one AND ---------- */
+enum { T_NONE = 0, T_INT = 1, T_FLT = 2, T_STR = 4 };
+
+typedef struct val {
+    int t;
+    int64_t i;
+    double f;
+    const uint8_t *s; /* T_STR: n bytes, in the statement arena or a pool */
+    int n;
+} val;
+
+/* ---- tokens ------------------------------------------------------------ */
+enum {
+    TK_END,   /* after the last line */
+    TK_EOL,   /* end of one program line */
+    TK_COLON, /* statement separator */
+    TK_INT,   /* v.i */
+    TK_FLT,   /* v.f */
+    TK_STR,   /* x = offset in vm->strpool, v.j[0] = length */
+    TK_NAME,  /* x = symbol, sub = suffix type (T_*) or 0 */
+    TK_KW,    /* x = KW_*, v.j[] = cached jump targets */
+    TK_FN,    /* x = FN_* (built-in function; '(' consumed if it takes one) */
+    TK_OP,    /* x = OP_* */
+    TK_LP,
+    TK_RP,
+    TK_COMMA,
+    TK_SEMI,
+    TK_HASH,
+    TK_AT,
+    TK_CHAR, /* any other character: x = the character */
+    TK_BAD   /* a lexical error: x = BADTOK_* raised when evaluated */
+};
+
+enum { BADTOK_NAME_LONG = 1, BADTOK_TYPE_PREFIX, BADTOK_LINENO };
+
+typedef struct tok {
+    uint8_t k;
+    uint8_t sub;
+    uint16_t col; /* byte offset of the token in its line's text */
+    uint16_t len; /* length of the token's source text */
+    uint16_t flags;
+    int32_t x;
+    union {
+        int64_t i;
+        double f;
+        int32_t j[2];
+    } v;
+} tok;
+
+/* tok.flags */
+#define TF_PAREN 1 /* TK_NAME directly followed by '(' (spaces allowed) */
+#define TF_DONE 2  /* v.j[0] cache filled */
+#define TF_DONE2 4 /* v.j[1] cache filled */
+
+/* Keywords: commands first, then words that only appear inside statements. */
+enum {
+    KW_NONE,
+    KW_PRINT, KW_LET, KW_DIM, KW_LOCAL, KW_STATIC, KW_CONST, KW_ERASE,
+    KW_OPTION, KW_IF, KW_ELSEIF, KW_ELSE, KW_ENDIF, KW_DO, KW_LOOP,
+    KW_EXITDO, KW_EXITFOR, KW_EXITSUB, KW_EXITFUNCTION, KW_CONTINUEDO,
+    KW_CONTINUEFOR, KW_FOR, KW_NEXT, KW_SELECT, KW_CASE, KW_CASEELSE,
+    KW_ENDSELECT, KW_GOTO, KW_GOSUB, KW_RETURN, KW_ON, KW_SUB, KW_ENDSUB,
+    KW_FUNCTION, KW_ENDFUNCTION, KW_CALL, KW_END, KW_INC, KW_DATA, KW_READ,
+    KW_RESTORE, KW_RANDOMIZE, KW_PAUSE, KW_ERROR, KW_REM, KW_EXIT,
+    KW_CONTINUE, KW_WHILE, KW_UNTIL,
+    KW_THEN, KW_TO, KW_STEP, KW_AS,
+    KW_COUNT
+};
+
+/* Operators. Binding power: higher binds tighter. */
+enum {
+    OP_POW, OP_MUL, OP_DIV, OP_IDIV, OP_MOD, OP_ADD, OP_SUB, OP_SHL, OP_SHR,
+    OP_NE, OP_LT, OP_GT, OP_LE, OP_GE, OP_EQ, OP_AND, OP_OR, OP_XOR,
+    OP_NOT, OP_INV
+};
+
+/* Built-in functions. */
+enum {
+    FN_ABS, FN_INT, FN_FIX, FN_CINT, FN_SGN, FN_SQR, FN_SIN, FN_COS, FN_TAN,
+    FN_ATN, FN_ATAN2, FN_ASIN, FN_ACOS, FN_RAD, FN_DEG, FN_PI, FN_EXP,
+    FN_LOG, FN_RND, FN_MAX, FN_MIN, FN_CHOICE, FN_BOUND,
+    FN_LEN, FN_LEFT, FN_RIGHT, FN_MID, FN_INSTR, FN_UCASE, FN_LCASE, FN_VAL,
+    FN_STR, FN_CHR, FN_ASC, FN_HEX, FN_OCT, FN_BIN, FN_SPACE, FN_STRING,
+    FN_FORMAT, FN_TAB,
+    FN_TIMER, FN_DATE, FN_TIME, FN_ERRNO, FN_ERRMSG,
+    FN_COUNT
+};
+
+/* Words matched inside statements; interned first so that their symbol
+ * number is the enum value (compare t->x == W_SKIP, no string compare). */
+enum {
+    W_INTEGER, W_FLOAT, W_STRING, W_LENGTH, W_BYVAL, W_BYREF, W_IS,
+    W_NOEND, W_SKIP, W_ABORT, W_IGNORE, W_CLEAR, W_EXPLICIT, W_DEFAULT,
+    W_BASE, W_ANGLE, W_DEGREES, W_RADIANS, W_NONE, W_ESCAPE,
+    W_CONTINUATION, W_LINES, W_ON, W_OFF, W_ENABLE, W_DISABLE, W_SAVE,
+    W_COUNT
+};
+
+/* ---- symbols, variables, routines -------------------------------------- */
+typedef struct var var;
+
+typedef struct sym {
+    char name[MAXNAME + 1]; /* upper case, no suffix */
+    uint8_t len;
+    int32_t hnext;    /* hash chain */
+    var *global;      /* global variable of this name, or NULL */
+    var *local;       /* innermost local binding, or NULL */
+    int32_t sub;      /* index in vm->subs, or -1 */
+    int32_t label;    /* line index of the label, or -1 */
+    int32_t ext_cmd;  /* index in vm->exts, or -1 */
+    int32_t ext_fn;   /* index in vm->exts, or -1 */
+    int32_t statics;  /* first STATIC var keyed on this routine, or -1 */
+} sym;
+
+#define V_CONST 1
+#define V_ARRAY 2
+#define V_SUFFIX 4  /* created with a type suffix */
+#define V_REF 8     /* data belongs to another variable (by-reference) */
+
+struct var {
+    uint8_t type;
+    uint8_t flags;
+    uint8_t ndim;
+    uint8_t cap;    /* string capacity (LENGTH), 1..255 */
+    int32_t sym;
+    int32_t level;  /* 0 for globals */
+    var *prev;      /* binding hidden by this local */
+    int32_t dim[MAXDIM];
+    int32_t count;
+    void *data;     /* int64_t*, double* or strings of cap + 1 bytes */
+    union {
+        int64_t i;
+        double f;
+    } inl;          /* storage of a numeric scalar */
+    var *gnext;     /* all globals (or all statics), for cleanup */
+    int32_t owner;  /* STATIC: the routine's sub index */
+};
+
+typedef struct param {
+    int32_t sym;
+    uint8_t type;   /* T_* or T_NONE (use OPTION DEFAULT at call time) */
+    uint8_t suffix; /* written with a suffix */
+    uint8_t array;
+    uint8_t mode;   /* 0 normal, 1 BYVAL, 2 BYREF */
+} param;
+
+typedef struct sub {
+    int32_t sym;
+    uint8_t is_fn;
+    uint8_t type;      /* FUNCTION return type, T_NONE = OPTION DEFAULT */
+    uint8_t suffix;
+    int32_t def_pc;    /* the SUB/FUNCTION token */
+    int32_t body_pc;   /* first token after the definition line */
+    int32_t end_pc;    /* the END SUB / END FUNCTION token */
+    int32_t after_pc;  /* first token after the END line's statement */
+    int32_t nparams;   /* -1 until the parameter list is parsed */
+    param *params;
+} sub;
+
+typedef struct ext {
+    bas_cmd_fn cmd;
+    bas_fun_fn fun;
+    void *cmd_ud;
+    void *fun_ud;
+    unsigned flags;
+    uint8_t suffix;
+} ext;
+
+typedef struct line {
+    int32_t src_no;   /* 1-based line number in the file */
+    int32_t first;    /* first token */
+    int32_t text;     /* offset of the processed text in vm->text */
+    int32_t text_len;
+    int32_t number;   /* BASIC line number or 0 */
+} line;
+
+/* ---- run-time stacks ---------------------------------------------------- */
+typedef struct forent {
+    void *p;        /* the loop variable's storage */
+    uint8_t type;   /* T_INT or T_FLT */
+    int32_t sym;
+    int32_t for_pc;
+    int32_t body_pc;
+    int64_t ilim, istep;
+    double flim, fstep;
+} forent;
+
+typedef struct doent {
+    int32_t do_pc;
+    int32_t loop_pc; /* the LOOP token */
+    uint8_t top_cond;
+} doent;
+
+enum { FR_GOSUB, FR_SUB, FR_FN };
+
+typedef struct frame {
+    uint8_t kind;
+    int32_t sub;
+    int32_t ret_pc;
+    int32_t local_base;
+    int32_t for_base;
+    int32_t do_base;
+    int32_t level_save;
+} frame;
+
+/* Statement-lifetime string memory: a bump allocator over chained blocks,
+ * reset to a mark after each statement. */
+typedef struct ablock {
+    struct ablock *next;
+    size_t used, size;
+    uint8_t mem[];
+} ablock;
+
+typedef struct amark {
+    ablock *b;
+    size_t used;
+} amark;
+
+typedef struct catcher {
+    jmp_buf jb;
+    struct catcher *outer;
+} catcher;
+
+enum { THROW_ERROR = 1, THROW_END, THROW_BREAK, THROW_BUDGET, THROW_TRAP };
+
+struct bas_vm {
+    bas_host host;
+    void *user;
+
+    /* program */
+    tok *toks;
+    int32_t ntoks, captoks;
+    line *lines;
+    int32_t nlines, caplines;
+    char *text;          /* processed line texts */
+    size_t ntext, captext;
+    uint8_t *strpool;    /* string literals */
+    size_t nstrpool, capstrpool;
+    int32_t *datas;      /* pc of each DATA keyword, program order */
+    int32_t ndatas, capdatas;
+    int loaded;
+
+    /* symbols */
+    sym *syms;
+    int32_t nsyms, capsyms;
+    int32_t *hash;       /* 1024 buckets */
+    sub *subs;
+    int32_t nsubs, capsubs;
+    ext *exts;
+    int32_t nexts, capexts;
+
+    /* variables */
+    var *globals;        /* chain of all globals */
+    var *locals;         /* MAXLOCALS slots */
+    int32_t nlocals;
+    int32_t level;       /* current call level (0 = main program) */
+    var *statics;        /* STATIC variables (globals keyed per routine) */
+
+    /* options (reset at RUN) */
+    uint8_t opt_explicit, opt_default, opt_base, opt_degrees, opt_escape;
+    uint8_t opt_continuation, opt_strict;
+    uint8_t array_made;  /* an array was dimensioned (OPTION BASE check) */
+
+    /* stacks */
+    forent fors[MAXFOR];
+    int32_t nfors, for_base;
+    doent dos[MAXDO];
+    int32_t ndos, do_base;
+    frame frames[MAXCALL + MAXGOSUB + 1];
+    int32_t nframes, ncalls, ngosubs;
+    int32_t depth;       /* expression nesting */
+
+    /* execution */
+    int32_t stmt_pc;     /* first token of the running statement */
+    int32_t then_else;   /* set by a true single-line IF that has an ELSE */
+    int noend;           /* END NOEND: do not run MM.END */
+    uint64_t nstmt, budget, check_at;
+    volatile sig_atomic_t brk;
+    catcher *catch;      /* innermost catch point */
+    catcher *top_catch;
+
+    /* error trapping */
+    int on_error;        /* 0 abort, 1 ignore */
+    int64_t skip;        /* ON ERROR SKIP statements left (+1) */
+    int64_t errno_;
+    char errmsg[MAXERRMSG + 1];
+    char lasterr[MAXERRMSG + 1];
+    int lasterr_line;
+
+    /* DATA pointer: index in datas and token pc of the next item */
+    int32_t data_idx, data_pc;
+    int32_t data_save_idx[8], data_save_pc[8];
+    int nsave;
+
+    /* output */
+    int col;             /* tracked 0-based output column */
+    char obuf[512];
+    int nobuf;
+
+    /* clocks, rng */
+    double timer_base;
+    int64_t clock_offset_s; /* DATE$= / TIME$= adjustment */
+    uint64_t rng[4];
+
+    /* temporaries */
+    ablock *arena;
+    amark amk;
+};
+
+/* ---- vm.c ---------------------------------------------------------------- */
+_Noreturn void bas_raise(bas_vm *vm, const char *msg);
+_Noreturn void bas_raisef(bas_vm *vm, const char *fmt, ...) BAS_PRINTF(2, 3);
+_Noreturn void bas_throw(bas_vm *vm, int code);
+_Noreturn void bas_range(bas_vm *vm, int64_t v, int64_t lo, int64_t hi);
+uint8_t *bas_alloc(bas_vm *vm, size_t n); /* statement arena */
+void *bas_xmalloc(bas_vm *vm, size_t n);  /* raises Not enough memory */
+void *bas_xcalloc(bas_vm *vm, size_t n);
+void bas_exec_block(bas_vm *vm, int pc); /* run until the frame returns */
+int bas_stmt_end(const tok *t);          /* COLON, EOL, END or ELSE */
+void bas_expect_end(bas_vm *vm, int pc);
+void bas_output(bas_vm *vm, const char *s, size_t n);
+void bas_flush(bas_vm *vm);
+int bas_line_of(const bas_vm *vm, int pc);
+void bas_srand(bas_vm *vm, uint64_t seed);
+double bas_rnd(bas_vm *vm);
+double bas_now_ms(bas_vm *vm);
+
+/* ---- lex.c ------------------------------------------------------------- */
+int bas_lex_line(bas_vm *vm, const char *s, int n, int first_stmt);
+int bas_intern(bas_vm *vm, const char *name, int len);
+int bas_find_sym(const bas_vm *vm, const char *name, int len);
+extern const char *const bas_kw_names[KW_COUNT];
+extern const char *const bas_fn_names[FN_COUNT];
+
+/* ---- scan.c: static structure, cached in the tokens --------------------- */
+int bas_next_stmt(const bas_vm *vm, int pc);     /* next statement start */
+int bas_skip_stmt(const bas_vm *vm, int pc);     /* the terminator of pc's */
+int bas_find_loop(bas_vm *vm, int do_pc);        /* LOOP token */
+void bas_find_next(bas_vm *vm, int for_pc, int32_t *next_pc, int32_t *name_pc);
+int bas_find_endif(bas_vm *vm, int pc, int *kind);
+int bas_find_endselect(bas_vm *vm, int pc);
+int bas_find_case(bas_vm *vm, int pc);
+int bas_find_else(bas_vm *vm, int then_pc);      /* single-line ELSE or -1 */
+int bas_line_target(bas_vm *vm, int pc);         /* GOTO/GOSUB target at pc */
+int bas_label_pc(bas_vm *vm, const char *name, int len);
+int bas_number_pc(bas_vm *vm, int64_t n);
+
+/* ---- expr.c -------------------------------------------------------------- */
+void bas_eval(bas_vm *vm, int *pc, val *out);
+int64_t bas_eval_int(bas_vm *vm, int *pc);
+double bas_eval_num(bas_vm *vm, int *pc);
+void bas_eval_str(bas_vm *vm, int *pc, val *out);
+int bas_eval_cond(bas_vm *vm, int *pc);
+int64_t bas_f2i(bas_vm *vm, double f);
+double bas_tonum(bas_vm *vm, const val *v);
+int64_t bas_toint(bas_vm *vm, const val *v);
+int bas_strcmp(const val *a, const val *b);
+val bas_mkstr(bas_vm *vm, const uint8_t *s, int n);
+void bas_operand_fn(bas_vm *vm, int *pc, const tok *t, val *out);
+
+/* ---- var.c --------------------------------------------------------------- */
+typedef struct lval {
+    uint8_t type;
+    uint8_t cap;
+    void *p;    /* int64_t*, double*, or uint8_t* (length byte, then bytes) */
+    var *v;
+} lval;
+
+var *bas_lookup(bas_vm *vm, const tok *t, int create);
+var *bas_find_var(bas_vm *vm, int sym);
+void bas_lvalue(bas_vm *vm, int *pc, lval *out);
+void bas_store(bas_vm *vm, const lval *lv, const val *v);
+void bas_load_lval(bas_vm *vm, const lval *lv, val *out);
+void *bas_element(bas_vm *vm, var *v, int *pc);
+var *bas_new_global(bas_vm *vm, int sym, int type, int suffix);
+var *bas_new_local(bas_vm *vm, int sym, int type, int suffix);
+void bas_var_storage(bas_vm *vm, var *v, int cap);
+void bas_pop_locals(bas_vm *vm, int base);
+void bas_free_var(var *v);
+void bas_erase_global(bas_vm *vm, var *v);
+void bas_free_globals(bas_vm *vm);
+int bas_default_type(bas_vm *vm, int sym);
+_Noreturn void bas_raise_name(bas_vm *vm, int sym, const char *suffix_msg);
+
+/* ---- statements -------------------------------------------------------- */
+typedef int (*stmt_fn)(bas_vm *vm, int pc);
+int bas_exec_stmt(bas_vm *vm, int pc);
+int bas_st_flow(bas_vm *vm, int kw, int pc);  /* st_flow.c */
+int bas_st_decl(bas_vm *vm, int kw, int pc);  /* st_decl.c */
+int bas_st_io(bas_vm *vm, int kw, int pc);    /* st_io.c */
+int bas_st_assign(bas_vm *vm, int pc);
+int bas_st_name(bas_vm *vm, int pc);
+void bas_call_sub(bas_vm *vm, int subi, int pc, int end);
+void bas_call_fn(bas_vm *vm, int subi, int *pc, val *out);
+int bas_match_rp(bas_vm *vm, int lp);
+void bas_gosub(bas_vm *vm, int target);
+void bas_parse_params(bas_vm *vm, sub *s);
+int bas_st_next(bas_vm *vm, int pc);
+void bas_unwind_frames(bas_vm *vm, int nframes);
+void bas_restore_data(bas_vm *vm, int pc);
+
+/* ---- functions ----------------------------------------------------------- */
+void bas_fn_math(bas_vm *vm, int fn, int *pc, val *out);   /* fn_math.c */
+void bas_fn_str(bas_vm *vm, int fn, int *pc, val *out);    /* fn_str.c */
+void bas_fn_misc(bas_vm *vm, int fn, int *pc, val *out);   /* fn_misc.c */
+void bas_fn_args(bas_vm *vm, int *pc, val *argv, int min, int max, int *argc);
+void bas_expect_rp(bas_vm *vm, int *pc);
+void bas_date_text(bas_vm *vm, char *out, int date);       /* fn_misc.c */
+void bas_set_clock(bas_vm *vm, const uint8_t *s, int n, int date);
+
+/* ---- format.c ---------------------------------------------------------- */
+int bas_fmt_float(double f, char *out);  /* PRINT / STR$(x); returns length */
+int bas_fmt_int(int64_t i, char *out);
+int bas_fmt_str(bas_vm *vm, const val *x, int m, int d, int pad, int have_d,
+                char *out);
+int bas_fmt_format(bas_vm *vm, double x, const uint8_t *fmt, int n, char *out);
+
+/* ---- ext.c --------------------------------------------------------------- */
+void bas_ext_command(bas_vm *vm, int exti, int pc, int end);
+void bas_ext_function(bas_vm *vm, int exti, int *pc, int bracket, val *out);
+int bas_array_arg(bas_vm *vm, int pc, int end, var **out);
+
+/* ---- host.c: defaults for absent host callbacks ------------------------- */
+double bas_default_now_ms(void);
+void bas_default_pause(bas_vm *vm, double ms);
+void bas_default_calendar(bas_datetime *now);
+uint64_t bas_default_seed(void);
+
+/* ---- entry points used across files ------------------------------------- */
+int bas_intern_words(bas_vm *vm);
+int bas_call_mm_end(bas_vm *vm);
+int bas_st_call(bas_vm *vm, int pc);
+
+/* Token helpers. */
+static inline int bas_is_word(const tok *t, int w)
+{
+    return t->k == TK_NAME && t->x == w && t->sub == 0;
+}
+static inline int bas_is_kw(const tok *t, int kw)
+{
+    return t->k == TK_KW && t->x == kw;
+}
+
+#endif

@@ -1,0 +1,345 @@
+/* ext.c - the extension API: registering commands and functions (resolved
+ * through the symbol table, so dispatch costs no string compare) and the
+ * argument helpers handlers use, which raise BASIC errors themselves. */
+#include "bas_int.h"
+
+#include <ctype.h>
+#include <stdlib.h>
+#include <string.h>
+
+struct bas_args {
+    bas_vm *vm;
+    int pc, end;  /* tokens [pc, end) left */
+    int n;        /* argument count, -1 until split */
+    const char *text; /* the statement's line text */
+    int32_t as[MAXARGS], ae[MAXARGS];
+};
+
+bas_value bas_int(int64_t v)
+{
+    bas_value r = {BAS_INTEGER, v, 0, NULL, 0};
+    return r;
+}
+
+bas_value bas_float(double v)
+{
+    bas_value r = {BAS_FLOAT, 0, v, NULL, 0};
+    return r;
+}
+
+bas_value bas_string(const char *s, size_t len)
+{
+    bas_value r = {BAS_STRING, 0, 0, s, len};
+    return r;
+}
+
+/* NAME -> symbol and suffix; -1 if the name is not valid. */
+static int ext_sym(bas_vm *vm, const char *name, int *suffix)
+{
+    char up[MAXNAME + 1];
+    int n = (int)strlen(name);
+    *suffix = 0;
+    if (n > 0 && (name[n - 1] == '$' || name[n - 1] == '%' || name[n - 1] == '!')) {
+        *suffix = name[n - 1] == '$' ? T_STR : name[n - 1] == '%' ? T_INT : T_FLT;
+        n--;
+    }
+    if (n < 1 || n > MAXNAME || !(isalpha((unsigned char)name[0]) || name[0] == '_'))
+        return -1;
+    for (int i = 0; i < n; i++) {
+        unsigned char c = (unsigned char)name[i];
+        if (!(isalnum(c) || c == '_' || c == '.'))
+            return -1;
+        up[i] = (char)toupper(c);
+    }
+    return bas_intern(vm, up, n);
+}
+
+static int ext_slot(bas_vm *vm, int32_t *idx)
+{
+    if (*idx >= 0)
+        return *idx;
+    if (vm->nexts == vm->capexts) {
+        int cap = vm->capexts ? vm->capexts * 2 : 16;
+        ext *n = realloc(vm->exts, (size_t)cap * sizeof *n);
+        if (!n)
+            return -1;
+        vm->exts = n;
+        vm->capexts = cap;
+    }
+    memset(&vm->exts[vm->nexts], 0, sizeof(ext));
+    *idx = vm->nexts;
+    return vm->nexts++;
+}
+
+int bas_add_command(bas_vm *vm, const char *name, bas_cmd_fn fn, void *ud)
+{
+    int suffix, s = ext_sym(vm, name, &suffix);
+    if (s < 0 || suffix || !fn)
+        return -1;
+    int e = ext_slot(vm, &vm->syms[s].ext_cmd);
+    if (e < 0)
+        return -1;
+    vm->exts[e].cmd = fn;
+    vm->exts[e].cmd_ud = ud;
+    return 0;
+}
+
+int bas_add_function(bas_vm *vm, const char *name, bas_fun_fn fn, void *ud,
+                     unsigned flags)
+{
+    int suffix, s = ext_sym(vm, name, &suffix);
+    if (s < 0 || !fn || !(flags & (BAS_FN_BRACKETS | BAS_FN_BARE)))
+        return -1;
+    int e = ext_slot(vm, &vm->syms[s].ext_fn);
+    if (e < 0)
+        return -1;
+    vm->exts[e].fun = fn;
+    vm->exts[e].fun_ud = ud;
+    vm->exts[e].flags = flags;
+    vm->exts[e].suffix = (uint8_t)suffix;
+    return 0;
+}
+
+static void args_init(bas_vm *vm, bas_args *a, int pc, int end)
+{
+    a->vm = vm;
+    a->pc = pc;
+    a->end = end;
+    a->n = -1;
+    int li = bas_line_of(vm, pc);
+    a->text = li >= 0 ? vm->text + vm->lines[li].text : "";
+}
+
+void bas_ext_command(bas_vm *vm, int exti, int pc, int end)
+{
+    bas_args a;
+    args_init(vm, &a, pc, end);
+    const ext *e = &vm->exts[exti];
+    e->cmd(vm, &a, e->cmd_ud);
+}
+
+void bas_ext_function(bas_vm *vm, int exti, int *pc, int bracket, val *out)
+{
+    bas_args a;
+    int next;
+    if (bracket) {
+        int lp = *pc + 1;
+        int rp = bas_match_rp(vm, lp);
+        args_init(vm, &a, lp + 1, rp);
+        next = rp + 1;
+    } else {
+        args_init(vm, &a, *pc + 1, *pc + 1);
+        next = *pc + 1;
+    }
+    const ext *e = &vm->exts[exti];
+    bas_value r = e->fun(vm, &a, e->fun_ud);
+    switch (r.type) {
+    case BAS_INTEGER:
+        out->t = T_INT;
+        out->i = r.i;
+        break;
+    case BAS_FLOAT:
+        out->t = T_FLT;
+        out->f = r.f;
+        break;
+    case BAS_STRING:
+        if (r.len > MAXSTR)
+            bas_raise(vm, "String too long");
+        *out = bas_mkstr(vm, (const uint8_t *)(r.s ? r.s : ""), (int)r.len);
+        break;
+    default:
+        bas_raise(vm, "Syntax error");
+    }
+    *pc = next;
+}
+
+/* ---- argument helpers -------------------------------------------------- */
+
+static void split(bas_args *a)
+{
+    if (a->n >= 0)
+        return;
+    bas_vm *vm = a->vm;
+    a->n = 0;
+    if (a->pc >= a->end)
+        return;
+    int s = a->pc, depth = 0;
+    for (int q = a->pc;; q++) {
+        if (q == a->end || (depth == 0 && vm->toks[q].k == TK_COMMA)) {
+            if (a->n >= MAXARGS)
+                bas_raise(vm, "Argument count");
+            a->as[a->n] = s;
+            a->ae[a->n++] = q;
+            if (q == a->end)
+                break;
+            s = q + 1;
+            continue;
+        }
+        depth += vm->toks[q].k == TK_LP ? 1 : vm->toks[q].k == TK_RP ? -1 : 0;
+    }
+}
+
+int bas_arg_word(bas_args *a, const char *word)
+{
+    if (a->pc >= a->end)
+        return 0;
+    const tok *t = &a->vm->toks[a->pc];
+    if (t->k != TK_NAME && t->k != TK_KW && t->k != TK_OP && t->k != TK_FN)
+        return 0;
+    size_t n = strlen(word);
+    if (t->len != n)
+        return 0;
+    for (size_t i = 0; i < n; i++)
+        if (toupper((unsigned char)a->text[t->col + i]) != toupper((unsigned char)word[i]))
+            return 0;
+    a->pc++;
+    a->n = -1;
+    return 1;
+}
+
+int bas_arg_empty(bas_args *a)
+{
+    return a->pc >= a->end;
+}
+
+int bas_arg_count(bas_args *a)
+{
+    split(a);
+    return a->n;
+}
+
+int bas_arg_check(bas_args *a, int min, int max)
+{
+    split(a);
+    if (a->n < min || a->n > max)
+        bas_raise(a->vm, "Argument count");
+    return a->n;
+}
+
+int bas_arg_present(bas_args *a, int i)
+{
+    split(a);
+    return i >= 0 && i < a->n && a->as[i] < a->ae[i];
+}
+
+static void eval_arg(bas_args *a, int i, val *out)
+{
+    if (!bas_arg_present(a, i))
+        bas_raise(a->vm, "Argument count");
+    int p = a->as[i];
+    if (a->vm->toks[p].k == TK_HASH)
+        p++;
+    bas_eval(a->vm, &p, out);
+    if (p != a->ae[i])
+        bas_raise(a->vm, "Expression syntax");
+}
+
+int64_t bas_arg_int(bas_args *a, int i, int64_t lo, int64_t hi)
+{
+    val v;
+    eval_arg(a, i, &v);
+    int64_t x = bas_toint(a->vm, &v);
+    if (x < lo || x > hi)
+        bas_range(a->vm, x, lo, hi);
+    return x;
+}
+
+double bas_arg_float(bas_args *a, int i)
+{
+    val v;
+    eval_arg(a, i, &v);
+    return bas_tonum(a->vm, &v);
+}
+
+const char *bas_arg_str(bas_args *a, int i, size_t *len)
+{
+    val v;
+    eval_arg(a, i, &v);
+    if (v.t != T_STR)
+        bas_raise(a->vm, "Expected a string");
+    *len = (size_t)v.n;
+    return (const char *)v.s;
+}
+
+bas_value bas_arg_value(bas_args *a, int i)
+{
+    val v;
+    eval_arg(a, i, &v);
+    if (v.t == T_INT)
+        return bas_int(v.i);
+    if (v.t == T_FLT)
+        return bas_float(v.f);
+    return bas_string((const char *)v.s, (size_t)v.n);
+}
+
+int bas_arg_hash(bas_args *a, int i)
+{
+    return bas_arg_present(a, i) && a->vm->toks[a->as[i]].k == TK_HASH;
+}
+
+const char *bas_arg_text(bas_args *a, int i, size_t *len)
+{
+    if (!bas_arg_present(a, i)) {
+        *len = 0;
+        return NULL;
+    }
+    const tok *f = &a->vm->toks[a->as[i]], *l = &a->vm->toks[a->ae[i] - 1];
+    *len = (size_t)(l->col + l->len - f->col);
+    return a->text + f->col;
+}
+
+int bas_arg_is_word(bas_args *a, int i)
+{
+    if (!bas_arg_present(a, i) || a->ae[i] != a->as[i] + 1)
+        return 0;
+    const tok *t = &a->vm->toks[a->as[i]];
+    return t->k == TK_NAME && !(t->flags & TF_PAREN);
+}
+
+int bas_arg_array(bas_args *a, int i, bas_array *out)
+{
+    if (!bas_arg_present(a, i))
+        return 0;
+    bas_vm *vm = a->vm;
+    int p = a->as[i];
+    const tok *t = &vm->toks[p];
+    if (!(t->k == TK_NAME && a->ae[i] == p + 3 && t[1].k == TK_LP && t[2].k == TK_RP))
+        return 0;
+    var *v = bas_lookup(vm, t, 0);
+    if (!(v->flags & V_ARRAY))
+        bas_raise(vm, "Array dimensions");
+    memset(out, 0, sizeof *out);
+    out->type = v->type == T_INT ? BAS_INTEGER : v->type == T_FLT ? BAS_FLOAT : BAS_STRING;
+    out->name = vm->syms[v->sym].name;
+    out->ndim = v->ndim;
+    for (int k = 0; k < v->ndim; k++)
+        out->dim[k] = v->dim[k];
+    out->base = vm->opt_base;
+    out->count = (size_t)v->count;
+    if (v->type == T_INT)
+        out->ints = v->data;
+    else if (v->type == T_FLT)
+        out->floats = v->data;
+    else {
+        out->strings = v->data;
+        out->stride = (size_t)v->cap + 1;
+    }
+    return 1;
+}
+
+const char *bas_array_str(const bas_array *arr, size_t k, size_t *len)
+{
+    const unsigned char *e = arr->strings + k * arr->stride;
+    *len = e[0];
+    return (const char *)e + 1;
+}
+
+void bas_array_set_str(bas_vm *vm, const bas_array *arr, size_t k,
+                       const char *s, size_t len)
+{
+    if (len > arr->stride - 1)
+        bas_raise(vm, "String too long");
+    unsigned char *e = arr->strings + k * arr->stride;
+    memmove(e + 1, s, len);
+    e[0] = (unsigned char)len;
+}

@@ -1,0 +1,363 @@
+/* load.c - bas_load: splits program text into lines the way the firmware's
+ * loader does (printable 7-bit ASCII, tabs to even columns, optional line
+ * continuation, block comments), finds line numbers and labels, tokenises
+ * each line and runs the pre-run scan (SUB/FUNCTION table, DATA list). */
+#include "bas_int.h"
+
+#include <ctype.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static void reset_program(bas_vm *vm)
+{
+    vm->ntoks = vm->nlines = 0;
+    vm->ntext = vm->nstrpool = 0;
+    vm->ndatas = 0;
+    for (int i = 0; i < vm->nsubs; i++)
+        free(vm->subs[i].params);
+    vm->nsubs = 0;
+    for (int i = 0; i < vm->nsyms; i++) {
+        vm->syms[i].sub = -1;
+        vm->syms[i].label = -1;
+    }
+    vm->loaded = 0;
+    vm->lasterr[0] = 0;
+    vm->lasterr_line = 0;
+}
+
+static int grow(void **p, int32_t *cap, int32_t need, size_t elem)
+{
+    if (need <= *cap)
+        return 0;
+    int32_t c = *cap ? *cap : 256;
+    while (c < need)
+        c *= 2;
+    void *n = realloc(*p, (size_t)c * elem);
+    if (!n)
+        return -1;
+    *p = n;
+    *cap = c;
+    return 0;
+}
+
+/* Pre-run error: the firmware prints "[N] line" then "Error: msg" (no space
+ * before the colon on this path). [compat] the firmware's N is one lower on
+ * this path (unverified, spec 15.2 #31); we print the true line number. */
+static bas_status prerun_error(bas_vm *vm, int li, const char *msg)
+{
+    char buf[400];
+    const line *L = &vm->lines[li];
+    int n = snprintf(buf, sizeof buf, "[%d] %.*s\nError: %s\n", (int)L->src_no,
+                     (int)L->text_len, vm->text + L->text, msg);
+    if (vm->host.err)
+        vm->host.err(vm->host.ctx, buf, (size_t)(n < (int)sizeof buf ? n : (int)sizeof buf - 1));
+    snprintf(vm->lasterr, sizeof vm->lasterr, "%s", msg);
+    vm->lasterr_line = L->src_no;
+    return BAS_ERROR;
+}
+
+/* Copy one physical line into buf the way the loader sees it. */
+static int clean_line(const char *s, size_t n, char *buf, int cap)
+{
+    int o = 0;
+    for (size_t i = 0; i < n; i++) {
+        unsigned char c = (unsigned char)s[i];
+        if (c == '\t') {
+            do {
+                if (o < cap)
+                    buf[o] = ' ';
+                o++;
+            } while (o & 1);
+        } else if (c >= 32 && c < 127) {
+            if (o < cap)
+                buf[o] = (char)c;
+            o++;
+        }
+    }
+    return o;
+}
+
+static int comment_marker(const char *s, int n, const char *m)
+{
+    int i = 0;
+    while (i < n && s[i] == ' ')
+        i++;
+    return i + 1 < n && s[i] == m[0] && s[i + 1] == m[1] &&
+           (i + 2 == n || s[i + 2] == ' ');
+}
+
+static int add_line(bas_vm *vm, int src_no, const char *s, int n)
+{
+    if (grow((void **)&vm->lines, &vm->caplines, vm->nlines + 1, sizeof(line)))
+        return -1;
+    if (vm->ntext + (size_t)n + 1 > vm->captext) {
+        size_t c = vm->captext ? vm->captext * 2 : 8192;
+        while (c < vm->ntext + (size_t)n + 1)
+            c *= 2;
+        char *t = realloc(vm->text, c);
+        if (!t)
+            return -1;
+        vm->text = t;
+        vm->captext = c;
+    }
+    line *L = &vm->lines[vm->nlines++];
+    L->src_no = src_no;
+    L->text = (int32_t)vm->ntext;
+    L->text_len = n;
+    L->first = vm->ntoks;
+    L->number = 0;
+    memcpy(vm->text + vm->ntext, s, (size_t)n);
+    vm->ntext += (size_t)n;
+    vm->text[vm->ntext++] = 0;
+    return 0;
+}
+
+/* A line number and/or a label at the start of the line; returns the offset
+ * where statements begin. */
+static int line_head(bas_vm *vm, int li, const char *s, int n, int *bad)
+{
+    int i = 0;
+    while (i < n && s[i] == ' ')
+        i++;
+    if (i < n && isdigit((unsigned char)s[i])) {
+        int j = i;
+        int64_t v = 0;
+        while (j < n && isdigit((unsigned char)s[j])) {
+            if (v < 1000000)
+                v = v * 10 + (s[j] - '0');
+            j++;
+        }
+        if (j == n || s[j] == ' ' || s[j] == '\'' || s[j] == ':') {
+            if (v < 1 || v > MAXLINENO)
+                *bad = 1;
+            vm->lines[li].number = (int32_t)v;
+            i = j;
+            while (i < n && s[i] == ' ')
+                i++;
+        }
+    }
+    if (i < n && (isalpha((unsigned char)s[i]) || s[i] == '_')) {
+        int j = i;
+        char w[MAXNAME + 1];
+        while (j < n && (isalnum((unsigned char)s[j]) || s[j] == '_' || s[j] == '.'))
+            j++;
+        if (j < n && s[j] == ':' && j - i <= MAXNAME) {
+            for (int k = 0; k < j - i; k++)
+                w[k] = (char)toupper((unsigned char)s[i + k]);
+            int is_kw = 0;
+            for (int k = 1; k < KW_COUNT; k++)
+                if ((int)strlen(bas_kw_names[k]) == j - i &&
+                    memcmp(bas_kw_names[k], w, j - i) == 0)
+                    is_kw = 1;
+            if (!is_kw) {
+                int sy = bas_intern(vm, w, j - i);
+                if (sy < 0)
+                    return -1;
+                if (vm->syms[sy].label < 0)
+                    vm->syms[sy].label = li;
+                i = j + 1;
+            }
+        }
+    }
+    return i;
+}
+
+static int register_subs(bas_vm *vm)
+{
+    for (int li = 0; li < vm->nlines; li++) {
+        int pc = vm->lines[li].first;
+        tok *t = &vm->toks[pc];
+        if (!(bas_is_kw(t, KW_SUB) || bas_is_kw(t, KW_FUNCTION)))
+            continue;
+        int is_fn = t->x == KW_FUNCTION;
+        tok *nm = &vm->toks[pc + 1];
+        if (nm->k != TK_NAME)
+            return prerun_error(vm, li, "Invalid syntax");
+        sym *sy = &vm->syms[nm->x];
+        if (sy->sub >= 0)
+            return prerun_error(vm, li, "Duplicate name");
+        if (grow((void **)&vm->subs, &vm->capsubs, vm->nsubs + 1, sizeof(sub)))
+            return BAS_NOMEM;
+        if (vm->nsubs >= 512)
+            return prerun_error(vm, li, "Too many subroutines and functions");
+        sub *s = &vm->subs[vm->nsubs];
+        memset(s, 0, sizeof *s);
+        s->sym = nm->x;
+        s->is_fn = (uint8_t)is_fn;
+        s->suffix = nm->sub;
+        s->type = nm->sub;
+        s->def_pc = pc;
+        s->nparams = -1;
+        s->body_pc = vm->lines[li].first;
+        while (vm->toks[s->body_pc].k != TK_EOL)
+            s->body_pc++;
+        s->body_pc++;
+        /* find the END line; a nested definition is an error */
+        int endkw = is_fn ? KW_ENDFUNCTION : KW_ENDSUB;
+        int found = -1;
+        for (int lj = li + 1; lj < vm->nlines && found < 0; lj++) {
+            for (int q = vm->lines[lj].first; vm->toks[q].k != TK_EOL; q++) {
+                tok *u = &vm->toks[q];
+                int st = q == vm->lines[lj].first || vm->toks[q - 1].k == TK_COLON;
+                if (!st || u->k != TK_KW)
+                    continue;
+                if ((u->x == KW_SUB || u->x == KW_FUNCTION) && q == vm->lines[lj].first)
+                    return prerun_error(vm, li, "No matching END declaration");
+                if (u->x == endkw) {
+                    found = q;
+                    break;
+                }
+            }
+        }
+        if (found < 0)
+            return prerun_error(vm, li, "No matching END declaration");
+        s->end_pc = found;
+        s->after_pc = bas_skip_stmt(vm, found);
+        sy->sub = vm->nsubs++;
+    }
+    return BAS_OK;
+}
+
+static int collect_data(bas_vm *vm)
+{
+    for (int pc = 0; pc < vm->ntoks; pc++) {
+        tok *t = &vm->toks[pc];
+        if (!bas_is_kw(t, KW_DATA))
+            continue;
+        int k = pc ? vm->toks[pc - 1].k : TK_EOL;
+        if (k != TK_EOL && k != TK_COLON)
+            continue;
+        if (grow((void **)&vm->datas, &vm->capdatas, vm->ndatas + 1, sizeof(int32_t)))
+            return -1;
+        vm->datas[vm->ndatas++] = pc;
+    }
+    return 0;
+}
+
+bas_status bas_load(bas_vm *vm, const char *src, size_t len, const char *name)
+{
+    (void)name;
+    reset_program(vm);
+    char buf[MAXLINE + 2];
+    char *joined = NULL;
+    size_t jlen = 0, jcap = 0;
+    int src_no = 0, in_comment = 0;
+    size_t i = 0;
+    bas_status st = BAS_OK;
+    while (i < len) {
+        size_t j = i;
+        while (j < len && src[j] != '\n')
+            j++;
+        size_t e = j;
+        if (e > i && src[e - 1] == '\r')
+            e--;
+        src_no++;
+        int first_no = src_no;
+        const char *ls = src + i;
+        size_t ln = e - i;
+        i = j < len ? j + 1 : len;
+        /* continuation: " _" at the end joins the next physical line */
+        if (vm->opt_continuation) {
+            while (ln >= 2 && ls[ln - 1] == '_' && ls[ln - 2] == ' ' && i < len) {
+                if (jlen + ln > jcap) {
+                    jcap = (jlen + ln) * 2 + 256;
+                    char *nj = realloc(joined, jcap);
+                    if (!nj) {
+                        free(joined);
+                        return BAS_NOMEM;
+                    }
+                    joined = nj;
+                }
+                memcpy(joined + jlen, ls, ln - 2);
+                jlen += ln - 2;
+                j = i;
+                while (j < len && src[j] != '\n')
+                    j++;
+                e = j;
+                if (e > i && src[e - 1] == '\r')
+                    e--;
+                ls = src + i;
+                ln = e - i;
+                i = j < len ? j + 1 : len;
+            }
+            if (jlen) {
+                if (jlen + ln > jcap) {
+                    jcap = jlen + ln + 256;
+                    char *nj = realloc(joined, jcap);
+                    if (!nj) {
+                        free(joined);
+                        return BAS_NOMEM;
+                    }
+                    joined = nj;
+                }
+                memcpy(joined + jlen, ls, ln);
+                ls = joined;
+                ln += jlen;
+                jlen = 0;
+            }
+        }
+        int n = clean_line(ls, ln, buf, MAXLINE + 1);
+        int too_long = n > MAXLINE;
+        if (too_long)
+            n = MAXLINE;
+        if (add_line(vm, first_no, buf, n)) {
+            st = BAS_NOMEM;
+            break;
+        }
+        int li = vm->nlines - 1;
+        if (too_long) {
+            st = prerun_error(vm, li, "Line is too long");
+            break;
+        }
+        if (in_comment) {
+            if (comment_marker(buf, n, "*/"))
+                in_comment = 0;
+            n = 0;
+        } else if (comment_marker(buf, n, "/*")) {
+            in_comment = 1;
+            n = 0;
+        }
+        int bad = 0;
+        int h = n ? line_head(vm, li, buf, n, &bad) : 0;
+        if (h < 0) {
+            st = BAS_NOMEM;
+            break;
+        }
+        if (bad) {
+            /* the statement fails when it runs, like other lexical errors */
+            tok *t = NULL;
+            if (vm->ntoks < vm->captoks || !grow((void **)&vm->toks, &vm->captoks, vm->ntoks + 1, sizeof(tok)))
+                t = &vm->toks[vm->ntoks++];
+            if (!t) {
+                st = BAS_NOMEM;
+                break;
+            }
+            memset(t, 0, sizeof *t);
+            t->k = TK_BAD;
+            t->x = BADTOK_LINENO;
+        }
+        /* tokens refer to columns of the whole line */
+        int t0 = vm->ntoks;
+        if (bas_lex_line(vm, buf + h, n - h, 1)) {
+            st = BAS_NOMEM;
+            break;
+        }
+        for (int k = t0; k < vm->ntoks; k++)
+            vm->toks[k].col = (uint16_t)(vm->toks[k].col + h);
+    }
+    free(joined);
+    if (st != BAS_OK)
+        return st;
+    if (grow((void **)&vm->toks, &vm->captoks, vm->ntoks + 1, sizeof(tok)))
+        return BAS_NOMEM;
+    memset(&vm->toks[vm->ntoks], 0, sizeof(tok));
+    vm->toks[vm->ntoks].k = TK_END;
+    vm->ntoks++;
+    if ((st = register_subs(vm)) != BAS_OK)
+        return st;
+    if (collect_data(vm))
+        return BAS_NOMEM;
+    vm->loaded = 1;
+    return BAS_OK;
+}

@@ -1,0 +1,487 @@
+/* st_decl.c - declarations and assignment: LET / implied LET, the raymite
+ * whole-array list assignment, DIM, LOCAL, STATIC, CONST, ERASE, OPTION and
+ * INC. */
+#include "bas_int.h"
+
+#include <string.h>
+
+static int type_word(const tok *t)
+{
+    if (bas_is_word(t, W_INTEGER))
+        return T_INT;
+    if (bas_is_word(t, W_FLOAT))
+        return T_FLT;
+    if (bas_is_word(t, W_STRING))
+        return T_STR;
+    return T_NONE;
+}
+
+/* [raymite extension] "arr() = v, v, ..." stores the values in storage
+ * order, as the raycaster manual's Quick Start writes it; the firmware
+ * rejects it with "Dimensions" (spec 2.7), as do we with BAS_OPT_STRICT.
+ * Fewer values leave the rest unchanged; more are an error. */
+static int array_list(bas_vm *vm, int pc)
+{
+    if (vm->opt_strict)
+        bas_raise(vm, "Dimensions");
+    const tok *t = &vm->toks[pc];
+    var *v = bas_lookup(vm, t, 0);
+    if (!(v->flags & V_ARRAY))
+        bas_raise(vm, "Array dimensions");
+    if (v->flags & V_CONST)
+        bas_raise(vm, "Cannot change a constant");
+    int p = pc + 4;
+    size_t es = v->type == T_STR ? (size_t)v->cap + 1 : 8;
+    for (int k = 0;; k++) {
+        if (k >= v->count)
+            bas_raise(vm, "Number of initialising values");
+        val x;
+        bas_eval(vm, &p, &x);
+        lval lv = {v->type, v->cap, (char *)v->data + (size_t)k * es, v};
+        bas_store(vm, &lv, &x);
+        if (vm->toks[p].k != TK_COMMA)
+            break;
+        p++;
+    }
+    bas_expect_end(vm, p);
+    return p;
+}
+
+int bas_st_assign(bas_vm *vm, int pc)
+{
+    const tok *t = &vm->toks[pc];
+    const tok *n = t + 1;
+    int p;
+    if (t->k != TK_NAME)
+        bas_raise(vm, "Invalid syntax");
+    if (n->k == TK_OP && n->x == OP_EQ) {
+        /* the common case, kept short: scalar = expression */
+        var *v = bas_lookup(vm, t, 1);
+        if (v->flags & (V_CONST | V_ARRAY))
+            bas_raise(vm, v->flags & V_CONST ? "Cannot change a constant" : "Array dimensions");
+        p = pc + 2;
+        val x;
+        bas_eval(vm, &p, &x);
+        if (!bas_stmt_end(&vm->toks[p]))
+            bas_raise(vm, "Expression syntax");
+        if (v->type == T_INT && x.t == T_INT)
+            v->inl.i = x.i;
+        else if (v->type == T_FLT && x.t == T_FLT)
+            v->inl.f = x.f;
+        else {
+            lval lv = {v->type, v->cap, v->data, v};
+            bas_store(vm, &lv, &x);
+        }
+        return p;
+    }
+    if (n->k == TK_LP) {
+        int rp = bas_match_rp(vm, pc + 1);
+        const tok *a = &vm->toks[rp + 1];
+        if (!(a->k == TK_OP && a->x == OP_EQ))
+            bas_raise(vm, "Unknown command");
+        if (rp == pc + 2)
+            return array_list(vm, pc);
+    } else if (!(n->k == TK_OP && n->x == OP_EQ)) {
+        bas_raise(vm, "Unknown command");
+    }
+    p = pc;
+    lval lv;
+    bas_lvalue(vm, &p, &lv);
+    p++; /* '=' */
+    val x;
+    bas_eval(vm, &p, &x);
+    if (!bas_stmt_end(&vm->toks[p]))
+        bas_raise(vm, "Expression syntax");
+    bas_store(vm, &lv, &x);
+    return p;
+}
+
+/* Skip an initialiser we do not evaluate (STATIC on a later call). */
+static int skip_expr(bas_vm *vm, int p)
+{
+    int depth = 0;
+    for (;; p++) {
+        const tok *t = &vm->toks[p];
+        if (bas_stmt_end(t) || (depth == 0 && t->k == TK_COMMA))
+            return p;
+        depth += t->k == TK_LP ? 1 : t->k == TK_RP ? -1 : 0;
+    }
+}
+
+static var *find_static(bas_vm *vm, int owner, int s)
+{
+    for (var *v = vm->statics; v; v = v->gnext)
+        if (v->owner == owner && v->sym == s)
+            return v;
+    return NULL;
+}
+
+enum { D_DIM, D_LOCAL, D_STATIC };
+
+static int st_dim(bas_vm *vm, int pc, int kind)
+{
+    if (kind != D_DIM && vm->nframes == 0)
+        bas_raise(vm, "Invalid here");
+    int p = pc + 1;
+    int as_first = 0;
+    if (bas_is_kw(&vm->toks[p], KW_AS)) {
+        as_first = 1;
+        p++;
+    }
+    int gtype = type_word(&vm->toks[p]);
+    if (gtype)
+        p++;
+    else if (as_first)
+        bas_raise(vm, "Variable type");
+    for (;;) {
+        const tok *nt = &vm->toks[p];
+        if (nt->k != TK_NAME) {
+            if (nt->k == TK_BAD && nt->x == BADTOK_NAME_LONG)
+                bas_raise(vm, "Variable name too long");
+            bas_raise(vm, "Invalid syntax");
+        }
+        int s = nt->x, suffix = nt->sub;
+        p++;
+        if (gtype && suffix && suffix != gtype)
+            bas_raise(vm, "Conflicting variable type");
+        int ndim = 0;
+        int32_t dims[MAXDIM];
+        int64_t count = 1;
+        if (vm->toks[p].k == TK_LP) {
+            p++;
+            if (vm->toks[p].k == TK_RP)
+                bas_raise(vm, "Dimensions");
+            for (;;) {
+                int64_t ub = bas_eval_int(vm, &p);
+                if (ndim >= MAXDIM || ub <= vm->opt_base || ub > 0x7fffffff)
+                    bas_raise(vm, "Dimensions");
+                dims[ndim++] = (int32_t)(ub - vm->opt_base + 1);
+                count *= ub - vm->opt_base + 1;
+                if (count > 0x7fffffff / 256)
+                    bas_raise(vm, "Not enough memory");
+                if (vm->toks[p].k == TK_COMMA) {
+                    p++;
+                    continue;
+                }
+                if (vm->toks[p].k != TK_RP)
+                    bas_raise(vm, "Dimensions");
+                p++;
+                break;
+            }
+        }
+        int cap = MAXSTR;
+        if (bas_is_word(&vm->toks[p], W_LENGTH)) {
+            p++;
+            int64_t l = bas_eval_int(vm, &p);
+            if (l < 1 || l > MAXSTR)
+                bas_range(vm, l, 1, MAXSTR);
+            cap = (int)l;
+        }
+        int astype = 0;
+        if (bas_is_kw(&vm->toks[p], KW_AS)) {
+            if (gtype)
+                bas_raise(vm, "Type specified twice");
+            astype = type_word(&vm->toks[p + 1]);
+            if (!astype)
+                bas_raise(vm, "Variable type");
+            if (suffix && suffix != astype)
+                bas_raise(vm, "Conflicting variable type");
+            p += 2;
+        }
+        int type = suffix ? suffix : astype ? astype : gtype ? gtype : vm->opt_default;
+        if (type == T_NONE)
+            bas_raise(vm, "Variable type not specified");
+        if (vm->syms[s].sub >= 0)
+            bas_raisef(vm, "A sub/fun has the same name: %s", vm->syms[s].name);
+        var *v = NULL;
+        int fresh = 1;
+        if (kind == D_DIM) {
+            if (vm->syms[s].global)
+                bas_raise_name(vm, s, " already declared");
+            v = bas_new_global(vm, s, type, suffix != 0);
+        } else if (kind == D_LOCAL) {
+            var *l = vm->syms[s].local;
+            if (l && l->level == vm->level)
+                bas_raise_name(vm, s, " already declared");
+            v = bas_new_local(vm, s, type, suffix != 0);
+        } else {
+            frame *f = &vm->frames[vm->nframes - 1];
+            int owner = f->sub;
+            const char *rn = owner >= 0 ? vm->syms[vm->subs[owner].sym].name : "";
+            if (strlen(rn) + 1 + vm->syms[s].len > MAXNAME)
+                bas_raise(vm, "Variable name too long");
+            var *st = find_static(vm, owner, s);
+            var *l = vm->syms[s].local;
+            if (l && l->level == vm->level) {
+                if (!st || l->data != st->data)
+                    bas_raise_name(vm, s, " already declared");
+                fresh = 0; /* the same STATIC again in this call */
+                v = NULL;
+            } else {
+                if (!st) {
+                    st = bas_xcalloc(vm, sizeof *st);
+                    st->type = (uint8_t)type;
+                    st->flags = suffix ? V_SUFFIX : 0;
+                    st->sym = s;
+                    st->owner = owner;
+                    st->level = -1;
+                    st->ndim = (uint8_t)ndim;
+                    memcpy(st->dim, dims, sizeof(int32_t) * (size_t)ndim);
+                    st->count = (int32_t)count;
+                    if (ndim)
+                        st->flags |= V_ARRAY;
+                    st->data = &st->inl;
+                    st->gnext = vm->statics;
+                    vm->statics = st;
+                    bas_var_storage(vm, st, cap);
+                    if (ndim)
+                        vm->array_made = 1;
+                } else {
+                    fresh = 0;
+                }
+                var *a = bas_new_local(vm, s, st->type, st->flags & V_SUFFIX);
+                a->flags |= V_REF | (st->flags & V_ARRAY);
+                a->ndim = st->ndim;
+                memcpy(a->dim, st->dim, sizeof a->dim);
+                a->count = st->count;
+                a->cap = st->cap;
+                a->data = st->data;
+                v = a;
+            }
+        }
+        if (kind != D_STATIC) {
+            v->ndim = (uint8_t)ndim;
+            memcpy(v->dim, dims, sizeof(int32_t) * (size_t)ndim);
+            v->count = (int32_t)count;
+            if (ndim) {
+                v->flags |= V_ARRAY;
+                vm->array_made = 1;
+            }
+            bas_var_storage(vm, v, cap);
+        }
+        if (vm->toks[p].k == TK_OP && vm->toks[p].x == OP_EQ) {
+            p++;
+            if (!fresh) {
+                if (ndim && vm->toks[p].k == TK_LP)
+                    p = bas_match_rp(vm, p) + 1;
+                else
+                    p = skip_expr(vm, p);
+            } else if (ndim) {
+                if (vm->toks[p].k != TK_LP)
+                    bas_raise(vm, "Number of initialising values");
+                p++;
+                size_t es = v->type == T_STR ? (size_t)v->cap + 1 : 8;
+                for (int k = 0;; k++) {
+                    if (k >= v->count)
+                        bas_raise(vm, "Number of initialising values");
+                    val x;
+                    bas_eval(vm, &p, &x);
+                    lval lv = {v->type, v->cap, (char *)v->data + (size_t)k * es, v};
+                    bas_store(vm, &lv, &x);
+                    if (vm->toks[p].k == TK_COMMA) {
+                        p++;
+                        continue;
+                    }
+                    if (vm->toks[p].k != TK_RP)
+                        bas_raise(vm, "No closing bracket");
+                    if (k + 1 != v->count)
+                        bas_raise(vm, "Number of initialising values");
+                    p++;
+                    break;
+                }
+            } else {
+                val x;
+                bas_eval(vm, &p, &x);
+                lval lv = {v->type, v->cap, v->data, v};
+                bas_store(vm, &lv, &x);
+            }
+        }
+        if (vm->toks[p].k == TK_COMMA) {
+            p++;
+            continue;
+        }
+        bas_expect_end(vm, p);
+        return p;
+    }
+}
+
+static int st_const(bas_vm *vm, int pc)
+{
+    int p = pc + 1;
+    for (;;) {
+        const tok *nt = &vm->toks[p];
+        if (nt->k != TK_NAME)
+            bas_raise(vm, "Invalid syntax");
+        int s = nt->x, suffix = nt->sub;
+        if (vm->toks[p + 1].k == TK_LP)
+            bas_raise(vm, "Invalid constant");
+        if (!(vm->toks[p + 1].k == TK_OP && vm->toks[p + 1].x == OP_EQ))
+            bas_raise(vm, "Invalid syntax");
+        p += 2;
+        val x;
+        bas_eval(vm, &p, &x);
+        if (suffix && suffix != x.t)
+            bas_raise(vm, "Invalid constant");
+        if (vm->syms[s].sub >= 0)
+            bas_raisef(vm, "A sub/fun has the same name: %s", vm->syms[s].name);
+        var *v;
+        if (vm->nframes == 0) {
+            if (vm->syms[s].global)
+                bas_raise_name(vm, s, " already declared");
+            v = bas_new_global(vm, s, x.t, suffix != 0);
+        } else {
+            var *l = vm->syms[s].local;
+            if (l && l->level == vm->level)
+                bas_raise_name(vm, s, " already declared");
+            v = bas_new_local(vm, s, x.t, suffix != 0);
+        }
+        bas_var_storage(vm, v, MAXSTR);
+        lval lv = {v->type, v->cap, v->data, v};
+        bas_store(vm, &lv, &x);
+        v->flags |= V_CONST;
+        if (vm->toks[p].k != TK_COMMA) {
+            bas_expect_end(vm, p);
+            return p;
+        }
+        p++;
+    }
+}
+
+static int st_erase(bas_vm *vm, int pc)
+{
+    int p = pc + 1;
+    for (;;) {
+        const tok *nt = &vm->toks[p];
+        if (nt->k != TK_NAME)
+            bas_raise(vm, "Invalid syntax");
+        var *v = vm->syms[nt->x].global;
+        if (!v)
+            bas_raisef(vm, "Cannot find %s", vm->syms[nt->x].name);
+        p++;
+        if (vm->toks[p].k == TK_LP && vm->toks[p + 1].k == TK_RP)
+            p += 2;
+        bas_erase_global(vm, v);
+        if (vm->toks[p].k != TK_COMMA) {
+            bas_expect_end(vm, p);
+            return p;
+        }
+        p++;
+    }
+}
+
+static int st_option(bas_vm *vm, int pc)
+{
+    int p = pc + 1;
+    const tok *t = &vm->toks[p];
+    if (bas_is_word(t, W_EXPLICIT)) {
+        vm->opt_explicit = 1;
+        p++;
+    } else if (bas_is_word(t, W_DEFAULT)) {
+        const tok *u = &vm->toks[p + 1];
+        int ty = type_word(u);
+        if (!ty && !bas_is_word(u, W_NONE))
+            bas_raise(vm, "Invalid syntax");
+        vm->opt_default = (uint8_t)ty;
+        p += 2;
+    } else if (bas_is_word(t, W_BASE)) {
+        p++;
+        if (vm->array_made)
+            bas_raise(vm, "Must be before DIM or LOCAL");
+        int64_t b = bas_eval_int(vm, &p);
+        if (b < 0 || b > 1)
+            bas_range(vm, b, 0, 1);
+        vm->opt_base = (uint8_t)b;
+    } else if (bas_is_word(t, W_ANGLE)) {
+        const tok *u = &vm->toks[p + 1];
+        if (bas_is_word(u, W_DEGREES))
+            vm->opt_degrees = 1;
+        else if (bas_is_word(u, W_RADIANS))
+            vm->opt_degrees = 0;
+        else
+            bas_raise(vm, "Invalid syntax");
+        p += 2;
+    } else if (bas_is_word(t, W_ESCAPE)) {
+        vm->opt_escape = 1;
+        p++;
+    } else if (bas_is_word(t, W_CONTINUATION) && bas_is_word(t + 1, W_LINES)) {
+        /* [compat] a persistent option in the firmware that takes effect
+         * when a program is loaded; here it is the loader switch
+         * BAS_OPT_CONTINUATION (raymite --continuation), so running the
+         * statement changes nothing. */
+        const tok *u = t + 2;
+        if (!(bas_is_word(u, W_ON) || bas_is_word(u, W_OFF) ||
+              bas_is_word(u, W_ENABLE) || bas_is_word(u, W_DISABLE) ||
+              bas_is_kw(u, KW_ON)))
+            bas_raise(vm, "Invalid syntax");
+        p += 3;
+    } else {
+        bas_raise(vm, "Invalid syntax");
+    }
+    bas_expect_end(vm, p);
+    return p;
+}
+
+static int st_inc(bas_vm *vm, int pc)
+{
+    int p = pc + 1;
+    lval lv;
+    bas_lvalue(vm, &p, &lv);
+    val cur, by;
+    bas_load_lval(vm, &lv, &cur);
+    if (vm->toks[p].k == TK_COMMA) {
+        p++;
+        bas_eval(vm, &p, &by);
+    } else {
+        if (lv.type == T_STR)
+            bas_raise(vm, "Argument count");
+        by.t = T_INT;
+        by.i = 1;
+    }
+    bas_expect_end(vm, p);
+    if (lv.type == T_STR) {
+        if (by.t != T_STR)
+            bas_raise(vm, "Expected a string");
+        if (cur.n + by.n > lv.cap)
+            bas_raise(vm, "String too long");
+        uint8_t *q = lv.p;
+        memcpy(q + 1 + q[0], by.s, (size_t)by.n);
+        q[0] = (uint8_t)(q[0] + by.n);
+        return p;
+    }
+    if (by.t == T_STR)
+        bas_raise(vm, "Expected a number");
+    val r;
+    if (cur.t == T_INT && by.t == T_INT) {
+        r.t = T_INT;
+        r.i = (int64_t)((uint64_t)cur.i + (uint64_t)by.i);
+    } else {
+        r.t = T_FLT;
+        r.f = bas_tonum(vm, &cur) + bas_tonum(vm, &by);
+    }
+    bas_store(vm, &lv, &r);
+    return p;
+}
+
+int bas_st_decl(bas_vm *vm, int kw, int pc)
+{
+    switch (kw) {
+    case KW_LET:
+        return bas_st_assign(vm, pc + 1);
+    case KW_DIM:
+        return st_dim(vm, pc, D_DIM);
+    case KW_LOCAL:
+        return st_dim(vm, pc, D_LOCAL);
+    case KW_STATIC:
+        return st_dim(vm, pc, D_STATIC);
+    case KW_CONST:
+        return st_const(vm, pc);
+    case KW_ERASE:
+        return st_erase(vm, pc);
+    case KW_OPTION:
+        return st_option(vm, pc);
+    case KW_INC:
+        return st_inc(vm, pc);
+    default:
+        bas_raise(vm, "Unknown command");
+    }
+}

@@ -1,0 +1,484 @@
+/* vm.c - the bas_vm lifecycle, the statement loop, error raising and
+ * trapping, the statement arena and buffered output. The only file that
+ * uses setjmp/longjmp; errors never leave bas_run as jumps. */
+#include "bas_int.h"
+
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define ARENA_BLOCK 65536
+
+
+bas_vm *bas_new(const bas_host *host)
+{
+    bas_vm *vm = calloc(1, sizeof *vm);
+    if (!vm)
+        return NULL;
+    if (host)
+        vm->host = *host;
+    vm->hash = malloc(1024 * sizeof *vm->hash);
+    vm->locals = calloc(MAXLOCALS, sizeof *vm->locals);
+    vm->arena = malloc(sizeof(ablock) + ARENA_BLOCK);
+    if (!vm->hash || !vm->locals || !vm->arena) {
+        bas_free(vm);
+        return NULL;
+    }
+    for (int i = 0; i < 1024; i++)
+        vm->hash[i] = -1;
+    vm->arena->next = NULL;
+    vm->arena->size = ARENA_BLOCK;
+    vm->arena->used = 0;
+    vm->amk.b = vm->arena;
+    vm->amk.used = 0;
+    if (bas_intern_words(vm)) {
+        bas_free(vm);
+        return NULL;
+    }
+    vm->timer_base = vm->host.now_ms ? vm->host.now_ms(vm->host.ctx)
+                                     : bas_default_now_ms();
+    return vm;
+}
+
+void bas_free(bas_vm *vm)
+{
+    if (!vm)
+        return;
+    bas_pop_locals(vm, 0);
+    bas_free_globals(vm);
+    for (int i = 0; i < vm->nsubs; i++)
+        free(vm->subs[i].params);
+    free(vm->subs);
+    free(vm->toks);
+    free(vm->lines);
+    free(vm->text);
+    free(vm->strpool);
+    free(vm->datas);
+    free(vm->syms);
+    free(vm->hash);
+    free(vm->exts);
+    free(vm->locals);
+    for (ablock *b = vm->arena, *n; b; b = n) {
+        n = b->next;
+        free(b);
+    }
+    free(vm);
+}
+
+void bas_set_budget(bas_vm *vm, uint64_t max_statements)
+{
+    vm->budget = max_statements;
+}
+
+uint64_t bas_statements(const bas_vm *vm)
+{
+    return vm->nstmt;
+}
+
+void bas_break(bas_vm *vm)
+{
+    vm->brk = 1;
+}
+
+void bas_set_option(bas_vm *vm, bas_option opt, int on)
+{
+    if (opt == BAS_OPT_CONTINUATION)
+        vm->opt_continuation = on != 0;
+    else if (opt == BAS_OPT_STRICT)
+        vm->opt_strict = on != 0;
+}
+
+const char *bas_error_message(const bas_vm *vm)
+{
+    return vm->lasterr;
+}
+
+int bas_error_line(const bas_vm *vm)
+{
+    return vm->lasterr_line;
+}
+
+void bas_set_userdata(bas_vm *vm, void *user)
+{
+    vm->user = user;
+}
+
+void *bas_userdata(const bas_vm *vm)
+{
+    return vm->user;
+}
+
+/* ---- memory -------------------------------------------------------------- */
+
+uint8_t *bas_alloc(bas_vm *vm, size_t n)
+{
+    n = (n + 7) & ~(size_t)7;
+    ablock *b = vm->amk.b;
+    if (vm->amk.used + n > b->size) {
+        if (!b->next || b->next->size < n) {
+            size_t sz = n > ARENA_BLOCK ? n : ARENA_BLOCK;
+            ablock *nb = malloc(sizeof(ablock) + sz);
+            if (!nb)
+                bas_raise(vm, "Not enough memory");
+            nb->size = sz;
+            nb->next = b->next;
+            b->next = nb;
+        }
+        b = b->next;
+        vm->amk.b = b;
+        vm->amk.used = 0;
+    }
+    uint8_t *p = b->mem + vm->amk.used;
+    vm->amk.used += n;
+    return p;
+}
+
+void *bas_xmalloc(bas_vm *vm, size_t n)
+{
+    void *p = malloc(n ? n : 1);
+    if (!p)
+        bas_raise(vm, "Not enough memory");
+    return p;
+}
+
+void *bas_xcalloc(bas_vm *vm, size_t n)
+{
+    void *p = calloc(1, n ? n : 1);
+    if (!p)
+        bas_raise(vm, "Not enough memory");
+    return p;
+}
+
+/* ---- output -------------------------------------------------------------- */
+
+void bas_flush(bas_vm *vm)
+{
+    if (vm->nobuf && vm->host.out)
+        vm->host.out(vm->host.ctx, vm->obuf, (size_t)vm->nobuf);
+    vm->nobuf = 0;
+}
+
+void bas_output(bas_vm *vm, const char *s, size_t n)
+{
+    for (size_t i = 0; i < n; i++) {
+        char c = s[i];
+        if (vm->nobuf == (int)sizeof vm->obuf)
+            bas_flush(vm);
+        vm->obuf[vm->nobuf++] = c;
+        /* [compat] a TAB is counted to the next 8-column stop, where a
+         * terminal puts it; the firmware's tracker differs (spec 15.2 #24) */
+        if (c == '\n' || c == '\r')
+            vm->col = 0;
+        else if (c == '\t')
+            vm->col = (vm->col / 8 + 1) * 8;
+        else
+            vm->col++;
+    }
+}
+
+/* ---- random numbers: xoshiro256** seeded through splitmix64 -------------- */
+
+void bas_srand(bas_vm *vm, uint64_t seed)
+{
+    for (int i = 0; i < 4; i++) {
+        uint64_t z = (seed += 0x9E3779B97F4A7C15ull);
+        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+        vm->rng[i] = z ^ (z >> 31);
+    }
+}
+
+static uint64_t rotl(uint64_t x, int k)
+{
+    return (x << k) | (x >> (64 - k));
+}
+
+double bas_rnd(bas_vm *vm)
+{
+    uint64_t *s = vm->rng;
+    uint64_t r = rotl(s[1] * 5, 7) * 9, t = s[1] << 17;
+    s[2] ^= s[0];
+    s[3] ^= s[1];
+    s[1] ^= s[2];
+    s[0] ^= s[3];
+    s[2] ^= t;
+    s[3] = rotl(s[3], 45);
+    return (double)(r >> 11) * (1.0 / 9007199254740992.0);
+}
+
+double bas_now_ms(bas_vm *vm)
+{
+    return vm->host.now_ms ? vm->host.now_ms(vm->host.ctx) : bas_default_now_ms();
+}
+
+/* ---- errors ------------------------------------------------------------- */
+
+_Noreturn void bas_throw(bas_vm *vm, int code)
+{
+    if (!vm->top_catch)
+        abort(); /* a handler API was used outside bas_run */
+    longjmp(vm->top_catch->jb, code);
+}
+
+_Noreturn void bas_raise(bas_vm *vm, const char *msg)
+{
+    snprintf(vm->lasterr, sizeof vm->lasterr, "%s", msg);
+    if (!vm->top_catch)
+        abort();
+    if (vm->on_error || vm->skip > 0) {
+        vm->errno_ = 16;
+        memcpy(vm->errmsg, vm->lasterr, sizeof vm->errmsg);
+        longjmp(vm->catch->jb, THROW_TRAP);
+    }
+    longjmp(vm->top_catch->jb, THROW_ERROR);
+}
+
+_Noreturn void bas_raisef(bas_vm *vm, const char *fmt, ...)
+{
+    char buf[256];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(buf, sizeof buf, fmt, ap);
+    va_end(ap);
+    bas_raise(vm, buf);
+}
+
+_Noreturn void bas_error(bas_vm *vm, const char *fmt, ...)
+{
+    char buf[256];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(buf, sizeof buf, fmt, ap);
+    va_end(ap);
+    bas_raise(vm, buf);
+}
+
+_Noreturn void bas_range(bas_vm *vm, int64_t v, int64_t lo, int64_t hi)
+{
+    bas_raisef(vm, "%lld is invalid (valid is %lld to %lld)", (long long)v,
+               (long long)lo, (long long)hi);
+}
+
+static void report(bas_vm *vm)
+{
+    bas_flush(vm);
+    int li = bas_line_of(vm, vm->stmt_pc);
+    const line *L = li >= 0 ? &vm->lines[li] : NULL;
+    vm->lasterr_line = L ? L->src_no : 0;
+    char buf[400];
+    int n;
+    if (vm->lasterr[0])
+        n = snprintf(buf, sizeof buf, "[%d] %.*s\nError : %s\n",
+                     (int)vm->lasterr_line, L ? (int)L->text_len : 0,
+                     L ? vm->text + L->text : "", vm->lasterr);
+    else
+        n = snprintf(buf, sizeof buf, "[%d] %.*s\nError\n", (int)vm->lasterr_line,
+                     L ? (int)L->text_len : 0, L ? vm->text + L->text : "");
+    if (n >= (int)sizeof buf)
+        n = (int)sizeof buf - 1;
+    if (vm->host.err)
+        vm->host.err(vm->host.ctx, buf, (size_t)n);
+}
+
+/* ---- the statement loop ------------------------------------------------ */
+
+static void slow_check(bas_vm *vm)
+{
+    if (vm->brk)
+        bas_throw(vm, THROW_BREAK);
+    if (vm->budget && vm->nstmt > vm->budget)
+        bas_throw(vm, THROW_BUDGET);
+    if (vm->host.poll) {
+        vm->host.poll(vm->host.ctx);
+        if (vm->brk)
+            bas_throw(vm, THROW_BREAK);
+    }
+    vm->check_at = vm->nstmt + BAS_POLL_INTERVAL;
+    if (vm->budget && vm->budget + 1 < vm->check_at)
+        vm->check_at = vm->budget + 1;
+}
+
+/* Run statements from pc until a RETURN-like statement ends the frame this
+ * block belongs to (a handler returns -1). An error trapped by ON ERROR
+ * abandons the failing statement and continues with the next one here. */
+void bas_exec_block(bas_vm *vm, int pc)
+{
+    catcher c;
+    c.outer = vm->catch;
+    const amark m = vm->amk;
+    const int nframes = vm->nframes, depth = vm->depth;
+    volatile int resume = pc;
+    vm->catch = &c;
+    if (setjmp(c.jb)) {
+        vm->catch = &c;
+        bas_unwind_frames(vm, nframes);
+        vm->amk = m;
+        vm->depth = depth;
+        if (vm->skip)
+            vm->skip--;
+        resume = bas_next_stmt(vm, vm->stmt_pc);
+    }
+    pc = resume;
+    int else_ok = 0;
+    for (;;) {
+        const tok *t = &vm->toks[pc];
+        if (t->k <= TK_COLON) {
+            if (t->k == TK_END)
+                bas_throw(vm, THROW_END);
+            pc++;
+            else_ok = 0;
+            continue;
+        }
+        if (else_ok && t->k == TK_KW && t->x == KW_ELSE) {
+            /* end of the THEN branch of IF ... THEN a ELSE b : c */
+            pc = bas_skip_stmt(vm, pc + 1);
+            else_ok = 0;
+            continue;
+        }
+        if (++vm->nstmt >= vm->check_at)
+            slow_check(vm);
+        vm->stmt_pc = pc;
+        pc = bas_exec_stmt(vm, pc);
+        vm->amk = m;
+        if (vm->skip)
+            vm->skip--;
+        if (pc < 0)
+            break;
+        if (else_ok)
+            else_ok--;
+        if (vm->then_else) {
+            else_ok = 2;
+            vm->then_else = 0;
+        }
+    }
+    vm->catch = c.outer;
+}
+
+static void reset_run(bas_vm *vm)
+{
+    bas_pop_locals(vm, 0);
+    bas_free_globals(vm);
+    vm->level = 0;
+    vm->opt_explicit = 0;
+    vm->opt_default = T_FLT;
+    vm->opt_base = 0;
+    vm->opt_degrees = 0;
+    vm->opt_escape = 0;
+    vm->array_made = 0;
+    vm->nfors = vm->ndos = vm->nframes = vm->ncalls = vm->ngosubs = 0;
+    vm->for_base = vm->do_base = 0;
+    vm->depth = 0;
+    vm->stmt_pc = 0;
+    vm->then_else = 0;
+    vm->noend = 0;
+    vm->nstmt = 0;
+    vm->brk = 0;
+    vm->check_at = 1;
+    vm->on_error = 0;
+    vm->skip = 0;
+    vm->errno_ = 0;
+    vm->errmsg[0] = 0;
+    vm->lasterr[0] = 0;
+    vm->lasterr_line = 0;
+    vm->data_idx = 0;
+    vm->data_pc = -1;
+    vm->nsave = 0;
+    vm->col = 0;
+    vm->nobuf = 0;
+    vm->amk.b = vm->arena;
+    vm->amk.used = 0;
+    bas_srand(vm, vm->host.seed ? vm->host.seed(vm->host.ctx) : bas_default_seed());
+}
+
+bas_status bas_run(bas_vm *vm)
+{
+    if (!vm->loaded) {
+        snprintf(vm->lasterr, sizeof vm->lasterr, "No program loaded");
+        return BAS_ERROR;
+    }
+    reset_run(vm);
+    catcher top;
+    top.outer = NULL;
+    vm->top_catch = vm->catch = &top;
+    volatile int ran_end = 0;
+    int code = setjmp(top.jb);
+    if (code == 0) {
+        bas_exec_block(vm, 0);
+        code = THROW_END;
+    }
+    vm->catch = &top;
+    bas_unwind_frames(vm, 0);
+    if (code == THROW_END && !vm->noend && !ran_end) {
+        /* a SUB named MM.END runs at END (not after an error or break) */
+        ran_end = 1;
+        code = setjmp(top.jb);
+        if (code == 0) {
+            bas_call_mm_end(vm);
+            code = THROW_END;
+        }
+        vm->catch = &top;
+        bas_unwind_frames(vm, 0);
+    }
+    bas_status st = BAS_OK;
+    if (code == THROW_ERROR) {
+        report(vm);
+        st = BAS_ERROR;
+    } else if (code == THROW_BREAK) {
+        st = BAS_BREAK;
+    } else if (code == THROW_BUDGET) {
+        st = BAS_BUDGET;
+    }
+    bas_flush(vm);
+    vm->top_catch = vm->catch = NULL;
+    return st;
+}
+
+void bas_expect_end(bas_vm *vm, int pc)
+{
+    if (!bas_stmt_end(&vm->toks[pc]))
+        bas_raise(vm, "Expression syntax");
+}
+
+int bas_exec_stmt(bas_vm *vm, int pc)
+{
+    const tok *t = &vm->toks[pc];
+    switch (t->k) {
+    case TK_NAME:
+        return bas_st_name(vm, pc);
+    case TK_KW:
+        switch (t->x) {
+        case KW_PRINT:
+        case KW_DATA:
+        case KW_READ:
+        case KW_RESTORE:
+        case KW_PAUSE:
+        case KW_RANDOMIZE:
+        case KW_ERROR:
+        case KW_REM:
+            return bas_st_io(vm, t->x, pc);
+        case KW_LET:
+        case KW_DIM:
+        case KW_LOCAL:
+        case KW_STATIC:
+        case KW_CONST:
+        case KW_ERASE:
+        case KW_OPTION:
+        case KW_INC:
+            return bas_st_decl(vm, t->x, pc);
+        case KW_CALL:
+            return bas_st_call(vm, pc);
+        default:
+            return bas_st_flow(vm, t->x, pc);
+        }
+    case TK_FN:
+        return bas_st_io(vm, KW_NONE, pc);
+    case TK_BAD:
+        bas_raise(vm, t->x == BADTOK_NAME_LONG ? "Variable name too long"
+                      : t->x == BADTOK_TYPE_PREFIX ? "Type prefix" : "Line number");
+    case TK_CHAR:
+        bas_raisef(vm, "Invalid character: %c", (char)t->x);
+    default:
+        bas_raise(vm, "Unknown command");
+    }
+}

@@ -1,0 +1,161 @@
+/* options.c - command-line parsing for raymite: a table of options, each
+ * with its own small setter. Knows nothing of the interpreter. */
+#include "options.h"
+
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef int (*opt_set)(cli_opts *o, const char *arg, char *err, size_t errlen);
+
+typedef struct opt_def {
+    const char *name;
+    const char *arg_name; /* NULL: the option takes no value */
+    opt_set set;
+    const char *help;
+} opt_def;
+
+static int set_headless(cli_opts *o, const char *arg, char *err, size_t errlen)
+{
+    (void)arg, (void)err, (void)errlen;
+    o->headless = 1;
+    return 0;
+}
+
+static int set_timeout(cli_opts *o, const char *arg, char *err, size_t errlen)
+{
+    char *end;
+    errno = 0;
+    double s = strtod(arg, &end);
+    if (errno || end == arg || *end || !(s > 0)) {
+        snprintf(err, errlen, "--timeout needs a positive number of seconds, not '%s'", arg);
+        return -1;
+    }
+    o->timeout_s = s;
+    return 0;
+}
+
+static int set_seed(cli_opts *o, const char *arg, char *err, size_t errlen)
+{
+    char *end;
+    errno = 0;
+    unsigned long long v = strtoull(arg, &end, 10);
+    if (errno || end == arg || *end || arg[0] == '-') {
+        snprintf(err, errlen, "--seed needs a non-negative integer, not '%s'", arg);
+        return -1;
+    }
+    o->have_seed = 1;
+    o->seed = v;
+    return 0;
+}
+
+static int set_continuation(cli_opts *o, const char *arg, char *err, size_t errlen)
+{
+    (void)arg, (void)err, (void)errlen;
+    o->continuation = 1;
+    return 0;
+}
+
+static int set_strict(cli_opts *o, const char *arg, char *err, size_t errlen)
+{
+    (void)arg, (void)err, (void)errlen;
+    o->strict = 1;
+    return 0;
+}
+
+static int set_version(cli_opts *o, const char *arg, char *err, size_t errlen)
+{
+    (void)arg, (void)err, (void)errlen;
+    o->version = 1;
+    return 0;
+}
+
+static int set_help(cli_opts *o, const char *arg, char *err, size_t errlen)
+{
+    (void)arg, (void)err, (void)errlen;
+    o->help = 1;
+    return 0;
+}
+
+static const opt_def options[] = {
+    {"--headless", NULL, set_headless, "run without a window"},
+    {"--timeout", "S", set_timeout, "stop after S seconds of wall time (exit 124)"},
+    {"--seed", "N", set_seed, "seed RND with N for a repeatable run"},
+    {"--continuation", NULL, set_continuation, "join lines ending in \" _\" (OPTION CONTINUATION LINES)"},
+    {"--strict", NULL, set_strict, "reject raymite extensions to the firmware's language"},
+    {"--version", NULL, set_version, "print the version and exit"},
+    {"--help", NULL, set_help, "print this help and exit"},
+};
+
+const char *cli_usage(void)
+{
+    static char text[2048];
+    if (text[0])
+        return text;
+    size_t n = (size_t)snprintf(text, sizeof text,
+        "usage: raymite run [options] PROG.bas [args]\n"
+        "       raymite [options] PROG.bas [args]\n"
+        "       raymite --version | --help\n\noptions:\n");
+    for (size_t i = 0; i < sizeof options / sizeof options[0] && n < sizeof text; i++) {
+        char head[40];
+        snprintf(head, sizeof head, "%s%s%s", options[i].name,
+                 options[i].arg_name ? " " : "",
+                 options[i].arg_name ? options[i].arg_name : "");
+        n += (size_t)snprintf(text + n, sizeof text - n, "  %-16s %s\n", head,
+                              options[i].help);
+    }
+    return text;
+}
+
+int cli_parse(int argc, char **argv, cli_opts *o, char *err, size_t errlen)
+{
+    memset(o, 0, sizeof *o);
+    int i = 1;
+    if (i < argc && strcmp(argv[i], "run") == 0)
+        i++;
+    for (; i < argc; i++) {
+        const char *a = argv[i];
+        if (a[0] != '-' || a[1] == 0) {
+            o->prog = a;
+            o->nargs = argc - i - 1;
+            o->args = argv + i + 1;
+            return 0;
+        }
+        if (strcmp(a, "--") == 0) {
+            if (i + 1 < argc) {
+                o->prog = argv[i + 1];
+                o->nargs = argc - i - 2;
+                o->args = argv + i + 2;
+            }
+            return 0;
+        }
+        const char *eq = strchr(a, '=');
+        size_t nl = eq ? (size_t)(eq - a) : strlen(a);
+        const opt_def *d = NULL;
+        for (size_t k = 0; k < sizeof options / sizeof options[0]; k++)
+            if (strlen(options[k].name) == nl && strncmp(options[k].name, a, nl) == 0)
+                d = &options[k];
+        if (!d) {
+            snprintf(err, errlen, "unknown option '%s' (see raymite --help)", a);
+            return -1;
+        }
+        const char *arg = NULL;
+        if (d->arg_name) {
+            if (eq)
+                arg = eq + 1;
+            else if (i + 1 < argc)
+                arg = argv[++i];
+            else {
+                snprintf(err, errlen, "%s needs a value", d->name);
+                return -1;
+            }
+        } else if (eq) {
+            snprintf(err, errlen, "%s takes no value", d->name);
+            return -1;
+        }
+        if (d->set(o, arg, err, errlen))
+            return -1;
+    }
+    return 0;
+}

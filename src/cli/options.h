@@ -1,0 +1,31 @@
+/* options.h - the raymite command line, parsed from one table of options so
+ * that new ones (--frames, --keys, --screenshot, ...) are one entry each. */
+#ifndef RAYMITE_CLI_OPTIONS_H
+#define RAYMITE_CLI_OPTIONS_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+typedef struct cli_opts {
+    const char *prog;     /* the .bas file, NULL if none given */
+    int nargs;            /* program arguments after PROG.bas */
+    char **args;
+    int headless;         /* --headless: no window (console runs are anyway) */
+    double timeout_s;     /* --timeout S: wall-clock limit, 0 = none */
+    int have_seed;        /* --seed N: deterministic RND */
+    uint64_t seed;
+    int continuation;     /* --continuation: OPTION CONTINUATION LINES ON */
+    int strict;           /* --strict: reject raymite language extensions */
+    int version;          /* --version */
+    int help;             /* --help */
+} cli_opts;
+
+/* Parse argv into *o (zeroed first). Accepts "raymite run [options] PROG
+ * [args]" and "raymite [options] PROG [args]". Returns 0, or -1 with a
+ * one-line message in err. */
+int cli_parse(int argc, char **argv, cli_opts *o, char *err, size_t errlen);
+
+/* The --help text. */
+const char *cli_usage(void);
+
+#endif

@@ -55,7 +55,9 @@ gfx_status gfx_sprite_close(gfx_sprites *sp, int n);
 gfx_status gfx_sprite_set_transparent(gfx_sprites *sp, int c);
 
 /* SPRITE LOADARRAY n, w, h, values: n 1..64, w 1..max_w, h 1..max_h (the
- * caller passes MM.HRES and MM.VRES; else GFX_ERR_RANGE); the buffer must
+ * caller passes MM.HRES and MM.VRES; limits above RAY_SCREEN_MAX count as
+ * RAY_SCREEN_MAX, here and in the .spr loader; else GFX_ERR_RANGE); the
+ * buffer must
  * be empty (GFX_ERR_SPRITE_IN_USE). The caller checks that the array holds
  * w * h elements. Each value is truncated to its low 32 bits and reduced
  * with gfx_rgb121 (so -1 gives 15). The float form truncates toward zero

@@ -112,6 +112,12 @@ gfx_status gfx_sprite_load_spr(gfx_sprites *sp, const char *text, size_t len,
     if (start < 1 || start > GFX_SPRITES || mode < 0 || mode > 1 ||
         max_w < 1 || max_h < 1)
         return GFX_ERR_RANGE;
+    /* Sizes are bounded by the engine's largest screen whatever the
+     * caller passes, so w * h stays small. */
+    if (max_w > RAY_SCREEN_MAX)
+        max_w = RAY_SCREEN_MAX;
+    if (max_h > RAY_SCREEN_MAX)
+        max_h = RAY_SCREEN_MAX;
     line_reader r = {text, text + len, 0};
     const char *s = NULL;
     size_t n = 0;

@@ -85,6 +85,10 @@ void gfx_sprite_set_pixel(uint8_t *pixels, long i, uint8_t v)
 static gfx_status check(const gfx_sprites *sp, int n, int w, int h, int max_w,
                         int max_h)
 {
+    if (max_w > RAY_SCREEN_MAX)
+        max_w = RAY_SCREEN_MAX;
+    if (max_h > RAY_SCREEN_MAX)
+        max_h = RAY_SCREEN_MAX;
     if (n < 1 || n > GFX_SPRITES || w < 1 || w > max_w || h < 1 || h > max_h)
         return GFX_ERR_RANGE;
     if (sp->buf[n].pixels)

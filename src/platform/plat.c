@@ -85,6 +85,10 @@ plat *plat_create(const plat_config *cfg, gfx_state *gfx, char *err,
         kind = plat_display_available() ? PLAT_WINDOW : PLAT_HEADLESS;
     int rc = kind == PLAT_WINDOW ? plat_sdl_open(p, cfg, err, err_len)
                                  : plat_headless_open(p, cfg, err, err_len);
+    if (rc != 0 && cfg->kind == PLAT_AUTO && kind == PLAT_WINDOW) {
+        kind = PLAT_HEADLESS; /* a display that will not open a window */
+        rc = plat_headless_open(p, cfg, err, err_len);
+    }
     if (rc != 0) {
         free(p);
         return NULL;

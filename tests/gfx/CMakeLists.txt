@@ -12,6 +12,7 @@ raymite_gfx_test(test_display)
 raymite_gfx_test(test_draw)
 raymite_gfx_test(test_text)
 raymite_gfx_test(test_sprite)
+raymite_gfx_test(test_robust)
 
 # Platform tests link the platform (and giflib/libpng to decode outputs).
 find_package(GIF REQUIRED)

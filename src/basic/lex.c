@@ -159,6 +159,8 @@ static tok *push(bas_vm *vm, int k, int col, int len)
 
 static int add_string(bas_vm *vm, const char *s, int n)
 {
+    if (n == 0)
+        return (int)vm->nstrpool;
     if (vm->nstrpool + (size_t)n > vm->capstrpool) {
         size_t cap = vm->capstrpool ? vm->capstrpool * 2 : 4096;
         while (cap < vm->nstrpool + (size_t)n)

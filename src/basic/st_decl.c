@@ -65,9 +65,9 @@ int bas_st_assign(bas_vm *vm, int pc)
         if (!bas_stmt_end(&vm->toks[p]))
             bas_raise(vm, "Expression syntax");
         if (v->type == T_INT && x.t == T_INT)
-            v->inl.i = x.i;
+            *(int64_t *)v->data = x.i; /* data: by-reference and STATIC alias */
         else if (v->type == T_FLT && x.t == T_FLT)
-            v->inl.f = x.f;
+            *(double *)v->data = x.f;
         else {
             lval lv = {v->type, v->cap, v->data, v};
             bas_store(vm, &lv, &x);

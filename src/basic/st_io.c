@@ -225,9 +225,13 @@ static int st_restore(bas_vm *vm, int pc)
         return p;
     }
     int target;
-    if ((t->k == TK_NAME && vm->syms[t->x].label >= 0 && t->sub == 0 &&
-         bas_stmt_end(t + 1)) ||
-        (t->k == TK_INT && bas_stmt_end(t + 1))) {
+    var *sv = t->k == TK_NAME ? bas_find_var(vm, t->x) : NULL;
+    if (t->k == TK_INT && bas_stmt_end(t + 1)) {
+        target = bas_line_target(vm, p);
+        p++;
+    } else if (t->k == TK_NAME && t->sub == 0 && bas_stmt_end(t + 1) &&
+               (vm->syms[t->x].label >= 0 || !sv || sv->type != T_STR)) {
+        /* a bare word is a label unless it names a string variable */
         target = bas_line_target(vm, p);
         p++;
     } else {

@@ -21,7 +21,9 @@ bas_vm *bas_new(const bas_host *host)
     vm->hash = malloc(1024 * sizeof *vm->hash);
     vm->locals = calloc(MAXLOCALS, sizeof *vm->locals);
     vm->arena = malloc(sizeof(ablock) + ARENA_BLOCK);
-    if (!vm->hash || !vm->locals || !vm->arena) {
+    vm->strpool = malloc(4096); /* never NULL: empty literals point into it */
+    vm->capstrpool = 4096;
+    if (!vm->hash || !vm->locals || !vm->arena || !vm->strpool) {
         bas_free(vm);
         return NULL;
     }

@@ -1,0 +1,33 @@
+#!/bin/sh
+# cli_test.sh RAYMITE OUTDIR - the raymite command line: --version, --help,
+# a missing file, an unknown option, the "run" form and program arguments.
+set -u
+r=$1
+out=$2
+mkdir -p "$out"
+fail=0
+check() { # description, expected status, command...
+    desc=$1 want=$2
+    shift 2
+    "$@" >"$out/cli.stdout" 2>"$out/cli.stderr" </dev/null
+    st=$?
+    if [ "$st" != "$want" ]; then
+        echo "FAIL $desc: status $st, expected $want"
+        cat "$out/cli.stdout" "$out/cli.stderr"
+        fail=1
+    fi
+}
+check "--version" 0 "$r" --version
+grep -q '^raymite [0-9]' "$out/cli.stdout" || { echo "FAIL --version text"; fail=1; }
+check "--help" 0 "$r" --help
+grep -q 'usage: raymite run' "$out/cli.stdout" || { echo "FAIL --help text"; fail=1; }
+check "missing file" 1 "$r" /nonexistent/prog.bas
+[ "$(wc -l <"$out/cli.stderr")" -eq 1 ] || { echo "FAIL missing file: not one line"; fail=1; }
+grep -q "cannot read '/nonexistent/prog.bas'" "$out/cli.stderr" || { echo "FAIL missing file text"; fail=1; }
+check "unknown option" 2 "$r" --bogus x.bas
+printf 'PRINT "ok"\n' >"$out/cli_ok.bas"
+check "run form" 0 "$r" run --headless "$out/cli_ok.bas" extra args
+[ "$(cat "$out/cli.stdout")" = "ok" ] || { echo "FAIL run form output"; fail=1; }
+check "bare form" 0 "$r" "$out/cli_ok.bas"
+check "no program" 2 "$r"
+exit $fail

@@ -1,0 +1,2 @@
+CONST N = 3
+FOR N = 1 TO 2: NEXT

@@ -1,0 +1,8 @@
+SUB s
+  CONST K = 2
+  PRINT K
+END SUB
+s
+s
+K = 5
+PRINT K

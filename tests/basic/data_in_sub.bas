@@ -1,0 +1,7 @@
+READ a, b
+PRINT a + b
+END
+SUB s
+  DATA 10
+END SUB
+DATA 20

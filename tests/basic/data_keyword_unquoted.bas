@@ -1,0 +1,2 @@
+READ s$
+DATA THEN

@@ -1,0 +1,2 @@
+DATA 1
+READ a, b

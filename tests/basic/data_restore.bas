@@ -1,0 +1,11 @@
+RESTORE second
+READ x
+PRINT x
+RESTORE
+READ x
+PRINT x
+RESTORE "second"
+READ x: PRINT x
+first: DATA 1
+second:
+DATA 2

@@ -1,0 +1,1 @@
+RESTORE nolabel

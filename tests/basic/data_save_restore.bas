@@ -1,0 +1,7 @@
+READ a
+READ SAVE
+READ b
+READ RESTORE
+READ c
+PRINT a; b; c
+DATA 1, 2, 3

@@ -1,0 +1,3 @@
+DIM s$ LENGTH 2
+READ s$
+DATA "abc"

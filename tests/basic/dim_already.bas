@@ -1,0 +1,3 @@
+FOR i = 1 TO 2
+  DIM t%
+NEXT

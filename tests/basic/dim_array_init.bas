@@ -1,0 +1,7 @@
+DIM INTEGER nbr(4) = (22, 44, 55, 66, 88)
+DIM s$(3) = ("foo", "boo", "doo", "zoo")
+PRINT nbr(0); nbr(4); s$(3)
+DIM m%(1, 1) = (1, 2, 3, 4)
+PRINT m%(1, 0); m%(0, 1)
+DIM f(1) = (1.4, 2)
+PRINT f(0) + f(1)

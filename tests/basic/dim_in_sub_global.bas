@@ -1,0 +1,5 @@
+SUB s
+  DIM g = 42
+END SUB
+s
+PRINT g

@@ -1,0 +1,1 @@
+DIM s$ LENGTH 256

@@ -1,0 +1,6 @@
+DO
+  i = i + 1
+  IF i MOD 2 = 0 THEN CONTINUE DO
+  PRINT i;
+LOOP UNTIL i >= 6
+PRINT

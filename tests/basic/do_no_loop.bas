@@ -1,0 +1,2 @@
+DO
+PRINT 1

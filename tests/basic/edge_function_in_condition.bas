@@ -1,0 +1,7 @@
+FUNCTION t(x)
+  t = x > 2
+END FUNCTION
+FOR i = 1 TO 4
+  IF t(i) THEN PRINT i;
+NEXT
+PRINT

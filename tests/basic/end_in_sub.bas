@@ -1,0 +1,6 @@
+SUB s
+  PRINT "s"
+  END
+END SUB
+s
+PRINT "not"

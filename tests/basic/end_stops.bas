@@ -1,0 +1,1 @@
+PRINT 1: END: PRINT 2

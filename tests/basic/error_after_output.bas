@@ -1,0 +1,4 @@
+FOR i = 1 TO 3
+  PRINT i
+NEXT
+PRINT 1 / 0

@@ -1,0 +1,4 @@
+SUB s
+  PRINT 1 / 0
+END SUB
+s

@@ -1,0 +1,2 @@
+x = 1
+PRINT "a": y = 1 / 0: PRINT "b"

@@ -1,0 +1,1 @@
+ERROR "Boom %d $"

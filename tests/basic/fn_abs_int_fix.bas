@@ -1,0 +1,1 @@
+PRINT ABS(-3); ABS(-2.5); INT(-2.5); INT(2.7); FIX(-2.5); FIX(2.7); CINT(2.5); CINT(-2.5); SGN(-4); SGN(0); SGN(0.1)

@@ -1,0 +1,1 @@
+PRINT ATAN2(1, 1); ATAN2(-1, -1); DEG(PI); RAD(90)

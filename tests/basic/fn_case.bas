@@ -1,0 +1,1 @@
+PRINT UCASE$("aBc1"); LCASE$("AbC1")

@@ -1,0 +1,1 @@
+PRINT CHR$(65); ASC("A"); ASC(""); CHR$(97); ASC("abc")

@@ -1,0 +1,1 @@
+PRINT CINT(1E30)

@@ -1,0 +1,1 @@
+PRINT SQR(16); SQR(2); EXP(1); LOG(EXP(2)); LOG(10)

@@ -1,0 +1,5 @@
+FOR i = 1 TO 3: PRINT i;: NEXT i
+PRINT
+PRINT i
+FOR j = 5 TO 1: PRINT "never": NEXT
+PRINT j

@@ -1,0 +1,4 @@
+FOR i% = 1 TO 2.6: PRINT i%;: NEXT
+PRINT
+FOR k% = 0.4 TO 1.5 STEP 0.6: PRINT k%;: NEXT
+PRINT

@@ -1,0 +1,2 @@
+FOR i% = 3 TO -3 STEP -2: PRINT i%;: NEXT
+PRINT

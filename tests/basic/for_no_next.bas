@@ -1,0 +1,2 @@
+FOR i = 2 TO 1
+PRINT i

@@ -1,0 +1,5 @@
+FUNCTION f()
+END FUNCTION
+FUNCTION g$()
+END FUNCTION
+PRINT f(); "["; g$(); "]"

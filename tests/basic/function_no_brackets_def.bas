@@ -1,0 +1,4 @@
+FUNCTION f
+  f = 1
+END FUNCTION
+PRINT f()

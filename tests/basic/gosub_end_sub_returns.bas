@@ -1,0 +1,6 @@
+GOSUB r
+PRINT "back"
+END
+r:
+PRINT "r"
+END SUB

@@ -1,0 +1,3 @@
+r:
+n = n + 1
+GOSUB r

@@ -1,0 +1,9 @@
+GOSUB sub1
+PRINT "back"
+GOSUB 100
+END
+sub1:
+PRINT "in sub1"
+RETURN
+100 PRINT "line 100"
+RETURN

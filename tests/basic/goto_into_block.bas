@@ -1,0 +1,6 @@
+GOTO inside
+IF 0 THEN
+inside:
+  PRINT "inside"
+ENDIF
+PRINT "after"

@@ -1,0 +1,1 @@
+IF 1 THEN PRINT "a" : PRINT "b" ELSE PRINT "c"

@@ -1,0 +1,2 @@
+k$ = "5"
+IF k$ >= "0" AND k$ <= "9" THEN PRINT "digit"

@@ -1,0 +1,2 @@
+IF 1 THEN PRINT "t" ELSE PRINT "e" : PRINT "d"
+IF 0 THEN PRINT "t" ELSE PRINT "e" : PRINT "d"

@@ -1,0 +1,2 @@
+IF 0.5 THEN PRINT "true"
+IF -0.0 THEN PRINT "no" ELSE PRINT "zero"

@@ -1,0 +1,3 @@
+IF 1 THEN IF 1 THEN PRINT "both"
+IF 1 THEN IF 0 THEN PRINT "no"
+PRINT "done"

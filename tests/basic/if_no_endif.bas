@@ -1,0 +1,2 @@
+IF 0 THEN
+PRINT "x"

@@ -1,0 +1,4 @@
+SUB hello
+  PRINT "hello"
+END SUB
+hello: hello

@@ -1,0 +1,9 @@
+v = 1
+GOSUB r
+PRINT v
+END
+r:
+LOCAL v
+v = 9
+PRINT v
+RETURN

@@ -1,0 +1,5 @@
+SUB s
+  LOCAL a
+  LOCAL a
+END SUB
+s

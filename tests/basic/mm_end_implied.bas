@@ -1,0 +1,4 @@
+SUB MM.END
+  PRINT "bye"
+END SUB
+PRINT "main"

@@ -1,0 +1,5 @@
+SUB MM.END
+  PRINT "bye"
+END SUB
+PRINT "main"
+END NOEND

@@ -1,0 +1,4 @@
+ON ERROR IGNORE
+x = 1 / 0
+y = 2
+PRINT MM.ERRNO; y

@@ -1,0 +1,6 @@
+ON ERROR IGNORE
+FOR i = 1 TO 3
+  x = 1 / (i - 2)
+  PRINT i;
+NEXT
+PRINT

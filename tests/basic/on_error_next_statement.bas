@@ -1,0 +1,3 @@
+ON ERROR IGNORE
+PRINT "a": x = 1 / 0: PRINT "b"
+PRINT "c"

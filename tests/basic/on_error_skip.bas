@@ -1,0 +1,5 @@
+ON ERROR SKIP
+x = 1 / 0
+PRINT MM.ERRNO; " "; MM.ERRMSG$
+PRINT "next"
+y = 1 / 0

@@ -1,0 +1,1 @@
+ON ERROR SKIP 0

@@ -1,0 +1,4 @@
+ON 2.4 GOSUB s1, s2: PRINT "back"
+END
+s1: PRINT "s1": RETURN
+s2: PRINT "s2": RETURN

@@ -1,0 +1,1 @@
+PRINT "ab" + "cd"; "A" < "a"; "abc" < "abd"; "ab" < "abc"; "b" > "abc"; "x" = "x"; "x" <> "y"

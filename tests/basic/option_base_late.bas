@@ -1,0 +1,2 @@
+DIM a(2)
+OPTION BASE 1

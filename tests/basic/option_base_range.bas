@@ -1,0 +1,1 @@
+OPTION BASE 2

@@ -1,0 +1,3 @@
+OPTION DEFAULT STRING
+s = "hi"
+PRINT s

@@ -1,0 +1,3 @@
+PRINT "a\tb"
+OPTION ESCAPE
+PRINT "a\tb"; "\q"; "\065"; "\&41"; "\\"

@@ -1,0 +1,5 @@
+OPTION EXPLICIT
+DIM a
+a = 1
+PRINT a
+b = 2

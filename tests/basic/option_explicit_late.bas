@@ -1,0 +1,4 @@
+x = 5
+OPTION EXPLICIT
+x = x + 1
+PRINT x

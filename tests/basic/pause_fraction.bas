@@ -1,0 +1,3 @@
+t = TIMER
+PAUSE 0.25
+PRINT TIMER - t > 0.25; TIMER - t < 0.3

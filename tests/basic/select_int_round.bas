@@ -1,0 +1,1 @@
+n% = 3: SELECT CASE n%: CASE 2.5: PRINT "match": END SELECT

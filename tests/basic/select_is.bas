@@ -1,0 +1,7 @@
+FOR x = 0 TO 200 STEP 100
+SELECT CASE x
+  CASE IS < 50: PRINT "small"
+  CASE > 150: PRINT "large"
+  CASE ELSE: PRINT "medium"
+END SELECT
+NEXT

@@ -1,0 +1,3 @@
+SELECT CASE 5
+CASE 1
+PRINT "x"

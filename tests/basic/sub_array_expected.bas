@@ -1,0 +1,4 @@
+SUB s(a())
+END SUB
+x = 1
+s x

@@ -1,0 +1,5 @@
+SUB a
+END SUB
+PRINT 1
+SUB a
+END SUB

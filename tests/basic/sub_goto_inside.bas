@@ -1,0 +1,7 @@
+SUB s
+  GOTO lab
+  PRINT "no"
+lab:
+  PRINT "yes"
+END SUB
+s

@@ -1,0 +1,4 @@
+FUNCTION f(a)
+  f = a
+END FUNCTION
+PRINT f("x")

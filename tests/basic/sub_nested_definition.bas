@@ -1,0 +1,4 @@
+SUB a
+SUB b
+END SUB
+END SUB

@@ -1,0 +1,4 @@
+SUB hello name$
+  PRINT "hello "; name$
+END SUB
+hello "x"

@@ -1,0 +1,3 @@
+PRINT 1
+SUB a
+PRINT 2

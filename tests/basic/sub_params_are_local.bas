@@ -1,0 +1,6 @@
+x = 1
+SUB s(x)
+  x = 50
+END SUB
+s 2
+PRINT x

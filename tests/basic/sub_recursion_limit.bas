@@ -1,0 +1,4 @@
+SUB deep(n)
+  deep n + 1
+END SUB
+deep 1

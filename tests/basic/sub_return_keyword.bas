@@ -1,0 +1,7 @@
+SUB s
+  PRINT "a"
+  RETURN
+  PRINT "b"
+END SUB
+s
+PRINT "c"

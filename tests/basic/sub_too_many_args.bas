@@ -1,0 +1,3 @@
+SUB s(a)
+END SUB
+s 1, 2, 3

@@ -1,0 +1,3 @@
+Dim Integer count
+COUNT = 3
+print Count; " "; cOuNt

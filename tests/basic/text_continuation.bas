@@ -1,0 +1,3 @@
+PRINT "one" + _
+ "two"
+PRINT "three"

@@ -1,0 +1,5 @@
+GOTO skip
+PRINT "not here"
+skip: PRINT "here"
+Done:
+PRINT "end"

@@ -1,0 +1,1 @@
+LET a = 2: LET b$ = "x": PRINT a; b$

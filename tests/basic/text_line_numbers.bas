@@ -1,0 +1,4 @@
+10 PRINT "a"
+20 GOTO 40
+30 PRINT "b"
+40 PRINT "c"

@@ -1,0 +1,3 @@
+abcdefghijabcdefghijabcdefghijab = 1
+PRINT abcdefghijabcdefghijabcdefghijab
+abcdefghijabcdefghijabcdefghijabc = 1

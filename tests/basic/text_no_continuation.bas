@@ -1,0 +1,2 @@
+PRINT "one" ' comment _
+PRINT "two"

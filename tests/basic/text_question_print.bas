@@ -1,0 +1,2 @@
+? "hi"; 5
+IF 1 THEN ? "then"

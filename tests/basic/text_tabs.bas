@@ -1,0 +1,2 @@
+PRINT "ab	c"
+	PRINT	"x"

@@ -1,0 +1,3 @@
+PRINT "start"
+IF 0 THEN SETPIN 1, DOUT
+FOO 1, 2

@@ -1,0 +1,1 @@
+DIM INTEGER n$

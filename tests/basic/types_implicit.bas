@@ -1,0 +1,3 @@
+PRINT q; r$; "|"
+q = q + 1
+PRINT q

@@ -1,0 +1,3 @@
+s$ = STRING$(255, "a")
+PRINT LEN(s$)
+t$ = s$ + "b"

@@ -1,0 +1,3 @@
+n% = 1
+PRINT n%
+PRINT n

@@ -53,4 +53,14 @@ foreach(t standin commands functions errors frame)
   target_link_libraries(port_test_${t}
     PRIVATE raymite_port ${PORT_CMOCKA_LIBRARY} raymite_warnings)
   add_test(NAME port_${t} COMMAND port_test_${t})
+  # a hang (say, in a render loop) fails instead of stalling the suite
+  set_tests_properties(port_${t} PROPERTIES TIMEOUT 120)
 endforeach()
+
+# The drop-in recipe of README.md (install.sh + the one CMake line), built as
+# a stand-in firmware tree with the host compiler and run.
+add_test(NAME port_dropin
+  COMMAND ${CMAKE_COMMAND} -DREPO=${CMAKE_SOURCE_DIR}
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/dropin -DCC=${CMAKE_C_COMPILER}
+          -DPATTERNS=${PORT_PATTERNS_C} -P ${PORT_DIR}/test/dropin_check.cmake)
+set_tests_properties(port_dropin PROPERTIES TIMEOUT 600)

@@ -1,6 +1,7 @@
 /* Stand-in of the PicoMite firmware's MMBasic interface as a command module
  * sees it (firmware-api.md), for host builds of port/picomite only. Declares
- * what the document lists and nothing more; test/standin*.c implement it. */
+ * what the document lists, plus makeargs/STRINGSIZE that the getcsargs
+ * expansion needs; test/standin*.c implement it. */
 #ifndef MMBASIC_INCLUDES_H
 #define MMBASIC_INCLUDES_H
 

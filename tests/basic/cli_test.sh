@@ -30,4 +30,14 @@ check "run form" 0 "$r" run --headless "$out/cli_ok.bas" extra args
 [ "$(cat "$out/cli.stdout")" = "ok" ] || { echo "FAIL run form output"; fail=1; }
 check "bare form" 0 "$r" "$out/cli_ok.bas"
 check "no program" 2 "$r"
+# Ctrl-C: SIGINT stops a looping program with status 130, nothing printed
+printf 'DO\n  x = x + 1\nLOOP\n' >"$out/cli_loop.bas"
+"$r" "$out/cli_loop.bas" >"$out/cli.stdout" 2>"$out/cli.stderr" &
+pid=$!
+sleep 0.3
+kill -INT "$pid"
+wait "$pid"
+st=$?
+[ "$st" = 130 ] || { echo "FAIL SIGINT: status $st, expected 130"; fail=1; }
+[ -s "$out/cli.stderr" ] && { echo "FAIL SIGINT: stderr not empty"; fail=1; }
 exit $fail

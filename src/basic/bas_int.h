@@ -22,7 +22,7 @@
 #define MAXPARAMS 40        /* parameters of one SUB/FUNCTION */
 #define MAXLOCALS 2048      /* local variables alive at once */
 #define MAXLINE 255         /* physical line length after tab expansion */
-#define MAXDEPTH 200        /* expression nesting (brackets, unary ops) */
+#define MAXDEPTH 400        /* expression nesting (brackets, unary ops, calls) */
 #define MAXLINENO 65001     /* largest line number */
 #define MAXERRMSG 63        /* error message length */
 

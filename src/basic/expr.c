@@ -294,17 +294,21 @@ static void name_operand(bas_vm *vm, int *pc, const tok *t, val *v)
     sym *s = &vm->syms[t->x];
     if (s->ext_fn >= 0) {
         const ext *e = &vm->exts[s->ext_fn];
-        if ((e->flags & BAS_FN_BRACKETS) && (t->flags & TF_PAREN)) {
-            bas_ext_function(vm, s->ext_fn, pc, 1, v);
-            return;
-        }
-        if ((e->flags & BAS_FN_BARE) && e->suffix == t->sub) {
-            bas_ext_function(vm, s->ext_fn, pc, 0, v);
+        int br = (e->flags & BAS_FN_BRACKETS) && (t->flags & TF_PAREN);
+        if (br || ((e->flags & BAS_FN_BARE) && e->suffix == t->sub)) {
+            if (++vm->depth > MAXDEPTH)
+                bas_raise(vm, "Expression too complex");
+            bas_ext_function(vm, s->ext_fn, pc, br, v);
+            vm->depth--;
             return;
         }
     }
     if (s->sub >= 0 && vm->subs[s->sub].is_fn && (t->flags & TF_PAREN)) {
+        /* counted like brackets: f(f(f(...))) nests C calls too */
+        if (++vm->depth > MAXDEPTH)
+            bas_raise(vm, "Expression too complex");
         bas_call_fn(vm, s->sub, pc, v);
+        vm->depth--;
         return;
     }
     var *x = bas_lookup(vm, t, !(t->flags & TF_PAREN));

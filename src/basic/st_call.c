@@ -315,7 +315,8 @@ static void make_locals(bas_vm *vm, sub *s, argb *ab, int n)
 static void invoke(bas_vm *vm, int subi, int pc, int end, val *out)
 {
     sub *s = &vm->subs[subi];
-    argb ab[MAXPARAMS];
+    /* in the statement arena, not on the C stack: calls nest deeply */
+    argb *ab = (argb *)bas_alloc(vm, sizeof(argb) * MAXPARAMS);
     int n = bind_args(vm, s, pc, end, ab);
     push_frame(vm, s->is_fn ? FR_FN : FR_SUB, subi);
     vm->level = vm->nframes;

@@ -300,6 +300,7 @@ struct bas_vm {
 
     /* execution */
     int32_t stmt_pc;     /* first token of the running statement */
+    int32_t err_pc;      /* >= 0: report errors at this line instead */
     int32_t then_else;   /* set by a true single-line IF that has an ELSE */
     int noend;           /* END NOEND: do not run MM.END */
     uint64_t nstmt, budget, check_at;
@@ -407,7 +408,6 @@ void bas_pop_locals(bas_vm *vm, int base);
 void bas_free_var(var *v);
 void bas_erase_global(bas_vm *vm, var *v);
 void bas_free_globals(bas_vm *vm);
-int bas_default_type(bas_vm *vm, int sym);
 _Noreturn void bas_raise_name(bas_vm *vm, int sym, const char *suffix_msg);
 
 /* ---- statements -------------------------------------------------------- */

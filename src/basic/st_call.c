@@ -89,8 +89,10 @@ static int type_word(const tok *t)
     return T_NONE;
 }
 
+/* Errors here are the definition's fault and are reported at its line. */
 void bas_parse_params(bas_vm *vm, sub *s)
 {
+    vm->err_pc = s->def_pc;
     int p = s->def_pc + 1;
     const tok *nm = &vm->toks[p];
     if (!s->is_fn && nm->sub)
@@ -163,6 +165,7 @@ void bas_parse_params(bas_vm *vm, sub *s)
     s->params = bas_xmalloc(vm, sizeof(param) * (size_t)(n ? n : 1));
     memcpy(s->params, tmp, sizeof(param) * (size_t)n);
     s->nparams = n;
+    vm->err_pc = -1;
 }
 
 typedef struct argb {
@@ -388,7 +391,7 @@ int bas_st_name(bas_vm *vm, int pc)
     }
     if (s->sub >= 0 && !vm->subs[s->sub].is_fn) {
         int subi = s->sub;
-        if (t->sub && vm->subs[subi].nparams < 0)
+        if (t->sub)
             bas_raise(vm, "Type specification");
         int p = pc + 1, end;
         if (vm->toks[p].k == TK_LP) {

@@ -20,12 +20,6 @@ var *bas_find_var(bas_vm *vm, int s)
     return v;
 }
 
-int bas_default_type(bas_vm *vm, int s)
-{
-    (void)s;
-    return vm->opt_default;
-}
-
 void bas_var_storage(bas_vm *vm, var *v, int cap)
 {
     v->cap = (uint8_t)cap;

@@ -265,7 +265,7 @@ _Noreturn void bas_range(bas_vm *vm, int64_t v, int64_t lo, int64_t hi)
 static void report(bas_vm *vm)
 {
     bas_flush(vm);
-    int li = bas_line_of(vm, vm->stmt_pc);
+    int li = bas_line_of(vm, vm->err_pc >= 0 ? vm->err_pc : vm->stmt_pc);
     const line *L = li >= 0 ? &vm->lines[li] : NULL;
     vm->lasterr_line = L ? L->src_no : 0;
     char buf[400];
@@ -317,6 +317,7 @@ void bas_exec_block(bas_vm *vm, int pc)
         bas_unwind_frames(vm, nframes);
         vm->amk = m;
         vm->depth = depth;
+        vm->err_pc = -1;
         if (vm->skip)
             vm->skip--;
         resume = bas_next_stmt(vm, vm->stmt_pc);
@@ -372,6 +373,7 @@ static void reset_run(bas_vm *vm)
     vm->for_base = vm->do_base = 0;
     vm->depth = 0;
     vm->stmt_pc = 0;
+    vm->err_pc = -1;
     vm->then_else = 0;
     vm->noend = 0;
     vm->nstmt = 0;

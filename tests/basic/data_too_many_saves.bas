@@ -1,0 +1,4 @@
+FOR i = 1 TO 8
+  READ SAVE
+NEXT
+DATA 1

@@ -1,0 +1,3 @@
+GoTo MyLabel
+PRINT "no"
+mylabel: PRINT "yes"

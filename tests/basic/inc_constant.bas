@@ -1,0 +1,2 @@
+CONST C = 1
+INC C

@@ -1,0 +1,5 @@
+OPTION DEFAULT INTEGER
+n% = 1
+PRINT n
+x! = 1.5
+PRINT x!

@@ -1,0 +1,3 @@
+PRINT 1;
+PRINT ;
+PRINT 2

@@ -1,0 +1,3 @@
+RANDOMIZE
+r = RND
+PRINT r >= 0 AND r < 1

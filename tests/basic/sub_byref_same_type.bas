@@ -1,0 +1,6 @@
+SUB s(BYREF x%)
+  x% = 7
+END SUB
+DIM INTEGER k
+s k
+PRINT k

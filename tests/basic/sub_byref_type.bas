@@ -1,0 +1,5 @@
+SUB s(BYREF x)
+  x = 1
+END SUB
+DIM INTEGER k
+s k

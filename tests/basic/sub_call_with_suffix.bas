@@ -1,0 +1,3 @@
+SUB foo
+END SUB
+foo%

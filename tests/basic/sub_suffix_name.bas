@@ -1,0 +1,4 @@
+SUB foo$
+END SUB
+PRINT "a"
+foo

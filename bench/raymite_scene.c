@@ -308,7 +308,7 @@ int main(int argc, char **argv)
                 rc = EXIT_DIFFER;
         }
     }
-    ray_close(&st);
+    ray_shutdown(&st);
     scene_free(&sc);
     return rc;
 }

@@ -30,8 +30,9 @@ extern "C" {
 #define RAY_MINIMAP_MAX 256
 #define RAY_SCREEN_MAX 4096    /* largest framebuffer width or height */
 
-/* Bytes of caller memory per screen column reserved by ray_reserve_columns. */
-#define RAY_COLUMN_BYTES 8
+/* Bytes of caller memory per screen column reserved by ray_reserve_columns
+ * (3,840 bytes at 320 columns). */
+#define RAY_COLUMN_BYTES 12
 
 /* ---- status codes ------------------------------------------------------ */
 typedef enum ray_status {
@@ -162,8 +163,9 @@ void ray_init(ray_state *st, const ray_alloc *mem);
 /* RAY CLOSE: frees the map and column memory and returns to the closed
  * state. Safe to call when closed, and twice. After it, ray_map_*,
  * ray_camera, ray_colour*, ray_define and ray_sprite_set open a fresh state
- * with the defaults; every other call returns RAY_ERR_NOT_INITIALISED. */
-void ray_close(ray_state *st);
+ * with the defaults; every other call returns RAY_ERR_NOT_INITIALISED.
+ * (Not named ray_close: that is the firmware's own void hook.) */
+void ray_shutdown(ray_state *st);
 
 bool ray_is_open(const ray_state *st);
 
@@ -303,6 +305,9 @@ ray_status ray_minimap(const ray_state *st, const ray_fb *fb, int x, int y,
 /* ---- shared tables ---------------------------------------------------------- */
 /* The 32 Turtle fill patterns, row 0 first, bit 7 = leftmost texel. */
 extern const uint8_t ray_patterns[RAY_PATTERNS][8];
+/* The same patterns by column: bit k of ray_pattern_columns[p][u] is the
+ * texel in column u, row k (what a wall column draws). */
+extern const uint8_t ray_pattern_columns[RAY_PATTERNS][8];
 
 /* Y-side dimming: the RGB121 green field decremented, saturating at 0. */
 uint8_t ray_dim_colour(uint8_t colour);

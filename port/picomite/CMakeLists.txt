@@ -9,10 +9,12 @@ set(PORT_STANDIN_INCLUDE ${PORT_DIR}/test/include)
 # Turtle's fill_patterns for the stand-in: the engine's own generator over
 # the same data file, under the firmware's name (no second copy of the data).
 set(PORT_PATTERNS_C ${CMAKE_CURRENT_BINARY_DIR}/fill_patterns.c)
+set(PORT_COLUMNS_C ${CMAKE_CURRENT_BINARY_DIR}/pattern_columns.c)
 add_custom_command(
-  OUTPUT ${PORT_PATTERNS_C}
+  OUTPUT ${PORT_PATTERNS_C} ${PORT_COLUMNS_C}
   COMMAND ${CMAKE_COMMAND} -DIN=${RAYMITE_DATA_DIR}/fill-patterns.txt
-          -DOUT=${PORT_PATTERNS_C} -P ${CMAKE_SOURCE_DIR}/tools/gen_patterns.cmake
+          -DOUT=${PORT_PATTERNS_C} -DOUT_COLUMNS=${PORT_COLUMNS_C}
+          -P ${CMAKE_SOURCE_DIR}/tools/gen_patterns.cmake
   DEPENDS ${RAYMITE_DATA_DIR}/fill-patterns.txt
           ${CMAKE_SOURCE_DIR}/tools/gen_patterns.cmake
   COMMENT "Generating the stand-in's fill_patterns table")
@@ -28,10 +30,10 @@ target_link_libraries(raymite_port_standin PUBLIC m PRIVATE raymite_warnings)
 
 # The engine as the firmware build compiles it (see raymite.cmake).
 file(GLOB PORT_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/engine/*.c)
-add_library(raymite_port_engine STATIC ${PORT_ENGINE_SOURCES})
+add_library(raymite_port_engine STATIC ${PORT_ENGINE_SOURCES} ${PORT_COLUMNS_C})
 target_include_directories(raymite_port_engine PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_compile_definitions(raymite_port_engine PRIVATE
-  ray_close=ray_engine_close ray_patterns=fill_patterns)
+  ray_patterns=fill_patterns)
 target_link_libraries(raymite_port_engine
   PUBLIC raymite_port_standin m PRIVATE raymite_warnings)
 

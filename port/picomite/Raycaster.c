@@ -10,12 +10,7 @@
 #include <limits.h>
 #include <math.h>
 
-/* The engine's ray_close(ray_state *) and the firmware's ray_close(void)
- * share a name. raymite.cmake compiles the engine with
- * -Dray_close=ray_engine_close, and this file sees it under that name. */
-#define ray_close ray_engine_close
 #include "raymite/ray.h"
-#undef ray_close
 #include "raymite/ray_messages.h"
 
 #include "Raycaster.h"
@@ -48,7 +43,7 @@ void ray_close(void)
     if (st == NULL)
         return;
     rstate = NULL;
-    ray_engine_close(st);
+    ray_shutdown(st);
     FreeMemory(st);
 }
 

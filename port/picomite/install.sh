@@ -18,6 +18,9 @@ mkdir -p "$dest/engine" "$dest/include/raymite"
 cp "$repo/port/picomite/raymite.cmake" "$dest/"
 cp "$repo/include/raymite/ray.h" "$repo/include/raymite/ray_messages.h" "$dest/include/raymite/"
 cp "$repo"/src/engine/*.c "$repo"/src/engine/*.h "$dest/engine/"
+# the patterns by column, generated from the same data as Turtle's rows
+cmake -DIN="$repo/data/fill-patterns.txt" -DOUT_COLUMNS="$dest/engine/pattern_columns.c" \
+      -P "$repo/tools/gen_patterns.cmake"
 
 line='include(${CMAKE_CURRENT_LIST_DIR}/graphics/raymite/raymite.cmake)'
 if grep -qF "$line" "$fw/CMakeLists.txt"; then

@@ -1,16 +1,19 @@
 # src/engine: the raycaster. Pure C: no I/O, no globals, no allocation while
 # rendering. Links only libm.
 set(PATTERNS_C ${CMAKE_CURRENT_BINARY_DIR}/patterns.c)
+set(PATTERN_COLUMNS_C ${CMAKE_CURRENT_BINARY_DIR}/pattern_columns.c)
 add_custom_command(
-  OUTPUT ${PATTERNS_C}
+  OUTPUT ${PATTERNS_C} ${PATTERN_COLUMNS_C}
   COMMAND ${CMAKE_COMMAND} -DIN=${RAYMITE_DATA_DIR}/fill-patterns.txt
-          -DOUT=${PATTERNS_C} -P ${CMAKE_SOURCE_DIR}/tools/gen_patterns.cmake
+          -DOUT=${PATTERNS_C} -DOUT_COLUMNS=${PATTERN_COLUMNS_C}
+          -P ${CMAKE_SOURCE_DIR}/tools/gen_patterns.cmake
   DEPENDS ${RAYMITE_DATA_DIR}/fill-patterns.txt
           ${CMAKE_SOURCE_DIR}/tools/gen_patterns.cmake
   COMMENT "Generating the fill-pattern table")
 
 file(GLOB ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c)
-add_library(raymite_engine STATIC ${ENGINE_SOURCES} ${PATTERNS_C})
+add_library(raymite_engine STATIC ${ENGINE_SOURCES} ${PATTERNS_C}
+                                  ${PATTERN_COLUMNS_C})
 target_include_directories(raymite_engine PUBLIC ${CMAKE_SOURCE_DIR}/include
                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(raymite_engine PUBLIC m PRIVATE raymite_warnings)

@@ -2,8 +2,6 @@
  * sliding. */
 #include "internal.h"
 
-static const double DEG_TO_RAD = 3.14159265358979323846 / 180.0;
-
 ray_status ray_camera(ray_state *st, double x, double y, double angle_deg,
                       bool fov_given, double fov_deg)
 {
@@ -92,13 +90,21 @@ ray_status ray_move(ray_state *st, double forward, double strafe)
         return s;
     if (!isfinite(forward) || !isfinite(strafe))
         return RAY_ERR_NOT_FINITE;
-    float a = st->cam_angle * (float)DEG_TO_RAD;
-    double c = cosf(a), sn = sinf(a);
+    float cf, sf;
+    ray_sincos_deg(st->cam_angle, &sf, &cf);
+    double c = cf, sn = sf;
     /* strafe right is the heading turned 90 degrees clockwise (y is down);
      * double here only so that huge speeds cannot overflow */
     double dx = c * forward - sn * strafe;
     double dy = sn * forward + c * strafe;
-    double len = hypot(dx, dy);
+    double diag = sqrt((double)st->map_w * st->map_w +
+                       (double)st->map_h * st->map_h);
+    double big = fmax(fabs(dx), fabs(dy));
+    if (big > 4.0 * diag) { /* keep the squares below overflow */
+        dx *= 4.0 * diag / big;
+        dy *= 4.0 * diag / big;
+    }
+    double len = sqrt(dx * dx + dy * dy);
     if (len <= RAY_MOVE_STEP) {
         step(st, (float)dx, (float)dy);
         return RAY_OK;
@@ -106,7 +112,6 @@ ray_status ray_move(ray_state *st, double forward, double strafe)
     /* [compat] the firmware checks only the end point, so a fast move jumps
      * through walls; a long move here is clamped to the map diagonal and
      * taken in equal steps no longer than the collision box is wide. */
-    double diag = hypot((double)st->map_w, (double)st->map_h);
     if (len > diag) {
         dx *= diag / len;
         dy *= diag / len;

@@ -16,6 +16,14 @@
  * on a wall face gives a finite (screen-filling) wall. */
 #define RAY_MIN_DIST 1e-4f
 
+/* Keeps a hot loop in a function of its own (so its registers are not
+ * shared with its caller's) and visible to profilers. */
+#if defined(__GNUC__)
+#define RAY_NOINLINE __attribute__((noinline))
+#else
+#define RAY_NOINLINE
+#endif
+
 /* ---- map addressing --------------------------------------------------- */
 static inline int map_stride(const ray_state *st)
 {
@@ -50,6 +58,10 @@ static inline int floor_in(float v, int lo, int hi)
 /* Degrees folded into [0, 360) for any finite input. */
 float ray_wrap_degrees(double deg);
 
+/* sin and cos of an angle in degrees, bit-identical on every platform
+ * (no libm), exact at multiples of 90. */
+void ray_sincos_deg(float deg, float *s, float *c);
+
 /* ---- state helpers -------------------------------------------------------- */
 /* Opens a fresh state with the manual's defaults (keeps the allocation
  * hooks; allocates nothing). */
@@ -71,11 +83,13 @@ bool ray_cell_blocks(const ray_state *st, int x, int y);
 
 /* ---- casting ------------------------------------------------------------------ */
 typedef struct ray_hit {
-    float perp;   /* distance in units of the ray vector's length */
-    float wall_x; /* fractional hit position along the face, 0..1 */
-    int wall;     /* 1..31 */
-    int side;     /* 0 = X-side, 1 = Y-side */
+    float perp;    /* distance in units of the ray vector's length */
+    float wall_x;  /* fractional hit position along the face, 0..1 */
+    int wall;      /* 1..31 */
+    int side;      /* 0 = X-side, 1 = Y-side */
     int cell_x, cell_y;
+    long cell;     /* index of the hit cell in the stored (bordered) grid */
+    bool door;     /* a door cell was met on the way or hit */
 } ray_hit;
 
 /* Walks the grid from the camera along (rdx, rdy) (need not be unit
@@ -88,13 +102,14 @@ bool ray_camera_in_map(const ray_state *st);
 
 /* ---- per-column record ------------------------------------------------------ */
 /* RAY_COLUMN_BYTES bytes a column, laid out as separate arrays inside the
- * reserved block: dist[cap] floats, then top[cap] int16, then wall[cap] and
- * tex[cap] bytes. */
+ * reserved block: dist[cap] floats, then the int16 arrays, then the bytes. */
 typedef struct ray_columns {
-    float *dist;    /* perpendicular distance (RAY(DIST)) */
-    int16_t *top;   /* first wall row; the wall spans [top, H - top) */
-    uint8_t *wall;  /* wall type (RAY(WALL)) */
-    uint8_t *tex;   /* texel column 0..7 | side << 3 */
+    float *dist;      /* perpendicular distance (RAY(DIST)) */
+    int16_t *top;     /* first wall row; the wall spans [top, H - top) */
+    int16_t *stack_x; /* floor phase scratch: span starts */
+    int16_t *stack_h; /* floor phase scratch: span heights */
+    uint8_t *wall;    /* wall type (RAY(WALL)) */
+    uint8_t *tex;     /* texel column 0..7 | side << 3 */
 } ray_columns;
 
 ray_columns ray_columns_view(const ray_state *st);

@@ -95,8 +95,8 @@ ray_status ray_minimap(const ray_state *st, const ray_fb *fb, int x, int y,
             plot(&a, px, py, YELLOW);
     }
     if (to_area(&a, n, size, st->cam_x, st->cam_y, &px, &py)) {
-        float ang = st->cam_angle * (3.14159265358979f / 180.0f);
-        float c = cosf(ang), s = sinf(ang);
+        float c, s;
+        ray_sincos_deg(st->cam_angle, &s, &c);
         for (int k = 1; k <= 2; k++) {
             int hx = px + (int)lroundf((float)k * c);
             int hy = py + (int)lroundf((float)k * s);

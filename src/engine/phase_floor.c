@@ -1,32 +1,259 @@
 /* Render phase 2: patterned floor and ceiling, only where no wall covers
  * them. A floor row and its mirrored ceiling row see the same world points,
- * so one texel walk serves both. */
+ * so one texel walk serves both; spans come from the wall heights, and a
+ * span is either filled run by run (texels wider than two pixels) or walked
+ * pixel by pixel. */
 #include "internal.h"
+
+#include <string.h>
+
+/* The fills below are a few bytes long: a memset call would cost more. */
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC optimize("no-tree-loop-distribute-patterns")
+#endif
+
+/* Texel coordinates as 3.29 fixed point: the top three bits are the texel
+ * index modulo 8 (the pattern repeats every 8 texels), so wrap-around in
+ * unsigned arithmetic is exactly the tiling. */
+#define FRAC_BITS 29
+/* Spans whose texels change at least this often per pixel are walked pixel
+ * by pixel; slower ones are filled run by run. */
+#define DENSE_RATE 0.5f
+
+typedef struct span_ctx {
+    const ray_view *v;
+    /* texel (v << 3 | u): floor colour | ceiling colour << 4 */
+    uint8_t colours[64];
+    /* texel (v << 4 | u): eight pixels of the floor, of the ceiling */
+    uint32_t fw[128], cw[128];
+    /* texel (v << 3 | u): floor byte | ceiling byte << 8 for the texel in
+     * the low (even x) pixel of a pair, in the high one */
+    uint16_t lo[64], hi[64];
+    float inv_w;
+} span_ctx;
+
+/* texels -> 3.29 fixed point modulo 8 texels (never undefined) */
+static uint32_t to_fix(float texels)
+{
+    float f = texels * (float)(1u << FRAC_BITS);
+    if (!(f > -9.0e18f && f < 9.0e18f))
+        return 0;
+    return (uint32_t)(uint64_t)(int64_t)f;
+}
+
+static void build_colours(const ray_state *st, span_ctx *s)
+{
+    for (int t = 0; t < 64; t++) {
+        int u = t & 7, v = t >> 3;
+        unsigned f = pattern_bit(st->floor_pat, u, v) ? st->floor_fg
+                                                      : st->floor_bg;
+        unsigned c = pattern_bit(st->ceil_pat, u, v) ? st->ceil_fg : st->ceil_bg;
+        s->colours[t] = (uint8_t)(f | c << 4);
+        s->fw[v << 4 | u] = f * 0x11111111u;
+        s->cw[v << 4 | u] = c * 0x11111111u;
+        s->lo[t] = (uint16_t)(f | c << 8);
+        s->hi[t] = (uint16_t)(f << 4 | c << 12);
+    }
+}
+
+/* Texels narrower than two pixels: one lookup per pixel. Both texel
+ * coordinates share one register, u in the high half and v in the low half
+ * (3.13 fixed point each); a carry out of v moves u by 1/8192 texel, far
+ * below a pixel. */
+RAY_NOINLINE static void walk_dense(const span_ctx *s, uint8_t *fr, uint8_t *cr, int x,
+                       int x1, float tu, float tv, float su, float sv)
+{
+    uint32_t uv = (to_fix(tu) & 0xFFFF0000u) | to_fix(tv) >> 16;
+    uint32_t d = (to_fix(su) & 0xFFFF0000u) + (uint32_t)(int32_t)(int16_t)(to_fix(sv) >> 16);
+#define TEXEL(uv) (((uv) >> 29) | (((uv) >> 10) & 0x38))
+    if (x & 1) {
+        unsigned t = s->colours[TEXEL(uv)];
+        fr[x >> 1] = (uint8_t)((fr[x >> 1] & 0x0F) | t << 4);
+        cr[x >> 1] = (uint8_t)((cr[x >> 1] & 0x0F) | (t & 0xF0));
+        uv += d;
+        x++;
+    }
+    uint8_t *f = fr + (x >> 1), *c = cr + (x >> 1);
+    for (int n = (x1 - x) >> 1; n > 0; n--) {
+        unsigned w = s->lo[TEXEL(uv)];
+        uv += d;
+        w |= s->hi[TEXEL(uv)];
+        uv += d;
+        *f++ = (uint8_t)w;
+        *c++ = (uint8_t)(w >> 8);
+    }
+    if ((x1 - x) & 1) {
+        unsigned t = s->colours[TEXEL(uv)];
+        *f = (uint8_t)((*f & 0xF0) | (t & 0x0F));
+        *c = (uint8_t)((*c & 0xF0) | t >> 4);
+    }
+#undef TEXEL
+}
+
+/* Texels at least two pixels wide: fill run by run. Each texel axis
+ * changes at evenly spaced pixels; next_u / next_v hold the exact crossing
+ * in 16.16 pixels, biased so that >> 16 gives the first pixel of the new
+ * texel. Bytes are written whole: a run ending on an odd pixel shares its
+ * last byte with the next run. The texel index is t = v << 4 | u with a
+ * spare bit above each field, so stepping either is one add and a mask. */
+RAY_NOINLINE static void walk_runs(const span_ctx *s, uint8_t *f, uint8_t *c,
+                                   int x0, int x1, float tu, float tv,
+                                   float su, float sv)
+{
+    const float limit = (float)(x1 - x0 + 1);
+    float fu = tu - floorf(tu), fv = tv - floorf(tv);
+    float first_u = su > 0.0f ? (1.0f - fu) / su : su < 0.0f ? fu / -su : limit;
+    float first_v = sv > 0.0f ? (1.0f - fv) / sv : sv < 0.0f ? fv / -sv : limit;
+    float pu = su != 0.0f ? 1.0f / fabsf(su) : limit;
+    float pv = sv != 0.0f ? 1.0f / fabsf(sv) : limit;
+    /* rounded up, so a crossing inside pixel 0 still starts at pixel 1;
+     * going down, the texel changes just after the exact crossing */
+    int32_t next_u = (x0 << 16) + 0xFFFF + (su < 0.0f) +
+                     (int32_t)ceilf((first_u < limit ? first_u : limit) * 65536.0f);
+    int32_t next_v = (x0 << 16) + 0xFFFF + (sv < 0.0f) +
+                     (int32_t)ceilf((first_v < limit ? first_v : limit) * 65536.0f);
+    const int32_t period_u = (int32_t)((pu < limit ? pu : limit) * 65536.0f);
+    const int32_t period_v = (int32_t)((pv < limit ? pv : limit) * 65536.0f);
+    const unsigned du = su < 0.0f ? 0x07u : 0x01u, dv = sv < 0.0f ? 0x70u : 0x10u;
+    unsigned t = (to_fix(tv) >> FRAC_BITS) << 4 | to_fix(tu) >> FRAC_BITS;
+
+    uint8_t *p = f + (x0 >> 1);
+    const ptrdiff_t dc = c - f;
+    if (x0 & 1) { /* the byte's low nibble belongs to the pixel before */
+        p[0] = (uint8_t)((p[0] & 0x0F) | (s->fw[t] & 0xF0));
+        p[dc] = (uint8_t)((p[dc] & 0x0F) | (s->cw[t] & 0xF0));
+        p++;
+    }
+    /* Runs ending before `safe` are written a word at a time: the bytes
+     * overshot (at most 3) belong to later runs of this span, which write
+     * them again. */
+    const uint8_t *safe = f + (x1 >> 1) - 4;
+    uint32_t wf = s->fw[t], wc = s->cw[t];
+    for (;;) {
+        int xu = next_u >> 16, xv = next_v >> 16;
+        int xe = xu < xv ? xu : xv;
+        uint8_t *pe = f + (xe >> 1);
+        if (pe >= safe)
+            break;
+        unsigned tn = t;
+        if (xu == xe) {
+            tn += du;
+            next_u += period_u;
+        }
+        if (xv == xe) {
+            tn += dv;
+            next_v += period_v;
+        }
+        tn &= 0x77;
+        memcpy(p, &wf, 4);
+        memcpy(p + dc, &wc, 4);
+        for (uint8_t *q = p + 4; q < pe; q += 4) {
+            memcpy(q, &wf, 4);
+            memcpy(q + dc, &wc, 4);
+        }
+        uint32_t nf = s->fw[tn], nc = s->cw[tn];
+        /* the byte holding pixel xe: old colour low, new colour high (when
+         * xe is even the next run rewrites it whole) */
+        pe[0] = (uint8_t)((wf & 0x0F) | (nf & 0xF0));
+        pe[dc] = (uint8_t)((wc & 0x0F) | (nc & 0xF0));
+        p = pe + (xe & 1);
+        t = tn;
+        wf = nf;
+        wc = nc;
+    }
+    /* the last few bytes, exactly */
+    for (;;) {
+        int xu = next_u >> 16, xv = next_v >> 16;
+        int xe = xu < xv ? xu : xv;
+        if (xe > x1)
+            xe = x1;
+        for (uint8_t *pe = f + (xe >> 1); p < pe; p++) {
+            p[0] = (uint8_t)wf;
+            p[dc] = (uint8_t)wc;
+        }
+        if (xe >= x1)
+            break;
+        unsigned tn = t;
+        if (xu == xe) {
+            tn += du;
+            next_u += period_u;
+        }
+        if (xv == xe) {
+            tn += dv;
+            next_v += period_v;
+        }
+        tn &= 0x77;
+        uint32_t nf = s->fw[tn], nc = s->cw[tn];
+        if (xe & 1) {
+            p[0] = (uint8_t)((wf & 0x0F) | (nf & 0xF0));
+            p[dc] = (uint8_t)((wc & 0x0F) | (nc & 0xF0));
+            p++;
+        }
+        t = tn;
+        wf = nf;
+        wc = nc;
+    }
+    if (x1 & 1) { /* the byte's high nibble belongs to the pixel after */
+        p[0] = (uint8_t)((p[0] & 0xF0) | (wf & 0x0F));
+        p[dc] = (uint8_t)((p[dc] & 0xF0) | (wc & 0x0F));
+    }
+}
+
+/* Floor row y, columns [x0, x1), and its mirrored ceiling row. */
+static void span(const span_ctx *s, int y, int x0, int x1)
+{
+    const ray_view *v = s->v;
+    const ray_fb *fb = v->fb;
+    /* the floor seen at row offset p from the horizon is half_h / p away:
+     * where a wall of that distance has its foot */
+    float d = v->half_h / ((float)y + 0.5f - v->half_h);
+    float cam = (float)(2 * x0 + 1 - fb->width) * s->inv_w;
+    float tu = 16.0f * (v->pos_x + d * (v->dir_x + v->plane_x * cam));
+    float tv = 16.0f * (v->pos_y + d * (v->dir_y + v->plane_y * cam));
+    float su = 32.0f * d * v->plane_x * s->inv_w;
+    float sv = 32.0f * d * v->plane_y * s->inv_w;
+    uint8_t *fr = fb->pixels + (long)y * fb->stride;
+    uint8_t *cr = fb->pixels + (long)(fb->height - 1 - y) * fb->stride;
+    if (fabsf(su) + fabsf(sv) >= DENSE_RATE)
+        walk_dense(s, fr, cr, x0, x1, tu, tv, su, sv);
+    else
+        walk_runs(s, fr, cr, x0, x1, tu, tv, su, sv);
+}
+
+/* Floor rows [H - hi, H - lo) over columns [x0, x1). */
+static void band(const span_ctx *s, int x0, int x1, int lo, int hi)
+{
+    const int h = s->v->fb->height;
+    for (int y = h - hi; y < h - lo; y++)
+        span(s, y, x0, x1);
+}
 
 void ray_phase_floor(const ray_state *st, const ray_view *v)
 {
-    const ray_fb *fb = v->fb;
-    const int w = fb->width, h = fb->height;
+    span_ctx s;
+    s.v = v;
+    s.inv_w = 1.0f / (float)v->fb->width;
+    build_colours(st, &s);
+    /* The visible floor is a histogram: column x shows its bottom top[x]
+     * rows (and the ceiling its top top[x] rows). A stack of rising heights
+     * cuts it into bands of maximal spans, each row's span drawn once. */
+    const int w = v->fb->width;
     const int16_t *top = v->cols.top;
-    const float inv_w = 1.0f / (float)w;
-    for (int y = (h + 1) / 2; y < h; y++) {
-        /* the floor at row offset p from the horizon lies at distance
-         * half_h / p: where a wall of that distance has its foot */
-        float d = v->half_h / ((float)y + 0.5f - v->half_h);
-        int ceil_y = h - 1 - y;
-        for (int x = 0; x < w; x++) {
-            if (top[x] < h - y)
-                continue; /* a wall covers this floor row and its mirror */
-            float cam = (float)(2 * x + 1 - w) * inv_w;
-            float wx = v->pos_x + d * (v->dir_x + v->plane_x * cam);
-            float wy = v->pos_y + d * (v->dir_y + v->plane_y * cam);
-            int u = (int)floorf(wx * 16.0f), t = (int)floorf(wy * 16.0f);
-            put_px(fb, x, y,
-                   pattern_bit(st->floor_pat, u, t) ? st->floor_fg
-                                                    : st->floor_bg);
-            put_px(fb, x, ceil_y,
-                   pattern_bit(st->ceil_pat, u, t) ? st->ceil_fg
-                                                   : st->ceil_bg);
+    int16_t *sx = v->cols.stack_x, *sh = v->cols.stack_h;
+    int n = 0;
+    for (int x = 0; x <= w; x++) {
+        int hx = x < w ? top[x] : 0;
+        int start = x;
+        while (n > 0 && sh[n - 1] > hx) {
+            n--;
+            int below = n > 0 && sh[n - 1] > hx ? sh[n - 1] : hx;
+            band(&s, sx[n], x, below, sh[n]);
+            start = sx[n];
+        }
+        if (hx > 0 && (n == 0 || sh[n - 1] < hx)) {
+            sx[n] = (int16_t)start;
+            sh[n] = (int16_t)hx;
+            n++;
         }
     }
 }

@@ -2,17 +2,20 @@
  * ceiling, walls, sprites); the per-column memory and its queries. */
 #include "internal.h"
 
-_Static_assert(RAY_COLUMN_BYTES == sizeof(float) + sizeof(int16_t) + 2,
+_Static_assert(RAY_COLUMN_BYTES == sizeof(float) + 3 * sizeof(int16_t) + 2,
                "column record layout");
 
 ray_columns ray_columns_view(const ray_state *st)
 {
-    int cap = st->columns_cap;
+    size_t cap = (size_t)st->columns_cap;
     uint8_t *base = st->columns;
     ray_columns c;
     c.dist = (float *)(void *)base;
-    c.top = (int16_t *)(void *)(base + (size_t)cap * sizeof(float));
-    c.wall = base + (size_t)cap * (sizeof(float) + sizeof(int16_t));
+    int16_t *shorts = (int16_t *)(void *)(base + cap * sizeof(float));
+    c.top = shorts;
+    c.stack_x = shorts + cap;
+    c.stack_h = shorts + 2 * cap;
+    c.wall = (uint8_t *)(shorts + 3 * cap);
     c.tex = c.wall + cap;
     return c;
 }
@@ -61,10 +64,10 @@ ray_status ray_render(ray_state *st, const ray_fb *fb,
     v.cols = ray_columns_view(st);
     v.pos_x = st->cam_x;
     v.pos_y = st->cam_y;
-    float a = st->cam_angle * (3.14159265358979f / 180.0f);
-    v.dir_x = cosf(a);
-    v.dir_y = sinf(a);
-    float plane_len = tanf(st->fov * (3.14159265358979f / 360.0f));
+    ray_sincos_deg(st->cam_angle, &v.dir_y, &v.dir_x);
+    float half_s, half_c;
+    ray_sincos_deg(st->fov * 0.5f, &half_s, &half_c);
+    float plane_len = half_s / half_c; /* tan(fov / 2), fov <= 170 */
     v.plane_x = -v.dir_y * plane_len;
     v.plane_y = v.dir_x * plane_len;
     v.half_h = (float)fb->height * 0.5f;

@@ -75,7 +75,7 @@ void ray_open_defaults(ray_state *st)
     ray_default_walls(st);
 }
 
-void ray_close(ray_state *st)
+void ray_shutdown(ray_state *st)
 {
     if (st->cells && st->mem.release)
         st->mem.release(st->mem.ctx, st->cells);

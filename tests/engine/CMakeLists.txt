@@ -5,6 +5,8 @@ pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
 add_library(engine_test_helpers STATIC helpers.c ref_render.c)
 target_link_libraries(engine_test_helpers PUBLIC raymite_engine PkgConfig::CMOCKA
                       PRIVATE raymite_warnings)
+# white-box tests (trigonometry, the reference renderer) see engine internals
+target_include_directories(engine_test_helpers PUBLIC ${CMAKE_SOURCE_DIR}/src/engine)
 
 file(GLOB ENGINE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.c)
 foreach(src ${ENGINE_TESTS})

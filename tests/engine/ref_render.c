@@ -4,6 +4,7 @@
  * H / (2p) of the horizon H / 2; floor row y shows the floor at distance
  * (H / 2) / (y + 0.5 - H / 2); texels are 1/16 of a cell. */
 #include "ref_render.h"
+#include "internal.h" /* ray_sincos_deg: compare rendering, not trigonometry */
 
 #include <math.h>
 
@@ -86,9 +87,10 @@ void ref_render(const ray_state *st, const ray_fb *fb,
 {
     const int W = fb->width, H = fb->height;
     const float half = H * 0.5f;
-    float a = st->cam_angle * (3.14159265358979f / 180.0f);
-    float dirx = cosf(a), diry = sinf(a);
-    float t = tanf(st->fov * (3.14159265358979f / 360.0f));
+    float dirx, diry, hs, hc;
+    ray_sincos_deg(st->cam_angle, &diry, &dirx);
+    ray_sincos_deg(st->fov * 0.5f, &hs, &hc);
+    float t = hs / hc;
     float plx = -diry * t, ply = dirx * t;
     float px = st->cam_x, py = st->cam_y;
     bool inside = px >= 0 && py >= 0 && px < st->map_w && py < st->map_h;
@@ -169,4 +171,100 @@ void ref_render(const ray_state *st, const ray_fb *fb,
             }
         }
     }
+}
+
+typedef struct ref_view {
+    float dirx, diry, plx, ply, px, py;
+} ref_view;
+
+static ref_view view_of(const ray_state *st)
+{
+    ref_view v;
+    float hs, hc;
+    ray_sincos_deg(st->cam_angle, &v.diry, &v.dirx);
+    ray_sincos_deg(st->fov * 0.5f, &hs, &hc);
+    float t = hs / hc;
+    v.plx = -v.diry * t;
+    v.ply = v.dirx * t;
+    v.px = st->cam_x;
+    v.py = st->cam_y;
+    return v;
+}
+
+/* distance and colour of the wall or floor/ceiling at (sx, sy) */
+static float scene_at(const ray_state *st, const ref_view *v, int W, int H,
+                      float sx, float sy, int *colour)
+{
+    float half = H * 0.5f, cam = 2.0f * sx / W - 1.0f;
+    float rx = v->dirx + v->plx * cam, ry = v->diry + v->ply * cam;
+    int w = 1, side = 0;
+    float wx = 0, d = 0;
+    if (v->px >= 0 && v->py >= 0 && v->px < st->map_w && v->py < st->map_h)
+        d = ref_cast(st, v->px, v->py, rx, ry, &w, &side, &wx);
+    float pd = d > 1e-4f ? d : 1e-4f;
+    float span = H / pd, off = sy - half;
+    if (fabsf(off) < span / 2) {
+        const ray_wall_def *def = &st->walls[w];
+        int u = (int)(wx * 16) & 7;
+        int vv = (int)((sy - (half - span / 2)) * 16 / span);
+        int fg = side ? dim(def->fg) : def->fg, bg = side ? dim(def->bg) : def->bg;
+        *colour = bit(def->pattern, u, vv) ? fg : bg;
+    } else {
+        float fd = half / fabsf(off);
+        int fu = (int)floorf((v->px + fd * rx) * 16);
+        int fv = (int)floorf((v->py + fd * ry) * 16);
+        if (off > 0)
+            *colour = bit(st->floor_pat, fu, fv) ? st->floor_fg : st->floor_bg;
+        else
+            *colour = bit(st->ceil_pat, fu, fv) ? st->ceil_fg : st->ceil_bg;
+    }
+    return d;
+}
+
+int ref_sample(const ray_state *st, int W, int H, const ray_sprite_src *src,
+               float sx, float sy)
+{
+    ref_view v = view_of(st);
+    int colour;
+    float wall_d = scene_at(st, &v, W, H, sx, sy, &colour);
+    if (!src || !src->get)
+        return colour;
+    int order[RAY_MAX_SPRITES], n = 0;
+    float d2[RAY_MAX_SPRITES];
+    for (int id = 0; id < RAY_MAX_SPRITES; id++) {
+        if (!st->sprites[id].active)
+            continue;
+        float dx = st->sprites[id].x - v.px, dy = st->sprites[id].y - v.py;
+        d2[id] = dx * dx + dy * dy;
+        int i = n++;
+        while (i > 0 && d2[order[i - 1]] < d2[id]) {
+            order[i] = order[i - 1];
+            i--;
+        }
+        order[i] = id;
+    }
+    float half = H * 0.5f;
+    for (int k = 0; k < n; k++) {
+        const ray_sprite_slot *sp = &st->sprites[order[k]];
+        ray_image img;
+        if (!src->get(src->ctx, sp->buffer, &img))
+            continue;
+        float rx = sp->x - v.px, ry = sp->y - v.py;
+        float inv = 1.0f / (v.plx * v.diry - v.dirx * v.ply);
+        float tx = inv * (v.diry * rx - v.dirx * ry);
+        float depth = inv * (-v.ply * rx + v.plx * ry);
+        if (!(depth > 0.05f) || !(depth < wall_d))
+            continue;
+        float sh = H / depth, sw = sh * img.w / img.h;
+        float left = 0.5f * W * (1 + tx / depth) - sw / 2, top = half - sh / 2;
+        if (!(sx >= left && sx < left + sw && sy >= top && sy < top + sh))
+            continue;
+        int u = (int)((sx - left) * img.w / sw), vv = (int)((sy - top) * img.h / sh);
+        u = u >= img.w ? img.w - 1 : u;
+        vv = vv >= img.h ? img.h - 1 : vv;
+        int c = px_of(&img, (long)vv * img.w + u);
+        if (c != src->transparent)
+            colour = c;
+    }
+    return colour;
 }

@@ -30,7 +30,7 @@ static int setup(void **unused)
 static int teardown(void **unused)
 {
     (void)unused;
-    ray_close(&st);
+    ray_shutdown(&st);
     assert_int_equal(mem.live, 0);
     return 0;
 }

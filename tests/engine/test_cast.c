@@ -29,7 +29,7 @@ static int setup(void **unused)
 static int teardown(void **unused)
 {
     (void)unused;
-    ray_close(&st);
+    ray_shutdown(&st);
     assert_int_equal(mem.live, 0);
     return 0;
 }
@@ -114,7 +114,7 @@ static void casts_need_a_map_and_a_finite_angle(void **unused)
     assert_int_equal(ray_cast(&other, 0), RAY_ERR_NOT_INITIALISED);
     ray_camera(&other, 1, 1, 0, false, 0);
     assert_int_equal(ray_cast(&other, 0), RAY_ERR_NO_MAP);
-    ray_close(&other);
+    ray_shutdown(&other);
     assert_int_equal(other_mem.live, 0);
 }
 

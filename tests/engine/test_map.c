@@ -18,7 +18,7 @@ static int setup(void **unused)
 static int teardown(void **unused)
 {
     (void)unused;
-    ray_close(&st);
+    ray_shutdown(&st);
     assert_int_equal(mem.live, 0);
     return 0;
 }
@@ -274,8 +274,8 @@ static void close_returns_to_the_closed_state(void **unused)
     ray_map_cells(&st, 2, 2, cells, 4, NULL);
     assert_int_equal(ray_reserve_columns(&st, 64), RAY_OK);
     assert_int_equal(mem.live, 2);
-    ray_close(&st);
-    ray_close(&st);
+    ray_shutdown(&st);
+    ray_shutdown(&st);
     assert_int_equal(mem.live, 0);
     assert_false(ray_is_open(&st));
     float f;
@@ -309,10 +309,10 @@ static void close_returns_to_the_closed_state(void **unused)
     assert_int_equal(ray_colour(&st, 1, 2), RAY_OK);
     assert_true(ray_is_open(&st));
     assert_int_equal(ray_map_size(&st, &i, &i), RAY_ERR_NO_MAP);
-    ray_close(&st);
+    ray_shutdown(&st);
     assert_int_equal(ray_define(&st, 2, 1, 1, 1, 0), RAY_OK);
     assert_true(ray_is_open(&st));
-    ray_close(&st);
+    ray_shutdown(&st);
     assert_int_equal(ray_camera(&st, 1, 2, 3, false, 0), RAY_OK);
     assert_true(ray_is_open(&st));
 }

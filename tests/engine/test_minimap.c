@@ -28,7 +28,7 @@ static int setup(void **unused)
 static int teardown(void **unused)
 {
     (void)unused;
-    ray_close(&st);
+    ray_shutdown(&st);
     assert_int_equal(mem.live, 0);
     return 0;
 }
@@ -152,7 +152,7 @@ static void minimap_limits(void **unused)
     assert_int_equal(ray_minimap(&st, &bad, 0, 0, 8), RAY_ERR_FB_SIZE);
     for (int i = 0; i < 40 * 20; i++)
         assert_int_equal(t.fb.pixels[i], 0xDD);
-    ray_close(&st);
+    ray_shutdown(&st);
     ray_camera(&st, 1, 1, 0, false, 0);
     assert_int_equal(ray_minimap(&st, &t.fb, 0, 0, 8), RAY_ERR_NO_MAP);
     test_fb_free(&t);

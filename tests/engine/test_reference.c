@@ -69,8 +69,11 @@ static void random_scene(ray_state *st, test_images *img, int *w, int *h)
     } while (cells[(int)cy * mw + (int)cx] != 0 && ++tries < 50);
     if (range(0, 19) == 0)
         cx = frand(-3, mw + 3);
-    ray_camera(st, cx, cy, frand(-720, 720), true, range(0, 4) ? frand(30, 100)
-                                                               : frand(0, 200));
+    /* a quarter of the views look exactly along an axis, where one texel
+     * axis never changes along a floor row */
+    double angle = range(0, 3) ? frand(-720, 720) : 90.0 * range(-4, 4);
+    ray_camera(st, cx, cy, angle, true, range(0, 4) ? frand(30, 100)
+                                                    : frand(0, 200));
     memset(img, 0, sizeof *img);
     for (int n = 1; n <= 4; n++) {
         int iw = range(1, 16), ih = range(1, 16);
@@ -91,15 +94,17 @@ static void random_scene(ray_state *st, test_images *img, int *w, int *h)
     *h = sizes[k][1];
 }
 
-static bool near_match(const ray_fb *ref, int x, int y, int c)
+/* Whether the reference scene shows colour c somewhere within one pixel of
+ * pixel (x, y)'s centre: a texel edge moved by at most one pixel, in any
+ * direction, including the sub-pixel texels near the horizon. */
+static bool near_match(const ray_state *st, const ray_sprite_src *src, int w,
+                       int h, int x, int y, int c)
 {
-    const int dx[4] = {1, -1, 0, 0}, dy[4] = {0, 0, 1, -1};
-    for (int k = 0; k < 4; k++) {
-        int nx = x + dx[k], ny = y + dy[k];
-        if (nx >= 0 && ny >= 0 && nx < ref->width && ny < ref->height &&
-            test_px(ref, nx, ny) == c)
-            return true;
-    }
+    for (int j = -8; j <= 8; j++)
+        for (int i = -8; i <= 8; i++)
+            if (ref_sample(st, w, h, src, x + 0.5f + i / 8.0f,
+                           y + 0.5f + j / 8.0f) == c)
+                return true;
     return false;
 }
 
@@ -141,18 +146,47 @@ static void engine_matches_reference_on_random_scenes(void **unused)
                 if (c == test_px(&ref.fb, x, y))
                     continue;
                 differ++;
-                if (!near_match(&ref.fb, x, y, c))
+                if (!near_match(&st, &src, w, h, x, y, c)) {
+                    for (int py = y - 2; py <= y + 2; py++) {
+                        char line[80];
+                        int n = 0;
+                        for (int px = x - 4; px <= x + 4; px++)
+                            n += snprintf(line + n, sizeof line - n, "%c",
+                                          px < 0 || py < 0 || px >= w || py >= h ? ' '
+                                          : "0123456789ABCDEF"[test_px(&got.fb, px, py)]);
+                        n += snprintf(line + n, sizeof line - n, " | ");
+                        for (int px = x - 4; px <= x + 4; px++)
+                            n += snprintf(line + n, sizeof line - n, "%c",
+                                          px < 0 || py < 0 || px >= w || py >= h ? ' '
+                                          : "0123456789ABCDEF"[test_px(&ref.fb, px, py)]);
+                        print_message("%s\n", line);
+                    }
                     fail_msg("scene %d (%dx%d): pixel %d,%d is %d, reference "
                              "%d, no neighbour has %d",
                              scene, w, h, x, y, c, test_px(&ref.fb, x, y), c);
+                }
             }
         s.pixels += (long)w * h;
         s.differ += differ;
         if (differ * 1000 > s.worst_scene_differ * (long)w * h)
             s.worst_scene_differ = differ * 1000 / ((long)w * h);
-        /* a systematic shift would move whole edges: keep it under 2 % */
-        if (differ * 50 > (long)w * h)
+        /* a systematic shift would move whole edges: keep it under 2 %, with
+         * two rows of slack for tiny frames (with an odd height the centre
+         * row lies exactly on a texel edge of every wall, a float tie) */
+        if (differ * 50 > (long)w * h && differ > 2L * w) {
+            for (int y = 0; y < h && w <= 64; y++) {
+                char line[2 * 64 + 4];
+                int n = 0;
+                for (int x = 0; x < w; x++)
+                    line[n++] = "0123456789ABCDEF"[test_px(&got.fb, x, y)];
+                line[n++] = ' ';
+                for (int x = 0; x < w; x++)
+                    line[n++] = "0123456789ABCDEF"[test_px(&ref.fb, x, y)];
+                line[n] = 0;
+                print_message("%s\n", line);
+            }
             fail_msg("scene %d: %ld of %d pixels differ", scene, differ, w * h);
+        }
         test_fb_free(&got);
         test_fb_free(&ref);
     }
@@ -160,7 +194,7 @@ static void engine_matches_reference_on_random_scenes(void **unused)
                   "scene %.1f per mille, worst distance error %.2g\n",
                   s.differ, s.pixels, 100.0 * s.differ / s.pixels,
                   (double)s.worst_scene_differ, s.worst_rel);
-    ray_close(&st);
+    ray_shutdown(&st);
     assert_int_equal(mem.live, 0);
 }
 

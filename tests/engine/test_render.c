@@ -28,7 +28,7 @@ static int setup(void **unused)
 static int teardown(void **unused)
 {
     (void)unused;
-    ray_close(&st);
+    ray_shutdown(&st);
     assert_int_equal(mem.live, 0);
     return 0;
 }
@@ -211,6 +211,17 @@ static void y_side_walls_are_drawn_dimmed(void **unused)
     test_fb_free(&t);
 }
 
+/* Whether colour c appears within one pixel of (x, y). */
+static bool near_colour(const ray_fb *fb, int x, int y, int c)
+{
+    for (int ny = y - 1; ny <= y + 1; ny++)
+        for (int nx = x - 1; nx <= x + 1; nx++)
+            if (nx >= 0 && ny >= 0 && nx < fb->width && ny < fb->height &&
+                test_px(fb, nx, ny) == c)
+                return true;
+    return false;
+}
+
 static void symmetric_room_renders_mirror_symmetric(void **unused)
 {
     (void)unused;
@@ -230,16 +241,26 @@ static void symmetric_room_renders_mirror_symmetric(void **unused)
         ray_camera(&st, 1.5, 3.5, 0, true, 66);
         test_fb t = test_fb_new(w, 240, 0);
         render(&t);
+        /* Mirror images, up to float rounding: a pixel may differ from its
+         * mirror only by a texel edge moved one pixel, and rarely */
         int differ = 0;
         for (int y = 0; y < 240; y++)
-            for (int x = 0; x < w / 2; x++)
-                differ += test_px(&t.fb, x, y) != test_px(&t.fb, w - 1 - x, y);
-        assert_int_equal(differ, 0);
+            for (int x = 0; x < w / 2; x++) {
+                int a = test_px(&t.fb, x, y), b = test_px(&t.fb, w - 1 - x, y);
+                if (a == b)
+                    continue;
+                differ++;
+                if (!near_colour(&t.fb, w - 1 - x, y, a) ||
+                    !near_colour(&t.fb, x, y, b))
+                    fail_msg("width %d: pixel %d,%d is %d, its mirror %d", w,
+                             x, y, a, b);
+            }
+        assert_true(differ * 1000 <= w * 240);
         for (int x = 0; x < w / 2; x++) {
             float a, b;
             ray_column_get(&st, x, &a, NULL);
             ray_column_get(&st, w - 1 - x, &b, NULL);
-            assert_true(a == b);
+            assert_true(fabsf(a - b) <= 1e-5f * a);
         }
         test_fb_free(&t);
     }
@@ -321,7 +342,7 @@ static void render_checks_and_does_not_allocate(void **unused)
     assert_int_equal(ray_render(&fresh, &t.fb, NULL), RAY_ERR_NO_MAP);
     float d;
     assert_int_equal(ray_column_get(&fresh, 0, &d, NULL), RAY_ERR_COLUMN);
-    ray_close(&fresh);
+    ray_shutdown(&fresh);
     assert_int_equal(fresh_mem.live, 0);
     test_fb_free(&t);
 }

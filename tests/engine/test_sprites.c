@@ -29,7 +29,7 @@ static int setup(void **unused)
 static int teardown(void **unused)
 {
     (void)unused;
-    ray_close(&st);
+    ray_shutdown(&st);
     assert_int_equal(mem.live, 0);
     return 0;
 }
@@ -271,7 +271,7 @@ static void slot_commands_and_limits(void **unused)
     render(&t, 0);
     test_fb_free(&t);
     /* RAY SPRITE opens a fresh state after RAY CLOSE */
-    ray_close(&st);
+    ray_shutdown(&st);
     assert_int_equal(ray_sprite_set(&st, 0, 1, 1, 1, &src), RAY_OK);
     assert_true(ray_is_open(&st));
 }

@@ -23,7 +23,7 @@ SCENES     := hall maze close crowd
 SCENE_FILES := $(SCENES:%=$(ROOT)/bench/scenes/%.scene)
 ENGINE_SRC := $(wildcard $(ROOT)/src/engine/*.c)
 ENGINE_OBJ := $(ENGINE_SRC:$(ROOT)/src/engine/%.c=$(OUT)/obj/engine/%.o) \
-              $(OUT)/obj/engine/patterns.o
+              $(OUT)/obj/engine/patterns.o $(OUT)/obj/engine/pattern_columns.o
 RUNNER_OBJ := $(addprefix $(OUT)/obj/, startup.o semihost.o systick.o \
               runner.o scene_run.o scenes.o)
 
@@ -49,9 +49,13 @@ $(OUT)/obj/engine/patterns.o: $(OUT)/patterns.c
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) -c $< -o $@
 
+$(OUT)/obj/engine/pattern_columns.o: $(OUT)/patterns.c
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) -c $(OUT)/pattern_columns.c -o $@
+
 $(OUT)/patterns.c: $(ROOT)/data/fill-patterns.txt $(ROOT)/tools/gen_patterns.cmake
 	@mkdir -p $(OUT)
-	$(CMAKE) -DIN=$< -DOUT=$@ -P $(ROOT)/tools/gen_patterns.cmake
+	$(CMAKE) -DIN=$< -DOUT=$@ -DOUT_COLUMNS=$(OUT)/pattern_columns.c -P $(ROOT)/tools/gen_patterns.cmake
 
 $(OUT)/obj/%.o: $(ROOT)/tools/arm/%.c $(wildcard $(ROOT)/tools/arm/*.h)
 	@mkdir -p $(dir $@)

@@ -243,7 +243,7 @@ static int run_scene(const scene_entry *e, const calibration *cal)
         put_u64(instr);
         flush();
     }
-    ray_close(&st);
+    ray_shutdown(&st);
     uint64_t frames = (uint64_t)sc->pose_count;
     uint64_t ipf = (instr_total + frames / 2) / frames;
     /* ns = instr * CPI / f = instr * 13 / 10 / 150e6 s */

@@ -124,7 +124,7 @@ void direct_open(ray_state *st)
 
 void direct_close(ray_state *st)
 {
-    ray_engine_close(st);
+    ray_shutdown(st);
 }
 
 typedef struct image {

@@ -1,13 +1,11 @@
-/* console_host.c - stdout/stderr output, the deterministic virtual clock
- * and the timeout for console runs of raymite. */
+/* console_host.c - PRINT to stdout and the screen console, errors to
+ * stderr, the platform's clock and polling, and the timeout of a raymite
+ * run. */
 #define _POSIX_C_SOURCE 200809L
 #include "console_host.h"
 
 #include <stdio.h>
 #include <time.h>
-
-/* The headless clock: 5 microseconds per executed statement. */
-#define US_PER_STATEMENT 5.0
 
 double console_wall_s(void)
 {
@@ -16,16 +14,17 @@ double console_wall_s(void)
     return (double)ts.tv_sec + (double)ts.tv_nsec / 1e9;
 }
 
-double console_now_ms(const console_host *ch)
-{
-    double st = ch->vm ? (double)bas_statements(ch->vm) : 0.0;
-    return st * (US_PER_STATEMENT / 1000.0) + ch->paused_ms;
-}
-
 static void out(void *ctx, const char *text, size_t len)
 {
-    (void)ctx;
+    console_host *ch = ctx;
     fwrite(text, 1, len, stdout);
+    bind_print(ch->bind, text, len);
+}
+
+static void print_at(void *ctx, int x_px, int y_px)
+{
+    console_host *ch = ctx;
+    bind_print_at(ch->bind, x_px, y_px);
 }
 
 static void err(void *ctx, const char *text, size_t len)
@@ -38,20 +37,23 @@ static void err(void *ctx, const char *text, size_t len)
 
 static double now_ms(void *ctx)
 {
-    return console_now_ms(ctx);
+    console_host *ch = ctx;
+    /* bas_new reads the clock before the platform exists */
+    return ch->plat ? plat_now_ms(ch->plat) : 0.0;
 }
 
 static void pause_ms(void *ctx, double ms)
 {
     console_host *ch = ctx;
-    ch->paused_ms += ms;
     fflush(stdout);
+    plat_pause(ch->plat, ms);
+    bind_check_stop(ch->bind);
 }
 
 static void calendar(void *ctx, bas_datetime *now)
 {
     /* like a PicoMite without a real-time clock: 01-01-2024 at power-up */
-    long long s = (long long)(console_now_ms(ctx) / 1000.0);
+    long long s = (long long)(now_ms(ctx) / 1000.0);
     long long days = s / 86400, rem = s % 86400;
     int y = 2024, m = 1;
     static const int mdays[12] = {31, 29, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
@@ -96,6 +98,8 @@ static void poll(void *ctx)
         ch->timed_out = 1;
         bas_break(ch->vm);
     }
+    plat_poll(ch->plat);
+    bind_check_stop(ch->bind);
 }
 
 void console_host_init(console_host *ch, bas_host *h)
@@ -103,8 +107,8 @@ void console_host_init(console_host *ch, bas_host *h)
     h->ctx = ch;
     h->out = out;
     h->err = err;
-    h->print_at = NULL;
-    h->column = NULL;
+    h->print_at = print_at;
+    h->column = NULL; /* the core counts columns as stdout shows them */
     h->now_ms = now_ms;
     h->pause_ms = pause_ms;
     h->calendar = calendar;

@@ -1,15 +1,19 @@
-/* console_host.h - the bas_host of a console run: PRINT to stdout, errors to
- * stderr, a virtual clock (starts at 0, +5 us per statement, PAUSE advances
- * it instantly), a calendar from 01-01-2024 00:00:00 on that clock, and a
- * wall-clock timeout checked from the poll callback. */
+/* console_host.h - the bas_host of a raymite run: PRINT to stdout and to
+ * the screen console (bind), errors to stderr, TIMER and PAUSE on the
+ * platform's clock (real time in the window, the virtual clock headless),
+ * a calendar from 01-01-2024 00:00:00 on that clock, the platform polled
+ * for frames, keys and stop requests, and a wall-clock timeout. */
 #ifndef RAYMITE_CLI_CONSOLE_HOST_H
 #define RAYMITE_CLI_CONSOLE_HOST_H
 
 #include "bas.h"
+#include "bind.h"
+#include "plat.h"
 
 typedef struct console_host {
     bas_vm *vm;           /* set after bas_new */
-    double paused_ms;     /* virtual time added by PAUSE */
+    bind_ctx *bind;       /* the screen side of PRINT; required */
+    plat *plat;           /* the clock; required */
     double timeout_s;     /* 0 = no limit */
     double start_wall_s;
     int timed_out;
@@ -19,9 +23,6 @@ typedef struct console_host {
 
 /* Fill *h for ch (ctx = ch); ch must outlive the VM. */
 void console_host_init(console_host *ch, bas_host *h);
-
-/* Virtual milliseconds since the run started. */
-double console_now_ms(const console_host *ch);
 
 /* Wall-clock seconds on a monotonic clock. */
 double console_wall_s(void);

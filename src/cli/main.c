@@ -1,13 +1,15 @@
-/* main.c - the raymite executable: parse the command line, load the
- * program, run it on the console host, map the end status to an exit code
- * (0 end, 1 BASIC error, 124 timeout, 130 Ctrl-C). */
+/* main.c - the raymite executable: parse the command line, set up the
+ * display, engine and platform (bind), load the program, run it, finish
+ * the captures, map the end status to an exit code (0 end or --frames
+ * reached, 1 BASIC error, 124 timeout, 130 Ctrl-C or window closed). */
 #define _POSIX_C_SOURCE 200809L
 #include "bas.h"
+#include "bind.h"
 #include "console_host.h"
 #include "options.h"
+#include "plat.h"
 
 #include <errno.h>
-#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -16,14 +18,18 @@
 #define RAYMITE_VERSION "0.0.0"
 #endif
 
-/* The VM a SIGINT should stop; bas_break only stores a flag. */
-static bas_vm *volatile running_vm;
-
-static void on_sigint(int sig)
+static uint64_t count_statements(void *ctx)
 {
-    (void)sig;
-    if (running_vm)
-        bas_break(running_vm);
+    return bas_statements(ctx);
+}
+
+/* The window when asked for, headless when asked for or when a headless
+ * option was given, otherwise whichever the machine allows. */
+static plat_kind kind_of(const cli_opts *o)
+{
+    if (o->headless || o->frames || o->keys || o->screenshot || o->record)
+        return PLAT_HEADLESS;
+    return o->window ? PLAT_WINDOW : PLAT_AUTO;
 }
 
 static char *read_file(const char *path, size_t *len)
@@ -87,33 +93,59 @@ int main(int argc, char **argv)
                 strerror(errno ? errno : EIO));
         return 1;
     }
+    bind_ctx b;
+    if (bind_init(&b) || bind_set_program_path(&b, o.prog)) {
+        free(src);
+        bind_free(&b);
+        fprintf(stderr, "raymite: out of memory\n");
+        return 1;
+    }
     console_host ch = {0};
     bas_host host;
     console_host_init(&ch, &host);
     ch.timeout_s = o.timeout_s;
     ch.have_seed = o.have_seed;
     ch.seed = o.seed;
+    ch.bind = &b;
     bas_vm *vm = bas_new(&host);
     if (!vm) {
         free(src);
+        bind_free(&b);
         fprintf(stderr, "raymite: out of memory\n");
         return 1;
     }
     ch.vm = vm;
+    plat_config cfg = {0};
+    cfg.kind = kind_of(&o);
+    cfg.scale = o.scale;
+    cfg.screenshot_scale = o.scale;
+    cfg.keys = o.keys;
+    cfg.max_frames = o.frames;
+    cfg.screenshot = o.screenshot;
+    cfg.record = o.record;
+    cfg.statements = count_statements;
+    cfg.statements_ctx = vm;
+    plat *p = plat_create(&cfg, &b.gfx, msg, sizeof msg);
+    if (!p || bind_register(&b, vm)) {
+        fprintf(stderr, "raymite: %s\n", p ? "out of memory" : msg);
+        plat_destroy(p);
+        free(src);
+        bas_free(vm);
+        bind_free(&b);
+        return p ? 1 : 2;
+    }
+    ch.plat = p;
+    bind_set_platform(&b, p);
     bas_set_option(vm, BAS_OPT_CONTINUATION, o.continuation);
     bas_set_option(vm, BAS_OPT_STRICT, o.strict);
     bas_status st = bas_load(vm, src, len, o.prog);
     free(src);
     if (st == BAS_OK) {
-        struct sigaction sa;
-        memset(&sa, 0, sizeof sa);
-        sa.sa_handler = on_sigint;
-        sigemptyset(&sa.sa_mask);
-        running_vm = vm;
-        sigaction(SIGINT, &sa, NULL);
+        bind_program_start(&b);
         st = bas_run(vm);
-        running_vm = NULL;
+        bind_program_end(&b);
     }
+    plat_stop stop = plat_stop_reason(p);
     fflush(stdout);
     int code = 0;
     switch (st) {
@@ -121,7 +153,9 @@ int main(int argc, char **argv)
         code = 0;
         break;
     case BAS_BREAK:
-        if (ch.timed_out) {
+        if (stop == PLAT_STOP_FRAMES) {
+            code = 0;
+        } else if (ch.timed_out) {
             fprintf(stderr, "raymite: stopped after the %g s timeout\n", o.timeout_s);
             code = 124;
         } else {
@@ -136,6 +170,13 @@ int main(int argc, char **argv)
         code = 1;
         break;
     }
+    if (plat_finish(p, msg, sizeof msg) != 0) {
+        fprintf(stderr, "raymite: %s\n", msg);
+        if (code == 0)
+            code = 1;
+    }
+    plat_destroy(p);
     bas_free(vm);
+    bind_free(&b);
     return code;
 }

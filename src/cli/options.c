@@ -23,6 +23,64 @@ static int set_headless(cli_opts *o, const char *arg, char *err, size_t errlen)
     return 0;
 }
 
+static int set_window(cli_opts *o, const char *arg, char *err, size_t errlen)
+{
+    (void)arg, (void)err, (void)errlen;
+    o->window = 1;
+    return 0;
+}
+
+/* A decimal integer lo..hi for option `name`. */
+static int whole(const char *name, const char *arg, long lo, long hi, long *out,
+                 char *err, size_t errlen)
+{
+    char *end;
+    errno = 0;
+    long v = strtol(arg, &end, 10);
+    if (errno || end == arg || *end || v < lo || v > hi) {
+        snprintf(err, errlen, "%s needs a whole number from %ld to %ld, not '%s'", name,
+                 lo, hi, arg);
+        return -1;
+    }
+    *out = v;
+    return 0;
+}
+
+static int set_scale(cli_opts *o, const char *arg, char *err, size_t errlen)
+{
+    long v;
+    if (whole("--scale", arg, 1, 16, &v, err, errlen))
+        return -1;
+    o->scale = (int)v;
+    return 0;
+}
+
+static int set_frames(cli_opts *o, const char *arg, char *err, size_t errlen)
+{
+    return whole("--frames", arg, 1, 1000000000L, &o->frames, err, errlen);
+}
+
+static int set_keys(cli_opts *o, const char *arg, char *err, size_t errlen)
+{
+    (void)err, (void)errlen;
+    o->keys = arg;
+    return 0;
+}
+
+static int set_screenshot(cli_opts *o, const char *arg, char *err, size_t errlen)
+{
+    (void)err, (void)errlen;
+    o->screenshot = arg;
+    return 0;
+}
+
+static int set_record(cli_opts *o, const char *arg, char *err, size_t errlen)
+{
+    (void)err, (void)errlen;
+    o->record = arg;
+    return 0;
+}
+
 static int set_timeout(cli_opts *o, const char *arg, char *err, size_t errlen)
 {
     char *end;
@@ -79,7 +137,13 @@ static int set_help(cli_opts *o, const char *arg, char *err, size_t errlen)
 }
 
 static const opt_def options[] = {
-    {"--headless", NULL, set_headless, "run without a window"},
+    {"--headless", NULL, set_headless, "no window: virtual clock, scripted keys, captures"},
+    {"--window", NULL, set_window, "open the window, fail without a display"},
+    {"--scale", "N", set_scale, "window pixel size (default 3); headless PNG/GIF size (1)"},
+    {"--frames", "N", set_frames, "headless: end after N presented frames (exit 0)"},
+    {"--keys", "SCRIPT", set_keys, "headless key presses \"T:KEY[*N] ...\", T in 1/60 s"},
+    {"--screenshot", "FILE", set_screenshot, "headless: write the last frame as a PNG"},
+    {"--record", "FILE", set_record, "headless: write the presented frames as a GIF"},
     {"--timeout", "S", set_timeout, "stop after S seconds of wall time (exit 124)"},
     {"--seed", "N", set_seed, "seed RND with N for a repeatable run"},
     {"--continuation", NULL, set_continuation, "join lines ending in \" _\" (OPTION CONTINUATION LINES)"},
@@ -102,7 +166,7 @@ const char *cli_usage(void)
         snprintf(head, sizeof head, "%s%s%s", options[i].name,
                  options[i].arg_name ? " " : "",
                  options[i].arg_name ? options[i].arg_name : "");
-        n += (size_t)snprintf(text + n, sizeof text - n, "  %-16s %s\n", head,
+        n += (size_t)snprintf(text + n, sizeof text - n, "  %-18s %s\n", head,
                               options[i].help);
     }
     return text;

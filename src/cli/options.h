@@ -10,7 +10,14 @@ typedef struct cli_opts {
     const char *prog;     /* the .bas file, NULL if none given */
     int nargs;            /* program arguments after PROG.bas */
     char **args;
-    int headless;         /* --headless: no window (console runs are anyway) */
+    int headless;         /* --headless: no window, the virtual clock */
+    int window;           /* --window: the window or fail (no fallback) */
+    int scale;            /* --scale N: window pixel size (default 3);
+                             headless: GIF and PNG pixel size (default 1) */
+    long frames;          /* --frames N: end after N presented frames */
+    const char *keys;     /* --keys SCRIPT: headless key presses */
+    const char *screenshot; /* --screenshot FILE.png: the last frame */
+    const char *record;   /* --record FILE.gif: every presented frame */
     double timeout_s;     /* --timeout S: wall-clock limit, 0 = none */
     int have_seed;        /* --seed N: deterministic RND */
     uint64_t seed;

@@ -1,0 +1,69 @@
+/* bind.h - the BASIC commands and functions of the display, sprites,
+ * keyboard and the RAY engine, registered into an interpreter VM. The
+ * embedder (the CLI, a fuzz harness) owns one bind_ctx per VM; handlers
+ * reach it through the registration user pointer. Nothing global. */
+#ifndef RAYMITE_BIND_H
+#define RAYMITE_BIND_H
+
+#include <stddef.h>
+
+#include "bas.h"
+#include "gfx.h"
+#include "gfx_sprite.h"
+#include "plat.h"
+#include "raymite/ray.h"
+
+typedef struct bind_ctx {
+    ray_state ray;       /* the engine (malloc hooks) */
+    gfx_state gfx;       /* display: MODE, N/F/L/T/2, drawing state */
+    gfx_sprites sprites; /* sprite buffers 1-64, shared with RAY SPRITE */
+    plat *plat;          /* clock, keys, frames; NULL: INKEY$ is always
+                            empty, KEYDOWN 0, waits return at once */
+    bas_vm *vm;          /* set by bind_register */
+    char *base_dir;      /* folder relative file names start from ("" =
+                            the current folder); owned */
+    char key_text[1];    /* INKEY$'s result, alive until the core copies it */
+} bind_ctx;
+
+/* Prepares b in the boot mode (MODE 1) with empty sprites and a closed
+ * engine. Returns 0, or -1 when out of memory (bind_free is still safe). */
+int bind_init(bind_ctx *b);
+
+/* Frees everything bind_init and the program allocated. Safe twice. */
+void bind_free(bind_ctx *b);
+
+/* The platform the handlers use (not owned; may be NULL). */
+void bind_set_platform(bind_ctx *b, plat *p);
+
+/* File names in SPRITE LOAD are relative to the folder of prog_path (the
+ * .bas file). Returns 0, or -1 when out of memory. */
+int bind_set_program_path(bind_ctx *b, const char *prog_path);
+
+/* Registers every command and function (MODE, CLS, PIXEL, LINE, BOX,
+ * CIRCLE, TEXT, COLOUR/COLOR, FONT, RGB(), PIXEL(), MM.HRES, MM.VRES,
+ * MM.INFO(), FRAMEBUFFER, BLIT, SPRITE, INKEY$, KEYDOWN(), RAY, RAY()) into
+ * vm with b as the user pointer. Returns 0, or -1 when out of memory. */
+int bind_register(bind_ctx *b, bas_vm *vm);
+
+/* RUN's fresh state (spec 15.3): sprite buffers freed and SPRITE SET
+ * TRANSPARENT 0, the raycaster closed. Call before bas_run. */
+void bind_program_start(bind_ctx *b);
+
+/* Program end, also after an error or a break (spec 4.9, 12.3): the
+ * framebuffers and layers are closed (writing to N again, the screen
+ * unchanged), sprite buffers freed, the raycaster closed. */
+void bind_program_end(bind_ctx *b);
+
+/* Screen PRINT: the interpreter's PRINT bytes drawn on the screen console
+ * of the current write target ("\n" starts a new line at column 0). */
+void bind_print(bind_ctx *b, const char *text, size_t len);
+
+/* PRINT @(x, y): the screen console's cursor moves to pixel (x, y). */
+void bind_print_at(bind_ctx *b, int x_px, int y_px);
+
+/* Stops the VM (bas_break) when the platform says the program must end:
+ * Ctrl-C, a closed window, or the headless frame limit. Returns the
+ * reason. Called from the host's poll and pause callbacks. */
+plat_stop bind_check_stop(bind_ctx *b);
+
+#endif

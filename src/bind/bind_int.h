@@ -1,0 +1,49 @@
+/* bind_int.h - what the command families of src/bind share: the
+ * registration functions of each family and the argument helpers that
+ * raise the firmware's errors themselves, so handlers stay straight-line. */
+#ifndef RAYMITE_BIND_INT_H
+#define RAYMITE_BIND_INT_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "bind.h"
+
+/* Each family registers its own names; 0 or -1 (out of memory). */
+int bind_graphics_register(bind_ctx *b, bas_vm *vm);
+int bind_framebuffer_register(bind_ctx *b, bas_vm *vm);
+int bind_sprite_register(bind_ctx *b, bas_vm *vm);
+int bind_input_register(bind_ctx *b, bas_vm *vm);
+int bind_ray_register(bind_ctx *b, bas_vm *vm);
+int bind_ray_fun_register(bind_ctx *b, bas_vm *vm);
+
+/* Raises a message in the firmware's format language (fwfmt.h). */
+_Noreturn void bind_fail(bas_vm *vm, const char *fwfmt, ...);
+
+/* Raises the firmware message a gfx status stands for (docs/gfx.md).
+ * Statuses whose text needs the call's arguments are raised by the
+ * caller before this; GFX_OK returns. */
+void bind_gfx_check(bas_vm *vm, gfx_status s);
+
+/* Argument i as a pixel coordinate: a number rounded half away from zero
+ * and saturated to +-1e9, so that any value clips instead of wrapping. */
+int bind_arg_coord(bas_args *a, int i);
+
+/* Argument i as a 24-bit colour in lo..hi, or `dflt` when absent/empty. */
+int32_t bind_arg_colour(bas_args *a, int i, int64_t lo, int64_t hi,
+                        int32_t dflt);
+
+/* Argument i as an integer in lo..hi, or `dflt` when absent/empty. */
+int64_t bind_arg_int_or(bas_args *a, int i, int64_t lo, int64_t hi,
+                        int64_t dflt);
+
+/* A FRAMEBUFFER buffer code given as a bare letter (N, F, L, T, 2) or as a
+ * string expression; `Invalid syntax` for anything else. *from_string says
+ * which form was used (some messages differ). */
+gfx_buf bind_arg_buffer(bas_vm *vm, bas_args *a, int i, bool *from_string);
+
+/* Tells the platform that N was written by a COPY, then stops the VM if
+ * that completed the headless frame budget. */
+void bind_presented(bind_ctx *b);
+
+#endif

@@ -1,0 +1,253 @@
+/* cmd_graphics.c - MODE, CLS, PIXEL, LINE, BOX, CIRCLE, TEXT, COLOUR, FONT
+ * and the functions RGB(), PIXEL(), MM.HRES, MM.VRES, MM.INFO(): argument
+ * parsing and range checks (spec 8), drawing left to gfx. */
+#include "bind_int.h"
+
+#include <math.h>
+#include <string.h>
+
+#define RGB_MAX 0xFFFFFF
+#define COLOUR_MAX 0xFFFFFFF /* COLOUR accepts 28 bits (spec 8.11) */
+
+static bind_ctx *ctx(void *ud)
+{
+    return ud;
+}
+
+/* MODE n */
+static void cmd_mode(bas_vm *vm, bas_args *a, void *ud)
+{
+    bas_arg_check(a, 1, 1);
+    int n = (int)bas_arg_int(a, 0, GFX_MODE_MIN, GFX_MODE_MAX);
+    bind_gfx_check(vm, gfx_mode(&ctx(ud)->gfx, n));
+}
+
+/* CLS [colour] */
+static void cmd_cls(bas_vm *vm, bas_args *a, void *ud)
+{
+    (void)vm;
+    bas_arg_check(a, 0, 1);
+    gfx_cls(&ctx(ud)->gfx, bind_arg_colour(a, 0, 0, RGB_MAX, -1));
+}
+
+/* PIXEL x, y [, c] */
+static void cmd_pixel(bas_vm *vm, bas_args *a, void *ud)
+{
+    (void)vm;
+    gfx_state *gs = &ctx(ud)->gfx;
+    bas_arg_check(a, 2, 3);
+    int x = bind_arg_coord(a, 0);
+    int y = bind_arg_coord(a, 1);
+    gfx_pixel(gs, x, y, bind_arg_colour(a, 2, -1, RGB_MAX, gs->fg));
+}
+
+/* PIXEL(x, y): the nominal 24-bit colour of a pixel of the write target */
+static bas_value fun_pixel(bas_vm *vm, bas_args *a, void *ud)
+{
+    gfx_state *gs = &ctx(ud)->gfx;
+    bas_arg_check(a, 2, 2);
+    int x = (int)bas_arg_int(a, 0, 0, gs->hres - 1);
+    int y = (int)bas_arg_int(a, 1, 0, gs->vres - 1);
+    uint32_t rgb = 0;
+    bind_gfx_check(vm, gfx_pixel_get(gs, x, y, &rgb));
+    return bas_int(rgb);
+}
+
+/* LINE x1, y1, x2, y2 [, lw [, c]]; empty x2/y2 take the last position */
+static void cmd_line(bas_vm *vm, bas_args *a, void *ud)
+{
+    gfx_state *gs = &ctx(ud)->gfx;
+    bas_arg_check(a, 2, 6);
+    int x1 = bind_arg_coord(a, 0);
+    int y1 = bind_arg_coord(a, 1);
+    int x2 = bas_arg_present(a, 2) ? bind_arg_coord(a, 2) : gs->last_x;
+    int y2 = bas_arg_present(a, 3) ? bind_arg_coord(a, 3) : gs->last_y;
+    int lw = (int)bind_arg_int_or(a, 4, -100, 100, 1);
+    int32_t c = bind_arg_colour(a, 5, 0, RGB_MAX, gs->fg);
+    bind_gfx_check(vm, gfx_line(gs, x1, y1, x2, y2, lw, c));
+}
+
+/* BOX x, y, w, h [, lw [, c [, fill]]] */
+static void cmd_box(bas_vm *vm, bas_args *a, void *ud)
+{
+    gfx_state *gs = &ctx(ud)->gfx;
+    bas_arg_check(a, 4, 7);
+    int x = bind_arg_coord(a, 0);
+    int y = bind_arg_coord(a, 1);
+    int w = bind_arg_coord(a, 2);
+    int h = bind_arg_coord(a, 3);
+    int lw = (int)bind_arg_int_or(a, 4, 0, 100, 1);
+    int32_t c = bind_arg_colour(a, 5, 0, RGB_MAX, gs->fg);
+    int32_t fill = bind_arg_colour(a, 6, -1, RGB_MAX, -1);
+    bind_gfx_check(vm, gfx_box(gs, x, y, w, h, lw, c, fill));
+}
+
+/* CIRCLE x, y, r [, lw [, aspect [, c [, fill]]]] */
+static void cmd_circle(bas_vm *vm, bas_args *a, void *ud)
+{
+    gfx_state *gs = &ctx(ud)->gfx;
+    bas_arg_check(a, 3, 7);
+    int x = bind_arg_coord(a, 0);
+    int y = bind_arg_coord(a, 1);
+    int r = bind_arg_coord(a, 2);
+    int lw = (int)bind_arg_int_or(a, 3, 0, 100, 1);
+    double aspect = bas_arg_present(a, 4) ? bas_arg_float(a, 4) : 1.0;
+    if (!isfinite(aspect) || aspect < 0)
+        bas_error(vm, "Number out of bounds");
+    int32_t c = bind_arg_colour(a, 5, 0, RGB_MAX, gs->fg);
+    int32_t fill = bind_arg_colour(a, 6, -1, RGB_MAX, -1);
+    bind_gfx_check(vm, gfx_circle(gs, x, y, r, lw, aspect, c, fill));
+}
+
+/* The justification of TEXT: bare letters (TEXT 10, 10, "Hi", CM) or a
+ * string expression. A bare word ending in '$' is a string variable. */
+static void text_justify(bas_vm *vm, bas_args *a, gfx_text_style *st)
+{
+    if (!bas_arg_present(a, 3))
+        return;
+    size_t len = 0;
+    const char *j = bas_arg_text(a, 3, &len);
+    if (!bas_arg_is_word(a, 3) || j[len - 1] == '$')
+        j = bas_arg_str(a, 3, &len);
+    bind_gfx_check(vm, gfx_text_justify(st, j, len));
+}
+
+/* TEXT x, y, s$ [, just [, font [, scale [, fc [, bc]]]]] */
+static void cmd_text(bas_vm *vm, bas_args *a, void *ud)
+{
+    gfx_state *gs = &ctx(ud)->gfx;
+    bas_arg_check(a, 3, 8);
+    int x = bind_arg_coord(a, 0);
+    int y = bind_arg_coord(a, 1);
+    size_t len = 0;
+    const char *s = bas_arg_str(a, 2, &len);
+    gfx_text_style st;
+    gfx_text_style_default(gs, &st);
+    text_justify(vm, a, &st);
+    if (bas_arg_present(a, 4)) {
+        st.font = (int)bas_arg_int(a, 4, 1, GFX_FONT_SLOTS);
+        int cw, ch;
+        if (!gfx_font_cell(st.font, &cw, &ch))
+            bas_error(vm, "Invalid font #%d", st.font);
+    }
+    st.scale = (int)bind_arg_int_or(a, 5, 1, GFX_SCALE_MAX, st.scale);
+    st.fc = bind_arg_colour(a, 6, 0, RGB_MAX, st.fc);
+    st.bc = bind_arg_colour(a, 7, -1, RGB_MAX, st.bc);
+    bind_gfx_check(vm, gfx_text(gs, x, y, s, len, &st));
+}
+
+/* COLOUR fg [, bg] (also COLOR) */
+static void cmd_colour(bas_vm *vm, bas_args *a, void *ud)
+{
+    (void)vm;
+    bas_arg_check(a, 1, 2);
+    int32_t fg = (int32_t)bas_arg_int(a, 0, 0, COLOUR_MAX);
+    bool has_bg = bas_arg_present(a, 1);
+    int32_t bg = has_bg ? (int32_t)bas_arg_int(a, 1, 0, COLOUR_MAX) : 0;
+    gfx_colour(&ctx(ud)->gfx, fg, has_bg, bg);
+}
+
+/* FONT [#]n [, scale] */
+static void cmd_font(bas_vm *vm, bas_args *a, void *ud)
+{
+    bas_arg_check(a, 1, 2);
+    int n = (int)bas_arg_int(a, 0, 1, GFX_FONT_SLOTS);
+    int scale = (int)bind_arg_int_or(a, 1, 1, GFX_SCALE_MAX, 1);
+    gfx_status s = gfx_font(&ctx(ud)->gfx, n, scale);
+    if (s == GFX_ERR_NO_FONT)
+        bas_error(vm, "Invalid font number #%d", n);
+    bind_gfx_check(vm, s);
+}
+
+/* RGB(r, g, b) or RGB(name) */
+static bas_value fun_rgb(bas_vm *vm, bas_args *a, void *ud)
+{
+    (void)ud;
+    int n = bas_arg_count(a);
+    if (n == 1) {
+        size_t len = 0;
+        const char *t = bas_arg_text(a, 0, &len);
+        uint32_t rgb = 0;
+        if (!bas_arg_is_word(a, 0) || !gfx_colour_by_name(t, len, &rgb))
+            bas_error(vm, "Invalid colour: %.*s", (int)len, t ? t : "");
+        return bas_int(rgb);
+    }
+    bas_arg_check(a, 3, 3);
+    int64_t r = bas_arg_int(a, 0, 0, 255);
+    int64_t g = bas_arg_int(a, 1, 0, 255);
+    int64_t bl = bas_arg_int(a, 2, 0, 255);
+    return bas_int(r * 65536 + g * 256 + bl);
+}
+
+static bas_value fun_hres(bas_vm *vm, bas_args *a, void *ud)
+{
+    (void)vm, (void)a;
+    return bas_int(ctx(ud)->gfx.hres);
+}
+
+static bas_value fun_vres(bas_vm *vm, bas_args *a, void *ud)
+{
+    (void)vm, (void)a;
+    return bas_int(ctx(ud)->gfx.vres);
+}
+
+static bas_value fun_fontwidth(bas_vm *vm, bas_args *a, void *ud)
+{
+    (void)vm, (void)a;
+    return bas_int(gfx_font_width(&ctx(ud)->gfx));
+}
+
+static bas_value fun_fontheight(bas_vm *vm, bas_args *a, void *ud)
+{
+    (void)vm, (void)a;
+    return bas_int(gfx_font_height(&ctx(ud)->gfx));
+}
+
+/* MM.INFO(FONTWIDTH | FONTHEIGHT | HPOS | VPOS | FCOLOUR | BCOLOUR) */
+static bas_value fun_info(bas_vm *vm, bas_args *a, void *ud)
+{
+    gfx_state *gs = &ctx(ud)->gfx;
+    int64_t v;
+    if (bas_arg_word(a, "FONTWIDTH"))
+        v = gfx_font_width(gs);
+    else if (bas_arg_word(a, "FONTHEIGHT"))
+        v = gfx_font_height(gs);
+    else if (bas_arg_word(a, "HPOS"))
+        v = gs->cursor_x;
+    else if (bas_arg_word(a, "VPOS"))
+        v = gs->cursor_y;
+    else if (bas_arg_word(a, "FCOLOUR") || bas_arg_word(a, "FCOLOR"))
+        v = gs->fg;
+    else if (bas_arg_word(a, "BCOLOUR") || bas_arg_word(a, "BCOLOR"))
+        v = gs->bg;
+    else
+        bas_error(vm, "Syntax error");
+    if (!bas_arg_empty(a))
+        bas_error(vm, "Syntax error");
+    return bas_int(v);
+}
+
+int bind_graphics_register(bind_ctx *b, bas_vm *vm)
+{
+    static const struct {
+        const char *name;
+        bas_cmd_fn fn;
+    } cmds[] = {
+        {"MODE", cmd_mode},     {"CLS", cmd_cls},       {"PIXEL", cmd_pixel},
+        {"LINE", cmd_line},     {"BOX", cmd_box},       {"CIRCLE", cmd_circle},
+        {"TEXT", cmd_text},     {"COLOUR", cmd_colour}, {"COLOR", cmd_colour},
+        {"FONT", cmd_font},
+    };
+    for (size_t i = 0; i < sizeof cmds / sizeof cmds[0]; i++)
+        if (bas_add_command(vm, cmds[i].name, cmds[i].fn, b))
+            return -1;
+    if (bas_add_function(vm, "PIXEL", fun_pixel, b, BAS_FN_BRACKETS) ||
+        bas_add_function(vm, "RGB", fun_rgb, b, BAS_FN_BRACKETS) ||
+        bas_add_function(vm, "MM.INFO", fun_info, b, BAS_FN_BRACKETS) ||
+        bas_add_function(vm, "MM.HRES", fun_hres, b, BAS_FN_BARE) ||
+        bas_add_function(vm, "MM.VRES", fun_vres, b, BAS_FN_BARE) ||
+        bas_add_function(vm, "MM.FONTWIDTH", fun_fontwidth, b, BAS_FN_BARE) ||
+        bas_add_function(vm, "MM.FONTHEIGHT", fun_fontheight, b, BAS_FN_BARE))
+        return -1;
+    return 0;
+}

@@ -68,6 +68,14 @@ void ray_sincos_deg(float deg, float *s, float *c);
 void ray_open_defaults(ray_state *st);
 void ray_default_walls(ray_state *st);
 
+/* Y-side dimming: the RGB121 green field (bits 2..1) minus one, saturating;
+ * red and blue kept. */
+static inline uint8_t dim_colour(uint8_t c)
+{
+    unsigned green = (c >> 1) & 3u;
+    return (uint8_t)((c & 9u) | (green ? green - 1 : 0) << 1);
+}
+
 /* Wall type of a stored cell value (the border reads as type 1). */
 static inline int cell_type(uint8_t v)
 {
@@ -142,10 +150,14 @@ static inline void put_px(const ray_fb *fb, int x, int y, uint8_t c)
         *p = (uint8_t)((*p & 0xF0) | c);
 }
 
+static inline uint8_t image_px_at(const uint8_t *pixels, long i)
+{
+    return (uint8_t)((pixels[i >> 1] >> ((i & 1) << 2)) & 15);
+}
+
 static inline uint8_t image_px(const ray_image *img, long i)
 {
-    uint8_t b = img->pixels[i >> 1];
-    return (i & 1) ? (uint8_t)(b >> 4) : (uint8_t)(b & 15);
+    return image_px_at(img->pixels, i);
 }
 
 static inline int pattern_bit(int pattern, int u, int v)

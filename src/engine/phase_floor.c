@@ -18,19 +18,25 @@
 #define FRAC_BITS 29
 /* Spans whose texels change at least this often per pixel are walked pixel
  * by pixel; slower ones are filled run by run. */
-#define DENSE_RATE 0.5f
+#define DENSE_RATE 0.25f
 
 typedef struct span_ctx {
     const ray_view *v;
     /* texel (v << 3 | u): floor colour | ceiling colour << 4 */
     uint8_t colours[64];
-    /* texel (v << 4 | u): eight pixels of the floor, of the ceiling */
-    uint32_t fw[128], cw[128];
+    /* texel (v << 4 | u): eight pixels of the floor, then of the ceiling */
+    uint32_t fc[2 * 128];
     /* texel (v << 3 | u): floor byte | ceiling byte << 8 for the texel in
      * the low (even x) pixel of a pair, in the high one */
     uint16_t lo[64], hi[64];
     float inv_w;
 } span_ctx;
+
+/* high_nibbles[k]: the nibbles of pixels k..7 of an eight-pixel word */
+static const uint32_t high_nibbles[9] = {
+    0xFFFFFFFFu, 0xFFFFFFF0u, 0xFFFFFF00u, 0xFFFFF000u, 0xFFFF0000u,
+    0xFFF00000u, 0xFF000000u, 0xF0000000u, 0x00000000u,
+};
 
 /* texels -> 3.29 fixed point modulo 8 texels (never undefined) */
 static uint32_t to_fix(float texels)
@@ -49,8 +55,8 @@ static void build_colours(const ray_state *st, span_ctx *s)
                                                       : st->floor_bg;
         unsigned c = pattern_bit(st->ceil_pat, u, v) ? st->ceil_fg : st->ceil_bg;
         s->colours[t] = (uint8_t)(f | c << 4);
-        s->fw[v << 4 | u] = f * 0x11111111u;
-        s->cw[v << 4 | u] = c * 0x11111111u;
+        s->fc[2 * (v << 4 | u)] = f * 0x11111111u;
+        s->fc[2 * (v << 4 | u) + 1] = c * 0x11111111u;
         s->lo[t] = (uint16_t)(f | c << 8);
         s->hi[t] = (uint16_t)(f << 4 | c << 12);
     }
@@ -90,12 +96,32 @@ RAY_NOINLINE static void walk_dense(const span_ctx *s, uint8_t *fr, uint8_t *cr,
 #undef TEXEL
 }
 
-/* Texels at least two pixels wide: fill run by run. Each texel axis
- * changes at evenly spaced pixels; next_u / next_v hold the exact crossing
- * in 16.16 pixels, biased so that >> 16 gives the first pixel of the new
- * texel. Bytes are written whole: a run ending on an odd pixel shares its
- * last byte with the next run. The texel index is t = v << 4 | u with a
- * spare bit above each field, so stepping either is one add and a mask. */
+/* Pixels [from, to) (0..8) of the words wf, wc into the floor and ceiling
+ * bytes at p and p + dc; the other pixels keep what is there (a wall drawn
+ * later, another span, or a row's spare nibble). */
+static void put_partial(uint8_t *p, ptrdiff_t dc, uint32_t wf, uint32_t wc,
+                        int from, int to)
+{
+    if (from < 0)
+        from = 0;
+    if (to > 8)
+        to = 8;
+    uint32_t mine = high_nibbles[from] & ~high_nibbles[to];
+    for (int i = from >> 1; i < (to + 1) >> 1; i++) {
+        uint8_t m = (uint8_t)(mine >> (8 * i));
+        p[i] = (uint8_t)((p[i] & ~m) | ((wf >> (8 * i)) & m));
+        p[i + dc] = (uint8_t)((p[i + dc] & ~m) | ((wc >> (8 * i)) & m));
+    }
+}
+
+/* Texels at least two pixels wide: the span is built eight pixels (one
+ * 32-bit word of the floor row, one of the ceiling row) at a time. A word
+ * starts in the colours of the texel at its first pixel; each texel change
+ * inside it replaces the nibbles from that pixel on. Each texel axis changes
+ * at evenly spaced pixels: next_u / next_v hold the exact crossing in 16.16
+ * pixels, biased so that >> 16 is the first pixel of the new texel. The
+ * texel index is t = v << 4 | u with a spare bit above each field, so
+ * stepping either is one add and a mask. */
 RAY_NOINLINE static void walk_runs(const span_ctx *s, uint8_t *f, uint8_t *c,
                                    int x0, int x1, float tu, float tv,
                                    float su, float sv)
@@ -116,87 +142,35 @@ RAY_NOINLINE static void walk_runs(const span_ctx *s, uint8_t *f, uint8_t *c,
     const int32_t period_v = (int32_t)((pv < limit ? pv : limit) * 65536.0f);
     const unsigned du = su < 0.0f ? 0x07u : 0x01u, dv = sv < 0.0f ? 0x70u : 0x10u;
     unsigned t = (to_fix(tv) >> FRAC_BITS) << 4 | to_fix(tu) >> FRAC_BITS;
-
-    uint8_t *p = f + (x0 >> 1);
+    const uint32_t *fc = s->fc;
     const ptrdiff_t dc = c - f;
-    if (x0 & 1) { /* the byte's low nibble belongs to the pixel before */
-        p[0] = (uint8_t)((p[0] & 0x0F) | (s->fw[t] & 0xF0));
-        p[dc] = (uint8_t)((p[dc] & 0x0F) | (s->cw[t] & 0xF0));
-        p++;
+    int xu = next_u >> 16, xv = next_v >> 16;
+    int xe = xu < xv ? xu : xv;
+
+/* The texel changes before pixel `end`, merged into the words wf, wc. */
+#define ADVANCE_TO(end)                                                            while (xe < (end)) {                                                               if (xu == xe) {                                                                    t += du;                                                                       next_u += period_u;                                                            xu = next_u >> 16;                                                         }                                                                              if (xv == xe) {                                                                    t += dv;                                                                       next_v += period_v;                                                            xv = next_v >> 16;                                                         }                                                                              t &= 0x77;                                                                     uint32_t m = high_nibbles[xe & 7];                                             wf ^= (wf ^ fc[2 * t]) & m;                                                    wc ^= (wc ^ fc[2 * t + 1]) & m;                                                xe = xu < xv ? xu : xv;                                                    }
+
+    int base = x0 & ~7;
+    uint8_t *p = f + (base >> 1);
+    if (base < x0 || base + 8 > x1) { /* a first word only partly ours */
+        uint32_t wf = fc[2 * t], wc = fc[2 * t + 1];
+        ADVANCE_TO(base + 8);
+        put_partial(p, dc, wf, wc, x0 - base, x1 - base);
+        base += 8;
+        p += 4;
     }
-    /* Runs ending before `safe` are written a word at a time: the bytes
-     * overshot (at most 3) belong to later runs of this span, which write
-     * them again. */
-    const uint8_t *safe = f + (x1 >> 1) - 4;
-    uint32_t wf = s->fw[t], wc = s->cw[t];
-    for (;;) {
-        int xu = next_u >> 16, xv = next_v >> 16;
-        int xe = xu < xv ? xu : xv;
-        uint8_t *pe = f + (xe >> 1);
-        if (pe >= safe)
-            break;
-        unsigned tn = t;
-        if (xu == xe) {
-            tn += du;
-            next_u += period_u;
-        }
-        if (xv == xe) {
-            tn += dv;
-            next_v += period_v;
-        }
-        tn &= 0x77;
+    for (; base + 8 <= x1; base += 8, p += 4) {
+        uint32_t wf = fc[2 * t], wc = fc[2 * t + 1];
+        ADVANCE_TO(base + 8);
         memcpy(p, &wf, 4);
         memcpy(p + dc, &wc, 4);
-        for (uint8_t *q = p + 4; q < pe; q += 4) {
-            memcpy(q, &wf, 4);
-            memcpy(q + dc, &wc, 4);
-        }
-        uint32_t nf = s->fw[tn], nc = s->cw[tn];
-        /* the byte holding pixel xe: old colour low, new colour high (when
-         * xe is even the next run rewrites it whole) */
-        pe[0] = (uint8_t)((wf & 0x0F) | (nf & 0xF0));
-        pe[dc] = (uint8_t)((wc & 0x0F) | (nc & 0xF0));
-        p = pe + (xe & 1);
-        t = tn;
-        wf = nf;
-        wc = nc;
     }
-    /* the last few bytes, exactly */
-    for (;;) {
-        int xu = next_u >> 16, xv = next_v >> 16;
-        int xe = xu < xv ? xu : xv;
-        if (xe > x1)
-            xe = x1;
-        for (uint8_t *pe = f + (xe >> 1); p < pe; p++) {
-            p[0] = (uint8_t)wf;
-            p[dc] = (uint8_t)wc;
-        }
-        if (xe >= x1)
-            break;
-        unsigned tn = t;
-        if (xu == xe) {
-            tn += du;
-            next_u += period_u;
-        }
-        if (xv == xe) {
-            tn += dv;
-            next_v += period_v;
-        }
-        tn &= 0x77;
-        uint32_t nf = s->fw[tn], nc = s->cw[tn];
-        if (xe & 1) {
-            p[0] = (uint8_t)((wf & 0x0F) | (nf & 0xF0));
-            p[dc] = (uint8_t)((wc & 0x0F) | (nc & 0xF0));
-            p++;
-        }
-        t = tn;
-        wf = nf;
-        wc = nc;
+    if (base < x1) { /* a last word only partly ours */
+        uint32_t wf = fc[2 * t], wc = fc[2 * t + 1];
+        ADVANCE_TO(x1);
+        put_partial(p, dc, wf, wc, 0, x1 - base);
     }
-    if (x1 & 1) { /* the byte's high nibble belongs to the pixel after */
-        p[0] = (uint8_t)((p[0] & 0xF0) | (wf & 0x0F));
-        p[dc] = (uint8_t)((p[dc] & 0xF0) | (wc & 0x0F));
-    }
+#undef ADVANCE_TO
 }
 
 /* Floor row y, columns [x0, x1), and its mirrored ceiling row. */

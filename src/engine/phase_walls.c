@@ -5,6 +5,8 @@
  * tall ones run by run. */
 #include "internal.h"
 
+#include <string.h>
+
 /* Walls at least this many rows tall are drawn run by run. */
 #define RUN_SPAN 48.0f
 /* Longest run list of one column: 16 texel rows a wall and the partial ones
@@ -14,7 +16,8 @@
 /* One wall column: where it is, how its texel rows fall on screen rows. */
 typedef struct column {
     int top, end;         /* wall rows [top, end) */
-    uint8_t colour[16];   /* colour of texel row k (0..15), shifted to the
+    uint8_t colour[24];   /* colour of texel row k (0..23: a fixed-point
+                             row index may round past 15), shifted to the
                              column's nibble */
     unsigned mask;        /* bit k: texel row k is foreground */
     uint8_t fg, bg;
@@ -36,24 +39,33 @@ static void column_of(const ray_state *st, const ray_view *v, int x,
     const ray_columns c = v->cols;
     const ray_wall_def *def = &st->walls[c.wall[x]];
     int u = c.tex[x] & 7, side = c.tex[x] >> 3;
-    col->fg = side ? ray_dim_colour(def->fg) : def->fg;
-    col->bg = side ? ray_dim_colour(def->bg) : def->bg;
+    col->fg = side ? dim_colour(def->fg) : def->fg;
+    col->bg = side ? dim_colour(def->bg) : def->bg;
     col->mask = ray_pattern_columns[def->pattern][u];
+    /* the eight texel-row colours at once: spread the mask's bits to bytes
+     * (0x00 or 0xFF), then choose between fg and bg byte by byte */
     const int shift = (x & 1) * 4;
-    const uint8_t fg = (uint8_t)(col->fg << shift), bg = (uint8_t)(col->bg << shift);
-    /* spelled out: a loop with a variable shift costs five times more */
-#define ROW(k) col->colour[k] = col->colour[k + 8] = (col->mask & (1u << k)) ? fg : bg
-    ROW(0); ROW(1); ROW(2); ROW(3); ROW(4); ROW(5); ROW(6); ROW(7);
-#undef ROW
+    uint64_t sel = ((uint64_t)col->mask * 0x0101010101010101u) &
+                   0x8040201008040201u;
+    sel = (((sel + 0x7F7F7F7F7F7F7F7Fu) & 0x8080808080808080u) >> 7) * 0xFF;
+    uint64_t fg8 = (uint64_t)(uint8_t)(col->fg << shift) * 0x0101010101010101u;
+    uint64_t bg8 = (uint64_t)(uint8_t)(col->bg << shift) * 0x0101010101010101u;
+    uint64_t colours = bg8 ^ ((fg8 ^ bg8) & sel);
+    memcpy(col->colour, &colours, 8);
+    memcpy(col->colour + 8, &colours, 8);
+    memcpy(col->colour + 16, &colours, 8);
     col->top = c.top[x];
     col->end = v->fb->height - col->top;
     float perp = c.dist[x] > RAY_MIN_DIST ? c.dist[x] : RAY_MIN_DIST;
     col->span = 2.0f * v->half_h / perp;
     col->span_top = v->half_h - 0.5f * col->span;
-    col->texels_per_row = 16.0f / col->span;
+    col->texels_per_row = perp * (8.0f / v->half_h); /* 16 / span */
     /* [compat] the firmware stretches the pattern over the visible rows
-     * only, so close walls swim; this maps from the whole span. */
-    float k0 = ((float)col->top + 0.5f - col->span_top) * col->texels_per_row;
+     * only, so close walls swim; this maps from the whole span: the texel
+     * row at row y is (y + 0.5 - span_top) * 16 / span */
+    float k0 = ((float)col->top + 0.5f - v->half_h) * col->texels_per_row + 8.0f;
+    if (k0 < 0.0f)
+        k0 = 0.0f;
     col->v_top = (uint32_t)(k0 * 134217728.0f);
     col->v_step = (uint32_t)(col->texels_per_row * 134217728.0f);
 }
@@ -106,7 +118,7 @@ static void single_rows(const ray_fb *fb, int x, const column *col, int y0,
     const uint8_t keep = (x & 1) ? 0x0F : 0xF0;
     uint32_t vv = col->v_top + (uint32_t)(y0 - col->top) * col->v_step;
     for (int y = y0; y < y1; y++, p += fb->stride, vv += col->v_step)
-        *p = (uint8_t)((*p & keep) | col->colour[(vv >> 27) & 15]);
+        *p = (uint8_t)((*p & keep) | col->colour[vv >> 27]);
 }
 
 /* Column x alone over rows [y0, y1), from its run list. */
@@ -129,14 +141,15 @@ static void single_runs(const ray_fb *fb, int x, const run_list *r, int y0,
 static void pair_rows(const ray_fb *fb, int x, const column *a,
                       const column *b, int y0, int y1)
 {
-    uint8_t *p = fb->pixels + (long)y0 * fb->stride + (x >> 1);
-    uint32_t va = a->v_top + (uint32_t)(y0 - a->top) * a->v_step;
-    uint32_t vb = b->v_top + (uint32_t)(y0 - b->top) * b->v_step;
-    for (int y = y0; y < y1; y++, p += fb->stride) {
-        *p = (uint8_t)(a->colour[(va >> 27) & 15] | b->colour[(vb >> 27) & 15]);
-        va += a->v_step;
-        vb += b->v_step;
-    }
+    const int stride = fb->stride;
+    uint8_t *p = fb->pixels + (long)y0 * stride + (x >> 1);
+    const uint8_t *ca = a->colour, *cb = b->colour;
+    const uint32_t sa = a->v_step, sb = b->v_step;
+    uint32_t va = a->v_top + (uint32_t)(y0 - a->top) * sa;
+    uint32_t vb = b->v_top + (uint32_t)(y0 - b->top) * sb;
+    /* va, vb stay below 16 texel rows (plus rounding): no masking */
+    for (int n = y1 - y0; n > 0; n--, p += stride, va += sa, vb += sb)
+        *p = (uint8_t)(ca[va >> 27] | cb[vb >> 27]);
 }
 
 /* Both columns of the pair at x over rows [y0, y1), merging their runs. */

@@ -93,10 +93,7 @@ bool ray_is_open(const ray_state *st)
 
 uint8_t ray_dim_colour(uint8_t colour)
 {
-    unsigned green = (colour >> 1) & 3u;
-    if (green)
-        green--;
-    return (uint8_t)((colour & 9u) | (green << 1));
+    return dim_colour(colour);
 }
 
 float ray_to_float(double v)

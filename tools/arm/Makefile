@@ -25,7 +25,9 @@ ENGINE_SRC := $(wildcard $(ROOT)/src/engine/*.c)
 ENGINE_OBJ := $(ENGINE_SRC:$(ROOT)/src/engine/%.c=$(OUT)/obj/engine/%.o) \
               $(OUT)/obj/engine/patterns.o $(OUT)/obj/engine/pattern_columns.o
 RUNNER_OBJ := $(addprefix $(OUT)/obj/, startup.o semihost.o systick.o \
-              runner.o scene_run.o scenes.o)
+              runner.o scene_run.o scenes.o phases.o)
+PHASE_WRAP := -Wl,--wrap=ray_phase_cast -Wl,--wrap=ray_phase_floor \
+              -Wl,--wrap=ray_phase_walls -Wl,--wrap=ray_phase_sprites
 
 .PHONY: all clean
 all: $(OUT)/runner.elf $(OUT)/libm_probe.elf $(OUT)/libm_probe_host
@@ -39,7 +41,7 @@ $(OUT)/libm_probe_host: $(ROOT)/tools/arm/libm_probe.c
 	$(HOSTCC) -std=c11 -O2 $(WARN) -DPROBE_HOST -o $@ $< -lm
 
 $(OUT)/runner.elf: $(ENGINE_OBJ) $(RUNNER_OBJ) $(ROOT)/tools/arm/mps2_an505.ld
-	$(CC) $(LDFLAGS) -o $@ $(RUNNER_OBJ) $(ENGINE_OBJ) -lm -lc -lgcc
+	$(CC) $(LDFLAGS) $(PHASE_WRAP) -o $@ $(RUNNER_OBJ) $(ENGINE_OBJ) -lm -lc -lgcc
 
 $(OUT)/obj/engine/%.o: $(ROOT)/src/engine/%.c $(wildcard $(ROOT)/src/engine/*.h) $(ROOT)/include/raymite/ray.h
 	@mkdir -p $(dir $@)
@@ -59,7 +61,7 @@ $(OUT)/patterns.c: $(ROOT)/data/fill-patterns.txt $(ROOT)/tools/gen_patterns.cma
 
 $(OUT)/obj/%.o: $(ROOT)/tools/arm/%.c $(wildcard $(ROOT)/tools/arm/*.h)
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) -c $< -o $@
+	$(CC) $(CFLAGS) -I$(ROOT)/src/engine -c $< -o $@
 
 $(OUT)/obj/scene_run.o: $(ROOT)/bench/scene_run.c $(ROOT)/bench/scene_run.h $(ROOT)/bench/scene.h
 	@mkdir -p $(dir $@)

@@ -11,6 +11,7 @@
 #include "scene_run.h"
 #include "scene_table.h"
 #include "semihost.h"
+#include "phases.h"
 #include "systick.h"
 
 /* The firmware figure of merit: 150 MHz at 1.3 cycles per instruction. */
@@ -201,6 +202,7 @@ static int run_scene(const scene_entry *e, const calibration *cal)
     ray_fb fb = scene_frame_view(sc, pixels);
     uint32_t sum = SCENE_FNV_INIT;
     uint64_t instr_total = 0;
+    phase_totals = (phase_ticks){0, 0, 0, 0};
     for (int p = 0; p < sc->pose_count; p++) {
         memset(pixels, 0, bytes);
         s = scene_pose_set(sc, p, &st);
@@ -248,6 +250,17 @@ static int run_scene(const scene_entry *e, const calibration *cal)
     uint64_t ipf = (instr_total + frames / 2) / frames;
     /* ns = instr * CPI / f = instr * 13 / 10 / 150e6 s */
     uint64_t ns = (ipf * CPI_X10 * 1000000000u / 10 + CPU_HZ / 2) / CPU_HZ;
+    const uint64_t split[4] = {phase_totals.floor, phase_totals.cast,
+                               phase_totals.walls, phase_totals.sprites};
+    const char *const split_names[4] = {" floor=", " cast=", " walls=",
+                                        " sprites="};
+    put("phases scene=");
+    put(e->name);
+    for (int i = 0; i < 4; i++) {
+        put(split_names[i]);
+        put_u64((split[i] * cal->instr / cal->ticks + frames / 2) / frames);
+    }
+    flush();
     put("scene=");
     put(e->name);
     put(" cpu=m33 instr_per_frame=");

@@ -32,6 +32,11 @@ uint32_t systick_begin(void)
     return SYST_CVR;
 }
 
+uint32_t systick_now(void)
+{
+    return SYST_CVR;
+}
+
 uint32_t systick_elapsed(uint32_t begin, bool *wrapped)
 {
     uint32_t now = SYST_CVR;

@@ -18,6 +18,10 @@ uint32_t systick_begin(void);
 
 /* Ticks since `begin`; *wrapped is set when the 24-bit counter went past
  * zero, which makes the figure meaningless (a span over 2^24 ticks). */
+/* The counter as it stands (counting down), without resetting it, for
+ * spans nested inside a systick_begin span. */
+uint32_t systick_now(void);
+
 uint32_t systick_elapsed(uint32_t begin, bool *wrapped);
 
 /* Runs a loop of exactly 2 * n instructions (subs + bne per iteration). */

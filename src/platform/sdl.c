@@ -48,6 +48,13 @@ static double now_us(const window *w)
 
 bool plat_display_available(void)
 {
+#if defined(__unix__) && !defined(__APPLE__)
+    /* Without a display to talk to, SDL's probe of its X11 and Wayland
+     * drivers only prints complaints on stderr (XDG_RUNTIME_DIR ...), which
+     * a headless run must not show. */
+    if (!getenv("SDL_VIDEODRIVER") && !getenv("DISPLAY") && !getenv("WAYLAND_DISPLAY"))
+        return false;
+#endif
     SDL_SetHint(SDL_HINT_NO_SIGNAL_HANDLERS, "1");
     if (SDL_InitSubSystem(SDL_INIT_VIDEO) != 0)
         return false;

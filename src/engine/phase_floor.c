@@ -29,6 +29,7 @@ typedef struct span_ctx {
     /* texel (v << 3 | u): floor byte | ceiling byte << 8 for the texel in
      * the low (even x) pixel of a pair, in the high one */
     uint16_t lo[64], hi[64];
+    bool uniform; /* every texel the same colours: no texel walk needed */
     float inv_w;
 } span_ctx;
 
@@ -49,12 +50,14 @@ static uint32_t to_fix(float texels)
 
 static void build_colours(const ray_state *st, span_ctx *s)
 {
+    s->uniform = true;
     for (int t = 0; t < 64; t++) {
         int u = t & 7, v = t >> 3;
         unsigned f = pattern_bit(st->floor_pat, u, v) ? st->floor_fg
                                                       : st->floor_bg;
         unsigned c = pattern_bit(st->ceil_pat, u, v) ? st->ceil_fg : st->ceil_bg;
         s->colours[t] = (uint8_t)(f | c << 4);
+        s->uniform &= s->colours[t] == s->colours[0];
         s->fc[2 * (v << 4 | u)] = f * 0x11111111u;
         s->fc[2 * (v << 4 | u) + 1] = c * 0x11111111u;
         s->lo[t] = (uint16_t)(f | c << 8);
@@ -188,7 +191,9 @@ static void span(const span_ctx *s, int y, int x0, int x1)
     float sv = 32.0f * d * v->plane_y * s->inv_w;
     uint8_t *fr = fb->pixels + (long)y * fb->stride;
     uint8_t *cr = fb->pixels + (long)(fb->height - 1 - y) * fb->stride;
-    if (fabsf(su) + fabsf(sv) >= DENSE_RATE)
+    if (s->uniform) /* solid floor and ceiling: one long run */
+        walk_runs(s, fr, cr, x0, x1, 0.0f, 0.0f, 0.0f, 0.0f);
+    else if (fabsf(su) + fabsf(sv) >= DENSE_RATE)
         walk_dense(s, fr, cr, x0, x1, tu, tv, su, sv);
     else
         walk_runs(s, fr, cr, x0, x1, tu, tv, su, sv);

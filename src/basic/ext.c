@@ -175,7 +175,11 @@ static void split(bas_args *a)
             s = q + 1;
             continue;
         }
-        depth += vm->toks[q].k == TK_LP ? 1 : vm->toks[q].k == TK_RP ? -1 : 0;
+        /* a built-in function token has taken its '(' already (TF_PAREN);
+         * its ')' still closes a bracket */
+        const tok *t = &vm->toks[q];
+        depth += t->k == TK_LP || (t->k == TK_FN && (t->flags & TF_PAREN)) ? 1
+                 : t->k == TK_RP ? -1 : 0;
     }
 }
 

@@ -1,0 +1,2 @@
+' RAY COLOUR takes 2 or 6 arguments
+RAY COLOUR 1, 2, 3

@@ -1,0 +1,2 @@
+' a number where the map array belongs
+RAY MAP 2, 2, 5

@@ -1,0 +1,5 @@
+' RAY MINIMAP size outside 4..256
+MODE 2
+DIM INTEGER m%(3)
+RAY MAP 2, 2, m%()
+RAY MINIMAP 0, 0, 3

@@ -1,0 +1,4 @@
+' RAY(DIST col) before any RAY RENDER
+DIM INTEGER m%(3)
+RAY MAP 2, 2, m%()
+PRINT RAY(DIST 0)

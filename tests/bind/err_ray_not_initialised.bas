@@ -1,0 +1,2 @@
+' a command that needs the raycaster before anything opened it
+RAY MOVE 1

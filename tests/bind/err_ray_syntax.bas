@@ -1,0 +1,2 @@
+' an unknown RAY sub-command
+RAY JUMP 1

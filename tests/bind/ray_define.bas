@@ -1,0 +1,13 @@
+' RAY DEFINE and RAY(DEFINE t, p): numbers or one map character for the
+' type, the door flag optional (default 0), defaults restored by RAY MAP
+RAY DEFINE 1, 8, 10, 3
+PRINT RAY(DEFINE 1, 0); RAY(DEFINE 1, 1); RAY(DEFINE 1, 2); RAY(DEFINE 1, 3)
+RAY DEFINE 7, 1, 3, 6, 1
+PRINT RAY(DEFINE 7, 0); RAY(DEFINE 7, 1); RAY(DEFINE 7, 2); RAY(DEFINE 7, 3)
+RAY DEFINE "A", 9, 11, 31, 1
+PRINT RAY(DEFINE 10, 0); RAY(DEFINE "a", 2); RAY(DEFINE "A", 3)
+RAY DEFINE "v", 0, 15, 0, 0
+PRINT RAY(DEFINE 31, 1); RAY(DEFINE 31, 3)
+DIM INTEGER m%(1)
+RAY MAP 1, 1, m%()
+PRINT RAY(DEFINE 1, 0); RAY(DEFINE 7, 3); RAY(DEFINE 31, 1); RAY(DEFINE 31, 3)

@@ -1,0 +1,21 @@
+' RAY RENDER draws into the current write target at its size: N directly
+' (flicker and all, as on VGA builds), F, the layer L, and MODE 3's 640
+' columns
+DIM INTEGER m%(24)
+m%() = 1,1,1,1,1, 1,0,0,0,1, 1,0,0,0,1, 1,0,0,0,1, 1,1,1,1,1
+MODE 2
+RAY MAP 5, 5, m%()
+RAY CAMERA 1.5, 2.5, 0
+RAY COLOUR 8, 1
+RAY RENDER
+PRINT HEX$(PIXEL(0, 239)); " "; RAY(WALL 319)
+FRAMEBUFFER LAYER
+FRAMEBUFFER WRITE L
+RAY COLOUR 14, 1
+RAY RENDER
+PRINT HEX$(PIXEL(0, 239))
+FRAMEBUFFER WRITE N
+PRINT HEX$(PIXEL(0, 239))
+MODE 3
+RAY RENDER
+PRINT MM.HRES; RAY(WALL 639); " "; HEX$(PIXEL(639, 479))

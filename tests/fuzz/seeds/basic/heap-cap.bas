@@ -1,0 +1,2 @@
+DIM big(20000000)
+PRINT "unreachable"

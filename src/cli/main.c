@@ -65,36 +65,35 @@ static char *read_file(const char *path, size_t *len)
     return buf;
 }
 
-int main(int argc, char **argv)
+static int run_cli(int argc, char **argv, cli_opts *o)
 {
-    cli_opts o;
     char msg[256];
-    if (cli_parse(argc, argv, &o, msg, sizeof msg)) {
+    if (cli_parse(argc, argv, o, msg, sizeof msg)) {
         fprintf(stderr, "raymite: %s\n", msg);
         return 2;
     }
-    if (o.help) {
+    if (o->help) {
         fputs(cli_usage(), stdout);
         return 0;
     }
-    if (o.version) {
+    if (o->version) {
         printf("raymite %s\n", RAYMITE_VERSION);
         return 0;
     }
-    if (!o.prog) {
+    if (!o->prog) {
         fputs(cli_usage(), stderr);
         return 2;
     }
     size_t len;
     errno = 0;
-    char *src = read_file(o.prog, &len);
+    char *src = read_file(o->prog, &len);
     if (!src) {
-        fprintf(stderr, "raymite: cannot read '%s': %s\n", o.prog,
+        fprintf(stderr, "raymite: cannot read '%s': %s\n", o->prog,
                 strerror(errno ? errno : EIO));
         return 1;
     }
     bind_ctx b;
-    if (bind_init(&b) || bind_set_program_path(&b, o.prog)) {
+    if (bind_init(&b) || bind_set_program_path(&b, o->prog)) {
         free(src);
         bind_free(&b);
         fprintf(stderr, "raymite: out of memory\n");
@@ -103,9 +102,9 @@ int main(int argc, char **argv)
     console_host ch = {0};
     bas_host host;
     console_host_init(&ch, &host);
-    ch.timeout_s = o.timeout_s;
-    ch.have_seed = o.have_seed;
-    ch.seed = o.seed;
+    ch.timeout_s = o->timeout_s;
+    ch.have_seed = o->have_seed;
+    ch.seed = o->seed;
     ch.bind = &b;
     bas_vm *vm = bas_new(&host);
     if (!vm) {
@@ -116,13 +115,13 @@ int main(int argc, char **argv)
     }
     ch.vm = vm;
     plat_config cfg = {0};
-    cfg.kind = kind_of(&o);
-    cfg.scale = o.scale;
-    cfg.screenshot_scale = o.scale;
-    cfg.keys = o.keys;
-    cfg.max_frames = o.frames;
-    cfg.screenshot = o.screenshot;
-    cfg.record = o.record;
+    cfg.kind = kind_of(o);
+    cfg.scale = o->scale;
+    cfg.screenshot_scale = o->scale;
+    cfg.keys = o->keys;
+    cfg.max_frames = o->frames;
+    cfg.screenshot = o->screenshot;
+    cfg.record = o->record;
     cfg.statements = count_statements;
     cfg.statements_ctx = vm;
     plat *p = plat_create(&cfg, &b.gfx, msg, sizeof msg);
@@ -136,9 +135,9 @@ int main(int argc, char **argv)
     }
     ch.plat = p;
     bind_set_platform(&b, p);
-    bas_set_option(vm, BAS_OPT_CONTINUATION, o.continuation);
-    bas_set_option(vm, BAS_OPT_STRICT, o.strict);
-    bas_status st = bas_load(vm, src, len, o.prog);
+    bas_set_option(vm, BAS_OPT_CONTINUATION, o->continuation);
+    bas_set_option(vm, BAS_OPT_STRICT, o->strict);
+    bas_status st = bas_load(vm, src, len, o->prog);
     free(src);
     if (st == BAS_OK) {
         bind_program_start(&b);
@@ -156,7 +155,7 @@ int main(int argc, char **argv)
         if (stop == PLAT_STOP_FRAMES) {
             code = 0;
         } else if (ch.timed_out) {
-            fprintf(stderr, "raymite: stopped after the %g s timeout\n", o.timeout_s);
+            fprintf(stderr, "raymite: stopped after the %g s timeout\n", o->timeout_s);
             code = 124;
         } else {
             code = 130;
@@ -178,5 +177,13 @@ int main(int argc, char **argv)
     plat_destroy(p);
     bas_free(vm);
     bind_free(&b);
+    return code;
+}
+
+int main(int argc, char **argv)
+{
+    cli_opts o;
+    int code = run_cli(argc, argv, &o);
+    cli_free(&o);
     return code;
 }

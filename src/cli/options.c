@@ -60,10 +60,23 @@ static int set_frames(cli_opts *o, const char *arg, char *err, size_t errlen)
     return whole("--frames", arg, 1, 1000000000L, &o->frames, err, errlen);
 }
 
+/* --keys may be given more than once; the scripts are joined, so a test
+ * runner that splits its options at blanks can still pass several keys. */
 static int set_keys(cli_opts *o, const char *arg, char *err, size_t errlen)
 {
-    (void)err, (void)errlen;
-    o->keys = arg;
+    size_t had = o->keys ? strlen(o->keys) : 0;
+    char *k = realloc(o->keys_buf, had + strlen(arg) + 2);
+    if (!k) {
+        snprintf(err, errlen, "out of memory");
+        return -1;
+    }
+    if (!o->keys_buf)
+        k[0] = 0;
+    if (had)
+        strcat(k, " ");
+    strcat(k, arg);
+    o->keys_buf = k;
+    o->keys = k;
     return 0;
 }
 
@@ -141,7 +154,7 @@ static const opt_def options[] = {
     {"--window", NULL, set_window, "open the window, fail without a display"},
     {"--scale", "N", set_scale, "window pixel size (default 3); headless PNG/GIF size (1)"},
     {"--frames", "N", set_frames, "headless: end after N presented frames (exit 0)"},
-    {"--keys", "SCRIPT", set_keys, "headless key presses \"T:KEY[*N] ...\", T in 1/60 s"},
+    {"--keys", "SCRIPT", set_keys, "headless key presses \"T:KEY[*N] ...\", T in 1/60 s (repeatable)"},
     {"--screenshot", "FILE", set_screenshot, "headless: write the last frame as a PNG"},
     {"--record", "FILE", set_record, "headless: write the presented frames as a GIF"},
     {"--timeout", "S", set_timeout, "stop after S seconds of wall time (exit 124)"},
@@ -170,6 +183,13 @@ const char *cli_usage(void)
                               options[i].help);
     }
     return text;
+}
+
+void cli_free(cli_opts *o)
+{
+    free(o->keys_buf);
+    o->keys_buf = NULL;
+    o->keys = NULL;
 }
 
 int cli_parse(int argc, char **argv, cli_opts *o, char *err, size_t errlen)

@@ -15,7 +15,9 @@ typedef struct cli_opts {
     int scale;            /* --scale N: window pixel size (default 3);
                              headless: GIF and PNG pixel size (default 1) */
     long frames;          /* --frames N: end after N presented frames */
-    const char *keys;     /* --keys SCRIPT: headless key presses */
+    const char *keys;     /* --keys SCRIPT: headless key presses (all the
+                             --keys options joined with blanks) */
+    char *keys_buf;       /* owns keys; cli_free releases it */
     const char *screenshot; /* --screenshot FILE.png: the last frame */
     const char *record;   /* --record FILE.gif: every presented frame */
     double timeout_s;     /* --timeout S: wall-clock limit, 0 = none */
@@ -31,6 +33,9 @@ typedef struct cli_opts {
  * [args]" and "raymite [options] PROG [args]". Returns 0, or -1 with a
  * one-line message in err. */
 int cli_parse(int argc, char **argv, cli_opts *o, char *err, size_t errlen);
+
+/* Frees what cli_parse allocated (also after it failed). */
+void cli_free(cli_opts *o);
 
 /* The --help text. */
 const char *cli_usage(void);

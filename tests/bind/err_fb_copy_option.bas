@@ -1,0 +1,3 @@
+' framebuffer misuse: Invalid syntax
+FRAMEBUFFER CREATE
+FRAMEBUFFER COPY F, N, C

@@ -1,0 +1,2 @@
+' framebuffer misuse: Buffer not created
+FRAMEBUFFER COPY F, N

@@ -1,0 +1,3 @@
+' framebuffer misuse: Framebuffer already exists
+FRAMEBUFFER LAYER
+FRAMEBUFFER LAYER 4

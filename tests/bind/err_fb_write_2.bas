@@ -1,0 +1,2 @@
+' framebuffer misuse: Frame 2 not created
+FRAMEBUFFER WRITE 2

@@ -1,0 +1,2 @@
+' framebuffer misuse: Invalid syntax
+FRAMEBUFFER WRITE X

@@ -1,0 +1,2 @@
+' framebuffer misuse: Frame buffer not created
+FRAMEBUFFER WRITE F

@@ -1,0 +1,2 @@
+' framebuffer misuse: Layer not created
+FRAMEBUFFER WRITE L

@@ -1,0 +1,2 @@
+' framebuffer misuse: Layer 2 not created
+FRAMEBUFFER WRITE T

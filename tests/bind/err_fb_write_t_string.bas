@@ -1,0 +1,2 @@
+' framebuffer misuse: Layer Top not created
+FRAMEBUFFER WRITE "T"

@@ -1,0 +1,2 @@
+' FONT with an empty font slot
+FONT 10

@@ -1,0 +1,2 @@
+' MODE outside 1..3
+MODE 4

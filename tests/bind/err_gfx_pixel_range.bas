@@ -1,0 +1,3 @@
+' PIXEL() outside the screen
+MODE 2
+PRINT PIXEL(320, 0)

@@ -1,0 +1,2 @@
+' an unknown colour word
+PRINT RGB(PURPLE)

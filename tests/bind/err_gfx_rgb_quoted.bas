@@ -1,0 +1,2 @@
+' a quoted colour name is not a colour word
+PRINT RGB("RED")

@@ -1,0 +1,3 @@
+' TEXT with an empty font slot
+MODE 2
+TEXT 0, 0, "x", , 12

@@ -1,0 +1,2 @@
+' KEYDOWN takes 0..8, not a key code
+PRINT KEYDOWN(128)

@@ -1,0 +1,2 @@
+' sprite misuse: File not found
+SPRITE LOAD "missing.spr"

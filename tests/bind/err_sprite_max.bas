@@ -1,0 +1,2 @@
+' sprite misuse: Maximum of 64 sprites
+SPRITE LOAD "two.spr", 64

@@ -1,0 +1,2 @@
+' sprite misuse: Buffer not in use
+SPRITE CLOSE 5

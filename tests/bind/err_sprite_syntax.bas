@@ -1,0 +1,2 @@
+' sprite misuse: Invalid syntax
+SPRITE SHOW 1, 0, 0

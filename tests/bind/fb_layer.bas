@@ -1,0 +1,16 @@
+' FRAMEBUFFER LAYER [c]: filled with its transparent index; CLS on the
+' layer fills with that index; drawing into L does not touch N
+MODE 2
+CLS RGB(BLUE)
+FRAMEBUFFER LAYER 9
+FRAMEBUFFER WRITE L
+PRINT HEX$(PIXEL(0, 0));
+PIXEL 1, 1, RGB(RED)
+CLS
+PRINT " "; HEX$(PIXEL(1, 1));
+PIXEL 2, 2, RGB(YELLOW)
+FRAMEBUFFER WRITE N
+PRINT " "; HEX$(PIXEL(2, 2));
+FRAMEBUFFER LAYER TOP 3
+FRAMEBUFFER WRITE T
+PRINT " "; HEX$(PIXEL(2, 2))

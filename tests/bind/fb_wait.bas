@@ -1,0 +1,13 @@
+' FRAMEBUFFER WAIT and COPY ..., B wait for the next 1/60 s refresh: on
+' the headless clock TIMER moves to the next tick boundary
+MODE 2
+FRAMEBUFFER CREATE
+PAUSE 10
+FRAMEBUFFER WAIT
+PRINT INT(TIMER * 60 / 1000 + 0.001)
+PAUSE 20
+FRAMEBUFFER COPY F, N, B
+PRINT INT(TIMER * 60 / 1000 + 0.001)
+t = TIMER
+FRAMEBUFFER WAIT
+PRINT INT((TIMER - t) * 1000 + 0.5)

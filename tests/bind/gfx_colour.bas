@@ -1,0 +1,10 @@
+' COLOUR fg [, bg] (also COLOR): the defaults of PIXEL and CLS; without bg
+' the background stays
+MODE 2
+COLOUR RGB(RED), RGB(BLUE)
+PRINT HEX$(MM.INFO(FCOLOUR)); " "; HEX$(MM.INFO(BCOLOUR))
+COLOR RGB(GREEN)
+PRINT HEX$(MM.INFO(FCOLOUR)); " "; HEX$(MM.INFO(BCOLOUR))
+CLS
+PIXEL 3, 3
+PRINT HEX$(PIXEL(0, 0)); " "; HEX$(PIXEL(3, 3))

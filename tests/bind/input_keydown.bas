@@ -1,0 +1,9 @@
+' KEYDOWN(n): held keys in press order for the ticks the script holds
+' them; every KEYDOWN empties the INKEY$ queue
+DO WHILE TIMER < 34 * 1000 / 60: LOOP
+PRINT KEYDOWN(0); KEYDOWN(1); KEYDOWN(2); KEYDOWN(3); KEYDOWN(7)
+PRINT LEN(INKEY$)
+DO WHILE TIMER < 45 * 1000 / 60: LOOP
+PRINT KEYDOWN(0); KEYDOWN(1)
+DO WHILE TIMER < 60 * 1000 / 60: LOOP
+PRINT KEYDOWN(0)

@@ -1,0 +1,22 @@
+' SPRITE LOADARRAY [#]n, w, h, a(): RGB888 values reduced to RGB121 (-1 is
+' 15); INTEGER or FLOAT arrays; seen through a RAY SPRITE billboard
+' filling the view
+MODE 2
+DIM INTEGER m%(24)
+m%() = 1,1,1,1,1, 1,0,0,0,1, 1,0,0,0,1, 1,0,0,0,1, 1,1,1,1,1
+DIM INTEGER p%(3)
+p%() = &HFF8000, &HFF8000, &HFF8000, &HFF8000
+DIM FLOAT q(5)
+q() = -1, -1, -1, -1, -1, -1
+FRAMEBUFFER CREATE
+FRAMEBUFFER WRITE F
+RAY MAP 5, 5, m%()
+RAY CAMERA 1.5, 2.5, 0, 60
+SPRITE LOADARRAY #1, 2, 2, p%()
+SPRITE LOADARRAY 2, 3, 2, q()
+RAY SPRITE 0, 1, 2.5, 2.5
+RAY RENDER
+PRINT HEX$(PIXEL(160, 120))
+RAY SPRITE 0, 2, 2.5, 2.5
+RAY RENDER
+PRINT HEX$(PIXEL(160, 120))

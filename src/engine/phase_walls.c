@@ -7,219 +7,305 @@
 
 #include <string.h>
 
-/* Walls at least this many rows tall are drawn run by run. */
-#define RUN_SPAN 48.0f
-/* Longest run list of one column: 16 texel rows a wall and the partial ones
- * at either end, with equal neighbours merged. */
-#define MAX_RUNS 20
+/* The eight-entry colour tables below are built a 32-bit word at a time. */
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ != __ORDER_LITTLE_ENDIAN__
+#error "phase_walls.c builds its byte tables as little-endian words"
+#endif
 
-/* One wall column: where it is, how its texel rows fall on screen rows. */
-typedef struct column {
-    int top, end;         /* wall rows [top, end) */
-    uint8_t colour[24];   /* colour of texel row k (0..23: a fixed-point
-                             row index may round past 15), shifted to the
-                             column's nibble */
-    unsigned mask;        /* bit k: texel row k is foreground */
-    uint8_t fg, bg;
-    float span, span_top; /* the full, unclipped wall */
-    float texels_per_row;
-    uint32_t v_top;       /* texel row at `top`, 5.27 fixed point */
-    uint32_t v_step;      /* texel rows per screen row, 5.27 */
-} column;
+/* Texel rows are tracked in 3.29 fixed point, modulo 8: the top three bits
+ * are the pattern row (the pattern repeats every 8 of a wall's 16 texel
+ * rows), so unsigned wrap-around is exactly the repetition. */
+#define V_ONE (1u << 29)
+#define V_SCALE 536870912.0f /* 2^29 */
+/* Walls stepping fewer texel rows than this per screen row (taller than 64
+ * rows) are drawn run by run; shorter ones row by row. */
+#define RUN_RATE 0.25f
+/* [tolerance] The two columns of a pair share one texel mapping when that
+ * moves no texel edge of either by more than this many pixels. */
+#define SHARE_SHIFT 0.25f
 
-typedef struct run_list {
-    int16_t end[MAX_RUNS]; /* first row after the run */
-    uint8_t colour[MAX_RUNS];
-    int n;
-} run_list;
+/* What the phase needs of the frame, and the colours of the last face. */
+typedef struct walls_ctx {
+    const ray_state *st;
+    const ray_columns *cols;
+    uint8_t *pixels;
+    int stride, height;
+    float half_h;
+    float rate_k;  /* texel rows per screen row per unit of distance */
+    float row_off; /* 0.5 - half_h: row y's centre relative to the horizon */
+    unsigned key;  /* wall type | side << 5 of the colours below */
+    uint32_t base, diff; /* bg in every byte, fg ^ bg in every byte */
+    const uint8_t *pattern; /* the wall's pattern, by texel column */
+} walls_ctx;
 
-static void column_of(const ray_state *st, const ray_view *v, int x,
-                      column *col)
+/* One wall column as the cast phase left it. */
+typedef struct wcol {
+    int top, end;  /* wall rows [top, end) */
+    float perp;    /* distance, at least RAY_MIN_DIST */
+    uint32_t w[2]; /* colour of pattern row k in the low nibble of byte k
+                      of w[0] (rows 0..3) and w[1] (rows 4..7) */
+} wcol;
+
+/* Where texel rows fall on screen rows: row `top` shows pattern row v >> 29
+ * and every row down adds `step`. */
+typedef struct tmap {
+    uint32_t v, step;
+    bool runs; /* tall enough to draw run by run */
+} tmap;
+
+/* spread[m]: byte i is 0xFF where bit i of m (0..15) is set */
+static const uint32_t spread[16] = {
+    0x00000000u, 0x000000FFu, 0x0000FF00u, 0x0000FFFFu,
+    0x00FF0000u, 0x00FF00FFu, 0x00FFFF00u, 0x00FFFFFFu,
+    0xFF000000u, 0xFF0000FFu, 0xFF00FF00u, 0xFF00FFFFu,
+    0xFFFF0000u, 0xFFFF00FFu, 0xFFFFFF00u, 0xFFFFFFFFu,
+};
+
+static void load_column(walls_ctx *k, int x, wcol *c)
 {
-    const ray_columns c = v->cols;
-    const ray_wall_def *def = &st->walls[c.wall[x]];
-    int u = c.tex[x] & 7, side = c.tex[x] >> 3;
-    col->fg = side ? dim_colour(def->fg) : def->fg;
-    col->bg = side ? dim_colour(def->bg) : def->bg;
-    col->mask = ray_pattern_columns[def->pattern][u];
-    /* the eight texel-row colours at once: spread the mask's bits to bytes
-     * (0x00 or 0xFF), then choose between fg and bg byte by byte */
-    const int shift = (x & 1) * 4;
-    uint64_t sel = ((uint64_t)col->mask * 0x0101010101010101u) &
-                   0x8040201008040201u;
-    sel = (((sel + 0x7F7F7F7F7F7F7F7Fu) & 0x8080808080808080u) >> 7) * 0xFF;
-    uint64_t fg8 = (uint64_t)(uint8_t)(col->fg << shift) * 0x0101010101010101u;
-    uint64_t bg8 = (uint64_t)(uint8_t)(col->bg << shift) * 0x0101010101010101u;
-    uint64_t colours = bg8 ^ ((fg8 ^ bg8) & sel);
-    memcpy(col->colour, &colours, 8);
-    memcpy(col->colour + 8, &colours, 8);
-    memcpy(col->colour + 16, &colours, 8);
-    col->top = c.top[x];
-    col->end = v->fb->height - col->top;
-    float perp = c.dist[x] > RAY_MIN_DIST ? c.dist[x] : RAY_MIN_DIST;
-    col->span = 2.0f * v->half_h / perp;
-    col->span_top = v->half_h - 0.5f * col->span;
-    col->texels_per_row = perp * (8.0f / v->half_h); /* 16 / span */
+    const unsigned wall = k->cols->wall[x], tex = k->cols->tex[x];
+    const unsigned key = wall | (tex & 8) << 2;
+    if (key != k->key) { /* neighbouring columns mostly share a face */
+        const ray_wall_def *def = &k->st->walls[wall];
+        unsigned fg = def->fg, bg = def->bg;
+        if (tex & 8) {
+            fg = dim_colour((uint8_t)fg);
+            bg = dim_colour((uint8_t)bg);
+        }
+        k->key = key;
+        k->base = bg * 0x01010101u;
+        k->diff = (fg ^ bg) * 0x01010101u;
+        k->pattern = ray_pattern_columns[def->pattern];
+    }
+    const unsigned mask = k->pattern[tex & 7];
+    c->w[0] = k->base ^ (k->diff & spread[mask & 15]);
+    c->w[1] = k->base ^ (k->diff & spread[mask >> 4]);
+    c->top = k->cols->top[x];
+    c->end = k->height - c->top;
+    const float perp = k->cols->dist[x];
+    c->perp = perp > RAY_MIN_DIST ? perp : RAY_MIN_DIST;
+}
+
+/* The texel mapping of column c. Row y shows texel row
+ * (y + 0.5 - span_top) * 16 / span of the whole, unclipped wall, with
+ * span = H / perp and span_top = H / 2 - span / 2. */
+static void map_column(const walls_ctx *k, const wcol *c, tmap *m)
+{
     /* [compat] the firmware stretches the pattern over the visible rows
-     * only, so close walls swim; this maps from the whole span: the texel
-     * row at row y is (y + 0.5 - span_top) * 16 / span */
-    float k0 = ((float)col->top + 0.5f - v->half_h) * col->texels_per_row + 8.0f;
+     * only, so close walls swim; this maps from the whole span */
+    const float rate = c->perp * k->rate_k; /* 16 / span */
+    float k0 = ((float)c->top + k->row_off) * rate + 8.0f;
+    /* k0 lies in [0, 16) up to rounding: fold it to a pattern row */
     if (k0 < 0.0f)
         k0 = 0.0f;
-    col->v_top = (uint32_t)(k0 * 134217728.0f);
-    col->v_step = (uint32_t)(col->texels_per_row * 134217728.0f);
+    if (k0 >= 8.0f)
+        k0 -= 8.0f;
+    if (k0 >= 8.0f)
+        k0 = 7.9999995f;
+    m->v = (uint32_t)(k0 * V_SCALE);
+    float r = rate;
+    if (r >= 8.0f) /* under two rows tall: the step modulo 8 (exact) */
+        r -= 8.0f * (float)(int)(r * 0.125f);
+    m->step = (uint32_t)(r * V_SCALE);
+    m->runs = rate < RUN_RATE;
 }
 
-/* The colour runs of a tall column over its rows [top, end): row y shows
- * texel row floor((y + 0.5 - span_top) * 16 / span). */
-static void column_runs(const column *col, run_list *out)
+/* Whether b may be drawn with a's texel mapping: a texel edge k sits at row
+ * H / 2 + span * (k / 16 - 1 / 2), so another span moves it by at most
+ * |span_a - span_b| / 2, and a visible one by at most
+ * |perp_a - perp_b| / perp * (H / 2 + 1). */
+static bool can_share(const walls_ctx *k, const wcol *a, const wcol *b)
 {
-    const unsigned mask = col->mask;
-    const int y1 = col->end;
-    if (mask == 0 || mask == 0xFF) { /* one colour all the way */
-        out->end[0] = (int16_t)y1;
-        out->colour[0] = mask ? col->fg : col->bg;
-        out->n = 1;
+    const float d = fabsf(a->perp - b->perp);
+    const float near = a->perp < b->perp ? a->perp : b->perp;
+    return d * k->half_h <= SHARE_SHIFT * a->perp * b->perp ||
+           d * (k->half_h + 1.0f) <= SHARE_SHIFT * near;
+}
+
+/* Rows until a mapping stepping `step` (< V_ONE) from v reaches the next
+ * texel row. */
+static int rows_left(uint32_t v, uint32_t step)
+{
+    return (int)((V_ONE - (v & (V_ONE - 1)) + step - 1) / step);
+}
+
+/* `n` rows of one byte from p down. */
+static void fill(uint8_t *p, int stride, int n, uint8_t byte)
+{
+    for (; n >= 4; n -= 4) {
+        p[0] = byte;
+        p[stride] = byte;
+        p[2 * stride] = byte;
+        p[3 * stride] = byte;
+        p += 4 * stride;
+    }
+    for (; n > 0; n--, p += stride)
+        *p = byte;
+}
+
+/* `n` > 0 rows from p down coloured from tab by the mapping m (texel row v
+ * at p); `keep` is the nibble of each byte to leave (0: write it whole). */
+static void draw_rows(uint8_t *p, int stride, int n, uint32_t v,
+                      const tmap *m, const uint8_t *tab, unsigned keep)
+{
+    const uint32_t step = m->step;
+    if (!m->runs) {
+        if (!keep) {
+            for (; n > 0; n--, p += stride, v += step)
+                *p = tab[v >> 29];
+        } else {
+            for (; n > 0; n--, p += stride, v += step)
+                *p = (uint8_t)((*p & keep) | (tab[v >> 29] & ~keep));
+        }
         return;
     }
-    const float rows_per_texel = col->span * (1.0f / 16.0f);
-    int n = 0, y = col->top;
-    while (y < y1) {
-        int k = (int)(((float)y + 0.5f - col->span_top) * col->texels_per_row);
-        unsigned bit = (mask >> (k & 7)) & 1;
-        int k2 = k + 1; /* the following texel rows of the same colour */
-        while (((mask >> (k2 & 7)) & 1) == bit)
-            k2++;
-        /* the run ends at the first row whose centre lies in texel row k2:
-         * estimate it, then settle it with the per-row formula */
-        float start = col->span_top + (float)k2 * rows_per_texel - 0.5f;
-        int ye = start >= (float)y1  ? y1
-                 : start <= (float)y ? y + 1
-                                     : (int)ceilf(start);
-        while (ye > y + 1 && (int)(((float)ye - 0.5f - col->span_top) *
-                                   col->texels_per_row) >= k2)
-            ye--;
-        while (ye < y1 && (int)(((float)ye + 0.5f - col->span_top) *
-                                col->texels_per_row) < k2)
-            ye++;
-        out->end[n] = (int16_t)ye;
-        out->colour[n] = bit ? col->fg : col->bg;
-        n++;
-        y = ye;
-    }
-    out->n = n;
-}
-
-/* Column x alone over rows [y0, y1), stepping its texel row per row. */
-static void single_rows(const ray_fb *fb, int x, const column *col, int y0,
-                        int y1)
-{
-    uint8_t *p = fb->pixels + (long)y0 * fb->stride + (x >> 1);
-    const uint8_t keep = (x & 1) ? 0x0F : 0xF0;
-    uint32_t vv = col->v_top + (uint32_t)(y0 - col->top) * col->v_step;
-    for (int y = y0; y < y1; y++, p += fb->stride, vv += col->v_step)
-        *p = (uint8_t)((*p & keep) | col->colour[vv >> 27]);
-}
-
-/* Column x alone over rows [y0, y1), from its run list. */
-static void single_runs(const ray_fb *fb, int x, const run_list *r, int y0,
-                        int y1)
-{
-    uint8_t *p = fb->pixels + (long)y0 * fb->stride + (x >> 1);
-    const uint8_t keep = (x & 1) ? 0x0F : 0xF0;
-    const int shift = (x & 1) ? 4 : 0;
-    int y = y0;
-    for (int i = 0; i < r->n && y < y1; i++) {
-        int ye = r->end[i] < y1 ? r->end[i] : y1;
-        uint8_t c = (uint8_t)(r->colour[i] << shift);
-        for (; y < ye; y++, p += fb->stride)
-            *p = (uint8_t)((*p & keep) | c);
+    while (n > 0) {
+        int r = rows_left(v, step);
+        if (r > n)
+            r = n;
+        const uint8_t byte = tab[v >> 29];
+        v += (uint32_t)r * step;
+        n -= r;
+        if (!keep) {
+            fill(p, stride, r, byte);
+            p += (long)r * stride;
+        } else {
+            const uint8_t put = (uint8_t)(byte & ~keep);
+            for (; r > 0; r--, p += stride)
+                *p = (uint8_t)((*p & keep) | put);
+        }
     }
 }
 
-/* Both columns of the pair at x over rows [y0, y1), row by row. */
-static void pair_rows(const ray_fb *fb, int x, const column *a,
-                      const column *b, int y0, int y1)
+/* `n` rows from p down, both nibbles, each column by its own mapping:
+ * column a from ta by ma (texel row va at p), b from tb by mb. */
+static void draw_rows2(uint8_t *p, int stride, int n, uint32_t va,
+                       const tmap *ma, const uint8_t *ta, uint32_t vb,
+                       const tmap *mb, const uint8_t *tb)
 {
-    const int stride = fb->stride;
-    uint8_t *p = fb->pixels + (long)y0 * stride + (x >> 1);
-    const uint8_t *ca = a->colour, *cb = b->colour;
-    const uint32_t sa = a->v_step, sb = b->v_step;
-    uint32_t va = a->v_top + (uint32_t)(y0 - a->top) * sa;
-    uint32_t vb = b->v_top + (uint32_t)(y0 - b->top) * sb;
-    /* va, vb stay below 16 texel rows (plus rounding): no masking */
-    for (int n = y1 - y0; n > 0; n--, p += stride, va += sa, vb += sb)
-        *p = (uint8_t)(ca[va >> 27] | cb[vb >> 27]);
+    const uint32_t sa = ma->step, sb = mb->step;
+    if (!ma->runs || !mb->runs) {
+        for (; n > 0; n--, p += stride, va += sa, vb += sb)
+            *p = (uint8_t)(ta[va >> 29] | tb[vb >> 29]);
+        return;
+    }
+    int ra = rows_left(va, sa), rb = rows_left(vb, sb);
+    while (n > 0) {
+        int r = ra < rb ? ra : rb;
+        if (r > n)
+            r = n;
+        const uint8_t byte = (uint8_t)(ta[va >> 29] | tb[vb >> 29]);
+        va += (uint32_t)r * sa;
+        vb += (uint32_t)r * sb;
+        n -= r;
+        ra -= r;
+        rb -= r;
+        if (!ra)
+            ra = rows_left(va, sa);
+        if (!rb)
+            rb = rows_left(vb, sb);
+        fill(p, stride, r, byte);
+        p += (long)r * stride;
+    }
 }
 
-/* Both columns of the pair at x over rows [y0, y1), merging their runs. */
-static void pair_runs(const ray_fb *fb, int x, const run_list *a,
-                      const run_list *b, int y0, int y1)
+/* Column x alone, its own mapping, the other nibble of each byte kept. */
+static void draw_single(const walls_ctx *k, int x, const wcol *c)
 {
-    uint8_t *p = fb->pixels + (long)y0 * fb->stride + (x >> 1);
-    const int stride = fb->stride;
-    int i = 0, j = 0, y = y0;
-    while (a->end[i] <= y)
-        i++;
-    while (b->end[j] <= y)
-        j++;
-    while (y < y1) {
-        int ye = a->end[i] < b->end[j] ? a->end[i] : b->end[j];
-        if (ye > y1)
-            ye = y1;
-        uint8_t byte = (uint8_t)(a->colour[i] | b->colour[j] << 4);
-        int n = ye - y;
-        y = ye;
-        for (; n >= 4; n -= 4) {
-            p[0] = byte;
-            p[stride] = byte;
-            p[2 * stride] = byte;
-            p[3 * stride] = byte;
-            p += 4 * stride;
+    if (c->top >= c->end)
+        return;
+    const int shift = (x & 1) * 4;
+    uint32_t w[2] = {c->w[0] << shift, c->w[1] << shift};
+    uint8_t tab[8];
+    memcpy(tab, w, 8);
+    tmap m;
+    map_column(k, c, &m);
+    draw_rows(k->pixels + (long)c->top * k->stride + (x >> 1), k->stride,
+              c->end - c->top, m.v, &m, tab, (x & 1) ? 0x0Fu : 0xF0u);
+}
+
+/* The pair at x. Where both columns are wall each byte is written whole;
+ * the taller column, t, is drawn alone above and below the other (as many
+ * rows below as above: walls are symmetric about the horizon). When
+ * can_share allows, both use t's mapping and one colour table. */
+static void draw_pair(const walls_ctx *k, int x, const wcol *a,
+                      const wcol *b)
+{
+    const bool a_tall = a->top <= b->top;
+    const wcol *t = a_tall ? a : b, *o = a_tall ? b : a;
+    if (t->top >= t->end)
+        return; /* no wall row in either column */
+    if (o->top >= o->end) { /* the other column has no wall row */
+        draw_single(k, a_tall ? x : x + 1, t);
+        return;
+    }
+    const bool share = can_share(k, a, b);
+    uint32_t w[2] = {a->w[0] | b->w[0] << 4, a->w[1] | b->w[1] << 4};
+    uint8_t tab[8];
+    memcpy(tab, w, 8);
+    tmap m;
+    map_column(k, t, &m);
+    const int stride = k->stride;
+    const uint32_t step = m.step;
+    uint8_t *p = k->pixels + (long)t->top * stride + (x >> 1);
+    uint32_t v = m.v;
+    const int alone = o->top - t->top, both = o->end - o->top;
+    if (alone) {
+        const unsigned keep = a_tall ? 0xF0u : 0x0Fu;
+        draw_rows(p, stride, alone, v, &m, tab, keep);
+        draw_rows(p + (long)(alone + both) * stride, stride, alone,
+                  v + (uint32_t)(alone + both) * step, &m, tab, keep);
+        p += (long)alone * stride;
+        v += (uint32_t)alone * step;
+    }
+    if (!share) {
+        uint32_t wa[2] = {a->w[0], a->w[1]};
+        uint32_t wb[2] = {b->w[0] << 4, b->w[1] << 4};
+        uint8_t tab_a[8], tab_b[8];
+        memcpy(tab_a, wa, 8);
+        memcpy(tab_b, wb, 8);
+        tmap mo;
+        map_column(k, o, &mo);
+        if (a_tall)
+            draw_rows2(p, stride, both, v, &m, tab_a, mo.v, &mo, tab_b);
+        else
+            draw_rows2(p, stride, both, mo.v, &mo, tab_a, v, &m, tab_b);
+    } else if (m.runs) {
+        draw_rows(p, stride, both, v, &m, tab, 0);
+    } else { /* the common case, inline: a short wall seen whole */
+        int n = both;
+        for (; n >= 2; n -= 2, p += 2 * stride) {
+            p[0] = tab[v >> 29];
+            v += step;
+            p[stride] = tab[v >> 29];
+            v += step;
         }
-        for (; n > 0; n--) {
-            *p = byte;
-            p += stride;
-        }
-        if (a->end[i] == ye)
-            i++;
-        if (b->end[j] == ye)
-            j++;
+        if (n)
+            *p = tab[v >> 29];
     }
 }
 
 void ray_phase_walls(const ray_state *st, const ray_view *v)
 {
-    const ray_fb *fb = v->fb;
-    const int w = fb->width;
-    column a, b;
-    run_list ra, rb;
+    const int w = v->fb->width;
+    walls_ctx k;
+    k.st = st;
+    k.cols = &v->cols;
+    k.pixels = v->fb->pixels;
+    k.stride = v->fb->stride;
+    k.height = v->fb->height;
+    k.half_h = v->half_h;
+    k.rate_k = 8.0f / v->half_h;
+    k.row_off = 0.5f - v->half_h;
+    k.key = ~0u;
+    wcol a, b;
     for (int x = 0; x < w; x += 2) {
-        column_of(st, v, x, &a);
+        load_column(&k, x, &a);
         if (x + 1 == w) { /* the last column of an odd width */
-            single_rows(fb, x, &a, a.top, a.end);
+            draw_single(&k, x, &a);
             break;
         }
-        column_of(st, v, x + 1, &b);
-        /* both are wall on [inner, h - inner); the taller one alone on the
-         * rows above and below that */
-        const column *tall = a.top < b.top ? &a : &b;
-        const column *low = a.top < b.top ? &b : &a;
-        int tall_x = a.top < b.top ? x : x + 1;
-        if (tall->top >= tall->end)
-            continue; /* no wall row in either column */
-        if (tall->span < RUN_SPAN) {
-            single_rows(fb, tall_x, tall, tall->top, low->top);
-            single_rows(fb, tall_x, tall, low->end, tall->end);
-            pair_rows(fb, x, &a, &b, low->top, low->end);
-            continue;
-        }
-        column_runs(&a, &ra);
-        column_runs(&b, &rb);
-        const run_list *tall_runs = tall == &a ? &ra : &rb;
-        single_runs(fb, tall_x, tall_runs, tall->top, low->top);
-        single_runs(fb, tall_x, tall_runs, low->end, tall->end);
-        if (low->top < low->end)
-            pair_runs(fb, x, &ra, &rb, low->top, low->end);
+        load_column(&k, x + 1, &b);
+        draw_pair(&k, x, &a, &b);
     }
 }

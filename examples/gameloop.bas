@@ -33,7 +33,7 @@ RAY COLOUR floor_fg, ceil_fg, floor_bg, ceil_bg, floor_pat, ceil_pat
 
 ' ... load sprites, place them ...
 SPRITE LOAD "gameloop.spr", 1
-RAY SPRITE 0, 1, 7.5, 1.5
+RAY SPRITE 0, 1, 8.5, 3.5
 RAY SPRITE 1, 2, 7.5, 5.5
 
 DO

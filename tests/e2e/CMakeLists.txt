@@ -1,0 +1,19 @@
+# tests/e2e: the examples run headless for a number of frames with
+# scripted keys (exit status, stdout, properties of the frames, golden
+# frame hashes), the --record GIF decoded back, and the real SDL window
+# under Xvfb driven by xdotool.
+find_package(PNG REQUIRED)
+find_package(GIF REQUIRED)
+add_executable(e2e_probe e2e_probe.c)
+target_link_libraries(e2e_probe PRIVATE PNG::PNG GIF::GIF raymite_warnings)
+
+set(E2E_ENV "RAYMITE=$<TARGET_FILE:raymite>;PROBE=$<TARGET_FILE:e2e_probe>;EXAMPLES=${CMAKE_SOURCE_DIR}/examples;E2E=${CMAKE_CURRENT_SOURCE_DIR};OUT=${CMAKE_CURRENT_BINARY_DIR}/out")
+foreach(t demo_walk demo_frames demo_esc quickstart doors gameloop record)
+  add_test(NAME e2e.${t} COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/${t}.sh)
+  set_tests_properties(e2e.${t} PROPERTIES ENVIRONMENT "${E2E_ENV}" TIMEOUT 120)
+endforeach()
+
+# The window: SDL and the X libraries are not sanitizer-clean.
+add_test(NAME e2e.window COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/window.sh)
+set_tests_properties(e2e.window PROPERTIES ENVIRONMENT "${E2E_ENV}" TIMEOUT 120
+                     LABELS no-sanitize SKIP_RETURN_CODE 77)

@@ -76,6 +76,8 @@ static int run_cli(int argc, char **argv, cli_opts *o)
         fputs(cli_usage(), stdout);
         return 0;
     }
+    if (o->has_display)
+        return plat_display_available() ? 0 : 1;
     if (o->version) {
         printf("raymite %s\n", RAYMITE_VERSION);
         return 0;

@@ -135,6 +135,13 @@ static int set_strict(cli_opts *o, const char *arg, char *err, size_t errlen)
     return 0;
 }
 
+static int set_has_display(cli_opts *o, const char *arg, char *err, size_t errlen)
+{
+    (void)arg, (void)err, (void)errlen;
+    o->has_display = 1;
+    return 0;
+}
+
 static int set_version(cli_opts *o, const char *arg, char *err, size_t errlen)
 {
     (void)arg, (void)err, (void)errlen;
@@ -161,6 +168,7 @@ static const opt_def options[] = {
     {"--seed", "N", set_seed, "seed RND with N for a repeatable run"},
     {"--continuation", NULL, set_continuation, "join lines ending in \" _\" (OPTION CONTINUATION LINES)"},
     {"--strict", NULL, set_strict, "reject raymite extensions to the firmware's language"},
+    {"--has-display", NULL, set_has_display, "exit 0 if a window can open here, else 1"},
     {"--version", NULL, set_version, "print the version and exit"},
     {"--help", NULL, set_help, "print this help and exit"},
 };

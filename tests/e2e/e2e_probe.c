@@ -4,8 +4,8 @@
  * and giflib, independent of the writers in src/platform.
  *
  *   e2e_probe png FILE size|hash|pixel X Y
- *   e2e_probe gif FILE info|hash K
- */
+ *   e2e_probe gif FILE info|hash K|png K OUT.png
+ * (gif ... png writes frame K as a PNG, to look at a recording.) */
 #include <gif_lib.h>
 #include <png.h>
 #include <stdint.h>
@@ -96,7 +96,8 @@ static int do_gif(int argc, char **argv)
         for (int i = 0; i < g->ImageCount; i++)
             delay += frame_delay(g, i);
         printf("%d %d %d %ld\n", g->ImageCount, w, h, delay);
-    } else if (strcmp(argv[3], "hash") == 0 && argc == 5) {
+    } else if ((strcmp(argv[3], "hash") == 0 && argc == 5) ||
+               (strcmp(argv[3], "png") == 0 && argc == 6)) {
         /* composes frames 0..k on a canvas, as a viewer shows frame k */
         int k = atoi(argv[4]);
         unsigned char *rgb = calloc((size_t)w * h, 3);
@@ -125,10 +126,23 @@ static int do_gif(int argc, char **argv)
                     p[2] = cm->Colors[c].Blue;
                 }
         }
-        printf("%016llx\n", (unsigned long long)fnv(hash_start(w, h), rgb, (size_t)w * h * 3));
+        if (argc == 6) {
+            png_image out;
+            memset(&out, 0, sizeof out);
+            out.version = PNG_IMAGE_VERSION;
+            out.width = (png_uint_32)w;
+            out.height = (png_uint_32)h;
+            out.format = PNG_FORMAT_RGB;
+            if (!png_image_write_to_file(&out, argv[5], 0, rgb, 0, NULL)) {
+                fprintf(stderr, "e2e_probe: %s: %s\n", argv[5], out.message);
+                rc = 1;
+            }
+        } else {
+            printf("%016llx\n", (unsigned long long)fnv(hash_start(w, h), rgb, (size_t)w * h * 3));
+        }
         free(rgb);
     } else {
-        fprintf(stderr, "e2e_probe: gif FILE info|hash K\n");
+        fprintf(stderr, "e2e_probe: gif FILE info|hash K|png K OUT.png\n");
         rc = 2;
     }
     DGifCloseFile(g, &e);
@@ -142,6 +156,6 @@ int main(int argc, char **argv)
     if (argc >= 4 && strcmp(argv[1], "gif") == 0)
         return do_gif(argc, argv);
     fprintf(stderr, "usage: e2e_probe png FILE size|hash|pixel X Y\n"
-                    "       e2e_probe gif FILE info|hash K\n");
+                    "       e2e_probe gif FILE info|hash K|png K OUT.png\n");
     return 2;
 }

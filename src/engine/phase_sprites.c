@@ -1,8 +1,7 @@
 /* Render phase 4: billboard sprites, far to near, scaled with distance at
- * the image's aspect, clipped per column against the wall distances. A
- * sprite is drawn a pair of columns at a time and a texel row at a time, so
- * its pixels are written as whole bytes wherever both columns show an
- * opaque texel. */
+ * the image's aspect, clipped per column against the wall distances. Drawn
+ * a pair of screen columns (one framebuffer byte) at a time, as vertical
+ * runs of equal texels found from per-column opacity and edge bit masks. */
 #include "internal.h"
 
 typedef struct visible {
@@ -12,6 +11,45 @@ typedef struct visible {
 
 /* Sprites nearer than this (in cells, along the view) are not drawn. */
 #define NEAR_PLANE 0.05f
+
+/* Texel rows drawn in one pass: one bit each in a uint32_t mask. */
+#define BAND 32
+
+/* Images of at most BAND rows and CACHE_COLS columns get their column masks
+ * built once a frame, shared by every sprite showing them (a crowd usually
+ * repeats a few images); the pool holds CACHE_COLS columns of at most
+ * CACHE_IMAGES images and starts over when full. */
+#define CACHE_COLS 128
+#define CACHE_IMAGES 8
+
+/* One texel column over the band of texel rows t0 .. t0 + 31: bit k of
+ * `opaque` is set when row t0 + k is not transparent, bit k of `edge` when
+ * it differs from the row above it, so that a run of equal texels can only
+ * start on an edge. */
+typedef struct colmask {
+    uint32_t opaque, edge;
+} colmask;
+
+typedef struct mask_cache {
+    const uint8_t *key[CACHE_IMAGES]; /* the image's pixels, w and h */
+    int key_w[CACHE_IMAGES], key_h[CACHE_IMAGES];
+    int first[CACHE_IMAGES]; /* its column 0 in cols */
+    int images, used;
+    colmask cols[CACHE_COLS];
+} mask_cache;
+
+/* Index of the lowest set bit; m != 0. */
+static inline int low_bit(uint32_t m)
+{
+#if defined(__GNUC__)
+    return __builtin_ctz(m);
+#else
+    int n = 0;
+    for (; !(m & 1u); m >>= 1)
+        n++;
+    return n;
+#endif
+}
 
 /* f clamped to [0, n] as an int; NaN gives 0. */
 static int clamp_px(float f, int n)
@@ -26,7 +64,10 @@ typedef struct placed {
     const ray_image *img;
     int transparent;
     float depth, left, top, size_w, size_h;
-    int x0, x1, y0, y1; /* the pixels it covers, clipped */
+    float u_per_px;       /* texel columns per screen column */
+    float rows_per_texel; /* screen rows per texel row */
+    int x0, x1, y0, y1;   /* the pixels it covers, clipped */
+    int t_first, t_last;  /* texel rows shown at rows y0 and y1 - 1 */
 } placed;
 
 static bool place(const ray_view *v, const ray_sprite_slot *sp,
@@ -54,96 +95,194 @@ static bool place(const ray_view *v, const ray_sprite_slot *sp,
     return p->x0 < p->x1 && p->y0 < p->y1;
 }
 
-/* Texel column shown by screen column x. */
-static int texel_u(const placed *p, int x)
+/* Texel row shown by screen row y. */
+static int texel_v(const placed *p, int y)
 {
-    int u = (int)(((float)x + 0.5f - p->left) * (float)p->img->w / p->size_w);
-    return u < 0 ? 0 : u < p->img->w ? u : p->img->w - 1;
+    int t = (int)(((float)y + 0.5f - p->top) / p->rows_per_texel);
+    return t < 0 ? 0 : t < p->img->h ? t : p->img->h - 1;
 }
 
-/* Texel rows a sprite is split into at most, for the row table of draw();
- * taller images are drawn in several passes. */
-#define ROW_TABLE 64
-
-/* The sprite's rows from y0 on, texel rows t0 .. t0 + n - 1, texel row
- * t0 + i ending before row ends[i]. */
-static void draw_rows(const ray_view *v, const placed *p, int y0,
-                      int t0, int n, const int16_t *ends)
+/* First screen row showing texel row t (t_first .. t_last + 1): the first
+ * row whose centre reaches top + t * rows_per_texel, within [y0, y1]. */
+static int row_start(const placed *p, int t)
 {
-    const ray_fb *fb = v->fb;
+    if (t <= p->t_first)
+        return p->y0;
+    if (t > p->t_last)
+        return p->y1;
+    float f = p->top + (float)t * p->rows_per_texel - 0.5f;
+    if (!(f > (float)p->y0))
+        return p->y0;
+    if (!(f < (float)p->y1))
+        return p->y1;
+    int y = (int)f; /* f > 0: truncation is floor, and ceil is one more */
+    return y + ((float)y < f);
+}
+
+/* The masks of texel column u over the texel rows t0 + k, k the bits of
+ * `rows` (other rows stay clear); an edge compares with the previous row
+ * taken. */
+static colmask column_masks(const placed *p, int u, int t0, uint32_t rows)
+{
+    colmask m = {0, 0};
+    const int w = p->img->w;
+    int prev = -1;
+    long i = (long)t0 * w + u;
+    for (uint32_t bit = 1; rows; bit <<= 1, i += w) {
+        if (!(rows & bit))
+            continue;
+        rows &= ~bit;
+        int c = image_px_at(p->img->pixels, i);
+        if (c != p->transparent)
+            m.opaque |= bit;
+        if (c != prev)
+            m.edge |= bit;
+        prev = c;
+    }
+    return m;
+}
+
+/* The column masks of a small image (see CACHE_COLS), built on its first
+ * sprite of the frame. */
+static const colmask *cached_masks(mask_cache *c, const placed *p)
+{
+    const ray_image *img = p->img;
+    for (int i = 0; i < c->images; i++)
+        if (c->key[i] == img->pixels && c->key_w[i] == img->w &&
+            c->key_h[i] == img->h)
+            return c->cols + c->first[i];
+    if (c->images == CACHE_IMAGES || c->used + img->w > CACHE_COLS)
+        c->images = c->used = 0;
+    int i = c->images++;
+    c->key[i] = img->pixels;
+    c->key_w[i] = img->w;
+    c->key_h[i] = img->h;
+    c->first[i] = c->used;
+    colmask *m = c->cols + c->used;
+    c->used += img->w;
+    uint32_t rows = 0xFFFFFFFFu >> (BAND - img->h);
+    for (int u = 0; u < img->w; u++)
+        m[u] = column_masks(p, u, 0, rows);
+    return m;
+}
+
+/* One band of texel rows t0 .. t0 + 31 of a sprite being drawn. */
+typedef struct band {
+    const placed *p;
+    const colmask *cached; /* all columns of a one-band image, or NULL */
+    int t0;
+    uint32_t rows; /* texel rows t0 + k covering at least one screen row */
+    long off[BAND + 1]; /* byte offset of the first screen row of t0 + k */
+    int memo_u;    /* the last column worked out when not cached */
+    colmask memo;
+} band;
+
+static RAY_NOINLINE colmask column(band *b, int u)
+{
+    if (u != b->memo_u) {
+        b->memo_u = u;
+        b->memo = column_masks(b->p, u, b->t0, b->rows);
+    }
+    return b->memo;
+}
+
+/* Every column pair of the sprite over one band: the texel rows where either
+ * column is opaque, split where either column's texel changes, each run a
+ * fill of one colour byte (both columns opaque) or of one nibble. */
+static void draw_band(const ray_view *v, band *b)
+{
+    const placed *p = b->p;
     const float *dist = v->cols.dist;
     const uint8_t *pix = p->img->pixels;
-    const int w = p->img->w, stride = fb->stride;
-    const int transparent = p->transparent;
-    const float depth = p->depth;
-    for (int x = p->x0 & ~1; x < p->x1; x += 2) {
-        bool va = x >= p->x0 && depth < dist[x];
-        bool vb = x + 1 < p->x1 && depth < dist[x + 1];
-        if (!va && !vb)
-            continue; /* nearer walls hide both columns */
-        long ia = (long)t0 * w + texel_u(p, va ? x : x + 1);
-        long ib = va && vb ? (long)t0 * w + texel_u(p, x + 1) : ia;
-        uint8_t *q = fb->pixels + (long)y0 * stride + (x >> 1);
-        int y = y0;
-        for (int r = 0; r < n; r++, ia += w, ib += w) {
-            int ye = ends[r];
-            int a = va ? image_px_at(pix, ia) : transparent;
-            int b = vb ? image_px_at(pix, ib) : transparent;
-            int rows = ye - y;
-            y = ye;
-            if (a != transparent) {
-                if (b != transparent) {
-                    uint8_t byte = (uint8_t)(a | b << 4);
-                    for (; rows > 0; rows--, q += stride)
-                        *q = byte;
-                } else {
-                    for (; rows > 0; rows--, q += stride)
-                        *q = (uint8_t)((*q & 0xF0) | a);
-                }
-            } else if (b != transparent) {
-                for (; rows > 0; rows--, q += stride)
-                    *q = (uint8_t)((*q & 0x0F) | b << 4);
-            } else {
-                q += (long)rows * stride;
-            }
+    const int w = p->img->w, last_u = w - 1, x0 = p->x0, x1 = p->x1;
+    const long stride = v->fb->stride, row0 = (long)b->t0 * w;
+    const float depth = p->depth, left = p->left, u_per_px = p->u_per_px;
+    const colmask *cached = b->cached;
+    const uint32_t rows = b->rows;
+    const long *off = b->off;
+    for (int x = x0 & ~1; x < x1; x += 2) {
+        colmask ma = {0, 0}, mb = {0, 0};
+        int ua = -1, ub = -1;
+        if (x >= x0 && depth < dist[x]) {
+            ua = (int)(((float)x + 0.5f - left) * u_per_px);
+            ua = ua < 0 ? 0 : ua < w ? ua : last_u;
+            ma = cached ? cached[ua] : column(b, ua);
         }
+        if (x + 1 < x1 && depth < dist[x + 1]) {
+            ub = (int)(((float)x + 1.5f - left) * u_per_px);
+            ub = ub < 0 ? 0 : ub < w ? ub : last_u;
+            mb = ub == ua ? ma : cached ? cached[ub] : column(b, ub);
+        }
+        uint32_t opaque = (ma.opaque | mb.opaque) & rows;
+        if (!opaque)
+            continue; /* transparent, or hidden by nearer walls */
+        /* a run starts on an edge or after a row with nothing to draw, and
+         * ends before the next start or the next such row */
+        uint32_t starts = opaque & (ma.edge | mb.edge | ~(opaque << 1));
+        uint32_t stops = starts | ~opaque;
+        uint8_t *q = v->fb->pixels + (x >> 1);
+        do {
+            int t = low_bit(starts);
+            starts &= starts - 1;
+            uint32_t after = stops & ~((2u << t) - 1);
+            long o = off[t], end = off[after ? low_bit(after) : BAND];
+            uint32_t bit = 1u << t;
+            long i = row0 + (long)t * w;
+            if (ma.opaque & bit) {
+                int ca = image_px_at(pix, i + ua);
+                if (mb.opaque & bit) {
+                    int cb = ub == ua ? ca : image_px_at(pix, i + ub);
+                    uint8_t byte = (uint8_t)(ca | cb << 4);
+                    do {
+                        q[o] = byte;
+                        o += stride;
+                    } while (o < end);
+                } else {
+                    do {
+                        q[o] = (uint8_t)((q[o] & 0xF0) | ca);
+                        o += stride;
+                    } while (o < end);
+                }
+            } else {
+                int cb = image_px_at(pix, i + ub) << 4;
+                do {
+                    q[o] = (uint8_t)((q[o] & 0x0F) | cb);
+                    o += stride;
+                } while (o < end);
+            }
+        } while (starts);
     }
 }
 
-static void draw(const ray_view *v, const placed *p)
+static void draw(const ray_view *v, placed *p, mask_cache *cache)
 {
-    const int h = p->img->h;
-    /* Screen row y shows texel row floor((y + 0.5 - top) * h / size_h):
-     * texel row t begins at the first row whose centre reaches
-     * top + t * size_h / h. The rows where each visible texel row ends are
-     * worked out once, then every column pair walks that table. */
-    const float rows_per_texel = p->size_h / (float)h;
-    int t = (int)(((float)p->y0 + 0.5f - p->top) / rows_per_texel);
-    if (t >= h)
-        t = h - 1;
-    int y = p->y0;
-    while (y < p->y1) {
-        int16_t ends[ROW_TABLE];
-        int n = 0, t0 = t, y0 = y;
-        for (; n < ROW_TABLE && y < p->y1; t++) {
-            int ye = p->y1;
-            if (t < h - 1) {
-                float start = p->top + (float)(t + 1) * rows_per_texel - 0.5f;
-                if (start < (float)p->y1)
-                    ye = start <= (float)y ? y : (int)ceilf(start);
-            }
-            if (ye <= y && t < h - 1) {
-                /* texel row t covers no row centre: skip it */
-                if (n == 0)
-                    t0++;
-                else
-                    ends[n++] = (int16_t)y;
-                continue;
-            }
-            ends[n++] = (int16_t)ye;
-            y = ye;
+    const ray_image *img = p->img;
+    /* Screen row y shows texel row floor((y + 0.5 - top) * h / size_h) and
+     * column x texel column floor((x + 0.5 - left) * w / size_w). */
+    p->rows_per_texel = p->size_h / (float)img->h;
+    p->u_per_px = (float)img->w / p->size_w;
+    p->t_first = texel_v(p, p->y0);
+    p->t_last = texel_v(p, p->y1 - 1);
+    band b;
+    b.p = p;
+    b.cached = img->h <= BAND && img->w <= CACHE_COLS ? cached_masks(cache, p)
+                                                       : NULL;
+    for (b.t0 = p->t_first & ~(BAND - 1); b.t0 <= p->t_last; b.t0 += BAND) {
+        int rows = img->h - b.t0 < BAND ? img->h - b.t0 : BAND;
+        const long stride = v->fb->stride;
+        b.rows = 0;
+        int prev = row_start(p, b.t0);
+        b.off[0] = prev * stride;
+        for (int k = 1; k <= rows; k++) {
+            int y = row_start(p, b.t0 + k);
+            b.off[k] = y * stride;
+            if (y > prev)
+                b.rows |= 1u << (k - 1);
+            prev = y;
         }
-        draw_rows(v, p, y0, t0, n, ends);
+        b.memo_u = -1;
+        if (b.rows)
+            draw_band(v, &b);
     }
 }
 
@@ -168,6 +307,8 @@ void ray_phase_sprites(const ray_state *st, const ray_view *v,
         }
         list[i] = e;
     }
+    mask_cache cache;
+    cache.images = cache.used = 0;
     for (int i = 0; i < n; i++) {
         const ray_sprite_slot *sp = &st->sprites[list[i].id];
         ray_image img;
@@ -176,6 +317,6 @@ void ray_phase_sprites(const ray_state *st, const ray_view *v,
             continue; /* the buffer was closed since RAY SPRITE */
         placed p;
         if (place(v, sp, &img, src->transparent, &p))
-            draw(v, &p);
+            draw(v, &p, &cache);
     }
 }

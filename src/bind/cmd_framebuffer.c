@@ -104,7 +104,9 @@ static void cmd_framebuffer(bas_vm *vm, bas_args *a, void *ud)
 
 /* BLIT FRAMEBUFFER from, to, xin, yin, xout, yout, w, h [, colour]: the
  * colour is RGB888 like every drawing colour (spec 8.4 lists the commands
- * that take palette indexes, and BLIT is not one), reduced to its index. */
+ * that take palette indexes, and BLIT is not one), reduced to its index.
+ * [compat] only the FRAMEBUFFER form of BLIT exists here; the others
+ * raise `Invalid syntax`. */
 static void cmd_blit(bas_vm *vm, bas_args *a, void *ud)
 {
     bind_ctx *b = ctx(ud);

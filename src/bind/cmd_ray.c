@@ -45,7 +45,9 @@ static int string_row(void *rctx, int row, const char **chars)
 }
 
 /* RAY MAP w, h, a(): an INTEGER array of w * h cells, row by row, or a
- * STRING array of h rows of w map characters */
+ * STRING array of h rows of w map characters. [compat] an array of more
+ * dimensions counts all its elements in memory order; the firmware asks
+ * for one dimension. */
 static void cmd_ray_map(bas_vm *vm, bas_args *a, bind_ctx *b)
 {
     bas_arg_check(a, 3, 3);

@@ -96,8 +96,8 @@ static void cmd_sprite(bas_vm *vm, bas_args *a, void *ud)
             bas_error(vm, "Invalid syntax");
         sprite_transparent(vm, a, b);
     } else if (bas_arg_word(a, "TRANSPARENT"))
-        /* raymite extension: the raycaster manual's spelling; the firmware
-         * knows only SET TRANSPARENT (spec 10.3) */
+        /* [compat] the raycaster manual's spelling, accepted as an alias;
+         * the firmware knows only SET TRANSPARENT (spec 10.3) */
         sprite_transparent(vm, a, b);
     else if (bas_arg_word(a, "CLOSE"))
         sprite_close(vm, a, b);

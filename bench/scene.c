@@ -149,7 +149,8 @@ static int args(parser *ps, span rest, const char *usage, const char *kinds,
         errno = 0;
         if (kinds[i] == 'i') {
             long v = strtol(buf, &stop, 10);
-            if (stop == buf || *stop != '\0') {
+            /* the whole word: a NUL inside it ("2\0004") ends buf early */
+            if (stop == buf || stop != buf + w[i].n) {
                 fail(ps, ps->line, "'%s' is not a whole number (expected %s)",
                      shown(w[i], show, sizeof show), usage);
                 return -1;
@@ -162,7 +163,7 @@ static int args(parser *ps, span rest, const char *usage, const char *kinds,
             iv[i] = v;
         } else {
             double v = strtod(buf, &stop);
-            if (stop == buf || *stop != '\0') {
+            if (stop == buf || stop != buf + w[i].n) {
                 fail(ps, ps->line, "'%s' is not a number (expected %s)",
                      shown(w[i], show, sizeof show), usage);
                 return -1;

@@ -176,6 +176,23 @@ static void nul_bytes_are_rejected_not_read_past(void **state)
     assert_non_null(strstr(err, "'?' at column 2"));
 }
 
+/* Found by the scene fuzzer: strtol stopped at the NUL and "2\0004" was
+ * read as 2. */
+static void nul_inside_a_number_is_rejected(void **state)
+{
+    (void)state;
+    const char text[] = "screen 8 2\0004\nmap 2 1\n11\npose 0.5 0.5 0 60\n";
+    scene sc;
+    char err[SCENE_ERR_LEN];
+    assert_int_equal(scene_parse(text, sizeof text - 1, &sc, err, sizeof err),
+                     1);
+    assert_non_null(strstr(err, "'2?4' is not a whole number"));
+    const char pose[] = "screen 8 2\nmap 2 1\n11\npose 0.5 0.5\0009 0 60\n";
+    assert_int_equal(scene_parse(pose, sizeof pose - 1, &sc, err, sizeof err),
+                     4);
+    assert_non_null(strstr(err, "'0.5?9' is not a number"));
+}
+
 /* Every truncation of a valid file either parses or names a line inside
  * (or just after) what is left; none may crash or leak (ASan build). */
 static void every_prefix_is_handled(void **state)
@@ -218,6 +235,7 @@ int main(void)
         cmocka_unit_test(each_error_names_its_line),
         cmocka_unit_test(nine_doors_are_too_many),
         cmocka_unit_test(nul_bytes_are_rejected_not_read_past),
+        cmocka_unit_test(nul_inside_a_number_is_rejected),
         cmocka_unit_test(every_prefix_is_handled),
         cmocka_unit_test(tiny_error_buffer_is_respected),
     };

@@ -32,7 +32,6 @@ typedef struct walls_ctx {
     int stride, height;
     float half_h;
     float rate_k;  /* texel rows per screen row per unit of distance */
-    float row_off; /* 0.5 - half_h: row y's centre relative to the horizon */
     unsigned key;  /* wall type | side << 5 of the colours below */
     uint32_t base, diff; /* bg in every byte, fg ^ bg in every byte */
     const uint8_t *pattern; /* the wall's pattern, by texel column */
@@ -47,7 +46,7 @@ typedef struct wcol {
 } wcol;
 
 /* Where texel rows fall on screen rows: row `top` shows pattern row v >> 29
- * and every row down adds `step`. */
+ * and every row down adds `step` (mod 2^32: 8 texel rows). */
 typedef struct tmap {
     uint32_t v, step;
     bool runs; /* tall enough to draw run by run */
@@ -87,26 +86,27 @@ static void load_column(walls_ctx *k, int x, wcol *c)
 }
 
 /* The texel mapping of column c. Row y shows texel row
- * (y + 0.5 - span_top) * 16 / span of the whole, unclipped wall, with
- * span = H / perp and span_top = H / 2 - span / 2. */
+ * floor(8 + (y + 0.5 - H / 2) * 16 / span) of the whole, unclipped wall
+ * (span = H / perp rows, centred on the horizon), so it is taken from the
+ * horizon: with an odd height the middle row lies exactly on texel edge 8,
+ * and gets texel row 8 as exact arithmetic would, in every column. */
 static void map_column(const walls_ctx *k, const wcol *c, tmap *m)
 {
     /* [compat] the firmware stretches the pattern over the visible rows
      * only, so close walls swim; this maps from the whole span */
     const float rate = c->perp * k->rate_k; /* 16 / span */
-    float k0 = ((float)c->top + k->row_off) * rate + 8.0f;
-    /* k0 lies in [0, 16) up to rounding: fold it to a pattern row */
-    if (k0 < 0.0f)
-        k0 = 0.0f;
-    if (k0 >= 8.0f)
-        k0 -= 8.0f;
-    if (k0 >= 8.0f)
-        k0 = 7.9999995f;
-    m->v = (uint32_t)(k0 * V_SCALE);
     float r = rate;
-    if (r >= 8.0f) /* under two rows tall: the step modulo 8 (exact) */
-        r -= 8.0f * (float)(int)(r * 0.125f);
-    m->step = (uint32_t)(r * V_SCALE);
+    if (r >= 16.0f) /* under a row tall: the rate modulo 16 (exact) */
+        r -= 16.0f * (float)(int)(r * 0.0625f);
+    /* half a row's worth of texel rows, rounded down (< 2^32) */
+    const uint32_t half = (uint32_t)(r * (V_SCALE * 0.5f));
+    /* texel rows from the horizon back up to the middle of row top */
+    const uint64_t back =
+        (uint64_t)(uint32_t)(k->height - 1 - 2 * c->top) * half;
+    /* the top row's centre lies inside the wall: texel row >= 0 unless
+     * rounding says otherwise */
+    m->v = back >> 32 ? 0u : 0u - (uint32_t)back;
+    m->step = 2u * half;
     m->runs = rate < RUN_RATE;
 }
 
@@ -296,7 +296,6 @@ void ray_phase_walls(const ray_state *st, const ray_view *v)
     k.height = v->fb->height;
     k.half_h = v->half_h;
     k.rate_k = 8.0f / v->half_h;
-    k.row_off = 0.5f - v->half_h;
     k.key = ~0u;
     wcol a, b;
     for (int x = 0; x < w; x += 2) {

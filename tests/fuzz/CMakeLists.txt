@@ -66,7 +66,8 @@ endif()
 
 if(TARGET raymite_engine)
   raymite_fuzz_harness(engine SOURCES ${FUZZ_SRC}/fuzz_engine.c
-                       ${FUZZ_SRC}/engine_model.c LIBS raymite_engine m)
+                       ${FUZZ_SRC}/engine_model.c ${FUZZ_SRC}/engine_rig.c
+                       LIBS raymite_engine m)
   # Seeds: the bench scenes turned into call sequences, made at test time.
   if(TARGET raymite_scene_parse)
     add_executable(fuzz_engine_seeds ${FUZZ_SRC}/engine_seeds.c)

@@ -1,7 +1,7 @@
 /* fuzz_engine_seeds OUT_DIR SCENE... : writes the engine fuzzer's seed
  * corpus - each bench scene as a call sequence (map, colours, doors,
  * images, sprites, then per pose camera, render, cast, moves, minimap) and
- * a few hand-made sequences around doors, collisions and refused calls -
+ * hand-made sequences around doors, collisions and refused calls -
  * in the byte encoding of engine_ops.h. */
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
@@ -190,6 +190,46 @@ static void doors_and_walls(out *o)
     put_int(o, 30);
 }
 
+/* A map whose border is all doors (type 16): eight door slots fill up and
+ * the ninth is refused; closing one frees a slot. */
+static void nine_doors(out *o)
+{
+    put(o, OP_MAP_CELLS);
+    put_int(o, 12);
+    put_int(o, 6);
+    put_int(o, 72);
+    put(o, FILL_BORDER | (16 << 2));
+    for (int i = 0; i < 9; i++) {
+        put(o, OP_DOOR_SET);
+        put_int(o, 1 + i);
+        put_int(o, 0);
+        put_double(o, i / 8.0);
+    }
+    put(o, OP_DOOR_CLOSE);
+    put_int(o, 3);
+    put_int(o, 0);
+    put(o, OP_DOOR_SET);
+    put_int(o, 0);
+    put_int(o, 3);
+    put_double(o, 1.0);
+    put(o, OP_DEFINE); /* type 16 loses its door flag: the open door is solid */
+    put_int(o, 16);
+    put_int(o, 1);
+    put_int(o, 2);
+    put_int(o, 3);
+    put_int(o, 0);
+    put(o, OP_CAMERA);
+    put_double(o, 1.0);
+    put_double(o, 3.0);
+    put_double(o, 180.0);
+    put(o, 0);
+    put_double(o, 0);
+    put(o, OP_MOVE);
+    put_double(o, 2.0);
+    put_double(o, 0.0);
+    put(o, OP_DOOR_CLEAR);
+}
+
 /* Calls that must be refused: closed state, no map, non-finite numbers,
  * out-of-range ids, no framebuffer, allocation failure. */
 static void refused_calls(out *o)
@@ -293,14 +333,17 @@ int main(int argc, char **argv)
         free(o.b);
         scene_free(&sc);
     }
-    out a = {0}, b = {0};
+    out a = {0}, b = {0}, c = {0};
     doors_and_walls(&a);
     refused_calls(&b);
+    nine_doors(&c);
     status |= save(dir, "doors-and-walls.ops", &a);
     status |= save(dir, "refused-calls.ops", &b);
+    status |= save(dir, "nine-doors.ops", &c);
     free(a.b);
     free(b.b);
+    free(c.b);
     if (!status)
-        printf("engine_seeds: %d seeds in %s\n", argc, dir); /* scenes + 2 */
+        printf("engine_seeds: %d seeds in %s\n", argc + 1, dir); /* scenes + 3 */
     return status;
 }

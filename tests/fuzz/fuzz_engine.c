@@ -4,7 +4,6 @@
  * give back, a moved collision box never overlapping a solid cell,
  * framebuffer writes inside the view (guard bytes, row padding, spare
  * nibbles, the minimap's rectangle) and every engine allocation returned. */
-#include <float.h>
 #include <limits.h>
 #include <math.h>
 #include <stdlib.h>
@@ -12,268 +11,13 @@
 
 #include "engine_model.h"
 #include "engine_ops.h"
+#include "engine_rig.h"
 #include "raymite/ray.h"
 
 int LLVMFuzzerInitialize(int *argc, char ***argv);
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
-#define CHECK(cond)                                                        \
-    do {                                                                   \
-        if (!(cond))                                                       \
-            __builtin_trap();                                              \
-    } while (0)
-
-/* Renders larger than this are cut in height so one input stays fast. */
-#define FB_AREA_MAX (320 * 240)
-#define FB_GUARD 32
-#define GUARD_BYTE 0xA5
-#define MAX_BLOCKS 8
 #define MAX_OPS 400
-
-/* ---- input -------------------------------------------------------------- */
-
-typedef struct reader {
-    const uint8_t *p, *end;
-} reader;
-
-static unsigned u8(reader *r)
-{
-    return r->p < r->end ? *r->p++ : 0;
-}
-
-static const long fuzz_int_table[ARG_INT_TABLE_END - ARG_INT_SMALL_END] = {
-    -1, 0, 1, 2, 3, 4, 5, 7, 8, 9, 10, 14, 15, 16, 17, 30, 31, 32, 33, 63,
-    64, 65, 127, 128, 170, 255, 256, 257, 319, 320, 321, 511, 512, 640, 1000,
-    1023, 1024, 2047, 2048, 4095, 4096, 4097, 8191, 8192, 8193, 16383,
-    32767, 32768, 65535, 65536, 65537, 100000, 1 << 20, 1 << 24, 1 << 30,
-    INT_MAX - 1, INT_MAX, INT_MIN, INT_MIN + 1, -2, -3, -4, -8, -15, -16,
-    -31, -32, -255, -256, -257, -4095, -4096, -4097, -8192, -8193, -65536,
-    -1000000, -(1 << 30), 6, 12,
-};
-
-static int arg_int(reader *r)
-{
-    unsigned s = u8(r);
-    if (s < ARG_INT_SMALL_END)
-        return (int)s - 8;
-    if (s < ARG_INT_TABLE_END)
-        return (int)fuzz_int_table[s - ARG_INT_SMALL_END];
-    uint32_t v = 0;
-    for (int i = 0; i < 4; i++)
-        v |= (uint32_t)u8(r) << (8 * i);
-    int out;
-    memcpy(&out, &v, sizeof out);
-    return out;
-}
-
-static double arg_double(reader *r)
-{
-    static const double table[ARG_DBL_TABLE_END - ARG_DBL_FINE_END] = {
-        NAN, -NAN, INFINITY, -INFINITY, 1e30, -1e30, -1e300, 1e300,
-        DBL_MAX, -DBL_MAX, FLT_MAX, -FLT_MAX, 3.5e38, -3.5e38, DBL_MIN,
-        4.9e-324, -0.0, 0.0, 0.25, 0.2500001, 0.2499999, 359.99999,
-        360.0, -360.0, 720.5, 1e9, 89.999999, 90.0, 180.0, 270.0, 1e-7,
-        0.9999999, 1.0000001, 255.75, 256.0, 256.25, 1e15, -1e15, 9.0e18,
-        -9.3e18, 170.0, 170.5, 9.99, 10.0, 0.5, 1.0, -0.25, 1e-300,
-    };
-    unsigned s = u8(r);
-    if (s < ARG_DBL_QUARTER_END)
-        return ((double)s - 0x20) / 4.0;
-    if (s < ARG_DBL_FINE_END)
-        return ((double)s - 0xA0) + (double)u8(r) / 256.0;
-    if (s < ARG_DBL_TABLE_END)
-        return table[s - ARG_DBL_FINE_END];
-    uint64_t v = 0;
-    for (int i = 0; i < 8; i++)
-        v |= (uint64_t)u8(r) << (8 * i);
-    double d;
-    memcpy(&d, &v, sizeof d);
-    return d;
-}
-
-/* ---- allocation hooks ------------------------------------------------------ */
-
-typedef struct fuzz_mem {
-    void *blocks[MAX_BLOCKS];
-    int live;
-    bool fail;
-} fuzz_mem;
-
-static void *mem_alloc(void *ctx, size_t bytes)
-{
-    fuzz_mem *m = ctx;
-    CHECK(bytes > 0 && bytes < (64u << 20));
-    if (m->fail)
-        return NULL;
-    /* the engine holds at most a map, a new map and its columns */
-    CHECK(m->live < MAX_BLOCKS);
-    void *p = malloc(bytes);
-    if (!p)
-        return NULL;
-    for (int i = 0; i < MAX_BLOCKS; i++) {
-        if (!m->blocks[i]) {
-            m->blocks[i] = p;
-            break;
-        }
-    }
-    m->live++;
-    return p;
-}
-
-static void mem_release(void *ctx, void *block)
-{
-    fuzz_mem *m = ctx;
-    CHECK(block != NULL); /* ray.h: release(ctx, NULL) is never called */
-    for (int i = 0; i < MAX_BLOCKS; i++) {
-        if (m->blocks[i] == block) {
-            m->blocks[i] = NULL;
-            m->live--;
-            free(block);
-            return;
-        }
-    }
-    __builtin_trap(); /* not ours, or released twice */
-}
-
-/* ---- sprite images -------------------------------------------------------- */
-
-typedef struct images {
-    int w[RAY_MAX_BUFFERS + 1], h[RAY_MAX_BUFFERS + 1];
-    uint8_t *pix[RAY_MAX_BUFFERS + 1]; /* exactly (w * h + 1) / 2 bytes */
-} images;
-
-static bool image_get(void *ctx, int buffer, ray_image *img)
-{
-    images *im = ctx;
-    CHECK(buffer >= 1 && buffer <= RAY_MAX_BUFFERS);
-    CHECK(img != NULL);
-    if (!im->pix[buffer])
-        return false;
-    *img = (ray_image){im->w[buffer], im->h[buffer], im->pix[buffer]};
-    return true;
-}
-
-static void image_set(images *im, int n, int w, int h, unsigned fill)
-{
-    if (n < 1 || n > RAY_MAX_BUFFERS)
-        return;
-    free(im->pix[n]);
-    im->pix[n] = NULL;
-    if (w < 1 || h < 1)
-        return;
-    w = w > 320 ? 320 : w;
-    h = h > 240 ? 240 : h;
-    size_t bytes = ((size_t)w * (size_t)h + 1) / 2;
-    uint8_t *p = malloc(bytes);
-    if (!p)
-        return;
-    for (size_t i = 0; i < bytes; i++)
-        p[i] = (uint8_t)((i * 37u + fill * 11u) ^ (i >> 3));
-    im->pix[n] = p;
-    im->w[n] = w;
-    im->h[n] = h;
-}
-
-static void images_free(images *im)
-{
-    for (int n = 0; n <= RAY_MAX_BUFFERS; n++)
-        free(im->pix[n]);
-}
-
-/* ---- framebuffers with guards ------------------------------------------------- */
-
-typedef struct guarded_fb {
-    ray_fb fb;
-    bool valid;      /* a view the engine must accept (size-wise) */
-    uint8_t *mem;    /* FB_GUARD + body + FB_GUARD bytes */
-    uint8_t *before; /* copy of mem before the call */
-    size_t total;
-} guarded_fb;
-
-static bool fb_size_ok(const ray_fb *fb)
-{
-    return fb->width >= 1 && fb->width <= RAY_SCREEN_MAX && fb->height >= 1 &&
-           fb->height <= RAY_SCREEN_MAX && fb->stride >= (fb->width + 1) / 2;
-}
-
-/* A view of w x h (cut to FB_AREA_MAX) with `extra` padding bytes a row;
- * a size the engine must refuse gets a small buffer behind the claimed
- * view, so writing to it would be caught. */
-static bool fb_make(guarded_fb *g, int w, int h, unsigned extra, unsigned flags)
-{
-    memset(g, 0, sizeof *g);
-    bool dims = w >= 1 && w <= RAY_SCREEN_MAX && h >= 1 && h <= RAY_SCREEN_MAX;
-    size_t body = 64;
-    g->fb.width = w;
-    g->fb.height = h;
-    g->fb.stride = 8;
-    if (dims) {
-        if ((long)w * h > FB_AREA_MAX)
-            g->fb.height = h = FB_AREA_MAX / w > 0 ? FB_AREA_MAX / w : 1;
-        g->fb.stride = (w + 1) / 2 + (int)(extra % 4);
-        if (flags & FB_SHORT_STRIDE)
-            g->fb.stride = (w + 1) / 2 - 1;
-        body = (size_t)g->fb.stride * (size_t)h + 1;
-    }
-    g->valid = fb_size_ok(&g->fb);
-    g->total = FB_GUARD + body + FB_GUARD;
-    g->mem = malloc(g->total);
-    g->before = malloc(g->total);
-    if (!g->mem || !g->before)
-        return false;
-    memset(g->mem, GUARD_BYTE, g->total);
-    for (size_t i = FB_GUARD; i < FB_GUARD + body; i++)
-        g->mem[i] = (uint8_t)(i * 13u + extra);
-    memcpy(g->before, g->mem, g->total);
-    g->fb.pixels = (flags & FB_NULL_PIXELS) ? NULL : g->mem + FB_GUARD;
-    return true;
-}
-
-static void fb_free(guarded_fb *g)
-{
-    free(g->mem);
-    free(g->before);
-}
-
-static int px_at(const uint8_t *base, const ray_fb *fb, int x, int y)
-{
-    uint8_t b = base[FB_GUARD + (size_t)y * (size_t)fb->stride + (size_t)x / 2];
-    return x & 1 ? b >> 4 : b & 15;
-}
-
-/* Every byte the engine may not touch is as it was: the guards, the row
- * padding past (width + 1) / 2, the spare high nibble of an odd-width row,
- * and - for a refused call - everything. Inside the view, pixels outside
- * [x0, x1) x [y0, y1) must be unchanged too. */
-static void fb_check(const guarded_fb *g, bool drew, int x0, int y0, int x1,
-                     int y1)
-{
-    CHECK(memcmp(g->mem, g->before, FB_GUARD) == 0);
-    CHECK(memcmp(g->mem + g->total - FB_GUARD, g->before + g->total - FB_GUARD,
-                 FB_GUARD) == 0);
-    if (!drew || !g->valid) {
-        CHECK(memcmp(g->mem, g->before, g->total) == 0);
-        return;
-    }
-    const ray_fb *fb = &g->fb;
-    size_t used = (size_t)(fb->width + 1) / 2;
-    for (int y = 0; y < fb->height; y++) {
-        size_t row = FB_GUARD + (size_t)y * (size_t)fb->stride;
-        CHECK(memcmp(g->mem + row + used, g->before + row + used,
-                     (size_t)fb->stride - used) == 0);
-        if (fb->width & 1)
-            CHECK((g->mem[row + used - 1] >> 4) ==
-                  (g->before[row + used - 1] >> 4));
-        for (int x = 0; x < fb->width; x++) {
-            if (x >= x0 && x < x1 && y >= y0 && y < y1)
-                continue;
-            CHECK(px_at(g->mem, fb, x, y) == px_at(g->before, fb, x, y));
-        }
-    }
-    /* the byte after the last row, part of the body */
-    size_t tail = FB_GUARD + (size_t)fb->stride * (size_t)fb->height;
-    CHECK(g->mem[tail] == g->before[tail]);
-}
 
 /* ---- the run --------------------------------------------------------------- */
 
@@ -344,8 +88,8 @@ static void check_map_in_engine(run *r)
 
 static void op_map_cells(run *r)
 {
-    int w = arg_int(&r->in), h = arg_int(&r->in), count = arg_int(&r->in);
-    unsigned fill = u8(&r->in);
+    int w = rig_int(&r->in), h = rig_int(&r->in), count = rig_int(&r->in);
+    unsigned fill = rig_u8(&r->in);
     bool size_ok = w >= 1 && w <= RAY_MAP_MAX && h >= 1 && h <= RAY_MAP_MAX;
     long need = size_ok ? (long)w * h : 0;
     /* the array holds exactly what `count` promises (or exactly w*h when
@@ -358,7 +102,7 @@ static void op_map_cells(run *r)
     for (long i = 0; i < have; i++) {
         int x = w > 0 ? (int)(i % w) : 0, y = w > 0 ? (int)(i / w) : 0;
         int v = size_ok ? fill_cell(fill, &seed, x, y, w, h) : 0;
-        cells[i] = v >= 0 ? v : byte_cell(u8(&r->in));
+        cells[i] = v >= 0 ? v : byte_cell(rig_u8(&r->in));
         if (first_bad < 0 && i < need && (cells[i] < 0 || cells[i] > 31))
             first_bad = i;
     }
@@ -415,23 +159,23 @@ static int char_value(char c)
 
 static void op_map_rows(run *r)
 {
-    int w = arg_int(&r->in), h = arg_int(&r->in), rows = arg_int(&r->in);
-    unsigned fill = u8(&r->in);
-    unsigned damage = u8(&r->in); /* bit 0: one row short; bit 1: a bad char */
-    unsigned where = u8(&r->in);
+    int w = rig_int(&r->in), h = rig_int(&r->in), rows = rig_int(&r->in);
+    unsigned fill = rig_u8(&r->in);
+    unsigned damage = rig_u8(&r->in); /* bit 0: one row short; bit 1: a bad char */
+    unsigned where = rig_u8(&r->in);
     bool size_ok = w >= 1 && w <= RAY_MAP_MAX && h >= 1 && h <= RAY_MAP_MAX;
     r->rows_made = size_ok && rows > 0 ? (rows < h ? rows : h) : 0;
     uint32_t seed = fill * 2246822519u;
     for (int y = 0; y < r->rows_made; y++) {
         int len = w;
         if ((damage & 1) && y == (int)(where % (unsigned)h))
-            len = (int)(u8(&r->in) % (unsigned)w);
+            len = (int)(rig_u8(&r->in) % (unsigned)w);
         /* exactly len bytes (at least 1 to have a pointer), not terminated */
         char *s = malloc((size_t)(len > 0 ? len : 1));
         for (int x = 0; x < len; x++) {
             int v = fill_cell(fill, &seed, x, y, w, h);
             if (v < 0)
-                s[x] = (char)u8(&r->in);
+                s[x] = (char)rig_u8(&r->in);
             else
                 s[x] = v < 10 ? (char)('0' + v)
                        : (char)(((x + y) & 1 ? 'a' : 'A') + v - 10);
@@ -510,10 +254,10 @@ static double angle_gap(double a, double b)
 
 static void op_camera(run *r)
 {
-    double x = arg_double(&r->in), y = arg_double(&r->in);
-    double a = arg_double(&r->in);
-    bool fov_given = u8(&r->in) & 1;
-    double fov = arg_double(&r->in);
+    double x = rig_double(&r->in), y = rig_double(&r->in);
+    double a = rig_double(&r->in);
+    bool fov_given = rig_u8(&r->in) & 1;
+    double fov = rig_double(&r->in);
     ray_status want = RAY_OK;
     if (!isfinite(x) || !isfinite(y) || !isfinite(a) ||
         (fov_given && !isfinite(fov)))
@@ -538,7 +282,7 @@ static void op_camera(run *r)
 
 static void op_turn(run *r)
 {
-    double d = arg_double(&r->in);
+    double d = rig_double(&r->in);
     ray_status want = model_need_map(&r->m);
     if (want == RAY_OK && !isfinite(d))
         want = RAY_ERR_NOT_FINITE;
@@ -557,7 +301,7 @@ static void op_turn(run *r)
 
 static void op_move(run *r)
 {
-    double fwd = arg_double(&r->in), strafe = arg_double(&r->in);
+    double fwd = rig_double(&r->in), strafe = rig_double(&r->in);
     ray_status want = model_need_map(&r->m);
     if (want == RAY_OK && (!isfinite(fwd) || !isfinite(strafe)))
         want = RAY_ERR_NOT_FINITE;
@@ -586,7 +330,7 @@ static void op_move(run *r)
 
 static void op_cast(run *r)
 {
-    double a = arg_double(&r->in);
+    double a = rig_double(&r->in);
     ray_status want = model_need_map(&r->m);
     if (want == RAY_OK && !isfinite(a))
         want = RAY_ERR_NOT_FINITE;
@@ -631,8 +375,8 @@ static void check_doors(run *r, int x, int y)
 
 static void op_door_set(run *r)
 {
-    int x = arg_int(&r->in), y = arg_int(&r->in);
-    double off = arg_double(&r->in);
+    int x = rig_int(&r->in), y = rig_int(&r->in);
+    double off = rig_double(&r->in);
     ray_status want = model_check_cell(&r->m, x, y);
     int slot = -1;
     if (want == RAY_OK && !isfinite(off))
@@ -656,7 +400,7 @@ static void op_door_set(run *r)
 
 static void op_door_close(run *r)
 {
-    int x = arg_int(&r->in), y = arg_int(&r->in);
+    int x = rig_int(&r->in), y = rig_int(&r->in);
     ray_status want = model_check_cell(&r->m, x, y);
     if (want == RAY_OK && !r->m.walls[model_cell(&r->m, x, y)].door)
         want = RAY_ERR_NOT_A_DOOR;
@@ -671,10 +415,10 @@ static void op_door_close(run *r)
 
 static void op_sprite_set(run *r)
 {
-    int id = arg_int(&r->in), buf = arg_int(&r->in);
-    double x = arg_double(&r->in), y = arg_double(&r->in);
-    bool no_src = u8(&r->in) & 1;
-    ray_sprite_src src = {image_get, &r->img, r->transparent};
+    int id = rig_int(&r->in), buf = rig_int(&r->in);
+    double x = rig_double(&r->in), y = rig_double(&r->in);
+    bool no_src = rig_u8(&r->in) & 1;
+    ray_sprite_src src = {rig_image_get, &r->img, r->transparent};
     ray_status want = RAY_OK;
     if (id < 0 || id >= RAY_MAX_SPRITES)
         want = RAY_ERR_SPRITE_ID;
@@ -736,7 +480,7 @@ static void check_columns(run *r)
 
 static void op_reserve(run *r)
 {
-    int w = arg_int(&r->in);
+    int w = rig_int(&r->in);
     ray_status want = model_need_open(&r->m);
     if (want == RAY_OK && (w < 1 || w > RAY_SCREEN_MAX))
         want = RAY_ERR_FB_SIZE;
@@ -756,14 +500,14 @@ static void op_reserve(run *r)
 
 static void op_render(run *r)
 {
-    int w = arg_int(&r->in), h = arg_int(&r->in);
-    unsigned extra = u8(&r->in), flags = u8(&r->in);
+    int w = rig_int(&r->in), h = rig_int(&r->in);
+    unsigned extra = rig_u8(&r->in), flags = rig_u8(&r->in);
     guarded_fb g;
-    if (!fb_make(&g, w, h, extra, flags)) {
-        fb_free(&g);
+    if (!rig_fb_make(&g, w, h, extra, flags)) {
+        rig_fb_free(&g);
         return;
     }
-    ray_sprite_src src = {image_get, &r->img, r->transparent};
+    ray_sprite_src src = {rig_image_get, &r->img, r->transparent};
     ray_status want = model_need_map(&r->m);
     if (want == RAY_OK && ((flags & FB_NULL) || (flags & FB_NULL_PIXELS)))
         want = RAY_ERR_NO_FRAMEBUFFER;
@@ -772,21 +516,21 @@ static void op_render(run *r)
     ray_status got = ray_render(&r->st, (flags & FB_NULL) ? NULL : &g.fb,
                                 (flags & FB_NO_SPRITES) ? NULL : &src);
     CHECK(got == want);
-    fb_check(&g, got == RAY_OK, 0, 0, g.fb.width, g.fb.height);
+    rig_fb_check(&g, got == RAY_OK, 0, 0, g.fb.width, g.fb.height);
     if (got == RAY_OK)
         r->m.columns_used = g.fb.width;
-    fb_free(&g);
+    rig_fb_free(&g);
     check_columns(r);
 }
 
 static void op_minimap(run *r)
 {
-    int w = arg_int(&r->in), h = arg_int(&r->in);
-    unsigned extra = u8(&r->in), flags = u8(&r->in);
-    int x = arg_int(&r->in), y = arg_int(&r->in), size = arg_int(&r->in);
+    int w = rig_int(&r->in), h = rig_int(&r->in);
+    unsigned extra = rig_u8(&r->in), flags = rig_u8(&r->in);
+    int x = rig_int(&r->in), y = rig_int(&r->in), size = rig_int(&r->in);
     guarded_fb g;
-    if (!fb_make(&g, w, h, extra, flags)) {
-        fb_free(&g);
+    if (!rig_fb_make(&g, w, h, extra, flags)) {
+        rig_fb_free(&g);
         return;
     }
     ray_status want = model_need_map(&r->m);
@@ -814,14 +558,14 @@ static void op_minimap(run *r)
         x1 = lx1 < 0 ? 0 : lx1 > INT_MAX ? INT_MAX : (int)lx1;
         y1 = ly1 < 0 ? 0 : ly1 > INT_MAX ? INT_MAX : (int)ly1;
     }
-    fb_check(&g, got == RAY_OK, x0, y0, x1, y1);
-    fb_free(&g);
+    rig_fb_check(&g, got == RAY_OK, x0, y0, x1, y1);
+    rig_fb_free(&g);
 }
 
 static void op_define(run *r)
 {
-    int t = arg_int(&r->in), fg = arg_int(&r->in), bg = arg_int(&r->in);
-    int pat = arg_int(&r->in), door = arg_int(&r->in);
+    int t = rig_int(&r->in), fg = rig_int(&r->in), bg = rig_int(&r->in);
+    int pat = rig_int(&r->in), door = rig_int(&r->in);
     ray_status want = RAY_OK;
     if (t < 1 || t > RAY_WALL_TYPES)
         want = RAY_ERR_WALL_TYPE;
@@ -842,7 +586,7 @@ static void op_define(run *r)
 
 static void op_define_get(run *r)
 {
-    int t = arg_int(&r->in), field = arg_int(&r->in);
+    int t = rig_int(&r->in), field = rig_int(&r->in);
     ray_status want = model_need_open(&r->m);
     if (want == RAY_OK && (t < 1 || t > RAY_WALL_TYPES))
         want = RAY_ERR_WALL_TYPE;
@@ -861,7 +605,7 @@ static void op_colour(run *r, bool six)
 {
     int a[6];
     for (int i = 0; i < (six ? 6 : 2); i++)
-        a[i] = arg_int(&r->in);
+        a[i] = rig_int(&r->in);
     if (!six) {
         a[2] = a[0];
         a[3] = a[1];
@@ -883,7 +627,7 @@ static void op_colour(run *r, bool six)
 
 static void op_cell_set(run *r)
 {
-    int x = arg_int(&r->in), y = arg_int(&r->in), v = arg_int(&r->in);
+    int x = rig_int(&r->in), y = rig_int(&r->in), v = rig_int(&r->in);
     ray_status want = model_check_cell(&r->m, x, y);
     if (want == RAY_OK && (v < 0 || v > RAY_WALL_TYPES))
         want = RAY_ERR_CELL_VALUE;
@@ -894,7 +638,7 @@ static void op_cell_set(run *r)
 
 static void op_cell_get(run *r)
 {
-    int x = arg_int(&r->in), y = arg_int(&r->in), v = -1;
+    int x = rig_int(&r->in), y = rig_int(&r->in), v = -1;
     ray_status want = model_check_cell(&r->m, x, y);
     CHECK(ray_cell_get(&r->st, x, y, &v) == want);
     if (want == RAY_OK)
@@ -911,7 +655,7 @@ static void op_shutdown(run *r)
 
 static void step(run *r)
 {
-    unsigned op = u8(&r->in) % OP_COUNT;
+    unsigned op = rig_u8(&r->in) % OP_COUNT;
     switch (op) {
     case OP_SHUTDOWN: op_shutdown(r); break;
     case OP_MAP_CELLS: op_map_cells(r); break;
@@ -942,13 +686,13 @@ static void step(run *r)
             memset(r->m.doors, 0, sizeof r->m.doors);
         break;
     case OP_DOOR_GET: {
-        int x = arg_int(&r->in), y = arg_int(&r->in);
+        int x = rig_int(&r->in), y = rig_int(&r->in);
         check_doors(r, x, y);
         break;
     }
     case OP_SPRITE_SET: op_sprite_set(r); break;
     case OP_SPRITE_REMOVE: {
-        int id = arg_int(&r->in);
+        int id = rig_int(&r->in);
         ray_status want = model_need_open(&r->m);
         if (want == RAY_OK && (id < 0 || id >= RAY_MAX_SPRITES))
             want = RAY_ERR_SPRITE_ID;
@@ -965,21 +709,20 @@ static void step(run *r)
         check_sprite_count(r);
         break;
     case OP_SPRITE_COUNT: check_sprite_count(r); break;
-    case OP_SPRITE_GET: check_sprite(r, arg_int(&r->in)); break;
+    case OP_SPRITE_GET: check_sprite(r, rig_int(&r->in)); break;
     case OP_CAST: op_cast(r); break;
     case OP_RESERVE: op_reserve(r); break;
     case OP_RENDER: op_render(r); break;
     case OP_COLUMN_GET: check_columns(r); break;
     case OP_MINIMAP: op_minimap(r); break;
     case OP_IMAGE: {
-        int n = arg_int(&r->in), w = arg_int(&r->in), h = arg_int(&r->in);
-        image_set(&r->img, n, w, h, u8(&r->in));
+        int n = rig_int(&r->in), w = rig_int(&r->in), h = rig_int(&r->in);
+        rig_image_set(&r->img, n, w, h, rig_u8(&r->in));
         break;
     }
-    case OP_ALLOC_FAIL: r->mem.fail = u8(&r->in) & 1; break;
-    case OP_TRANSPARENT: r->transparent = (int)(u8(&r->in) & 15); break;
-    case OP_STATUS_TEXT: CHECK(ray_status_text((ray_status)arg_int(&r->in)) != NULL); break;
-    default: break;
+    case OP_ALLOC_FAIL: r->mem.fail = rig_u8(&r->in) & 1; break;
+    case OP_TRANSPARENT: r->transparent = (int)(rig_u8(&r->in) & 15); break;
+    case OP_STATUS_TEXT: CHECK(ray_status_text((ray_status)rig_int(&r->in)) != NULL); break;
     }
     /* after every call: the open flag, the camera and the sprite table */
     CHECK(ray_is_open(&r->st) == r->m.open);
@@ -1000,7 +743,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     run *r = &the_run;
     memset(r, 0, sizeof *r);
     r->in = (reader){data, data + size};
-    ray_alloc hooks = {mem_alloc, mem_release, &r->mem};
+    ray_alloc hooks = {rig_alloc, rig_release, &r->mem};
     ray_init(&r->st, &hooks);
     model_close(&r->m);
     for (int n = 0; r->in.p < r->in.end && n < MAX_OPS; n++)
@@ -1010,6 +753,6 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     for (int id = 0; id < RAY_MAX_SPRITES; id++)
         check_sprite(r, id);
     op_shutdown(r);
-    images_free(&r->img);
+    rig_images_free(&r->img);
     return 0;
 }

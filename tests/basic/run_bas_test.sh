@@ -24,8 +24,10 @@ args="--seed 1"
 want_status=0
 [ -f "$dir/$name.err" ] && want_status=1
 [ -f "$dir/$name.status" ] && want_status=$(cat "$dir/$name.status")
+# Always headless: a display must not turn a test into a window run on real
+# time.
 # shellcheck disable=SC2086
-"$raymite" $args "$bas" >"$out" 2>"$errout" </dev/null
+"$raymite" --headless $args "$bas" >"$out" 2>"$errout" </dev/null
 status=$?
 fail=0
 if ! diff -u "$dir/$name.expected" "$out" >"$outdir/$name.diff"; then

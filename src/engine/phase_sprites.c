@@ -1,8 +1,11 @@
 /* Render phase 4: billboard sprites, far to near, scaled with distance at
- * the image's aspect, clipped per column against the wall distances. Drawn
- * a pair of screen columns (one framebuffer byte) at a time, as vertical
- * runs of equal texels found from per-column opacity and edge bit masks. */
+ * the image's aspect, clipped per column against the wall distances. A
+ * sprite is drawn by texel rows: a texel row is composed once into a line of
+ * framebuffer bytes with a keep mask (once for all the rows of the image
+ * that repeat it), then blended into every screen row it covers. */
 #include "internal.h"
+
+#include <string.h>
 
 typedef struct visible {
     float dist2;
@@ -12,44 +15,66 @@ typedef struct visible {
 /* Sprites nearer than this (in cells, along the view) are not drawn. */
 #define NEAR_PLANE 0.05f
 
-/* Texel rows drawn in one pass: one bit each in a uint32_t mask. */
+/* Framebuffer bytes composed at a time; wider sprites take several
+ * chunks. */
+#define LINE 128
+/* Texel columns one chunk may show: its unpacked texel row holds them at
+ * 1..TEXELS, 0 standing for "nothing to draw" (a pixel hidden by a nearer
+ * wall or outside the chunk). A sprite shrunk so far that a chunk would
+ * need more is split into more chunks. */
+#define TEXELS 255
+/* Texel rows handled at a time: one bit each in a uint32_t. */
 #define BAND 32
+/* Images of at most BAND rows of at most this many bytes have their equal
+ * rows found once a frame, for that many images. */
+#define CLASS_BYTES 64
+#define CLASS_IMAGES 8
+#define NO_ROW 0xFF
 
-/* Images of at most BAND rows and CACHE_COLS columns get their column masks
- * built once a frame, shared by every sprite showing them (a crowd usually
- * repeats a few images); the pool holds CACHE_COLS columns of at most
- * CACHE_IMAGES images and starts over when full. */
-#define CACHE_COLS 128
-#define CACHE_IMAGES 8
+/* One sprite as it falls on the screen. */
+typedef struct placed {
+    const ray_image *img;
+    float depth, left, top, size_w, size_h;
+    float u_per_px;       /* texel columns per screen column */
+    float rows_per_texel; /* screen rows per texel row */
+    int x0, x1, y0, y1;   /* the pixels it covers, clipped */
+    int t_first, t_last;  /* texel rows shown at rows y0 and y1 - 1 */
+    const uint8_t *next;  /* next row of the image with the same texels as
+                             row t, NO_ROW when none; NULL: unknown */
+} placed;
 
-/* One texel column over the band of texel rows t0 .. t0 + 31: bit k of
- * `opaque` is set when row t0 + k is not transparent, bit k of `edge` when
- * it differs from the row above it, so that a run of equal texels can only
- * start on an edge. */
-typedef struct colmask {
-    uint32_t opaque, edge;
-} colmask;
+/* What a chunk of a sprite shows along a row: bytes j0 .. j0 + n - 1 of
+ * every row, whose pixels show unpacked texels px[2 (j - j0)] (low) and
+ * px[2 (j - j0) + 1] (high) of the texel row. */
+typedef struct chunk {
+    int j0, n;
+    int u0, columns; /* texel columns u0 .. u0 + columns - 1 are unpacked */
+    uint8_t px[2 * LINE];
+} chunk;
 
-typedef struct mask_cache {
-    const uint8_t *key[CACHE_IMAGES]; /* the image's pixels, w and h */
-    int key_w[CACHE_IMAGES], key_h[CACHE_IMAGES];
-    int first[CACHE_IMAGES]; /* its column 0 in cols */
-    int images, used;
-    colmask cols[CACHE_COLS];
-} mask_cache;
+/* A composed row: framebuffer byte j = (byte & keep[j]) | set[j], with
+ * set = bytes and keep = bytes + LINE. */
+typedef struct line {
+    _Alignas(8) uint8_t bytes[2 * LINE];
+} line;
 
-/* Index of the lowest set bit; m != 0. */
-static inline int low_bit(uint32_t m)
-{
-#if defined(__GNUC__)
-    return __builtin_ctz(m);
-#else
-    int n = 0;
-    for (; !(m & 1u); m >>= 1)
-        n++;
-    return n;
-#endif
-}
+/* texel colour -> set bits | clear bits << 8 for the low pixel of a byte
+ * (0 for the transparent colour); the high pixel's entry is the same
+ * shifted by 4 */
+typedef uint16_t nibble_table[16];
+
+/* The rows of small images that repeat an earlier row, found once a frame
+ * (the images of a crowd are usually few, and symmetric or striped). */
+typedef struct row_classes {
+    const uint8_t *key;
+    int w, h;
+    uint8_t next[BAND];
+} row_classes;
+
+typedef struct class_cache {
+    row_classes img[CLASS_IMAGES];
+    int used, victim;
+} class_cache;
 
 /* f clamped to [0, n] as an int; NaN gives 0. */
 static int clamp_px(float f, int n)
@@ -59,19 +84,8 @@ static int clamp_px(float f, int n)
     return f < (float)n ? (int)f : n;
 }
 
-/* One sprite as it falls on the screen. */
-typedef struct placed {
-    const ray_image *img;
-    int transparent;
-    float depth, left, top, size_w, size_h;
-    float u_per_px;       /* texel columns per screen column */
-    float rows_per_texel; /* screen rows per texel row */
-    int x0, x1, y0, y1;   /* the pixels it covers, clipped */
-    int t_first, t_last;  /* texel rows shown at rows y0 and y1 - 1 */
-} placed;
-
 static bool place(const ray_view *v, const ray_sprite_slot *sp,
-                  const ray_image *img, int transparent, placed *p)
+                  const ray_image *img, placed *p)
 {
     const ray_fb *fb = v->fb;
     float rx = sp->x - v->pos_x, ry = sp->y - v->pos_y;
@@ -81,7 +95,6 @@ static bool place(const ray_view *v, const ray_sprite_slot *sp,
     if (!(p->depth > NEAR_PLANE))
         return false;
     p->img = img;
-    p->transparent = transparent;
     p->size_h = 2.0f * v->half_h / p->depth;
     p->size_w = p->size_h * (float)img->w / (float)img->h;
     float centre_x = 0.5f * (float)fb->width * (1.0f + tx / p->depth);
@@ -111,150 +124,285 @@ static int row_start(const placed *p, int t)
     if (t > p->t_last)
         return p->y1;
     float f = p->top + (float)t * p->rows_per_texel - 0.5f;
-    if (!(f > (float)p->y0))
-        return p->y0;
-    if (!(f < (float)p->y1))
-        return p->y1;
-    int y = (int)f; /* f > 0: truncation is floor, and ceil is one more */
-    return y + ((float)y < f);
+    /* f lies near [y0, y1]: (int) truncates toward zero, which is ceil
+     * for f <= 0 and floor otherwise */
+    int y = (int)f;
+    y += (float)y < f;
+    return y < p->y0 ? p->y0 : y > p->y1 ? p->y1 : y;
 }
 
-/* The masks of texel column u over the texel rows t0 + k, k the bits of
- * `rows` (other rows stay clear); an edge compares with the previous row
- * taken. */
-static colmask column_masks(const placed *p, int u, int t0, uint32_t rows)
+/* Bytes [a, a + n) and [b, b + n) equal. */
+static bool same_bytes(const uint8_t *a, const uint8_t *b, int n)
 {
-    colmask m = {0, 0};
-    const int w = p->img->w;
-    int prev = -1;
-    long i = (long)t0 * w + u;
-    for (uint32_t bit = 1; rows; bit <<= 1, i += w) {
-        if (!(rows & bit))
-            continue;
-        rows &= ~bit;
-        int c = image_px_at(p->img->pixels, i);
-        if (c != p->transparent)
-            m.opaque |= bit;
-        if (c != prev)
-            m.edge |= bit;
-        prev = c;
+    for (; n >= 4; n -= 4, a += 4, b += 4) {
+        uint32_t wa, wb;
+        memcpy(&wa, a, 4);
+        memcpy(&wb, b, 4);
+        if (wa != wb)
+            return false;
     }
-    return m;
+    for (; n > 0; n--)
+        if (*a++ != *b++)
+            return false;
+    return true;
 }
 
-/* The column masks of a small image (see CACHE_COLS), built on its first
- * sprite of the frame. */
-static const colmask *cached_masks(mask_cache *c, const placed *p)
+/* A cheap digest of n bytes, to compare rows only when it agrees. */
+static uint32_t digest(const uint8_t *a, int n)
 {
-    const ray_image *img = p->img;
-    for (int i = 0; i < c->images; i++)
-        if (c->key[i] == img->pixels && c->key_w[i] == img->w &&
-            c->key_h[i] == img->h)
-            return c->cols + c->first[i];
-    if (c->images == CACHE_IMAGES || c->used + img->w > CACHE_COLS)
-        c->images = c->used = 0;
-    int i = c->images++;
-    c->key[i] = img->pixels;
-    c->key_w[i] = img->w;
-    c->key_h[i] = img->h;
-    c->first[i] = c->used;
-    colmask *m = c->cols + c->used;
-    c->used += img->w;
-    uint32_t rows = 0xFFFFFFFFu >> (BAND - img->h);
-    for (int u = 0; u < img->w; u++)
-        m[u] = column_masks(p, u, 0, rows);
-    return m;
-}
-
-/* One band of texel rows t0 .. t0 + 31 of a sprite being drawn. */
-typedef struct band {
-    const placed *p;
-    const colmask *cached; /* all columns of a one-band image, or NULL */
-    int t0;
-    uint32_t rows; /* texel rows t0 + k covering at least one screen row */
-    long off[BAND + 1]; /* byte offset of the first screen row of t0 + k */
-    int memo_u;    /* the last column worked out when not cached */
-    colmask memo;
-} band;
-
-static RAY_NOINLINE colmask column(band *b, int u)
-{
-    if (u != b->memo_u) {
-        b->memo_u = u;
-        b->memo = column_masks(b->p, u, b->t0, b->rows);
+    uint32_t h = 0;
+    for (; n >= 4; n -= 4, a += 4) {
+        uint32_t w;
+        memcpy(&w, a, 4);
+        h = (h << 5 | h >> 27) ^ w;
     }
-    return b->memo;
+    for (; n > 0; n--)
+        h = (h << 5 | h >> 27) ^ *a++;
+    return h;
 }
 
-/* Every column pair of the sprite over one band: the texel rows where either
- * column is opaque, split where either column's texel changes, each run a
- * fill of one colour byte (both columns opaque) or of one nibble. */
-static void draw_band(const ray_view *v, band *b)
+/* The repeated rows of a small image (see CLASS_BYTES), or NULL. Rows of an
+ * odd-width image do not start on a byte and are taken as all different. */
+static const uint8_t *row_classes_of(class_cache *cc, const ray_image *img)
 {
-    const placed *p = b->p;
+    const int half = img->w / 2;
+    if (img->h > BAND || (img->w & 1) || half > CLASS_BYTES)
+        return NULL;
+    for (int i = 0; i < cc->used; i++)
+        if (cc->img[i].key == img->pixels && cc->img[i].w == img->w &&
+            cc->img[i].h == img->h)
+            return cc->img[i].next;
+    row_classes *rc;
+    if (cc->used < CLASS_IMAGES) {
+        rc = &cc->img[cc->used++];
+    } else {
+        rc = &cc->img[cc->victim];
+        cc->victim = (cc->victim + 1) % CLASS_IMAGES;
+    }
+    rc->key = img->pixels;
+    rc->w = img->w;
+    rc->h = img->h;
+    /* the k-th distinct row content: its digest and latest row so far */
+    uint32_t sum[BAND];
+    uint8_t last[BAND];
+    int kinds = 0;
+    for (int t = 0; t < img->h; t++) {
+        const uint8_t *row = img->pixels + (long)t * half;
+        uint32_t h = digest(row, half);
+        int k = 0;
+        while (k < kinds &&
+               (sum[k] != h ||
+                !same_bytes(img->pixels + (long)last[k] * half, row, half)))
+            k++;
+        rc->next[t] = NO_ROW;
+        if (k == kinds)
+            sum[kinds++] = h;
+        else
+            rc->next[last[k]] = (uint8_t)t;
+        last[k] = (uint8_t)t;
+    }
+    return rc->next;
+}
+
+/* The chunk of the sprite starting at pixel xs: as many pixels as fit in
+ * LINE bytes and TEXELS texel columns. Returns the pixel after it. */
+static RAY_NOINLINE int build_chunk(const ray_view *v, const placed *p,
+                                    int xs, chunk *c)
+{
     const float *dist = v->cols.dist;
-    const uint8_t *pix = p->img->pixels;
-    const int w = p->img->w, last_u = w - 1, x0 = p->x0, x1 = p->x1;
-    const long stride = v->fb->stride, row0 = (long)b->t0 * w;
-    const float depth = p->depth, left = p->left, u_per_px = p->u_per_px;
-    const colmask *cached = b->cached;
-    const uint32_t rows = b->rows;
-    const long *off = b->off;
-    for (int x = x0 & ~1; x < x1; x += 2) {
-        colmask ma = {0, 0}, mb = {0, 0};
-        int ua = -1, ub = -1;
-        if (x >= x0 && depth < dist[x]) {
-            ua = (int)(((float)x + 0.5f - left) * u_per_px);
-            ua = ua < 0 ? 0 : ua < w ? ua : last_u;
-            ma = cached ? cached[ua] : column(b, ua);
+    const float depth = p->depth;
+    const int last_u = p->img->w - 1;
+    /* The texel column of pixel x in 32.32 fixed point, stepped along the
+     * row: 32 fraction bits keep the sum within 2^-20 texel of the exact one
+     * across RAY_SCREEN_MAX pixels. Beyond 2^16 texels a pixel, every pixel
+     * after the first shows the last column anyway. (Built from 32-bit
+     * halves: float to 64-bit conversion is a library call on the M33.) */
+    const float k = p->u_per_px < 65536.0f ? p->u_per_px : 65536.0f;
+    const uint32_t k_int = (uint32_t)k;
+    uint64_t step = (uint64_t)k_int << 32 |
+                    (uint32_t)((k - (float)k_int) * 4294967296.0f);
+    float f = ((float)xs + 0.5f - p->left) * k; /* >= 0 but for rounding */
+    f = f > 0.0f ? f : 0.0f;
+    uint32_t u0 = (uint32_t)f;
+    uint64_t u_fx = (uint64_t)u0 << 32 |
+                    (uint32_t)((f - (float)u0) * 4294967296.0f);
+    u0 = u0 < (uint32_t)last_u ? u0 : (uint32_t)last_u;
+    c->j0 = xs >> 1;
+    c->u0 = (int)u0;
+    uint8_t *px = c->px - 2 * c->j0;
+    px[xs & ~1] = 0; /* the low pixel of an odd start */
+    int x = xs, x_end = 2 * (c->j0 + LINE) < p->x1 ? 2 * (c->j0 + LINE) : p->x1;
+    if (last_u - (int)u0 >= TEXELS) {
+        /* a shrunk wide image: stop before TEXELS columns */
+        uint64_t probe = u_fx;
+        int n = 0;
+        while (xs + n < x_end && (probe >> 32) - u0 < TEXELS) {
+            probe += step;
+            n++;
         }
-        if (x + 1 < x1 && depth < dist[x + 1]) {
-            ub = (int)(((float)x + 1.5f - left) * u_per_px);
-            ub = ub < 0 ? 0 : ub < w ? ub : last_u;
-            mb = ub == ua ? ma : cached ? cached[ub] : column(b, ub);
-        }
-        uint32_t opaque = (ma.opaque | mb.opaque) & rows;
-        if (!opaque)
-            continue; /* transparent, or hidden by nearer walls */
-        /* a run starts on an edge or after a row with nothing to draw, and
-         * ends before the next start or the next such row */
-        uint32_t starts = opaque & (ma.edge | mb.edge | ~(opaque << 1));
-        uint32_t stops = starts | ~opaque;
-        uint8_t *q = v->fb->pixels + (x >> 1);
+        x_end = xs + n;
+    }
+    /* u_fx >> 32 >= u0 all along, so u - u0 + 1 >= 1 */
+    for (; x < x_end; x++, u_fx += step) {
+        uint32_t u = (uint32_t)(u_fx >> 32);
+        u = u < (uint32_t)last_u ? u : (uint32_t)last_u;
+        px[x] = depth < dist[x] ? (uint8_t)(u - u0 + 1) : 0;
+    }
+    if (x & 1)
+        px[x] = 0; /* the high pixel of an odd end */
+    c->n = ((x + 1) >> 1) - c->j0;
+    uint32_t u_last = (uint32_t)((u_fx - step) >> 32);
+    u_last = u_last < (uint32_t)last_u ? u_last : (uint32_t)last_u;
+    c->columns = (int)(u_last - u0) + 1;
+    return x;
+}
+
+/* Texel row t of the chunk's columns into e[1 ..], as nibble-table
+ * entries. */
+static RAY_NOINLINE void unpack(const ray_image *img, const chunk *c, int t,
+                                const uint16_t *nib, uint16_t *e)
+{
+    long i = (long)t * img->w + c->u0;
+    const uint8_t *src = img->pixels + (i >> 1);
+    int k = c->columns;
+    e++;
+    if (i & 1) {
+        *e++ = nib[*src++ >> 4];
+        k--;
+    }
+    for (; k >= 2; k -= 2, e += 2) {
+        unsigned b = *src++;
+        e[0] = nib[b & 15];
+        e[1] = nib[b >> 4];
+    }
+    if (k)
+        *e = nib[*src & 15];
+}
+
+/* The chunk's bytes for unpacked texel row e; false when none of them
+ * changes. */
+static RAY_NOINLINE bool compose(const chunk *c, const uint16_t *e, line *out)
+{
+    unsigned shown = 0;
+    const uint8_t *px = c->px;
+    uint8_t *set = out->bytes, *const end = set + c->n;
+    do {
+        unsigned v = e[px[0]] | (unsigned)e[px[1]] << 4;
+        set[0] = (uint8_t)v;
+        set[LINE] = (uint8_t)~(v >> 8); /* keep */
+        shown |= v;
+        px += 2;
+    } while (++set != end);
+    return shown >> 8;
+}
+
+/* One column of 8 (or 4) bytes of `rows` rows from q on, `stride` apart:
+ * byte = (byte & keep) | set. Applying it twice changes nothing, so the
+ * last column of a row may overlap the one before. */
+static void blend8(uint8_t *q, long stride, int rows, const uint8_t *set,
+                   const uint8_t *keep)
+{
+    uint64_t s, k;
+    memcpy(&k, keep, 8);
+    if (k == UINT64_MAX)
+        return; /* transparent */
+    memcpy(&s, set, 8);
+    if (k == 0) {
         do {
-            int t = low_bit(starts);
-            starts &= starts - 1;
-            uint32_t after = stops & ~((2u << t) - 1);
-            long o = off[t], end = off[after ? low_bit(after) : BAND];
-            uint32_t bit = 1u << t;
-            long i = row0 + (long)t * w;
-            if (ma.opaque & bit) {
-                int ca = image_px_at(pix, i + ua);
-                if (mb.opaque & bit) {
-                    int cb = ub == ua ? ca : image_px_at(pix, i + ub);
-                    uint8_t byte = (uint8_t)(ca | cb << 4);
-                    do {
-                        q[o] = byte;
-                        o += stride;
-                    } while (o < end);
-                } else {
-                    do {
-                        q[o] = (uint8_t)((q[o] & 0xF0) | ca);
-                        o += stride;
-                    } while (o < end);
-                }
-            } else {
-                int cb = image_px_at(pix, i + ub) << 4;
-                do {
-                    q[o] = (uint8_t)((q[o] & 0x0F) | cb);
-                    o += stride;
-                } while (o < end);
-            }
-        } while (starts);
+            memcpy(q, &s, 8);
+            q += stride;
+        } while (--rows);
+        return;
+    }
+    do {
+        uint64_t d;
+        memcpy(&d, q, 8);
+        d = (d & k) | s;
+        memcpy(q, &d, 8);
+        q += stride;
+    } while (--rows);
+}
+
+static void blend4(uint8_t *q, long stride, int rows, const uint8_t *set,
+                   const uint8_t *keep)
+{
+    uint32_t s, k;
+    memcpy(&k, keep, 4);
+    if (k == UINT32_MAX)
+        return;
+    memcpy(&s, set, 4);
+    do {
+        uint32_t d;
+        memcpy(&d, q, 4);
+        d = (d & k) | s;
+        memcpy(q, &d, 4);
+        q += stride;
+    } while (--rows);
+}
+
+/* The composed line into rows >= 1 screen rows from q on (n bytes each). */
+static RAY_NOINLINE void blend(uint8_t *q, long stride, int rows,
+                               const line *l, int n)
+{
+    const uint8_t *set = l->bytes, *keep = l->bytes + LINE;
+    if (n >= 8) {
+        int i = 0;
+        for (; i + 8 < n; i += 8)
+            blend8(q + i, stride, rows, set + i, keep + i);
+        blend8(q + n - 8, stride, rows, set + n - 8, keep + n - 8);
+    } else if (n >= 4) {
+        blend4(q, stride, rows, set, keep);
+        blend4(q + n - 4, stride, rows, set + n - 4, keep + n - 4);
+    } else {
+        do {
+            for (int i = 0; i < n; i++)
+                q[i] = (uint8_t)((q[i] & keep[i]) | set[i]);
+            q += stride;
+        } while (--rows);
     }
 }
 
-static void draw(const ray_view *v, placed *p, mask_cache *cache)
+/* Texel rows t0 .. t1 (at most BAND) of one chunk: each row content is
+ * composed once and blended into the screen rows of every texel row that
+ * repeats it. */
+static void draw_band(const ray_view *v, const placed *p, const chunk *c,
+                      const uint16_t *nib, int t0, int t1)
+{
+    const int n = t1 - t0 + 1;
+    int16_t start[BAND + 1];
+    for (int k = 0; k <= n; k++)
+        start[k] = (int16_t)row_start(p, t0 + k);
+    uint16_t e[TEXELS + 1];
+    e[0] = 0; /* nothing to draw */
+    line l;
+    const long stride = v->fb->stride;
+    const uint8_t *next = p->next;
+    uint8_t *q0 = v->fb->pixels + c->j0;
+    uint32_t done = 0;
+    for (int k = 0; k < n; k++) {
+        if ((done >> k & 1) || start[k + 1] == start[k])
+            continue;
+        unpack(p->img, c, t0 + k, nib, e);
+        bool shown = compose(c, e, &l);
+        /* the texel rows repeating this one, ascending; neighbours among
+         * them are one range of screen rows */
+        for (int r = k;;) {
+            int last = r;
+            while (next && last + 1 < n && next[t0 + last] == t0 + last + 1)
+                last++;
+            done |= (2u << last) - (1u << r);
+            int rows = start[last + 1] - start[r];
+            if (shown && rows > 0)
+                blend(q0 + start[r] * stride, stride, rows, &l, c->n);
+            if (!next || next[t0 + last] > t1)
+                break;
+            r = next[t0 + last] - t0;
+        }
+    }
+}
+
+static void draw(const ray_view *v, placed *p, const uint16_t *nib,
+                 class_cache *cc)
 {
     const ray_image *img = p->img;
     /* Screen row y shows texel row floor((y + 0.5 - top) * h / size_h) and
@@ -263,26 +411,13 @@ static void draw(const ray_view *v, placed *p, mask_cache *cache)
     p->u_per_px = (float)img->w / p->size_w;
     p->t_first = texel_v(p, p->y0);
     p->t_last = texel_v(p, p->y1 - 1);
-    band b;
-    b.p = p;
-    b.cached = img->h <= BAND && img->w <= CACHE_COLS ? cached_masks(cache, p)
-                                                       : NULL;
-    for (b.t0 = p->t_first & ~(BAND - 1); b.t0 <= p->t_last; b.t0 += BAND) {
-        int rows = img->h - b.t0 < BAND ? img->h - b.t0 : BAND;
-        const long stride = v->fb->stride;
-        b.rows = 0;
-        int prev = row_start(p, b.t0);
-        b.off[0] = prev * stride;
-        for (int k = 1; k <= rows; k++) {
-            int y = row_start(p, b.t0 + k);
-            b.off[k] = y * stride;
-            if (y > prev)
-                b.rows |= 1u << (k - 1);
-            prev = y;
-        }
-        b.memo_u = -1;
-        if (b.rows)
-            draw_band(v, &b);
+    p->next = row_classes_of(cc, img);
+    chunk c;
+    for (int x = p->x0; x < p->x1;) {
+        x = build_chunk(v, p, x, &c);
+        for (int t = p->t_first; t <= p->t_last; t += BAND)
+            draw_band(v, p, &c, nib, t,
+                      p->t_last - t < BAND ? p->t_last : t + BAND - 1);
     }
 }
 
@@ -307,8 +442,11 @@ void ray_phase_sprites(const ray_state *st, const ray_view *v,
         }
         list[i] = e;
     }
-    mask_cache cache;
-    cache.images = cache.used = 0;
+    nibble_table nib;
+    for (int c = 0; c < 16; c++)
+        nib[c] = c == src->transparent ? 0 : (uint16_t)(0x0F00 | c);
+    class_cache cc;
+    cc.used = cc.victim = 0;
     for (int i = 0; i < n; i++) {
         const ray_sprite_slot *sp = &st->sprites[list[i].id];
         ray_image img;
@@ -316,7 +454,7 @@ void ray_phase_sprites(const ray_state *st, const ray_view *v,
             !img.pixels)
             continue; /* the buffer was closed since RAY SPRITE */
         placed p;
-        if (place(v, sp, &img, src->transparent, &p))
-            draw(v, &p, &cache);
+        if (place(v, sp, &img, &p))
+            draw(v, &p, nib, &cc);
     }
 }

@@ -25,7 +25,7 @@ typedef struct span_ctx {
     /* texel (v << 3 | u): floor colour | ceiling colour << 4 */
     uint8_t colours[64];
     /* texel (v << 4 | u): eight pixels of the floor, then of the ceiling */
-    uint32_t fc[2 * 128];
+    uint32_t fc[128][2];
     /* texel (v << 3 | u): floor byte | ceiling byte << 8 for the texel in
      * the low (even x) pixel of a pair, in the high one */
     uint16_t lo[64], hi[64];
@@ -58,8 +58,8 @@ static void build_colours(const ray_state *st, span_ctx *s)
         unsigned c = pattern_bit(st->ceil_pat, u, v) ? st->ceil_fg : st->ceil_bg;
         s->colours[t] = (uint8_t)(f | c << 4);
         s->uniform &= s->colours[t] == s->colours[0];
-        s->fc[2 * (v << 4 | u)] = f * 0x11111111u;
-        s->fc[2 * (v << 4 | u) + 1] = c * 0x11111111u;
+        s->fc[v << 4 | u][0] = f * 0x11111111u;
+        s->fc[v << 4 | u][1] = c * 0x11111111u;
         s->lo[t] = (uint16_t)(f | c << 8);
         s->hi[t] = (uint16_t)(f << 4 | c << 12);
     }
@@ -145,31 +145,48 @@ RAY_NOINLINE static void walk_runs(const span_ctx *s, uint8_t *f, uint8_t *c,
     const int32_t period_v = (int32_t)((pv < limit ? pv : limit) * 65536.0f);
     const unsigned du = su < 0.0f ? 0x07u : 0x01u, dv = sv < 0.0f ? 0x70u : 0x10u;
     unsigned t = (to_fix(tv) >> FRAC_BITS) << 4 | to_fix(tu) >> FRAC_BITS;
-    const uint32_t *fc = s->fc;
+    const uint32_t(*fc)[2] = s->fc;
     const ptrdiff_t dc = c - f;
     int xu = next_u >> 16, xv = next_v >> 16;
     int xe = xu < xv ? xu : xv;
 
 /* The texel changes before pixel `end`, merged into the words wf, wc. */
-#define ADVANCE_TO(end)                                                            while (xe < (end)) {                                                               if (xu == xe) {                                                                    t += du;                                                                       next_u += period_u;                                                            xu = next_u >> 16;                                                         }                                                                              if (xv == xe) {                                                                    t += dv;                                                                       next_v += period_v;                                                            xv = next_v >> 16;                                                         }                                                                              t &= 0x77;                                                                     uint32_t m = high_nibbles[xe & 7];                                             wf ^= (wf ^ fc[2 * t]) & m;                                                    wc ^= (wc ^ fc[2 * t + 1]) & m;                                                xe = xu < xv ? xu : xv;                                                    }
+#define ADVANCE_TO(end)                                                        \
+    while (xe < (end)) {                                                       \
+        if (xu == xe) {                                                        \
+            t += du;                                                           \
+            next_u += period_u;                                                \
+            xu = next_u >> 16;                                                 \
+        }                                                                      \
+        if (xv == xe) {                                                        \
+            t += dv;                                                           \
+            next_v += period_v;                                                \
+            xv = next_v >> 16;                                                 \
+        }                                                                      \
+        t &= 0x77;                                                             \
+        uint32_t m = high_nibbles[xe & 7];                                     \
+        wf ^= (wf ^ fc[t][0]) & m;                                             \
+        wc ^= (wc ^ fc[t][1]) & m;                                             \
+        xe = xu < xv ? xu : xv;                                                \
+    }
 
     int base = x0 & ~7;
     uint8_t *p = f + (base >> 1);
     if (base < x0 || base + 8 > x1) { /* a first word only partly ours */
-        uint32_t wf = fc[2 * t], wc = fc[2 * t + 1];
+        uint32_t wf = fc[t][0], wc = fc[t][1];
         ADVANCE_TO(base + 8);
         put_partial(p, dc, wf, wc, x0 - base, x1 - base);
         base += 8;
         p += 4;
     }
     for (; base + 8 <= x1; base += 8, p += 4) {
-        uint32_t wf = fc[2 * t], wc = fc[2 * t + 1];
+        uint32_t wf = fc[t][0], wc = fc[t][1];
         ADVANCE_TO(base + 8);
         memcpy(p, &wf, 4);
         memcpy(p + dc, &wc, 4);
     }
     if (base < x1) { /* a last word only partly ours */
-        uint32_t wf = fc[2 * t], wc = fc[2 * t + 1];
+        uint32_t wf = fc[t][0], wc = fc[t][1];
         ADVANCE_TO(x1);
         put_partial(p, dc, wf, wc, 0, x1 - base);
     }

@@ -56,6 +56,7 @@ if(TARGET raymite_basic)
   add_test(NAME fuzz.regress.basic
     COMMAND fuzz_replay_basic --suffix=.bas ${CMAKE_SOURCE_DIR}/tests/basic
             ${CMAKE_SOURCE_DIR}/bench/basic ${CMAKE_SOURCE_DIR}/examples
+            ${CMAKE_SOURCE_DIR}/tests/bind
             --any ${FUZZ_SRC}/seeds/basic ${FUZZ_SRC}/regress/basic)
   # The committed dictionary is what gen-basic-dict makes from the
   # interpreter's own keyword tables.

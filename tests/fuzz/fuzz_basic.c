@@ -23,6 +23,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 #define MAX_EXTS 8
 
 typedef struct host_ctx {
+    void *ext_ctx[MAX_EXTS]; /* from each extension's setup */
+    int n_ext;
     double paused_ms;  /* PAUSE time, all runs */
     double earlier_ms; /* statement time of the finished runs */
     bas_vm *vm;
@@ -44,6 +46,9 @@ static void on_out(void *ctx, const char *text, size_t len)
         fwrite(text, 1, len, stderr);
     if (len && !text)
         __builtin_trap();
+    for (int i = 0; i < h->n_ext; i++)
+        if (fuzz_basic_exts[i]->out)
+            fuzz_basic_exts[i]->out(h->ext_ctx[i], text, len);
     for (size_t i = 0; i < len; i++)
         h->out_hash = (h->out_hash ^ (uint8_t)text[i]) * 1099511628211ull;
     h->out_bytes += len;
@@ -110,7 +115,10 @@ static int on_column(void *ctx)
 
 static void print_at(void *ctx, int x_px, int y_px)
 {
-    (void)ctx, (void)x_px, (void)y_px;
+    host_ctx *h = ctx;
+    for (int i = 0; i < h->n_ext; i++)
+        if (fuzz_basic_exts[i]->print_at)
+            fuzz_basic_exts[i]->print_at(h->ext_ctx[i], x_px, y_px);
 }
 
 int LLVMFuzzerInitialize(int *argc, char ***argv)
@@ -202,13 +210,17 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         return 0;
     }
     h.vm = vm;
-    bas_set_budget(vm, STATEMENT_BUDGET);
     options_from(vm, data, size);
 
-    void *ext_ctx[MAX_EXTS];
-    int n_ext = 0, failed = 0;
-    for (; fuzz_basic_exts[n_ext] && n_ext < MAX_EXTS; n_ext++)
-        ext_ctx[n_ext] = fuzz_basic_exts[n_ext]->setup(vm, &failed);
+    int failed = 0;
+    uint64_t budget = STATEMENT_BUDGET;
+    for (; fuzz_basic_exts[h.n_ext] && h.n_ext < MAX_EXTS; h.n_ext++) {
+        const fuzz_basic_ext *e = fuzz_basic_exts[h.n_ext];
+        h.ext_ctx[h.n_ext] = e->setup(vm, &failed);
+        if (e->budget && e->budget < budget)
+            budget = e->budget;
+    }
+    bas_set_budget(vm, budget);
 
     if (!failed) {
         bas_status st = bas_load(vm, (const char *)data, size, "fuzz.bas");
@@ -221,26 +233,38 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             uint64_t hash[2];
             size_t bytes[2];
             bas_status rs[2];
+            int ran = 2;
             for (int r = 0; r < 2; r++) {
                 h.err_calls = h.err_bad = 0;
                 h.out_hash = 1469598103934665603ull;
                 h.out_bytes = 0;
                 h.last_count = 0;
+                int unready = 0;
+                for (int i = 0; i < h.n_ext; i++)
+                    if (fuzz_basic_exts[i]->before_run)
+                        unready |= fuzz_basic_exts[i]->before_run(h.ext_ctx[i]);
+                if (unready) {
+                    ran = r;
+                    break;
+                }
                 rs[r] = bas_run(vm);
+                for (int i = 0; i < h.n_ext; i++)
+                    if (fuzz_basic_exts[i]->after_run)
+                        fuzz_basic_exts[i]->after_run(h.ext_ctx[i]);
                 check_result(&h, vm, rs[r], lines);
                 hash[r] = h.out_hash;
                 bytes[r] = h.out_bytes;
-                if (bas_statements(vm) > STATEMENT_BUDGET + 1)
+                if (bas_statements(vm) > budget + 1)
                     __builtin_trap();
                 h.earlier_ms += (double)bas_statements(vm) * 0.005;
             }
-            if (fuzz_cap_refused() == 0 && !reads_clock(data, size) &&
+            if (ran == 2 && fuzz_cap_refused() == 0 && !reads_clock(data, size) &&
                 (rs[0] != rs[1] || hash[0] != hash[1] || bytes[0] != bytes[1]))
                 __builtin_trap();
         }
     }
-    for (int i = n_ext - 1; i >= 0; i--)
-        fuzz_basic_exts[i]->teardown(ext_ctx[i]);
+    for (int i = h.n_ext - 1; i >= 0; i--)
+        fuzz_basic_exts[i]->teardown(h.ext_ctx[i]);
     bas_free(vm);
     if (fuzz_cap_end() != 0) /* the VM returned every byte it took */
         __builtin_trap();

@@ -135,7 +135,8 @@ static void fz_teardown(void *ctx)
     free(ctx);
 }
 
-static const fuzz_basic_ext fz_ext = {"fz", fz_setup, fz_teardown};
+static const fuzz_basic_ext fz_ext = {
+    .name = "fz", .setup = fz_setup, .teardown = fz_teardown};
 
 #ifdef RAYMITE_FUZZ_BIND
 extern const fuzz_basic_ext fuzz_basic_ext_bind; /* fuzz_basic_bind.c */

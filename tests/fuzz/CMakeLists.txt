@@ -62,7 +62,8 @@ if(TARGET raymite_basic)
   # interpreter's own keyword tables.
   add_test(NAME fuzz.basic_dict_current
     COMMAND sh ${FUZZ_SRC}/gen-basic-dict --check
-            ${CMAKE_SOURCE_DIR}/src/basic/lex.c ${FUZZ_SRC}/dict/basic.dict)
+            ${CMAKE_SOURCE_DIR}/src/basic/lex.c ${FUZZ_SRC}/dict/basic.dict
+            ${CMAKE_SOURCE_DIR}/src/bind)
 endif()
 
 if(TARGET raymite_engine)

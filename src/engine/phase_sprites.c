@@ -19,10 +19,10 @@ typedef struct visible {
  * chunks. */
 #define LINE 128
 /* Texel columns one chunk may show: its unpacked texel row holds them at
- * 1..TEXELS, 0 standing for "nothing to draw" (a pixel hidden by a nearer
- * wall or outside the chunk). A sprite shrunk so far that a chunk would
- * need more is split into more chunks. */
-#define TEXELS 255
+ * 1..TEXELS (and the last once more after them), 0 standing for "nothing to
+ * draw" (a pixel hidden by a nearer wall or outside the chunk). A sprite
+ * shrunk so far that a chunk would need more is split into more chunks. */
+#define TEXELS 254
 /* Texel rows handled at a time: one bit each in a uint32_t. */
 #define BAND 32
 /* Images of at most BAND rows of at most this many bytes have their equal
@@ -31,16 +31,30 @@ typedef struct visible {
 #define CLASS_IMAGES 8
 #define NO_ROW 0xFF
 
+/* The rows of small images that repeat an earlier row, found once a frame
+ * (the images of a crowd are usually few, and symmetric or striped). */
+typedef struct row_classes {
+    const uint8_t *key;
+    int w, h;
+    uint8_t next[BAND];   /* the next row with row t's texels, or NO_ROW */
+    uint8_t run_end[BAND]; /* the last of the rows from t on equal to t */
+} row_classes;
+
+typedef struct class_cache {
+    row_classes img[CLASS_IMAGES];
+    int used, victim;
+} class_cache;
+
 /* One sprite as it falls on the screen. */
 typedef struct placed {
     const ray_image *img;
     float depth, left, top, size_w, size_h;
     float u_per_px;       /* texel columns per screen column */
     float rows_per_texel; /* screen rows per texel row */
+    uint64_t edge0, half_rows; /* see edge() */
     int x0, x1, y0, y1;   /* the pixels it covers, clipped */
     int t_first, t_last;  /* texel rows shown at rows y0 and y1 - 1 */
-    const uint8_t *next;  /* next row of the image with the same texels as
-                             row t, NO_ROW when none; NULL: unknown */
+    const row_classes *rows; /* the image's repeated rows, or NULL */
 } placed;
 
 /* What a chunk of a sprite shows along a row: bytes j0 .. j0 + n - 1 of
@@ -62,19 +76,6 @@ typedef struct line {
  * (0 for the transparent colour); the high pixel's entry is the same
  * shifted by 4 */
 typedef uint16_t nibble_table[16];
-
-/* The rows of small images that repeat an earlier row, found once a frame
- * (the images of a crowd are usually few, and symmetric or striped). */
-typedef struct row_classes {
-    const uint8_t *key;
-    int w, h;
-    uint8_t next[BAND];
-} row_classes;
-
-typedef struct class_cache {
-    row_classes img[CLASS_IMAGES];
-    int used, victim;
-} class_cache;
 
 /* f clamped to [0, n] as an int; NaN gives 0. */
 static int clamp_px(float f, int n)
@@ -115,20 +116,36 @@ static int texel_v(const placed *p, int y)
     return t < 0 ? 0 : t < p->img->h ? t : p->img->h - 1;
 }
 
-/* First screen row showing texel row t (t_first .. t_last + 1): the first
- * row whose centre reaches top + t * rows_per_texel, within [y0, y1]. */
+/* Texel row edges: texel row t begins at the first screen row whose centre
+ * reaches top + t * rows_per_texel, that is at
+ *   ceil((H - 1) / 2 + (2 t - h) * rows_per_texel / 2),
+ * worked out from the horizon in 32.32 fixed point, offset by EDGE_OFFSET
+ * rows so that it stays positive: edge0 is the first term and half_rows
+ * rows_per_texel / 2. Exact integer steps make the middle edge of an
+ * odd-height frame fall exactly on its centre row, as the walls' does. */
+#define EDGE_OFFSET (1 << 30)
+
+static uint64_t edge(const placed *p, int t)
+{
+    return p->edge0 + (uint64_t)((int64_t)(2 * t - p->img->h) *
+                                 (int64_t)p->half_rows);
+}
+
+/* The screen row of edge position e, within [y0, y1]. */
+static int edge_row(const placed *p, uint64_t e)
+{
+    int y = (int)((int64_t)((e + 0xFFFFFFFFu) >> 32) - EDGE_OFFSET);
+    return y < p->y0 ? p->y0 : y > p->y1 ? p->y1 : y;
+}
+
+/* First screen row showing texel row t (t_first .. t_last + 1). */
 static int row_start(const placed *p, int t)
 {
     if (t <= p->t_first)
         return p->y0;
     if (t > p->t_last)
         return p->y1;
-    float f = p->top + (float)t * p->rows_per_texel - 0.5f;
-    /* f lies near [y0, y1]: (int) truncates toward zero, which is ceil
-     * for f <= 0 and floor otherwise */
-    int y = (int)f;
-    y += (float)y < f;
-    return y < p->y0 ? p->y0 : y > p->y1 ? p->y1 : y;
+    return edge_row(p, edge(p, t));
 }
 
 /* Bytes [a, a + n) and [b, b + n) equal. */
@@ -163,7 +180,8 @@ static uint32_t digest(const uint8_t *a, int n)
 
 /* The repeated rows of a small image (see CLASS_BYTES), or NULL. Rows of an
  * odd-width image do not start on a byte and are taken as all different. */
-static const uint8_t *row_classes_of(class_cache *cc, const ray_image *img)
+static const row_classes *row_classes_of(class_cache *cc,
+                                         const ray_image *img)
 {
     const int half = img->w / 2;
     if (img->h > BAND || (img->w & 1) || half > CLASS_BYTES)
@@ -171,7 +189,7 @@ static const uint8_t *row_classes_of(class_cache *cc, const ray_image *img)
     for (int i = 0; i < cc->used; i++)
         if (cc->img[i].key == img->pixels && cc->img[i].w == img->w &&
             cc->img[i].h == img->h)
-            return cc->img[i].next;
+            return &cc->img[i];
     row_classes *rc;
     if (cc->used < CLASS_IMAGES) {
         rc = &cc->img[cc->used++];
@@ -201,7 +219,27 @@ static const uint8_t *row_classes_of(class_cache *cc, const ray_image *img)
             rc->next[last[k]] = (uint8_t)t;
         last[k] = (uint8_t)t;
     }
-    return rc->next;
+    for (int t = img->h - 1; t >= 0; t--)
+        rc->run_end[t] = t + 1 < img->h && rc->next[t] == t + 1
+                             ? rc->run_end[t + 1]
+                             : (uint8_t)t;
+    return rc;
+}
+
+/* The unpacked-texel indexes of pixels out .. end - 1 (see chunk): 0 where
+ * the wall distance (dist, as int32 patterns) is not beyond depth, else
+ * (u_fx >> 24) + add with u_fx stepped by `step` a pixel. */
+static RAY_NOINLINE void index_pixels(uint8_t *out, const uint8_t *end,
+                                      const float *dist, int32_t depth,
+                                      uint32_t u_fx, uint32_t step,
+                                      uint32_t add)
+{
+    do {
+        int32_t d;
+        memcpy(&d, dist++, 4);
+        *out = depth < d ? (uint8_t)((u_fx >> 24) + add) : 0;
+        u_fx += step;
+    } while (++out != end);
 }
 
 /* The chunk of the sprite starting at pixel xs: as many pixels as fit in
@@ -209,157 +247,185 @@ static const uint8_t *row_classes_of(class_cache *cc, const ray_image *img)
 static RAY_NOINLINE int build_chunk(const ray_view *v, const placed *p,
                                     int xs, chunk *c)
 {
-    const float *dist = v->cols.dist;
-    const float depth = p->depth;
     const int last_u = p->img->w - 1;
-    /* The texel column of pixel x in 32.32 fixed point, stepped along the
-     * row: 32 fraction bits keep the sum within 2^-20 texel of the exact one
-     * across RAY_SCREEN_MAX pixels. Beyond 2^16 texels a pixel, every pixel
-     * after the first shows the last column anyway. (Built from 32-bit
-     * halves: float to 64-bit conversion is a library call on the M33.) */
-    const float k = p->u_per_px < 65536.0f ? p->u_per_px : 65536.0f;
-    const uint32_t k_int = (uint32_t)k;
-    uint64_t step = (uint64_t)k_int << 32 |
-                    (uint32_t)((k - (float)k_int) * 4294967296.0f);
+    /* The texel column of pixel x, xs on, in 8.24 fixed point above the
+     * column u_at of pixel xs, stepped along the row: 24 fraction bits keep
+     * it within 2^-16 texel of the exact one across a chunk. It stays below
+     * 255 columns (see below); from 255 texels a pixel on ("steep") a chunk
+     * is one pixel. */
+    const float k = p->u_per_px;
+    const bool steep = !(k < 255.0f);
+    const uint32_t step = steep ? UINT32_MAX : (uint32_t)(k * 16777216.0f);
     float f = ((float)xs + 0.5f - p->left) * k; /* >= 0 but for rounding */
     f = f > 0.0f ? f : 0.0f;
-    uint32_t u0 = (uint32_t)f;
-    uint64_t u_fx = (uint64_t)u0 << 32 |
-                    (uint32_t)((f - (float)u0) * 4294967296.0f);
-    u0 = u0 < (uint32_t)last_u ? u0 : (uint32_t)last_u;
+    const uint32_t u_at = f < (float)last_u ? (uint32_t)f : (uint32_t)last_u;
+    uint32_t u_fx = 0; /* when pixel xs is already past the last column */
+    if (f < (float)last_u + 1.0f)
+        u_fx = (uint32_t)((f - (float)u_at) * 16777216.0f);
     c->j0 = xs >> 1;
-    c->u0 = (int)u0;
+    c->u0 = (int)u_at;
     uint8_t *px = c->px - 2 * c->j0;
     px[xs & ~1] = 0; /* the low pixel of an odd start */
-    int x = xs, x_end = 2 * (c->j0 + LINE) < p->x1 ? 2 * (c->j0 + LINE) : p->x1;
-    if (last_u - (int)u0 >= TEXELS) {
-        /* a shrunk wide image: stop before TEXELS columns */
-        uint64_t probe = u_fx;
-        int n = 0;
-        while (xs + n < x_end && (probe >> 32) - u0 < TEXELS) {
+    int x_end = 2 * (c->j0 + LINE) < p->x1 ? 2 * (c->j0 + LINE) : p->x1;
+    /* Pixel centres lie left of left + size_w, so u < w exactly, and the
+     * rounding of u_fx leaves u <= w (one past the last column, which
+     * unpack() repeats): with at most TEXELS columns from u_at to the last,
+     * no clamp is needed. Wider images stop the chunk before TEXELS. */
+    if (last_u - (int)u_at >= TEXELS || steep) {
+        uint32_t probe = u_fx;
+        int n = 1;
+        while (xs + n < x_end && probe + step > probe &&
+               (probe + step) >> 24 < TEXELS) {
             probe += step;
             n++;
         }
         x_end = xs + n;
     }
-    /* u_fx >> 32 >= u0 all along, so u - u0 + 1 >= 1 */
-    for (; x < x_end; x++, u_fx += step) {
-        uint32_t u = (uint32_t)(u_fx >> 32);
-        u = u < (uint32_t)last_u ? u : (uint32_t)last_u;
-        px[x] = depth < dist[x] ? (uint8_t)(u - u0 + 1) : 0;
-    }
-    if (x & 1)
-        px[x] = 0; /* the high pixel of an odd end */
-    c->n = ((x + 1) >> 1) - c->j0;
-    uint32_t u_last = (uint32_t)((u_fx - step) >> 32);
-    u_last = u_last < (uint32_t)last_u ? u_last : (uint32_t)last_u;
-    c->columns = (int)(u_last - u0) + 1;
-    return x;
+    int32_t depth;
+    memcpy(&depth, &p->depth, 4); /* > 0: see index_pixels() */
+    index_pixels(px + xs, px + x_end, v->cols.dist + xs, depth, u_fx, step, 1);
+    if (x_end & 1)
+        px[x_end] = 0; /* the high pixel of an odd end */
+    c->n = ((x_end + 1) >> 1) - c->j0;
+    uint32_t u_last = u_at + ((u_fx + (uint32_t)(x_end - xs - 1) * step) >> 24);
+    c->columns = (int)((u_last < (uint32_t)last_u ? u_last : (uint32_t)last_u) -
+                       u_at) + 1;
+    if (u_last > (uint32_t)last_u + 1) /* a safety net for rounding */
+        for (int i = xs; i < x_end; i++)
+            if (px[i] > c->columns)
+                px[i] = (uint8_t)c->columns;
+    return x_end;
 }
 
-/* Texel row t of the chunk's columns into e[1 ..], as nibble-table
- * entries. */
+/* Texel row t of the chunk's columns into e[1 .. columns] as nibble-table
+ * entries, and the last of them again into e[columns + 1]. */
 static RAY_NOINLINE void unpack(const ray_image *img, const chunk *c, int t,
                                 const uint16_t *nib, uint16_t *e)
 {
     long i = (long)t * img->w + c->u0;
     const uint8_t *src = img->pixels + (i >> 1);
-    int k = c->columns;
+    uint16_t *const last = e + c->columns;
     e++;
-    if (i & 1) {
+    if (i & 1)
         *e++ = nib[*src++ >> 4];
-        k--;
-    }
-    for (; k >= 2; k -= 2, e += 2) {
-        unsigned b = *src++;
+    /* four texels from two bytes at a time */
+    for (; e + 3 <= last; e += 4, src += 2) {
+        unsigned b = src[0] | (unsigned)src[1] << 8;
         e[0] = nib[b & 15];
-        e[1] = nib[b >> 4];
+        e[1] = nib[b >> 4 & 15];
+        e[2] = nib[b >> 8 & 15];
+        e[3] = nib[b >> 12];
     }
-    if (k)
-        *e = nib[*src & 15];
+    for (; e <= last; e += 2, src++) {
+        e[0] = nib[*src & 15];
+        if (e < last)
+            e[1] = nib[*src >> 4];
+    }
+    last[1] = last[0];
 }
 
-/* The chunk's bytes for unpacked texel row e; false when none of them
- * changes. */
-static RAY_NOINLINE bool compose(const chunk *c, const uint16_t *e, line *out)
+/* The chunk's bytes for unpacked texel row e. */
+static RAY_NOINLINE void compose(const chunk *c, const uint16_t *e, line *out)
 {
-    unsigned shown = 0;
     const uint8_t *px = c->px;
     uint8_t *set = out->bytes, *const end = set + c->n;
     do {
         unsigned v = e[px[0]] | (unsigned)e[px[1]] << 4;
         set[0] = (uint8_t)v;
         set[LINE] = (uint8_t)~(v >> 8); /* keep */
-        shown |= v;
         px += 2;
     } while (++set != end);
-    return shown >> 8;
 }
 
-/* One column of 8 (or 4) bytes of `rows` rows from q on, `stride` apart:
- * byte = (byte & keep) | set. Applying it twice changes nothing, so the
- * last column of a row may overlap the one before. */
-static void blend8(uint8_t *q, long stride, int rows, const uint8_t *set,
-                   const uint8_t *keep)
+/* Screen rows y .. y + rows - 1. */
+typedef struct span {
+    int16_t y, rows;
+} span;
+
+/* One column of 8 bytes of every span's rows, q at the column's byte in
+ * row 0: byte = (byte & keep) | set. Applying it twice changes nothing, so
+ * the last column of a row may overlap the one before. */
+static void blend8(uint8_t *q, long stride, const span *sp, int spans,
+                   const uint8_t *set, const uint8_t *keep)
 {
     uint64_t s, k;
     memcpy(&k, keep, 8);
     if (k == UINT64_MAX)
         return; /* transparent */
     memcpy(&s, set, 8);
-    if (k == 0) {
-        do {
-            memcpy(q, &s, 8);
-            q += stride;
-        } while (--rows);
-        return;
+    for (; spans > 0; spans--, sp++) {
+        uint8_t *r = q + sp->y * stride;
+        int n = sp->rows;
+        if (k == 0) {
+            do {
+                memcpy(r, &s, 8);
+                r += stride;
+            } while (--n);
+        } else {
+            do {
+                uint64_t d;
+                memcpy(&d, r, 8);
+                d = (d & k) | s;
+                memcpy(r, &d, 8);
+                r += stride;
+            } while (--n);
+        }
     }
-    do {
-        uint64_t d;
-        memcpy(&d, q, 8);
-        d = (d & k) | s;
-        memcpy(q, &d, 8);
-        q += stride;
-    } while (--rows);
 }
 
-static void blend4(uint8_t *q, long stride, int rows, const uint8_t *set,
-                   const uint8_t *keep)
+static void blend4(uint8_t *q, long stride, const span *sp, int spans,
+                   const uint8_t *set, const uint8_t *keep)
 {
     uint32_t s, k;
     memcpy(&k, keep, 4);
     if (k == UINT32_MAX)
         return;
     memcpy(&s, set, 4);
-    do {
-        uint32_t d;
-        memcpy(&d, q, 4);
-        d = (d & k) | s;
-        memcpy(q, &d, 4);
-        q += stride;
-    } while (--rows);
+    for (; spans > 0; spans--, sp++) {
+        uint8_t *r = q + sp->y * stride;
+        int n = sp->rows;
+        do {
+            uint32_t d;
+            memcpy(&d, r, 4);
+            d = (d & k) | s;
+            memcpy(r, &d, 4);
+            r += stride;
+        } while (--n);
+    }
 }
 
-/* The composed line into rows >= 1 screen rows from q on (n bytes each). */
-static RAY_NOINLINE void blend(uint8_t *q, long stride, int rows,
-                               const line *l, int n)
+/* The composed line (n bytes) into the spans' rows, q at row 0. */
+static RAY_NOINLINE void blend(uint8_t *q, long stride, const span *sp,
+                               int spans, const line *l, int n)
 {
     const uint8_t *set = l->bytes, *keep = l->bytes + LINE;
     if (n >= 8) {
         int i = 0;
         for (; i + 8 < n; i += 8)
-            blend8(q + i, stride, rows, set + i, keep + i);
-        blend8(q + n - 8, stride, rows, set + n - 8, keep + n - 8);
+            blend8(q + i, stride, sp, spans, set + i, keep + i);
+        blend8(q + n - 8, stride, sp, spans, set + n - 8, keep + n - 8);
     } else if (n >= 4) {
-        blend4(q, stride, rows, set, keep);
-        blend4(q + n - 4, stride, rows, set + n - 4, keep + n - 4);
+        blend4(q, stride, sp, spans, set, keep);
+        blend4(q + n - 4, stride, sp, spans, set + n - 4, keep + n - 4);
     } else {
-        do {
-            for (int i = 0; i < n; i++)
-                q[i] = (uint8_t)((q[i] & keep[i]) | set[i]);
-            q += stride;
-        } while (--rows);
+        for (; spans > 0; spans--, sp++)
+            for (int y = 0; y < sp->rows; y++) {
+                uint8_t *r = q + (sp->y + y) * stride;
+                for (int i = 0; i < n; i++)
+                    r[i] = (uint8_t)((r[i] & keep[i]) | set[i]);
+            }
     }
+}
+
+/* start[k] = row_start(p, t0 + k) for k = 0 .. n. */
+static void row_starts(const placed *p, int t0, int n, int16_t *start)
+{
+    start[0] = (int16_t)row_start(p, t0);
+    start[n] = (int16_t)row_start(p, t0 + n);
+    uint64_t e = edge(p, t0 + 1);
+    const uint64_t step = 2 * p->half_rows;
+    for (int k = 1; k < n; k++, e += step)
+        start[k] = (int16_t)edge_row(p, e);
 }
 
 /* Texel rows t0 .. t1 (at most BAND) of one chunk: each row content is
@@ -370,34 +436,34 @@ static void draw_band(const ray_view *v, const placed *p, const chunk *c,
 {
     const int n = t1 - t0 + 1;
     int16_t start[BAND + 1];
-    for (int k = 0; k <= n; k++)
-        start[k] = (int16_t)row_start(p, t0 + k);
-    uint16_t e[TEXELS + 1];
+    row_starts(p, t0, n, start);
+    uint16_t e[TEXELS + 2];
     e[0] = 0; /* nothing to draw */
     line l;
-    const long stride = v->fb->stride;
-    const uint8_t *next = p->next;
-    uint8_t *q0 = v->fb->pixels + c->j0;
+    span sp[BAND];
+    const row_classes *rc = p->rows;
     uint32_t done = 0;
     for (int k = 0; k < n; k++) {
         if ((done >> k & 1) || start[k + 1] == start[k])
             continue;
-        unpack(p->img, c, t0 + k, nib, e);
-        bool shown = compose(c, e, &l);
-        /* the texel rows repeating this one, ascending; neighbours among
-         * them are one range of screen rows */
+        /* the texel rows repeating row k, ascending, neighbours among them
+         * joined into one span of screen rows */
+        int spans = 0;
         for (int r = k;;) {
-            int last = r;
-            while (next && last + 1 < n && next[t0 + last] == t0 + last + 1)
-                last++;
+            int last = rc ? rc->run_end[t0 + r] - t0 : r;
+            last = last < n ? last : n - 1;
             done |= (2u << last) - (1u << r);
-            int rows = start[last + 1] - start[r];
-            if (shown && rows > 0)
-                blend(q0 + start[r] * stride, stride, rows, &l, c->n);
-            if (!next || next[t0 + last] > t1)
+            if (start[last + 1] > start[r]) {
+                sp[spans].y = start[r];
+                sp[spans++].rows = (int16_t)(start[last + 1] - start[r]);
+            }
+            if (!rc || rc->next[t0 + last] > t1)
                 break;
-            r = next[t0 + last] - t0;
+            r = rc->next[t0 + last] - t0;
         }
+        unpack(p->img, c, t0 + k, nib, e);
+        compose(c, e, &l);
+        blend(v->fb->pixels + c->j0, v->fb->stride, sp, spans, &l, c->n);
     }
 }
 
@@ -408,10 +474,16 @@ static void draw(const ray_view *v, placed *p, const uint16_t *nib,
     /* Screen row y shows texel row floor((y + 0.5 - top) * h / size_h) and
      * column x texel column floor((x + 0.5 - left) * w / size_w). */
     p->rows_per_texel = p->size_h / (float)img->h;
+    const float half = 0.5f * p->rows_per_texel; /* < 2^31 */
+    const uint32_t half_int = (uint32_t)half;
+    p->half_rows = (uint64_t)half_int << 32 |
+                   (uint32_t)((half - (float)half_int) * 4294967296.0f);
+    p->edge0 = ((uint64_t)EDGE_OFFSET << 32) +
+               ((uint64_t)(v->fb->height - 1) << 31);
     p->u_per_px = (float)img->w / p->size_w;
     p->t_first = texel_v(p, p->y0);
     p->t_last = texel_v(p, p->y1 - 1);
-    p->next = row_classes_of(cc, img);
+    p->rows = row_classes_of(cc, img);
     chunk c;
     for (int x = p->x0; x < p->x1;) {
         x = build_chunk(v, p, x, &c);

@@ -80,6 +80,11 @@ typedef struct tok {
 #define TF_DONE 2  /* v.j[0] cache filled */
 #define TF_DONE2 4 /* v.j[1] cache filled */
 
+/* Whether a token opens a bracket: '(' itself, or a built-in function
+ * token that swallowed its '(' (TK_FN with TF_PAREN, "ABS("), whose ')'
+ * is still a separate token. Every bracket matcher must count both. */
+#define TOK_OPENS(t) ((t)->k == TK_LP || ((t)->k == TK_FN && ((t)->flags & TF_PAREN)))
+
 /* Keywords: commands first, then words that only appear inside statements. */
 enum {
     KW_NONE,

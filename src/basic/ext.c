@@ -178,8 +178,7 @@ static void split(bas_args *a)
         /* a built-in function token has taken its '(' already (TF_PAREN);
          * its ')' still closes a bracket */
         const tok *t = &vm->toks[q];
-        depth += t->k == TK_LP || (t->k == TK_FN && (t->flags & TF_PAREN)) ? 1
-                 : t->k == TK_RP ? -1 : 0;
+        depth += TOK_OPENS(t) ? 1 : t->k == TK_RP ? -1 : 0;
     }
 }
 

@@ -45,7 +45,7 @@ static void skip_arg(bas_vm *vm, int *pc)
             bas_raise(vm, "No closing bracket");
         if (depth == 0 && (t->k == TK_COMMA || t->k == TK_RP))
             return;
-        depth += t->k == TK_LP ? 1 : t->k == TK_RP ? -1 : 0;
+        depth += TOK_OPENS(t) ? 1 : t->k == TK_RP ? -1 : 0;
     }
 }
 

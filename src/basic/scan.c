@@ -140,7 +140,7 @@ void bas_find_next(bas_vm *vm, int for_pc, int32_t *next_pc, int32_t *name_pc)
                 if (vm->toks[r].k == TK_LP) {
                     int b = 1;
                     for (r++; b && !bas_stmt_end(&vm->toks[r]); r++)
-                        b += vm->toks[r].k == TK_LP ? 1 : vm->toks[r].k == TK_RP ? -1 : 0;
+                        b += TOK_OPENS(&vm->toks[r]) ? 1 : vm->toks[r].k == TK_RP ? -1 : 0;
                 }
                 if (vm->toks[r].k != TK_COMMA)
                     break;

@@ -13,7 +13,7 @@ int bas_match_rp(bas_vm *vm, int lp)
     int depth = 0, q = lp;
     for (;; q++) {
         const tok *u = &vm->toks[q];
-        if (u->k == TK_LP)
+        if (TOK_OPENS(u))
             depth++;
         else if (u->k == TK_RP && --depth == 0)
             break;
@@ -217,7 +217,7 @@ static int bind_args(bas_vm *vm, sub *s, int pc, int end, argb *ab)
     for (;;) {
         int e = a, depth = 0;
         while (e < end && !(depth == 0 && vm->toks[e].k == TK_COMMA)) {
-            depth += vm->toks[e].k == TK_LP ? 1 : vm->toks[e].k == TK_RP ? -1 : 0;
+            depth += TOK_OPENS(&vm->toks[e]) ? 1 : vm->toks[e].k == TK_RP ? -1 : 0;
             e++;
         }
         if (n >= s->nparams)

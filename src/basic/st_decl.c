@@ -104,7 +104,7 @@ static int skip_expr(bas_vm *vm, int p)
         const tok *t = &vm->toks[p];
         if (bas_stmt_end(t) || (depth == 0 && t->k == TK_COMMA))
             return p;
-        depth += t->k == TK_LP ? 1 : t->k == TK_RP ? -1 : 0;
+        depth += TOK_OPENS(t) ? 1 : t->k == TK_RP ? -1 : 0;
     }
 }
 

@@ -92,7 +92,7 @@ static int item_end(const bas_vm *vm, int p)
             return p;
         if (depth == 0 && t->k == TK_COMMA)
             return p;
-        depth += t->k == TK_LP ? 1 : t->k == TK_RP ? -1 : 0;
+        depth += TOK_OPENS(t) ? 1 : t->k == TK_RP ? -1 : 0;
     }
 }
 

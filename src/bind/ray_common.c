@@ -2,7 +2,6 @@
  * checks and the number/wall-type arguments shared by RAY and RAY(). */
 #include "ray_common.h"
 
-#include <limits.h>
 #include <math.h>
 
 #include "raymite/ray_messages.h"
@@ -65,12 +64,6 @@ static int map_char_value(unsigned char c)
     return -1;
 }
 
-/* An int for a message, saturated instead of truncated. */
-static int shown(long long v)
-{
-    return v > INT_MAX ? INT_MAX : v < INT_MIN ? INT_MIN : (int)v;
-}
-
 int bind_ray_wall(bas_vm *vm, bas_args *a, int i, int lo)
 {
     if (!bas_arg_present(a, i))
@@ -86,12 +79,18 @@ int bind_ray_wall(bas_vm *vm, bas_args *a, int i, int lo)
     } else if (v.type == BAS_INTEGER) {
         t = v.i;
     } else {
-        if (!isfinite(v.f))
-            bind_fail(vm, RAY_MSG_NOT_FINITE);
-        double f = v.f >= 0 ? floor(v.f + 0.5) : ceil(v.f - 0.5);
-        t = f > 1e18 ? LLONG_MAX : f < -1e18 ? LLONG_MIN : (long long)f;
+        /* a number here is an integer argument like any other: the
+         * interpreter's float-to-integer rule (spec 3.4), so NaN, the
+         * infinities and 1e300 are `Number too large` as for RAY CELL's
+         * x, and the range message shows the value itself */
+        double f = v.f;
+        if (!(f > -9223372036854775808.0 && f < 9223372036854775808.0))
+            bas_error(vm, "Number too large");
+        if (f > -4503599627370496.0 && f < 4503599627370496.0)
+            f = f >= 0 ? floor(f + 0.5) : ceil(f - 0.5);
+        t = (long long)f;
     }
     if (t < lo || t > RAY_WALL_TYPES)
-        bind_fail(vm, RAY_MSG_RANGE, shown(t), lo, RAY_WALL_TYPES);
+        bas_error(vm, "%lld is invalid (valid is %d to %d)", t, lo, RAY_WALL_TYPES);
     return (int)t;
 }

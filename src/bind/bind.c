@@ -3,7 +3,6 @@
  * command family shares. The only place gfx statuses become messages. */
 #include "bind_int.h"
 
-#include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
@@ -184,15 +183,14 @@ void bind_gfx_check(bas_vm *vm, gfx_status s)
 /* ---- arguments -------------------------------------------------------------- */
 int bind_arg_coord(bas_args *a, int i)
 {
-    double v = bas_arg_float(a, i);
-    if (v != v)
-        return 0;
-    v = v >= 0 ? floor(v + 0.5) : ceil(v - 0.5);
-    if (v > 1e9)
-        return 1000000000;
-    if (v < -1e9)
-        return -1000000000;
-    return (int)v;
+    return bind_coord_clip(bas_arg_int(a, i, INT64_MIN, INT64_MAX));
+}
+
+int bind_coord_clip(int64_t v)
+{
+    return v > BIND_COORD_MAX ? BIND_COORD_MAX
+           : v < -BIND_COORD_MAX ? -BIND_COORD_MAX
+                                 : (int)v;
 }
 
 int64_t bind_arg_int_or(bas_args *a, int i, int64_t lo, int64_t hi,

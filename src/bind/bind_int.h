@@ -25,9 +25,14 @@ _Noreturn void bind_fail(bas_vm *vm, const char *fwfmt, ...);
  * caller before this; GFX_OK returns. */
 void bind_gfx_check(bas_vm *vm, gfx_status s);
 
-/* Argument i as a pixel coordinate: a number rounded half away from zero
- * and saturated to +-1e9, so that any value clips instead of wrapping. */
+/* Argument i as a pixel coordinate: an integer argument like any other
+ * (rounded half away from zero; NaN, infinities and values beyond the
+ * 64-bit range raise `Number too large`, spec 3.4), then saturated to
+ * +-BIND_COORD_MAX, so that any off-screen value clips instead of
+ * wrapping (spec 8.3). */
+#define BIND_COORD_MAX 1000000000
 int bind_arg_coord(bas_args *a, int i);
+int bind_coord_clip(int64_t v);
 
 /* Argument i as a 24-bit colour in lo..hi, or `dflt` when absent/empty. */
 int32_t bind_arg_colour(bas_args *a, int i, int64_t lo, int64_t hi,

@@ -53,18 +53,62 @@ static bas_value fun_pixel(bas_vm *vm, bas_args *a, void *ud)
     return bas_int(rgb);
 }
 
+/* Moves the ends of the segment (x1, y1)-(x2, y2) that lie beyond
+ * +-BIND_COORD_MAX along the segment onto the edge of that square
+ * (Liang-Barsky), so that saturating them cannot change the slope of what
+ * is drawn on screen. False when the segment misses the square (it is far
+ * off-screen). The moved ends are rounded, which shifts the line on screen
+ * by well under a pixel. */
+static bool clip_far(int64_t *x1, int64_t *y1, int64_t *x2, int64_t *y2)
+{
+    const double m = BIND_COORD_MAX;
+    double ax = (double)*x1, ay = (double)*y1, dx = (double)*x2 - ax,
+           dy = (double)*y2 - ay;
+    double t0 = 0, t1 = 1;
+    const double p[4] = {-dx, dx, -dy, dy};
+    const double q[4] = {ax + m, m - ax, ay + m, m - ay};
+    for (int k = 0; k < 4; k++) {
+        if (p[k] == 0) {
+            if (q[k] < 0)
+                return false;
+            continue;
+        }
+        double r = q[k] / p[k];
+        if (p[k] < 0 && r > t0)
+            t0 = r;
+        else if (p[k] > 0 && r < t1)
+            t1 = r;
+    }
+    if (t0 > t1)
+        return false;
+    if (t1 < 1) {
+        *x2 = llround(ax + t1 * dx);
+        *y2 = llround(ay + t1 * dy);
+    }
+    if (t0 > 0) {
+        *x1 = llround(ax + t0 * dx);
+        *y1 = llround(ay + t0 * dy);
+    }
+    return true;
+}
+
 /* LINE x1, y1, x2, y2 [, lw [, c]]; empty x2/y2 take the last position */
 static void cmd_line(bas_vm *vm, bas_args *a, void *ud)
 {
     gfx_state *gs = &ctx(ud)->gfx;
     bas_arg_check(a, 2, 6);
-    int x1 = bind_arg_coord(a, 0);
-    int y1 = bind_arg_coord(a, 1);
-    int x2 = bas_arg_present(a, 2) ? bind_arg_coord(a, 2) : gs->last_x;
-    int y2 = bas_arg_present(a, 3) ? bind_arg_coord(a, 3) : gs->last_y;
+    int64_t x1 = bas_arg_int(a, 0, INT64_MIN, INT64_MAX);
+    int64_t y1 = bas_arg_int(a, 1, INT64_MIN, INT64_MAX);
+    int64_t x2 = bas_arg_present(a, 2) ? bas_arg_int(a, 2, INT64_MIN, INT64_MAX) : gs->last_x;
+    int64_t y2 = bas_arg_present(a, 3) ? bas_arg_int(a, 3, INT64_MIN, INT64_MAX) : gs->last_y;
     int lw = (int)bind_arg_int_or(a, 4, -100, 100, 1);
     int32_t c = bind_arg_colour(a, 5, 0, RGB_MAX, gs->fg);
-    bind_gfx_check(vm, gfx_line(gs, x1, y1, x2, y2, lw, c));
+    int end_x = bind_coord_clip(x2), end_y = bind_coord_clip(y2);
+    if (clip_far(&x1, &y1, &x2, &y2))
+        bind_gfx_check(vm, gfx_line(gs, (int)x1, (int)y1, (int)x2, (int)y2, lw, c));
+    /* the graphics position is the line's own end, not where it was cut:
+     * a zero-width line draws nothing and only moves it */
+    bind_gfx_check(vm, gfx_line(gs, end_x, end_y, end_x, end_y, 0, c));
 }
 
 /* BOX x, y, w, h [, lw [, c [, fill]]] */

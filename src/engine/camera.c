@@ -93,17 +93,18 @@ ray_status ray_move(ray_state *st, double forward, double strafe)
     float cf, sf;
     ray_sincos_deg(st->cam_angle, &sf, &cf);
     double c = cf, sn = sf;
-    /* strafe right is the heading turned 90 degrees clockwise (y is down);
-     * double here only so that huge speeds cannot overflow */
-    double dx = c * forward - sn * strafe;
-    double dy = sn * forward + c * strafe;
     double diag = sqrt((double)st->map_w * st->map_w +
                        (double)st->map_h * st->map_h);
-    double big = fmax(fabs(dx), fabs(dy));
-    if (big > 4.0 * diag) { /* keep the squares below overflow */
-        dx *= 4.0 * diag / big;
-        dy *= 4.0 * diag / big;
+    /* a move longer than the map is clamped below anyway: scaling both
+     * speeds down first keeps their sum from overflowing (1e308 - -1e308) */
+    double big = fmax(fabs(forward), fabs(strafe));
+    if (big > 4.0 * diag) {
+        forward *= 4.0 * diag / big;
+        strafe *= 4.0 * diag / big;
     }
+    /* strafe right is the heading turned 90 degrees clockwise (y is down) */
+    double dx = c * forward - sn * strafe;
+    double dy = sn * forward + c * strafe;
     double len = sqrt(dx * dx + dy * dy);
     if (len <= RAY_MOVE_STEP) {
         step(st, (float)dx, (float)dy);

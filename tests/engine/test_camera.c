@@ -242,6 +242,12 @@ static void fast_moves_never_pass_through_walls(void **unused)
         assert_true(cx() + 0.25f < 4.0f && cy() + 0.25f < 5.0f);
         assert_true(cx() - 0.25f >= 1.0f && cy() - 0.25f >= 1.0f);
     }
+    /* the largest opposite speeds: their combination must not overflow */
+    ray_camera(&st, 2.5, 2.5, 45, false, 0);
+    assert_int_equal(ray_move(&st, 1.7e308, -1.7e308), RAY_OK);
+    assert_true(isfinite(cx()) && isfinite(cy()));
+    assert_true(cx() - 0.25f >= 1.0f && cx() + 0.25f < 4.0f);
+    assert_true(cy() - 0.25f >= 1.0f && cy() + 0.25f < 5.0f);
     /* backward and strafing too */
     ray_camera(&st, 2.5, 2.5, 180, false, 0);
     ray_move(&st, -1e9, 0);

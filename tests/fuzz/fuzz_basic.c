@@ -214,7 +214,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 
     int failed = 0;
     uint64_t budget = STATEMENT_BUDGET;
-    for (; fuzz_basic_exts[h.n_ext] && h.n_ext < MAX_EXTS; h.n_ext++) {
+    for (; h.n_ext < MAX_EXTS && fuzz_basic_exts[h.n_ext]; h.n_ext++) {
         const fuzz_basic_ext *e = fuzz_basic_exts[h.n_ext];
         h.ext_ctx[h.n_ext] = e->setup(vm, &failed);
         if (e->budget && e->budget < budget)

@@ -60,29 +60,41 @@ static const uint32_t spread[16] = {
     0xFFFF0000u, 0xFFFF00FFu, 0xFFFFFF00u, 0xFFFFFFFFu,
 };
 
-static void load_column(walls_ctx *k, int x, wcol *c)
+/* Columns x .. x + n - 1 into c. */
+static void load_columns(walls_ctx *k, int x, int n, wcol *c)
 {
-    const unsigned wall = k->cols->wall[x], tex = k->cols->tex[x];
-    const unsigned key = wall | (tex & 8) << 2;
-    if (key != k->key) { /* neighbouring columns mostly share a face */
-        const ray_wall_def *def = &k->st->walls[wall];
-        unsigned fg = def->fg, bg = def->bg;
-        if (tex & 8) {
-            fg = dim_colour((uint8_t)fg);
-            bg = dim_colour((uint8_t)bg);
+    const uint8_t *walls = k->cols->wall + x, *texs = k->cols->tex + x;
+    const int16_t *tops = k->cols->top + x;
+    const float *dist = k->cols->dist + x;
+    unsigned key = k->key;
+    uint32_t base = k->base, diff = k->diff;
+    const uint8_t *pattern = k->pattern;
+    for (int i = 0; i < n; i++, c++) {
+        const unsigned wall = walls[i], tex = texs[i];
+        if ((wall | (tex & 8) << 2) != key) {
+            /* neighbouring columns mostly share a face */
+            const ray_wall_def *def = &k->st->walls[wall];
+            unsigned fg = def->fg, bg = def->bg;
+            if (tex & 8) {
+                fg = dim_colour((uint8_t)fg);
+                bg = dim_colour((uint8_t)bg);
+            }
+            key = wall | (tex & 8) << 2;
+            base = bg * 0x01010101u;
+            diff = (fg ^ bg) * 0x01010101u;
+            pattern = ray_pattern_columns[def->pattern];
         }
-        k->key = key;
-        k->base = bg * 0x01010101u;
-        k->diff = (fg ^ bg) * 0x01010101u;
-        k->pattern = ray_pattern_columns[def->pattern];
+        const unsigned mask = pattern[tex & 7];
+        c->w[0] = base ^ (diff & spread[mask & 15]);
+        c->w[1] = base ^ (diff & spread[mask >> 4]);
+        c->top = tops[i];
+        c->end = k->height - tops[i];
+        c->perp = dist[i] > RAY_MIN_DIST ? dist[i] : RAY_MIN_DIST;
     }
-    const unsigned mask = k->pattern[tex & 7];
-    c->w[0] = k->base ^ (k->diff & spread[mask & 15]);
-    c->w[1] = k->base ^ (k->diff & spread[mask >> 4]);
-    c->top = k->cols->top[x];
-    c->end = k->height - c->top;
-    const float perp = k->cols->dist[x];
-    c->perp = perp > RAY_MIN_DIST ? perp : RAY_MIN_DIST;
+    k->key = key;
+    k->base = base;
+    k->diff = diff;
+    k->pattern = pattern;
 }
 
 /* The texel mapping of column c. Row y shows texel row
@@ -209,6 +221,37 @@ static void draw_rows2(uint8_t *p, int stride, int n, uint32_t va,
     }
 }
 
+/* Short walls seen whole: `n` rows of one byte (len 1) or two (len 2) from
+ * p down, row by row. Kept apart so its few variables stay in registers. */
+RAY_NOINLINE static void rows_whole(uint8_t *p, int stride, int n,
+                                    uint32_t v, uint32_t step,
+                                    const void *tab, int len)
+{
+    if (len == 1) {
+        const uint8_t *t = tab;
+        for (int pairs = n >> 1; pairs > 0; pairs--) {
+            p[0] = t[v >> 29];
+            v += step;
+            p[stride] = t[v >> 29];
+            v += step;
+            p += 2 * stride;
+        }
+        if (n & 1)
+            *p = t[v >> 29];
+    } else {
+        const uint16_t *t = tab;
+        for (int pairs = n >> 1; pairs > 0; pairs--) {
+            memcpy(p, &t[v >> 29], 2);
+            v += step;
+            memcpy(p + stride, &t[v >> 29], 2);
+            v += step;
+            p += 2 * stride;
+        }
+        if (n & 1)
+            memcpy(p, &t[v >> 29], 2);
+    }
+}
+
 /* Column x alone, its own mapping, the other nibble of each byte kept. */
 static void draw_single(const walls_ctx *k, int x, const wcol *c)
 {
@@ -272,16 +315,68 @@ static void draw_pair(const walls_ctx *k, int x, const wcol *a,
             draw_rows2(p, stride, both, mo.v, &mo, tab_a, v, &m, tab_b);
     } else if (m.runs) {
         draw_rows(p, stride, both, v, &m, tab, 0);
-    } else { /* the common case, inline: a short wall seen whole */
-        int n = both;
-        for (; n >= 2; n -= 2, p += 2 * stride) {
-            p[0] = tab[v >> 29];
-            v += step;
-            p[stride] = tab[v >> 29];
-            v += step;
-        }
-        if (n)
-            *p = tab[v >> 29];
+    } else { /* the common case: a short wall seen whole */
+        rows_whole(p, stride, both, v, step, tab, 1);
+    }
+}
+
+/* Whether the n columns at c may be drawn as one: the same rows, and the
+ * first one's texel mapping good for all (as can_share). */
+static bool group_ok(const walls_ctx *k, const wcol *c, int n)
+{
+    const int top = c[0].top;
+    if (top >= c[0].end)
+        return false;
+    float lo = c[0].perp, hi = c[0].perp;
+    for (int i = 1; i < n; i++) {
+        if (c[i].top != top)
+            return false;
+        lo = c[i].perp < lo ? c[i].perp : lo;
+        hi = c[i].perp > hi ? c[i].perp : hi;
+    }
+    const float d = hi - lo;
+    return d * k->half_h <= SHARE_SHIFT * lo * hi ||
+           d * (k->half_h + 1.0f) <= SHARE_SHIFT * lo;
+}
+
+/* The four columns at x, all over the same rows (group_ok), two bytes a
+ * row. */
+static void draw_quad(const walls_ctx *k, int x, const wcol *c)
+{
+    /* entry i: pattern row i of pair 0 in its low byte, of pair 1 in its
+     * high byte; built four entries at a time by interleaving the pairs'
+     * bytes (the even rows, then the odd ones) */
+    uint32_t tab32[4];
+    for (int h = 0; h < 2; h++) {
+        const uint32_t p0 = c[0].w[h] | c[1].w[h] << 4;
+        const uint32_t p1 = c[2].w[h] | c[3].w[h] << 4;
+        const uint32_t even = (p0 & 0x00FF00FFu) | (p1 & 0x00FF00FFu) << 8;
+        const uint32_t odd = (p0 >> 8 & 0x00FF00FFu) | (p1 & 0xFF00FF00u);
+        tab32[2 * h] = (even & 0xFFFFu) | odd << 16;
+        tab32[2 * h + 1] = even >> 16 | (odd & 0xFFFF0000u);
+    }
+    uint16_t tab[8];
+    memcpy(tab, tab32, 16);
+    tmap m;
+    map_column(k, &c[0], &m);
+    const int stride = k->stride;
+    const uint32_t step = m.step;
+    uint8_t *p = k->pixels + (long)c[0].top * stride + (x >> 1);
+    uint32_t v = m.v;
+    int n = c[0].end - c[0].top;
+    if (!m.runs) {
+        rows_whole(p, stride, n, v, step, tab, 2);
+        return;
+    }
+    while (n > 0) {
+        int r = rows_left(v, step);
+        if (r > n)
+            r = n;
+        const uint16_t pair = tab[v >> 29];
+        v += (uint32_t)r * step;
+        n -= r;
+        for (; r > 0; r--, p += stride)
+            memcpy(p, &pair, 2);
     }
 }
 
@@ -297,14 +392,24 @@ void ray_phase_walls(const ray_state *st, const ray_view *v)
     k.half_h = v->half_h;
     k.rate_k = 8.0f / v->half_h;
     k.key = ~0u;
-    wcol a, b;
-    for (int x = 0; x < w; x += 2) {
-        load_column(&k, x, &a);
+    wcol c[4];
+    int x = 0;
+    for (; x + 3 < w; x += 4) {
+        load_columns(&k, x, 4, c);
+        if (group_ok(&k, c, 4)) {
+            draw_quad(&k, x, c);
+        } else {
+            draw_pair(&k, x, &c[0], &c[1]);
+            draw_pair(&k, x + 2, &c[2], &c[3]);
+        }
+    }
+    for (; x < w; x += 2) {
         if (x + 1 == w) { /* the last column of an odd width */
-            draw_single(&k, x, &a);
+            load_columns(&k, x, 1, c);
+            draw_single(&k, x, &c[0]);
             break;
         }
-        load_column(&k, x + 1, &b);
-        draw_pair(&k, x, &a, &b);
+        load_columns(&k, x, 2, c);
+        draw_pair(&k, x, &c[0], &c[1]);
     }
 }

@@ -1,161 +1,305 @@
 /* Render phase 1: the ray through each screen column's pixel centre,
  * filling the column record (distance, wall, texel column, side, first wall
- * row). Columns are cast sparsely: every CAST_STRIDE-th ray is walked with
- * the DDA, and the rays between two walked ones that end on the same wall
- * line less than a cell apart are intersected with that line directly
- * (see spans_face); elsewhere the gap is halved and its middle walked. */
+ * row). Columns are cast sparsely: some rays are walked with the DDA, and
+ * the columns between two walked rays are intersected with the cell faces
+ * they provably end on (see the span rules below); where no rule applies
+ * the gap is split, at the edge of the nearer face when it has one in the
+ * gap, else in the middle. */
 #include "internal.h"
 
-/* Columns between two fully walked rays, before refining. */
+/* Columns between two walked rays, before refining. */
 #define CAST_STRIDE 8
-
-/* First row of a wall of projected height h: the wall covers the rows whose
- * centres lie strictly within h / 2 of the horizon, which is symmetric, so
- * it spans [top, H - top). */
-static int16_t wall_top(float half_h, float perp)
-{
-    float h = 2.0f * half_h / (perp > RAY_MIN_DIST ? perp : RAY_MIN_DIST);
-    float top = half_h - 0.5f * h - 0.5f;
-    if (top < 0.0f)
-        return 0;
-    return (int16_t)((int)top + 1);
-}
 
 typedef struct caster {
     const ray_state *st;
     const ray_view *v;
     ray_columns c;
     float inv_w;
+    float top_c;      /* half_h - 0.5 */
+    int cam_x, cam_y; /* the camera's cell */
     /* per walked column, in the floor phase's scratch arrays: the cell hit
      * (x, and y + 1 shifted left once with the side in bit 0), or -1 in
      * face_y when the ray met a door */
     int16_t *face_x, *face_y;
 } caster;
 
+/* Fills column x of the record. The wall covers the rows whose centres lie
+ * strictly within h / 2 = half_h / perp of the horizon, which is
+ * symmetric, so it spans [top, H - top). */
 static void store(const caster *k, int x, float perp, float wall_x, int wall,
                   int side)
 {
     k->c.dist[x] = perp;
     k->c.wall[x] = (uint8_t)wall;
     k->c.tex[x] = (uint8_t)(((int)(wall_x * 16.0f) & 7) | side << 3);
-    k->c.top[x] = wall_top(k->v->half_h, perp);
+    const float top =
+        k->top_c - k->v->half_h / (perp > RAY_MIN_DIST ? perp : RAY_MIN_DIST);
+    k->c.top[x] = top < 0.0f ? (int16_t)0 : (int16_t)((int)top + 1);
 }
 
-static void ray_of(const caster *k, int x, float *rdx, float *rdy)
+static float cam_of(const caster *k, int x)
 {
-    const ray_view *v = k->v;
-    float cam = (float)(2 * x + 1 - v->fb->width) * k->inv_w;
-    *rdx = v->dir_x + v->plane_x * cam;
-    *rdy = v->dir_y + v->plane_y * cam;
+    return (float)(2 * x + 1 - k->v->fb->width) * k->inv_w;
 }
 
 static void walk(const caster *k, int x)
 {
-    float rdx, rdy;
-    ray_of(k, x, &rdx, &rdy);
+    const ray_view *v = k->v;
+    const float cam = cam_of(k, x);
     ray_hit hit;
-    ray_dda(k->st, rdx, rdy, &hit);
+    ray_dda(k->st, v->dir_x + v->plane_x * cam, v->dir_y + v->plane_y * cam,
+            &hit);
     store(k, x, hit.perp, hit.wall_x, hit.wall, hit.side);
     k->face_x[x] = (int16_t)hit.cell_x;
     k->face_y[x] = hit.door ? (int16_t)-1
                             : (int16_t)((hit.cell_y + 1) * 2 + hit.side);
 }
 
-/* The wall line two walked rays a and b end on, when every ray between
- * them provably ends there too, before meeting anything else: both hit the
- * same side of one cell, or of two neighbouring cells on one grid line,
- * less than a cell apart, and neither met a door. Then no solid cell
- * crosses the triangle camera-A-B (A, B the hit points): such a cell would
- * have to cross ray a or ray b (they met none before A and B), or the
- * segment AB (it lies on a grid line, which no cell interior crosses), or
- * lie inside the triangle, whose every cross-section parallel to AB is
- * shorter than |AB| < 1, narrower than a cell. */
-typedef struct face_span {
-    int side;
-    float plane; /* the line's coordinate minus the camera's */
-    float lo;    /* the lower of the two cells' coordinates along it */
-    float eps;   /* hits this close to the two cells' edge are walked */
-    bool two;    /* the cells differ */
-    int wall_lo, wall_hi;
-} face_span;
+/* ---- faces ------------------------------------------------------------ */
+/* The face a walked ray ended on: its grid line (x = line for side 0, y =
+ * line for side 1) and the cell's coordinate along the line. */
+typedef struct face {
+    int side, wall, line, cell;
+} face;
 
-/* Where the ray of column x, stopped at distance perp, is along axis
- * `side` (0: y, 1: x) of a line crossed by it. */
-static float along_of(const caster *k, int x, int side)
+/* Whether column x was walked onto a face (no door met); its face. */
+static bool face_at(const caster *k, int x, face *f)
 {
-    float rdx, rdy;
-    ray_of(k, x, &rdx, &rdy);
-    return side ? k->st->cam_x + k->c.dist[x] * rdx
-                : k->st->cam_y + k->c.dist[x] * rdy;
-}
-
-static bool spans_face(const caster *k, int a, int b, face_span *f)
-{
-    const int fa = k->face_y[a], fb = k->face_y[b];
-    if (fa < 0 || fb < 0 || ((fa ^ fb) & 1))
+    const int fy = k->face_y[x];
+    if (fy < 0)
         return false;
-    const int side = fa & 1;
-    const int xa = k->face_x[a], xb = k->face_x[b];
-    const int ya = (fa >> 1) - 1, yb = (fb >> 1) - 1;
-    /* the coordinate across the line must match, along it differ by <= 1 */
-    const int across = side ? ya : xa;
-    const int along_a = side ? xa : ya, along_b = side ? xb : yb;
-    const int gap = along_a - along_b;
-    if (across != (side ? yb : xb) || gap < -1 || gap > 1)
-        return false;
-    if (gap && fabsf(along_of(k, a, side) - along_of(k, b, side)) >= 0.999f)
-        return false;
-    const ray_state *st = k->st;
-    const float cam_across = side ? st->cam_y : st->cam_x;
-    const float cam_along = side ? st->cam_x : st->cam_y;
-    /* the camera is on one side of the line: every ray crosses it the same
-     * way, onto the near face of the cells */
-    const float line =
-        (float)across + (cam_across > (float)across ? 1.0f : 0.0f);
-    const bool a_lo = along_a <= along_b;
+    const int side = fy & 1, cx = k->face_x[x], cy = (fy >> 1) - 1;
+    const int across = side ? cy : cx;
     f->side = side;
-    f->plane = line - cam_across;
-    f->lo = (float)(a_lo ? along_a : along_b);
-    f->two = gap != 0;
-    f->wall_lo = k->c.wall[a_lo ? a : b];
-    f->wall_hi = k->c.wall[a_lo ? b : a];
-    /* A ray passing within rounding of the corner between the two cells
-     * may go into either in the DDA, whose distances carry an error of
-     * about (steps + 2) ulp: near the corner, rays are walked. The steps
-     * and the distance are both below the Manhattan distance m; the bound
-     * m^2 / 2^20 is some 16 times the worst such error. */
-    const float m = fabsf(f->plane) + fabsf(cam_along - f->lo) + 8.0f;
-    f->eps = m * m * (1.0f / 1048576.0f);
+    f->wall = k->c.wall[x];
+    /* the camera is on one side of the line (never in the cell's row or
+     * column): every ray crosses it the same way, onto the near face */
+    f->line = across + (across < (side ? k->cam_y : k->cam_x));
+    f->cell = side ? cx : cy;
     return true;
 }
 
-/* Column x from the face span f: intersect its ray with the line. */
-static void on_face(const caster *k, int x, const face_span *f)
+/* A face as the rays see it: the ray at camera offset cam reaches the
+ * face's line at distance plane / (d + p * cam), at o + distance *
+ * (d_o + p_o * cam) along it, counted from the cell. */
+typedef struct face_view {
+    float plane, d, p, d_o, p_o, o;
+} face_view;
+
+static void view_of(const caster *k, const face *f, face_view *fv)
 {
-    const ray_state *st = k->st;
-    float rdx, rdy;
-    ray_of(k, x, &rdx, &rdy);
-    float perp, along;
-    if (f->side == 0) {
-        perp = f->plane / rdx;
-        along = st->cam_y + perp * rdy - f->lo;
-    } else {
-        perp = f->plane / rdy;
-        along = st->cam_x + perp * rdx - f->lo;
+    const ray_view *v = k->v;
+    const int side = f->side;
+    fv->plane = (float)f->line - (side ? v->pos_y : v->pos_x);
+    fv->d = side ? v->dir_y : v->dir_x;
+    fv->p = side ? v->plane_y : v->plane_x;
+    fv->d_o = side ? v->dir_x : v->dir_y;
+    fv->p_o = side ? v->plane_x : v->plane_y;
+    fv->o = (side ? v->pos_x : v->pos_y) - (float)f->cell;
+}
+
+/* Where the ray at camera offset cam meets the line, along it from the
+ * cell, and at what distance (<= 0 or infinite: it does not). */
+static float meet(const face_view *fv, float cam, float *perp)
+{
+    *perp = fv->plane / (fv->d + fv->p * cam);
+    return fv->o + *perp * (fv->d_o + fv->p_o * cam);
+}
+
+/* Where the walked ray of column x ended, along a line of side `side`. */
+static float hit_along(const caster *k, int x, int side)
+{
+    const ray_view *v = k->v;
+    const float cam = cam_of(k, x);
+    return side ? v->pos_x + k->c.dist[x] * (v->dir_x + v->plane_x * cam)
+                : v->pos_y + k->c.dist[x] * (v->dir_y + v->plane_y * cam);
+}
+
+/* ---- spans -------------------------------------------------------------- */
+/* The rays strictly between two walked rays a and b (or between a walked
+ * ray and the edge of its face) end on known faces when a ends on face fa
+ * at A, b on face fb at B, no door was met, and either fa == fb, or fa and
+ * fb meet at a corner K (the next cell on the same line, the other visible
+ * face of the same cell, or the face across an inner corner), or b passes
+ * fa's line beyond fa's end K, with |AB| < 1 (B: where b meets the line).
+ * Every ray between then ends on the path A-K-B before meeting any solid
+ * cell. Such a cell would have to cross ray a or ray b (they met none
+ * before A and B), or the path (on grid lines, which no cell interior
+ * crosses; past an inner corner the chord AB runs through the empty cell
+ * both rays came through), or lie inside triangle camera-A-B, whose
+ * inscribed circle has a radius under |AB| / 2 < 1/2: too small for a
+ * cell. In the last case (an edge) the rays that pass fa's line beyond K
+ * are not decided, and are walked.
+ *
+ * A ray passing within rounding of K may go either way in the DDA, whose
+ * distances carry an error of about (steps + 2) ulp: rays passing that
+ * close to K are walked. The steps and the distance are both below the
+ * Manhattan distance m from the camera to K; eps = m^2 / 2^20 is some 16
+ * times the worst error. */
+enum span_kind { ONE_FACE, NEXT_CELL, EDGE };
+
+typedef struct span {
+    enum span_kind kind;
+    face fa, fb;
+    float k;    /* K along fa's line, from fa's cell */
+    float sign; /* +1 when fa lies above K along its line, else -1 */
+    float eps;
+} span;
+
+static void set_k(const caster *k, span *s, int kk)
+{
+    const face *f = &s->fa;
+    s->k = (float)(kk - f->cell);
+    s->sign = f->cell < kk ? -1.0f : 1.0f;
+    const float kx = (float)(f->side ? kk : f->line) - k->st->cam_x;
+    const float ky = (float)(f->side ? f->line : kk) - k->st->cam_y;
+    const float m = fabsf(kx) + fabsf(ky) + 8.0f;
+    s->eps = m * m * (1.0f / 1048576.0f);
+}
+
+/* The span between walked rays a < b, when one of the rules holds. */
+static bool span_of(const caster *k, int a, int b, span *s)
+{
+    if (!face_at(k, a, &s->fa) || !face_at(k, b, &s->fb))
+        return false;
+    const face *fa = &s->fa, *fb = &s->fb;
+    if (fa->side != fb->side || fa->line != fb->line)
+        return false;
+    if (fa->cell == fb->cell) {
+        s->kind = ONE_FACE;
+        s->k = -1.0f; /* no K: every hit is on fa */
+        s->sign = 1.0f;
+        s->eps = 0.0f;
+        return true;
     }
-    int wall = f->wall_lo;
-    if (f->two) {
-        if (along >= 1.0f - f->eps) {
-            if (along < 1.0f + f->eps) {
-                walk(k, x); /* too close to call: as the DDA sees it */
-                return;
+    if (fa->cell - fb->cell != 1 && fb->cell - fa->cell != 1)
+        return false;
+    s->kind = NEXT_CELL;
+    /* |AB| < 1, with a margin for rounding */
+    const float ab = hit_along(k, a, fa->side) - hit_along(k, b, fa->side);
+    if (ab >= 0.998f || ab <= -0.998f)
+        return false;
+    set_k(k, s, fa->cell > fb->cell ? fa->cell : fb->cell);
+    return true;
+}
+
+/* The columns strictly between a and b on fa's line: fa's cell, and for
+ * NEXT_CELL fb's past K. The common case, kept tight. */
+RAY_NOINLINE static void fill_line(const caster *k, int a, int b,
+                                   const span *s)
+{
+    face_view f;
+    view_of(k, &s->fa, &f);
+    /* the ray's components across and along the line, stepped from column
+     * to column (a few ulps from the per-column product, far inside the
+     * 1e-4 the distances are held to) */
+    const float cam = cam_of(k, a + 1), cam_step = 2.0f * k->inv_w;
+    float r = f.d + f.p * cam, ro = f.d_o + f.p_o * cam;
+    const float dr = f.p * cam_step, dro = f.p_o * cam_step;
+    const float plane = f.plane, o = f.o, top_c = k->top_c;
+    /* half the wall's height, half_h / perp, is r * half_h / plane */
+    const float half_per_r = k->v->half_h / plane;
+    const float kk = s->k, sign = s->sign, eps = s->eps;
+    const float next = (float)(s->fb.cell - s->fa.cell);
+    const bool has_next = s->kind == NEXT_CELL;
+    const unsigned side = (unsigned)s->fa.side << 3;
+    float *dist = k->c.dist;
+    int16_t *top = k->c.top;
+    uint8_t *walls = k->c.wall, *tex = k->c.tex;
+    for (int x = a + 1; x < b; x++, r += dr, ro += dro) {
+        const float perp = plane / r;
+        float u = o + perp * ro;
+        int wall = s->fa.wall;
+        const float t = (u - kk) * sign; /* > 0 on fa's side of K */
+        if (!(t > eps)) {
+            if (t > -eps || !has_next) {
+                walk(k, x); /* too close to K to call: as the DDA sees it */
+                continue;
             }
-            along -= 1.0f;
-            wall = f->wall_hi;
+            u -= next;
+            wall = s->fb.wall;
         }
+        /* u lies in [0, 1] up to rounding; truncation takes care of the
+         * low end */
+        if (u >= 1.0f)
+            u = 0.99999994f;
+        dist[x] = perp;
+        walls[x] = (uint8_t)wall;
+        tex[x] = (uint8_t)(((unsigned)(int)(u * 16.0f) & 7u) | side);
+        const float h = top_c - r * half_per_r;
+        top[x] = h < 0.0f ? (int16_t)0 : (int16_t)((int)h + 1);
     }
-    along = along < 0.0f ? 0.0f : along < 1.0f ? along : 0.99999994f;
-    store(k, x, perp, along, wall, f->side);
+}
+
+/* ---- where to walk ---------------------------------------------------- */
+/* The column (fractional, in pixels) whose ray passes through world point
+ * (qx, qy), or -1 when the point is not in front of the camera. */
+static float column_of(const caster *k, float qx, float qy)
+{
+    const ray_view *v = k->v;
+    qx -= v->pos_x;
+    qy -= v->pos_y;
+    /* q = t * (dir + cam * plane): solve for cam with cross products */
+    const float across = qx * v->plane_y - qy * v->plane_x;
+    const float depth = qx * v->dir_x + qy * v->dir_y;
+    if (!(depth > 0.0f) || across == 0.0f)
+        return -1.0f;
+    const float cam = (qy * v->dir_x - qx * v->dir_y) / across;
+    return ((cam + 1.0f) * (float)v->fb->width - 1.0f) * 0.5f;
+}
+
+/* The column of the point `along` cells along face f's line. */
+static float column_at(const caster *k, const face *f, float along)
+{
+    const float u = (float)f->cell + along, l = (float)f->line;
+    return f->side ? column_of(k, u, l) : column_of(k, l, u);
+}
+
+static void refine(const caster *k, int a, int b);
+
+/* A gap (a, b) that no span covers, usually at the edge of the nearer
+ * ray's face n against something farther. When that face's end K projects
+ * into the gap, the column just past K is walked, and the columns from n
+ * to it end on n's face if the EDGE rule holds; either way both parts are
+ * refined. Returns false when there is no such edge. */
+static bool split_at_edge(const caster *k, int a, int b)
+{
+    span s;
+    const int n = k->c.dist[a] <= k->c.dist[b] ? a : b;
+    face other;
+    if (!face_at(k, n, &s.fa) || !face_at(k, n == a ? b : a, &other))
+        return false;
+    if (other.side == s.fa.side && other.line == s.fa.line)
+        return false; /* one line, too long a stretch: halve it instead */
+    for (int end = 0; end < 2; end++) {
+        const float xe = column_at(k, &s.fa, (float)end);
+        if (!(xe > (float)a + 1.0f && xe < (float)b - 1.0f))
+            continue;
+        /* c: the first column past K, seen from n */
+        const int c = n == a ? (int)xe + 1 : (int)xe;
+        walk(k, c);
+        const int lo = n == a ? a : c, hi = n == a ? c : b;
+        /* the EDGE rule: c clear up to fa's line, which it meets beyond
+         * K, less than a cell from n's hit */
+        face_view fv;
+        view_of(k, &s.fa, &fv);
+        float perp;
+        const float u = meet(&fv, cam_of(k, c), &perp);
+        const float un = hit_along(k, n, s.fa.side) - (float)s.fa.cell;
+        set_k(k, &s, s.fa.cell + end);
+        s.kind = EDGE;
+        if (perp > 0.0f && k->c.dist[c] > perp * 1.0001f &&
+            (u - s.k) * s.sign < 0.0f && fabsf(u - un) < 0.998f)
+            fill_line(k, lo, hi, &s);
+        else
+            refine(k, lo, hi);
+        if (n == a)
+            refine(k, c, b);
+        else
+            refine(k, a, c);
+        return true;
+    }
+    return false;
 }
 
 /* Columns strictly between a and b, whose rays are known. */
@@ -163,12 +307,13 @@ static void refine(const caster *k, int a, int b)
 {
     if (b - a < 2)
         return;
-    face_span f;
-    if (spans_face(k, a, b, &f)) {
-        for (int x = a + 1; x < b; x++)
-            on_face(k, x, &f);
+    span s;
+    if (span_of(k, a, b, &s)) {
+        fill_line(k, a, b, &s);
         return;
     }
+    if (b - a > 3 && split_at_edge(k, a, b))
+        return;
     int m = (a + b) / 2;
     walk(k, m);
     refine(k, a, m);
@@ -189,10 +334,11 @@ void ray_phase_cast(const ray_state *st, const ray_view *v)
         }
         return;
     }
-    caster k = {st, v, c, 1.0f / (float)w, c.stack_x, c.stack_h};
+    caster k = {st,         v,         c, 1.0f / (float)w, v->half_h - 0.5f,
+                (int)st->cam_x, (int)st->cam_y, c.stack_x, c.stack_h};
     walk(&k, 0);
     for (int a = 0; a < w - 1; a += CAST_STRIDE) {
-        int b = a + CAST_STRIDE < w - 1 ? a + CAST_STRIDE : w - 1;
+        const int b = a + CAST_STRIDE < w - 1 ? a + CAST_STRIDE : w - 1;
         walk(&k, b);
         refine(&k, a, b);
     }

@@ -31,8 +31,10 @@ extern "C" {
 #define RAY_SCREEN_MAX 4096    /* largest framebuffer width or height */
 
 /* Bytes of caller memory per screen column reserved by ray_reserve_columns
- * (3,840 bytes at 320 columns). */
+ * (3,840 bytes at 320 columns), plus RAY_FRAME_SCRATCH bytes once for the
+ * floor's per-frame colour tables. */
 #define RAY_COLUMN_BYTES 12
+#define RAY_FRAME_SCRATCH 2048
 
 /* ---- status codes ------------------------------------------------------ */
 typedef enum ray_status {
@@ -275,7 +277,7 @@ ray_status ray_cast_get(const ray_state *st, ray_cast_result *out);
 
 /* ---- rendering ---------------------------------------------------------------- */
 /* Makes sure `width` columns of per-column memory exist (RAY_COLUMN_BYTES
- * each, through the allocation hook). Call before ray_render when the
+ * each, plus RAY_FRAME_SCRATCH, through the allocation hook). Call before ray_render when the
  * framebuffer width may have grown; a no-op when enough is reserved. */
 ray_status ray_reserve_columns(ray_state *st, int width);
 

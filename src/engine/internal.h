@@ -109,9 +109,11 @@ void ray_dda(const ray_state *st, float rdx, float rdy, ray_hit *hit);
 bool ray_camera_in_map(const ray_state *st);
 
 /* ---- per-column record ------------------------------------------------------ */
-/* RAY_COLUMN_BYTES bytes a column, laid out as separate arrays inside the
- * reserved block: dist[cap] floats, then the int16 arrays, then the bytes. */
+/* The reserved block: RAY_FRAME_SCRATCH bytes of per-frame tables, then
+ * RAY_COLUMN_BYTES a column as separate arrays: dist[cap] floats, then the
+ * int16 arrays, then the bytes. */
 typedef struct ray_columns {
+    void *scratch;    /* RAY_FRAME_SCRATCH bytes, 8-aligned: per-frame tables */
     float *dist;      /* perpendicular distance (RAY(DIST)) */
     int16_t *top;     /* first wall row; the wall spans [top, H - top) */
     int16_t *stack_x; /* floor phase scratch: span starts */

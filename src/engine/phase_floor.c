@@ -1,8 +1,8 @@
 /* Render phase 2: patterned floor and ceiling, only where no wall covers
  * them. A floor row and its mirrored ceiling row see the same world points,
  * so one texel walk serves both; spans come from the wall heights, and a
- * span is either filled run by run (texels wider than two pixels) or walked
- * pixel by pixel. */
+ * span is either filled run by run (wide texels) or walked pixel by pixel,
+ * in both cases a 32-bit word (eight pixels) of each row at a time. */
 #include "internal.h"
 
 #include <string.h>
@@ -17,18 +17,25 @@
  * unsigned arithmetic is exactly the tiling. */
 #define FRAC_BITS 29
 /* Spans whose texels change at least this often per pixel are walked pixel
- * by pixel; slower ones are filled run by run. */
+ * by pixel; slower ones are filled run by run. Measured: per pixel the two
+ * cost about the same at a quarter of a texel. */
 #define DENSE_RATE 0.25f
+
+/* Per-frame colour tables, in the RAY_FRAME_SCRATCH block. */
+typedef struct floor_tables {
+    /* texel t = v << 4 | u: eight pixels of the floor, then of the ceiling */
+    uint32_t fc[128][2];
+    /* texel t = v << 3 | u in pixel k (0..3) of a group of four: the floor
+     * nibble at bit 4k, the ceiling nibble at bit 16 + 4k */
+    uint32_t quad[4][64];
+} floor_tables;
+
+_Static_assert(sizeof(floor_tables) <= RAY_FRAME_SCRATCH,
+               "floor tables fit the frame scratch");
 
 typedef struct span_ctx {
     const ray_view *v;
-    /* texel (v << 3 | u): floor colour | ceiling colour << 4 */
-    uint8_t colours[64];
-    /* texel (v << 4 | u): eight pixels of the floor, then of the ceiling */
-    uint32_t fc[128][2];
-    /* texel (v << 3 | u): floor byte | ceiling byte << 8 for the texel in
-     * the low (even x) pixel of a pair, in the high one */
-    uint16_t lo[64], hi[64];
+    const floor_tables *tab;
     bool uniform; /* every texel the same colours: no texel walk needed */
     float inv_w;
 } span_ctx;
@@ -48,55 +55,24 @@ static uint32_t to_fix(float texels)
     return (uint32_t)(uint64_t)(int64_t)f;
 }
 
-static void build_colours(const ray_state *st, span_ctx *s)
+static bool build_tables(const ray_state *st, floor_tables *tab)
 {
-    s->uniform = true;
+    bool uniform = true;
+    uint32_t first = 0;
     for (int t = 0; t < 64; t++) {
         int u = t & 7, v = t >> 3;
-        unsigned f = pattern_bit(st->floor_pat, u, v) ? st->floor_fg
+        uint32_t f = pattern_bit(st->floor_pat, u, v) ? st->floor_fg
                                                       : st->floor_bg;
-        unsigned c = pattern_bit(st->ceil_pat, u, v) ? st->ceil_fg : st->ceil_bg;
-        s->colours[t] = (uint8_t)(f | c << 4);
-        s->uniform &= s->colours[t] == s->colours[0];
-        s->fc[v << 4 | u][0] = f * 0x11111111u;
-        s->fc[v << 4 | u][1] = c * 0x11111111u;
-        s->lo[t] = (uint16_t)(f | c << 8);
-        s->hi[t] = (uint16_t)(f << 4 | c << 12);
+        uint32_t c = pattern_bit(st->ceil_pat, u, v) ? st->ceil_fg : st->ceil_bg;
+        if (t == 0)
+            first = f | c << 4;
+        uniform &= (f | c << 4) == first;
+        tab->fc[v << 4 | u][0] = f * 0x11111111u;
+        tab->fc[v << 4 | u][1] = c * 0x11111111u;
+        for (int k = 0; k < 4; k++)
+            tab->quad[k][t] = f << (4 * k) | c << (16 + 4 * k);
     }
-}
-
-/* Texels narrower than two pixels: one lookup per pixel. Both texel
- * coordinates share one register, u in the high half and v in the low half
- * (3.13 fixed point each); a carry out of v moves u by 1/8192 texel, far
- * below a pixel. */
-RAY_NOINLINE static void walk_dense(const span_ctx *s, uint8_t *fr, uint8_t *cr, int x,
-                       int x1, float tu, float tv, float su, float sv)
-{
-    uint32_t uv = (to_fix(tu) & 0xFFFF0000u) | to_fix(tv) >> 16;
-    uint32_t d = (to_fix(su) & 0xFFFF0000u) + (uint32_t)(int32_t)(int16_t)(to_fix(sv) >> 16);
-#define TEXEL(uv) (((uv) >> 29) | (((uv) >> 10) & 0x38))
-    if (x & 1) {
-        unsigned t = s->colours[TEXEL(uv)];
-        fr[x >> 1] = (uint8_t)((fr[x >> 1] & 0x0F) | t << 4);
-        cr[x >> 1] = (uint8_t)((cr[x >> 1] & 0x0F) | (t & 0xF0));
-        uv += d;
-        x++;
-    }
-    uint8_t *f = fr + (x >> 1), *c = cr + (x >> 1);
-    for (int n = (x1 - x) >> 1; n > 0; n--) {
-        unsigned w = s->lo[TEXEL(uv)];
-        uv += d;
-        w |= s->hi[TEXEL(uv)];
-        uv += d;
-        *f++ = (uint8_t)w;
-        *c++ = (uint8_t)(w >> 8);
-    }
-    if ((x1 - x) & 1) {
-        unsigned t = s->colours[TEXEL(uv)];
-        *f = (uint8_t)((*f & 0xF0) | (t & 0x0F));
-        *c = (uint8_t)((*c & 0xF0) | t >> 4);
-    }
-#undef TEXEL
+    return uniform;
 }
 
 /* Pixels [from, to) (0..8) of the words wf, wc into the floor and ceiling
@@ -115,6 +91,52 @@ static void put_partial(uint8_t *p, ptrdiff_t dc, uint32_t wf, uint32_t wc,
         p[i] = (uint8_t)((p[i] & ~m) | ((wf >> (8 * i)) & m));
         p[i + dc] = (uint8_t)((p[i + dc] & ~m) | ((wc >> (8 * i)) & m));
     }
+}
+
+/* Texels narrower than four pixels: one lookup per pixel, eight pixels
+ * (one word of the floor row, one of the ceiling row) at a time. Both
+ * texel coordinates share one register, u in the high half and v in the
+ * low half (3.13 fixed point each); a carry out of v moves u by 1/8192
+ * texel, far below a pixel. */
+RAY_NOINLINE static void walk_dense(const span_ctx *s, uint8_t *f, uint8_t *c,
+                                    int x0, int x1, float tu, float tv,
+                                    float su, float sv)
+{
+    const uint32_t d = (to_fix(su) & 0xFFFF0000u) +
+                       (uint32_t)(int32_t)(int16_t)(to_fix(sv) >> 16);
+    int base = x0 & ~7;
+    /* start at the word's first pixel; pixels before x0 are not stored */
+    uint32_t uv = ((to_fix(tu) & 0xFFFF0000u) | to_fix(tv) >> 16) -
+                  (uint32_t)(x0 - base) * d;
+    const uint32_t(*q)[64] = s->tab->quad;
+    const ptrdiff_t dc = c - f;
+    uint8_t *p = f + (base >> 1);
+#define TEXEL(uv) (((uv) >> 29) | (((uv) >> 10) & 0x38))
+#define FOUR(w)                                                                \
+    do {                                                                       \
+        w = q[0][TEXEL(uv)];                                                   \
+        uv += d;                                                               \
+        w |= q[1][TEXEL(uv)];                                                  \
+        uv += d;                                                               \
+        w |= q[2][TEXEL(uv)];                                                  \
+        uv += d;                                                               \
+        w |= q[3][TEXEL(uv)];                                                  \
+        uv += d;                                                               \
+    } while (0)
+    for (; base < x1; base += 8, p += 4) {
+        uint32_t a, b;
+        FOUR(a);
+        FOUR(b);
+        uint32_t wf = (a & 0xFFFFu) | b << 16, wc = a >> 16 | (b & 0xFFFF0000u);
+        if (base >= x0 && base + 8 <= x1) {
+            memcpy(p, &wf, 4);
+            memcpy(p + dc, &wc, 4);
+        } else {
+            put_partial(p, dc, wf, wc, x0 - base, x1 - base);
+        }
+    }
+#undef FOUR
+#undef TEXEL
 }
 
 /* Texels at least two pixels wide: the span is built eight pixels (one
@@ -145,7 +167,7 @@ RAY_NOINLINE static void walk_runs(const span_ctx *s, uint8_t *f, uint8_t *c,
     const int32_t period_v = (int32_t)((pv < limit ? pv : limit) * 65536.0f);
     const unsigned du = su < 0.0f ? 0x07u : 0x01u, dv = sv < 0.0f ? 0x70u : 0x10u;
     unsigned t = (to_fix(tv) >> FRAC_BITS) << 4 | to_fix(tu) >> FRAC_BITS;
-    const uint32_t(*fc)[2] = s->fc;
+    const uint32_t(*fc)[2] = s->tab->fc;
     const ptrdiff_t dc = c - f;
     int xu = next_u >> 16, xv = next_v >> 16;
     int xe = xu < xv ? xu : xv;
@@ -229,7 +251,9 @@ void ray_phase_floor(const ray_state *st, const ray_view *v)
     span_ctx s;
     s.v = v;
     s.inv_w = 1.0f / (float)v->fb->width;
-    build_colours(st, &s);
+    floor_tables *tab = v->cols.scratch;
+    s.uniform = build_tables(st, tab);
+    s.tab = tab;
     /* The visible floor is a histogram: column x shows its bottom top[x]
      * rows (and the ceiling its top top[x] rows). A stack of rising heights
      * cuts it into bands of maximal spans, each row's span drawn once. */

@@ -10,6 +10,8 @@ ray_columns ray_columns_view(const ray_state *st)
     size_t cap = (size_t)st->columns_cap;
     uint8_t *base = st->columns;
     ray_columns c;
+    c.scratch = base;
+    base += RAY_FRAME_SCRATCH;
     c.dist = (float *)(void *)base;
     int16_t *shorts = (int16_t *)(void *)(base + cap * sizeof(float));
     c.top = shorts;
@@ -30,7 +32,8 @@ ray_status ray_reserve_columns(ray_state *st, int width)
         return RAY_OK;
     if (!st->mem.alloc)
         return RAY_ERR_NO_MEMORY;
-    uint8_t *block = st->mem.alloc(st->mem.ctx, (size_t)width * RAY_COLUMN_BYTES);
+    uint8_t *block = st->mem.alloc(
+        st->mem.ctx, RAY_FRAME_SCRATCH + (size_t)width * RAY_COLUMN_BYTES);
     if (!block)
         return RAY_ERR_NO_MEMORY;
     if (st->columns && st->mem.release)

@@ -194,7 +194,10 @@ static long long half_width(double a, double b, long long dy)
     double r = 1.0 - q * q;
     if (r < 0)
         return -1;
-    return (long long)floor((a + 0.5) * sqrt(r) + 1e-9);
+    double w = floor((a + 0.5) * sqrt(r) + 1e-9);
+    /* a huge aspect makes a huge radius: no row is wider than this on any
+     * surface, and a larger value would not convert to long long */
+    return w > 1e15 ? 1000000000000000LL : (long long)w;
 }
 
 gfx_status gfx_circle(gfx_state *gs, int x, int y, int r, int lw,

@@ -20,9 +20,10 @@ typedef struct visible {
 #define LINE 128
 /* Texel columns one chunk may show: its unpacked texel row holds them at
  * 1..TEXELS (and the last once more after them), 0 standing for "nothing to
- * draw" (a pixel hidden by a nearer wall or outside the chunk). A sprite
+ * draw" (a pixel hidden by a nearer wall or outside the chunk); an index
+ * may overshoot by 1 (see build_chunk()) and still fits a byte. A sprite
  * shrunk so far that a chunk would need more is split into more chunks. */
-#define TEXELS 254
+#define TEXELS 253
 /* Texel rows handled at a time: one bit each in a uint32_t. */
 #define BAND 32
 /* Images of at most BAND rows of at most this many bytes have their equal
@@ -36,25 +37,25 @@ typedef struct visible {
 typedef struct row_classes {
     const uint8_t *key;
     int w, h;
-    uint8_t next[BAND];   /* the next row with row t's texels, or NO_ROW */
+    uint8_t next[BAND];    /* the next row with row t's texels, or NO_ROW */
     uint8_t run_end[BAND]; /* the last of the rows from t on equal to t */
 } row_classes;
 
 typedef struct class_cache {
     row_classes img[CLASS_IMAGES];
-    int used, victim;
+    int used;
 } class_cache;
 
 /* One sprite as it falls on the screen. */
 typedef struct placed {
     const ray_image *img;
     float depth, left, top, size_w, size_h;
-    float u_per_px;       /* texel columns per screen column */
-    float rows_per_texel; /* screen rows per texel row */
+    float u_per_px;            /* texel columns per screen column */
+    float rows_per_texel;      /* screen rows per texel row */
     uint64_t edge0, half_rows; /* see edge() */
-    int x0, x1, y0, y1;   /* the pixels it covers, clipped */
-    int t_first, t_last;  /* texel rows shown at rows y0 and y1 - 1 */
-    const row_classes *rows; /* the image's repeated rows, or NULL */
+    int x0, x1, y0, y1;        /* the pixels it covers, clipped */
+    int t_first, t_last;       /* texel rows shown at rows y0 and y1 - 1 */
+    const row_classes *rows;   /* the image's repeated rows, or NULL */
 } placed;
 
 /* What a chunk of a sprite shows along a row: bytes j0 .. j0 + n - 1 of
@@ -77,9 +78,12 @@ typedef struct line {
  * shifted by 4 */
 typedef uint16_t nibble_table[16];
 
-/* f clamped to [0, n] as an int; NaN gives 0. */
-static int clamp_px(float f, int n)
+/* The first pixel whose centre reaches `edge` (pixel i's centre is i + 0.5),
+ * clamped to [0, n]; NaN gives 0. Not inlined: its four copies would cost
+ * more code than the calls cost time. */
+static RAY_NOINLINE int first_px(float edge, int n)
 {
+    float f = ceilf(edge - 0.5f);
     if (!(f > 0.0f))
         return 0;
     return f < (float)n ? (int)f : n;
@@ -102,10 +106,10 @@ static bool place(const ray_view *v, const ray_sprite_slot *sp,
     p->left = centre_x - 0.5f * p->size_w;
     p->top = v->half_h - 0.5f * p->size_h;
     /* pixel x is covered when its centre lies in [left, left + size_w) */
-    p->x0 = clamp_px(ceilf(p->left - 0.5f), fb->width);
-    p->x1 = clamp_px(ceilf(p->left + p->size_w - 0.5f), fb->width);
-    p->y0 = clamp_px(ceilf(p->top - 0.5f), fb->height);
-    p->y1 = clamp_px(ceilf(p->top + p->size_h - 0.5f), fb->height);
+    p->x0 = first_px(p->left, fb->width);
+    p->x1 = first_px(p->left + p->size_w, fb->width);
+    p->y0 = first_px(p->top, fb->height);
+    p->y1 = first_px(p->top + p->size_h, fb->height);
     return p->x0 < p->x1 && p->y0 < p->y1;
 }
 
@@ -136,16 +140,6 @@ static int edge_row(const placed *p, uint64_t e)
 {
     int y = (int)((int64_t)((e + 0xFFFFFFFFu) >> 32) - EDGE_OFFSET);
     return y < p->y0 ? p->y0 : y > p->y1 ? p->y1 : y;
-}
-
-/* First screen row showing texel row t (t_first .. t_last + 1). */
-static int row_start(const placed *p, int t)
-{
-    if (t <= p->t_first)
-        return p->y0;
-    if (t > p->t_last)
-        return p->y1;
-    return edge_row(p, edge(p, t));
 }
 
 /* Bytes [a, a + n) and [b, b + n) equal. */
@@ -190,13 +184,9 @@ static const row_classes *row_classes_of(class_cache *cc,
         if (cc->img[i].key == img->pixels && cc->img[i].w == img->w &&
             cc->img[i].h == img->h)
             return &cc->img[i];
-    row_classes *rc;
-    if (cc->used < CLASS_IMAGES) {
-        rc = &cc->img[cc->used++];
-    } else {
-        rc = &cc->img[cc->victim];
-        cc->victim = (cc->victim + 1) % CLASS_IMAGES;
-    }
+    if (cc->used == CLASS_IMAGES)
+        cc->used = 0; /* full: start over */
+    row_classes *rc = &cc->img[cc->used++];
     rc->key = img->pixels;
     rc->w = img->w;
     rc->h = img->h;
@@ -228,16 +218,15 @@ static const row_classes *row_classes_of(class_cache *cc,
 
 /* The unpacked-texel indexes of pixels out .. end - 1 (see chunk): 0 where
  * the wall distance (dist, as int32 patterns) is not beyond depth, else
- * (u_fx >> 24) + add with u_fx stepped by `step` a pixel. */
+ * (u_fx >> 32) + 1 with u_fx stepped by `step` a pixel. */
 static RAY_NOINLINE void index_pixels(uint8_t *out, const uint8_t *end,
                                       const float *dist, int32_t depth,
-                                      uint32_t u_fx, uint32_t step,
-                                      uint32_t add)
+                                      uint64_t u_fx, uint64_t step)
 {
     do {
         int32_t d;
         memcpy(&d, dist++, 4);
-        *out = depth < d ? (uint8_t)((u_fx >> 24) + add) : 0;
+        *out = depth < d ? (uint8_t)((uint32_t)(u_fx >> 32) + 1) : 0;
         u_fx += step;
     } while (++out != end);
 }
@@ -248,49 +237,54 @@ static RAY_NOINLINE int build_chunk(const ray_view *v, const placed *p,
                                     int xs, chunk *c)
 {
     const int last_u = p->img->w - 1;
-    /* The texel column of pixel x, xs on, in 8.24 fixed point above the
-     * column u_at of pixel xs, stepped along the row: 24 fraction bits keep
-     * it within 2^-16 texel of the exact one across a chunk. It stays below
-     * 255 columns (see below); from 255 texels a pixel on ("steep") a chunk
-     * is one pixel. */
+    /* The texel column of pixel x, xs on, in 32.32 fixed point above the
+     * column u_at of pixel xs, stepped along the row: 32 fraction bits keep
+     * it within 2^-24 texel of the exact one across a chunk, finer than the
+     * float the reference maps each pixel with. From 2^24 texels a pixel on
+     * ("steep") a chunk is one pixel. (Built from 32-bit halves: float to
+     * 64-bit conversion is a library call on the M33.) */
     const float k = p->u_per_px;
-    const bool steep = !(k < 255.0f);
-    const uint32_t step = steep ? UINT32_MAX : (uint32_t)(k * 16777216.0f);
+    const bool steep = !(k < 16777216.0f);
+    const uint32_t k_int = steep ? 0 : (uint32_t)k;
+    const uint64_t step = (uint64_t)k_int << 32 |
+                          (uint32_t)((k - (float)k_int) * 4294967296.0f);
     float f = ((float)xs + 0.5f - p->left) * k; /* >= 0 but for rounding */
     f = f > 0.0f ? f : 0.0f;
     const uint32_t u_at = f < (float)last_u ? (uint32_t)f : (uint32_t)last_u;
-    uint32_t u_fx = 0; /* when pixel xs is already past the last column */
+    uint64_t u_fx = 0; /* when pixel xs is already past the last column */
     if (f < (float)last_u + 1.0f)
-        u_fx = (uint32_t)((f - (float)u_at) * 16777216.0f);
+        u_fx = (uint32_t)((f - (float)u_at) * 4294967296.0f);
     c->j0 = xs >> 1;
     c->u0 = (int)u_at;
     uint8_t *px = c->px - 2 * c->j0;
     px[xs & ~1] = 0; /* the low pixel of an odd start */
     int x_end = 2 * (c->j0 + LINE) < p->x1 ? 2 * (c->j0 + LINE) : p->x1;
-    /* Pixel centres lie left of left + size_w, so u < w exactly, and the
-     * rounding of u_fx leaves u <= w (one past the last column, which
-     * unpack() repeats): with at most TEXELS columns from u_at to the last,
-     * no clamp is needed. Wider images stop the chunk before TEXELS. */
-    if (last_u - (int)u_at >= TEXELS || steep) {
-        uint32_t probe = u_fx;
-        int n = 1;
-        while (xs + n < x_end && probe + step > probe &&
-               (probe + step) >> 24 < TEXELS) {
-            probe += step;
-            n++;
-        }
-        x_end = xs + n;
+    /* Covered pixel centres lie left of left + size_w, so u < w exactly;
+     * the float rounding of the sprite's right edge (2^-24 of at most 4096
+     * pixels, at w / size_w <= w texels a pixel when a chunk has two
+     * pixels) and of u_fx leave u <= w: one past the last column, which
+     * unpack() repeats, so with at most TEXELS columns from u_at to the
+     * last no clamp is needed. Wider images end the chunk before TEXELS
+     * columns; step >= 2^32 / 81920 there (k = h / size_h and size_h <=
+     * 2 * 2048 / NEAR_PLANE). */
+    if (steep)
+        x_end = xs + 1;
+    else if (last_u - (int)u_at >= TEXELS) {
+        uint64_t room = ((uint64_t)TEXELS << 32) - 1 - u_fx;
+        uint64_t n = room / step + 1;
+        x_end = (uint64_t)(x_end - xs) < n ? x_end : xs + (int)n;
     }
     int32_t depth;
     memcpy(&depth, &p->depth, 4); /* > 0: see index_pixels() */
-    index_pixels(px + xs, px + x_end, v->cols.dist + xs, depth, u_fx, step, 1);
+    index_pixels(px + xs, px + x_end, v->cols.dist + xs, depth, u_fx, step);
     if (x_end & 1)
         px[x_end] = 0; /* the high pixel of an odd end */
     c->n = ((x_end + 1) >> 1) - c->j0;
-    uint32_t u_last = u_at + ((u_fx + (uint32_t)(x_end - xs - 1) * step) >> 24);
+    uint32_t u_last =
+        u_at + (uint32_t)((u_fx + (uint64_t)(x_end - xs - 1) * step) >> 32);
     c->columns = (int)((u_last < (uint32_t)last_u ? u_last : (uint32_t)last_u) -
                        u_at) + 1;
-    if (u_last > (uint32_t)last_u + 1) /* a safety net for rounding */
+    if (u_last > (uint32_t)last_u + 1) /* a safety net for the above */
         for (int i = xs; i < x_end; i++)
             if (px[i] > c->columns)
                 px[i] = (uint8_t)c->columns;
@@ -304,24 +298,20 @@ static RAY_NOINLINE void unpack(const ray_image *img, const chunk *c, int t,
 {
     long i = (long)t * img->w + c->u0;
     const uint8_t *src = img->pixels + (i >> 1);
-    uint16_t *const last = e + c->columns;
-    e++;
-    if (i & 1)
-        *e++ = nib[*src++ >> 4];
-    /* four texels from two bytes at a time */
-    for (; e + 3 <= last; e += 4, src += 2) {
-        unsigned b = src[0] | (unsigned)src[1] << 8;
-        e[0] = nib[b & 15];
-        e[1] = nib[b >> 4 & 15];
-        e[2] = nib[b >> 8 & 15];
-        e[3] = nib[b >> 12];
+    int n = c->columns;
+    uint16_t *out = e + 1;
+    if (i & 1) {
+        *out++ = nib[*src++ >> 4];
+        n--;
     }
-    for (; e <= last; e += 2, src++) {
-        e[0] = nib[*src & 15];
-        if (e < last)
-            e[1] = nib[*src >> 4];
+    /* a byte (two texels) at a time; an odd count writes one entry more,
+     * from the byte that holds the last texel, which the repeat overwrites */
+    for (; n > 0; n -= 2, out += 2) {
+        unsigned b = *src++;
+        out[0] = nib[b & 15];
+        out[1] = nib[b >> 4];
     }
-    last[1] = last[0];
+    e[c->columns + 1] = e[c->columns];
 }
 
 /* The chunk's bytes for unpacked texel row e. */
@@ -345,8 +335,9 @@ typedef struct span {
 /* One column of 8 bytes of every span's rows, q at the column's byte in
  * row 0: byte = (byte & keep) | set. Applying it twice changes nothing, so
  * the last column of a row may overlap the one before. */
-static void blend8(uint8_t *q, long stride, const span *sp, int spans,
-                   const uint8_t *set, const uint8_t *keep)
+static RAY_NOINLINE void blend8(uint8_t *q, long stride, const span *sp,
+                                int spans, const uint8_t *set,
+                                const uint8_t *keep)
 {
     uint64_t s, k;
     memcpy(&k, keep, 8);
@@ -373,8 +364,9 @@ static void blend8(uint8_t *q, long stride, const span *sp, int spans,
     }
 }
 
-static void blend4(uint8_t *q, long stride, const span *sp, int spans,
-                   const uint8_t *set, const uint8_t *keep)
+static RAY_NOINLINE void blend4(uint8_t *q, long stride, const span *sp,
+                                int spans, const uint8_t *set,
+                                const uint8_t *keep)
 {
     uint32_t s, k;
     memcpy(&k, keep, 4);
@@ -399,33 +391,41 @@ static RAY_NOINLINE void blend(uint8_t *q, long stride, const span *sp,
                                int spans, const line *l, int n)
 {
     const uint8_t *set = l->bytes, *keep = l->bytes + LINE;
-    if (n >= 8) {
-        int i = 0;
-        for (; i + 8 < n; i += 8)
-            blend8(q + i, stride, sp, spans, set + i, keep + i);
-        blend8(q + n - 8, stride, sp, spans, set + n - 8, keep + n - 8);
-    } else if (n >= 4) {
-        blend4(q, stride, sp, spans, set, keep);
-        blend4(q + n - 4, stride, sp, spans, set + n - 4, keep + n - 4);
-    } else {
+    if (n < 4) {
         for (; spans > 0; spans--, sp++)
             for (int y = 0; y < sp->rows; y++) {
                 uint8_t *r = q + (sp->y + y) * stride;
                 for (int i = 0; i < n; i++)
                     r[i] = (uint8_t)((r[i] & keep[i]) | set[i]);
             }
+        return;
+    }
+    /* words across the row, the last one flush with its end */
+    const int size = n >= 8 ? 8 : 4;
+    for (int i = 0;; i += size) {
+        i = i + size < n ? i : n - size;
+        if (size == 8)
+            blend8(q + i, stride, sp, spans, set + i, keep + i);
+        else
+            blend4(q + i, stride, sp, spans, set + i, keep + i);
+        if (i + size == n)
+            break;
     }
 }
 
-/* start[k] = row_start(p, t0 + k) for k = 0 .. n. */
-static void row_starts(const placed *p, int t0, int n, int16_t *start)
+/* start[k] = the first screen row showing texel row t0 + k, k = 0 .. n:
+ * y0 up to t_first, y1 after t_last. */
+static RAY_NOINLINE void row_starts(const placed *p, int t0, int n,
+                                    int16_t *start)
 {
-    start[0] = (int16_t)row_start(p, t0);
-    start[n] = (int16_t)row_start(p, t0 + n);
-    uint64_t e = edge(p, t0 + 1);
+    uint64_t e = edge(p, t0);
     const uint64_t step = 2 * p->half_rows;
-    for (int k = 1; k < n; k++, e += step)
+    for (int k = 0; k <= n; k++, e += step)
         start[k] = (int16_t)edge_row(p, e);
+    if (t0 <= p->t_first)
+        start[0] = (int16_t)p->y0;
+    if (t0 + n > p->t_last)
+        start[n] = (int16_t)p->y1;
 }
 
 /* Texel rows t0 .. t1 (at most BAND) of one chunk: each row content is
@@ -518,7 +518,7 @@ void ray_phase_sprites(const ray_state *st, const ray_view *v,
     for (int c = 0; c < 16; c++)
         nib[c] = c == src->transparent ? 0 : (uint16_t)(0x0F00 | c);
     class_cache cc;
-    cc.used = cc.victim = 0;
+    cc.used = 0;
     for (int i = 0; i < n; i++) {
         const ray_sprite_slot *sp = &st->sprites[list[i].id];
         ray_image img;

@@ -7,8 +7,11 @@
  * gap, else in the middle. */
 #include "internal.h"
 
-/* Columns between two walked rays, before refining. */
+/* Columns between two walked rays, before refining: after a gap that no
+ * one span covered, and at least and at most. */
 #define CAST_STRIDE 8
+#define CAST_MIN 4
+#define CAST_MAX 32
 
 typedef struct caster {
     const ray_state *st;
@@ -17,10 +20,10 @@ typedef struct caster {
     float inv_w;
     float top_c;      /* half_h - 0.5 */
     int cam_x, cam_y; /* the camera's cell */
-    /* per walked column, in the floor phase's scratch arrays: the cell hit
-     * (x, and y + 1 shifted left once with the side in bit 0), or -1 in
-     * face_y when the ray met a door */
-    int16_t *face_x, *face_y;
+    /* per walked column, in the floor phase's scratch arrays: the face hit
+     * (its grid line; the cell's coordinate along it + 1, with the side in
+     * bit 14), or -1 in face_cell when the ray met a door */
+    int16_t *face_line, *face_cell;
 } caster;
 
 /* Fills column x of the record. The wall covers the rows whose centres lie
@@ -50,9 +53,15 @@ static void walk(const caster *k, int x)
     ray_dda(k->st, v->dir_x + v->plane_x * cam, v->dir_y + v->plane_y * cam,
             &hit);
     store(k, x, hit.perp, hit.wall_x, hit.wall, hit.side);
-    k->face_x[x] = (int16_t)hit.cell_x;
-    k->face_y[x] = hit.door ? (int16_t)-1
-                            : (int16_t)((hit.cell_y + 1) * 2 + hit.side);
+    const int across = hit.side ? hit.cell_y : hit.cell_x;
+    /* the camera is on one side of the line (never in the cell's row or
+     * column): every ray crosses it the same way, onto the near face */
+    k->face_line[x] =
+        (int16_t)(across + (across < (hit.side ? k->cam_y : k->cam_x)));
+    k->face_cell[x] =
+        hit.door ? (int16_t)-1
+                 : (int16_t)(((hit.side ? hit.cell_x : hit.cell_y) + 1) |
+                             hit.side << 14);
 }
 
 /* ---- faces ------------------------------------------------------------ */
@@ -65,17 +74,13 @@ typedef struct face {
 /* Whether column x was walked onto a face (no door met); its face. */
 static bool face_at(const caster *k, int x, face *f)
 {
-    const int fy = k->face_y[x];
-    if (fy < 0)
+    const int fc = k->face_cell[x];
+    if (fc < 0)
         return false;
-    const int side = fy & 1, cx = k->face_x[x], cy = (fy >> 1) - 1;
-    const int across = side ? cy : cx;
-    f->side = side;
+    f->side = fc >> 14;
     f->wall = k->c.wall[x];
-    /* the camera is on one side of the line (never in the cell's row or
-     * column): every ray crosses it the same way, onto the near face */
-    f->line = across + (across < (side ? k->cam_y : k->cam_x));
-    f->cell = side ? cx : cy;
+    f->line = k->face_line[x];
+    f->cell = (fc & 0x3FFF) - 1;
     return true;
 }
 
@@ -144,6 +149,7 @@ typedef struct span {
     float k;    /* K along fa's line, from fa's cell */
     float sign; /* +1 when fa lies above K along its line, else -1 */
     float eps;
+    float ab;   /* |AB| */
 } span;
 
 static void set_k(const caster *k, span *s, int kk)
@@ -165,6 +171,9 @@ static bool span_of(const caster *k, int a, int b, span *s)
     const face *fa = &s->fa, *fb = &s->fb;
     if (fa->side != fb->side || fa->line != fb->line)
         return false;
+    /* |AB| < 1, with a margin for rounding */
+    const float ab = hit_along(k, a, fa->side) - hit_along(k, b, fa->side);
+    s->ab = fabsf(ab);
     if (fa->cell == fb->cell) {
         s->kind = ONE_FACE;
         s->k = -1.0f; /* no K: every hit is on fa */
@@ -172,13 +181,10 @@ static bool span_of(const caster *k, int a, int b, span *s)
         s->eps = 0.0f;
         return true;
     }
-    if (fa->cell - fb->cell != 1 && fb->cell - fa->cell != 1)
+    if ((fa->cell - fb->cell != 1 && fb->cell - fa->cell != 1) ||
+        s->ab >= 0.998f)
         return false;
     s->kind = NEXT_CELL;
-    /* |AB| < 1, with a margin for rounding */
-    const float ab = hit_along(k, a, fa->side) - hit_along(k, b, fa->side);
-    if (ab >= 0.998f || ab <= -0.998f)
-        return false;
     set_k(k, s, fa->cell > fb->cell ? fa->cell : fb->cell);
     return true;
 }
@@ -226,8 +232,10 @@ RAY_NOINLINE static void fill_line(const caster *k, int a, int b,
         dist[x] = perp;
         walls[x] = (uint8_t)wall;
         tex[x] = (uint8_t)(((unsigned)(int)(u * 16.0f) & 7u) | side);
+        /* (a camera standing on the line sees it at distance 0: h is
+         * then not finite, and the wall fills the column) */
         const float h = top_c - r * half_per_r;
-        top[x] = h < 0.0f ? (int16_t)0 : (int16_t)((int)h + 1);
+        top[x] = h < 0.0f || !(h <= top_c) ? (int16_t)0 : (int16_t)((int)h + 1);
     }
 }
 
@@ -337,9 +345,23 @@ void ray_phase_cast(const ray_state *st, const ray_view *v)
     caster k = {st,         v,         c, 1.0f / (float)w, v->half_h - 0.5f,
                 (int)st->cam_x, (int)st->cam_y, c.stack_x, c.stack_h};
     walk(&k, 0);
-    for (int a = 0; a < w - 1; a += CAST_STRIDE) {
-        const int b = a + CAST_STRIDE < w - 1 ? a + CAST_STRIDE : w - 1;
+    int gap = CAST_STRIDE;
+    for (int a = 0; a < w - 1;) {
+        const int b = a + gap < w - 1 ? a + gap : w - 1;
         walk(&k, b);
-        refine(&k, a, b);
+        span s;
+        if (span_of(&k, a, b, &s)) {
+            fill_line(&k, a, b, &s);
+            /* the next gap: as wide as should put the hits 0.9 cells
+             * apart on a wall that goes on the same way */
+            const float g = (float)(b - a) * 0.9f / s.ab;
+            gap = g < (float)CAST_MIN   ? CAST_MIN
+                  : g > (float)CAST_MAX ? CAST_MAX
+                                        : (int)g;
+        } else {
+            refine(&k, a, b);
+            gap = CAST_STRIDE;
+        }
+        a = b;
     }
 }

@@ -39,8 +39,8 @@ typedef struct walls_ctx {
 
 /* One wall column as the cast phase left it. */
 typedef struct wcol {
-    int top, end;  /* wall rows [top, end) */
-    float perp;    /* distance, at least RAY_MIN_DIST */
+    int top;       /* wall rows [top, H - top) */
+    float perp;    /* distance (RAY_MIN_DIST and less: at the wall) */
     uint32_t w[2]; /* colour of pattern row k in the low nibble of byte k
                       of w[0] (rows 0..3) and w[1] (rows 4..7) */
 } wcol;
@@ -88,8 +88,7 @@ static void load_columns(walls_ctx *k, int x, int n, wcol *c)
         c->w[0] = base ^ (diff & spread[mask & 15]);
         c->w[1] = base ^ (diff & spread[mask >> 4]);
         c->top = tops[i];
-        c->end = k->height - tops[i];
-        c->perp = dist[i] > RAY_MIN_DIST ? dist[i] : RAY_MIN_DIST;
+        c->perp = dist[i];
     }
     k->key = key;
     k->base = base;
@@ -106,7 +105,8 @@ static void map_column(const walls_ctx *k, const wcol *c, tmap *m)
 {
     /* [compat] the firmware stretches the pattern over the visible rows
      * only, so close walls swim; this maps from the whole span */
-    const float rate = c->perp * k->rate_k; /* 16 / span */
+    const float perp = c->perp > RAY_MIN_DIST ? c->perp : RAY_MIN_DIST;
+    const float rate = perp * k->rate_k; /* 16 / span */
     float r = rate;
     if (r >= 16.0f) /* under a row tall: the rate modulo 16 (exact) */
         r -= 16.0f * (float)(int)(r * 0.0625f);
@@ -255,7 +255,8 @@ RAY_NOINLINE static void rows_whole(uint8_t *p, int stride, int n,
 /* Column x alone, its own mapping, the other nibble of each byte kept. */
 static void draw_single(const walls_ctx *k, int x, const wcol *c)
 {
-    if (c->top >= c->end)
+    const int end = k->height - c->top;
+    if (c->top >= end)
         return;
     const int shift = (x & 1) * 4;
     uint32_t w[2] = {c->w[0] << shift, c->w[1] << shift};
@@ -264,7 +265,7 @@ static void draw_single(const walls_ctx *k, int x, const wcol *c)
     tmap m;
     map_column(k, c, &m);
     draw_rows(k->pixels + (long)c->top * k->stride + (x >> 1), k->stride,
-              c->end - c->top, m.v, &m, tab, (x & 1) ? 0x0Fu : 0xF0u);
+              end - c->top, m.v, &m, tab, (x & 1) ? 0x0Fu : 0xF0u);
 }
 
 /* The pair at x. Where both columns are wall each byte is written whole;
@@ -276,9 +277,9 @@ static void draw_pair(const walls_ctx *k, int x, const wcol *a,
 {
     const bool a_tall = a->top <= b->top;
     const wcol *t = a_tall ? a : b, *o = a_tall ? b : a;
-    if (t->top >= t->end)
+    if (2 * t->top >= k->height)
         return; /* no wall row in either column */
-    if (o->top >= o->end) { /* the other column has no wall row */
+    if (2 * o->top >= k->height) { /* the other column has no wall row */
         draw_single(k, a_tall ? x : x + 1, t);
         return;
     }
@@ -292,7 +293,7 @@ static void draw_pair(const walls_ctx *k, int x, const wcol *a,
     const uint32_t step = m.step;
     uint8_t *p = k->pixels + (long)t->top * stride + (x >> 1);
     uint32_t v = m.v;
-    const int alone = o->top - t->top, both = o->end - o->top;
+    const int alone = o->top - t->top, both = k->height - 2 * o->top;
     if (alone) {
         const unsigned keep = a_tall ? 0xF0u : 0x0Fu;
         draw_rows(p, stride, alone, v, &m, tab, keep);
@@ -325,7 +326,7 @@ static void draw_pair(const walls_ctx *k, int x, const wcol *a,
 static bool group_ok(const walls_ctx *k, const wcol *c, int n)
 {
     const int top = c[0].top;
-    if (top >= c[0].end)
+    if (2 * top >= k->height)
         return false;
     float lo = c[0].perp, hi = c[0].perp;
     for (int i = 1; i < n; i++) {
@@ -363,7 +364,7 @@ static void draw_quad(const walls_ctx *k, int x, const wcol *c)
     const uint32_t step = m.step;
     uint8_t *p = k->pixels + (long)c[0].top * stride + (x >> 1);
     uint32_t v = m.v;
-    int n = c[0].end - c[0].top;
+    int n = k->height - 2 * c[0].top;
     if (!m.runs) {
         rows_whole(p, stride, n, v, step, tab, 2);
         return;

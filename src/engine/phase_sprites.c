@@ -136,10 +136,10 @@ static uint64_t edge(const placed *p, int t)
 }
 
 /* The screen row of edge position e, within [y0, y1]. */
-static int edge_row(const placed *p, uint64_t e)
+static int edge_row(uint64_t e, int y0, int y1)
 {
     int y = (int)((int64_t)((e + 0xFFFFFFFFu) >> 32) - EDGE_OFFSET);
-    return y < p->y0 ? p->y0 : y > p->y1 ? p->y1 : y;
+    return y < y0 ? y0 : y > y1 ? y1 : y;
 }
 
 /* Bytes [a, a + n) and [b, b + n) equal. */
@@ -265,14 +265,16 @@ static RAY_NOINLINE int build_chunk(const ray_view *v, const placed *p,
      * pixels) and of u_fx leave u <= w: one past the last column, which
      * unpack() repeats, so with at most TEXELS columns from u_at to the
      * last no clamp is needed. Wider images end the chunk before TEXELS
-     * columns; step >= 2^32 / 81920 there (k = h / size_h and size_h <=
-     * 2 * 2048 / NEAR_PLANE). */
-    if (steep)
+     * columns. */
+    if (steep || step >= (uint64_t)TEXELS << 32) {
         x_end = xs + 1;
-    else if (last_u - (int)u_at >= TEXELS) {
-        uint64_t room = ((uint64_t)TEXELS << 32) - 1 - u_fx;
-        uint64_t n = room / step + 1;
-        x_end = (uint64_t)(x_end - xs) < n ? x_end : xs + (int)n;
+    } else if (last_u - (int)u_at >= TEXELS) {
+        /* pixels n with u_fx + (n - 1) step < TEXELS << 32, in 32-bit
+         * arithmetic (no 64-bit division on the M33): both terms shifted
+         * down 8 bits, the divisor rounded up, so n never comes out high */
+        uint32_t room = (uint32_t)((((uint64_t)TEXELS << 32) - 1 - u_fx) >> 8);
+        int n = (int)(room / ((uint32_t)(step >> 8) + 1)) + 1;
+        x_end = x_end - xs < n ? x_end : xs + n;
     }
     int32_t depth;
     memcpy(&depth, &p->depth, 4); /* > 0: see index_pixels() */
@@ -420,8 +422,9 @@ static RAY_NOINLINE void row_starts(const placed *p, int t0, int n,
 {
     uint64_t e = edge(p, t0);
     const uint64_t step = 2 * p->half_rows;
+    const int y0 = p->y0, y1 = p->y1;
     for (int k = 0; k <= n; k++, e += step)
-        start[k] = (int16_t)edge_row(p, e);
+        start[k] = (int16_t)edge_row(e, y0, y1);
     if (t0 <= p->t_first)
         start[0] = (int16_t)p->y0;
     if (t0 + n > p->t_last)

@@ -25,6 +25,12 @@
 #define MAXDEPTH 400        /* expression nesting (brackets, unary ops, calls) */
 #define MAXLINENO 65001     /* largest line number */
 #define MAXERRMSG 63        /* error message length */
+/* [compat] array and string storage alive at once, all variables together:
+ * the firmware's heap is a few hundred KB; this is far beyond what any
+ * PicoMite program can hold, and keeps a program that allocates without
+ * end (LOCAL arrays in a recursion) on "Not enough memory" instead of
+ * taking the host's memory. */
+#define MAXVARMEM ((size_t)256 << 20)
 
 /* ---- value types: bit flags so masks can be tested in one AND ---------- */
 enum { T_NONE = 0, T_INT = 1, T_FLT = 2, T_STR = 4 };
@@ -161,6 +167,7 @@ struct var {
     int32_t dim[MAXDIM];
     int32_t count;
     void *data;     /* int64_t*, double* or strings of cap + 1 bytes */
+    size_t bytes;   /* of data owned here, counted in bas_vm.var_bytes */
     union {
         int64_t i;
         double f;
@@ -288,6 +295,7 @@ struct bas_vm {
     int32_t nlocals;
     int32_t level;       /* current call level (0 = main program) */
     var *statics;        /* STATIC variables (globals keyed per routine) */
+    size_t var_bytes;    /* array and string storage alive, <= MAXVARMEM */
 
     /* options (reset at RUN) */
     uint8_t opt_explicit, opt_default, opt_base, opt_degrees, opt_escape;
@@ -410,7 +418,7 @@ var *bas_new_global(bas_vm *vm, int sym, int type, int suffix);
 var *bas_new_local(bas_vm *vm, int sym, int type, int suffix);
 void bas_var_storage(bas_vm *vm, var *v, int cap);
 void bas_pop_locals(bas_vm *vm, int base);
-void bas_free_var(var *v);
+void bas_free_var(bas_vm *vm, var *v);
 void bas_erase_global(bas_vm *vm, var *v);
 void bas_free_globals(bas_vm *vm);
 _Noreturn void bas_raise_name(bas_vm *vm, int sym, const char *suffix_msg);

@@ -191,8 +191,13 @@ static int st_dim(bas_vm *vm, int pc, int kind)
         int type = suffix ? suffix : astype ? astype : gtype ? gtype : vm->opt_default;
         if (type == T_NONE)
             bas_raise(vm, "Variable type not specified");
-        /* far beyond any PicoMite heap; keeps a typo from taking the host */
-        if (count * (type == T_STR ? cap + 1 : 8) > ((int64_t)256 << 20))
+        /* far beyond any PicoMite heap; keeps a typo from taking the host.
+         * Checked against what is left of MAXVARMEM too, before the
+         * variable exists, so a refused DIM leaves no name behind. */
+        int64_t need = count * (type == T_STR ? cap + 1 : 8);
+        if (need > ((int64_t)256 << 20) ||
+            (kind != D_STATIC && (ndim || type == T_STR) &&
+             (size_t)need > MAXVARMEM - vm->var_bytes))
             bas_raise(vm, "Not enough memory");
         if (vm->syms[s].sub >= 0)
             bas_raisef(vm, "A sub/fun has the same name: %s", vm->syms[s].name);

@@ -23,15 +23,33 @@ var *bas_find_var(bas_vm *vm, int s)
 void bas_var_storage(bas_vm *vm, var *v, int cap)
 {
     v->cap = (uint8_t)cap;
+    size_t bytes = 0;
     if (v->flags & V_ARRAY) {
         size_t es = v->type == T_STR ? (size_t)cap + 1 : 8;
-        v->data = bas_xcalloc(vm, es * (size_t)v->count);
+        bytes = es * (size_t)v->count;
     } else if (v->type == T_STR) {
-        v->data = bas_xcalloc(vm, (size_t)cap + 1);
-    } else {
+        bytes = (size_t)cap + 1;
+    }
+    if (!bytes) {
         v->inl.i = 0;
         v->data = &v->inl;
+        return;
     }
+    void *data = bytes <= MAXVARMEM - vm->var_bytes ? calloc(1, bytes) : NULL;
+    if (!data) {
+        /* the variable exists already (a trapped error lets the program
+         * go on): leave it safe to use - an array without elements (every
+         * subscript is out of bounds), a string that holds nothing */
+        memset(v->dim, 0, sizeof v->dim);
+        v->count = 0;
+        v->cap = 0;
+        v->inl.i = 0;
+        v->data = &v->inl;
+        bas_raise(vm, "Not enough memory");
+    }
+    v->data = data;
+    v->bytes = bytes;
+    vm->var_bytes += bytes;
 }
 
 var *bas_new_global(bas_vm *vm, int s, int type, int suffix)
@@ -64,10 +82,13 @@ var *bas_new_local(bas_vm *vm, int s, int type, int suffix)
     return v;
 }
 
-void bas_free_var(var *v)
+void bas_free_var(bas_vm *vm, var *v)
 {
-    if (!(v->flags & V_REF) && v->data != &v->inl)
+    if (!(v->flags & V_REF) && v->data != &v->inl) {
         free(v->data);
+        vm->var_bytes -= v->bytes;
+    }
+    v->bytes = 0;
     v->data = &v->inl;
 }
 
@@ -76,7 +97,7 @@ void bas_pop_locals(bas_vm *vm, int base)
     while (vm->nlocals > base) {
         var *v = &vm->locals[--vm->nlocals];
         vm->syms[v->sym].local = v->prev;
-        bas_free_var(v);
+        bas_free_var(vm, v);
     }
 }
 
@@ -85,13 +106,13 @@ void bas_free_globals(bas_vm *vm)
     for (var *v = vm->globals, *n; v; v = n) {
         n = v->gnext;
         vm->syms[v->sym].global = NULL;
-        bas_free_var(v);
+        bas_free_var(vm, v);
         free(v);
     }
     vm->globals = NULL;
     for (var *v = vm->statics, *n; v; v = n) {
         n = v->gnext;
-        bas_free_var(v);
+        bas_free_var(vm, v);
         free(v);
     }
     vm->statics = NULL;
@@ -113,7 +134,7 @@ void bas_erase_global(bas_vm *vm, var *v)
             break;
         }
     vm->syms[v->sym].global = NULL;
-    bas_free_var(v);
+    bas_free_var(vm, v);
     free(v);
 }
 

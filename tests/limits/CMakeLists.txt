@@ -13,3 +13,30 @@ foreach(bas ${LIMIT_BAS})
                    $<TARGET_FILE:raymite> ${bas} ${CMAKE_CURRENT_BINARY_DIR}/out)
   set_tests_properties(limits.${name} PROPERTIES TIMEOUT 120)
 endforeach()
+
+# The peak resident set size of a command (scripts/soak).
+add_executable(limits_peakrss peakrss.c)
+target_link_libraries(limits_peakrss PRIVATE raymite_warnings)
+
+# 1000 frames of the soak program: in the sanitizer build under
+# LeakSanitizer (part of ASan; any leak fails the run), in the normal build
+# under valgrind's leak checker (definite, indirect and possible leaks and
+# memory errors fail it).
+if(RAYMITE_SANITIZE)
+  add_test(NAME limits.leak_soak
+           COMMAND $<TARGET_FILE:raymite> --headless --frames 1000
+                   ${CMAKE_CURRENT_SOURCE_DIR}/soak.bas)
+  set_tests_properties(limits.leak_soak PROPERTIES TIMEOUT 300
+                       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1")
+else()
+  find_program(VALGRIND valgrind)
+  if(VALGRIND)
+    add_test(NAME limits.leak_soak
+             COMMAND ${VALGRIND} -q --leak-check=full
+                     --errors-for-leak-kinds=definite,indirect,possible
+                     --error-exitcode=99
+                     $<TARGET_FILE:raymite> --headless --frames 1000
+                     ${CMAKE_CURRENT_SOURCE_DIR}/soak.bas)
+    set_tests_properties(limits.leak_soak PROPERTIES TIMEOUT 300)
+  endif()
+endif()

@@ -7,6 +7,14 @@
  * gap, else in the middle. */
 #include "internal.h"
 
+/* Small helpers called from several places, inlined: gcc -Os would call
+ * them, which costs more than their bodies. */
+#if defined(__GNUC__)
+#define CAST_INLINE __attribute__((always_inline)) inline
+#else
+#define CAST_INLINE inline
+#endif
+
 /* Columns between two walked rays, before refining: after a gap that no
  * one span covered, and at least and at most. */
 #define CAST_STRIDE 8
@@ -40,7 +48,7 @@ static void store(const caster *k, int x, float perp, float wall_x, int wall,
     k->c.top[x] = top < 0.0f ? (int16_t)0 : (int16_t)((int)top + 1);
 }
 
-static float cam_of(const caster *k, int x)
+static CAST_INLINE float cam_of(const caster *k, int x)
 {
     return (float)(2 * x + 1 - k->v->fb->width) * k->inv_w;
 }
@@ -72,7 +80,7 @@ typedef struct face {
 } face;
 
 /* Whether column x was walked onto a face (no door met); its face. */
-static bool face_at(const caster *k, int x, face *f)
+static CAST_INLINE bool face_at(const caster *k, int x, face *f)
 {
     const int fc = k->face_cell[x];
     if (fc < 0)
@@ -112,7 +120,7 @@ static float meet(const face_view *fv, float cam, float *perp)
 }
 
 /* Where the walked ray of column x ended, along a line of side `side`. */
-static float hit_along(const caster *k, int x, int side)
+static CAST_INLINE float hit_along(const caster *k, int x, int side)
 {
     const ray_view *v = k->v;
     const float cam = cam_of(k, x);

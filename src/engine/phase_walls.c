@@ -24,6 +24,14 @@
  * moves no texel edge of either by more than this many pixels. */
 #define SHARE_SHIFT 0.25f
 
+/* Small helpers called from several places, inlined: gcc -Os would call
+ * them, which costs more than their bodies. */
+#if defined(__GNUC__)
+#define WALLS_INLINE __attribute__((always_inline)) inline
+#else
+#define WALLS_INLINE inline
+#endif
+
 /* What the phase needs of the frame, and the colours of the last face. */
 typedef struct walls_ctx {
     const ray_state *st;
@@ -101,7 +109,7 @@ static void load_columns(walls_ctx *k, int x, int n, wcol *c)
  * (span = H / perp rows, centred on the horizon), so it is taken from the
  * horizon: with an odd height the middle row lies exactly on texel edge 8,
  * and gets texel row 8 as exact arithmetic would, in every column. */
-static void map_column(const walls_ctx *k, const wcol *c, tmap *m)
+static WALLS_INLINE void map_column(const walls_ctx *k, const wcol *c, tmap *m)
 {
     /* [compat] the firmware stretches the pattern over the visible rows
      * only, so close walls swim; this maps from the whole span */
@@ -122,6 +130,13 @@ static void map_column(const walls_ctx *k, const wcol *c, tmap *m)
     m->runs = rate < RUN_RATE;
 }
 
+/* The same, called: where a column's mapping is needed less often. */
+RAY_NOINLINE static void map_column_call(const walls_ctx *k, const wcol *c,
+                                         tmap *m)
+{
+    map_column(k, c, m);
+}
+
 /* Whether b may be drawn with a's texel mapping: a texel edge k sits at row
  * H / 2 + span * (k / 16 - 1 / 2), so another span moves it by at most
  * |span_a - span_b| / 2, and a visible one by at most
@@ -136,7 +151,7 @@ static bool can_share(const walls_ctx *k, const wcol *a, const wcol *b)
 
 /* Rows until a mapping stepping `step` (< V_ONE) from v reaches the next
  * texel row. */
-static int rows_left(uint32_t v, uint32_t step)
+static WALLS_INLINE int rows_left(uint32_t v, uint32_t step)
 {
     return (int)((V_ONE - (v & (V_ONE - 1)) + step - 1) / step);
 }
@@ -263,7 +278,7 @@ static void draw_single(const walls_ctx *k, int x, const wcol *c)
     uint8_t tab[8];
     memcpy(tab, w, 8);
     tmap m;
-    map_column(k, c, &m);
+    map_column_call(k, c, &m);
     draw_rows(k->pixels + (long)c->top * k->stride + (x >> 1), k->stride,
               end - c->top, m.v, &m, tab, (x & 1) ? 0x0Fu : 0xF0u);
 }
@@ -309,7 +324,7 @@ static void draw_pair(const walls_ctx *k, int x, const wcol *a,
         memcpy(tab_a, wa, 8);
         memcpy(tab_b, wb, 8);
         tmap mo;
-        map_column(k, o, &mo);
+        map_column_call(k, o, &mo);
         if (a_tall)
             draw_rows2(p, stride, both, v, &m, tab_a, mo.v, &mo, tab_b);
         else

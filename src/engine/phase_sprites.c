@@ -17,19 +17,19 @@ typedef struct visible {
 
 /* Framebuffer bytes composed at a time; wider sprites take several
  * chunks. */
-#define LINE 128
+#define LINE 64
 /* Texel columns one chunk may show: its unpacked texel row holds them at
  * 1..TEXELS (and the last once more after them), 0 standing for "nothing to
  * draw" (a pixel hidden by a nearer wall or outside the chunk); an index
  * may overshoot by 1 (see build_chunk()) and still fits a byte. A sprite
  * shrunk so far that a chunk would need more is split into more chunks. */
-#define TEXELS 253
+#define TEXELS 126
 /* Texel rows handled at a time: one bit each in a uint32_t. */
 #define BAND 32
 /* Images of at most BAND rows of at most this many bytes have their equal
  * rows found once a frame, for that many images. */
 #define CLASS_BYTES 64
-#define CLASS_IMAGES 8
+#define CLASS_IMAGES 6
 #define NO_ROW 0xFF
 
 /* The rows of small images that repeat an earlier row, found once a frame
@@ -73,9 +73,9 @@ typedef struct line {
     _Alignas(8) uint8_t bytes[2 * LINE];
 } line;
 
-/* texel colour -> set bits | clear bits << 8 for the low pixel of a byte
- * (0 for the transparent colour); the high pixel's entry is the same
- * shifted by 4 */
+/* texel colour -> set bits | keep bits << 8 for the low pixel of a byte:
+ * the colour and no keep bits, or for the transparent colour no set bits
+ * and keep 0x0F; the high pixel's entry is the same shifted by 4 */
 typedef uint16_t nibble_table[16];
 
 /* The first pixel whose centre reaches `edge` (pixel i's centre is i + 0.5),
@@ -306,12 +306,19 @@ static RAY_NOINLINE void unpack(const ray_image *img, const chunk *c, int t,
         *out++ = nib[*src++ >> 4];
         n--;
     }
-    /* a byte (two texels) at a time; an odd count writes one entry more,
-     * from the byte that holds the last texel, which the repeat overwrites */
-    for (; n > 0; n -= 2, out += 2) {
-        unsigned b = *src++;
+    /* two bytes (four texels) at a time, then one: an odd count writes one
+     * entry more, from the byte that holds the last texel, which the repeat
+     * below overwrites */
+    for (; n > 2; n -= 4, out += 4, src += 2) {
+        unsigned b = src[0] | (unsigned)src[1] << 8;
         out[0] = nib[b & 15];
-        out[1] = nib[b >> 4];
+        out[1] = nib[b >> 4 & 15];
+        out[2] = nib[b >> 8 & 15];
+        out[3] = nib[b >> 12];
+    }
+    if (n > 0) {
+        out[0] = nib[*src & 15];
+        out[1] = nib[*src >> 4];
     }
     e[c->columns + 1] = e[c->columns];
 }
@@ -324,7 +331,7 @@ static RAY_NOINLINE void compose(const chunk *c, const uint16_t *e, line *out)
     do {
         unsigned v = e[px[0]] | (unsigned)e[px[1]] << 4;
         set[0] = (uint8_t)v;
-        set[LINE] = (uint8_t)~(v >> 8); /* keep */
+        set[LINE] = (uint8_t)(v >> 8); /* keep */
         px += 2;
     } while (++set != end);
 }
@@ -441,7 +448,7 @@ static void draw_band(const ray_view *v, const placed *p, const chunk *c,
     int16_t start[BAND + 1];
     row_starts(p, t0, n, start);
     uint16_t e[TEXELS + 2];
-    e[0] = 0; /* nothing to draw */
+    e[0] = 0x0F00; /* nothing to draw: keep the pixel */
     line l;
     span sp[BAND];
     const row_classes *rc = p->rows;
@@ -473,6 +480,18 @@ static void draw_band(const ray_view *v, const placed *p, const chunk *c,
 static void draw(const ray_view *v, placed *p, const uint16_t *nib,
                  class_cache *cc)
 {
+    /* columns hidden by nearer walls at either side are left out */
+    const float *dist = v->cols.dist;
+    const float depth = p->depth;
+    int x0 = p->x0, x1 = p->x1;
+    while (x0 < x1 && !(depth < dist[x0]))
+        x0++;
+    while (x0 < x1 && !(depth < dist[x1 - 1]))
+        x1--;
+    if (x0 == x1)
+        return;
+    p->x0 = x0;
+    p->x1 = x1;
     const ray_image *img = p->img;
     /* Screen row y shows texel row floor((y + 0.5 - top) * h / size_h) and
      * column x texel column floor((x + 0.5 - left) * w / size_w). */
@@ -519,7 +538,7 @@ void ray_phase_sprites(const ray_state *st, const ray_view *v,
     }
     nibble_table nib;
     for (int c = 0; c < 16; c++)
-        nib[c] = c == src->transparent ? 0 : (uint16_t)(0x0F00 | c);
+        nib[c] = c == src->transparent ? 0x0F00 : (uint16_t)c;
     class_cache cc;
     cc.used = 0;
     for (int i = 0; i < n; i++) {

@@ -256,8 +256,9 @@ static RAY_NOINLINE int build_chunk(const ray_view *v, const placed *p,
         u_fx = (uint32_t)((f - (float)u_at) * 4294967296.0f);
     c->j0 = xs >> 1;
     c->u0 = (int)u_at;
-    uint8_t *px = c->px - 2 * c->j0;
-    px[xs & ~1] = 0; /* the low pixel of an odd start */
+    uint8_t *const px = c->px;
+    const int at = xs & 1; /* px[at] is pixel xs */
+    px[0] = 0;             /* the low pixel of an odd start */
     int x_end = 2 * (c->j0 + LINE) < p->x1 ? 2 * (c->j0 + LINE) : p->x1;
     /* Covered pixel centres lie left of left + size_w, so u < w exactly;
      * the float rounding of the sprite's right edge (2^-24 of at most 4096
@@ -278,16 +279,17 @@ static RAY_NOINLINE int build_chunk(const ray_view *v, const placed *p,
     }
     int32_t depth;
     memcpy(&depth, &p->depth, 4); /* > 0: see index_pixels() */
-    index_pixels(px + xs, px + x_end, v->cols.dist + xs, depth, u_fx, step);
+    index_pixels(px + at, px + at + (x_end - xs), v->cols.dist + xs, depth,
+                 u_fx, step);
     if (x_end & 1)
-        px[x_end] = 0; /* the high pixel of an odd end */
+        px[at + (x_end - xs)] = 0; /* the high pixel of an odd end */
     c->n = ((x_end + 1) >> 1) - c->j0;
     uint32_t u_last =
         u_at + (uint32_t)((u_fx + (uint64_t)(x_end - xs - 1) * step) >> 32);
     c->columns = (int)((u_last < (uint32_t)last_u ? u_last : (uint32_t)last_u) -
                        u_at) + 1;
     if (u_last > (uint32_t)last_u + 1) /* a safety net for the above */
-        for (int i = xs; i < x_end; i++)
+        for (int i = at; i < at + (x_end - xs); i++)
             if (px[i] > c->columns)
                 px[i] = (uint8_t)c->columns;
     return x_end;
@@ -353,22 +355,26 @@ static RAY_NOINLINE void blend8(uint8_t *q, long stride, const span *sp,
     if (k == UINT64_MAX)
         return; /* transparent */
     memcpy(&s, set, 8);
+    /* r never steps past the last row: a pointer a row past the frame would
+     * not be valid C */
     for (; spans > 0; spans--, sp++) {
         uint8_t *r = q + sp->y * stride;
         int n = sp->rows;
         if (k == 0) {
-            do {
+            for (;; r += stride) {
                 memcpy(r, &s, 8);
-                r += stride;
-            } while (--n);
+                if (!--n)
+                    break;
+            }
         } else {
-            do {
+            for (;; r += stride) {
                 uint64_t d;
                 memcpy(&d, r, 8);
                 d = (d & k) | s;
                 memcpy(r, &d, 8);
-                r += stride;
-            } while (--n);
+                if (!--n)
+                    break;
+            }
         }
     }
 }
@@ -384,14 +390,14 @@ static RAY_NOINLINE void blend4(uint8_t *q, long stride, const span *sp,
     memcpy(&s, set, 4);
     for (; spans > 0; spans--, sp++) {
         uint8_t *r = q + sp->y * stride;
-        int n = sp->rows;
-        do {
+        for (int n = sp->rows;; r += stride) {
             uint32_t d;
             memcpy(&d, r, 4);
             d = (d & k) | s;
             memcpy(r, &d, 4);
-            r += stride;
-        } while (--n);
+            if (!--n)
+                break;
+        }
     }
 }
 

@@ -16,4 +16,5 @@ endforeach()
 # The window: SDL and the X libraries are not sanitizer-clean.
 add_test(NAME e2e.window COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/window.sh)
 set_tests_properties(e2e.window PROPERTIES ENVIRONMENT "${E2E_ENV}" TIMEOUT 120
-                     LABELS no-sanitize SKIP_RETURN_CODE 77)
+                     LABELS no-sanitize SKIP_RETURN_CODE 77
+                     RESOURCE_LOCK xvfb)

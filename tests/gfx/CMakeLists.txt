@@ -34,5 +34,8 @@ target_link_libraries(test_sdl PRIVATE raymite_platform SDL2::SDL2
                       ${CMOCKA_LIB} raymite_warnings)
 if(XVFB_RUN)
   add_test(NAME gfx_test_sdl COMMAND ${XVFB_RUN} -a $<TARGET_FILE:test_sdl>)
-  set_tests_properties(gfx_test_sdl PROPERTIES LABELS no-sanitize)
+  # RESOURCE_LOCK: two `xvfb-run -a` started together can pick the same
+  # display number, and one of them fails.
+  set_tests_properties(gfx_test_sdl PROPERTIES LABELS no-sanitize
+                       RESOURCE_LOCK xvfb)
 endif()

@@ -90,9 +90,10 @@ static void window_shows_frames_and_reads_keys(void **state)
 
     assert_int_equal(plat_stop_reason(p), PLAT_RUNNING);
     key(SDL_KEYDOWN, SDLK_c, SDL_SCANCODE_C, KMOD_LCTRL);
+    const double t2 = plat_now_ms(p);
     plat_pause(p, 1000); /* returns early on the break */
     assert_int_equal(plat_stop_reason(p), PLAT_STOP_BREAK);
-    assert_true(plat_now_ms(p) - t1 < 900);
+    assert_true(plat_now_ms(p) - t2 < 900);
     assert_int_equal(plat_finish(p, err, sizeof err), 0);
     plat_destroy(p);
 

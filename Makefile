@@ -16,10 +16,12 @@ build: deps
 	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release >/dev/null
 	@cmake --build $(BUILD) -j$(JOBS)
 
-# Every test: the normal build, then the whole suite again under ASan+UBSan.
+# Every test: the normal build, the whole suite again under ASan+UBSan, then
+# each libFuzzer harness for a short smoke run from its seeds.
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
 	@$(MAKE) --no-print-directory sanitize
+	@scripts/fuzz --smoke
 
 sanitize: deps
 	@cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=Debug -DRAYMITE_SANITIZE=ON >/dev/null

@@ -261,8 +261,8 @@ void ray_phase_floor(const ray_state *st, const ray_view *v)
     const int16_t *top = v->cols.top;
     int16_t *sx = v->cols.stack_x, *sh = v->cols.stack_h;
     int n = 0;
-    for (int x = 0; x <= w; x++) {
-        int hx = x < w ? top[x] : 0;
+    for (int x = 0; x <= w;) {
+        const int hx = x < w ? top[x] : 0;
         int start = x;
         while (n > 0 && sh[n - 1] > hx) {
             n--;
@@ -275,5 +275,10 @@ void ray_phase_floor(const ray_state *st, const ray_view *v)
             sh[n] = (int16_t)hx;
             n++;
         }
+        /* the stack now ends at height hx (or is empty at 0): columns of
+         * the same height change nothing */
+        x++;
+        while (x < w && top[x] == hx)
+            x++;
     }
 }

@@ -7,6 +7,14 @@
 
 #include <string.h>
 
+/* The loop copies below must be inlined for their constants: gcc -Os
+ * would call them. */
+#if defined(__GNUC__)
+#define FLOOR_INLINE __attribute__((always_inline)) inline
+#else
+#define FLOOR_INLINE inline
+#endif
+
 /* The fills below are a few bytes long: a memset call would cost more. */
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC optimize("no-tree-loop-distribute-patterns")
@@ -139,14 +147,78 @@ RAY_NOINLINE static void walk_dense(const span_ctx *s, uint8_t *f, uint8_t *c,
 #undef TEXEL
 }
 
+/* The walk along a span of wide texels: crossings of each texel axis in
+ * 16.16 pixels, biased so that >> 16 is the first pixel of the new texel,
+ * and the texel index t = v << 4 | u (a spare bit above each field, so a
+ * step is one add and a mask). */
+typedef struct run_walk {
+    uint32_t nu, nv;             /* next crossing of u, of v */
+    uint32_t period_u, period_v; /* pixels between crossings */
+    unsigned t;
+} run_walk;
+
+/* The whole words [base, wend) of a span, with the texel steps du, dv as
+ * constants (the caller picks one of four copies by the signs of the
+ * steps, which keeps them out of the M33's registers). One pass over the
+ * crossings in order of position: a crossing inside the word being built
+ * replaces its nibbles from that pixel on (a tie of u and v is two changes
+ * at one pixel, ending in the same colours); the words between two words
+ * with crossings get one store each. */
+FLOOR_INLINE static void runs_words(run_walk *r, const uint32_t (*fc)[2],
+                                    uint8_t *p, ptrdiff_t dc, int base,
+                                    int wend, const unsigned du,
+                                    const unsigned dv)
+{
+    uint32_t nu = r->nu, nv = r->nv;
+    const uint32_t period_u = r->period_u, period_v = r->period_v;
+    unsigned t = r->t;
+    const uint32_t lim_end = (uint32_t)wend << 16;
+    uint32_t lim = (uint32_t)(base + 8) << 16; /* the word's end */
+    uint32_t wf = fc[t][0], wc = fc[t][1];
+    for (;;) {
+        uint32_t m;
+        if (nu <= nv) {
+            if (nu >= lim)
+                goto word_done;
+            m = high_nibbles[(nu >> 16) & 7];
+            nu += period_u;
+            t = (t + du) & 0x77u;
+        } else {
+            if (nv >= lim)
+                goto word_done;
+            m = high_nibbles[(nv >> 16) & 7];
+            nv += period_v;
+            t = (t + dv) & 0x77u;
+        }
+        wf ^= (wf ^ fc[t][0]) & m;
+        wc ^= (wc ^ fc[t][1]) & m;
+        continue;
+    word_done:
+        memcpy(p, &wf, 4);
+        memcpy(p + dc, &wc, 4);
+        p += 4;
+        lim += 8u << 16;
+        wf = fc[t][0];
+        wc = fc[t][1];
+        {
+            const uint32_t n = nu < nv ? nu : nv;
+            const uint32_t stop = n < lim_end ? n : lim_end;
+            for (; lim <= stop; lim += 8u << 16, p += 4) { /* no change */
+                memcpy(p, &wf, 4);
+                memcpy(p + dc, &wc, 4);
+            }
+        }
+        if (lim > lim_end)
+            break;
+    }
+    r->nu = nu;
+    r->nv = nv;
+    r->t = t;
+}
+
 /* Texels at least two pixels wide: the span is built eight pixels (one
- * 32-bit word of the floor row, one of the ceiling row) at a time. A word
- * starts in the colours of the texel at its first pixel; each texel change
- * inside it replaces the nibbles from that pixel on. Each texel axis changes
- * at evenly spaced pixels: next_u / next_v hold the exact crossing in 16.16
- * pixels, biased so that >> 16 is the first pixel of the new texel. The
- * texel index is t = v << 4 | u with a spare bit above each field, so
- * stepping either is one add and a mask. */
+ * 32-bit word of the floor row, one of the ceiling row) at a time, with the
+ * crossings of a run_walk. */
 RAY_NOINLINE static void walk_runs(const span_ctx *s, uint8_t *f, uint8_t *c,
                                    int x0, int x1, float tu, float tv,
                                    float su, float sv)
@@ -157,59 +229,64 @@ RAY_NOINLINE static void walk_runs(const span_ctx *s, uint8_t *f, uint8_t *c,
     float first_v = sv > 0.0f ? (1.0f - fv) / sv : sv < 0.0f ? fv / -sv : limit;
     float pu = su != 0.0f ? 1.0f / fabsf(su) : limit;
     float pv = sv != 0.0f ? 1.0f / fabsf(sv) : limit;
+    run_walk r;
     /* rounded up, so a crossing inside pixel 0 still starts at pixel 1;
      * going down, the texel changes just after the exact crossing */
-    int32_t next_u = (x0 << 16) + 0xFFFF + (su < 0.0f) +
-                     (int32_t)ceilf((first_u < limit ? first_u : limit) * 65536.0f);
-    int32_t next_v = (x0 << 16) + 0xFFFF + (sv < 0.0f) +
-                     (int32_t)ceilf((first_v < limit ? first_v : limit) * 65536.0f);
-    const int32_t period_u = (int32_t)((pu < limit ? pu : limit) * 65536.0f);
-    const int32_t period_v = (int32_t)((pv < limit ? pv : limit) * 65536.0f);
+    r.nu = ((uint32_t)x0 << 16) + 0xFFFFu + (su < 0.0f) +
+           (uint32_t)ceilf((first_u < limit ? first_u : limit) * 65536.0f);
+    r.nv = ((uint32_t)x0 << 16) + 0xFFFFu + (sv < 0.0f) +
+           (uint32_t)ceilf((first_v < limit ? first_v : limit) * 65536.0f);
+    r.period_u = (uint32_t)((pu < limit ? pu : limit) * 65536.0f);
+    r.period_v = (uint32_t)((pv < limit ? pv : limit) * 65536.0f);
+    r.t = (to_fix(tv) >> FRAC_BITS) << 4 | to_fix(tu) >> FRAC_BITS;
     const unsigned du = su < 0.0f ? 0x07u : 0x01u, dv = sv < 0.0f ? 0x70u : 0x10u;
-    unsigned t = (to_fix(tv) >> FRAC_BITS) << 4 | to_fix(tu) >> FRAC_BITS;
     const uint32_t(*fc)[2] = s->tab->fc;
     const ptrdiff_t dc = c - f;
-    int xu = next_u >> 16, xv = next_v >> 16;
-    int xe = xu < xv ? xu : xv;
 
-/* The texel changes before pixel `end`, merged into the words wf, wc. */
-#define ADVANCE_TO(end)                                                        \
-    while (xe < (end)) {                                                       \
-        if (xu == xe) {                                                        \
-            t += du;                                                           \
-            next_u += period_u;                                                \
-            xu = next_u >> 16;                                                 \
+/* The texel changes before 16.16 position `lim`, merged into wf, wc. */
+#define ADVANCE_TO(lim)                                                        \
+    while (r.nu < (lim) || r.nv < (lim)) {                                     \
+        uint32_t at;                                                           \
+        if (r.nu <= r.nv) {                                                    \
+            at = r.nu;                                                         \
+            r.nu += r.period_u;                                                \
+            r.t = (r.t + du) & 0x77u;                                          \
+        } else {                                                               \
+            at = r.nv;                                                         \
+            r.nv += r.period_v;                                                \
+            r.t = (r.t + dv) & 0x77u;                                          \
         }                                                                      \
-        if (xv == xe) {                                                        \
-            t += dv;                                                           \
-            next_v += period_v;                                                \
-            xv = next_v >> 16;                                                 \
-        }                                                                      \
-        t &= 0x77;                                                             \
-        uint32_t m = high_nibbles[xe & 7];                                     \
-        wf ^= (wf ^ fc[t][0]) & m;                                             \
-        wc ^= (wc ^ fc[t][1]) & m;                                             \
-        xe = xu < xv ? xu : xv;                                                \
+        const uint32_t m = high_nibbles[(at >> 16) & 7];                       \
+        wf ^= (wf ^ fc[r.t][0]) & m;                                           \
+        wc ^= (wc ^ fc[r.t][1]) & m;                                           \
     }
 
     int base = x0 & ~7;
     uint8_t *p = f + (base >> 1);
     if (base < x0 || base + 8 > x1) { /* a first word only partly ours */
-        uint32_t wf = fc[t][0], wc = fc[t][1];
-        ADVANCE_TO(base + 8);
+        const int end = base + 8 < x1 ? base + 8 : x1;
+        uint32_t wf = fc[r.t][0], wc = fc[r.t][1];
+        ADVANCE_TO((uint32_t)end << 16);
         put_partial(p, dc, wf, wc, x0 - base, x1 - base);
         base += 8;
         p += 4;
     }
-    for (; base + 8 <= x1; base += 8, p += 4) {
-        uint32_t wf = fc[t][0], wc = fc[t][1];
-        ADVANCE_TO(base + 8);
-        memcpy(p, &wf, 4);
-        memcpy(p + dc, &wc, 4);
+    const int wend = x1 & ~7;
+    if (base < wend) {
+        if (du == 1u && dv == 0x10u)
+            runs_words(&r, fc, p, dc, base, wend, 0x01u, 0x10u);
+        else if (du == 1u)
+            runs_words(&r, fc, p, dc, base, wend, 0x01u, 0x70u);
+        else if (dv == 0x10u)
+            runs_words(&r, fc, p, dc, base, wend, 0x07u, 0x10u);
+        else
+            runs_words(&r, fc, p, dc, base, wend, 0x07u, 0x70u);
+        p += (wend - base) >> 1;
+        base = wend;
     }
     if (base < x1) { /* a last word only partly ours */
-        uint32_t wf = fc[t][0], wc = fc[t][1];
-        ADVANCE_TO(x1);
+        uint32_t wf = fc[r.t][0], wc = fc[r.t][1];
+        ADVANCE_TO((uint32_t)x1 << 16);
         put_partial(p, dc, wf, wc, 0, x1 - base);
     }
 #undef ADVANCE_TO

@@ -20,6 +20,10 @@
 #define CAST_STRIDE 8
 #define CAST_MIN 4
 #define CAST_MAX 32
+/* Refinement recurses; past this depth the columns left are walked one by
+ * one, so the stack stays small on the firmware (about 200 bytes a level
+ * on the M33) whatever the scene. Halving a CAST_MAX gap needs 5 levels. */
+#define REFINE_DEPTH 8
 
 typedef struct caster {
     const ray_state *st;
@@ -271,14 +275,14 @@ static float column_at(const caster *k, const face *f, float along)
     return f->side ? column_of(k, u, l) : column_of(k, l, u);
 }
 
-static void refine(const caster *k, int a, int b);
+static void refine(const caster *k, int a, int b, int depth);
 
 /* A gap (a, b) that no span covers, usually at the edge of the nearer
  * ray's face n against something farther. When that face's end K projects
  * into the gap, the column just past K is walked, and the columns from n
  * to it end on n's face if the EDGE rule holds; either way both parts are
  * refined. Returns false when there is no such edge. */
-static bool split_at_edge(const caster *k, int a, int b)
+static bool split_at_edge(const caster *k, int a, int b, int depth)
 {
     span s;
     const int n = k->c.dist[a] <= k->c.dist[b] ? a : b;
@@ -308,18 +312,18 @@ static bool split_at_edge(const caster *k, int a, int b)
             (u - s.k) * s.sign < 0.0f && fabsf(u - un) < 0.998f)
             fill_line(k, lo, hi, &s);
         else
-            refine(k, lo, hi);
+            refine(k, lo, hi, depth + 1);
         if (n == a)
-            refine(k, c, b);
+            refine(k, c, b, depth + 1);
         else
-            refine(k, a, c);
+            refine(k, a, c, depth + 1);
         return true;
     }
     return false;
 }
 
 /* Columns strictly between a and b, whose rays are known. */
-static void refine(const caster *k, int a, int b)
+static void refine(const caster *k, int a, int b, int depth)
 {
     if (b - a < 2)
         return;
@@ -328,12 +332,17 @@ static void refine(const caster *k, int a, int b)
         fill_line(k, a, b, &s);
         return;
     }
-    if (b - a > 3 && split_at_edge(k, a, b))
+    if (depth >= REFINE_DEPTH) {
+        for (int x = a + 1; x < b; x++)
+            walk(k, x);
+        return;
+    }
+    if (b - a > 3 && split_at_edge(k, a, b, depth))
         return;
     int m = (a + b) / 2;
     walk(k, m);
-    refine(k, a, m);
-    refine(k, m, b);
+    refine(k, a, m, depth + 1);
+    refine(k, m, b, depth + 1);
 }
 
 void ray_phase_cast(const ray_state *st, const ray_view *v)
@@ -367,7 +376,7 @@ void ray_phase_cast(const ray_state *st, const ray_view *v)
                   : g > (float)CAST_MAX ? CAST_MAX
                                         : (int)g;
         } else {
-            refine(&k, a, b);
+            refine(&k, a, b, 0);
             gap = CAST_STRIDE;
         }
         a = b;

@@ -25,9 +25,9 @@
  * unsigned arithmetic is exactly the tiling. */
 #define FRAC_BITS 29
 /* Spans whose texels change at least this often per pixel are walked pixel
- * by pixel; slower ones are filled run by run. Measured: per pixel the two
- * cost about the same at a quarter of a texel. */
-#define DENSE_RATE 0.25f
+ * by pixel; slower ones are filled run by run. Measured on the bench scenes
+ * (x86 and M33): 0.35 beats 0.25 and 0.5. */
+#define DENSE_RATE 0.35f
 
 /* Per-frame colour tables, in the RAY_FRAME_SCRATCH block. */
 typedef struct floor_tables {

@@ -131,18 +131,35 @@ RAY_NOINLINE static void walk_dense(const span_ctx *s, uint8_t *f, uint8_t *c,
         w |= q[3][TEXEL(uv)];                                                  \
         uv += d;                                                               \
     } while (0)
-    for (; base < x1; base += 8, p += 4) {
-        uint32_t a, b;
-        FOUR(a);
-        FOUR(b);
-        uint32_t wf = (a & 0xFFFFu) | b << 16, wc = a >> 16 | (b & 0xFFFF0000u);
-        if (base >= x0 && base + 8 <= x1) {
-            memcpy(p, &wf, 4);
-            memcpy(p + dc, &wc, 4);
-        } else {
-            put_partial(p, dc, wf, wc, x0 - base, x1 - base);
-        }
+/* eight pixels from uv on into wf, wc */
+#define EIGHT(wf, wc)                                                          \
+    do {                                                                       \
+        uint32_t a, b;                                                         \
+        FOUR(a);                                                               \
+        FOUR(b);                                                               \
+        wf = (a & 0xFFFFu) | b << 16;                                          \
+        wc = a >> 16 | (b & 0xFFFF0000u);                                      \
+    } while (0)
+    if (base < x0 || base + 8 > x1) { /* a first word only partly ours */
+        uint32_t wf, wc;
+        EIGHT(wf, wc);
+        put_partial(p, dc, wf, wc, x0 - base, x1 - base);
+        base += 8;
+        p += 4;
     }
+    const int wend = x1 & ~7;
+    for (; base < wend; base += 8, p += 4) {
+        uint32_t wf, wc;
+        EIGHT(wf, wc);
+        memcpy(p, &wf, 4);
+        memcpy(p + dc, &wc, 4);
+    }
+    if (base < x1) { /* a last word only partly ours */
+        uint32_t wf, wc;
+        EIGHT(wf, wc);
+        put_partial(p, dc, wf, wc, 0, x1 - base);
+    }
+#undef EIGHT
 #undef FOUR
 #undef TEXEL
 }

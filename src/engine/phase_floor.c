@@ -179,8 +179,10 @@ typedef struct run_walk {
  * steps, which keeps them out of the M33's registers). One pass over the
  * crossings in order of position: a crossing inside the word being built
  * replaces its nibbles from that pixel on (a tie of u and v is two changes
- * at one pixel, ending in the same colours); the words between two words
- * with crossings get one store each. */
+ * at one pixel, ending in the same colours). A word without crossings
+ * costs one failed comparison more than its store: on the bench most words
+ * have one, so looking ahead for runs of plain words cost more than it
+ * saved. */
 FLOOR_INLINE static void runs_words(run_walk *r, const uint32_t (*fc)[2],
                                     uint8_t *p, ptrdiff_t dc, int base,
                                     int wend, const unsigned du,
@@ -215,18 +217,10 @@ FLOOR_INLINE static void runs_words(run_walk *r, const uint32_t (*fc)[2],
         memcpy(p + dc, &wc, 4);
         p += 4;
         lim += 8u << 16;
-        wf = fc[t][0];
-        wc = fc[t][1];
-        {
-            const uint32_t n = nu < nv ? nu : nv;
-            const uint32_t stop = n < lim_end ? n : lim_end;
-            for (; lim <= stop; lim += 8u << 16, p += 4) { /* no change */
-                memcpy(p, &wf, 4);
-                memcpy(p + dc, &wc, 4);
-            }
-        }
         if (lim > lim_end)
             break;
+        wf = fc[t][0];
+        wc = fc[t][1];
     }
     r->nu = nu;
     r->nv = nv;

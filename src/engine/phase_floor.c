@@ -5,6 +5,7 @@
  * in both cases a 32-bit word (eight pixels) of each row at a time. */
 #include "internal.h"
 
+#include <stdint.h>
 #include <string.h>
 
 /* The loop copies below must be inlined for their constants: gcc -Os
@@ -31,8 +32,9 @@
 
 /* Per-frame colour tables, in the RAY_FRAME_SCRATCH block. */
 typedef struct floor_tables {
-    /* texel t = v << 4 | u: eight pixels of the floor, then of the ceiling */
-    uint32_t fc[128][2];
+    /* texel t = v << 4 | u: eight pixels of the floor in the low half, eight
+     * of the ceiling in the high half */
+    uint64_t fc[128];
     /* texel t = v << 3 | u in pixel k (0..3) of a group of four: the floor
      * nibble at bit 4k, the ceiling nibble at bit 16 + 4k */
     uint32_t quad[4][64];
@@ -53,6 +55,23 @@ static const uint32_t high_nibbles[9] = {
     0xFFFFFFFFu, 0xFFFFFFF0u, 0xFFFFFF00u, 0xFFFFF000u, 0xFFFF0000u,
     0xFFF00000u, 0xFF000000u, 0xF0000000u, 0x00000000u,
 };
+
+/* Where registers are 64 bits wide, the floor and ceiling words of a
+ * wide-texel span are merged as one pair (half the operations); the M33
+ * keeps two 32-bit words, where a pair costs more registers than it saves.
+ * The pixels are the same. */
+#if UINTPTR_MAX > 0xFFFFFFFFu
+#define FLOOR_PAIR 1
+#define BOTH(m) ((uint64_t)(m) << 32 | (m))
+/* high_nibbles[k] in both halves of a pair */
+static const uint64_t both_high[8] = {
+    BOTH(0xFFFFFFFFu), BOTH(0xFFFFFFF0u), BOTH(0xFFFFFF00u), BOTH(0xFFFFF000u),
+    BOTH(0xFFFF0000u), BOTH(0xFFF00000u), BOTH(0xFF000000u), BOTH(0xF0000000u),
+};
+#undef BOTH
+#else
+#define FLOOR_PAIR 0
+#endif
 
 /* texels -> 3.29 fixed point modulo 8 texels (never undefined) */
 static uint32_t to_fix(float texels)
@@ -75,8 +94,8 @@ static bool build_tables(const ray_state *st, floor_tables *tab)
         if (t == 0)
             first = f | c << 4;
         uniform &= (f | c << 4) == first;
-        tab->fc[v << 4 | u][0] = f * 0x11111111u;
-        tab->fc[v << 4 | u][1] = c * 0x11111111u;
+        tab->fc[v << 4 | u] = (uint64_t)(c * 0x11111111u) << 32 |
+                              f * 0x11111111u;
         for (int k = 0; k < 4; k++)
             tab->quad[k][t] = f << (4 * k) | c << (16 + 4 * k);
     }
@@ -183,48 +202,72 @@ typedef struct run_walk {
  * costs one failed comparison more than its store: on the bench most words
  * have one, so looking ahead for runs of plain words cost more than it
  * saved. */
-FLOOR_INLINE static void runs_words(run_walk *r, const uint32_t (*fc)[2],
+FLOOR_INLINE static void runs_words(run_walk *r, const uint64_t *fc,
                                     uint8_t *p, ptrdiff_t dc, int base,
                                     int wend, const unsigned du,
                                     const unsigned dv)
 {
     uint32_t nu = r->nu, nv = r->nv;
     const uint32_t period_u = r->period_u, period_v = r->period_v;
-    unsigned t = r->t;
+    size_t t = r->t; /* pointer-sized: no widening for the table index */
     const uint32_t lim_end = (uint32_t)wend << 16;
     uint32_t lim = (uint32_t)(base + 8) << 16; /* the word's end */
-    uint32_t wf = fc[t][0], wc = fc[t][1];
+#if FLOOR_PAIR
+    uint64_t w = fc[t];
+#define LOAD_WORDS() (w = fc[t])
+#define MERGE_WORDS(k) (w ^= (w ^ fc[t]) & both_high[k])
+#define STORE_WORDS()                                                          \
+    do {                                                                       \
+        const uint32_t wf = (uint32_t)w, wc = (uint32_t)(w >> 32);             \
+        memcpy(p, &wf, 4);                                                     \
+        memcpy(p + dc, &wc, 4);                                                \
+    } while (0)
+#else
+    uint32_t wf = (uint32_t)fc[t], wc = (uint32_t)(fc[t] >> 32);
+#define LOAD_WORDS() (wf = (uint32_t)fc[t], wc = (uint32_t)(fc[t] >> 32))
+#define MERGE_WORDS(k)                                                         \
+    do {                                                                       \
+        const uint32_t m = high_nibbles[k];                                    \
+        wf ^= (wf ^ (uint32_t)fc[t]) & m;                                      \
+        wc ^= (wc ^ (uint32_t)(fc[t] >> 32)) & m;                              \
+    } while (0)
+#define STORE_WORDS()                                                          \
+    do {                                                                       \
+        memcpy(p, &wf, 4);                                                     \
+        memcpy(p + dc, &wc, 4);                                                \
+    } while (0)
+#endif
     for (;;) {
-        uint32_t m;
+        uint32_t k; /* pixel of the crossing in the word */
         if (nu <= nv) {
             if (nu >= lim)
                 goto word_done;
-            m = high_nibbles[(nu >> 16) & 7];
+            k = (nu >> 16) & 7;
             nu += period_u;
             t = (t + du) & 0x77u;
         } else {
             if (nv >= lim)
                 goto word_done;
-            m = high_nibbles[(nv >> 16) & 7];
+            k = (nv >> 16) & 7;
             nv += period_v;
             t = (t + dv) & 0x77u;
         }
-        wf ^= (wf ^ fc[t][0]) & m;
-        wc ^= (wc ^ fc[t][1]) & m;
+        MERGE_WORDS(k);
         continue;
     word_done:
-        memcpy(p, &wf, 4);
-        memcpy(p + dc, &wc, 4);
+        STORE_WORDS();
         p += 4;
         lim += 8u << 16;
         if (lim > lim_end)
             break;
-        wf = fc[t][0];
-        wc = fc[t][1];
+        LOAD_WORDS();
     }
+#undef LOAD_WORDS
+#undef MERGE_WORDS
+#undef STORE_WORDS
     r->nu = nu;
     r->nv = nv;
-    r->t = t;
+    r->t = (unsigned)t;
 }
 
 /* Texels at least two pixels wide: the span is built eight pixels (one
@@ -251,7 +294,7 @@ RAY_NOINLINE static void walk_runs(const span_ctx *s, uint8_t *f, uint8_t *c,
     r.period_v = (uint32_t)((pv < limit ? pv : limit) * 65536.0f);
     r.t = (to_fix(tv) >> FRAC_BITS) << 4 | to_fix(tu) >> FRAC_BITS;
     const unsigned du = su < 0.0f ? 0x07u : 0x01u, dv = sv < 0.0f ? 0x70u : 0x10u;
-    const uint32_t(*fc)[2] = s->tab->fc;
+    const uint64_t *fc = s->tab->fc;
     const ptrdiff_t dc = c - f;
 
 /* The texel changes before 16.16 position `lim`, merged into wf, wc. */
@@ -268,15 +311,15 @@ RAY_NOINLINE static void walk_runs(const span_ctx *s, uint8_t *f, uint8_t *c,
             r.t = (r.t + dv) & 0x77u;                                          \
         }                                                                      \
         const uint32_t m = high_nibbles[(at >> 16) & 7];                       \
-        wf ^= (wf ^ fc[r.t][0]) & m;                                           \
-        wc ^= (wc ^ fc[r.t][1]) & m;                                           \
+        wf ^= (wf ^ (uint32_t)fc[r.t]) & m;                                    \
+        wc ^= (wc ^ (uint32_t)(fc[r.t] >> 32)) & m;                            \
     }
 
     int base = x0 & ~7;
     uint8_t *p = f + (base >> 1);
     if (base < x0 || base + 8 > x1) { /* a first word only partly ours */
         const int end = base + 8 < x1 ? base + 8 : x1;
-        uint32_t wf = fc[r.t][0], wc = fc[r.t][1];
+        uint32_t wf = (uint32_t)fc[r.t], wc = (uint32_t)(fc[r.t] >> 32);
         ADVANCE_TO((uint32_t)end << 16);
         put_partial(p, dc, wf, wc, x0 - base, x1 - base);
         base += 8;
@@ -296,7 +339,7 @@ RAY_NOINLINE static void walk_runs(const span_ctx *s, uint8_t *f, uint8_t *c,
         base = wend;
     }
     if (base < x1) { /* a last word only partly ours */
-        uint32_t wf = fc[r.t][0], wc = fc[r.t][1];
+        uint32_t wf = (uint32_t)fc[r.t], wc = (uint32_t)(fc[r.t] >> 32);
         ADVANCE_TO((uint32_t)x1 << 16);
         put_partial(p, dc, wf, wc, 0, x1 - base);
     }

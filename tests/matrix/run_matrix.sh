@@ -1,7 +1,7 @@
 #!/bin/sh
 # run_matrix.sh RAYMITE TABLE.tab OUTDIR - the bad-input matrix for one
 # table: gen.awk writes one program per row, each runs headless in a fresh
-# empty current directory, and the row's outcome is asserted:
+# empty current directory, and check.awk asserts every row's outcome:
 #   error rows: exit status 1; stderr exactly "[N] statement" (N the line of
 #     the untrapped copy) and "Error : MESSAGE"; MM.ERRMSG$ of the trapped
 #     copy is MESSAGE; the state dump before the call equals the one after.
@@ -10,6 +10,9 @@
 # folder must hold only what the generator wrote (raymite writes nothing it
 # was not asked to). run_matrix.sh --summary OUTDIR... prints the coverage
 # table of tables already generated.
+# The loop below starts one raymite per row and nothing else: the checks
+# run afterwards in a single awk process, because under the sanitizers a
+# dozen small tools forked per row cost as much as the rows themselves.
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
 
@@ -40,75 +43,32 @@ ls "$gen" | sort >"$outdir/$name.files-before"
 
 cwd=$(mktemp -d "${TMPDIR:-/tmp}/raymite-matrix-cwd.XXXXXX")
 trap 'rm -rf "$cwd"' EXIT INT TERM
-fails=0
-rows=0
-while IFS='|' read -r id where section cls; do
-    rows=$((rows + 1))
-    prog="$gen/$id.bas"
-    want="$gen/$id.want"
-    got="$gen/$id.out"
-    err="$gen/$id.err"
-    (cd "$cwd" && exec "$raymite" --headless --seed 1 --timeout 60 "$prog") \
-        >"$got" 2>"$err" </dev/null
-    st=$?
-    kind=$(sed -n 1p "$want")
-    problem=""
-    if [ "$kind" = error ]; then
-        msg=$(sed -n 2p "$want")
-        report=$(sed -n 3p "$want")
-        marks=$(grep -c '^@@error ' "$got")
-        if [ "$st" != 1 ]; then
-            problem="exit status $st, expected 1"
-        elif [ "$(sed -n 1p "$err")" != "$report" ] ||
-             [ "$(sed -n 2p "$err")" != "Error : $msg" ] ||
-             [ "$(wc -l <"$err")" -ne 2 ]; then
-            problem="error report differs: expected '$report' / 'Error : $msg'"
-        elif [ "$marks" != 1 ]; then
-            problem="the trapped call left no MM.ERRMSG\$ line"
-        elif [ "$(grep '^@@error ' "$got")" != "@@error $msg" ]; then
-            problem="MM.ERRMSG\$ of the trapped call: '$(grep '^@@error ' "$got" | cut -c9-)'"
-        else
-            awk '/^@@error / { exit } f { print } /^@@dump$/ { f = 1 }' "$got" >"$gen/$id.before"
-            awk 'f { print } /^@@error / { f = 1 }' "$got" >"$gen/$id.after"
-            if [ ! -s "$gen/$id.before" ]; then
-                problem="no state dump"
-            elif ! cmp -s "$gen/$id.before" "$gen/$id.after"; then
-                problem="state changed by the rejected call:
-$(diff "$gen/$id.before" "$gen/$id.after" | head -20)"
-            fi
-        fi
-    else
-        awk 'f { print } /^@@check$/ { f = 1 }' "$got" | sed 's/^[ \t]*//; s/[ \t]*$//' >"$gen/$id.values"
-        sed 1d "$want" | sed 's/.* => //' >"$gen/$id.expect"
-        if [ "$st" != 0 ]; then
-            problem="exit status $st, expected 0"
-        elif [ -s "$err" ]; then
-            problem="unexpected stderr"
-        elif ! grep -q '^@@check$' "$got"; then
-            problem="the checks did not run"
-        elif ! cmp -s "$gen/$id.values" "$gen/$id.expect"; then
-            problem="checks differ (expression => expected / got):
-$(sed 1d "$want" | paste -d'|' - "$gen/$id.values" | sed 's/|/  got: /')"
-        fi
-    fi
-    if [ -n "$problem" ]; then
-        fails=$((fails + 1))
-        echo "FAIL $where [$section] $cls ($prog): $problem"
-        sed 's/^/    stderr: /' "$err" | head -5
-    fi
-done <"$gen/rows"
+start=$(date +%s)
+cd "$cwd" || exit 1
+while IFS='|' read -r id rest; do
+    "$raymite" --headless --seed 1 --timeout 60 "$gen/$id.bas" \
+        >"$gen/$id.out" 2>"$gen/$id.err" </dev/null
+    echo "$id $?"
+done <"$gen/rows" >"$gen/status"
+cd "$outdir" || exit 1
+ran=$(($(date +%s) - start))
+
+rm -f "$gen/failed"
+awk -v gen="$gen" -f "$here/check.awk" "$gen/rows"
+fails=$(cat "$gen/failed" 2>/dev/null)
+[ -n "$fails" ] || { echo "FAIL $name: the checker failed"; fails=1; }
 
 # nothing written into the current directory or beside the programs
 if [ -n "$(ls -A "$cwd")" ]; then
     fails=$((fails + 1))
     echo "FAIL $name: files appeared in the current directory: $(ls -A "$cwd")"
 fi
-ls "$gen" | grep -v -E '^[0-9]+\.(out|err|before|after|values|expect)$' | sort \
+ls "$gen" | grep -v -E '^[0-9]+\.(out|err|before|after|values|expect)$|^(status|failed)$' | sort \
     >"$outdir/$name.files-after"
 if ! cmp -s "$outdir/$name.files-before" "$outdir/$name.files-after"; then
     fails=$((fails + 1))
     echo "FAIL $name: files appeared beside the programs:"
     diff "$outdir/$name.files-before" "$outdir/$name.files-after"
 fi
-echo "$name: $rows rows, $fails failed"
+echo "$name: $(wc -l <"$gen/rows") rows run in $ran s, $fails failed"
 [ "$fails" -eq 0 ]

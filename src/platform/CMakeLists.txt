@@ -1,7 +1,8 @@
-# src/platform: display, keyboard, clock, image files. The PNG writer is
+# src/platform: display, keyboard, clock, image files. The PNG writer (and
+# the temporary-and-rename of capture files, out_file.c) is
 # shared with the scene tool.
 find_package(PNG REQUIRED)
-add_library(raymite_png STATIC png_out.c)
+add_library(raymite_png STATIC png_out.c out_file.c)
 target_include_directories(raymite_png PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(raymite_png PUBLIC PNG::PNG PRIVATE raymite_warnings)
 

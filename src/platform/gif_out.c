@@ -9,15 +9,15 @@
 #include <stdbool.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
+#include "out_file.h"
 #include "png_out.h"
 
 struct plat_gif {
     FILE *f;
     bool own_file;
-    char *path, *tmp;
+    plat_out out;       /* own_file: where f goes and how it gets there */
+    char *path;         /* as given, for messages */
     GifFileType *gif;
     int scale;
     int w, h;           /* GIF size in frame pixels (0 before the first) */
@@ -81,51 +81,27 @@ plat_gif *plat_gif_open_stream(FILE *f, int scale, char *err, size_t err_len)
 plat_gif *plat_gif_open(const char *path, int scale, char *err,
                         size_t err_len)
 {
-    struct stat st;
-    if (stat(path, &st) == 0 && S_ISDIR(st.st_mode)) {
-        say(err, err_len, path, "it is a directory");
-        return NULL;
-    }
     size_t n = strlen(path);
-    char *tmp = malloc(n + 16), *copy = malloc(n + 1);
-    if (!tmp || !copy) {
-        free(tmp);
-        free(copy);
+    char *copy = malloc(n + 1);
+    if (!copy) {
         say(err, err_len, path, "out of memory");
         return NULL;
     }
     memcpy(copy, path, n + 1);
-    snprintf(tmp, n + 16, "%s.tmpXXXXXX", path);
-    int fd = mkstemp(tmp);
-    if (fd < 0) {
-        say(err, err_len, path, strerror(errno));
-        free(tmp);
+    plat_out out;
+    if (plat_out_open(&out, path, err, err_len) != 0) {
         free(copy);
         return NULL;
     }
-    mode_t mask = umask(0);
-    umask(mask);
-    fchmod(fd, 0666 & ~mask); /* mkstemp makes 0600; give the usual mode */
-    FILE *f = fdopen(fd, "wb");
-    if (!f) {
-        say(err, err_len, path, strerror(errno));
-        close(fd);
-        unlink(tmp);
-        free(tmp);
-        free(copy);
-        return NULL;
-    }
-    plat_gif *g = start(f, scale, path, err, err_len);
+    plat_gif *g = start(out.f, scale, path, err, err_len);
     if (!g) {
-        fclose(f);
-        unlink(tmp);
-        free(tmp);
+        plat_out_commit(&out, 0);
         free(copy);
         return NULL;
     }
     g->own_file = true;
+    g->out = out;
     g->path = copy;
-    g->tmp = tmp;
     return g;
 }
 
@@ -285,7 +261,6 @@ static void release(plat_gif *g)
     free(g->shown);
     free(g->row);
     free(g->path);
-    free(g->tmp);
     free(g);
 }
 
@@ -306,14 +281,9 @@ int plat_gif_close(plat_gif *g, int64_t end_cs, char *err, size_t err_len)
         fail(g);
     g->gif = NULL;
     if (g->own_file) {
-        if (fflush(g->f) != 0 || ferror(g->f))
-            fail(g);
-        if (fclose(g->f) != 0)
-            fail(g);
-        if (!g->write_errno && rename(g->tmp, g->path) != 0)
-            fail(g);
-        if (g->write_errno)
-            unlink(g->tmp);
+        int ce = plat_out_commit(&g->out, !g->write_errno);
+        if (ce > 0 && !g->write_errno)
+            g->write_errno = ce;
     } else if (fflush(g->f) != 0 || ferror(g->f)) {
         fail(g);
     }
@@ -335,9 +305,7 @@ void plat_gif_abort(plat_gif *g)
         int e;
         EGifCloseFile(g->gif, &e);
     }
-    if (g->own_file) {
-        fclose(g->f);
-        unlink(g->tmp);
-    }
+    if (g->own_file)
+        plat_out_commit(&g->out, 0);
     release(g);
 }

@@ -1,6 +1,7 @@
 /* PNG output of 4bpp RGB121 images; see png_out.h. */
 #define _POSIX_C_SOURCE 200809L
 #include "png_out.h"
+#include "out_file.h"
 
 #include <errno.h>
 #include <png.h>
@@ -8,7 +9,6 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
-#include <unistd.h>
 
 const uint8_t plat_palette_manual[16][3] = {
     {0x00, 0x00, 0x00}, {0x00, 0x00, 0xFF}, {0x00, 0x40, 0x00},
@@ -42,12 +42,48 @@ typedef struct png_job {
     int w, h, stride, scale;
     const uint8_t (*palette)[3];
     uint8_t *row;
+    int write_errno; /* errno of the first failed write, 0 if none */
 } png_job;
+
+/* Our own output and error functions: libpng's defaults print "libpng
+ * error: Write Error" on stderr and lose errno, and the caller reports a
+ * failure in one line of its own. */
+static void write_data(png_structp png, png_bytep data, size_t len)
+{
+    png_job *job = png_get_io_ptr(png);
+    errno = 0;
+    if (fwrite(data, 1, len, job->file) != len) {
+        job->write_errno = errno ? errno : EIO;
+        png_error(png, "write failed");
+    }
+}
+
+static void flush_data(png_structp png)
+{
+    png_job *job = png_get_io_ptr(png);
+    errno = 0;
+    if (fflush(job->file) != 0) {
+        job->write_errno = errno ? errno : EIO;
+        png_error(png, "write failed");
+    }
+}
+
+static void on_error(png_structp png, png_const_charp msg)
+{
+    (void)msg;
+    png_longjmp(png, 1);
+}
+
+static void on_warning(png_structp png, png_const_charp msg)
+{
+    (void)png;
+    (void)msg;
+}
 
 static int encode(png_job *job)
 {
-    png_structp png =
-        png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL,
+                                              on_error, on_warning);
     if (!png)
         return -1;
     png_infop info = png_create_info_struct(png);
@@ -55,7 +91,7 @@ static int encode(png_job *job)
         png_destroy_write_struct(&png, info ? &info : NULL);
         return -1;
     }
-    png_init_io(png, job->file);
+    png_set_write_fn(png, job, write_data, flush_data);
     int out_w = job->w * job->scale, out_h = job->h * job->scale;
     png_set_IHDR(png, info, (png_uint_32)out_w, (png_uint_32)out_h, 8,
                  PNG_COLOR_TYPE_PALETTE, PNG_INTERLACE_NONE,
@@ -96,54 +132,35 @@ int plat_png_write_4bpp(const char *path, const uint8_t *pixels, int w, int h,
         say(err, err_len, "cannot write", path, "bad image size");
         return -1;
     }
-    size_t tmp_len = strlen(path) + 16;
-    char *tmp = malloc(tmp_len);
     png_job job = {0};
     job.row = malloc((size_t)w * (size_t)scale);
-    if (!tmp || !job.row) {
-        free(tmp);
-        free(job.row);
+    if (!job.row) {
         say(err, err_len, "cannot write", path, "out of memory");
         return -1;
     }
-    snprintf(tmp, tmp_len, "%s.tmpXXXXXX", path);
-    int fd = mkstemp(tmp);
-    if (fd < 0) {
-        say(err, err_len, "cannot write", path, strerror(errno));
-        free(tmp);
+    plat_out out;
+    if (plat_out_open(&out, path, err, err_len) != 0) {
         free(job.row);
         return -1;
     }
-    mode_t mask = umask(0);
-    umask(mask);
-    fchmod(fd, 0666 & ~mask); /* mkstemp makes 0600; give the usual mode */
-    job.file = fdopen(fd, "wb");
+    job.file = out.f;
     job.pixels = pixels;
     job.w = w;
     job.h = h;
     job.stride = stride;
     job.scale = scale;
     job.palette = palette;
-    int rc = job.file ? encode(&job) : -1;
-    int saved = errno;
-    if (job.file) {
-        if (fflush(job.file) != 0 || ferror(job.file))
-            rc = -1, saved = errno;
-        if (fclose(job.file) != 0 && rc == 0)
-            rc = -1, saved = errno;
-    } else {
-        close(fd);
-    }
-    if (rc == 0 && rename(tmp, path) != 0) {
-        rc = -1;
-        saved = errno;
-    }
-    if (rc != 0) {
-        unlink(tmp);
+    int encoded = encode(&job) == 0;
+    int e = plat_out_commit(&out, encoded);
+    int rc = 0;
+    if (!encoded) {
         say(err, err_len, "cannot write", path,
-            saved ? strerror(saved) : "PNG encoding failed");
+            job.write_errno ? strerror(job.write_errno) : "PNG encoding failed");
+        rc = -1;
+    } else if (e) {
+        say(err, err_len, "cannot write", path, strerror(e));
+        rc = -1;
     }
-    free(tmp);
     free(job.row);
     return rc;
 }

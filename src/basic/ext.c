@@ -116,6 +116,11 @@ void bas_ext_command(bas_vm *vm, int exti, int pc, int end)
     args_init(vm, &a, pc, end);
     const ext *e = &vm->exts[exti];
     e->cmd(vm, &a, e->cmd_ud);
+    /* a handler may wait on the host (a frame, a refresh) and learn of a
+     * break there: stop now, as PAUSE does, not up to BAS_POLL_INTERVAL
+     * statements later */
+    if (vm->brk)
+        bas_throw(vm, THROW_BREAK);
 }
 
 void bas_ext_function(bas_vm *vm, int exti, int *pc, int bracket, val *out)
@@ -133,6 +138,8 @@ void bas_ext_function(bas_vm *vm, int exti, int *pc, int bracket, val *out)
     }
     const ext *e = &vm->exts[exti];
     bas_value r = e->fun(vm, &a, e->fun_ud);
+    if (vm->brk)
+        bas_throw(vm, THROW_BREAK);
     switch (r.type) {
     case BAS_INTEGER:
         out->t = T_INT;

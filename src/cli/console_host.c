@@ -42,11 +42,34 @@ static double now_ms(void *ctx)
     return ch->plat ? plat_now_ms(ch->plat) : 0.0;
 }
 
+/* Stops the program (once) when the --timeout has passed. */
+static void check_timeout(console_host *ch)
+{
+    if (ch->timeout_s > 0 && !ch->timed_out &&
+        console_wall_s() - ch->start_wall_s > ch->timeout_s) {
+        ch->timed_out = 1;
+        bas_break(ch->vm);
+    }
+}
+
 static void pause_ms(void *ctx, double ms)
 {
     console_host *ch = ctx;
     fflush(stdout);
-    plat_pause(ch->plat, ms);
+    if (ch->timeout_s > 0 && plat_kind_of(ch->plat) == PLAT_WINDOW) {
+        /* a real-time PAUSE must not outlast --timeout: wait in slices and
+         * look at the wall clock between them (a headless PAUSE only moves
+         * the virtual clock and returns at once) */
+        while (ms > 0 && !ch->timed_out &&
+               plat_stop_reason(ch->plat) == PLAT_RUNNING) {
+            double slice = ms < 50.0 ? ms : 50.0;
+            plat_pause(ch->plat, slice);
+            ms -= slice;
+            check_timeout(ch);
+        }
+    } else {
+        plat_pause(ch->plat, ms);
+    }
     bind_check_stop(ch->bind);
 }
 
@@ -93,11 +116,7 @@ static uint64_t seed(void *ctx)
 static void poll(void *ctx)
 {
     console_host *ch = ctx;
-    if (ch->timeout_s > 0 && !ch->timed_out &&
-        console_wall_s() - ch->start_wall_s > ch->timeout_s) {
-        ch->timed_out = 1;
-        bas_break(ch->vm);
-    }
+    check_timeout(ch);
     plat_poll(ch->plat);
     bind_check_stop(ch->bind);
 }

@@ -135,19 +135,28 @@ RAY_NOINLINE static void walk_dense(const span_ctx *s, uint8_t *f, uint8_t *c,
     /* start at the word's first pixel; pixels before x0 are not stored */
     uint32_t uv = ((to_fix(tu) & 0xFFFF0000u) | to_fix(tv) >> 16) -
                   (uint32_t)(x0 - base) * d;
+#if FLOOR_PAIR
+    /* x86-64 addresses base + scaled index + offset in one operand */
     const uint32_t(*q)[64] = s->tab->quad;
+#define Q(k, i) q[k][i]
+#else
+    /* one base register each: the M33 loads with a scaled index, no add */
+    const uint32_t *q0 = s->tab->quad[0], *q1 = s->tab->quad[1],
+                   *q2 = s->tab->quad[2], *q3 = s->tab->quad[3];
+#define Q(k, i) q##k[i]
+#endif
     const ptrdiff_t dc = c - f;
     uint8_t *p = f + (base >> 1);
 #define TEXEL(uv) (((uv) >> 29) | (((uv) >> 10) & 0x38))
 #define FOUR(w)                                                                \
     do {                                                                       \
-        w = q[0][TEXEL(uv)];                                                   \
+        w = Q(0, TEXEL(uv));                                                   \
         uv += d;                                                               \
-        w |= q[1][TEXEL(uv)];                                                  \
+        w |= Q(1, TEXEL(uv));                                                  \
         uv += d;                                                               \
-        w |= q[2][TEXEL(uv)];                                                  \
+        w |= Q(2, TEXEL(uv));                                                  \
         uv += d;                                                               \
-        w |= q[3][TEXEL(uv)];                                                  \
+        w |= Q(3, TEXEL(uv));                                                  \
         uv += d;                                                               \
     } while (0)
 /* eight pixels from uv on into wf, wc */
@@ -179,6 +188,7 @@ RAY_NOINLINE static void walk_dense(const span_ctx *s, uint8_t *f, uint8_t *c,
         put_partial(p, dc, wf, wc, 0, x1 - base);
     }
 #undef EIGHT
+#undef Q
 #undef FOUR
 #undef TEXEL
 }

@@ -40,3 +40,22 @@ else()
     set_tests_properties(limits.leak_soak PROPERTIES TIMEOUT 300)
   endif()
 endif()
+
+# Shell tests: Ctrl-C and --timeout promptness headless (both builds: the
+# 2 s limit is on the stop itself, which ASan does not slow much), capture
+# files that cannot be written and no stray files (files.sh), and the same
+# promptness in a real window under Xvfb (SDL and the X libraries are not
+# sanitizer-clean; concurrent xvfb-run -a races for a display number, hence
+# the lock the other Xvfb tests take too).
+set(LIMITS_ENV "RAYMITE=$<TARGET_FILE:raymite>;EXAMPLES=${CMAKE_SOURCE_DIR}/examples;OUT=${CMAKE_CURRENT_BINARY_DIR}/out")
+foreach(t interrupt files)
+  add_test(NAME limits.${t} COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/${t}.sh)
+  set_tests_properties(limits.${t} PROPERTIES ENVIRONMENT "${LIMITS_ENV}"
+                       TIMEOUT 120)
+endforeach()
+add_test(NAME limits.interrupt_window
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_window.sh)
+set_tests_properties(limits.interrupt_window PROPERTIES
+                     ENVIRONMENT "${LIMITS_ENV}" TIMEOUT 120
+                     LABELS no-sanitize SKIP_RETURN_CODE 77
+                     RESOURCE_LOCK xvfb)

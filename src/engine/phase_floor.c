@@ -30,11 +30,33 @@
  * (x86 and M33): 0.35 beats 0.25 and 0.5. */
 #define DENSE_RATE 0.35f
 
+/* Where registers are 64 bits wide, the floor and ceiling words of a
+ * wide-texel span are merged as one pair (half the operations); the M33
+ * keeps two 32-bit words, where a pair costs more registers than it saves,
+ * read from two tables (a scaled load each, no address arithmetic). The
+ * pixels are the same. */
+#if UINTPTR_MAX > 0xFFFFFFFFu
+#define FLOOR_PAIR 1
+#define BOTH(m) ((uint64_t)(m) << 32 | (m))
+/* high_nibbles[k] in both halves of a pair */
+static const uint64_t both_high[8] = {
+    BOTH(0xFFFFFFFFu), BOTH(0xFFFFFFF0u), BOTH(0xFFFFFF00u), BOTH(0xFFFFF000u),
+    BOTH(0xFFFF0000u), BOTH(0xFFF00000u), BOTH(0xFF000000u), BOTH(0xF0000000u),
+};
+#undef BOTH
+#else
+#define FLOOR_PAIR 0
+#endif
+
 /* Per-frame colour tables, in the RAY_FRAME_SCRATCH block. */
 typedef struct floor_tables {
-    /* texel t = v << 4 | u: eight pixels of the floor in the low half, eight
-     * of the ceiling in the high half */
+    /* texel t = v << 4 | u: eight pixels of the floor (in the low half of
+     * a pair), eight of the ceiling (in the high half) */
+#if FLOOR_PAIR
     uint64_t fc[128];
+#else
+    uint32_t ff[128], cf[128];
+#endif
     /* texel t = v << 3 | u in pixel k (0..3) of a group of four: the floor
      * nibble at bit 4k, the ceiling nibble at bit 16 + 4k */
     uint32_t quad[4][64];
@@ -55,23 +77,6 @@ static const uint32_t high_nibbles[9] = {
     0xFFFFFFFFu, 0xFFFFFFF0u, 0xFFFFFF00u, 0xFFFFF000u, 0xFFFF0000u,
     0xFFF00000u, 0xFF000000u, 0xF0000000u, 0x00000000u,
 };
-
-/* Where registers are 64 bits wide, the floor and ceiling words of a
- * wide-texel span are merged as one pair (half the operations); the M33
- * keeps two 32-bit words, where a pair costs more registers than it saves.
- * The pixels are the same. */
-#if UINTPTR_MAX > 0xFFFFFFFFu
-#define FLOOR_PAIR 1
-#define BOTH(m) ((uint64_t)(m) << 32 | (m))
-/* high_nibbles[k] in both halves of a pair */
-static const uint64_t both_high[8] = {
-    BOTH(0xFFFFFFFFu), BOTH(0xFFFFFFF0u), BOTH(0xFFFFFF00u), BOTH(0xFFFFF000u),
-    BOTH(0xFFFF0000u), BOTH(0xFFF00000u), BOTH(0xFF000000u), BOTH(0xF0000000u),
-};
-#undef BOTH
-#else
-#define FLOOR_PAIR 0
-#endif
 
 /* texels -> 3.29 fixed point modulo 8 texels (never undefined) */
 static uint32_t to_fix(float texels)
@@ -94,8 +99,13 @@ static bool build_tables(const ray_state *st, floor_tables *tab)
         if (t == 0)
             first = f | c << 4;
         uniform &= (f | c << 4) == first;
+#if FLOOR_PAIR
         tab->fc[v << 4 | u] = (uint64_t)(c * 0x11111111u) << 32 |
                               f * 0x11111111u;
+#else
+        tab->ff[v << 4 | u] = f * 0x11111111u;
+        tab->cf[v << 4 | u] = c * 0x11111111u;
+#endif
         for (int k = 0; k < 4; k++)
             tab->quad[k][t] = f << (4 * k) | c << (16 + 4 * k);
     }
@@ -212,7 +222,7 @@ typedef struct run_walk {
  * costs one failed comparison more than its store: on the bench most words
  * have one, so looking ahead for runs of plain words cost more than it
  * saved. */
-FLOOR_INLINE static void runs_words(run_walk *r, const uint64_t *fc,
+FLOOR_INLINE static void runs_words(run_walk *r, const floor_tables *tab,
                                     uint8_t *p, ptrdiff_t dc, int base,
                                     int wend, const unsigned du,
                                     const unsigned dv)
@@ -223,6 +233,7 @@ FLOOR_INLINE static void runs_words(run_walk *r, const uint64_t *fc,
     const uint32_t lim_end = (uint32_t)wend << 16;
     uint32_t lim = (uint32_t)(base + 8) << 16; /* the word's end */
 #if FLOOR_PAIR
+    const uint64_t *fc = tab->fc;
     uint64_t w = fc[t];
 #define LOAD_WORDS() (w = fc[t])
 #define MERGE_WORDS(k) (w ^= (w ^ fc[t]) & both_high[k])
@@ -233,13 +244,14 @@ FLOOR_INLINE static void runs_words(run_walk *r, const uint64_t *fc,
         memcpy(p + dc, &wc, 4);                                                \
     } while (0)
 #else
-    uint32_t wf = (uint32_t)fc[t], wc = (uint32_t)(fc[t] >> 32);
-#define LOAD_WORDS() (wf = (uint32_t)fc[t], wc = (uint32_t)(fc[t] >> 32))
+    const uint32_t *ff = tab->ff, *cf = tab->cf;
+    uint32_t wf = ff[t], wc = cf[t];
+#define LOAD_WORDS() (wf = ff[t], wc = cf[t])
 #define MERGE_WORDS(k)                                                         \
     do {                                                                       \
         const uint32_t m = high_nibbles[k];                                    \
-        wf ^= (wf ^ (uint32_t)fc[t]) & m;                                      \
-        wc ^= (wc ^ (uint32_t)(fc[t] >> 32)) & m;                              \
+        wf ^= (wf ^ ff[t]) & m;                                                \
+        wc ^= (wc ^ cf[t]) & m;                                                \
     } while (0)
 #define STORE_WORDS()                                                          \
     do {                                                                       \
@@ -304,7 +316,14 @@ RAY_NOINLINE static void walk_runs(const span_ctx *s, uint8_t *f, uint8_t *c,
     r.period_v = (uint32_t)((pv < limit ? pv : limit) * 65536.0f);
     r.t = (to_fix(tv) >> FRAC_BITS) << 4 | to_fix(tu) >> FRAC_BITS;
     const unsigned du = su < 0.0f ? 0x07u : 0x01u, dv = sv < 0.0f ? 0x70u : 0x10u;
-    const uint64_t *fc = s->tab->fc;
+    const floor_tables *tab = s->tab;
+#if FLOOR_PAIR
+#define FLOOR_WORD(t) ((uint32_t)tab->fc[t])
+#define CEIL_WORD(t) ((uint32_t)(tab->fc[t] >> 32))
+#else
+#define FLOOR_WORD(t) (tab->ff[t])
+#define CEIL_WORD(t) (tab->cf[t])
+#endif
     const ptrdiff_t dc = c - f;
 
 /* The texel changes before 16.16 position `lim`, merged into wf, wc. */
@@ -321,15 +340,15 @@ RAY_NOINLINE static void walk_runs(const span_ctx *s, uint8_t *f, uint8_t *c,
             r.t = (r.t + dv) & 0x77u;                                          \
         }                                                                      \
         const uint32_t m = high_nibbles[(at >> 16) & 7];                       \
-        wf ^= (wf ^ (uint32_t)fc[r.t]) & m;                                    \
-        wc ^= (wc ^ (uint32_t)(fc[r.t] >> 32)) & m;                            \
+        wf ^= (wf ^ FLOOR_WORD(r.t)) & m;                                      \
+        wc ^= (wc ^ CEIL_WORD(r.t)) & m;                                       \
     }
 
     int base = x0 & ~7;
     uint8_t *p = f + (base >> 1);
     if (base < x0 || base + 8 > x1) { /* a first word only partly ours */
         const int end = base + 8 < x1 ? base + 8 : x1;
-        uint32_t wf = (uint32_t)fc[r.t], wc = (uint32_t)(fc[r.t] >> 32);
+        uint32_t wf = FLOOR_WORD(r.t), wc = CEIL_WORD(r.t);
         ADVANCE_TO((uint32_t)end << 16);
         put_partial(p, dc, wf, wc, x0 - base, x1 - base);
         base += 8;
@@ -338,22 +357,24 @@ RAY_NOINLINE static void walk_runs(const span_ctx *s, uint8_t *f, uint8_t *c,
     const int wend = x1 & ~7;
     if (base < wend) {
         if (du == 1u && dv == 0x10u)
-            runs_words(&r, fc, p, dc, base, wend, 0x01u, 0x10u);
+            runs_words(&r, tab, p, dc, base, wend, 0x01u, 0x10u);
         else if (du == 1u)
-            runs_words(&r, fc, p, dc, base, wend, 0x01u, 0x70u);
+            runs_words(&r, tab, p, dc, base, wend, 0x01u, 0x70u);
         else if (dv == 0x10u)
-            runs_words(&r, fc, p, dc, base, wend, 0x07u, 0x10u);
+            runs_words(&r, tab, p, dc, base, wend, 0x07u, 0x10u);
         else
-            runs_words(&r, fc, p, dc, base, wend, 0x07u, 0x70u);
+            runs_words(&r, tab, p, dc, base, wend, 0x07u, 0x70u);
         p += (wend - base) >> 1;
         base = wend;
     }
     if (base < x1) { /* a last word only partly ours */
-        uint32_t wf = (uint32_t)fc[r.t], wc = (uint32_t)(fc[r.t] >> 32);
+        uint32_t wf = FLOOR_WORD(r.t), wc = CEIL_WORD(r.t);
         ADVANCE_TO((uint32_t)x1 << 16);
         put_partial(p, dc, wf, wc, 0, x1 - base);
     }
 #undef ADVANCE_TO
+#undef FLOOR_WORD
+#undef CEIL_WORD
 }
 
 /* Floor row y, columns [x0, x1), and its mirrored ceiling row. */

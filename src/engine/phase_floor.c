@@ -255,8 +255,8 @@ FLOOR_INLINE static void runs_words(run_walk *r, const floor_tables *tab,
     } while (0)
 #define STORE_WORDS()                                                          \
     do {                                                                       \
-        memcpy(p, &wf, 4);                                                     \
         memcpy(p + dc, &wc, 4);                                                \
+        memcpy(p, &wf, 4);                                                     \
     } while (0)
 #endif
     for (;;) {

@@ -116,12 +116,18 @@ plat_stop bind_check_stop(bind_ctx *b)
     return s;
 }
 
+void bind_check_break(bind_ctx *b)
+{
+    if (b->plat && b->vm && plat_stop_reason(b->plat) == PLAT_STOP_BREAK)
+        bas_break(b->vm);
+}
+
 void bind_presented(bind_ctx *b)
 {
     if (!b->plat)
         return;
     plat_copy_to_n(b->plat);
-    bind_check_stop(b);
+    bind_check_break(b);
 }
 
 /* ---- errors ---------------------------------------------------------------- */

@@ -66,4 +66,13 @@ void bind_print_at(bind_ctx *b, int x_px, int y_px);
  * reason. Called from the host's poll and pause callbacks. */
 plat_stop bind_check_stop(bind_ctx *b);
 
+/* The same from inside a command that waited on the platform (a frame, a
+ * refresh), for Ctrl-C and a closed window only: the VM stops when the
+ * command returns, not up to BAS_POLL_INTERVAL statements later (in a
+ * window, 256 FRAMEBUFFER WAITs are four seconds). The headless frame
+ * limit is a normal end and stays with bind_check_stop, noticed where the
+ * interpreter polls and at PAUSE, so an N-frame run ends exactly where it
+ * always did (the e2e runs' frame counts and GIF timings rely on it). */
+void bind_check_break(bind_ctx *b);
+
 #endif

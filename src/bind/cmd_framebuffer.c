@@ -14,7 +14,7 @@ static void frame_wait(bind_ctx *b)
 {
     if (b->plat) {
         plat_frame_wait(b->plat);
-        bind_check_stop(b);
+        bind_check_break(b);
     }
 }
 

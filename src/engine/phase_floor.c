@@ -78,13 +78,28 @@ static const uint32_t high_nibbles[9] = {
     0xFFF00000u, 0xFF000000u, 0xF0000000u, 0x00000000u,
 };
 
-/* texels -> 3.29 fixed point modulo 8 texels (never undefined) */
-static uint32_t to_fix(float texels)
+/* texels -> 3.29 fixed point modulo 8 texels: the low 32 bits of
+ * trunc(texels * 2^29), 0 beyond +-9e18 (never undefined). A 64-bit host
+ * converts to 64 bits in one instruction; on the M33 that is a library
+ * call, so there it is done in 32-bit integer steps with the same result:
+ * past 2^31 a float is an integer m * 2^k (k >= 8), whose low bits are m
+ * shifted. */
+FLOOR_INLINE static uint32_t to_fix(float texels)
 {
-    float f = texels * (float)(1u << FRAC_BITS);
+    const float f = texels * (float)(1u << FRAC_BITS);
     if (!(f > -9.0e18f && f < 9.0e18f))
         return 0;
+#if FLOOR_PAIR
     return (uint32_t)(uint64_t)(int64_t)f;
+#else
+    if (f > -2147483648.0f && f < 2147483648.0f)
+        return (uint32_t)(int32_t)f;
+    uint32_t bits;
+    memcpy(&bits, &f, sizeof bits);
+    const unsigned k = ((bits >> 23) & 0xFFu) - 150u; /* 8..39 */
+    const uint32_t low = k < 32u ? ((bits & 0x7FFFFFu) | 0x800000u) << k : 0u;
+    return bits >> 31 ? 0u - low : low;
+#endif
 }
 
 static bool build_tables(const ray_state *st, floor_tables *tab)

@@ -30,11 +30,14 @@
  * (x86 and M33): 0.35 beats 0.25 and 0.5. */
 #define DENSE_RATE 0.35f
 
-/* Where registers are 64 bits wide, the floor and ceiling words of a
- * wide-texel span are merged as one pair (half the operations); the M33
- * keeps two 32-bit words, where a pair costs more registers than it saves,
- * read from two tables (a scaled load each, no address arithmetic). The
- * pixels are the same. */
+/* FLOOR_PAIR: 64-bit registers (the x86-64 host). There the floor and
+ * ceiling words of a wide-texel span are merged as one 64-bit pair (half
+ * the operations) and texels convert to fixed point through a 64-bit
+ * integer. The M33 keeps two 32-bit words read from two tables (a scaled
+ * load each; a pair costs it more registers than it saves) and converts in
+ * 32-bit steps (a 64-bit conversion is a library call there). Only the
+ * instructions differ: the pixels are the same, which target-bench checks
+ * frame by frame. */
 #if UINTPTR_MAX > 0xFFFFFFFFu
 #define FLOOR_PAIR 1
 #define BOTH(m) ((uint64_t)(m) << 32 | (m))
@@ -145,7 +148,8 @@ static void put_partial(uint8_t *p, ptrdiff_t dc, uint32_t wf, uint32_t wc,
     }
 }
 
-/* Texels narrower than four pixels: one lookup per pixel, eight pixels
+/* Texels changing at least DENSE_RATE times a pixel (narrower than about
+ * three pixels): one lookup per pixel, eight pixels
  * (one word of the floor row, one of the ceiling row) at a time. Both
  * texel coordinates share one register, u in the high half and v in the
  * low half (3.13 fixed point each); a carry out of v moves u by 1/8192
@@ -307,7 +311,7 @@ FLOOR_INLINE static void runs_words(run_walk *r, const floor_tables *tab,
     r->t = (unsigned)t;
 }
 
-/* Texels at least two pixels wide: the span is built eight pixels (one
+/* Wider texels: the span is built eight pixels (one
  * 32-bit word of the floor row, one of the ceiling row) at a time, with the
  * crossings of a run_walk. */
 RAY_NOINLINE static void walk_runs(const span_ctx *s, uint8_t *f, uint8_t *c,

@@ -86,8 +86,9 @@ static const uint32_t high_nibbles[9] = {
  * converts to 64 bits in one instruction; on the M33 that is a library
  * call, so there it is done in 32-bit integer steps with the same result:
  * past 2^31 a float is an integer m * 2^k (k >= 8), whose low bits are m
- * shifted. */
-FLOOR_INLINE static uint32_t to_fix(float texels)
+ * shifted. Not forced inline: on the M33 that would cost 576 bytes of
+ * code for 0.7 % of the hall frame. */
+static uint32_t to_fix(float texels)
 {
     const float f = texels * (float)(1u << FRAC_BITS);
     if (!(f > -9.0e18f && f < 9.0e18f))

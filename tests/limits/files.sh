@@ -74,11 +74,14 @@ run no_folder --record /proc/self/nonexistent/x.gif
 expect_err no_folder nonzero "raymite: cannot write /proc/self/nonexistent/x.gif: No such file or directory"
 
 # --- a file system that refuses new files even to root
+# (sysfs says Permission denied; mounted read-only it says so instead: the
+# reason expected is the one the shell gets)
 if [ -d /sys ] && ! (: >/sys/raymite-probe) 2>/dev/null; then
+    why=$( (: >/sys/raymite-probe) 2>&1 | sed 's/.*: //')
     run sys_png --screenshot /sys/raymite-x.png
-    expect_err sys_png 1 "raymite: cannot write /sys/raymite-x.png: Permission denied"
+    expect_err sys_png 1 "raymite: cannot write /sys/raymite-x.png: $why"
     run sys_gif --record /sys/raymite-x.gif
-    expect_err sys_gif nonzero "raymite: cannot write /sys/raymite-x.gif: Permission denied"
+    expect_err sys_gif nonzero "raymite: cannot write /sys/raymite-x.gif: $why"
     [ -e /sys/raymite-x.png ] || [ -e /sys/raymite-x.gif ] && fail "sys: a file appeared in /sys"
 else
     echo "note: /sys is missing or writable here, that case is not run"

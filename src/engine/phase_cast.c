@@ -7,9 +7,11 @@
  * gap, else in the middle. */
 #include "internal.h"
 
-/* Small helpers called from several places, inlined: gcc -Os would call
- * them, which costs more than their bodies. */
-#if defined(__GNUC__)
+/* Small helpers called from several places, forced inline for speed (a
+ * call costs more than their bodies). Built for size (-Os: the firmware)
+ * gcc decides instead: forcing them there cost 148 bytes of M33 code
+ * and saved only 4.3K instructions of a hall frame. */
+#if defined(__GNUC__) && !defined(__OPTIMIZE_SIZE__)
 #define CAST_INLINE __attribute__((always_inline)) inline
 #else
 #define CAST_INLINE inline

@@ -24,9 +24,11 @@
  * moves no texel edge of either by more than this many pixels. */
 #define SHARE_SHIFT 0.25f
 
-/* Small helpers called from several places, inlined: gcc -Os would call
- * them, which costs more than their bodies. */
-#if defined(__GNUC__)
+/* Small helpers called from several places, forced inline for speed (a
+ * call costs more than their bodies). Built for size (-Os: the firmware)
+ * gcc decides instead: forcing them there cost 268 bytes of M33 code
+ * and saved only 1.6K instructions of a hall frame. */
+#if defined(__GNUC__) && !defined(__OPTIMIZE_SIZE__)
 #define WALLS_INLINE __attribute__((always_inline)) inline
 #else
 #define WALLS_INLINE inline

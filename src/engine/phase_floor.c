@@ -198,6 +198,7 @@ RAY_NOINLINE static void walk_dense(const span_ctx *s, uint8_t *f, uint8_t *c,
         wf = (a & 0xFFFFu) | b << 16;                                          \
         wc = a >> 16 | (b & 0xFFFF0000u);                                      \
     } while (0)
+#if FLOOR_PAIR
     if (base < x0 || base + 8 > x1) { /* a first word only partly ours */
         uint32_t wf, wc;
         EIGHT(wf, wc);
@@ -217,6 +218,25 @@ RAY_NOINLINE static void walk_dense(const span_ctx *s, uint8_t *f, uint8_t *c,
         EIGHT(wf, wc);
         put_partial(p, dc, wf, wc, 0, x1 - base);
     }
+#else
+    /* The M33 builds the partial first and last words in the word loop:
+     * their own copies of EIGHT cost it 368 bytes of code to save 4.7K
+     * instructions of a hall frame. */
+    for (;;) {
+        uint32_t wf, wc;
+        EIGHT(wf, wc);
+        if (base < x0 || base + 8 > x1) {
+            put_partial(p, dc, wf, wc, x0 - base, x1 - base);
+        } else {
+            memcpy(p, &wf, 4);
+            memcpy(p + dc, &wc, 4);
+        }
+        base += 8;
+        if (base >= x1)
+            break;
+        p += 4;
+    }
+#endif
 #undef EIGHT
 #undef Q
 #undef FOUR

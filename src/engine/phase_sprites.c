@@ -142,36 +142,6 @@ static int edge_row(uint64_t e, int y0, int y1)
     return y < y0 ? y0 : y > y1 ? y1 : y;
 }
 
-/* Bytes [a, a + n) and [b, b + n) equal. */
-static bool same_bytes(const uint8_t *a, const uint8_t *b, int n)
-{
-    for (; n >= 4; n -= 4, a += 4, b += 4) {
-        uint32_t wa, wb;
-        memcpy(&wa, a, 4);
-        memcpy(&wb, b, 4);
-        if (wa != wb)
-            return false;
-    }
-    for (; n > 0; n--)
-        if (*a++ != *b++)
-            return false;
-    return true;
-}
-
-/* A cheap digest of n bytes, to compare rows only when it agrees. */
-static uint32_t digest(const uint8_t *a, int n)
-{
-    uint32_t h = 0;
-    for (; n >= 4; n -= 4, a += 4) {
-        uint32_t w;
-        memcpy(&w, a, 4);
-        h = (h << 5 | h >> 27) ^ w;
-    }
-    for (; n > 0; n--)
-        h = (h << 5 | h >> 27) ^ *a++;
-    return h;
-}
-
 /* The repeated rows of a small image (see CLASS_BYTES), or NULL. Rows of an
  * odd-width image do not start on a byte and are taken as all different. */
 static const row_classes *row_classes_of(class_cache *cc,
@@ -190,21 +160,19 @@ static const row_classes *row_classes_of(class_cache *cc,
     rc->key = img->pixels;
     rc->w = img->w;
     rc->h = img->h;
-    /* the k-th distinct row content: its digest and latest row so far */
-    uint32_t sum[BAND];
+    /* the latest row so far of the k-th distinct row content (compared
+     * with the C library's memcmp, which the firmware has anyway) */
     uint8_t last[BAND];
     int kinds = 0;
     for (int t = 0; t < img->h; t++) {
         const uint8_t *row = img->pixels + (long)t * half;
-        uint32_t h = digest(row, half);
         int k = 0;
         while (k < kinds &&
-               (sum[k] != h ||
-                !same_bytes(img->pixels + (long)last[k] * half, row, half)))
+               memcmp(img->pixels + (long)last[k] * half, row, (size_t)half))
             k++;
         rc->next[t] = NO_ROW;
         if (k == kinds)
-            sum[kinds++] = h;
+            kinds++;
         else
             rc->next[last[k]] = (uint8_t)t;
         last[k] = (uint8_t)t;

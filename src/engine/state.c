@@ -7,42 +7,46 @@
 
 _Static_assert(sizeof(ray_state) < 1024, "ray_state must stay under 1 KB");
 
-static const char *const status_texts[RAY_STATUS_COUNT] = {
-    [RAY_OK] = "ok",
-    [RAY_ERR_NOT_INITIALISED] = "raycaster not initialised",
-    [RAY_ERR_NO_MAP] = "no map defined",
-    [RAY_ERR_NO_MEMORY] = "not enough memory",
-    [RAY_ERR_NOT_FINITE] = "number is not finite",
-    [RAY_ERR_MAP_SIZE] = "map size outside 1..256",
-    [RAY_ERR_MAP_TOO_SMALL] = "map array too small",
-    [RAY_ERR_MAP_VALUE] = "map value outside 0..31",
-    [RAY_ERR_MAP_ROWS] = "too few map rows",
-    [RAY_ERR_MAP_ROW_SHORT] = "map row too short",
-    [RAY_ERR_MAP_CHAR] = "invalid map character",
-    [RAY_ERR_CELL_X] = "cell x outside the map",
-    [RAY_ERR_CELL_Y] = "cell y outside the map",
-    [RAY_ERR_CELL_VALUE] = "cell value outside 0..31",
-    [RAY_ERR_WALL_TYPE] = "wall type outside 1..31",
-    [RAY_ERR_COLOUR] = "colour outside 0..15",
-    [RAY_ERR_PATTERN] = "pattern outside 0..31",
-    [RAY_ERR_DOOR_FLAG] = "door flag not 0 or 1",
-    [RAY_ERR_DEFINE_FIELD] = "definition field outside 0..3",
-    [RAY_ERR_NOT_A_DOOR] = "cell is not a door",
-    [RAY_ERR_TOO_MANY_DOORS] = "too many active doors",
-    [RAY_ERR_SPRITE_ID] = "sprite id outside 0..31",
-    [RAY_ERR_SPRITE_BUFFER] = "sprite buffer outside 1..64",
-    [RAY_ERR_SPRITE_NOT_LOADED] = "sprite buffer not loaded",
-    [RAY_ERR_NO_FRAMEBUFFER] = "no framebuffer",
-    [RAY_ERR_FB_SIZE] = "framebuffer size invalid",
-    [RAY_ERR_MINIMAP_SIZE] = "minimap size outside 4..256",
-    [RAY_ERR_COLUMN] = "column outside the last render",
-};
+/* The texts in status order (RAY_OK first), each ended by its NUL, and an
+ * empty one after the last: one string, not a table of pointers (112
+ * bytes on the firmware). */
+static const char status_texts[] =
+    "ok" "\0" /* RAY_OK */
+    "raycaster not initialised" "\0" /* RAY_ERR_NOT_INITIALISED */
+    "no map defined" "\0" /* RAY_ERR_NO_MAP */
+    "not enough memory" "\0" /* RAY_ERR_NO_MEMORY */
+    "number is not finite" "\0" /* RAY_ERR_NOT_FINITE */
+    "map size outside 1..256" "\0" /* RAY_ERR_MAP_SIZE */
+    "map array too small" "\0" /* RAY_ERR_MAP_TOO_SMALL */
+    "map value outside 0..31" "\0" /* RAY_ERR_MAP_VALUE */
+    "too few map rows" "\0" /* RAY_ERR_MAP_ROWS */
+    "map row too short" "\0" /* RAY_ERR_MAP_ROW_SHORT */
+    "invalid map character" "\0" /* RAY_ERR_MAP_CHAR */
+    "cell x outside the map" "\0" /* RAY_ERR_CELL_X */
+    "cell y outside the map" "\0" /* RAY_ERR_CELL_Y */
+    "cell value outside 0..31" "\0" /* RAY_ERR_CELL_VALUE */
+    "wall type outside 1..31" "\0" /* RAY_ERR_WALL_TYPE */
+    "colour outside 0..15" "\0" /* RAY_ERR_COLOUR */
+    "pattern outside 0..31" "\0" /* RAY_ERR_PATTERN */
+    "door flag not 0 or 1" "\0" /* RAY_ERR_DOOR_FLAG */
+    "definition field outside 0..3" "\0" /* RAY_ERR_DEFINE_FIELD */
+    "cell is not a door" "\0" /* RAY_ERR_NOT_A_DOOR */
+    "too many active doors" "\0" /* RAY_ERR_TOO_MANY_DOORS */
+    "sprite id outside 0..31" "\0" /* RAY_ERR_SPRITE_ID */
+    "sprite buffer outside 1..64" "\0" /* RAY_ERR_SPRITE_BUFFER */
+    "sprite buffer not loaded" "\0" /* RAY_ERR_SPRITE_NOT_LOADED */
+    "no framebuffer" "\0" /* RAY_ERR_NO_FRAMEBUFFER */
+    "framebuffer size invalid" "\0" /* RAY_ERR_FB_SIZE */
+    "minimap size outside 4..256" "\0" /* RAY_ERR_MINIMAP_SIZE */
+    "column outside the last render" "\0" /* RAY_ERR_COLUMN */
+    "";
 
 const char *ray_status_text(ray_status status)
 {
-    if ((unsigned)status >= RAY_STATUS_COUNT || !status_texts[status])
-        return "unknown status";
-    return status_texts[status];
+    const char *t = status_texts;
+    for (unsigned i = 0; i < (unsigned)status && *t; i++)
+        t += strlen(t) + 1;
+    return *t && (unsigned)status < RAY_STATUS_COUNT ? t : "unknown status";
 }
 
 void ray_init(ray_state *st, const ray_alloc *mem)

@@ -134,6 +134,11 @@ typedef struct ray_view {
     float half_h;           /* fb->height / 2 */
 } ray_view;
 
+/* The checks RAY RENDER and RAY MINIMAP share, in their order: an open
+ * state, a map, a framebuffer, and its size (1..RAY_SCREEN_MAX each way,
+ * a stride holding a row). RAY_OK or the first that fails. */
+ray_status ray_check_drawing(const ray_state *st, const ray_fb *fb);
+
 /* The four phases of ray_render, one file each so profiles show them. */
 void ray_phase_cast(const ray_state *st, const ray_view *v);
 void ray_phase_floor(const ray_state *st, const ray_view *v);

@@ -48,15 +48,9 @@ static bool to_area(const area *a, int n, int size, float wx, float wy,
 ray_status ray_minimap(const ray_state *st, const ray_fb *fb, int x, int y,
                        int size)
 {
-    if (!st->open)
-        return RAY_ERR_NOT_INITIALISED;
-    if (!st->cells)
-        return RAY_ERR_NO_MAP;
-    if (!fb || !fb->pixels)
-        return RAY_ERR_NO_FRAMEBUFFER;
-    if (fb->width < 1 || fb->width > RAY_SCREEN_MAX || fb->height < 1 ||
-        fb->height > RAY_SCREEN_MAX || fb->stride < (fb->width + 1) / 2)
-        return RAY_ERR_FB_SIZE;
+    const ray_status status = ray_check_drawing(st, fb);
+    if (status != RAY_OK)
+        return status;
     if (size < RAY_MINIMAP_MIN || size > RAY_MINIMAP_MAX)
         return RAY_ERR_MINIMAP_SIZE;
     /* keep every coordinate well inside int range */

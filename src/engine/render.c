@@ -44,14 +44,7 @@ ray_status ray_reserve_columns(ray_state *st, int width)
     return RAY_OK;
 }
 
-static bool fb_ok(const ray_fb *fb)
-{
-    return fb->width >= 1 && fb->width <= RAY_SCREEN_MAX && fb->height >= 1 &&
-           fb->height <= RAY_SCREEN_MAX && fb->stride >= (fb->width + 1) / 2;
-}
-
-ray_status ray_render(ray_state *st, const ray_fb *fb,
-                      const ray_sprite_src *src)
+ray_status ray_check_drawing(const ray_state *st, const ray_fb *fb)
 {
     if (!st->open)
         return RAY_ERR_NOT_INITIALISED;
@@ -59,7 +52,19 @@ ray_status ray_render(ray_state *st, const ray_fb *fb,
         return RAY_ERR_NO_MAP;
     if (!fb || !fb->pixels)
         return RAY_ERR_NO_FRAMEBUFFER;
-    if (!fb_ok(fb) || fb->width > st->columns_cap)
+    if (fb->width < 1 || fb->width > RAY_SCREEN_MAX || fb->height < 1 ||
+        fb->height > RAY_SCREEN_MAX || fb->stride < (fb->width + 1) / 2)
+        return RAY_ERR_FB_SIZE;
+    return RAY_OK;
+}
+
+ray_status ray_render(ray_state *st, const ray_fb *fb,
+                      const ray_sprite_src *src)
+{
+    const ray_status s = ray_check_drawing(st, fb);
+    if (s != RAY_OK)
+        return s;
+    if (fb->width > st->columns_cap)
         return RAY_ERR_FB_SIZE;
 
     ray_view v;

@@ -32,6 +32,18 @@ typedef struct visible {
 #define CLASS_IMAGES 6
 #define NO_ROW 0xFF
 
+/* SPRITES_WIDE: 64-bit hosts (x86-64). There the repeated rows of small
+ * images are found once a frame (row_classes_of), so a row content is
+ * composed once for all its rows, and lines are blended 8 bytes at a time.
+ * The M33 composes every texel row and blends 4 bytes at a time (its
+ * registers are 32-bit): the same pixels, and the code those paths cost is
+ * worth more there than the time (crowd has the headroom). */
+#if UINTPTR_MAX > 0xFFFFFFFFu
+#define SPRITES_WIDE 1
+#else
+#define SPRITES_WIDE 0
+#endif
+
 /* The rows of small images that repeat an earlier row, found once a frame
  * (the images of a crowd are usually few, and symmetric or striped). */
 typedef struct row_classes {
@@ -142,6 +154,7 @@ static int edge_row(uint64_t e, int y0, int y1)
     return y < y0 ? y0 : y > y1 ? y1 : y;
 }
 
+#if SPRITES_WIDE
 /* The repeated rows of a small image (see CLASS_BYTES), or NULL. Rows of an
  * odd-width image do not start on a byte and are taken as all different. */
 static const row_classes *row_classes_of(class_cache *cc,
@@ -183,6 +196,7 @@ static const row_classes *row_classes_of(class_cache *cc,
                              : (uint8_t)t;
     return rc;
 }
+#endif
 
 /* The unpacked-texel indexes of pixels out .. end - 1 (see chunk): 0 where
  * the wall distance (dist, as int32 patterns) is not beyond depth, else
@@ -311,6 +325,7 @@ typedef struct span {
     int16_t y, rows;
 } span;
 
+#if SPRITES_WIDE
 /* One column of 8 bytes of every span's rows, q at the column's byte in
  * row 0: byte = (byte & keep) | set. Applying it twice changes nothing, so
  * the last column of a row may overlap the one before. */
@@ -346,6 +361,8 @@ static RAY_NOINLINE void blend8(uint8_t *q, long stride, const span *sp,
         }
     }
 }
+
+#endif
 
 static RAY_NOINLINE void blend4(uint8_t *q, long stride, const span *sp,
                                 int spans, const uint8_t *set,
@@ -384,12 +401,18 @@ static RAY_NOINLINE void blend(uint8_t *q, long stride, const span *sp,
         return;
     }
     /* words across the row, the last one flush with its end */
+#if SPRITES_WIDE
     const int size = n >= 8 ? 8 : 4;
+#else
+    const int size = 4;
+#endif
     for (int i = 0;; i += size) {
         i = i + size < n ? i : n - size;
+#if SPRITES_WIDE
         if (size == 8)
             blend8(q + i, stride, sp, spans, set + i, keep + i);
         else
+#endif
             blend4(q + i, stride, sp, spans, set + i, keep + i);
         if (i + size == n)
             break;
@@ -479,7 +502,12 @@ static void draw(const ray_view *v, placed *p, const uint16_t *nib,
     p->u_per_px = (float)img->w / p->size_w;
     p->t_first = texel_v(p, p->y0);
     p->t_last = texel_v(p, p->y1 - 1);
+#if SPRITES_WIDE
     p->rows = row_classes_of(cc, img);
+#else
+    (void)cc;
+    p->rows = NULL;
+#endif
     chunk c;
     for (int x = p->x0; x < p->x1;) {
         x = build_chunk(v, p, x, &c);

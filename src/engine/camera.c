@@ -106,19 +106,17 @@ ray_status ray_move(ray_state *st, double forward, double strafe)
     double dx = c * forward - sn * strafe;
     double dy = sn * forward + c * strafe;
     double len = sqrt(dx * dx + dy * dy);
-    if (len <= RAY_MOVE_STEP) {
-        step(st, (float)dx, (float)dy);
-        return RAY_OK;
-    }
     /* [compat] the firmware checks only the end point, so a fast move jumps
      * through walls; a long move here is clamped to the map diagonal and
-     * taken in equal steps no longer than the collision box is wide. */
+     * taken in equal steps no longer than the collision box is wide (one
+     * step when it is that short: never past the diagonal, which is at
+     * least 1.4). */
     if (len > diag) {
         dx *= diag / len;
         dy *= diag / len;
         len = diag;
     }
-    int n = (int)ceil(len / RAY_MOVE_STEP);
+    int n = len <= RAY_MOVE_STEP ? 1 : (int)ceil(len / RAY_MOVE_STEP);
     float sx = (float)(dx / n), sy = (float)(dy / n);
     for (int i = 0; i < n; i++)
         if (!step(st, sx, sy))

@@ -24,16 +24,9 @@ ray_status ray_camera(ray_state *st, double x, double y, double angle_deg,
     return RAY_OK;
 }
 
-static ray_status need_map(const ray_state *st)
-{
-    if (!st->open)
-        return RAY_ERR_NOT_INITIALISED;
-    return st->cells ? RAY_OK : RAY_ERR_NO_MAP;
-}
-
 ray_status ray_turn(ray_state *st, double degrees)
 {
-    ray_status s = need_map(st);
+    ray_status s = ray_need_map(st);
     if (s != RAY_OK)
         return s;
     if (!isfinite(degrees))
@@ -85,7 +78,7 @@ static bool step(ray_state *st, float dx, float dy)
 
 ray_status ray_move(ray_state *st, double forward, double strafe)
 {
-    ray_status s = need_map(st);
+    ray_status s = ray_need_map(st);
     if (s != RAY_OK)
         return s;
     if (!isfinite(forward) || !isfinite(strafe))

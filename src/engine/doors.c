@@ -3,22 +3,9 @@
 
 #include <string.h>
 
-static ray_status check_door_cell(const ray_state *st, int x, int y)
-{
-    if (!st->open)
-        return RAY_ERR_NOT_INITIALISED;
-    if (!st->cells)
-        return RAY_ERR_NO_MAP;
-    if (x < 0 || x >= st->map_w)
-        return RAY_ERR_CELL_X;
-    if (y < 0 || y >= st->map_h)
-        return RAY_ERR_CELL_Y;
-    return RAY_OK;
-}
-
 ray_status ray_door_set(ray_state *st, int x, int y, double offset)
 {
-    ray_status s = check_door_cell(st, x, y);
+    ray_status s = ray_check_cell(st, x, y);
     if (s != RAY_OK)
         return s;
     if (!isfinite(offset))
@@ -38,7 +25,7 @@ ray_status ray_door_set(ray_state *st, int x, int y, double offset)
 
 ray_status ray_door_close(ray_state *st, int x, int y)
 {
-    ray_status s = check_door_cell(st, x, y);
+    ray_status s = ray_check_cell(st, x, y);
     if (s != RAY_OK)
         return s;
     if (!st->walls[*map_at(st, x, y)].door)
@@ -59,7 +46,7 @@ ray_status ray_door_clear(ray_state *st)
 
 ray_status ray_door_get(const ray_state *st, int x, int y, float *offset)
 {
-    ray_status s = check_door_cell(st, x, y);
+    ray_status s = ray_check_cell(st, x, y);
     if (s != RAY_OK)
         return s;
     const ray_door_slot *slot = ray_find_door(st, x, y);

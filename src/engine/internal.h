@@ -82,6 +82,14 @@ static inline int cell_type(uint8_t v)
     return v == RAY_CELL_OUTSIDE ? 1 : v;
 }
 
+/* RAY_OK when the state is open and has a map, else
+ * RAY_ERR_NOT_INITIALISED or RAY_ERR_NO_MAP. */
+ray_status ray_need_map(const ray_state *st);
+
+/* ray_need_map, then RAY_ERR_CELL_X / RAY_ERR_CELL_Y when (x, y) is not a
+ * cell of the map. */
+ray_status ray_check_cell(const ray_state *st, int x, int y);
+
 /* The active door slot of cell (x, y), or NULL. */
 const ray_door_slot *ray_find_door(const ray_state *st, int x, int y);
 

@@ -128,7 +128,7 @@ ray_status ray_map_rows(ray_state *st, int w, int h, int rows,
     return RAY_OK;
 }
 
-static ray_status need_map(const ray_state *st)
+ray_status ray_need_map(const ray_state *st)
 {
     if (!st->open)
         return RAY_ERR_NOT_INITIALISED;
@@ -137,9 +137,9 @@ static ray_status need_map(const ray_state *st)
     return RAY_OK;
 }
 
-static ray_status check_cell(const ray_state *st, int x, int y)
+ray_status ray_check_cell(const ray_state *st, int x, int y)
 {
-    ray_status s = need_map(st);
+    ray_status s = ray_need_map(st);
     if (s != RAY_OK)
         return s;
     if (x < 0 || x >= st->map_w)
@@ -151,7 +151,7 @@ static ray_status check_cell(const ray_state *st, int x, int y)
 
 ray_status ray_cell_set(ray_state *st, int x, int y, int value)
 {
-    ray_status s = check_cell(st, x, y);
+    ray_status s = ray_check_cell(st, x, y);
     if (s != RAY_OK)
         return s;
     if (value < 0 || value > RAY_WALL_TYPES)
@@ -162,7 +162,7 @@ ray_status ray_cell_set(ray_state *st, int x, int y, int value)
 
 ray_status ray_cell_get(const ray_state *st, int x, int y, int *value)
 {
-    ray_status s = check_cell(st, x, y);
+    ray_status s = ray_check_cell(st, x, y);
     if (s == RAY_OK && value)
         *value = *map_at(st, x, y);
     return s;
@@ -170,7 +170,7 @@ ray_status ray_cell_get(const ray_state *st, int x, int y, int *value)
 
 ray_status ray_map_size(const ray_state *st, int *w, int *h)
 {
-    ray_status s = need_map(st);
+    ray_status s = ray_need_map(st);
     if (s == RAY_OK) {
         if (w)
             *w = st->map_w;

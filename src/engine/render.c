@@ -46,10 +46,9 @@ ray_status ray_reserve_columns(ray_state *st, int width)
 
 ray_status ray_check_drawing(const ray_state *st, const ray_fb *fb)
 {
-    if (!st->open)
-        return RAY_ERR_NOT_INITIALISED;
-    if (!st->cells)
-        return RAY_ERR_NO_MAP;
+    const ray_status s = ray_need_map(st);
+    if (s != RAY_OK)
+        return s;
     if (!fb || !fb->pixels)
         return RAY_ERR_NO_FRAMEBUFFER;
     if (fb->width < 1 || fb->width > RAY_SCREEN_MAX || fb->height < 1 ||

@@ -65,21 +65,17 @@ ray_status ray_minimap(const ray_state *st, const ray_fb *fb, int x, int y,
     if (a.h < 1)
         a.h = 1;
 
-    for (int j = 0; j < a.h; j++) {
+    /* the cells and, one pixel around them, the border */
+    for (int j = -1; j <= a.h; j++) {
         int py = y + j;
         if (py < 0 || py >= fb->height)
             continue;
         int cy = j * n / size;
-        for (int i = 0; i < a.w; i++)
-            plot(&a, x + i, py, cell_colour(st, i * n / size, cy));
-    }
-    for (int i = -1; i <= a.w; i++) {
-        plot(&a, x + i, y - 1, MYRTLE);
-        plot(&a, x + i, y + a.h, MYRTLE);
-    }
-    for (int j = 0; j < a.h; j++) {
-        plot(&a, x - 1, y + j, MYRTLE);
-        plot(&a, x + a.w, y + j, MYRTLE);
+        for (int i = -1; i <= a.w; i++) {
+            bool border = i < 0 || j < 0 || i == a.w || j == a.h;
+            plot(&a, x + i, py,
+                 border ? MYRTLE : cell_colour(st, i * n / size, cy));
+        }
     }
 
     int px, py;

@@ -32,27 +32,21 @@ void ray_sincos_deg(float deg, float *s, float *c)
         quadrant--;
         r += 90.0f;
     }
-    float sr, cr;
-    if (r <= 45.0f) {
-        sr = sin_small(r * to_rad);
-        cr = cos_small(r * to_rad);
-    } else {
-        float q = 90.0f - r; /* exact for r in [45, 90] */
-        sr = cos_small(q * to_rad);
-        cr = sin_small(q * to_rad);
+    /* past 45 degrees from the complement (exact for r in [45, 90]) */
+    const bool far = r > 45.0f;
+    const float x = (far ? 90.0f - r : r) * to_rad;
+    const float sx = sin_small(x), cx = cos_small(x);
+    float sr = far ? cx : sx, cr = far ? sx : cx;
+    /* quadrant 1 turns (sr, cr) by 90 degrees, 2 by 180, 3 by both */
+    if (quadrant & 1) {
+        const float t = sr;
+        sr = cr;
+        cr = -t;
     }
-    switch (quadrant) {
-    case 0:
-        *s = sr, *c = cr;
-        break;
-    case 1:
-        *s = cr, *c = -sr;
-        break;
-    case 2:
-        *s = -sr, *c = -cr;
-        break;
-    default:
-        *s = -cr, *c = sr;
-        break;
+    if (quadrant & 2) {
+        sr = -sr;
+        cr = -cr;
     }
+    *s = sr;
+    *c = cr;
 }

@@ -254,15 +254,24 @@ typedef struct run_walk {
 } run_walk;
 
 /* The whole words [base, wend) of a span, with the texel steps du, dv as
- * constants (the caller picks one of four copies by the signs of the
- * steps, which keeps them out of the M33's registers). One pass over the
+ * constants on 64-bit hosts (the caller picks one of four copies by the
+ * signs of the steps). The M33 has one copy, called with the steps as
+ * arguments: the other three cost it 212 bytes of code for 21.5K
+ * instructions a hall frame (its spills), the better trade among those
+ * measured (one copy inlined with the steps in registers, two copies, the
+ * partial words in the same loop, mirrored texel indexes were all worse). One pass over the
  * crossings in order of position: a crossing inside the word being built
  * replaces its nibbles from that pixel on (a tie of u and v is two changes
  * at one pixel, ending in the same colours). A word without crossings
  * costs one failed comparison more than its store: on the bench most words
  * have one, so looking ahead for runs of plain words cost more than it
  * saved. */
-FLOOR_INLINE static void runs_words(run_walk *r, const floor_tables *tab,
+#if FLOOR_PAIR
+FLOOR_INLINE
+#else
+RAY_NOINLINE
+#endif
+static void runs_words(run_walk *r, const floor_tables *tab,
                                     uint8_t *p, ptrdiff_t dc, int base,
                                     int wend, const unsigned du,
                                     const unsigned dv)
@@ -396,6 +405,7 @@ RAY_NOINLINE static void walk_runs(const span_ctx *s, uint8_t *f, uint8_t *c,
     }
     const int wend = x1 & ~7;
     if (base < wend) {
+#if FLOOR_PAIR
         if (du == 1u && dv == 0x10u)
             runs_words(&r, tab, p, dc, base, wend, 0x01u, 0x10u);
         else if (du == 1u)
@@ -404,6 +414,9 @@ RAY_NOINLINE static void walk_runs(const span_ctx *s, uint8_t *f, uint8_t *c,
             runs_words(&r, tab, p, dc, base, wend, 0x07u, 0x10u);
         else
             runs_words(&r, tab, p, dc, base, wend, 0x07u, 0x70u);
+#else
+        runs_words(&r, tab, p, dc, base, wend, du, dv);
+#endif
         p += (wend - base) >> 1;
         base = wend;
     }

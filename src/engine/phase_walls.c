@@ -34,6 +34,16 @@
 #define WALLS_INLINE inline
 #endif
 
+/* WALLS_QUAD: four columns over the same rows with one texel mapping
+ * (group_ok) drawn as one, two bytes a row, on 64-bit hosts (x86-64)
+ * only. The M33 draws them as two pairs with that mapping, the same
+ * pixels: the quad's own code is worth more there than its speed. */
+#if UINTPTR_MAX > 0xFFFFFFFFu
+#define WALLS_QUAD 1
+#else
+#define WALLS_QUAD 0
+#endif
+
 /* What the phase needs of the frame, and the colours of the last face. */
 typedef struct walls_ctx {
     const ray_state *st;
@@ -244,7 +254,7 @@ RAY_NOINLINE static void rows_whole(uint8_t *p, int stride, int n,
                                     uint32_t v, uint32_t step,
                                     const void *tab, int len)
 {
-    if (len == 1) {
+    if (!WALLS_QUAD || len == 1) { /* len 2 only for the quads */
         const uint8_t *t = tab;
         for (int pairs = n >> 1; pairs > 0; pairs--) {
             p[0] = t[v >> 29];
@@ -290,7 +300,7 @@ static void draw_single(const walls_ctx *k, int x, const wcol *c)
  * rows below as above: walls are symmetric about the horizon). When
  * can_share allows, both use t's mapping and one colour table. */
 static void draw_pair(const walls_ctx *k, int x, const wcol *a,
-                      const wcol *b)
+                      const wcol *b, const wcol *shared)
 {
     const bool a_tall = a->top <= b->top;
     const wcol *t = a_tall ? a : b, *o = a_tall ? b : a;
@@ -300,12 +310,12 @@ static void draw_pair(const walls_ctx *k, int x, const wcol *a,
         draw_single(k, a_tall ? x : x + 1, t);
         return;
     }
-    const bool share = can_share(k, a, b);
+    const bool share = shared || can_share(k, a, b);
     uint32_t w[2] = {a->w[0] | b->w[0] << 4, a->w[1] | b->w[1] << 4};
     uint8_t tab[8];
     memcpy(tab, w, 8);
     tmap m;
-    map_column(k, t, &m);
+    map_column(k, shared ? shared : t, &m);
     const int stride = k->stride;
     const uint32_t step = m.step;
     uint8_t *p = k->pixels + (long)t->top * stride + (x >> 1);
@@ -357,6 +367,7 @@ static bool group_ok(const walls_ctx *k, const wcol *c, int n)
            d * (k->half_h + 1.0f) <= SHARE_SHIFT * lo;
 }
 
+#if WALLS_QUAD
 /* The four columns at x, all over the same rows (group_ok), two bytes a
  * row. */
 static void draw_quad(const walls_ctx *k, int x, const wcol *c)
@@ -398,6 +409,8 @@ static void draw_quad(const walls_ctx *k, int x, const wcol *c)
     }
 }
 
+#endif
+
 void ray_phase_walls(const ray_state *st, const ray_view *v)
 {
     const int w = v->fb->width;
@@ -414,12 +427,15 @@ void ray_phase_walls(const ray_state *st, const ray_view *v)
     int x = 0;
     for (; x + 3 < w; x += 4) {
         load_columns(&k, x, 4, c);
-        if (group_ok(&k, c, 4)) {
+        const wcol *shared = group_ok(&k, c, 4) ? &c[0] : NULL;
+#if WALLS_QUAD
+        if (shared) {
             draw_quad(&k, x, c);
-        } else {
-            draw_pair(&k, x, &c[0], &c[1]);
-            draw_pair(&k, x + 2, &c[2], &c[3]);
+            continue;
         }
+#endif
+        draw_pair(&k, x, &c[0], &c[1], shared);
+        draw_pair(&k, x + 2, &c[2], &c[3], shared);
     }
     for (; x < w; x += 2) {
         if (x + 1 == w) { /* the last column of an odd width */
@@ -428,6 +444,6 @@ void ray_phase_walls(const ray_state *st, const ray_view *v)
             break;
         }
         load_columns(&k, x, 2, c);
-        draw_pair(&k, x, &c[0], &c[1]);
+        draw_pair(&k, x, &c[0], &c[1], NULL);
     }
 }

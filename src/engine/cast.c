@@ -93,10 +93,9 @@ static int clamp_cell(float v, int n)
 
 ray_status ray_cast(ray_state *st, double angle_deg)
 {
-    if (!st->open)
-        return RAY_ERR_NOT_INITIALISED;
-    if (!st->cells)
-        return RAY_ERR_NO_MAP;
+    const ray_status status = ray_need_map(st);
+    if (status != RAY_OK)
+        return status;
     if (!isfinite(angle_deg))
         return RAY_ERR_NOT_FINITE;
     if (!ray_camera_in_map(st)) {

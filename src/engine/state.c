@@ -67,11 +67,17 @@ void ray_default_walls(ray_state *st)
     }
 }
 
-void ray_open_defaults(ray_state *st)
+/* Everything zero but the allocation hooks. */
+static void wipe(ray_state *st)
 {
     ray_alloc mem = st->mem;
     memset(st, 0, sizeof *st);
     st->mem = mem;
+}
+
+void ray_open_defaults(ray_state *st)
+{
+    wipe(st);
     st->open = true;
     st->fov = RAY_FOV_DEFAULT;
     st->floor_fg = st->floor_bg = 0; /* solid BLACK */
@@ -85,9 +91,7 @@ void ray_shutdown(ray_state *st)
         st->mem.release(st->mem.ctx, st->cells);
     if (st->columns && st->mem.release)
         st->mem.release(st->mem.ctx, st->columns);
-    ray_alloc mem = st->mem;
-    memset(st, 0, sizeof *st);
-    st->mem = mem;
+    wipe(st);
 }
 
 bool ray_is_open(const ray_state *st)

@@ -448,7 +448,8 @@ static void draw_band(const ray_view *v, const placed *p, const chunk *c,
     e[0] = 0x0F00; /* nothing to draw: keep the pixel */
     line l;
     span sp[BAND];
-    const row_classes *rc = p->rows;
+    /* (a constant NULL on the M33, so its code folds away) */
+    const row_classes *rc = SPRITES_WIDE ? p->rows : NULL;
     uint32_t done = 0;
     for (int k = 0; k < n; k++) {
         if ((done >> k & 1) || start[k + 1] == start[k])

@@ -4,7 +4,8 @@
 
 #include <string.h>
 
-static void set_err(ray_map_error *err, ray_map_error value)
+/* Not inlined: its five callers would each copy the record in place. */
+RAY_NOINLINE static void set_err(ray_map_error *err, ray_map_error value)
 {
     if (err)
         *err = value;

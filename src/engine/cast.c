@@ -82,7 +82,8 @@ void ray_dda(const ray_state *st, float rdx, float rdy, ray_hit *hit)
     }
 }
 
-static int clamp_cell(float v, int n)
+/* Not inlined: gcc -Os would copy it into both of its calls. */
+RAY_NOINLINE static int clamp_cell(float v, int n)
 {
     if (!(v >= 0.0f))
         return -1;

@@ -298,7 +298,9 @@ static void draw_single(const walls_ctx *k, int x, const wcol *c)
 /* The pair at x. Where both columns are wall each byte is written whole;
  * the taller column, t, is drawn alone above and below the other (as many
  * rows below as above: walls are symmetric about the horizon). When
- * can_share allows, both use t's mapping and one colour table. */
+ * can_share allows, both use t's mapping and one colour table. `shared`
+ * (or NULL): the first column of a group_ok group of four the pair belongs
+ * to, whose mapping both use, as draw_quad would. */
 static void draw_pair(const walls_ctx *k, int x, const wcol *a,
                       const wcol *b, const wcol *shared)
 {
@@ -408,7 +410,6 @@ static void draw_quad(const walls_ctx *k, int x, const wcol *c)
             memcpy(p, &pair, 2);
     }
 }
-
 #endif
 
 void ray_phase_walls(const ray_state *st, const ray_view *v)

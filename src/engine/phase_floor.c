@@ -259,8 +259,8 @@ typedef struct run_walk {
  * arguments: the other three cost it 212 bytes of code for 21.5K
  * instructions a hall frame (its spills), the better trade among those
  * measured (one copy inlined with the steps in registers, two copies, the
- * partial words in the same loop, mirrored texel indexes were all worse). One pass over the
- * crossings in order of position: a crossing inside the word being built
+ * partial words in the same loop, mirrored texel indexes were all worse).
+ * One pass over the crossings in order of position: a crossing inside the word being built
  * replaces its nibbles from that pixel on (a tie of u and v is two changes
  * at one pixel, ending in the same colours). A word without crossings
  * costs one failed comparison more than its store: on the bench most words
@@ -271,10 +271,9 @@ FLOOR_INLINE
 #else
 RAY_NOINLINE
 #endif
-static void runs_words(run_walk *r, const floor_tables *tab,
-                                    uint8_t *p, ptrdiff_t dc, int base,
-                                    int wend, const unsigned du,
-                                    const unsigned dv)
+static void runs_words(run_walk *r, const floor_tables *tab, uint8_t *p,
+                       ptrdiff_t dc, int base, int wend, const unsigned du,
+                       const unsigned dv)
 {
     uint32_t nu = r->nu, nv = r->nv;
     const uint32_t period_u = r->period_u, period_v = r->period_v;

@@ -361,7 +361,6 @@ static RAY_NOINLINE void blend8(uint8_t *q, long stride, const span *sp,
         }
     }
 }
-
 #endif
 
 static RAY_NOINLINE void blend4(uint8_t *q, long stride, const span *sp,

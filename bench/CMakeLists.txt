@@ -23,6 +23,21 @@ foreach(name IN LISTS BENCH_SCENES)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/check_golden.cmake)
 endforeach()
 
+# The firmware CPU's narrow code paths built on the host must give the same
+# frames (src/engine/internal.h, RAY_WIDE_HOST).
+if(TARGET raymite_engine_narrow)
+  add_executable(raymite-scene-narrow raymite_scene.c frames.c scene_run.c)
+  target_link_libraries(raymite-scene-narrow PRIVATE raymite_scene_parse
+                        raymite_engine_narrow raymite_png raymite_warnings)
+  foreach(name IN LISTS BENCH_SCENES)
+    add_test(NAME bench_golden_narrow_${name}
+      COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:raymite-scene-narrow>
+              -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/scenes/${name}.scene
+              -DNAME=${name} -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden.txt
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/check_golden.cmake)
+  endforeach()
+endif()
+
 # Every file in bad-scenes/ must be refused with the line its first line
 # names (`# expect LINE: text`).
 add_test(NAME bench_bad_scenes

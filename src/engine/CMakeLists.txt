@@ -17,3 +17,13 @@ add_library(raymite_engine STATIC ${ENGINE_SOURCES} ${PATTERNS_C}
 target_include_directories(raymite_engine PUBLIC ${CMAKE_SOURCE_DIR}/include
                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(raymite_engine PUBLIC m PRIVATE raymite_warnings)
+
+# The same engine with the 32-bit CPU's code paths forced on (see
+# RAY_WIDE_HOST in internal.h), for the tests only: the firmware's paths are
+# held to the same pixels on the host.
+add_library(raymite_engine_narrow STATIC EXCLUDE_FROM_ALL ${ENGINE_SOURCES}
+            ${PATTERNS_C} ${PATTERN_COLUMNS_C})
+target_compile_definitions(raymite_engine_narrow PRIVATE RAY_FORCE_NARROW)
+target_include_directories(raymite_engine_narrow PUBLIC ${CMAKE_SOURCE_DIR}/include
+                                                 PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(raymite_engine_narrow PUBLIC m PRIVATE raymite_warnings)

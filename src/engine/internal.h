@@ -7,6 +7,18 @@
 #include "raymite/ray.h"
 
 #include <math.h>
+#include <stdint.h>
+
+/* The wide paths (64-bit words, more code for fewer instructions) are for
+ * 64-bit hosts; the firmware's 32-bit CPU takes the narrow ones, which are
+ * smaller. Both draw the same pixels: RAY_FORCE_NARROW builds the narrow
+ * paths on a host so that the tests hold them to that (raymite_engine_narrow,
+ * the engine-narrow/ tests and bench_golden_narrow_*). */
+#if UINTPTR_MAX > 0xFFFFFFFFu && !defined(RAY_FORCE_NARROW)
+#define RAY_WIDE_HOST 1
+#else
+#define RAY_WIDE_HOST 0
+#endif
 
 /* Border marker around the stored map: the DDA stops on it without a bounds
  * check, and it renders and collides as wall type 1. */

@@ -38,7 +38,7 @@
  * 32-bit steps (a 64-bit conversion is a library call there). Only the
  * instructions differ: the pixels are the same, which target-bench checks
  * frame by frame. */
-#if UINTPTR_MAX > 0xFFFFFFFFu
+#if RAY_WIDE_HOST
 #define FLOOR_PAIR 1
 #define BOTH(m) ((uint64_t)(m) << 32 | (m))
 /* high_nibbles[k] in both halves of a pair */

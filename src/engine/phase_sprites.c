@@ -38,7 +38,7 @@ typedef struct visible {
  * The M33 composes every texel row and blends 4 bytes at a time (its
  * registers are 32-bit): the same pixels, and the code those paths cost is
  * worth more there than the time (crowd has the headroom). */
-#if UINTPTR_MAX > 0xFFFFFFFFu
+#if RAY_WIDE_HOST
 #define SPRITES_WIDE 1
 #else
 #define SPRITES_WIDE 0

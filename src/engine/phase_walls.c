@@ -38,7 +38,7 @@
  * (group_ok) drawn as one, two bytes a row, on 64-bit hosts (x86-64)
  * only. The M33 draws them as two pairs with that mapping, the same
  * pixels: the quad's own code is worth more there than its speed. */
-#if UINTPTR_MAX > 0xFFFFFFFFu
+#if RAY_WIDE_HOST
 #define WALLS_QUAD 1
 #else
 #define WALLS_QUAD 0

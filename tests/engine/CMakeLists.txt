@@ -8,10 +8,21 @@ target_link_libraries(engine_test_helpers PUBLIC raymite_engine PkgConfig::CMOCK
 # white-box tests (trigonometry, the reference renderer) see engine internals
 target_include_directories(engine_test_helpers PUBLIC ${CMAKE_SOURCE_DIR}/src/engine)
 
+# The same helpers over the engine built with the firmware CPU's narrow
+# paths (src/engine/internal.h, RAY_WIDE_HOST).
+add_library(engine_test_helpers_narrow STATIC EXCLUDE_FROM_ALL helpers.c ref_render.c)
+target_link_libraries(engine_test_helpers_narrow PUBLIC raymite_engine_narrow
+                      PkgConfig::CMOCKA PRIVATE raymite_warnings)
+target_include_directories(engine_test_helpers_narrow PUBLIC ${CMAKE_SOURCE_DIR}/src/engine)
+
 file(GLOB ENGINE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.c)
 foreach(src ${ENGINE_TESTS})
   get_filename_component(name ${src} NAME_WE)
   add_executable(engine_${name} ${src})
   target_link_libraries(engine_${name} PRIVATE engine_test_helpers raymite_warnings)
   add_test(NAME engine/${name} COMMAND engine_${name})
+  add_executable(engine_narrow_${name} ${src})
+  target_link_libraries(engine_narrow_${name} PRIVATE engine_test_helpers_narrow
+                        raymite_warnings)
+  add_test(NAME engine-narrow/${name} COMMAND engine_narrow_${name})
 endforeach()

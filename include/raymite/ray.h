@@ -194,6 +194,11 @@ ray_status ray_map_cells(ray_state *st, int w, int h, const int64_t *cells,
  * which returns its length. '0'-'9' = 0-9, 'A'-'V' / 'a'-'v' = 10-31.
  * `rows` is the number of rows available. Same resets as ray_map_cells. */
 typedef int (*ray_row_fn)(void *ctx, int row, const char **chars);
+
+/* A map character's value: '0'-'9' = 0-9, 'A'-'V' / 'a'-'v' = 10-31;
+ * -1 for any other character. Also the one-character wall type of RAY CELL,
+ * RAY DEFINE and RAY(DEFINE ...). */
+int ray_map_char_value(char c);
 ray_status ray_map_rows(ray_state *st, int w, int h, int rows,
                         ray_row_fn get_row, void *ctx, ray_map_error *err);
 

@@ -135,18 +135,6 @@ static double finite_arg(unsigned char *p)
     return v;
 }
 
-/* 0-9, A-V, a-v as 0..31; -1 for anything else. */
-static int map_char_value(unsigned c)
-{
-    if (c >= '0' && c <= '9')
-        return (int)(c - '0');
-    if (c >= 'A' && c <= 'V')
-        return (int)(c - 'A' + 10);
-    if (c >= 'a' && c <= 'v')
-        return (int)(c - 'a' + 10);
-    return -1;
-}
-
 /* An int for an error message, saturated instead of truncated. */
 static int shown(long long v)
 {
@@ -167,7 +155,7 @@ static int wall_arg(unsigned char *p, int lo)
     if (type & T_STR) {
         if (s[0] != 1)
             error(RAY_MSG_WALL_STRING);
-        v = map_char_value(s[1]);
+        v = ray_map_char_value((char)s[1]);
         if (v < 0)
             error(RAY_MSG_WALL_CHAR, s[1]);
     } else if (type & T_INT) {

@@ -52,18 +52,6 @@ double bind_ray_finite(bas_vm *vm, bas_args *a, int i)
     return v;
 }
 
-/* 0-9, A-V, a-v as 0..31; -1 for anything else. */
-static int map_char_value(unsigned char c)
-{
-    if (c >= '0' && c <= '9')
-        return c - '0';
-    if (c >= 'A' && c <= 'V')
-        return c - 'A' + 10;
-    if (c >= 'a' && c <= 'v')
-        return c - 'a' + 10;
-    return -1;
-}
-
 int bind_ray_wall(bas_vm *vm, bas_args *a, int i, int lo)
 {
     if (!bas_arg_present(a, i))
@@ -73,7 +61,7 @@ int bind_ray_wall(bas_vm *vm, bas_args *a, int i, int lo)
     if (v.type == BAS_STRING) {
         if (v.len != 1)
             bind_fail(vm, RAY_MSG_WALL_STRING);
-        t = map_char_value((unsigned char)v.s[0]);
+        t = ray_map_char_value(v.s[0]);
         if (t < 0)
             bind_fail(vm, RAY_MSG_WALL_CHAR, (unsigned char)v.s[0]);
     } else if (v.type == BAS_INTEGER) {

@@ -27,3 +27,13 @@ target_compile_definitions(raymite_engine_narrow PRIVATE RAY_FORCE_NARROW)
 target_include_directories(raymite_engine_narrow PUBLIC ${CMAKE_SOURCE_DIR}/include
                                                  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(raymite_engine_narrow PUBLIC m PRIVATE raymite_warnings)
+
+# And with the caster's refinement cut off after one level, so that its
+# fallback (walking the columns left one by one) runs in the tests; the
+# bench scenes and the random test scenes never reach the real limit.
+add_library(raymite_engine_shallow STATIC EXCLUDE_FROM_ALL ${ENGINE_SOURCES}
+            ${PATTERNS_C} ${PATTERN_COLUMNS_C})
+target_compile_definitions(raymite_engine_shallow PRIVATE RAY_REFINE_DEPTH=1)
+target_include_directories(raymite_engine_shallow PUBLIC ${CMAKE_SOURCE_DIR}/include
+                                                  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(raymite_engine_shallow PUBLIC m PRIVATE raymite_warnings)

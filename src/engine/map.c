@@ -78,8 +78,7 @@ ray_status ray_map_cells(ray_state *st, int w, int h, const int64_t *cells,
     return RAY_OK;
 }
 
-/* '0'-'9' = 0-9, 'A'-'V' / 'a'-'v' = 10-31, anything else -1. */
-static int map_char_value(char c)
+int ray_map_char_value(char c)
 {
     if (c >= '0' && c <= '9')
         return c - '0';
@@ -108,7 +107,7 @@ ray_status ray_map_rows(ray_state *st, int w, int h, int rows,
             return RAY_ERR_MAP_ROW_SHORT;
         }
         for (int x = 0; x < w; x++) {
-            if (map_char_value(chars[x]) < 0) {
+            if (ray_map_char_value(chars[x]) < 0) {
                 set_err(err,
                         (ray_map_error){.row = y, .col = x, .ch = chars[x]});
                 return RAY_ERR_MAP_CHAR;
@@ -123,7 +122,7 @@ ray_status ray_map_rows(ray_state *st, int w, int h, int rows,
         const char *chars = NULL;
         get_row(ctx, y, &chars);
         for (int x = 0; x < w; x++)
-            grid[(y + 1) * stride + x + 1] = (uint8_t)map_char_value(chars[x]);
+            grid[(y + 1) * stride + x + 1] = (uint8_t)ray_map_char_value(chars[x]);
     }
     install(st, grid, w, h);
     return RAY_OK;

@@ -24,8 +24,12 @@
 #define CAST_MAX 32
 /* Refinement recurses; past this depth the columns left are walked one by
  * one, so the stack stays small on the firmware (about 200 bytes a level
- * on the M33) whatever the scene. Halving a CAST_MAX gap needs 5 levels. */
-#define REFINE_DEPTH 8
+ * on the M33) whatever the scene. Halving a CAST_MAX gap needs 5 levels,
+ * and the tests' random scenes reach 6, so a test build lowers it to run
+ * the fallback (raymite_engine_shallow). */
+#ifndef RAY_REFINE_DEPTH
+#define RAY_REFINE_DEPTH 8
+#endif
 
 typedef struct caster {
     const ray_state *st;
@@ -334,7 +338,7 @@ static void refine(const caster *k, int a, int b, int depth)
         fill_line(k, a, b, &s);
         return;
     }
-    if (depth >= REFINE_DEPTH) {
+    if (depth >= RAY_REFINE_DEPTH) {
         for (int x = a + 1; x < b; x++)
             walk(k, x);
         return;

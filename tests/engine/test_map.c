@@ -67,6 +67,25 @@ static int get_row(void *ctx, int r, const char **chars)
     return (int)strlen(c->rows[r]);
 }
 
+/* Every one of the 256 characters against the manual's table, written out
+ * here rather than computed the engine's way. */
+static void map_char_values_follow_the_manual(void **unused)
+{
+    (void)unused;
+    const char *digits = "0123456789";
+    const char *upper = "ABCDEFGHIJKLMNOPQRSTUV", *lower = "abcdefghijklmnopqrstuv";
+    for (int c = 0; c < 256; c++) {
+        int want = -1;
+        for (int i = 0; digits[i]; i++)
+            if (c == digits[i])
+                want = i;
+        for (int i = 0; upper[i]; i++)
+            if (c == upper[i] || c == lower[i])
+                want = 10 + i;
+        assert_int_equal(ray_map_char_value((char)c), want);
+    }
+}
+
 static void map_string_errors_name_row_and_column(void **unused)
 {
     (void)unused;
@@ -338,6 +357,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test_setup_teardown(map_from_integers_reads_row_major, setup, teardown),
         cmocka_unit_test_setup_teardown(map_from_strings_decodes_digits_and_letters, setup, teardown),
+        cmocka_unit_test(map_char_values_follow_the_manual),
         cmocka_unit_test_setup_teardown(map_string_errors_name_row_and_column, setup, teardown),
         cmocka_unit_test_setup_teardown(map_integer_errors_name_the_index, setup, teardown),
         cmocka_unit_test_setup_teardown(map_size_limits, setup, teardown),

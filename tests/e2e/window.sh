@@ -11,7 +11,7 @@ if [ "${1:-}" != inner ]; then
     for tool in xvfb-run xdotool; do
         command -v $tool > /dev/null 2>&1 || { echo "SKIP: $tool is not installed"; exit 77; }
     done
-    exec xvfb-run -a -s "-screen 0 1280x1024x24" sh "$0" inner
+    exec xvfb-run -a -s "-noreset -screen 0 1280x1024x24" sh "$0" inner
 fi
 dir="$OUT/window"
 rm -rf "$dir"

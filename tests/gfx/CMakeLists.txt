@@ -33,9 +33,13 @@ add_executable(test_sdl test_sdl.c)
 target_link_libraries(test_sdl PRIVATE raymite_platform SDL2::SDL2
                       ${CMOCKA_LIB} raymite_warnings)
 if(XVFB_RUN)
-  add_test(NAME gfx_test_sdl COMMAND ${XVFB_RUN} -a $<TARGET_FILE:test_sdl>)
-  # RESOURCE_LOCK: two `xvfb-run -a` started together can pick the same
-  # display number, and one of them fails.
+  # -noreset: Xvfb otherwise resets when its last client disconnects, and
+  # the test's second window, opened right after the first one closed, can
+  # catch the server mid-reset (about 1 run in 15) and fall back to
+  # headless. RESOURCE_LOCK: two `xvfb-run -a` started together can pick
+  # the same display number, and one of them fails.
+  add_test(NAME gfx_test_sdl COMMAND ${XVFB_RUN} -a
+           -s "-noreset -screen 0 1280x1024x24" $<TARGET_FILE:test_sdl>)
   set_tests_properties(gfx_test_sdl PROPERTIES LABELS no-sanitize
                        RESOURCE_LOCK xvfb)
 endif()

@@ -100,6 +100,7 @@ static void window_shows_frames_and_reads_keys(void **state)
     /* closing the window is a break too; MODE 3 resizes it */
     p = plat_create(&cfg, &gs, err, sizeof err);
     assert_non_null(p);
+    assert_int_equal(plat_kind_of(p), PLAT_WINDOW);
     assert_int_equal(gfx_mode(&gs, 3), GFX_OK);
     plat_pause(p, 40);
     SDL_Event q;

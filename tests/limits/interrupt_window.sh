@@ -4,10 +4,12 @@
 # during a FRAMEBUFFER WAIT loop ends with 130 within 2 s; --timeout 1
 # during PAUSE 100000 ends with 124 within 2 s of the start. Runs itself
 # under xvfb-run when there is no display; exit status 77 (skipped) when
-# neither a display nor xvfb-run is there.
+# neither a display nor xvfb-run is there. -noreset: each run here is a
+# new X client, and without it Xvfb resets between them and can refuse the
+# next one mid-reset.
 if [ -z "${DISPLAY:-}" ] && [ -z "${INTERRUPT_WINDOW_INNER:-}" ]; then
     command -v xvfb-run >/dev/null 2>&1 || { echo "SKIP: no display and no xvfb-run"; exit 77; }
-    INTERRUPT_WINDOW_INNER=1 exec xvfb-run -a sh "$0" "$@"
+    INTERRUPT_WINDOW_INNER=1 exec xvfb-run -a -s "-noreset -screen 0 1280x1024x24" sh "$0" "$@"
 fi
 . "$(dirname "$0")/lib.sh"
 

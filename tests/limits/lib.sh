@@ -20,10 +20,15 @@ now_ms() {
 
 # start NAME ARGS... : runs "$RAYMITE ARGS" in the background with stdout
 # in $OUT/NAME.out and stderr in $OUT/NAME.err; sets $pid. Waits (up to
-# 20 s) for a line "ready" on stdout.
+# 20 s) for a line "ready" on stdout. The old NAME.out goes first: the
+# child truncates it only once it runs, and under load the wait below
+# could see the last run's "ready" and signal a program whose handler is
+# not installed yet (a background job starts with SIGINT ignored, so the
+# signal was lost and the run hung, about 1 in 10 under load).
 start() {
     name=$1
     shift
+    rm -f "$OUT/$name.out"
     "$RAYMITE" "$@" >"$OUT/$name.out" 2>"$OUT/$name.err" </dev/null &
     pid=$!
     i=0

@@ -121,3 +121,16 @@ int plat_out_commit(plat_out *o, int ok)
         return -1;
     return e;
 }
+
+int plat_out_probe(const char *path, char *err, size_t err_len)
+{
+    struct stat st;
+    if (path && *path && stat(path, &st) == 0 && !S_ISREG(st.st_mode) &&
+        !S_ISDIR(st.st_mode))
+        return 0;
+    plat_out o;
+    if (plat_out_open(&o, path, err, err_len) != 0)
+        return -1;
+    plat_out_commit(&o, 0);
+    return 0;
+}

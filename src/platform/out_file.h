@@ -28,6 +28,14 @@ typedef struct plat_out {
  * nothing is left behind on failure. */
 int plat_out_open(plat_out *o, const char *path, char *err, size_t err_len);
 
+/* Whether a capture of `path` could be started now, without keeping
+ * anything: opens it as plat_out_open would and removes the temporary
+ * again, so a folder that refuses new files is found before a run rather
+ * than after it. A path naming a device or a pipe is not opened (opening
+ * a pipe waits for its reader). Returns 0, or -1 with plat_out_open's
+ * message in err. */
+int plat_out_probe(const char *path, char *err, size_t err_len);
+
 /* Ends the capture: flushes and closes the stream; when ok is nonzero and
  * everything was written, renames the temporary into place. Otherwise
  * (or when the flush, close or rename fails) removes the temporary.

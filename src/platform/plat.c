@@ -2,6 +2,7 @@
  * its operation table, owns the SIGINT flag (the one global the platform
  * needs: a signal handler cannot reach anything else). */
 #define _POSIX_C_SOURCE 200809L
+#include "out_file.h"
 #include "plat_internal.h"
 
 #include <errno.h>
@@ -68,7 +69,7 @@ int plat_check_output(const char *path, char *err, size_t err_len)
             return -1;
         }
     }
-    return 0;
+    return plat_out_probe(path, err, err_len);
 }
 
 plat *plat_create(const plat_config *cfg, gfx_state *gfx, char *err,

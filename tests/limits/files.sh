@@ -79,9 +79,9 @@ expect_err no_folder nonzero "raymite: cannot write /proc/self/nonexistent/x.gif
 if [ -d /sys ] && ! (: >/sys/raymite-probe) 2>/dev/null; then
     why=$( (: >/sys/raymite-probe) 2>&1 | sed 's/.*: //')
     run sys_png --screenshot /sys/raymite-x.png
-    expect_err sys_png 1 "raymite: cannot write /sys/raymite-x.png: $why"
+    expect_err sys_png 2 "raymite: cannot write /sys/raymite-x.png: $why"
     run sys_gif --record /sys/raymite-x.gif
-    expect_err sys_gif nonzero "raymite: cannot write /sys/raymite-x.gif: $why"
+    expect_err sys_gif 2 "raymite: cannot write /sys/raymite-x.gif: $why"
     [ -e /sys/raymite-x.png ] || [ -e /sys/raymite-x.gif ] && fail "sys: a file appeared in /sys"
 else
     echo "note: /sys is missing or writable here, that case is not run"
@@ -105,6 +105,23 @@ if mknod -m 666 full c 1 7 2>/dev/null; then
     rm -f full null
 else
     echo "note: mknod is not allowed here, the full-device case is not run"
+fi
+
+# --- a named pipe is written in place at the end and not opened before
+# (opening it waits for a reader; a probe at the start would hand the
+# reader an empty file and leave the real write waiting for ever)
+if mkfifo pipe.png 2>/dev/null; then
+    timeout 20 cat pipe.png >piped.png &
+    reader=$!
+    (trap '' INT; timeout 20 "$RAYMITE" --headless --frames 4 --screenshot pipe.png prog.bas >/dev/null 2>pipe.err </dev/null)
+    st=$?
+    wait "$reader"
+    [ "$st" = 0 ] || fail "pipe: exit status $st ($(cat pipe.err))"
+    [ "$(head -c 4 piped.png | tail -c 3)" = PNG ] || fail "pipe: the reader got no PNG"
+    [ -p pipe.png ] || fail "pipe: the pipe was replaced"
+    rm -f pipe.png piped.png pipe.err
+else
+    echo "note: mkfifo is not allowed here, the pipe case is not run"
 fi
 
 # --- the file size limit: the write fails part way (SIGXFSZ ignored, so

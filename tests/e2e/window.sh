@@ -29,7 +29,9 @@ geometry=$(xdotool getwindowgeometry "$wid" | sed -n 's/ *Geometry: //p')
 xdotool key F12
 sleep 0.5
 xdotool key Escape
-( sleep 20; kill "$pid" 2> /dev/null ) &
+# the watchdog's output away from CTest's pipe, or CTest waits out its
+# sleep after the test has ended
+( sleep 20; kill "$pid" 2> /dev/null ) > /dev/null 2>&1 &
 watchdog=$!
 wait "$pid"
 expect "exit status" 0 "$?"

@@ -46,21 +46,62 @@ static double now_us(const window *w)
            (double)(t.tv_nsec - w->t0.tv_nsec) / 1e3;
 }
 
-bool plat_display_available(void)
+/* SDL's drivers that open no window anybody sees. */
+static bool invisible_driver(const char *drv)
+{
+    return !drv || strcmp(drv, "dummy") == 0 || strcmp(drv, "offscreen") == 0;
+}
+
+/* Which display the environment names, on Unix desktops; elsewhere SDL
+ * is left to find one. */
+typedef enum { NAMED_NONE, NAMED_X11, NAMED_OTHER } display_named;
+
+static display_named named_display(void)
 {
 #if defined(__unix__) && !defined(__APPLE__)
-    /* Without a display to talk to, SDL's probe of its X11 and Wayland
-     * drivers only prints complaints on stderr (XDG_RUNTIME_DIR ...), which
-     * a headless run must not show. */
-    if (!getenv("SDL_VIDEODRIVER") && !getenv("DISPLAY") && !getenv("WAYLAND_DISPLAY"))
-        return false;
+    if (getenv("SDL_VIDEODRIVER") || getenv("WAYLAND_DISPLAY"))
+        return NAMED_OTHER;
+    return getenv("DISPLAY") ? NAMED_X11 : NAMED_NONE;
+#else
+    return NAMED_OTHER;
 #endif
+}
+
+/* Starts SDL's video (and events). With no display named it does not try:
+ * SDL's probe of X11 and Wayland would only print complaints on stderr
+ * (XDG_RUNTIME_DIR ...). With only an X display named, only X11 is tried:
+ * otherwise, when the X server cannot be reached, SDL goes on to Wayland
+ * (the same complaint) and then to its offscreen driver, which "opens" a
+ * window nobody sees. A user's SDL_VIDEODRIVER is left alone. */
+static int start_video(Uint32 subsystems)
+{
+    display_named named = named_display();
+    if (named == NAMED_NONE)
+        return SDL_SetError("no display (DISPLAY and WAYLAND_DISPLAY are not set)");
+    /* Our SIGINT handler reports Ctrl-C as a break; SDL's would turn it
+     * into a quit event only while events are pumped. */
     SDL_SetHint(SDL_HINT_NO_SIGNAL_HANDLERS, "1");
-    if (SDL_InitSubSystem(SDL_INIT_VIDEO) != 0)
-        return false;
+    if (named == NAMED_X11)
+        SDL_SetHint(SDL_HINT_VIDEODRIVER, "x11");
+    if (SDL_InitSubSystem(subsystems) != 0)
+        return -1;
     const char *drv = SDL_GetCurrentVideoDriver();
-    bool ok = SDL_GetNumVideoDisplays() > 0 && drv &&
-              strcmp(drv, "dummy") != 0 && strcmp(drv, "offscreen") != 0;
+    if (invisible_driver(drv) && !getenv("SDL_VIDEODRIVER")) {
+        /* only when asked for by name: a test may want SDL's offscreen driver */
+        SDL_QuitSubSystem(subsystems);
+        return SDL_SetError("no display (SDL found only its %s driver)", drv ? drv : "null");
+    }
+    return 0;
+}
+
+bool plat_display_available(void)
+{
+    if (start_video(SDL_INIT_VIDEO) != 0)
+        return false;
+    /* automatic runs go headless on an invisible driver even when it was
+     * asked for: the headless run is the one that writes what it shows */
+    bool ok = SDL_GetNumVideoDisplays() > 0 &&
+              !invisible_driver(SDL_GetCurrentVideoDriver());
     SDL_QuitSubSystem(SDL_INIT_VIDEO);
     return ok;
 }
@@ -396,11 +437,13 @@ int plat_sdl_open(plat *p, const plat_config *cfg, char *err, size_t err_len)
         plat_say(err, err_len, "out of memory");
         return -1;
     }
-    /* Our SIGINT handler reports Ctrl-C as a break; SDL's would turn it
-     * into a quit event only while events are pumped. */
-    SDL_SetHint(SDL_HINT_NO_SIGNAL_HANDLERS, "1");
-    if (SDL_InitSubSystem(SDL_INIT_VIDEO | SDL_INIT_EVENTS) != 0) {
-        plat_say(err, err_len, "cannot open a window: %s", SDL_GetError());
+    if (start_video(SDL_INIT_VIDEO | SDL_INIT_EVENTS) != 0) {
+        const char *display = getenv("DISPLAY");
+        if (named_display() == NAMED_X11)
+            plat_say(err, err_len, "cannot open a window on DISPLAY=%s: %s", display,
+                     SDL_GetError());
+        else
+            plat_say(err, err_len, "cannot open a window: %s", SDL_GetError());
         free(w);
         return -1;
     }

@@ -13,6 +13,12 @@ foreach(t demo_walk demo_frames demo_esc quickstart doors gameloop record layer)
   set_tests_properties(e2e.${t} PROPERTIES ENVIRONMENT "${E2E_ENV}" TIMEOUT 120)
 endforeach()
 
+# --window where no window can open. It starts SDL's video, whose D-Bus
+# use leaks (LeakSanitizer), hence the label.
+add_test(NAME e2e.no_window COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/no_window.sh)
+set_tests_properties(e2e.no_window PROPERTIES ENVIRONMENT "${E2E_ENV}" TIMEOUT 120
+                     LABELS no-sanitize)
+
 # The window: SDL and the X libraries are not sanitizer-clean.
 add_test(NAME e2e.window COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/window.sh)
 set_tests_properties(e2e.window PROPERTIES ENVIRONMENT "${E2E_ENV}" TIMEOUT 120

@@ -10,6 +10,7 @@
 
 #include "gif_out.h"
 #include "keyscript.h"
+#include "out_file.h"
 #include "png_out.h"
 
 /* The clock counts thirds of a microsecond, so a 1/60 s tick (16 666.67
@@ -239,7 +240,7 @@ int plat_headless_open(plat *p, const plat_config *cfg, char *err,
     h->max_frames = cfg->max_frames;
     h->shot_scale = cfg->screenshot_scale > 0 ? cfg->screenshot_scale : 1;
     if (cfg->screenshot) {
-        if (plat_check_output(cfg->screenshot, err, err_len) != 0)
+        if (plat_out_probe(cfg->screenshot, err, err_len) != 0)
             goto fail;
         h->shot = malloc(strlen(cfg->screenshot) + 1);
         if (!h->shot) {

@@ -56,8 +56,11 @@ int plat_out_open(plat_out *o, const char *path, char *err, size_t err_len)
 {
     o->f = NULL;
     o->final = o->tmp = NULL;
-    if (!path || !*path)
-        return refuse(o, err, err_len, "", "empty file name");
+    if (!path || !*path) {
+        if (err && err_len)
+            snprintf(err, err_len, "cannot write an empty file name");
+        return -1;
+    }
     struct stat st;
     if (lstat(path, &st) == 0 && S_ISLNK(st.st_mode)) {
         o->final = realpath(path, NULL);

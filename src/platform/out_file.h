@@ -29,9 +29,10 @@ typedef struct plat_out {
 int plat_out_open(plat_out *o, const char *path, char *err, size_t err_len);
 
 /* Whether a capture of `path` could be started now, without keeping
- * anything: opens it as plat_out_open would and removes the temporary
- * again, so a folder that refuses new files is found before a run rather
- * than after it. A path naming a device or a pipe is not opened (opening
+ * anything: opens it as plat_out_open would (so the same refusals: an
+ * empty name, a directory, a missing folder, a folder that will not take
+ * a new file) and removes the temporary again, so a capture written only
+ * at the end is refused before the run rather than after it. A path naming a device or a pipe is not opened (opening
  * a pipe waits for its reader). Returns 0, or -1 with plat_out_open's
  * message in err. */
 int plat_out_probe(const char *path, char *err, size_t err_len);

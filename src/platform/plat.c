@@ -2,16 +2,13 @@
  * its operation table, owns the SIGINT flag (the one global the platform
  * needs: a signal handler cannot reach anything else). */
 #define _POSIX_C_SOURCE 200809L
-#include "out_file.h"
 #include "plat_internal.h"
 
-#include <errno.h>
 #include <signal.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 
 static volatile sig_atomic_t sigint_flag;
 static struct sigaction old_sigint;
@@ -36,40 +33,6 @@ void plat_say(char *err, size_t err_len, const char *fmt, ...)
     va_start(ap, fmt);
     vsnprintf(err, err_len, fmt, ap);
     va_end(ap);
-}
-
-int plat_check_output(const char *path, char *err, size_t err_len)
-{
-    struct stat st;
-    if (!path || !*path) {
-        plat_say(err, err_len, "cannot write an empty file name");
-        return -1;
-    }
-    if (stat(path, &st) == 0 && S_ISDIR(st.st_mode)) {
-        plat_say(err, err_len, "cannot write %s: it is a directory", path);
-        return -1;
-    }
-    /* the folder must exist: try the folder part */
-    const char *slash = strrchr(path, '/');
-    if (slash && slash != path) {
-        size_t n = (size_t)(slash - path);
-        char *dir = malloc(n + 1);
-        if (!dir) {
-            plat_say(err, err_len, "cannot write %s: out of memory", path);
-            return -1;
-        }
-        memcpy(dir, path, n);
-        dir[n] = 0;
-        int ok = stat(dir, &st) == 0 && S_ISDIR(st.st_mode);
-        int e = errno;
-        free(dir);
-        if (!ok) {
-            plat_say(err, err_len, "cannot write %s: %s", path,
-                     strerror(e ? e : ENOTDIR));
-            return -1;
-        }
-    }
-    return plat_out_probe(path, err, err_len);
 }
 
 plat *plat_create(const plat_config *cfg, gfx_state *gfx, char *err,

@@ -61,9 +61,4 @@ bool plat_sigint_seen(void);
 /* Writes "what path: why" into err. */
 void plat_say(char *err, size_t err_len, const char *fmt, ...);
 
-/* Refuses an output path that is a directory, whose folder is missing, or
- * whose folder will not take a new file (plat_out_probe); returns 0 when
- * the capture can be written. */
-int plat_check_output(const char *path, char *err, size_t err_len);
-
 #endif

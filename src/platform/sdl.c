@@ -98,8 +98,9 @@ bool plat_display_available(void)
 {
     if (start_video(SDL_INIT_VIDEO) != 0)
         return false;
-    /* automatic runs go headless on an invisible driver even when it was
-     * asked for: the headless run is the one that writes what it shows */
+    /* start_video lets an invisible driver through when SDL_VIDEODRIVER
+     * names it (for --window); automatic runs still go headless on it: the
+     * headless run is the one that writes what it shows */
     bool ok = SDL_GetNumVideoDisplays() > 0 &&
               !invisible_driver(SDL_GetCurrentVideoDriver());
     SDL_QuitSubSystem(SDL_INIT_VIDEO);
@@ -438,10 +439,9 @@ int plat_sdl_open(plat *p, const plat_config *cfg, char *err, size_t err_len)
         return -1;
     }
     if (start_video(SDL_INIT_VIDEO | SDL_INIT_EVENTS) != 0) {
-        const char *display = getenv("DISPLAY");
         if (named_display() == NAMED_X11)
-            plat_say(err, err_len, "cannot open a window on DISPLAY=%s: %s", display,
-                     SDL_GetError());
+            plat_say(err, err_len, "cannot open a window on DISPLAY=%s: %s",
+                     getenv("DISPLAY"), SDL_GetError());
         else
             plat_say(err, err_len, "cannot open a window: %s", SDL_GetError());
         free(w);

@@ -67,6 +67,12 @@ for opt in --screenshot --record; do
         fail "dir$opt: the directory changed: $(ls -A shots)"
 done
 
+# --- an empty name: the same refusal from both options
+for opt in --screenshot --record; do
+    run "empty$opt" "$opt" ""
+    expect_err "empty$opt" 2 "raymite: cannot write an empty file name"
+done
+
 # --- folders that cannot hold the file: refused before the program runs
 run parent_file --screenshot prog.bas/x.png
 expect_err parent_file nonzero "raymite: cannot write prog.bas/x.png: Not a directory"

@@ -119,7 +119,7 @@ fi
 if mkfifo pipe.png 2>/dev/null; then
     timeout 20 cat pipe.png >piped.png &
     reader=$!
-    (trap '' INT; timeout 20 "$RAYMITE" --headless --frames 4 --screenshot pipe.png prog.bas >/dev/null 2>pipe.err </dev/null)
+    timeout 20 "$RAYMITE" --headless --frames 4 --screenshot pipe.png prog.bas >/dev/null 2>pipe.err </dev/null
     st=$?
     wait "$reader"
     [ "$st" = 0 ] || fail "pipe: exit status $st ($(cat pipe.err))"

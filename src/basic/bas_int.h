@@ -339,6 +339,9 @@ struct bas_vm {
     char obuf[512];
     int nobuf;
 
+    /* the library's state (lib_*.c) */
+    uint64_t lib_flags;  /* FLAG() / FLAGS / MM.FLAGS, kept across RUN */
+
     /* clocks, rng */
     double timer_base;
     int64_t clock_offset_s; /* DATE$= / TIME$= adjustment */
@@ -447,7 +450,8 @@ void bas_fn_misc(bas_vm *vm, int fn, int *pc, val *out);   /* fn_misc.c */
 void bas_fn_args(bas_vm *vm, int *pc, val *argv, int min, int max, int *argc);
 void bas_expect_rp(bas_vm *vm, int *pc);
 void bas_date_text(bas_vm *vm, char *out, int date);       /* fn_misc.c */
-void bas_set_clock(bas_vm *vm, const uint8_t *s, int n, int date);
+void bas_set_clock(bas_vm *vm, const val *v, int date);
+int bas_parse_date(bas_vm *vm, const uint8_t *s, int n, int *y, int *m, int *d);
 
 /* ---- format.c ---------------------------------------------------------- */
 int bas_fmt_float(double f, char *out);  /* PRINT / STR$(x); returns length */

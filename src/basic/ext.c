@@ -2,6 +2,7 @@
  * through the symbol table, so dispatch costs no string compare) and the
  * argument helpers handlers use, which raise BASIC errors themselves. */
 #include "bas_int.h"
+#include "lib.h"
 
 #include <ctype.h>
 #include <stdlib.h>
@@ -352,4 +353,44 @@ void bas_array_set_str(bas_vm *vm, const bas_array *arr, size_t k,
     unsigned char *e = arr->strings + k * arr->stride;
     memmove(e + 1, s, len);
     e[0] = (unsigned char)len;
+}
+
+/* ---- for the library (lib.h) -------------------------------------------- */
+
+void bas_args_range(bas_args *a, int *pc, int *end)
+{
+    *pc = a->pc;
+    *end = a->end;
+}
+
+_Noreturn void bas_lib_syntax(bas_vm *vm)
+{
+    bas_raise(vm, "Invalid syntax");
+}
+
+int bas_arg_is(bas_args *a, int i, const char *w)
+{
+    if (!bas_arg_present(a, i) || a->ae[i] != a->as[i] + 1)
+        return 0;
+    const tok *t = &a->vm->toks[a->as[i]];
+    if (t->k != TK_NAME && t->k != TK_KW && t->k != TK_FN && t->k != TK_OP)
+        return 0;
+    if (t->flags & TF_PAREN)
+        return 0;
+    size_t n = strlen(w);
+    if (t->len != n)
+        return 0;
+    for (size_t k = 0; k < n; k++)
+        if (toupper((unsigned char)a->text[t->col + k]) != toupper((unsigned char)w[k]))
+            return 0;
+    return 1;
+}
+
+bas_value bas_lib_string(bas_vm *vm, const void *s, size_t n)
+{
+    if (n > MAXSTR)
+        bas_raise(vm, "String too long");
+    uint8_t *p = bas_alloc(vm, n ? n : 1);
+    memcpy(p, s, n);
+    return bas_string((const char *)p, n);
 }

@@ -117,43 +117,77 @@ int bas_fmt_str(bas_vm *vm, const val *x, int m, int d, int pad, int have_d,
     return o;
 }
 
+/* FORMAT$: the format string is checked as the firmware checks it (one '%';
+ * inside the specification only digits, + - . and space until one of
+ * g G f e E l ends it), then the number is rendered by the C library, whose
+ * %e/%f/%g agree with the firmware's own renderer; precision defaults to 4
+ * (the manual, and the 6.03 code: FORMAT$(1000000, "%e") = "1.0000e+06"). */
 int bas_fmt_format(bas_vm *vm, double x, const uint8_t *fmt, int n, char *out)
 {
-    int pct = -1;
-    for (int i = 0; i < n; i++)
-        if (fmt[i] == '%') {
-            if (pct >= 0)
+    int inspec = 0, pct = -1;
+    for (int i = 0; i < n && fmt[i]; i++) {
+        int c = fmt[i];
+        if (c == '%') {
+            if (++inspec > 1)
                 bas_raise(vm, "Only one format specifier (%) allowed");
             pct = i;
+            continue;
         }
-    if (pct < 0)
+        if (inspec == 1 && strchr("gGfeEl", c)) {
+            inspec++;
+            continue;
+        }
+        if (inspec == 1 && !((c >= '0' && c <= '9') || c == '+' || c == '-' ||
+                             c == '.' || c == ' '))
+            bas_raise(vm, "Illegal character in format specification");
+    }
+    if (inspec != 2)
         bas_raise(vm, "Format specification not found");
+    const uint8_t *z = memchr(fmt, 0, (size_t)n);
+    if (z)
+        n = (int)(z - fmt);
     char spec[40];
     int s = 0, i = pct + 1;
     spec[s++] = '%';
-    while (i < n && strchr("-+0 ", fmt[i]) && s < 10)
-        spec[s++] = (char)fmt[i++];
+    while (i < n && strchr("-+ 0", fmt[i])) {
+        if (s < 8)
+            spec[s++] = (char)fmt[i];
+        i++;
+    }
     int width = 0, prec = 4;
-    while (i < n && fmt[i] >= '0' && fmt[i] <= '9')
-        width = width * 10 + (fmt[i++] - '0');
+    while (i < n && fmt[i] >= '0' && fmt[i] <= '9') {
+        if (width < 1000)
+            width = width * 10 + (fmt[i] - '0');
+        i++;
+    }
     if (i < n && fmt[i] == '.') {
         i++;
         prec = 0;
-        while (i < n && fmt[i] >= '0' && fmt[i] <= '9')
-            prec = prec * 10 + (fmt[i++] - '0');
+        while (i < n && fmt[i] >= '0' && fmt[i] <= '9') {
+            if (prec < 1000)
+                prec = prec * 10 + (fmt[i] - '0');
+            i++;
+        }
     }
-    if (i >= n || !strchr("fFeEgG", fmt[i]) || fmt[i] == 0)
-        bas_raise(vm, "Illegal character in format specification");
-    if (width > 255 || prec > 100)
-        bas_raise(vm, "String too long");
-    s += sprintf(spec + s, "%d.%d%c", width, prec, fmt[i]);
+    while (i < n && (fmt[i] == 'l' || fmt[i] == 'L' || fmt[i] == 'h'))
+        i++;
+    int type = i < n ? fmt[i] : 0;
+    if (i < n)
+        i++; /* the conversion letter; what follows is literal text */
+    if (!strchr("eEgG", type) || type == 0)
+        type = 'f';
+    if (prec > 30)
+        prec = 30;
+    if (width > 250)
+        width = 250;
+    s += sprintf(spec + s, "%d.%d%c", width, prec, type);
     char num[400];
     int nl = snprintf(num, sizeof num, spec, x);
-    int tail = n - i - 1;
+    int tail = n - i;
     if (pct + nl + tail > MAXSTR)
         bas_raise(vm, "String too long");
     memcpy(out, fmt, (size_t)pct);
     memcpy(out + pct, num, (size_t)nl);
-    memcpy(out + pct + nl, fmt + i + 1, (size_t)tail);
+    memcpy(out + pct + nl, fmt + i, (size_t)tail);
     return pct + nl + tail;
 }

@@ -418,9 +418,9 @@ static int st_fn_assign(bas_vm *vm, int pc)
     }
     if (t->x == FN_DATE || t->x == FN_TIME) {
         val v;
-        bas_eval_str(vm, &p, &v);
+        bas_eval(vm, &p, &v);
         bas_expect_end(vm, p);
-        bas_set_clock(vm, v.s, v.n, t->x == FN_DATE);
+        bas_set_clock(vm, &v, t->x == FN_DATE);
         return p;
     }
     bas_raise(vm, "Unknown command");

@@ -2,6 +2,7 @@
  * trapping, the statement arena and buffered output. The only file that
  * uses setjmp/longjmp; errors never leave bas_run as jumps. */
 #include "bas_int.h"
+#include "lib.h"
 
 #include <stdarg.h>
 #include <stdio.h>
@@ -34,7 +35,7 @@ bas_vm *bas_new(const bas_host *host)
     vm->arena->used = 0;
     vm->amk.b = vm->arena;
     vm->amk.used = 0;
-    if (bas_intern_words(vm)) {
+    if (bas_intern_words(vm) || bas_lib_register(vm)) {
         bas_free(vm);
         return NULL;
     }

@@ -341,6 +341,8 @@ struct bas_vm {
 
     /* the library's state (lib_*.c) */
     uint64_t lib_flags;  /* FLAG() / FLAGS / MM.FLAGS, kept across RUN */
+    uint32_t lib_mt[624]; /* MATH RAND's Mersenne Twister (lib_marr.c) */
+    int lib_mt_index, lib_mt_seeded;
 
     /* clocks, rng */
     double timer_base;

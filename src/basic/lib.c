@@ -1,9 +1,13 @@
 /* lib.c - registers the library's commands and functions in a new VM. */
 #include "lib.h"
+#include "lib_marr.h"
+
 
 int bas_lib_register(bas_vm *vm)
 {
-    if (bas_lib_str_register(vm) || bas_lib_time_register(vm))
+    if (bas_lib_str_register(vm) || bas_lib_time_register(vm) ||
+        bas_lib_math_register(vm) || bas_lib_mathfn_register(vm) ||
+        bas_lib_array_register(vm))
         return -1;
     return 0;
 }

@@ -1,0 +1,31 @@
+' MATH argument checks and the firmware's error texts
+DIM a(3), b%(3), m(1, 1), v(2), s$(3), q(3), big(4)
+SUB t(c$)
+  PRINT c$; ": "; MM.ERRMSG$
+END SUB
+ON ERROR SKIP : MATH SCALE a(), 2, big() : t "scale size"
+ON ERROR SKIP : MATH SCALE x, 2, a() : t "scale scalar"
+ON ERROR SKIP : MATH SCALE s$(), 2, a() : t "scale string"
+ON ERROR SKIP : MATH SCALE a(), 2 : t "scale count"
+ON ERROR SKIP : MATH V_PRINT m() : t "vprint 2d"
+ON ERROR SKIP : MATH V_PRINT a(), HEX : t "vprint hex float"
+ON ERROR SKIP : MATH M_PRINT a() : t "mprint 1d"
+ON ERROR SKIP : MATH M_INVERSE m(), m() : t "inverse same"
+ON ERROR SKIP : MATH M_INVERSE m(), b%() : t "inverse int"
+ON ERROR SKIP : MATH SHIFT a(), 1, a() : t "shift float"
+ON ERROR SKIP : MATH SHIFT b%(), 64, b%() : t "shift range"
+ON ERROR SKIP : MATH V_CROSS a(), v(), v() : t "cross"
+ON ERROR SKIP : MATH Q_INVERT v(), q() : t "quaternion"
+ON ERROR SKIP : MATH FFT MAGNITUDE v(), v() : t "fft size"
+ON ERROR SKIP : MATH C_ADD a(), b%(), a() : t "cell types"
+ON ERROR SKIP : MATH FOO a() : t "unknown"
+ON ERROR SKIP : MATH SENSORFUSION MAHONY 1 : t "sensorfusion"
+ON ERROR SKIP : PRINT MATH(LOG10 0) : t "log10 zero"
+ON ERROR SKIP : PRINT MATH(LOG10 -1) : t "log10 negative"
+ON ERROR SKIP : PRINT MATH(M_DETERMINANT a()) : t "det 1d"
+ON ERROR SKIP : PRINT MATH(DOTPRODUCT a(), v()) : t "dot size"
+ON ERROR SKIP : PRINT MATH(CRC8 "abc", 4) : t "crc length"
+ON ERROR SKIP : PRINT MATH(CROSSING a(), 0, 0) : t "crossing dir"
+ON ERROR SKIP : PRINT MATH(MAX a(), z!) : t "max index var"
+ON ERROR SKIP : PRINT MATH(BOGUS 1) : t "function unknown"
+ON ERROR SKIP : MATH RANDOMIZE -1 : t "randomize"

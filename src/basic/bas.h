@@ -90,6 +90,30 @@ bas_status bas_load(bas_vm *vm, const char *src, size_t len, const char *name);
  * ran out. May be called again to run the program again. */
 bas_status bas_run(bas_vm *vm);
 
+/* ---- immediate mode (the prompt) -------------------------------------- */
+
+/* Run one line typed at the prompt: one or more statements separated by
+ * ':' (len bytes, no terminator needed), at once, against the state the
+ * program left when it last stopped: its variables, options, DATA pointer
+ * and open FOR/DO loops stay, and the line may call the program's SUBs and
+ * FUNCTIONs or GOTO one of its lines. Without a loaded program an empty
+ * one is loaded first. An error is reported through host->err as the
+ * firmware reports it at the prompt: "Error : message" alone when the
+ * failing statement is on the typed line, the "[N] line" form when it is
+ * in the program (in a SUB the line called, say). A line over 255
+ * characters gives "Error : Line is too long". Returns as bas_run. The
+ * program and its continue point are left as they were unless the line
+ * ran into the program. */
+bas_status bas_exec_line(bas_vm *vm, const char *line, size_t len);
+
+/* CONTINUE: resume the program at the statement after the one where it
+ * last stopped (END, an untrapped error, or before the statement a break
+ * interrupted). Reports "Error : Cannot continue" (BAS_ERROR) when there
+ * is no such point: never run, loaded anew, ran off its last line, or
+ * [compat] stopped inside a SUB, FUNCTION or GOSUB, whose frames are gone
+ * after the stop (the firmware resumes there without them). */
+bas_status bas_continue(bas_vm *vm);
+
 /* Stop after this many statements in total (0 = no limit, the default). */
 void bas_set_budget(bas_vm *vm, uint64_t max_statements);
 /* Statements executed since the current/last bas_run began. A headless

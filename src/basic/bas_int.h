@@ -347,6 +347,12 @@ struct bas_vm {
     /* temporaries */
     ablock *arena;
     amark amk;
+
+    /* immediate mode (immediate.c) */
+    int32_t imm_first;   /* first token of the line typed at the prompt
+                            (INT32_MAX when none is being run) */
+    int32_t cont_pc;     /* where CONTINUE resumes, -1 when it cannot */
+    int32_t brk_pc;      /* the statement a break stopped before, or -1 */
 };
 
 /* ---- vm.c ---------------------------------------------------------------- */
@@ -358,6 +364,7 @@ uint8_t *bas_alloc(bas_vm *vm, size_t n); /* statement arena */
 void *bas_xmalloc(bas_vm *vm, size_t n);  /* raises Not enough memory */
 void *bas_xcalloc(bas_vm *vm, size_t n);
 void bas_exec_block(bas_vm *vm, int pc); /* run until the frame returns */
+bas_status bas_run_at(bas_vm *vm, int pc); /* the protected top level */
 int bas_stmt_end(const tok *t);          /* COLON, EOL, END or ELSE */
 void bas_expect_end(bas_vm *vm, int pc);
 void bas_output(bas_vm *vm, const char *s, size_t n);
@@ -366,6 +373,10 @@ int bas_line_of(const bas_vm *vm, int pc);
 void bas_srand(bas_vm *vm, uint64_t seed);
 double bas_rnd(bas_vm *vm);
 double bas_now_ms(bas_vm *vm);
+
+/* ---- load.c ------------------------------------------------------------- */
+int bas_clean_line(const char *s, size_t n, char *buf, int cap);
+int bas_add_line(bas_vm *vm, int src_no, const char *s, int n);
 
 /* ---- lex.c ------------------------------------------------------------- */
 int bas_lex_line(bas_vm *vm, const char *s, int n, int first_stmt);

@@ -22,6 +22,7 @@ static void reset_program(bas_vm *vm)
         vm->syms[i].label = -1;
     }
     vm->loaded = 0;
+    vm->cont_pc = -1; /* a new program cannot be continued */
     vm->lasterr[0] = 0;
     vm->lasterr_line = 0;
 }
@@ -57,8 +58,11 @@ static bas_status prerun_error(bas_vm *vm, int li, const char *msg)
     return BAS_ERROR;
 }
 
-/* Copy one physical line into buf the way the loader sees it. */
-static int clean_line(const char *s, size_t n, char *buf, int cap)
+/* Copy one physical line into buf the way the loader sees it (printable
+ * ASCII, tabs to even columns); returns the cleaned length, which may
+ * exceed cap (the line is too long). Also used for lines typed at the
+ * prompt (immediate.c). */
+int bas_clean_line(const char *s, size_t n, char *buf, int cap)
 {
     int o = 0;
     for (size_t i = 0; i < n; i++) {
@@ -87,7 +91,8 @@ static int comment_marker(const char *s, int n, const char *m)
            (i + 2 == n || s[i + 2] == ' ');
 }
 
-static int add_line(bas_vm *vm, int src_no, const char *s, int n)
+/* Append a line record and its text (n bytes); -1 when out of memory. */
+int bas_add_line(bas_vm *vm, int src_no, const char *s, int n)
 {
     if (grow((void **)&vm->lines, &vm->caplines, vm->nlines + 1, sizeof(line)))
         return -1;
@@ -297,11 +302,11 @@ bas_status bas_load(bas_vm *vm, const char *src, size_t len, const char *name)
                 jlen = 0;
             }
         }
-        int n = clean_line(ls, ln, buf, MAXLINE + 1);
+        int n = bas_clean_line(ls, ln, buf, MAXLINE + 1);
         int too_long = n > MAXLINE;
         if (too_long)
             n = MAXLINE;
-        if (add_line(vm, first_no, buf, n)) {
+        if (bas_add_line(vm, first_no, buf, n)) {
             st = BAS_NOMEM;
             break;
         }

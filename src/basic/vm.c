@@ -22,6 +22,8 @@ bas_vm *bas_new(const bas_host *host)
     vm->locals = calloc(MAXLOCALS, sizeof *vm->locals);
     vm->arena = malloc(sizeof(ablock) + ARENA_BLOCK);
     vm->strpool = malloc(4096); /* never NULL: empty literals point into it */
+    vm->imm_first = INT32_MAX;
+    vm->cont_pc = -1;
     vm->capstrpool = 4096;
     if (!vm->hash || !vm->locals || !vm->arena || !vm->strpool) {
         bas_free(vm);
@@ -265,12 +267,18 @@ _Noreturn void bas_range(bas_vm *vm, int64_t v, int64_t lo, int64_t hi)
 static void report(bas_vm *vm)
 {
     bas_flush(vm);
-    int li = bas_line_of(vm, vm->err_pc >= 0 ? vm->err_pc : vm->stmt_pc);
+    int pc = vm->err_pc >= 0 ? vm->err_pc : vm->stmt_pc;
+    int li = bas_line_of(vm, pc);
     const line *L = li >= 0 ? &vm->lines[li] : NULL;
     vm->lasterr_line = L ? L->src_no : 0;
     char buf[400];
     int n;
-    if (vm->lasterr[0])
+    if (pc >= vm->imm_first) {
+        /* a statement typed at the prompt: the firmware has no line to show */
+        vm->lasterr_line = 0;
+        n = snprintf(buf, sizeof buf, vm->lasterr[0] ? "Error : %s\n" : "Error\n",
+                     vm->lasterr);
+    } else if (vm->lasterr[0])
         n = snprintf(buf, sizeof buf, "[%d] %.*s\nError : %s\n",
                      (int)vm->lasterr_line, L ? (int)L->text_len : 0,
                      L ? vm->text + L->text : "", vm->lasterr);
@@ -285,8 +293,10 @@ static void report(bas_vm *vm)
 
 /* ---- the statement loop ------------------------------------------------ */
 
-static void slow_check(bas_vm *vm)
+/* pc: the statement about to run, where CONTINUE resumes after a break. */
+static void slow_check(bas_vm *vm, int pc)
 {
+    vm->brk_pc = pc;
     if (vm->brk)
         bas_throw(vm, THROW_BREAK);
     if (vm->budget && vm->nstmt > vm->budget)
@@ -296,6 +306,7 @@ static void slow_check(bas_vm *vm)
         if (vm->brk)
             bas_throw(vm, THROW_BREAK);
     }
+    vm->brk_pc = -1;
     vm->check_at = vm->nstmt + BAS_POLL_INTERVAL;
     if (vm->budget && vm->budget + 1 < vm->check_at)
         vm->check_at = vm->budget + 1;
@@ -340,7 +351,7 @@ void bas_exec_block(bas_vm *vm, int pc)
             continue;
         }
         if (++vm->nstmt >= vm->check_at)
-            slow_check(vm);
+            slow_check(vm, pc);
         vm->stmt_pc = pc;
         pc = bas_exec_stmt(vm, pc);
         vm->amk = m;
@@ -379,6 +390,7 @@ static void reset_run(bas_vm *vm)
     vm->nstmt = 0;
     vm->brk = 0;
     vm->check_at = 1;
+    vm->cont_pc = -1;
     vm->on_error = 0;
     vm->skip = 0;
     vm->errno_ = 0;
@@ -402,16 +414,42 @@ bas_status bas_run(bas_vm *vm)
         return BAS_ERROR;
     }
     reset_run(vm);
+    return bas_run_at(vm, 0);
+}
+
+/* Where CONTINUE resumes after the stop just caught (code), or -1: only a
+ * stop in the program itself at the main level, whose call frames are
+ * still there (a SUB's frames live on the C stack and are gone now). */
+static int32_t continue_point(bas_vm *vm, int code)
+{
+    if (vm->nframes != 0)
+        return -1;
+    int pc = vm->stmt_pc;
+    if (code == THROW_BREAK && vm->brk_pc >= 0)
+        pc = vm->brk_pc;
+    else if (code == THROW_BREAK || code == THROW_ERROR ||
+             (code == THROW_END && bas_is_kw(&vm->toks[pc], KW_END)))
+        pc = bas_next_stmt(vm, pc);
+    else
+        return -1;
+    return vm->toks[pc].k == TK_END ? -1 : pc;
+}
+
+bas_status bas_run_at(bas_vm *vm, int pc)
+{
     catcher top;
     top.outer = NULL;
     vm->top_catch = vm->catch = &top;
+    vm->brk_pc = -1;
     volatile int ran_end = 0;
     int code = setjmp(top.jb);
     if (code == 0) {
-        bas_exec_block(vm, 0);
+        bas_exec_block(vm, pc);
         code = THROW_END;
     }
     vm->catch = &top;
+    if (vm->stmt_pc < vm->imm_first)
+        vm->cont_pc = continue_point(vm, code);
     bas_unwind_frames(vm, 0);
     if (code == THROW_END && !vm->noend && !ran_end) {
         /* a SUB named MM.END runs at END (not after an error or break) */

@@ -30,10 +30,19 @@ set(RAYMITE_DATA_DIR ${CMAKE_SOURCE_DIR}/data)
 # Each folder owns its own CMakeLists.txt. RAYMITE_DIRS can narrow the set
 # (e.g. -DRAYMITE_DIRS="src/engine;tests/engine") for focused work.
 set(RAYMITE_ALL_DIRS src/engine src/basic src/gfx src/platform src/bind
-    src/cli bench tests/engine tests/basic tests/gfx tests/bind tests/e2e
+    src/console src/cli bench tests/engine tests/basic tests/gfx tests/bind tests/e2e tests/console
     tests/fuzz tests/matrix tests/limits port/picomite)
-set(RAYMITE_DIRS "${RAYMITE_ALL_DIRS}" CACHE STRING "Folders to build")
-foreach(dir ${RAYMITE_DIRS})
+# The default is "all", so folders added later are built in an existing build
+# folder too; a cache from before holds the whole list then, recognised by
+# port/picomite (which no narrowed set names), and counts as "all".
+set(RAYMITE_DIRS "all" CACHE STRING "Folders to build (all, or a list)")
+if(RAYMITE_DIRS STREQUAL "all" OR "port/picomite" IN_LIST RAYMITE_DIRS)
+  set(RAYMITE_DIRS "all" CACHE STRING "Folders to build (all, or a list)" FORCE)
+  set(raymite_dirs ${RAYMITE_ALL_DIRS})
+else()
+  set(raymite_dirs ${RAYMITE_DIRS})
+endif()
+foreach(dir ${raymite_dirs})
   if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -14,11 +14,17 @@ double console_wall_s(void)
     return (double)ts.tv_sec + (double)ts.tv_nsec / 1e9;
 }
 
-static void out(void *ctx, const char *text, size_t len)
+void console_host_print(console_host *ch, const char *text, size_t len)
 {
-    console_host *ch = ctx;
     fwrite(text, 1, len, stdout);
     bind_print(ch->bind, text, len);
+    for (size_t i = 0; i < len; i++)
+        ch->col = text[i] == '\n' || text[i] == '\r' ? 0 : ch->col + 1;
+}
+
+static void out(void *ctx, const char *text, size_t len)
+{
+    console_host_print(ctx, text, len);
 }
 
 static void print_at(void *ctx, int x_px, int y_px)
@@ -29,7 +35,16 @@ static void print_at(void *ctx, int x_px, int y_px)
 
 static void err(void *ctx, const char *text, size_t len)
 {
-    (void)ctx;
+    console_host *ch = ctx;
+    if (ch->mute_errors)
+        return;
+    if (ch->errors_to_console) {
+        if (ch->col != 0)
+            console_host_print(ch, "\n", 1);
+        console_host_print(ch, text, len);
+        fflush(stdout);
+        return;
+    }
     fflush(stdout);
     fwrite(text, 1, len, stderr);
     fflush(stderr);

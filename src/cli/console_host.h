@@ -19,7 +19,16 @@ typedef struct console_host {
     int timed_out;
     int have_seed;
     uint64_t seed;
+    /* The prompt (src/console): errors go where PRINT goes, on a line of
+     * their own, as the firmware prints them on its console. */
+    int errors_to_console;
+    int col;              /* 0-based column of the console output */
+    int mute_errors;      /* errors are dropped (a silent load) */
 } console_host;
+
+/* Console output outside the interpreter (the prompt, LIST): stdout and
+ * the screen console, with the column tracked. */
+void console_host_print(console_host *ch, const char *text, size_t len);
 
 /* Fill *h for ch (ctx = ch); ch must outlive the VM. */
 void console_host_init(console_host *ch, bas_host *h);

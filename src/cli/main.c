@@ -5,6 +5,7 @@
 #define _POSIX_C_SOURCE 200809L
 #include "bas.h"
 #include "bind.h"
+#include "console.h"
 #include "console_host.h"
 #include "options.h"
 #include "plat.h"
@@ -82,20 +83,17 @@ static int run_cli(int argc, char **argv, cli_opts *o)
         printf("raymite %s\n", RAYMITE_VERSION);
         return 0;
     }
-    if (!o->prog) {
-        fputs(cli_usage(), stderr);
-        return 2;
-    }
-    size_t len;
+    int prompt = o->prompt || !o->prog;
+    size_t len = 0;
     errno = 0;
-    char *src = read_file(o->prog, &len);
-    if (!src) {
+    char *src = prompt ? NULL : read_file(o->prog, &len);
+    if (!src && !prompt) {
         fprintf(stderr, "raymite: cannot read '%s': %s\n", o->prog,
                 strerror(errno ? errno : EIO));
         return 1;
     }
     bind_ctx b;
-    if (bind_init(&b) || bind_set_program_path(&b, o->prog)) {
+    if (bind_init(&b) || bind_set_program_path(&b, o->prog ? o->prog : "./prompt")) {
         free(src);
         bind_free(&b);
         fprintf(stderr, "raymite: out of memory\n");
@@ -139,6 +137,19 @@ static int run_cli(int argc, char **argv, cli_opts *o)
     bind_set_platform(&b, p);
     bas_set_option(vm, BAS_OPT_CONTINUATION, o->continuation);
     bas_set_option(vm, BAS_OPT_STRICT, o->strict);
+    if (prompt) {
+        console_cfg cc = {vm, &b, p, &ch, o->prog, o->nargs, o->args};
+        int pc = console_run(&cc);
+        fflush(stdout);
+        if (plat_finish(p, msg, sizeof msg) != 0) {
+            fprintf(stderr, "raymite: %s\n", msg);
+            pc = pc ? pc : 1;
+        }
+        plat_destroy(p);
+        bas_free(vm);
+        bind_free(&b);
+        return pc;
+    }
     bas_status st = bas_load(vm, src, len, o->prog);
     free(src);
     if (st == BAS_OK) {

@@ -135,6 +135,13 @@ static int set_strict(cli_opts *o, const char *arg, char *err, size_t errlen)
     return 0;
 }
 
+static int set_prompt(cli_opts *o, const char *arg, char *err, size_t errlen)
+{
+    (void)arg, (void)err, (void)errlen;
+    o->prompt = 1;
+    return 0;
+}
+
 static int set_has_display(cli_opts *o, const char *arg, char *err, size_t errlen)
 {
     (void)arg, (void)err, (void)errlen;
@@ -168,6 +175,7 @@ static const opt_def options[] = {
     {"--seed", "N", set_seed, "seed RND with N for a repeatable run"},
     {"--continuation", NULL, set_continuation, "join lines ending in \" _\" (OPTION CONTINUATION LINES)"},
     {"--strict", NULL, set_strict, "reject raymite extensions to the firmware's language"},
+    {"--prompt", NULL, set_prompt, "the PicoMite prompt (also with no PROG); PROG runs first"},
     {"--has-display", NULL, set_has_display, "exit 0 if a window can open here, else 1"},
     {"--version", NULL, set_version, "print the version and exit"},
     {"--help", NULL, set_help, "print this help and exit"},
@@ -181,6 +189,7 @@ const char *cli_usage(void)
     size_t n = (size_t)snprintf(text, sizeof text,
         "usage: raymite run [options] PROG.bas [args]\n"
         "       raymite [options] PROG.bas [args]\n"
+        "       raymite [--prompt] [options] [PROG.bas [args]]   (the prompt)\n"
         "       raymite --version | --help\n\noptions:\n");
     for (size_t i = 0; i < sizeof options / sizeof options[0] && n < sizeof text; i++) {
         char head[40];

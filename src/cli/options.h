@@ -25,6 +25,7 @@ typedef struct cli_opts {
     uint64_t seed;
     int continuation;     /* --continuation: OPTION CONTINUATION LINES ON */
     int strict;           /* --strict: reject raymite language extensions */
+    int prompt;           /* --prompt (or no PROG given): the console */
     int has_display;      /* --has-display: exit 0 when a window can open */
     int version;          /* --version */
     int help;             /* --help */

@@ -142,6 +142,20 @@ plat_stop plat_stop_reason(plat *p)
     return p->stop;
 }
 
+void plat_clear_break(plat *p)
+{
+    if (!p)
+        return;
+    sigint_flag = 0;
+    if (p->stop == PLAT_STOP_BREAK && !p->closed)
+        p->stop = PLAT_RUNNING;
+}
+
+bool plat_window_closed(const plat *p)
+{
+    return p && p->closed;
+}
+
 long plat_frames(const plat *p)
 {
     return p->frames;

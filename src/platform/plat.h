@@ -118,6 +118,14 @@ int plat_keydown(plat *p, int n);
 /* Whether the program should stop, and why. */
 plat_stop plat_stop_reason(plat *p);
 
+/* The prompt, after a program stopped: forgets a pending Ctrl-C break
+ * (SIGINT or the window's Ctrl-C) so the next command runs. A closed
+ * window stays closed (PLAT_STOP_BREAK again at the next check). */
+void plat_clear_break(plat *p);
+
+/* Whether the window was closed (the prompt then ends). */
+bool plat_window_closed(const plat *p);
+
 /* Frames presented so far (headless: COPY-to-N events plus ticks in which
  * N was drawn on; window: refreshes that showed a changed display). */
 long plat_frames(const plat *p);

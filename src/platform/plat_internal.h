@@ -44,6 +44,7 @@ struct plat {
     gfx_state *gfx;
     plat_keys keys;
     plat_stop stop;
+    bool closed;    /* the window was closed: a break the prompt cannot clear */
     long frames;
     void *impl; /* the implementation's own state */
 };

@@ -308,10 +308,13 @@ static void pump(plat *p)
         switch (e.type) {
         case SDL_QUIT:
             p->stop = PLAT_STOP_BREAK;
+            p->closed = true;
             break;
         case SDL_WINDOWEVENT:
-            if (e.window.event == SDL_WINDOWEVENT_CLOSE)
+            if (e.window.event == SDL_WINDOWEVENT_CLOSE) {
                 p->stop = PLAT_STOP_BREAK;
+                p->closed = true;
+            }
             else if (e.window.event == SDL_WINDOWEVENT_RESIZED)
                 w->user_sized = true;
             else if (e.window.event == SDL_WINDOWEVENT_EXPOSED)

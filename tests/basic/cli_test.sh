@@ -29,7 +29,8 @@ printf 'PRINT "ok"\n' >"$out/cli_ok.bas"
 check "run form" 0 "$r" run --headless "$out/cli_ok.bas" extra args
 [ "$(cat "$out/cli.stdout")" = "ok" ] || { echo "FAIL run form output"; fail=1; }
 check "bare form" 0 "$r" "$out/cli_ok.bas"
-check "no program" 2 "$r"
+check "no program: the prompt, ended by the end of input" 0 "$r"
+grep -q "^PicoMiteVGA MMBasic" "$out/cli.stdout" || { echo "FAIL no program: no banner"; fail=1; }
 # Ctrl-C: SIGINT stops a looping program with status 130, nothing printed
 printf 'DO\n  x = x + 1\nLOOP\n' >"$out/cli_loop.bas"
 "$r" "$out/cli_loop.bas" >"$out/cli.stdout" 2>"$out/cli.stderr" &

@@ -1,0 +1,316 @@
+/* console.c - the prompt's loop: the firmware's banner, "> ", each line
+ * run at once through bas_exec_line, CONTINUE, the shortcuts (*prog, A:),
+ * and what RUN / NEW / LOAD / AUTOSAVE asked for once the interpreter has
+ * stopped. */
+#include "console_int.h"
+
+#include <ctype.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+/* The sign-on of the firmware this desktop stands in for: the RP2350 VGA
+ * build (PicoMite.c's MES_SIGNON with the chip letter of an RP2350A, and
+ * COPYRIGHT, Version.h 6.03.00), then an empty line. */
+static const char banner[] =
+    "PicoMiteVGA MMBasic RP2350A Edition V6.03.00\n"
+    "Copyright 2011-2026 Geoff Graham\n"
+    "Copyright 2016-2026 Peter Mather\n"
+    "\n";
+
+void con_write(console *c, const char *s, size_t n)
+{
+    console_host_print(c->cfg.host, s, n);
+}
+
+void con_print(console *c, const char *s)
+{
+    con_write(c, s, strlen(s));
+}
+
+/* Errors of the prompt itself, in the firmware's form. */
+static void con_error(console *c, const char *msg)
+{
+    if (c->cfg.host->col)
+        con_print(c, "\n");
+    con_print(c, "Error : ");
+    con_print(c, msg);
+    con_print(c, "\n");
+}
+
+/* Fresh state for a new or replaced program: variables gone, the program
+ * loaded (without running it, its errors unreported until RUN) so that
+ * typed lines can call its SUBs. */
+static void fresh(console *c)
+{
+    bas_vm *vm = c->cfg.vm;
+    c->cfg.host->mute_errors = 1;
+    bas_load(vm, "", 0, NULL);
+    bas_run(vm); /* an empty run frees every variable */
+    if (bas_load(vm, c->prog ? c->prog : "", c->prog_len, NULL) != BAS_OK)
+        bas_load(vm, "", 0, NULL);
+    c->cfg.host->mute_errors = 0;
+}
+
+static bas_status run_program(console *c)
+{
+    bas_vm *vm = c->cfg.vm;
+    bind_program_start(c->cfg.bind);
+    bas_status st = bas_load(vm, c->prog ? c->prog : "", c->prog_len, NULL);
+    if (st == BAS_OK)
+        st = bas_run(vm);
+    bind_program_end(c->cfg.bind);
+    return st;
+}
+
+/* AUTOSAVE: program text from the console until Ctrl-Z or F1 (saved), F2
+ * (saved and run), Ctrl-C (dropped, the program untouched) or the end of
+ * input (saved). */
+static bas_status autosave(console *c)
+{
+    size_t cap = 65536, n = 0;
+    char *buf = malloc(cap);
+    if (!buf) {
+        con_error(c, "Not enough memory");
+        return BAS_ERROR;
+    }
+    if (c->autosave_append && c->prog_len) {
+        while (cap < c->prog_len + 1)
+            cap *= 2;
+        char *nb = realloc(buf, cap);
+        if (!nb) {
+            free(buf);
+            con_error(c, "Not enough memory");
+            return BAS_ERROR;
+        }
+        buf = nb;
+        memcpy(buf, c->prog, c->prog_len);
+        n = c->prog_len;
+    }
+    con_term_raw(c, 1);
+    int k, run = 0, keep = 1, prev = 0;
+    for (;;) {
+        k = con_key(c);
+        if (k == CON_EOF || k == 26 || k == KEY_F1)
+            break;
+        if (k == KEY_F2) {
+            run = 1;
+            break;
+        }
+        if (k == 3) {
+            keep = 0;
+            break;
+        }
+        if (k == '\n' && prev == '\r') { /* "\r\n": one line end */
+            prev = k;
+            continue;
+        }
+        prev = k;
+        if (k == '\r')
+            k = '\n';
+        if (k == 8 && c->tty) { /* Backspace while typing */
+            if (n && buf[n - 1] != '\n') {
+                n--;
+                fputs("\b \b", stdout);
+            }
+            continue;
+        }
+        if (k != '\n' && k != '\t' && (k < 32 || k > 126))
+            continue; /* other keys and control bytes are not program text */
+        if (n + 1 >= cap) {
+            char *nb = cap < ((size_t)64 << 20) ? realloc(buf, cap * 2) : NULL;
+            if (!nb) {
+                free(buf);
+                con_term_raw(c, 0);
+                con_error(c, "Not enough memory");
+                return BAS_ERROR;
+            }
+            buf = nb;
+            cap *= 2;
+        }
+        buf[n++] = (char)k;
+        con_write(c, &buf[n - 1], 1); /* echoed, as the firmware does */
+    }
+    con_term_raw(c, 0);
+    if (c->cfg.host->col)
+        con_print(c, "\n");
+    if (keep && con_set_program(c, buf, n) != 0) {
+        keep = 0;
+        con_error(c, "Not enough memory");
+    }
+    free(buf);
+    if (!keep)
+        return BAS_OK;
+    fresh(c);
+    if (run) {
+        c->cmdline[0] = 0;
+        return run_program(c);
+    }
+    return BAS_OK;
+}
+
+/* After the interpreter stopped: do what a command asked for, as often as
+ * the program asks again (RUN inside a program). */
+static void after(console *c, bas_status st)
+{
+    while (st == BAS_BREAK && c->action != ACT_NONE) {
+        con_action act = c->action;
+        c->action = ACT_NONE;
+        plat_clear_break(c->cfg.plat);
+        switch (act) {
+        case ACT_RUN:
+            st = run_program(c);
+            break;
+        case ACT_CLEARED:
+            fresh(c);
+            st = BAS_OK;
+            break;
+        case ACT_AUTOSAVE:
+            st = autosave(c);
+            break;
+        default:
+            st = BAS_OK;
+            break;
+        }
+    }
+    if (st == BAS_NOMEM)
+        con_error(c, "Not enough memory");
+    plat_clear_break(c->cfg.plat);
+}
+
+/* The prompt's shortcuts: "*prog args" is RUN "prog", "args"; "A:" and
+ * "B:" select the drive. Writes the line to run into out. */
+static void shortcut(const char *in, char *out, size_t cap)
+{
+    while (*in == ' ')
+        in++;
+    size_t n = strlen(in);
+    while (n && in[n - 1] == ' ')
+        n--;
+    if (n == 2 && in[1] == ':' && strchr("aAbB", in[0])) {
+        snprintf(out, cap, "DRIVE \"%c:\"", tolower((unsigned char)in[0]));
+        return;
+    }
+    if (in[0] == '*' && in[1] != '(' && n > 1) {
+        size_t i = 1;
+        while (i < n && in[i] != ' ')
+            i++;
+        size_t j = i;
+        while (j < n && in[j] == ' ')
+            j++;
+        if (j < n)
+            snprintf(out, cap, "RUN \"%.*s\", \"%.*s\"", (int)(i - 1), in + 1,
+                     (int)(n - j), in + j);
+        else
+            snprintf(out, cap, "RUN \"%.*s\"", (int)(i - 1), in + 1);
+        return;
+    }
+    snprintf(out, cap, "%.*s", (int)n, in);
+}
+
+static int is_continue(const char *s)
+{
+    while (*s == ' ')
+        s++;
+    if (strncasecmp(s, "CONTINUE", 8) != 0)
+        return 0;
+    s += 8;
+    while (*s == ' ')
+        s++;
+    return *s == 0;
+}
+
+static char *read_host_file(const char *path, size_t *len)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return NULL;
+    size_t cap = 65536, n = 0;
+    char *buf = malloc(cap);
+    while (buf) {
+        n += fread(buf + n, 1, cap - n, f);
+        if (n < cap)
+            break;
+        char *nb = realloc(buf, cap * 2);
+        if (!nb) {
+            free(buf);
+            buf = NULL;
+            break;
+        }
+        buf = nb;
+        cap *= 2;
+    }
+    fclose(f);
+    *len = n;
+    return buf;
+}
+
+int console_run(const console_cfg *cfg)
+{
+    console con;
+    memset(&con, 0, sizeof con);
+    console *c = &con;
+    c->cfg = *cfg;
+    con_term_open(c);
+    con_term_raw(c, 0);
+    c->cfg.host->errors_to_console = 1;
+    int code = 0;
+    if (con_register(c)) {
+        fputs("raymite: out of memory\n", stderr);
+        return 1;
+    }
+    con_print(c, banner);
+    fresh(c);
+    if (cfg->prog_path) {
+        size_t len;
+        char *text = read_host_file(cfg->prog_path, &len);
+        if (!text || con_set_program(c, text, len)) {
+            con_error(c, text ? "Not enough memory" : "Could not find the file");
+        } else {
+            size_t o = 0;
+            for (int i = 0; i < cfg->nargs && o + 1 < sizeof c->cmdline; i++)
+                o += (size_t)snprintf(c->cmdline + o, sizeof c->cmdline - o, "%s%s",
+                                      i ? " " : "", cfg->args[i]);
+            after(c, run_program(c));
+        }
+        free(text);
+    }
+    char line[CON_LINE_MAX + 2], cmd[CON_LINE_MAX + 64];
+    for (;;) {
+        con_term_raw(c, 1); /* before the prompt shows: keys typed now are the line's */
+        if (c->cfg.host->col)
+            con_print(c, "\n");
+        con_print(c, "> ");
+        fflush(stdout);
+        int n = con_readline(c, line, 2);
+        /* the typed line is on the terminal; the column is back at 0 */
+        c->cfg.host->col = 0;
+        if (!c->tty && n >= 0) { /* echoed, as the firmware echoes what it is sent */
+            for (int i = 0; i < n; i++)
+                if (line[i] >= 32 && line[i] < 127)
+                    con_write(c, &line[i], 1);
+            con_print(c, "\n");
+        }
+        if (n == CON_EOF) {
+            if (!c->tty)
+                con_print(c, "\n");
+            break;
+        }
+        if (n == CON_INTR || n == 0)
+            continue;
+        if (is_continue(line)) {
+            bas_status st = bas_continue(c->cfg.vm);
+            bind_program_end(c->cfg.bind);
+            after(c, st);
+            continue;
+        }
+        shortcut(line, cmd, sizeof cmd);
+        after(c, bas_exec_line(c->cfg.vm, cmd, strlen(cmd)));
+    }
+    for (int i = 0; i < c->nhist; i++)
+        free(c->hist[i]);
+    free(c->prog);
+    con_term_restore(c);
+    return code;
+}

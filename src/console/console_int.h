@@ -1,0 +1,99 @@
+/* console_int.h - the prompt's state shared by its files: the program in
+ * memory, the terminal, the command a BASIC command handler asked the
+ * prompt to carry out. Not for use outside src/console. */
+#ifndef RAYMITE_CONSOLE_INT_H
+#define RAYMITE_CONSOLE_INT_H
+
+#include "console.h"
+
+#include <stddef.h>
+#include <termios.h>
+
+#define CON_LINE_MAX 255   /* the firmware's input line (STRINGSIZE - 1) */
+#define CON_HISTORY 50     /* command lines kept for Up / Down */
+#define CON_PATH_MAX 160
+
+/* What a handler (RUN, NEW, LOAD, AUTOSAVE) left for the prompt to do once
+ * the interpreter has stopped (the handler stops it with bas_break). */
+typedef enum con_action {
+    ACT_NONE = 0,
+    ACT_RUN,      /* run the program in memory from its start */
+    ACT_CLEARED,  /* the program was replaced (NEW, LOAD): fresh state */
+    ACT_AUTOSAVE  /* read a program from the console */
+} con_action;
+
+/* Result of reading a key or a line. */
+enum { CON_EOF = -1, CON_INTR = -2 };
+
+/* Special keys, as the firmware's console codes them (manual Appendix H). */
+enum {
+    KEY_UP = 128, KEY_DOWN = 129, KEY_LEFT = 130, KEY_RIGHT = 131,
+    KEY_INSERT = 132, KEY_DEL = 127, KEY_HOME = 134, KEY_END = 135,
+    KEY_PGUP = 136, KEY_PGDN = 137, KEY_F1 = 145, KEY_F2 = 146,
+    KEY_F3 = 147, KEY_F4 = 148, KEY_F5 = 149, KEY_F10 = 154
+};
+
+typedef struct console {
+    console_cfg cfg;
+    /* the program in memory, as text (lines end in "\n") */
+    char *prog;
+    size_t prog_len, prog_cap;
+    char cmdline[CON_LINE_MAX + 1]; /* MM.CMDLINE$ of the current run */
+    con_action action;
+    int autosave_append;     /* AUTOSAVE APPEND: add to the program */
+    /* input */
+    int tty;                 /* stdin and stdout are a terminal */
+    int raw;                 /* 0 untouched, 1 running, 2 editing */
+    struct termios saved;
+    unsigned char ibuf[4096];
+    size_t ipos, ilen;
+    int eof;
+    char *hist[CON_HISTORY];
+    int nhist;
+    int insert;              /* insert (1) or overtype (0) at the prompt */
+} console;
+
+/* ---- output (console.c) ---------------------------------------------- */
+void con_print(console *c, const char *s);
+void con_write(console *c, const char *s, size_t n);
+
+/* ---- the program in memory (program.c) -------------------------------- */
+/* Registers RUN, NEW, LIST, LOAD, SAVE, AUTOSAVE and MM.CMDLINE$. */
+int con_register(console *c);
+/* Replaces the program text (copied); -1 when out of memory. */
+int con_set_program(console *c, const char *text, size_t len);
+/* LIST's Title-case form of one line into out (cap >= 2 * n + 1). */
+size_t con_list_line(const char *s, size_t n, char *out);
+/* Carries out c->action after the interpreter stopped with BAS_BREAK. */
+void con_do_action(console *c);
+
+/* ---- keywords (keywords.c) ------------------------------------------- */
+/* The firmware's Title-case spelling of keyword w (len bytes, any case,
+ * with its '$' if any), or NULL if w is not a keyword. */
+const char *con_keyword(const char *w, size_t len);
+
+/* ---- files (files.c) ---------------------------------------------------- */
+/* Reads a program file; the name gets ".BAS" when it has no extension.
+ * Raises the BASIC error itself. Returns malloc'd text. */
+char *con_read_program(bas_vm *vm, const char *name, size_t nlen, size_t *len);
+/* A BASIC file name (nlen bytes) as a host path into out (CON_PATH_MAX):
+ * ".bas" added when it has no extension; raises for names outside the
+ * current folder and for bad characters. */
+void con_file_name(bas_vm *vm, const char *name, size_t nlen, char *out, size_t cap);
+/* Writes text to path; NULL, or the firmware's message for the failure. */
+const char *con_write_file(const char *path, const char *text, size_t len);
+
+/* ---- input (lineedit.c) ------------------------------------------------- */
+void con_term_open(console *c);
+void con_term_raw(console *c, int on);
+/* The terminal as it was before the prompt started. */
+void con_term_restore(console *c);
+/* One key: a byte, a KEY_* code, CON_EOF. Waits, pumping the window. */
+int con_key(console *c);
+/* One command line into buf (NUL-terminated, at most CON_LINE_MAX bytes)
+ * after the prompt has been printed: edited with the keys of "Editing the
+ * Command Line" in a terminal, read plainly otherwise. Returns the length,
+ * CON_EOF at the end of input, CON_INTR for Ctrl-C in a terminal. */
+int con_readline(console *c, char *buf, int promptlen);
+
+#endif

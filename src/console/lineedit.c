@@ -1,0 +1,314 @@
+/* lineedit.c - the console's input: bytes from stdin (the window kept alive
+ * while it waits), VT100 key sequences decoded to the firmware's key
+ * codes, and the command line editor with its history. The only file that
+ * touches the terminal's modes. */
+#define _POSIX_C_SOURCE 200809L
+#include "console_int.h"
+
+#include <errno.h>
+#include <poll.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#define TIMEOUT (-3)
+
+void con_term_open(console *c)
+{
+    c->tty = isatty(0) && isatty(1) && tcgetattr(0, &c->saved) == 0;
+    c->insert = 1;
+}
+
+/* Raw (on = 1, editing): no line discipline, no echo, Ctrl-C a byte the
+ * editor reads. Running (on = 0): no echo either (keys typed during a run
+ * are not the prompt's), but Ctrl-C is SIGINT, which breaks the program.
+ * Output processing stays on in both, so "\n" returns the carriage. */
+void con_term_raw(console *c, int on)
+{
+    if (!c->tty || c->raw == on + 1)
+        return;
+    struct termios t = c->saved;
+    t.c_lflag &= (tcflag_t) ~(ICANON | ECHO | IEXTEN);
+    if (on) {
+        t.c_lflag &= (tcflag_t) ~ISIG;
+        t.c_iflag &= (tcflag_t) ~(IXON | ICRNL | INLCR);
+    }
+    t.c_cc[VMIN] = 1;
+    t.c_cc[VTIME] = 0;
+    tcsetattr(0, TCSADRAIN, &t);
+    c->raw = on + 1;
+}
+
+void con_term_restore(console *c)
+{
+    if (c->tty && c->raw)
+        tcsetattr(0, TCSADRAIN, &c->saved);
+    c->raw = 0;
+}
+
+/* The next byte, CON_EOF, or TIMEOUT after timeout_ms (< 0: wait). */
+static int rd(console *c, int timeout_ms)
+{
+    if (c->ipos < c->ilen)
+        return c->ibuf[c->ipos++];
+    if (c->eof)
+        return CON_EOF;
+    int window = c->cfg.plat && plat_kind_of(c->cfg.plat) == PLAT_WINDOW;
+    int waited = 0;
+    for (;;) {
+        fflush(stdout);
+        int slice = window ? 20 : timeout_ms;
+        if (timeout_ms >= 0 && slice > timeout_ms - waited)
+            slice = timeout_ms - waited;
+        struct pollfd pf = {0, POLLIN, 0};
+        int r = poll(&pf, 1, slice);
+        if (r < 0 && errno == EINTR)
+            continue;
+        if (r > 0) {
+            ssize_t n = read(0, c->ibuf, sizeof c->ibuf);
+            if (n < 0 && errno == EINTR)
+                continue;
+            if (n <= 0) {
+                c->eof = 1;
+                return CON_EOF;
+            }
+            c->ipos = 1;
+            c->ilen = (size_t)n;
+            return c->ibuf[0];
+        }
+        if (r < 0) {
+            c->eof = 1;
+            return CON_EOF;
+        }
+        if (window)
+            plat_poll(c->cfg.plat); /* the window stays responsive */
+        waited += slice;
+        if (timeout_ms >= 0 && waited >= timeout_ms)
+            return TIMEOUT;
+    }
+}
+
+/* After ESC "[": digits and a final byte. */
+static int csi(console *c)
+{
+    int n = 0, b;
+    while ((b = rd(c, 50)) >= '0' && b <= '9')
+        n = n * 10 + (b - '0');
+    if (b == ';') { /* modifiers (Shift-F3 is ESC [ 1 ; 2 R): skip them */
+        while ((b = rd(c, 50)) >= '0' && b <= '9')
+            ;
+    }
+    if (b < 0)
+        return 27;
+    switch (b) {
+    case 'A': return KEY_UP;
+    case 'B': return KEY_DOWN;
+    case 'C': return KEY_RIGHT;
+    case 'D': return KEY_LEFT;
+    case 'H': return KEY_HOME;
+    case 'F': return KEY_END;
+    case 'P': return KEY_F1;
+    case 'Q': return KEY_F2;
+    case 'R': return KEY_F3;
+    case 'S': return KEY_F4;
+    case '~':
+        switch (n) {
+        case 1: case 7: return KEY_HOME;
+        case 2: return KEY_INSERT;
+        case 3: return KEY_DEL;
+        case 4: case 8: return KEY_END;
+        case 5: return KEY_PGUP;
+        case 6: return KEY_PGDN;
+        case 11: return KEY_F1;
+        case 12: return KEY_F2;
+        case 13: return KEY_F3;
+        case 14: return KEY_F4;
+        case 15: return KEY_F5;
+        case 21: return KEY_F10;
+        default: return 0; /* a key the console does not use */
+        }
+    default:
+        return 0;
+    }
+}
+
+int con_key(console *c)
+{
+    int b = rd(c, -1);
+    if (!c->tty)
+        return b;
+    if (b == 0x7f)
+        return 8; /* a terminal's Backspace key sends DEL */
+    if (b != 27)
+        return b;
+    int b2 = rd(c, 50);
+    if (b2 == TIMEOUT || b2 == CON_EOF)
+        return 27;
+    if (b2 == '[')
+        return csi(c);
+    if (b2 == 'O') {
+        int b3 = rd(c, 50);
+        switch (b3) {
+        case 'P': return KEY_F1;
+        case 'Q': return KEY_F2;
+        case 'R': return KEY_F3;
+        case 'S': return KEY_F4;
+        case 'H': return KEY_HOME;
+        case 'F': return KEY_END;
+        case 'A': return KEY_UP;
+        case 'B': return KEY_DOWN;
+        case 'C': return KEY_RIGHT;
+        case 'D': return KEY_LEFT;
+        default: return 0;
+        }
+    }
+    return 0; /* Alt-something: ignored */
+}
+
+/* Plain lines from a pipe or file: bytes up to "\n" ("\r" dropped); bytes
+ * past the line limit are kept up to a bound so the interpreter can say the
+ * line is too long, the rest of the line is dropped. */
+static int plain_line(console *c, char *buf, int cap)
+{
+    int n = 0, b, any = 0;
+    while ((b = rd(c, -1)) != CON_EOF) {
+        any = 1;
+        if (b == '\n')
+            break;
+        if (b == '\r')
+            continue;
+        if (n < cap)
+            buf[n++] = (char)b;
+    }
+    buf[n] = 0;
+    return (!any && b == CON_EOF) ? CON_EOF : n;
+}
+
+static void add_history(console *c, const char *s)
+{
+    if (!*s || (c->nhist && strcmp(c->hist[c->nhist - 1], s) == 0))
+        return;
+    char *d = strdup(s);
+    if (!d)
+        return;
+    if (c->nhist == CON_HISTORY) {
+        free(c->hist[0]);
+        memmove(c->hist, c->hist + 1, (CON_HISTORY - 1) * sizeof c->hist[0]);
+        c->nhist--;
+    }
+    c->hist[c->nhist++] = d;
+}
+
+/* Redraw the edited line after the prompt and put the cursor at pos. */
+static void redraw(console *c, const char *buf, int len, int pos, int promptlen)
+{
+    char seq[32];
+    snprintf(seq, sizeof seq, "\r\033[%dC", promptlen);
+    fputs(promptlen ? seq : "\r", stdout);
+    fwrite(buf, 1, (size_t)len, stdout);
+    fputs("\033[K", stdout);
+    if (len > pos) {
+        snprintf(seq, sizeof seq, "\033[%dD", len - pos);
+        fputs(seq, stdout);
+    }
+    (void)c;
+}
+
+int con_readline(console *c, char *buf, int promptlen)
+{
+    if (!c->tty) {
+        /* read a little past the limit: such a line is reported too long */
+        static const int over = CON_LINE_MAX + 1;
+        char tmp[CON_LINE_MAX + 2];
+        int n = plain_line(c, tmp, over);
+        if (n < 0)
+            return n;
+        memcpy(buf, tmp, (size_t)n + 1);
+        return n;
+    }
+    con_term_raw(c, 1);
+    int len = 0, pos = 0, h = c->nhist;
+    char saved[CON_LINE_MAX + 1] = "";
+    buf[0] = 0;
+    for (;;) {
+        int k = con_key(c);
+        if (k == CON_EOF || (k == 4 && len == 0)) {
+            fputs("\n", stdout);
+            con_term_raw(c, 0);
+            return CON_EOF;
+        }
+        if (k == 3) { /* Ctrl-C: the line is dropped */
+            fputs("\n", stdout);
+            con_term_raw(c, 0);
+            return CON_INTR;
+        }
+        if (k == '\r' || k == '\n')
+            break;
+        switch (k) {
+        case 8:
+            if (pos > 0) {
+                memmove(buf + pos - 1, buf + pos, (size_t)(len - pos));
+                pos--, len--;
+            }
+            break;
+        case KEY_DEL:
+            if (pos < len) {
+                memmove(buf + pos, buf + pos + 1, (size_t)(len - pos - 1));
+                len--;
+            }
+            break;
+        case KEY_LEFT:
+            if (pos > 0)
+                pos--;
+            break;
+        case KEY_RIGHT:
+            if (pos < len)
+                pos++;
+            break;
+        case KEY_HOME:
+            pos = 0;
+            break;
+        case KEY_END:
+            pos = len;
+            break;
+        case KEY_INSERT:
+            c->insert = !c->insert;
+            break;
+        case KEY_UP:
+        case KEY_DOWN:
+            if (k == KEY_UP && h > 0) {
+                if (h == c->nhist) {
+                    memcpy(saved, buf, (size_t)len);
+                    saved[len] = 0;
+                }
+                h--;
+            } else if (k == KEY_DOWN && h < c->nhist) {
+                h++;
+            } else {
+                break;
+            }
+            snprintf(buf, CON_LINE_MAX + 1, "%s", h < c->nhist ? c->hist[h] : saved);
+            len = pos = (int)strlen(buf);
+            break;
+        default:
+            if (k >= 32 && k < 127) {
+                if (c->insert || pos == len) {
+                    if (len >= CON_LINE_MAX)
+                        break; /* the line is full: the key is ignored */
+                    memmove(buf + pos + 1, buf + pos, (size_t)(len - pos));
+                    len++;
+                }
+                buf[pos++] = (char)k;
+            }
+            break;
+        }
+        buf[len] = 0;
+        redraw(c, buf, len, pos, promptlen);
+    }
+    buf[len] = 0;
+    fputs("\n", stdout);
+    con_term_raw(c, 0);
+    add_history(c, buf);
+    return len;
+}

@@ -1,0 +1,283 @@
+/* program.c - the program in memory and the commands that work on it:
+ * RUN [f$][, cmdline$], NEW, LIST (Title case), LOAD f$[, R], SAVE f$,
+ * AUTOSAVE, and MM.CMDLINE$. A handler that must restart the interpreter
+ * (RUN, NEW, LOAD, AUTOSAVE) records the action and stops the VM with
+ * bas_break; the prompt carries the action out (con_do_action). */
+#include "console_int.h"
+
+#include <ctype.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+int con_set_program(console *c, const char *text, size_t len)
+{
+    /* one "\n" after every line, "\r" dropped, so LIST and SAVE see lines */
+    size_t need = len + 2;
+    if (need > c->prog_cap) {
+        char *p = realloc(c->prog, need);
+        if (!p)
+            return -1;
+        c->prog = p;
+        c->prog_cap = need;
+    }
+    size_t n = 0;
+    for (size_t i = 0; i < len; i++)
+        if (text[i] != '\r')
+            c->prog[n++] = text[i];
+    if (n && c->prog[n - 1] != '\n')
+        c->prog[n++] = '\n';
+    c->prog_len = n;
+    return 0;
+}
+
+size_t con_list_line(const char *s, size_t n, char *out)
+{
+    size_t o = 0, i = 0;
+    while (i < n) {
+        char ch = s[i];
+        if (ch == '"') { /* a string literal as written */
+            size_t j = i + 1;
+            while (j < n && s[j] != '"')
+                j++;
+            if (j < n)
+                j++;
+            memcpy(out + o, s + i, j - i);
+            o += j - i;
+            i = j;
+            continue;
+        }
+        if (ch == '\'') { /* a comment as written */
+            memcpy(out + o, s + i, n - i);
+            o += n - i;
+            break;
+        }
+        if (isalpha((unsigned char)ch) || ch == '_') {
+            size_t j = i;
+            while (j < n && (isalnum((unsigned char)s[j]) || s[j] == '_' || s[j] == '.'))
+                j++;
+            if (j < n && s[j] == '$')
+                j++;
+            /* a number's exponent (1e5) is not a word */
+            int in_number = i > 0 && isdigit((unsigned char)s[i - 1]);
+            const char *kw = in_number ? NULL : con_keyword(s + i, j - i);
+            if (kw) {
+                memcpy(out + o, kw, j - i);
+            } else {
+                memcpy(out + o, s + i, j - i);
+            }
+            o += j - i;
+            int rem = kw && strcmp(kw, "Rem") == 0;
+            i = j;
+            if (rem) { /* the rest of a REM line as written */
+                memcpy(out + o, s + i, n - i);
+                o += n - i;
+                break;
+            }
+            continue;
+        }
+        out[o++] = ch;
+        i++;
+    }
+    out[o] = 0;
+    return o;
+}
+
+/* ---- LIST ---------------------------------------------------------------- */
+
+/* Waits for a key at a full screen (a terminal only). 0: go on, 1: stop. */
+static int page_pause(console *c)
+{
+    con_print(c, "PRESS ANY KEY ...");
+    fflush(stdout);
+    con_term_raw(c, 1);
+    int k = con_key(c);
+    con_term_raw(c, 0);
+    con_print(c, "\r                 \r");
+    return k == 3 || k == 27 || k == CON_EOF;
+}
+
+static void list_text(console *c, const char *text, size_t len, int paged, int title)
+{
+    int rows = 24, shown = 0;
+    const char *e = getenv("LINES");
+    if (e && atoi(e) > 2)
+        rows = atoi(e);
+    char *out = malloc(2 * CON_LINE_MAX + 2);
+    if (!out)
+        return;
+    size_t i = 0;
+    while (i < len) {
+        size_t j = i;
+        while (j < len && text[j] != '\n')
+            j++;
+        size_t n = j - i;
+        if (n > 2 * CON_LINE_MAX)
+            n = 2 * CON_LINE_MAX;
+        size_t o;
+        if (title) {
+            o = con_list_line(text + i, n > CON_LINE_MAX ? CON_LINE_MAX : n, out);
+        } else {
+            memcpy(out, text + i, n);
+            o = n;
+        }
+        con_write(c, out, o);
+        con_write(c, "\n", 1);
+        i = j < len ? j + 1 : len;
+        if (paged && c->tty && ++shown >= rows - 1 && i < len) {
+            if (page_pause(c))
+                break;
+            shown = 0;
+        }
+    }
+    free(out);
+}
+
+static void cmd_list(bas_vm *vm, bas_args *a, void *ud)
+{
+    console *c = ud;
+    int all = bas_arg_word(a, "ALL");
+    if (!all && (bas_arg_word(a, "COMMANDS") || bas_arg_word(a, "FUNCTIONS") ||
+                 bas_arg_word(a, "VARIABLES") || bas_arg_word(a, "PINS") ||
+                 bas_arg_word(a, "SYSTEM")))
+        bas_error(vm, "LIST of that kind is not available in raymite yet");
+    if (bas_arg_empty(a)) {
+        list_text(c, c->prog, c->prog_len, !all, 1);
+        return;
+    }
+    bas_arg_check(a, 1, 1);
+    size_t nlen, len;
+    const char *name = bas_arg_str(a, 0, &nlen);
+    char *text = con_read_program(vm, name, nlen, &len);
+    list_text(c, text, len, !all, 0);
+    free(text);
+}
+
+/* ---- RUN, NEW, LOAD, SAVE, AUTOSAVE --------------------------------------- */
+
+static void load_file(console *c, bas_vm *vm, bas_args *a)
+{
+    size_t nlen, len;
+    const char *name = bas_arg_str(a, 0, &nlen);
+    char *text = con_read_program(vm, name, nlen, &len);
+    int bad = con_set_program(c, text, len);
+    free(text);
+    if (bad)
+        bas_error(vm, "Not enough memory");
+}
+
+static void stop_for(console *c, bas_vm *vm, con_action act)
+{
+    c->action = act;
+    bas_break(vm); /* the interpreter stops right after this command */
+}
+
+static void cmd_run(bas_vm *vm, bas_args *a, void *ud)
+{
+    console *c = ud;
+    char cmd[CON_LINE_MAX + 1] = "";
+    if (!bas_arg_empty(a)) {
+        int n = bas_arg_check(a, 1, 2);
+        if (n == 2 && bas_arg_present(a, 1)) {
+            size_t l;
+            const char *s = bas_arg_str(a, 1, &l);
+            snprintf(cmd, sizeof cmd, "%.*s", (int)l, s);
+        }
+        if (bas_arg_present(a, 0))
+            load_file(c, vm, a);
+    }
+    memcpy(c->cmdline, cmd, sizeof cmd);
+    stop_for(c, vm, ACT_RUN);
+}
+
+static void cmd_new(bas_vm *vm, bas_args *a, void *ud)
+{
+    console *c = ud;
+    if (!bas_arg_empty(a)) {
+        size_t l;
+        const char *t = bas_arg_text(a, 0, &l);
+        bas_error(vm, "Unexpected text: %.*s", (int)l, t ? t : "");
+    }
+    c->prog_len = 0;
+    stop_for(c, vm, ACT_CLEARED);
+}
+
+static void cmd_load(bas_vm *vm, bas_args *a, void *ud)
+{
+    console *c = ud;
+    int n = bas_arg_check(a, 1, 2);
+    int run = 0;
+    if (n == 2) {
+        size_t l;
+        const char *t = bas_arg_text(a, 1, &l);
+        if (!(l == 1 && toupper((unsigned char)t[0]) == 'R'))
+            bas_error(vm, "Syntax");
+        run = 1;
+    }
+    load_file(c, vm, a);
+    c->cmdline[0] = 0;
+    stop_for(c, vm, run ? ACT_RUN : ACT_CLEARED);
+}
+
+static void cmd_save(bas_vm *vm, bas_args *a, void *ud)
+{
+    console *c = ud;
+    bas_arg_check(a, 1, 1);
+    size_t nlen;
+    const char *name = bas_arg_str(a, 0, &nlen);
+    char path[CON_PATH_MAX];
+    con_file_name(vm, name, nlen, path, sizeof path); /* raises before any allocation */
+    /* saved as LIST shows it: keywords in the firmware's spelling */
+    char *out = malloc(c->prog_len * 2 + 2 * CON_LINE_MAX + 2);
+    if (!out)
+        bas_error(vm, "Not enough memory");
+    size_t o = 0, i = 0;
+    while (i < c->prog_len) {
+        size_t j = i;
+        while (j < c->prog_len && c->prog[j] != '\n')
+            j++;
+        size_t n = j - i;
+        if (n > CON_LINE_MAX) { /* a line LIST could not show: kept as is */
+            memcpy(out + o, c->prog + i, n);
+            o += n;
+        } else {
+            o += con_list_line(c->prog + i, n, out + o);
+        }
+        out[o++] = '\n';
+        i = j + 1;
+    }
+    const char *msg = con_write_file(path, out, o);
+    free(out);
+    if (msg)
+        bas_error(vm, "%s", msg);
+}
+
+static void cmd_autosave(bas_vm *vm, bas_args *a, void *ud)
+{
+    console *c = ud;
+    c->autosave_append = bas_arg_word(a, "APPEND");
+    if (!c->autosave_append)
+        (void)(bas_arg_word(a, "CRUNCH") || bas_arg_word(a, "C"));
+    if (!bas_arg_empty(a))
+        bas_error(vm, "Syntax");
+    stop_for(c, vm, ACT_AUTOSAVE);
+}
+
+static bas_value fun_cmdline(bas_vm *vm, bas_args *a, void *ud)
+{
+    (void)vm, (void)a;
+    console *c = ud;
+    return bas_string(c->cmdline, strlen(c->cmdline));
+}
+
+int con_register(console *c)
+{
+    bas_vm *vm = c->cfg.vm;
+    return bas_add_command(vm, "RUN", cmd_run, c) ||
+           bas_add_command(vm, "NEW", cmd_new, c) ||
+           bas_add_command(vm, "LIST", cmd_list, c) ||
+           bas_add_command(vm, "LOAD", cmd_load, c) ||
+           bas_add_command(vm, "SAVE", cmd_save, c) ||
+           bas_add_command(vm, "AUTOSAVE", cmd_autosave, c) ||
+           bas_add_function(vm, "MM.CMDLINE$", fun_cmdline, c, BAS_FN_BARE);
+}

@@ -1,0 +1,15 @@
+# tests/console: the prompt. NAME.in piped into raymite with no program,
+# stdout compared with NAME.expected (run_session.sh); the terminal driven
+# through tmux (tty.sh).
+file(GLOB SESSIONS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.in)
+foreach(in ${SESSIONS})
+  get_filename_component(name ${in} NAME_WE)
+  add_test(NAME console.${name}
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_session.sh
+                   $<TARGET_FILE:raymite> ${in} ${CMAKE_CURRENT_BINARY_DIR}/out)
+  set_tests_properties(console.${name} PROPERTIES TIMEOUT 60)
+endforeach()
+
+add_test(NAME console.tty COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tty.sh
+                                  $<TARGET_FILE:raymite> ${CMAKE_CURRENT_BINARY_DIR}/out)
+set_tests_properties(console.tty PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77)

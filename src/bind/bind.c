@@ -30,6 +30,9 @@ int bind_init(bind_ctx *b)
     gfx_sprites_init(&b->sprites, &heap);
     if (gfx_init(&b->gfx, &heap) != GFX_OK)
         return -1;
+    b->audio = au_new();
+    if (!b->audio)
+        return -1;
     return bind_set_program_path(b, "");
 }
 
@@ -38,6 +41,8 @@ void bind_free(bind_ctx *b)
     ray_shutdown(&b->ray);
     gfx_sprites_reset(&b->sprites);
     gfx_free(&b->gfx);
+    au_free(b->audio);
+    b->audio = NULL;
     free(b->base_dir);
     b->base_dir = NULL;
 }
@@ -45,6 +50,7 @@ void bind_free(bind_ctx *b)
 void bind_set_platform(bind_ctx *b, plat *p)
 {
     b->plat = p;
+    bind_audio_attach(b);
 }
 
 int bind_set_program_path(bind_ctx *b, const char *prog_path)
@@ -66,19 +72,37 @@ int bind_register(bind_ctx *b, bas_vm *vm)
     b->vm = vm;
     if (bind_graphics_register(b, vm) || bind_framebuffer_register(b, vm) ||
         bind_sprite_register(b, vm) || bind_input_register(b, vm) ||
-        bind_ray_register(b, vm) || bind_ray_fun_register(b, vm))
+        bind_ray_register(b, vm) || bind_ray_fun_register(b, vm) ||
+        bind_play_register(b, vm))
         return -1;
     return 0;
 }
 
+/* The mixer's change under the platform's audio lock. */
+static void audio_reset(bind_ctx *b, bool all)
+{
+    if (!b->audio)
+        return;
+    if (b->plat)
+        plat_audio_lock(b->plat);
+    if (all)
+        au_reset(b->audio);
+    else
+        au_stop(b->audio);
+    if (b->plat)
+        plat_audio_unlock(b->plat);
+}
+
 void bind_program_start(bind_ctx *b)
 {
+    audio_reset(b, true);
     gfx_sprites_reset(&b->sprites);
     ray_shutdown(&b->ray);
 }
 
 void bind_program_end(bind_ctx *b)
 {
+    audio_reset(b, false); /* the sound stops with the program */
     gfx_fb_close_all(&b->gfx);
     gfx_sprites_reset(&b->sprites);
     ray_shutdown(&b->ray);

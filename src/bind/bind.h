@@ -7,6 +7,7 @@
 
 #include <stddef.h>
 
+#include "audio.h"
 #include "bas.h"
 #include "gfx.h"
 #include "gfx_sprite.h"
@@ -19,6 +20,7 @@ typedef struct bind_ctx {
     gfx_sprites sprites; /* sprite buffers 1-64, shared with RAY SPRITE */
     plat *plat;          /* clock, keys, frames; NULL: INKEY$ is always
                             empty, KEYDOWN 0, waits return at once */
+    au_mixer *audio;     /* PLAY's state; the platform pulls its samples */
     bas_vm *vm;          /* set by bind_register */
     char *base_dir;      /* folder relative file names start from ("" =
                             the current folder); owned */
@@ -32,7 +34,8 @@ int bind_init(bind_ctx *b);
 /* Frees everything bind_init and the program allocated. Safe twice. */
 void bind_free(bind_ctx *b);
 
-/* The platform the handlers use (not owned; may be NULL). */
+/* The platform the handlers use (not owned; may be NULL). The platform
+ * pulls the mixer's audio from then on (plat_audio_source). */
 void bind_set_platform(bind_ctx *b, plat *p);
 
 /* File names in SPRITE LOAD are relative to the folder of prog_path (the

@@ -16,6 +16,10 @@ int bind_sprite_register(bind_ctx *b, bas_vm *vm);
 int bind_input_register(bind_ctx *b, bas_vm *vm);
 int bind_ray_register(bind_ctx *b, bas_vm *vm);
 int bind_ray_fun_register(bind_ctx *b, bas_vm *vm);
+int bind_play_register(bind_ctx *b, bas_vm *vm);
+
+/* Makes b's platform pull b's mixer (cmd_play.c). */
+void bind_audio_attach(bind_ctx *b);
 
 /* Raises a message in the firmware's format language (fwfmt.h). */
 _Noreturn void bind_fail(bas_vm *vm, const char *fwfmt, ...);

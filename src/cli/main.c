@@ -27,7 +27,8 @@ static uint64_t count_statements(void *ctx)
  * option was given, otherwise whichever the machine allows. */
 static plat_kind kind_of(const cli_opts *o)
 {
-    if (o->headless || o->frames || o->keys || o->screenshot || o->record)
+    if (o->headless || o->frames || o->keys || o->screenshot || o->record ||
+        o->record_audio)
         return PLAT_HEADLESS;
     return o->window ? PLAT_WINDOW : PLAT_AUTO;
 }
@@ -124,6 +125,7 @@ static int run_cli(int argc, char **argv, cli_opts *o)
     cfg.max_frames = o->frames;
     cfg.screenshot = o->screenshot;
     cfg.record = o->record;
+    cfg.record_audio = o->record_audio;
     cfg.statements = count_statements;
     cfg.statements_ctx = vm;
     plat *p = plat_create(&cfg, &b.gfx, msg, sizeof msg);

@@ -94,6 +94,13 @@ static int set_record(cli_opts *o, const char *arg, char *err, size_t errlen)
     return 0;
 }
 
+static int set_record_audio(cli_opts *o, const char *arg, char *err, size_t errlen)
+{
+    (void)err, (void)errlen;
+    o->record_audio = arg;
+    return 0;
+}
+
 static int set_timeout(cli_opts *o, const char *arg, char *err, size_t errlen)
 {
     char *end;
@@ -164,6 +171,7 @@ static const opt_def options[] = {
     {"--keys", "SCRIPT", set_keys, "headless key presses \"T:KEY[*N] ...\", T in 1/60 s (repeatable)"},
     {"--screenshot", "FILE", set_screenshot, "headless: write the last frame as a PNG"},
     {"--record", "FILE", set_record, "headless: write the presented frames as a GIF"},
+    {"--record-audio", "FILE", set_record_audio, "headless: write the sound output as a 44.1 kHz WAV"},
     {"--timeout", "S", set_timeout, "stop after S seconds of wall time (exit 124)"},
     {"--seed", "N", set_seed, "seed RND with N for a repeatable run"},
     {"--continuation", NULL, set_continuation, "join lines ending in \" _\" (OPTION CONTINUATION LINES)"},
@@ -187,7 +195,7 @@ const char *cli_usage(void)
         snprintf(head, sizeof head, "%s%s%s", options[i].name,
                  options[i].arg_name ? " " : "",
                  options[i].arg_name ? options[i].arg_name : "");
-        n += (size_t)snprintf(text + n, sizeof text - n, "  %-18s %s\n", head,
+        n += (size_t)snprintf(text + n, sizeof text - n, "  %-20s %s\n", head,
                               options[i].help);
     }
     return text;

@@ -20,6 +20,7 @@ typedef struct cli_opts {
     char *keys_buf;       /* owns keys; cli_free releases it */
     const char *screenshot; /* --screenshot FILE.png: the last frame */
     const char *record;   /* --record FILE.gif: every presented frame */
+    const char *record_audio; /* --record-audio FILE.wav: every audio frame */
     double timeout_s;     /* --timeout S: wall-clock limit, 0 = none */
     int have_seed;        /* --seed N: deterministic RND */
     uint64_t seed;

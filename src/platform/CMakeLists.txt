@@ -11,7 +11,7 @@ find_package(SDL2 REQUIRED)
 # The platform interface (plat.h) with both implementations; the CLI links
 # this and picks one at run time.
 add_library(raymite_platform STATIC
-  plat.c keys.c keyscript.c gif_out.c headless.c sdl.c)
+  plat.c keys.c keyscript.c gif_out.c wav_out.c headless.c sdl.c)
 target_include_directories(raymite_platform PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(raymite_platform
   PUBLIC raymite_gfx raymite_png

@@ -12,6 +12,7 @@
 #include "keyscript.h"
 #include "out_file.h"
 #include "png_out.h"
+#include "wav_out.h"
 
 /* The clock counts thirds of a microsecond, so a 1/60 s tick (16 666.67
  * us) is a whole number and no rounding ever drifts. */
@@ -45,6 +46,9 @@ typedef struct headless {
     int fw, fh;
     bool has_frame;
     int64_t last_frame_t;
+    plat_wav *wav;       /* --record-audio, or NULL */
+    uint64_t audio_done; /* audio frames [0, audio_done) have been made */
+    uint64_t wav_room;   /* frames the WAV can still take (4 GB limit) */
 } headless;
 
 static headless *H(plat *p)
@@ -93,11 +97,46 @@ static void present(plat *p, int64_t t)
         p->stop = PLAT_STOP_FRAMES;
 }
 
-/* Brings frames and keys up to the clock. */
+/* Audio frames in [0, t): frame k starts at k / PLAT_AUDIO_RATE s. */
+static uint64_t audio_frames_at(int64_t t)
+{
+    /* t * 44100 / 3e6 = t * 147 / 10000, split so it cannot overflow */
+    return (uint64_t)(t / 10000) * 147 + (uint64_t)(t % 10000) * 147 / 10000;
+}
+
+/* Makes the audio frames up to time t: into the WAV while it has room,
+ * otherwise only advanced (the source's NULL buffer), which costs nothing
+ * per frame, so a long PAUSE stays instant. */
+static void audio_to(plat *p, int64_t t)
+{
+    headless *h = H(p);
+    uint64_t want = audio_frames_at(t);
+    if (want <= h->audio_done)
+        return;
+    uint64_t n = want - h->audio_done;
+    h->audio_done = want;
+    uint64_t rec = h->wav ? (n < h->wav_room ? n : h->wav_room) : 0;
+    int16_t buf[2 * 1024];
+    for (uint64_t left = rec; left > 0;) {
+        size_t k = left > 1024 ? 1024 : (size_t)left;
+        if (p->audio_fn)
+            p->audio_fn(p->audio_ctx, buf, k);
+        else
+            memset(buf, 0, k * 4);
+        plat_wav_write(h->wav, buf, k);
+        left -= k;
+    }
+    h->wav_room -= rec;
+    if (n > rec && p->audio_fn)
+        p->audio_fn(p->audio_ctx, NULL, (size_t)(n - rec));
+}
+
+/* Brings frames, audio and keys up to the clock. */
 static void sync(plat *p)
 {
     headless *h = H(p);
     int64_t t = now_t(p);
+    audio_to(p, t);
     int64_t tick_now = t / T_PER_TICK;
     if (h->tick_done < tick_now) {
         /* Only the first boundary crossed can follow drawing: nothing ran
@@ -181,6 +220,12 @@ static int hl_finish(plat *p, char *err, size_t err_len)
         rc = plat_gif_close(h->gif, cs_of(end), err, err_len);
         h->gif = NULL;
     }
+    if (h->wav) {
+        int wrc = plat_wav_close(h->wav, rc == 0 ? err : NULL, err_len);
+        h->wav = NULL;
+        if (rc == 0)
+            rc = wrc;
+    }
     if (h->shot && rc == 0) {
         if (!h->has_frame) { /* nothing presented: what the screen shows */
             size_t need = gfx_composite_bytes(p->gfx);
@@ -206,6 +251,7 @@ static void hl_destroy(plat *p)
 {
     headless *h = H(p);
     plat_gif_abort(h->gif);
+    plat_wav_abort(h->wav);
     plat_key_script_free(&h->script);
     free(h->shot);
     free(h->frame);
@@ -217,9 +263,16 @@ static void hl_sync_keys(plat *p)
     sync(p);
 }
 
+/* A change of the audio state takes effect at the clock's present: the
+ * frames before it are made with the state they had. */
+static void hl_audio_lock(plat *p)
+{
+    audio_to(p, now_t(p));
+}
+
 static const plat_ops headless_ops = {
     hl_now_ms, hl_pause, hl_poll, hl_frame_wait, hl_copy_to_n, hl_sync_keys,
-    hl_finish, hl_destroy,
+    hl_finish, hl_destroy, NULL, hl_audio_lock, NULL,
 };
 
 int plat_headless_open(plat *p, const plat_config *cfg, char *err,
@@ -255,10 +308,17 @@ int plat_headless_open(plat *p, const plat_config *cfg, char *err,
         if (!h->gif)
             goto fail;
     }
+    if (cfg->record_audio) {
+        h->wav = plat_wav_open(cfg->record_audio, PLAT_AUDIO_RATE, err, err_len);
+        if (!h->wav)
+            goto fail;
+        h->wav_room = (0xFFFFFFFFu - 36) / 4;
+    }
     p->impl = h;
     p->ops = &headless_ops;
     return 0;
 fail:
+    plat_gif_abort(h->gif);
     plat_key_script_free(&h->script);
     free(h->shot);
     free(h);

@@ -146,3 +146,25 @@ long plat_frames(const plat *p)
 {
     return p->frames;
 }
+
+void plat_audio_source(plat *p, plat_audio_fn fn, void *ctx)
+{
+    plat_audio_lock(p);
+    p->audio_fn = fn;
+    p->audio_ctx = ctx;
+    plat_audio_unlock(p);
+    if (p->ops->audio_source)
+        p->ops->audio_source(p);
+}
+
+void plat_audio_lock(plat *p)
+{
+    if (p->ops->audio_lock)
+        p->ops->audio_lock(p);
+}
+
+void plat_audio_unlock(plat *p)
+{
+    if (p->ops->audio_unlock)
+        p->ops->audio_unlock(p);
+}

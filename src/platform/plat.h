@@ -51,6 +51,8 @@ typedef struct plat_config {
     int screenshot_scale;   /* its pixel size (default 1 when 0) */
     const char *record;     /* animated GIF of every presented frame (NULL:
                                none) */
+    const char *record_audio; /* WAV of every audio frame on the virtual
+                               clock, PLAT_AUDIO_RATE a second (NULL: none) */
     /* The statement counter for the headless clock (5 us a statement);
      * NULL counts nothing. */
     plat_count_fn statements;
@@ -121,6 +123,30 @@ plat_stop plat_stop_reason(plat *p);
 /* Frames presented so far (headless: COPY-to-N events plus ticks in which
  * N was drawn on; window: refreshes that showed a changed display). */
 long plat_frames(const plat *p);
+
+/* ---- audio --------------------------------------------------------------
+ * The platform pulls 16-bit stereo frames at PLAT_AUDIO_RATE from one
+ * source (the mixer, behind this callback so the platform knows nothing of
+ * it). Headless: frames are made as the virtual clock passes them (frame
+ * k covers k / PLAT_AUDIO_RATE s) and go to --record-audio's WAV, so a run
+ * records exactly what would have played. Window: SDL's audio device pulls
+ * them on its own thread; a machine without an audio device stays silent,
+ * with no error. */
+#define PLAT_AUDIO_RATE 44100
+
+/* Fills `frames` frames (left, right interleaved) and advances. */
+typedef void (*plat_audio_fn)(void *ctx, int16_t *lr, size_t frames);
+
+/* Sets the source (fn NULL: silence). The window opens the audio device
+ * here. */
+void plat_audio_source(plat *p, plat_audio_fn fn, void *ctx);
+
+/* Brackets every change of the source's state: headless, lock first makes
+ * the frames up to the clock's present with the old state; in a window it
+ * keeps the audio thread out. Not nested; never held across a BASIC
+ * error. */
+void plat_audio_lock(plat *p);
+void plat_audio_unlock(plat *p);
 
 #ifdef __cplusplus
 }

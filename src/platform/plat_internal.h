@@ -36,6 +36,9 @@ typedef struct plat_ops {
     void (*sync_keys)(plat *p); /* before key reads; may be NULL */
     int (*finish)(plat *p, char *err, size_t err_len);
     void (*destroy)(plat *p);
+    void (*audio_source)(plat *p); /* p->audio_fn changed; may be NULL */
+    void (*audio_lock)(plat *p);   /* may be NULL */
+    void (*audio_unlock)(plat *p); /* may be NULL */
 } plat_ops;
 
 struct plat {
@@ -46,6 +49,8 @@ struct plat {
     plat_stop stop;
     long frames;
     void *impl; /* the implementation's own state */
+    plat_audio_fn audio_fn; /* the audio source, or NULL */
+    void *audio_ctx;
 };
 
 /* Implementations: each fills p->ops and p->impl, or returns -1 with a

@@ -31,6 +31,8 @@ typedef struct window {
     uint32_t *argb;    /* the frame in display colours */
     size_t argb_cap;
     int shots;         /* last screenshot number tried */
+    SDL_AudioDeviceID audio; /* 0: no device (silent) */
+    bool audio_tried;
 } window;
 
 static window *W(plat *p)
@@ -411,9 +413,62 @@ static int sdl_finish(plat *p, char *err, size_t err_len)
     return 0;
 }
 
+/* SDL's audio thread: the mixer's frames, or silence. */
+static void audio_pull(void *ctx, Uint8 *stream, int len)
+{
+    plat *p = ctx;
+    size_t frames = (size_t)len / 4;
+    if (p->audio_fn)
+        p->audio_fn(p->audio_ctx, (int16_t *)(void *)stream, frames);
+    else
+        memset(stream, 0, (size_t)len);
+}
+
+/* Opens the audio device on first use; without one the run is silent.
+ * 512 frames a buffer: 11.6 ms from a PLAY to the device. */
+static void sdl_audio_source(plat *p)
+{
+    window *w = W(p);
+    if (w->audio_tried || !p->audio_fn)
+        return;
+    w->audio_tried = true;
+    if (SDL_InitSubSystem(SDL_INIT_AUDIO) != 0)
+        return;
+    SDL_AudioSpec want, have;
+    SDL_zero(want);
+    want.freq = PLAT_AUDIO_RATE;
+    want.format = AUDIO_S16SYS;
+    want.channels = 2;
+    want.samples = 512;
+    want.callback = audio_pull;
+    want.userdata = p;
+    w->audio = SDL_OpenAudioDevice(NULL, 0, &want, &have, 0);
+    if (w->audio == 0) {
+        SDL_QuitSubSystem(SDL_INIT_AUDIO);
+        return;
+    }
+    SDL_PauseAudioDevice(w->audio, 0);
+}
+
+static void sdl_audio_lock(plat *p)
+{
+    if (W(p)->audio)
+        SDL_LockAudioDevice(W(p)->audio);
+}
+
+static void sdl_audio_unlock(plat *p)
+{
+    if (W(p)->audio)
+        SDL_UnlockAudioDevice(W(p)->audio);
+}
+
 static void sdl_destroy(plat *p)
 {
     window *w = W(p);
+    if (w->audio) {
+        SDL_CloseAudioDevice(w->audio);
+        SDL_QuitSubSystem(SDL_INIT_AUDIO);
+    }
     if (w->tex)
         SDL_DestroyTexture(w->tex);
     if (w->ren)
@@ -428,7 +483,7 @@ static void sdl_destroy(plat *p)
 
 static const plat_ops sdl_ops = {
     sdl_now_ms, sdl_pause, sdl_poll, sdl_frame_wait, sdl_copy_to_n, NULL,
-    sdl_finish, sdl_destroy,
+    sdl_finish, sdl_destroy, sdl_audio_source, sdl_audio_lock, sdl_audio_unlock,
 };
 
 int plat_sdl_open(plat *p, const plat_config *cfg, char *err, size_t err_len)

@@ -24,3 +24,9 @@ add_test(NAME e2e.window COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/window.sh)
 set_tests_properties(e2e.window PROPERTIES ENVIRONMENT "${E2E_ENV}" TIMEOUT 120
                      LABELS no-sanitize SKIP_RETURN_CODE 77
                      RESOURCE_LOCK xvfb)
+
+# Sound in the window: SDL's dummy, a missing and the disk audio driver.
+add_test(NAME e2e.window_audio COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/window_audio.sh)
+set_tests_properties(e2e.window_audio PROPERTIES ENVIRONMENT "${E2E_ENV}" TIMEOUT 120
+                     LABELS no-sanitize SKIP_RETURN_CODE 77
+                     RESOURCE_LOCK xvfb)

@@ -1,0 +1,446 @@
+/* mixer.c - the PLAY state and the only code that makes samples; see
+ * audio.h for the levels and the contract. Phase arithmetic is in float,
+ * as in the firmware, so pitch and phase drift match the device's. */
+#include "audio.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define TABLE 4096
+#define CENTRE 2000
+#define TONE_FOREVER UINT64_MAX
+#define VOL_STEP_FRAMES 11   /* PLAY VOLUME: one curve step per 11 frames */
+#define SOUND_STEP_FRAMES 44 /* PLAY SOUND volumes: one step per 44 frames */
+
+/* PLAY VOLUME's logarithmic curve, 0-100 -> 0-2000 (the firmware's table). */
+static const short curve[101] = {
+    0,    4,    11,   18,   25,   33,   41,   49,   57,   66,   75,
+    84,   93,   103,  113,  123,  134,  145,  156,  167,  179,  191,
+    203,  216,  228,  241,  255,  268,  282,  296,  311,  325,  340,
+    355,  371,  387,  403,  419,  436,  453,  470,  487,  505,  523,
+    541,  560,  578,  597,  617,  636,  656,  676,  697,  718,  738,
+    760,  781,  803,  825,  847,  870,  893,  916,  940,  963,  987,
+    1012, 1036, 1061, 1086, 1111, 1137, 1163, 1189, 1216, 1242, 1269,
+    1297, 1324, 1352, 1380, 1408, 1437, 1466, 1495, 1525, 1554, 1584,
+    1615, 1645, 1676, 1707, 1739, 1770, 1802, 1834, 1867, 1900, 1933,
+    1966, 2000};
+
+typedef struct side {
+    au_wave wave;
+    float phase, inc; /* table steps; for NOISE inc is the dwell count */
+    int vol, target;  /* curve index 0-41 */
+    int dwell;        /* NOISE: frames left on the current level */
+    int level;        /* NOISE: the current random level */
+} side;
+
+struct au_mixer {
+    au_mode mode;
+    bool paused;
+    uint64_t ended;
+    int vol[2], vol_target[2];
+    int vol_tick, sound_tick;
+    /* tone */
+    float tone_phase[2], tone_inc[2];
+    bool mono;
+    uint64_t tone_left; /* frames still to play */
+    /* sounds */
+    side snd[AU_SOUNDS][2];
+    uint32_t rng;
+    bool noise_made, user_loaded;
+    uint16_t sine[TABLE], tri[TABLE], noise[TABLE], user[TABLE];
+};
+
+int au_volume_curve(int level)
+{
+    return curve[level < 0 ? 0 : level > 100 ? 100 : level];
+}
+
+/* xorshift32: the mixer's own noise, so every run is the same. */
+static uint32_t next_random(au_mixer *m)
+{
+    uint32_t x = m->rng;
+    x ^= x << 13;
+    x ^= x >> 17;
+    x ^= x << 5;
+    m->rng = x;
+    return x;
+}
+
+static int random_level(au_mixer *m)
+{
+    return (int)(next_random(m) % 3800) + 100; /* 100..3899, as the device */
+}
+
+/* The triangle rises 0..1023 and falls to its trough at 3071 with the
+ * firmware's rounding (floor going up, ceiling going down), mirrored at
+ * the peak (1023) and the trough (3071). */
+static int triangle(int k)
+{
+    if (k <= 1023)
+        return CENTRE + k * 1900 / 1024;
+    if (k <= 2046)
+        return triangle(2046 - k);
+    if (k <= 3071)
+        return CENTRE - ((k - 2046) * 1900 + 1023) / 1024;
+    return triangle(6142 - k);
+}
+
+au_mixer *au_new(void)
+{
+    au_mixer *m = calloc(1, sizeof *m);
+    if (!m)
+        return NULL;
+    const double two_pi = 6.283185307179586;
+    for (int k = 0; k < TABLE; k++) {
+        m->sine[k] = (uint16_t)lround(CENTRE + 1900.0 * sin(two_pi * k / TABLE));
+        m->tri[k] = (uint16_t)triangle(k);
+    }
+    au_reset(m);
+    return m;
+}
+
+void au_free(au_mixer *m)
+{
+    free(m);
+}
+
+static void sounds_off(au_mixer *m)
+{
+    for (int i = 0; i < AU_SOUNDS; i++)
+        for (int s = 0; s < 2; s++) {
+            side *d = &m->snd[i][s];
+            d->wave = AU_WAVE_OFF;
+            d->phase = d->inc = 0;
+            d->target = d->vol;
+        }
+}
+
+void au_reset(au_mixer *m)
+{
+    m->mode = AU_NOTHING;
+    m->paused = false;
+    m->vol[0] = m->vol[1] = m->vol_target[0] = m->vol_target[1] = 100;
+    m->tone_left = 0;
+    for (int i = 0; i < AU_SOUNDS; i++)
+        for (int s = 0; s < 2; s++) {
+            memset(&m->snd[i][s], 0, sizeof m->snd[i][s]);
+            m->snd[i][s].vol = m->snd[i][s].target = 25; /* the boot value */
+        }
+    m->rng = 0x2545F491u;
+    m->noise_made = false;
+    m->user_loaded = false;
+}
+
+au_mode au_mode_of(const au_mixer *m)
+{
+    return m->mode;
+}
+
+bool au_paused(const au_mixer *m)
+{
+    return m->paused;
+}
+
+uint64_t au_ended(const au_mixer *m)
+{
+    return m->ended;
+}
+
+void au_stop(au_mixer *m)
+{
+    m->mode = AU_NOTHING;
+    m->paused = false;
+    m->tone_left = 0;
+    /* the device jumps the volume to its target when it closes the output */
+    m->vol[0] = m->vol_target[0];
+    m->vol[1] = m->vol_target[1];
+    sounds_off(m);
+}
+
+int au_pause(au_mixer *m)
+{
+    if (m->paused)
+        return 0;
+    if (m->mode == AU_NOTHING)
+        return -1;
+    m->paused = true;
+    return 0;
+}
+
+int au_resume(au_mixer *m)
+{
+    if (!m->paused)
+        return -1;
+    m->paused = false;
+    return 0;
+}
+
+void au_volume(au_mixer *m, int left, int right)
+{
+    if (left >= 0)
+        m->vol_target[0] = left > 100 ? 100 : left;
+    if (right >= 0)
+        m->vol_target[1] = right > 100 ? 100 : right;
+    if (m->mode == AU_TONE && m->vol_target[0] != m->vol_target[1])
+        m->mono = false;
+}
+
+void au_tone(au_mixer *m, double left_hz, double right_hz, int64_t duration_ms)
+{
+    bool playing = m->mode == AU_TONE;
+    float fl = (float)left_hz, fr = (float)right_hz;
+    if (duration_ms == 0) {
+        if (playing)
+            m->tone_left = 1000;
+        return;
+    }
+    uint64_t frames = TONE_FOREVER;
+    if (duration_ms > 0) {
+        /* whole cycles of the left tone, computed in float as the device
+         * does (so the count can differ from the exact value by a frame) */
+        float seconds = (float)((float)duration_ms / 1000.0);
+        float total = seconds * (float)AU_RATE;
+        if (fl >= 10.0f) {
+            float per_cycle = (float)AU_RATE / fl;
+            frames = (uint64_t)((float)(uint64_t)(total / per_cycle) * per_cycle);
+        } else {
+            frames = (uint64_t)total;
+        }
+    }
+    m->mono = fl == fr && m->vol_target[0] == m->vol_target[1];
+    m->tone_inc[0] = fl / (float)AU_RATE * 4096.0f;
+    m->tone_inc[1] = fr / (float)AU_RATE * 4096.0f;
+    m->tone_left = frames;
+    if (!playing) {
+        m->mode = AU_TONE;
+        m->paused = false;
+        m->tone_phase[0] = m->tone_phase[1] = 0;
+        m->vol_tick = 0;
+    }
+}
+
+static const uint16_t *table_of(au_mixer *m, au_wave w)
+{
+    switch (w) {
+    case AU_WAVE_SINE:
+        return m->sine;
+    case AU_WAVE_TRIANGLE:
+        return m->tri;
+    case AU_WAVE_PERIODIC:
+        return m->noise;
+    case AU_WAVE_USER:
+        return m->user;
+    default:
+        return NULL;
+    }
+}
+
+int au_sound(au_mixer *m, int n, bool left, bool right, au_wave wave,
+             double hz, int volume)
+{
+    if (wave == AU_WAVE_USER && !m->user_loaded)
+        return -1;
+    if (n < 0 || n >= AU_SOUNDS)
+        return 0;
+    if (wave == AU_WAVE_PERIODIC && !m->noise_made) {
+        for (int k = 0; k < TABLE; k++)
+            m->noise[k] = (uint16_t)random_level(m);
+        m->noise_made = true;
+    }
+    int target = (volume < 0 ? 0 : volume > 25 ? 25 : volume) * 41 / 25;
+    for (int s = 0; s < 2; s++) {
+        if (!(s == 0 ? left : right))
+            continue;
+        side *d = &m->snd[n][s];
+        /* [compat] the device picks the step from the wave that played
+         * before: only a NOISE sound that follows NOISE takes `hz` as its
+         * dwell count; after another wave it is hz/44100*4096 frames. */
+        d->inc = d->wave == AU_WAVE_NOISE ? (float)hz
+                                          : (float)hz / (float)AU_RATE * 4096.0f;
+        if (d->wave != wave)
+            d->phase = 0;
+        d->target = target;
+        d->wave = wave;
+    }
+    if (m->mode != AU_SOUND) {
+        m->mode = AU_SOUND;
+        m->paused = false;
+        m->sound_tick = 0;
+    }
+    return 0;
+}
+
+int au_load_user(au_mixer *m, const uint16_t table[4096])
+{
+    if (m->user_loaded)
+        return -1;
+    memcpy(m->user, table, sizeof m->user);
+    m->user_loaded = true;
+    return 0;
+}
+
+static void step_toward(int *v, int target)
+{
+    if (*v < target)
+        (*v)++;
+    else if (*v > target)
+        (*v)--;
+}
+
+/* The table's value at the side's phase, at 16-bit scale. */
+static int16_t tone_raw(const au_mixer *m, int s)
+{
+    return (int16_t)((m->sine[(int)m->tone_phase[s]] - CENTRE) * 16);
+}
+
+static void tone_frame(au_mixer *m, int16_t *lr)
+{
+    if (++m->vol_tick >= VOL_STEP_FRAMES) {
+        m->vol_tick = 0;
+        step_toward(&m->vol[0], m->vol_target[0]);
+        step_toward(&m->vol[1], m->vol_target[1]);
+    }
+    m->tone_left--;
+    /* a mono tone reads the left phase for both sides and leaves the
+     * right phase where it was, as the device does */
+    int16_t raw[2] = {tone_raw(m, 0), tone_raw(m, m->mono ? 0 : 1)};
+    for (int s = 0; s < 2; s++)
+        lr[s] = (int16_t)(raw[s] * curve[m->vol[s]] / 2048);
+    for (int s = 0; s < (m->mono ? 1 : 2); s++) {
+        m->tone_phase[s] += m->tone_inc[s];
+        if (m->tone_phase[s] >= 4096.0f)
+            m->tone_phase[s] -= 4096.0f;
+    }
+}
+
+static int side_value(au_mixer *m, side *d)
+{
+    if (d->wave == AU_WAVE_NOISE) {
+        if (d->dwell <= 0) {
+            d->dwell = (int)d->inc;
+            d->level = random_level(m);
+        }
+        if (d->dwell)
+            d->dwell--;
+        return (d->level - CENTRE) * curve[d->vol] / 2000;
+    }
+    d->phase += d->inc;
+    if (d->phase >= 4096.0f)
+        d->phase -= 4096.0f;
+    int k = (int)d->phase;
+    int v;
+    switch (d->wave) {
+    case AU_WAVE_SQUARE:
+        v = k > 2047 ? 3900 : 100;
+        break;
+    case AU_WAVE_SAW:
+        v = k * 3800 / 4096 + 100;
+        break;
+    default:
+        v = table_of(m, d->wave)[k];
+        break;
+    }
+    return (v - CENTRE) * curve[d->vol] / 2000;
+}
+
+static void sound_frame(au_mixer *m, int16_t *lr)
+{
+    if (++m->sound_tick >= SOUND_STEP_FRAMES) {
+        m->sound_tick = 0;
+        for (int i = 0; i < AU_SOUNDS; i++)
+            for (int s = 0; s < 2; s++)
+                step_toward(&m->snd[i][s].vol, m->snd[i][s].target);
+    }
+    for (int s = 0; s < 2; s++) {
+        int sum = 0;
+        for (int i = 0; i < AU_SOUNDS; i++)
+            if (m->snd[i][s].wave != AU_WAVE_OFF)
+                sum += side_value(m, &m->snd[i][s]);
+        lr[s] = (int16_t)(sum * 16);
+    }
+}
+
+void au_render(au_mixer *m, int16_t *lr, size_t frames)
+{
+    for (size_t f = 0; f < frames; f++, lr += 2) {
+        lr[0] = lr[1] = 0;
+        if (m->paused)
+            continue;
+        switch (m->mode) {
+        case AU_TONE:
+            if (m->tone_left == 0) {
+                au_stop(m);
+                m->ended++;
+                break;
+            }
+            tone_frame(m, lr);
+            break;
+        case AU_SOUND:
+            sound_frame(m, lr);
+            break;
+        default:
+            break;
+        }
+    }
+}
+
+au_wave au_sound_wave(const au_mixer *m, int n, int lr)
+{
+    if (n < 0 || n >= AU_SOUNDS || lr < 0 || lr > 1)
+        return AU_WAVE_OFF;
+    return m->snd[n][lr].wave;
+}
+
+bool au_user_loaded(const au_mixer *m)
+{
+    return m->user_loaded;
+}
+
+/* `steps` ramp steps toward the target at once. */
+static void ramp_by(int *v, int target, uint64_t steps)
+{
+    uint64_t gap = (uint64_t)(*v < target ? target - *v : *v - target);
+    if (steps >= gap)
+        *v = target;
+    else
+        *v += *v < target ? (int)steps : -(int)steps;
+}
+
+static float advance_phase(float phase, float inc, uint64_t frames)
+{
+    return (float)fmod((double)phase + (double)inc * (double)frames, 4096.0);
+}
+
+void au_skip(au_mixer *m, uint64_t frames)
+{
+    if (frames == 0 || m->paused)
+        return;
+    if (m->mode == AU_TONE) {
+        if (frames > m->tone_left) {
+            au_stop(m);
+            m->ended++;
+            return;
+        }
+        m->tone_left -= frames;
+        uint64_t steps = (m->vol_tick + frames) / VOL_STEP_FRAMES;
+        m->vol_tick = (int)((m->vol_tick + frames) % VOL_STEP_FRAMES);
+        for (int s = 0; s < 2; s++) {
+            ramp_by(&m->vol[s], m->vol_target[s], steps);
+            if (s == 0 || !m->mono)
+                m->tone_phase[s] = advance_phase(m->tone_phase[s], m->tone_inc[s], frames);
+        }
+    } else if (m->mode == AU_SOUND) {
+        uint64_t steps = (m->sound_tick + frames) / SOUND_STEP_FRAMES;
+        m->sound_tick = (int)((m->sound_tick + frames) % SOUND_STEP_FRAMES);
+        for (int i = 0; i < AU_SOUNDS; i++)
+            for (int s = 0; s < 2; s++) {
+                side *d = &m->snd[i][s];
+                ramp_by(&d->vol, d->target, steps);
+                if (d->wave == AU_WAVE_NOISE)
+                    d->dwell = 0;
+                else if (d->wave != AU_WAVE_OFF)
+                    d->phase = advance_phase(d->phase, d->inc, frames);
+            }
+    }
+}

@@ -1,0 +1,296 @@
+/* cmd_play.c - PLAY: the argument checks and error texts of the firmware's
+ * cmd_play (io/Audio.c) over the mixer (src/audio). Every check runs
+ * before the platform's audio lock is taken, so a BASIC error never leaves
+ * the audio thread locked out. */
+#include "bind_int.h"
+
+#include <ctype.h>
+#include <string.h>
+
+#include "audio.h"
+
+/* What the output is used for, in the words of "Sound output in use for". */
+static const char *mode_name(const au_mixer *m)
+{
+    static const char *const playing[] = {"OFF", "TONE", "SOUND", "ARRAY"};
+    static const char *const paused[] = {"OFF", "PAUSED TONE", "PAUSED SOUND",
+                                         "PAUSED ARRAY"};
+    au_mode mode = au_mode_of(m);
+    return au_paused(m) ? paused[mode] : playing[mode];
+}
+
+static au_mixer *lock(bind_ctx *b)
+{
+    if (b->plat)
+        plat_audio_lock(b->plat);
+    return b->audio;
+}
+
+static void unlock(bind_ctx *b)
+{
+    if (b->plat)
+        plat_audio_unlock(b->plat);
+}
+
+/* The mode under the lock (the audio thread may end a play meanwhile). */
+static au_mode current_mode(bind_ctx *b, const char **name)
+{
+    au_mixer *m = lock(b);
+    au_mode mode = au_mode_of(m);
+    *name = mode_name(m);
+    unlock(b);
+    return mode;
+}
+
+/* Raises "Sound output in use for ..." unless the output is free or in
+ * the mode `mine`. */
+static void need_output(bas_vm *vm, bind_ctx *b, au_mode mine)
+{
+    const char *name;
+    au_mode mode = current_mode(b, &name);
+    if (mode != AU_NOTHING && mode != mine)
+        bas_error(vm, "Sound output in use for %s", name);
+}
+
+/* The letter of argument i when it is written as one of `letters` bare
+ * (PLAY SOUND 1, L, S), else 0. */
+static int literal_of(bas_args *a, int i, const char *letters)
+{
+    size_t len;
+    const char *t = bas_arg_text(a, i, &len);
+    if (!bas_arg_is_word(a, i) || len != 1)
+        return 0;
+    int c = toupper((unsigned char)t[0]);
+    return strchr(letters, c) ? c : 0;
+}
+
+/* Argument i as one letter: one of `letters` written bare, or else a
+ * string expression (a number raises "Expected a string"). Returns the
+ * upper-case letter, or 0 when the string is not one character. */
+static int letter_arg(bas_args *a, int i, const char *letters)
+{
+    int c = literal_of(a, i, letters);
+    if (c)
+        return c;
+    size_t len;
+    const char *s = bas_arg_str(a, i, &len);
+    return len == 1 ? toupper((unsigned char)s[0]) : 0;
+}
+
+/* [compat] interrupts on the end of a play need the interpreter's
+ * interrupt support, which raymite does not have yet. */
+static _Noreturn void no_interrupts(bas_vm *vm)
+{
+    bas_error(vm, "PLAY interrupts are not supported yet");
+}
+
+/* PLAY TONE left [, right [, ms [, interrupt]]] */
+static void play_tone(bas_vm *vm, bind_ctx *b, bas_args *a)
+{
+    /* [compat] the firmware needs `right`; the manual shows it optional,
+     * and raymite follows the manual (right = left). */
+    int n = bas_arg_check(a, 1, 4);
+    need_output(vm, b, AU_TONE);
+    double fl = bas_arg_float(a, 0);
+    double fr = n >= 2 && bas_arg_present(a, 1) ? bas_arg_float(a, 1) : fl;
+    if (!(fl >= 0.0 && fl <= 22050.0) || !(fr >= 0.0 && fr <= 22050.0))
+        bas_error(vm, "Valid is 0Hz to 20KHz");
+    int64_t ms = -1;
+    if (n >= 3 && bas_arg_present(a, 2))
+        ms = bas_arg_int(a, 2, 0, 2147483647);
+    if (n == 4)
+        no_interrupts(vm);
+    au_tone(lock(b), fl, fr, ms);
+    unlock(b);
+}
+
+static au_wave wave_of(int c)
+{
+    switch (c) {
+    case 'O':
+        return AU_WAVE_OFF;
+    case 'S':
+        return AU_WAVE_SINE;
+    case 'Q':
+        return AU_WAVE_SQUARE;
+    case 'T':
+        return AU_WAVE_TRIANGLE;
+    case 'W':
+        return AU_WAVE_SAW;
+    case 'P':
+        return AU_WAVE_PERIODIC;
+    case 'N':
+        return AU_WAVE_NOISE;
+    case 'U':
+        return AU_WAVE_USER;
+    default:
+        return (au_wave)-1;
+    }
+}
+
+/* PLAY SOUND n, L|R|B, type [, freq [, volume]] */
+static void play_sound(bas_vm *vm, bind_ctx *b, bas_args *a)
+{
+    int n = bas_arg_check(a, 3, 5);
+    if (n == 3 && !literal_of(a, 2, "O"))
+        bas_error(vm, "Argument count");
+    int which = (int)bas_arg_int(a, 0, 1, AU_SOUNDS) - 1;
+    bool left = false, right = false;
+    int pos = letter_arg(a, 1, "LRB");
+    if (pos == 'L')
+        left = true;
+    else if (pos == 'R')
+        right = true;
+    else if (pos == 'B' || pos == 'M') /* "M" only as a string */
+        left = right = true;
+    else
+        bas_error(vm, "Position must be L, R, or B");
+    need_output(vm, b, AU_SOUND);
+    bool literal = literal_of(a, 2, "OQTWSPNU") != 0;
+    int type = letter_arg(a, 2, "OQTWSPNU");
+    au_wave wave = wave_of(type);
+    if (!literal && wave == (au_wave)-1) {
+        /* [compat] the firmware keeps the sound's wave for a string it does
+         * not know (it names no error); so does raymite */
+        au_mixer *m = lock(b);
+        wave = au_sound_wave(m, which, left ? 0 : 1);
+        unlock(b);
+    }
+    if (wave == AU_WAVE_USER && !au_user_loaded(b->audio))
+        bas_error(vm, literal ? "Not loaded" : "Invalid type");
+    double hz = 10.0;
+    if (n >= 4 && bas_arg_present(a, 3))
+        hz = bas_arg_float(a, 3);
+    if (!(hz >= 1.0 && hz <= 20000.0))
+        bas_error(vm, "Valid is 1Hz to 20KHz");
+    int vol = 25;
+    if (n == 5 && bas_arg_present(a, 4))
+        vol = (int)bas_arg_int(a, 4, 0, 25);
+    au_sound(lock(b), which, left, right, wave, hz, vol);
+    unlock(b);
+}
+
+/* An integer array argument i, one dimension, as the firmware's
+ * parseintegerarray checks it; returns its element count. */
+static size_t int_array_arg(bas_vm *vm, bas_args *a, int i, bas_array *arr)
+{
+    if (!bas_arg_array(a, i, arr) || arr->type != BAS_INTEGER)
+        bas_error(vm, "Argument %d must be an integer array", i + 1);
+    if (arr->ndim != 1)
+        bas_error(vm, "Argument %d must be a 1D integer point array", i + 1);
+    return arr->count;
+}
+
+/* PLAY LOAD SOUND array%(): 1024 integers = 4096 16-bit values, four to
+ * an element, lowest bits first (as MEMORY PACK makes them). */
+static void play_load_sound(bas_vm *vm, bind_ctx *b, bas_args *a)
+{
+    bas_arg_check(a, 1, 1);
+    if (au_user_loaded(b->audio))
+        bas_error(vm, "Already loaded");
+    bas_array arr;
+    if (int_array_arg(vm, a, 0, &arr) != 1024)
+        bas_error(vm, "Array size");
+    uint16_t table[4096];
+    for (int k = 0; k < 4096; k++)
+        table[k] = (uint16_t)((uint64_t)arr.ints[k / 4] >> (16 * (k % 4)));
+    au_load_user(lock(b), table);
+    unlock(b);
+}
+
+static void play_volume(bas_vm *vm, bind_ctx *b, bas_args *a)
+{
+    (void)vm;
+    int n = bas_arg_check(a, 1, 2);
+    int l = -1, r = -1;
+    if (bas_arg_present(a, 0))
+        l = (int)bas_arg_int(a, 0, 0, 100);
+    /* [compat] one value sets the left side only, as on the device */
+    if (n == 2)
+        r = (int)bas_arg_int(a, 1, 0, 100);
+    au_volume(lock(b), l, r);
+    unlock(b);
+}
+
+static void cmd_play(bas_vm *vm, bas_args *a, void *ud)
+{
+    bind_ctx *b = ud;
+    if (bas_arg_word(a, "STOP") || bas_arg_word(a, "CLOSE")) {
+        au_stop(lock(b));
+        unlock(b);
+        return;
+    }
+    if (bas_arg_word(a, "LOAD")) {
+        if (!bas_arg_word(a, "SOUND"))
+            bas_error(vm, "Unknown command");
+        play_load_sound(vm, b, a);
+        return;
+    }
+    if (bas_arg_word(a, "PAUSE")) {
+        int rc = au_pause(lock(b));
+        unlock(b);
+        if (rc)
+            bas_error(vm, "Nothing playing");
+        return;
+    }
+    if (bas_arg_word(a, "RESUME")) {
+        int rc = au_resume(lock(b));
+        unlock(b);
+        if (rc)
+            bas_error(vm, "Nothing to resume");
+        return;
+    }
+    if (bas_arg_word(a, "VOLUME")) {
+        play_volume(vm, b, a);
+        return;
+    }
+    if (bas_arg_word(a, "TONE")) {
+        play_tone(vm, b, a);
+        return;
+    }
+    if (bas_arg_word(a, "SOUND")) {
+        play_sound(vm, b, a);
+        return;
+    }
+    /* No file, MOD or sample can be playing yet, so these say what the
+     * device says when none is. */
+    if (bas_arg_word(a, "NEXT") || bas_arg_word(a, "PREVIOUS"))
+        bas_error(vm, "Nothing to play");
+    if (bas_arg_word(a, "RELEASE"))
+        bas_error(vm, "Not playing a sample");
+    if (bas_arg_word(a, "MODSAMPLE"))
+        bas_error(vm, "Samples play over MOD file");
+    static const char *const later[] = {"ARRAY", "SAMPLE", "WAV", "FLAC", "MP3",
+                                        "MODFILE"};
+    for (size_t i = 0; i < sizeof later / sizeof later[0]; i++)
+        if (bas_arg_word(a, later[i]))
+            bas_error(vm, "PLAY %s is not supported yet", later[i]);
+    /* The forms for the VS1053 codec chip, which a desktop does not have. */
+    static const char *const vs1053[] = {"MIDIFILE", "MIDI", "NOTE", "HALT",
+                                         "CONTINUE", "STREAM"};
+    for (size_t i = 0; i < sizeof vs1053 / sizeof vs1053[0]; i++)
+        if (bas_arg_word(a, vs1053[i]))
+            bas_error(vm, "Only available with VS1053 audio");
+    bas_error(vm, "Unknown command");
+}
+
+/* The platform's audio thread (or the headless clock) pulls from here. */
+static void pull(void *ctx, int16_t *lr, size_t frames)
+{
+    bind_ctx *b = ctx;
+    if (lr)
+        au_render(b->audio, lr, frames);
+    else
+        au_skip(b->audio, frames);
+}
+
+void bind_audio_attach(bind_ctx *b)
+{
+    if (b->plat && b->audio)
+        plat_audio_source(b->plat, pull, b);
+}
+
+int bind_play_register(bind_ctx *b, bas_vm *vm)
+{
+    return bas_add_command(vm, "PLAY", cmd_play, b);
+}

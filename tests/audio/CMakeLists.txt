@@ -1,0 +1,15 @@
+# tests/audio: the mixer's unit tests (cmocka) and PLAY checked on the
+# samples of --record-audio and on its error texts (python3 computes the
+# expected figures independently of raymite).
+find_library(CMOCKA_LIB cmocka REQUIRED)
+add_executable(audio_test_mixer test_mixer.c)
+target_link_libraries(audio_test_mixer PRIVATE raymite_audio ${CMOCKA_LIB} raymite_warnings)
+add_test(NAME audio.mixer COMMAND audio_test_mixer)
+
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME audio.play_wav
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/play_test.py
+                 $<TARGET_FILE:raymite> ${CMAKE_CURRENT_BINARY_DIR}/wav)
+add_test(NAME audio.play_errors
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/play_errors.py
+                 $<TARGET_FILE:raymite> ${CMAKE_CURRENT_BINARY_DIR}/err)

@@ -22,10 +22,13 @@ set_source_files_properties(${PORT_PATTERNS_C} PROPERTIES
   COMPILE_DEFINITIONS ray_patterns=fill_patterns)
 
 add_library(raymite_port_standin STATIC
-  test/standin_core.c test/standin_text.c test/standin_eval.c ${PORT_PATTERNS_C})
+  test/standin_core.c test/standin_text.c test/standin_eval.c test/standin_vars.c
+  ${PORT_PATTERNS_C})
 target_include_directories(raymite_port_standin
   PUBLIC ${PORT_STANDIN_INCLUDE} ${PORT_DIR}/test
   PRIVATE ${CMAKE_SOURCE_DIR}/include)
+# every RP2350 variant of the firmware is compiled with STRUCTENABLED
+target_compile_definitions(raymite_port_standin PUBLIC STRUCTENABLED)
 target_link_libraries(raymite_port_standin PUBLIC m PRIVATE raymite_warnings)
 
 # The engine as the firmware build compiles it (see raymite.cmake).

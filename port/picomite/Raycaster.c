@@ -9,6 +9,8 @@
 
 #include <limits.h>
 #include <math.h>
+#include <stdint.h>
+#include <string.h>
 
 #include "raymite/ray.h"
 #include "raymite/ray_messages.h"
@@ -21,6 +23,10 @@ _Static_assert(NUM_PATTERNS == RAY_PATTERNS, "pattern tables differ in size");
 _Static_assert(MAXBLITBUF == RAY_MAX_BUFFERS, "sprite buffer counts differ");
 
 static ray_state *rstate;
+
+/* The firmware's own text for a structure member where a command takes
+ * none (core/MMBasic.c errorstring[47]). */
+#define MSG_STRUCT_MEMBER "Struct member arrays not supported for this command"
 
 /* ---- memory: the engine allocates through the BASIC heap ---------------- */
 static void *heap_alloc(void *ctx, size_t bytes)
@@ -109,11 +115,19 @@ static ray_state *mapped_state(int *w, int *h)
 }
 
 /* ---- arguments -------------------------------------------------------------- */
-/* Number of arguments in a getcsargs split (k arguments: argc == 2k - 1),
- * raising "Argument count" outside lo..hi. Callers size argv for hi + 1
- * arguments, so one too many is counted here rather than by the splitter. */
+/* Number of arguments in a getcsargs split, raising "Argument count" outside
+ * lo..hi. The rp2350 splitter (MakeCommaSeparatedArgs) gives every argument
+ * and every comma a slot of its own, so k arguments are argc == 2k - 1. It
+ * makes no empty argument after a trailing comma or before a leading one:
+ * an even argc is such a stray comma ("RAY TURN 5,") and counts as a missing
+ * argument rather than being dropped. Callers size argv for hi + 1
+ * arguments, so one argument too many is counted here; more than that the
+ * splitter itself rejects with "Invalid syntax" (it raises when argv is
+ * full). */
 static int count_args(int argc, int lo, int hi)
 {
+    if (argc % 2 == 0 && argc > 0)
+        error("Argument count");
     int n = argc == 0 ? 0 : (argc + 1) / 2;
     if (n < lo || n > hi)
         error("Argument count");
@@ -242,27 +256,38 @@ static int string_row(void *ctx, int row, const char **chars)
     return e[0];
 }
 
-/* An INTEGER array the firmware hands over with a stride other than 1 (an
- * array slice): its checked cells go to the engine as rows of map
- * characters, since ray_map_cells wants them contiguous. */
+/* An INTEGER array whose elements are not contiguous: parseintegerarray's
+ * stride is in bytes (core/MATHS.c), sizeof(int64_t) for a plain array and
+ * the structure's size for a member of a structure array (s().m). Cells are
+ * copied out with memcpy, since a member need not be 8-byte aligned; the
+ * checked cells go to the engine as rows of map characters, because
+ * ray_map_cells wants them contiguous. */
 typedef struct strided_rows {
-    const int64_t *cells;
-    int stride, w;
+    const unsigned char *base;
+    long stride;
+    int w;
     char row[RAY_MAP_MAX];
 } strided_rows;
+
+static int64_t strided_cell(const unsigned char *base, long stride, long i)
+{
+    int64_t v;
+    memcpy(&v, base + i * stride, sizeof v);
+    return v;
+}
 
 static int strided_row(void *ctx, int row, const char **chars)
 {
     static const char digits[] = "0123456789ABCDEFGHIJKLMNOPQRSTUV";
     strided_rows *r = ctx;
     for (int x = 0; x < r->w; x++)
-        r->row[x] = digits[r->cells[((long)row * r->w + x) * r->stride]];
+        r->row[x] = digits[strided_cell(r->base, r->stride, (long)row * r->w + x)];
     *chars = r->row;
     return r->w;
 }
 
-static ray_status map_strided(int w, int h, const int64_t *cells, int count,
-                              int stride, ray_map_error *err)
+static ray_status map_strided(int w, int h, const unsigned char *base, int count,
+                              long stride, ray_map_error *err)
 {
     long need = (long)w * h;
     if (count < need) {
@@ -270,43 +295,65 @@ static ray_status map_strided(int w, int h, const int64_t *cells, int count,
         return RAY_ERR_MAP_TOO_SMALL;
     }
     for (long i = 0; i < need; i++) {
-        int64_t v = cells[i * stride];
+        int64_t v = strided_cell(base, stride, i);
         if (v < 0 || v > RAY_WALL_TYPES) {
             err->index = i;
             err->value = (long)(v > LONG_MAX ? LONG_MAX : v < LONG_MIN ? LONG_MIN : v);
             return RAY_ERR_MAP_VALUE;
         }
     }
-    strided_rows rows = {cells, stride, w, {0}};
+    strided_rows rows = {base, stride, w, {0}};
     return ray_map_rows(state_to_open(), w, h, h, strided_row, &rows, err);
 }
 
-/* RAY MAP w, h, a(): a() is an INTEGER array of w * h cells (row by row) or
- * a STRING array of h rows of w map characters. */
+/* The type of the array named at p: the member's type for a member of a
+ * structure array (findvar leaves it in g_StructMemberType), else the
+ * variable's. */
+static int array_type(unsigned char *p, bool *member)
+{
+    findvar(p, V_FIND | V_EMPTY_OK | V_NOFIND_ERR);
+    int type = g_vartbl[g_VarIndex].type;
+    *member = false;
+#ifdef STRUCTENABLED
+    if ((type & T_STRUCT) && g_StructMemberType != 0) {
+        type = g_StructMemberType;
+        *member = true;
+    }
+#endif
+    return type;
+}
+
+/* RAY MAP w, h, a(): a() is an INTEGER array of w * h cells (row by row),
+ * also an INTEGER member of a structure array (s().m), or a STRING array of
+ * h rows of w map characters. */
 static void cmd_ray_map(unsigned char *p)
 {
     getcsargs(&p, SLOTS(3));
     count_args(argc, 3, 3);
     int w = int_arg(argv[0], 1, RAY_MAP_MAX);
     int h = int_arg(argv[2], 1, RAY_MAP_MAX);
-    int dims[8] = {0};
+    int dims[MAXDIM] = {0};
     ray_map_error err = {0};
     ray_status s;
-    findvar(argv[4], V_FIND | V_EMPTY_OK | V_NOFIND_ERR);
-    int type = g_vartbl[g_VarIndex].type;
-    if (type & T_STR) {
+    bool member;
+    int type = array_type(argv[4], &member);
+    if ((type & T_STR) && member) {
+        /* parsestringarray takes no structure member (core/MATHS.c) */
+        error(MSG_STRUCT_MEMBER);
+        return;
+    } else if (type & T_STR) {
         unsigned char *base = NULL, length = 0;
         int count = parsestringarray(argv[4], &base, 3, 1, dims, false, &length);
         string_rows rows = {base, length + 1};
         s = ray_map_rows(state_to_open(), w, h, count, string_row, &rows, &err);
     } else if (type & T_INT) {
         int64_t *cells = NULL;
-        int stride = 1;
+        int stride = (int)sizeof(int64_t);
         int count = parseintegerarray(argv[4], &cells, 3, 1, dims, false, &stride);
-        if (stride == 1)
+        if (stride == (int)sizeof(int64_t) && (uintptr_t)cells % _Alignof(int64_t) == 0)
             s = ray_map_cells(state_to_open(), w, h, cells, count, &err);
         else
-            s = map_strided(w, h, cells, count, stride, &err);
+            s = map_strided(w, h, (const unsigned char *)cells, count, stride, &err);
     } else {
         error(RAY_MSG_MAP_ARRAY);
         return;

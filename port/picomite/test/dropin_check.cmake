@@ -8,7 +8,8 @@ file(MAKE_DIRECTORY ${WORK}/graphics)
 file(GLOB headers ${port}/test/include/*.h)
 file(COPY ${headers} ${port}/test/standin.h ${port}/test/standin_internal.h
           ${port}/test/standin_core.c ${port}/test/standin_text.c
-          ${port}/test/standin_eval.c ${port}/test/dropin/main.c
+          ${port}/test/standin_eval.c ${port}/test/standin_vars.c
+          ${port}/test/dropin/main.c
      DESTINATION ${WORK})
 file(COPY_FILE ${PATTERNS} ${WORK}/Turtle.c)
 file(COPY_FILE ${port}/test/dropin/firmware-CMakeLists.txt ${WORK}/CMakeLists.txt)

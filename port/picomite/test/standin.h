@@ -24,10 +24,19 @@ const char *standin_fun(void (*fun)(void), const char *text);
 void standin_float_var(const char *name, double value);
 void standin_int_var(const char *name, long long value);
 void standin_str_var(const char *name, const char *value);
-/* A 1-D INTEGER array of `count` elements; parseintegerarray reports
- * `stride` (1 for a whole array; values holds count * stride entries). */
-void standin_int_array(const char *name, const int64_t *values, int count,
-                       int stride);
+/* A 1-D INTEGER array of `count` elements, as DIM a%(count - 1) makes it:
+ * parseintegerarray reports a stride of 8 bytes (sizeof(int64_t)). */
+void standin_int_array(const char *name, const int64_t *values, int count);
+/* A 2-D INTEGER array a%(n0 - 1, n1 - 1), values in memory order. */
+void standin_int_array_2d(const char *name, const int64_t *values, int n0, int n1);
+/* A 1-D array of `count` structures of `size` bytes each (the structure's
+ * total_size), zeroed; returns its data for the test to fill. Members are
+ * added with standin_struct_member (type T_INT, T_NBR or T_STR, byte offset
+ * inside one element); `name().member` then names the member array, for
+ * which parseintegerarray reports the structure's size as the stride. */
+unsigned char *standin_struct_array(const char *name, int count, int size);
+void standin_struct_member(const char *array, const char *name, int type,
+                           int offset);
 /* A 1-D STRING array of `count` elements declared LENGTH `length` (1..255). */
 void standin_str_array(const char *name, const char *const *values, int count,
                        int length);
@@ -45,7 +54,7 @@ void standin_display(int w, int h);
 void standin_display_none(int w, int h);
 
 /* Heap: blocks outstanding, bytes outstanding, and a cap on the bytes that
- * may be outstanding (GetMemory raises "Not enough memory" beyond it;
+ * may be outstanding (GetMemory raises "Not enough Heap memory" beyond it;
  * (size_t)-1 = no cap). */
 int standin_heap_blocks(void);
 size_t standin_heap_bytes(void);

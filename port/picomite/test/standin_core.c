@@ -30,16 +30,9 @@ uint8_t sprite_transparent;
 static jmp_buf *catcher;
 static char message[MSG_MAX + 1];
 
-static void append(char *out, size_t *len, const char *text)
-{
-    while (*text && *len < MSG_MAX)
-        out[(*len)++] = *text++;
-    out[*len] = '\0';
-}
-
 void error(char *msg, ...)
 {
-    char out[MSG_MAX + 1] = "";
+    char out[256] = "";
     size_t len = 0;
     va_list ap;
     va_start(ap, msg);
@@ -52,6 +45,9 @@ void error(char *msg, ...)
         case '~':
             snprintf(piece, sizeof piece, "%lld", (long long)va_arg(ap, int64_t));
             break;
+        case '\\':
+            snprintf(piece, sizeof piece, "%llX", (unsigned long long)va_arg(ap, int64_t));
+            break;
         case '$':
             snprintf(piece, sizeof piece, "%s", va_arg(ap, char *));
             break;
@@ -62,15 +58,24 @@ void error(char *msg, ...)
         case '&':
             snprintf(piece, sizeof piece, "%g", va_arg(ap, double));
             break;
+        case '|':
+            fprintf(stderr, "standin: error() with a pin name (|) is not modelled\n");
+            abort();
         default:
             piece[0] = *m;
             piece[1] = '\0';
             break;
         }
-        append(out, &len, piece);
+        for (const char *c = piece; *c && len + 1 < sizeof out; c++)
+            out[len++] = *c;
+        out[len] = '\0';
     }
     va_end(ap);
-    memcpy(message, out, sizeof message);
+    size_t n = 0;
+    while (n < MSG_MAX && out[n] && (unsigned char)out[n] < 127)
+        n++;
+    memcpy(message, out, n);
+    message[n] = '\0';
     if (!catcher) {
         fprintf(stderr, "standin: error() outside standin_catch: %s\n", message);
         abort();
@@ -80,7 +85,7 @@ void error(char *msg, ...)
 
 void SyntaxError(void)
 {
-    error("Syntax error");
+    error("Invalid syntax");
 }
 
 const char *standin_catch(void (*fn)(void))
@@ -100,7 +105,10 @@ const char *standin_catch(void (*fn)(void))
     return NULL;
 }
 
-static unsigned char text_buf[1024];
+/* A statement's text after the command is shorter than STRINGSIZE on the
+ * device (the input line's limit), which is what keeps getcsargs' argbuf
+ * (STRINGSIZE * 3 / 2) from overflowing. */
+static unsigned char text_buf[STRINGSIZE];
 
 static void copy_text(const char *text)
 {
@@ -144,19 +152,19 @@ static size_t heap_cap = (size_t)-1;
 void *GetMemory(int size)
 {
     if (size < 0 || (size_t)size > heap_cap - heap_used)
-        error("Not enough memory");
+        error("Not enough Heap memory");
     if (nblocks == cap_blocks) {
         int cap = cap_blocks ? cap_blocks * 2 : 16;
         block *grown = realloc(blocks, (size_t)cap * sizeof *grown);
         if (!grown)
-            error("Not enough memory");
+            error("Not enough Heap memory");
         blocks = grown;
         cap_blocks = cap;
     }
     /* size 0 still gets a distinct block, as a real heap would */
     void *p = calloc(1, size ? (size_t)size : 1);
     if (!p)
-        error("Not enough memory");
+        error("Not enough Heap memory");
     blocks[nblocks].addr = p;
     blocks[nblocks].size = (size_t)size;
     nblocks++;

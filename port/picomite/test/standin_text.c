@@ -1,5 +1,5 @@
 /* Firmware stand-in, text: checkstring() and the comma splitter behind
- * getcsargs() (makeargs), with the firmware's argv layout. */
+ * getcsargs() (MakeCommaSeparatedArgs), with the firmware's argv layout. */
 #include "MMBasic_Includes.h"
 #include "standin_internal.h"
 
@@ -9,12 +9,13 @@
 
 int standin_is_name_char(int c)
 {
-    return isalnum(c) || c == '_' || c == '.';
+    return isalnum(c) || c == '_' || c == '.' || c == 0x1e;
 }
 
+/* The firmware skips only spaces (MMBasic.h skipspace). */
 unsigned char *standin_skip_blanks(unsigned char *p)
 {
-    while (*p == ' ' || *p == '\t')
+    while (*p == ' ')
         p++;
     return p;
 }
@@ -31,59 +32,86 @@ unsigned char *checkstring(unsigned char *p, unsigned char *keyword)
     return standin_skip_blanks(p);
 }
 
-/* Copies text[from, to) without surrounding blanks into the buffer and makes
- * it the next argv slot. */
-static void push(unsigned char **argv, int *argc, int maxargs, unsigned char *buf,
-                 size_t *used, size_t cap, const unsigned char *from,
-                 const unsigned char *to)
+/* The end of the bracketed text starting at p (at its '('): the matching
+ * ')' with quoted text skipped (MMBasic.c getclosebracket). */
+static unsigned char *close_bracket(unsigned char *p)
 {
-    while (from < to && (*from == ' ' || *from == '\t'))
-        from++;
-    while (to > from && (to[-1] == ' ' || to[-1] == '\t'))
-        to--;
-    if (*argc >= maxargs)
-        error("Argument count");
-    size_t n = (size_t)(to - from);
-    if (*used + n + 1 > cap) {
-        /* the firmware's buffer holds a whole statement; tests stay far below */
-        fprintf(stderr, "standin: getcsargs buffer overflow\n");
-        abort();
-    }
-    unsigned char *dst = buf + *used;
-    for (size_t i = 0; i < n; i++)
-        dst[i] = from[i];
-    dst[n] = '\0';
-    *used += n + 1;
-    argv[(*argc)++] = dst;
-}
-
-/* [stand-in] splits at commas outside quotes and brackets; more slots than
- * maxargs raise "Argument count". */
-void makeargs(unsigned char **p, int maxargs, unsigned char *argbuf,
-              unsigned char *argv[], int *argc, unsigned char *delim)
-{
-    static const unsigned char separator[] = ",";
-    const size_t cap = STRINGSIZE + STRINGSIZE / 2;
-    size_t used = 0;
-    unsigned char *tp = standin_skip_blanks(*p);
-    *argc = 0;
-    if (*tp == '\0')
-        return;
-    unsigned char *start = tp;
-    int depth = 0, quoted = 0;
-    for (; *tp; tp++) {
-        if (*tp == '"')
-            quoted = !quoted;
-        else if (!quoted && *tp == '(')
+    int depth = 0;
+    for (;; p++) {
+        if (*p == '\0')
+            error("Expected closing bracket");
+        if (*p == '"') {
+            for (p++; *p != '"'; p++)
+                if (*p == '\0')
+                    error("Expected closing bracket");
+        } else if (*p == '(') {
             depth++;
-        else if (!quoted && *tp == ')' && depth > 0)
-            depth--;
-        else if (!quoted && depth == 0 && *tp == delim[0]) {
-            push(argv, argc, maxargs, argbuf, &used, cap, start, tp);
-            push(argv, argc, maxargs, argbuf, &used, cap, separator,
-                 separator + 1);
-            start = tp + 1;
+        } else if (*p == ')' && --depth == 0) {
+            return p;
         }
     }
-    push(argv, argc, maxargs, argbuf, &used, cap, start, tp);
+}
+
+/* One more argv slot at out, or "Invalid syntax" when all maxargs are used. */
+static void new_slot(unsigned char *argv[], int *argc, int maxargs,
+                     unsigned char *out)
+{
+    if (*argc >= maxargs)
+        SyntaxError();
+    argv[(*argc)++] = out;
+}
+
+/* The rp2350 splitter behind getcsargs (MMBasic.c MakeCommaSeparatedArgs),
+ * see MMBasic_Includes.h for the argv layout it produces. */
+void MakeCommaSeparatedArgs(unsigned char **p, int maxargs, unsigned char *argbuf,
+                            unsigned char *argv[], int *argc)
+{
+    unsigned char *in = *p, *out = argbuf;
+    int in_arg = 0;
+    *argc = 0;
+    while (*in == ' ')
+        in++;
+    while (*in && *in != '\'') {
+        if (*in == ',') {
+            if (in_arg) {
+                while (out > argbuf && out[-1] == ' ')
+                    out--;
+                *out++ = '\0';
+            } else if (*argc > 0) {
+                /* two commas in a row: an empty argument between them */
+                new_slot(argv, argc, maxargs, out);
+                *out++ = '\0';
+            }
+            in_arg = 0;
+            new_slot(argv, argc, maxargs, out);
+            *out++ = *in++;
+            *out++ = '\0';
+            continue;
+        }
+        if (!in_arg && *in == ' ') {
+            in++;
+            continue;
+        }
+        if (!in_arg) {
+            new_slot(argv, argc, maxargs, out);
+            in_arg = 1;
+        }
+        if (*in == '(') {
+            unsigned char *end = close_bracket(in);
+            while (in <= end)
+                *out++ = *in++;
+        } else if (*in == '"') {
+            do {
+                *out++ = *in++;
+                if (*in == '\0')
+                    SyntaxError();
+            } while (*in != '"');
+            *out++ = *in++;
+        } else {
+            *out++ = *in++;
+        }
+    }
+    while (out - 1 > argbuf && out[-1] == ' ')
+        out--;
+    *out = '\0';
 }

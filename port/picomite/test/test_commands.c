@@ -4,6 +4,7 @@
 #include "fixture.h"
 
 #include <math.h>
+#include <string.h>
 
 #define NEAR(a, b) assert_true(fabs((double)(a) - (double)(b)) < 1e-4)
 
@@ -16,7 +17,7 @@ static void room(void)
         1, 0, 2, 16, 1,
         1, 1, 1, 1, 1,
     };
-    standin_int_array("room%", cells, 20, 1);
+    standin_int_array("room%", cells, 20);
     CMD_OK("MAP 5, 4, room%%()");
 }
 
@@ -36,7 +37,7 @@ static void map_accepts_more_elements_than_it_needs(void **state)
 {
     (void)state;
     const int64_t cells[] = {3, 0, 0, 4, 9, 9};
-    standin_int_array("m%", cells, 6, 1);
+    standin_int_array("m%", cells, 6);
     CMD_OK("MAP 2, 2, m%%()");
     assert_int_equal(FUN_INT("CELL 0, 0"), 3);
     assert_int_equal(FUN_INT("CELL 1, 1"), 4);
@@ -60,19 +61,66 @@ static void map_string_form_reads_digits_and_letters_in_either_case(void **state
     assert_int_equal(FUN_INT("CELL 3, 2"), 20);
 }
 
-static void map_reads_a_strided_integer_array_element_by_element(void **state)
+/* The firmware's parseintegerarray reports a stride in bytes
+ * (core/MATHS.c): 8 for a plain INTEGER array. An adapter that took it for
+ * elements read cells 0, 8, 16, ... of this array (and beyond its end). */
+static void map_reads_a_plain_integer_array_with_stride_8(void **state)
 {
     (void)state;
-    /* every other element belongs to the array (a slice) */
-    const int64_t cells[] = {1, 99, 2, 99, 31, 99, 0, 99, 7, 99, 0, 99};
-    standin_int_array("s%", cells, 6, 2);
-    CMD_OK("MAP 3, 2, s%%()");
-    assert_int_equal(FUN_INT("CELL 0, 0"), 1);
-    assert_int_equal(FUN_INT("CELL 1, 0"), 2);
-    assert_int_equal(FUN_INT("CELL 2, 0"), 31);
-    assert_int_equal(FUN_INT("CELL 0, 1"), 0);
-    assert_int_equal(FUN_INT("CELL 1, 1"), 7);
-    assert_int_equal(FUN_INT("CELL 2, 1"), 0);
+    const int64_t cells[] = {1, 2, 31, 0, 7, 0, 5, 6, 9, 10, 11, 12};
+    standin_int_array("p%", cells, 12);
+    CMD_OK("MAP 4, 3, p%%()");
+    for (int i = 0; i < 12; i++)
+        assert_int_equal(FUN_INT("CELL %d, %d", i % 4, i / 4), cells[i]);
+}
+
+/* An INTEGER member of a structure array: the stride is the structure's
+ * size (here 20 bytes: a LENGTH 3 string, then the cell at byte 4 and a
+ * FLOAT at byte 12), and the member is not 8-byte aligned. Element i's
+ * member is at byte 4 + 20 * i. */
+static void map_reads_an_integer_member_of_a_structure_array(void **state)
+{
+    (void)state;
+    enum { SIZE = 20, OFFSET = 4, COUNT = 6 };
+    const int64_t cells[COUNT] = {1, 2, 31, 0, 7, 16};
+    unsigned char *data = standin_struct_array("t", COUNT, SIZE);
+    standin_struct_member("t", "name", T_STR, 0);
+    standin_struct_member("t", "cell", T_INT, OFFSET);
+    standin_struct_member("t", "f", T_NBR, 12);
+    for (int i = 0; i < COUNT; i++) {
+        memcpy(data + i * SIZE + OFFSET, &cells[i], sizeof cells[i]);
+        memset(data + i * SIZE + 12, 0x7f, 8); /* a FLOAT, not a cell */
+        data[i * SIZE] = 3;
+    }
+    CMD_OK("MAP 3, 2, t().cell");
+    for (int i = 0; i < COUNT; i++)
+        assert_int_equal(FUN_INT("CELL %d, %d", i % 3, i / 3), cells[i]);
+    /* the member array has COUNT elements, whatever its stride */
+    CMD_FAILS("Map array too small: need 8 elements", "MAP 4, 2, t().cell");
+    /* other members are no integer map */
+    CMD_FAILS("Argument 3 must be an integer or string array", "MAP 3, 2, t().f");
+    CMD_FAILS("Struct member arrays not supported for this command",
+              "MAP 3, 2, t().name");
+    CMD_FAILS("Argument 3 must be an integer or string array", "MAP 3, 2, t()");
+    /* a bad value is found at its element, not at a byte offset */
+    int64_t bad = 32;
+    memcpy(data + 4 * SIZE + OFFSET, &bad, sizeof bad);
+    CMD_FAILS("Map value 32 at element 4 is invalid (valid is 0 to 31)",
+              "MAP 3, 2, t().cell");
+}
+
+/* A structure of exactly 8 bytes (one INTEGER) has stride 8 like a plain
+ * array and takes the direct path. */
+static void map_reads_a_one_member_structure_array(void **state)
+{
+    (void)state;
+    const int64_t cells[] = {4, 0, 0, 5};
+    unsigned char *data = standin_struct_array("u", 4, 8);
+    standin_struct_member("u", "v", T_INT, 0);
+    memcpy(data, cells, sizeof cells);
+    CMD_OK("MAP 2, 2, u().v");
+    assert_int_equal(FUN_INT("CELL 0, 0"), 4);
+    assert_int_equal(FUN_INT("CELL 1, 1"), 5);
 }
 
 static void map_resets_wall_definitions_and_releases_doors(void **state)
@@ -339,8 +387,8 @@ static void opening_commands_start_again_with_the_defaults(void **state)
 static void sub_commands_are_matched_without_regard_to_case(void **state)
 {
     (void)state;
-    const int64_t cells[] = {0};
-    standin_int_array("one%", cells, 1, 1);
+    const int64_t cells[] = {0, 0}; /* DIM one%(1): base 0 needs 2 elements */
+    standin_int_array("one%", cells, 2);
     CMD_OK("  map 1,1,ONE%%()");
     CMD_OK("Camera 0.5,0.5,0");
     CMD_OK("tUrN 1");
@@ -357,7 +405,9 @@ int main(void)
         T(map_integer_form_stores_cells_row_by_row),
         T(map_accepts_more_elements_than_it_needs),
         T(map_string_form_reads_digits_and_letters_in_either_case),
-        T(map_reads_a_strided_integer_array_element_by_element),
+        T(map_reads_a_plain_integer_array_with_stride_8),
+        T(map_reads_an_integer_member_of_a_structure_array),
+        T(map_reads_a_one_member_structure_array),
         T(map_resets_wall_definitions_and_releases_doors),
         T(camera_places_the_viewer_and_normalises_the_angle),
         T(colour_takes_two_or_six_arguments_and_color_is_the_same),

@@ -26,27 +26,30 @@ static void prepare(enum setup s)
     standin_str_var("s$", "x");
     standin_str_array("r$", room_rows, 4, 4);
     int64_t cells[16] = {0};
-    standin_int_array("short%", cells, 15, 1);
+    standin_int_array("short%", cells, 15);
     cells[5] = 32;
-    standin_int_array("bad%", cells, 16, 1);
+    standin_int_array("bad%", cells, 16);
     cells[5] = 0;
     cells[0] = -1;
-    standin_int_array("neg%", cells, 16, 1);
+    standin_int_array("neg%", cells, 16);
     cells[0] = 0;
     cells[3] = (int64_t)1 << 40;
-    standin_int_array("big%", cells, 16, 1);
-    int64_t slice[18] = {0};
-    standin_int_array("sl%", slice, 8, 2);
-    slice[8] = 40; /* element 4 of a stride-2 slice */
-    standin_int_array("sl2%", slice, 9, 2);
+    standin_int_array("big%", cells, 16);
+    /* structure arrays of 16 bytes, the INTEGER member at byte 8 */
+    standin_struct_array("sl", 8, 16);
+    standin_struct_member("sl", "c", T_INT, 8);
+    unsigned char *sl2 = standin_struct_array("sl2", 9, 16);
+    standin_struct_member("sl2", "c", T_INT, 8);
+    int64_t forty = 40; /* element 4's member */
+    memcpy(sl2 + 4 * 16 + 8, &forty, sizeof forty);
     const double f[16] = {0};
     standin_float_array("f!", f, 16);
     const char *wz[] = {"1111", "10W1", "1001", "1111"};
     standin_str_array("wz$", wz, 4, 4);
     const char *lz[] = {"1111", "1001", "1z01", "1111"};
     standin_str_array("lz$", lz, 4, 4);
-    const char *hash[] = {"#111"};
-    standin_str_array("hash$", hash, 1, 4);
+    const char *hash[] = {"#111", "1111"};
+    standin_str_array("hash$", hash, 2, 4);
     if (s == CLOSED)
         return;
     CMD_OK("CAMERA 1.5, 1.5, 0");
@@ -82,12 +85,12 @@ static void unknown_keywords_are_syntax_errors(void **state)
 {
     (void)state;
     static const error_case cases[] = {
-        {CLOSED, 0, "", "Syntax error"},
-        {CLOSED, 0, "FOO 1", "Syntax error"},
-        {MAPPED, 0, "MAPS 1, 1, r$()", "Syntax error"},
-        {MAPPED, 0, "RENDERING", "Syntax error"},
-        {CLOSED, 1, "FOO", "Syntax error"},
-        {MAPPED, 1, "", "Syntax error"},
+        {CLOSED, 0, "", "Invalid syntax"},
+        {CLOSED, 0, "FOO 1", "Invalid syntax"},
+        {MAPPED, 0, "MAPS 1, 1, r$()", "Invalid syntax"},
+        {MAPPED, 0, "RENDERING", "Invalid syntax"},
+        {CLOSED, 1, "FOO", "Invalid syntax"},
+        {MAPPED, 1, "", "Invalid syntax"},
     };
     RUN(cases);
 }
@@ -100,7 +103,19 @@ static void wrong_argument_counts_come_before_everything_else(void **state)
         {CLOSED, 0, "MAP 4, 4, r$(), 1", "Argument count"},
         {CLOSED, 0, "CAMERA 1, 2", "Argument count"},
         {CLOSED, 0, "CAMERA 1, 2, 3, 4, 5", "Argument count"},
-        {CLOSED, 0, "CAMERA 1, 2, 3, 4, 5, 6", "Argument count"},
+        /* two too many: argv is full, the splitter raises (MMBasic.c
+         * MakeCommaSeparatedArgs calls SyntaxError) */
+        {CLOSED, 0, "CAMERA 1, 2, 3, 4, 5, 6", "Invalid syntax"},
+        {CLOSED, 0, "TURN 1, 2, 3", "Invalid syntax"},
+        {CLOSED, 0, "RENDER 1, 2", "Invalid syntax"},
+        /* a trailing or leading comma makes no empty argument on the
+         * device (argc is even): a missing argument, not a dropped comma */
+        {CLOSED, 0, "TURN 5,", "Argument count"},
+        {CLOSED, 0, "TURN ,5", "Argument count"},
+        {CLOSED, 0, "CAMERA 1, 2, 3,", "Argument count"},
+        {CLOSED, 0, "MAP 4, 4, r$(),", "Argument count"},
+        {CLOSED, 0, "RENDER ,", "Argument count"},
+        {CLOSED, 1, "DIST 1,", "Argument count"},
         {CLOSED, 0, "COLOUR 1", "Argument count"},
         {CLOSED, 0, "COLOUR 1, 2, 3", "Argument count"},
         {CLOSED, 0, "COLOUR 1, 2, 3, 4", "Argument count"},
@@ -331,10 +346,10 @@ static void bad_maps_name_the_problem(void **state)
         {CLOSED, 0, "MAP 4, 4, bad%()", "Map value 32 at element 5 is invalid (valid is 0 to 31)"},
         {CLOSED, 0, "MAP 4, 4, neg%()", "Map value -1 at element 0 is invalid (valid is 0 to 31)"},
         {CLOSED, 0, "MAP 4, 4, big%()", "Map value 2147483647 at element 3 is invalid (valid is 0 to 31)"},
-        {CLOSED, 0, "MAP 3, 3, sl%()", "Map array too small: need 9 elements"},
-        {CLOSED, 0, "MAP 3, 3, sl2%()", "Map value 40 at element 4 is invalid (valid is 0 to 31)"},
+        {CLOSED, 0, "MAP 3, 3, sl().c", "Map array too small: need 9 elements"},
+        {CLOSED, 0, "MAP 3, 3, sl2().c", "Map value 40 at element 4 is invalid (valid is 0 to 31)"},
         {CLOSED, 0, "MAP 4, 4, f!()", "Argument 3 must be an integer or string array"},
-        {CLOSED, 0, "MAP 4, 4, nope%()", "NOPE is not declared"},
+        {CLOSED, 0, "MAP 4, 4, nope%()", "Cannot find NOPE"},
         {CLOSED, 0, "MAP 4, 5, r$()", "String array too small: need 5 rows"},
         {CLOSED, 0, "MAP 5, 4, r$()", "Row 0 string too short: need 5 chars"},
         {CLOSED, 0, "MAP 4, 4, wz$()", "Invalid map character W at row 1 column 2"},
@@ -370,8 +385,8 @@ static void doors_need_a_door_cell_and_a_free_slot(void **state)
     RUN(cases);
     standin_reset();
     ray_close();
-    const char *rows[] = {"GGGGGGGGG"};
-    standin_str_array("doors$", rows, 1, 9);
+    const char *rows[] = {"GGGGGGGGG", ""};
+    standin_str_array("doors$", rows, 2, 9);
     CMD_OK("MAP 9, 1, doors$()");
     for (int x = 0; x < 8; x++)
         CMD_OK("DOOR %d, 0, 0.5", x);
@@ -477,19 +492,19 @@ static void running_out_of_heap_raises_and_keeps_the_state(void **state)
     (void)state;
     prepare(CLOSED);
     standin_heap_limit(0);
-    CMD_FAILS("Not enough memory", "CAMERA 1, 1, 0");
+    CMD_FAILS("Not enough Heap memory", "CAMERA 1, 1, 0");
     FUN_FAILS("Raycaster not initialised", "CAMX");
     standin_heap_limit((size_t)-1);
 
     CMD_OK("MAP 4, 4, r$()");
     CMD_OK("CAMERA 1.5, 1.5, 0");
     static int64_t huge[256 * 256];
-    standin_int_array("huge%", huge, 256 * 256, 1);
+    standin_int_array("huge%", huge, 256 * 256);
     standin_heap_limit(standin_heap_bytes());
-    CMD_FAILS("Not enough memory", "MAP 256, 256, huge%()");
+    CMD_FAILS("Not enough Heap memory", "MAP 256, 256, huge%()");
     assert_int_equal(FUN_INT("MAPW"), 4);
     standin_display(320, 240);
-    CMD_FAILS("Not enough memory", "RENDER");
+    CMD_FAILS("Not enough Heap memory", "RENDER");
     FUN_FAILS("No columns: use RAY RENDER first", "DIST 0");
     standin_heap_limit((size_t)-1);
     CMD_OK("RENDER");

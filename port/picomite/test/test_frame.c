@@ -198,7 +198,7 @@ static void integer_and_string_maps_render_the_same_frame(void **state)
             char c = rows[y][x];
             cells[y * MAP_W + x] = c <= '9' ? c - '0' : c - 'A' + 10;
         }
-    standin_int_array("world%", cells, MAP_W * MAP_H, 1);
+    standin_int_array("world%", cells, MAP_W * MAP_H);
     CMD_OK("MAP %d, %d, world%%()", MAP_W, MAP_H);
     CMD_OK("CAMERA 7.5, 4.5, 160, 66");
     CMD_OK("COLOR 2, 5");

@@ -144,11 +144,11 @@ static void keywords_need_a_whole_word_and_ignore_case(void **state)
     adapter_scene();
     assert_int_equal(FUN_INT("mapw"), 10);
     assert_int_equal(FUN_INT("  Cell 2,2"), 2);
-    FUN_FAILS("Syntax error", "MAPWIDTH");
-    FUN_FAILS("Syntax error", "SPRITE 1");
-    FUN_FAILS("Syntax error", "CAS");
-    FUN_FAILS("Syntax error", "");
-    FUN_FAILS("Syntax error", "FOV");
+    FUN_FAILS("Invalid syntax", "MAPWIDTH");
+    FUN_FAILS("Invalid syntax", "SPRITE 1");
+    FUN_FAILS("Invalid syntax", "CAS");
+    FUN_FAILS("Invalid syntax", "");
+    FUN_FAILS("Invalid syntax", "FOV");
 }
 
 #define T(name) cmocka_unit_test_setup_teardown(name, fixture_setup, fixture_teardown)

@@ -51,6 +51,20 @@ static void nothing(void)
 {
 }
 
+static void raise_hex_and_token(void)
+{
+    error("h=\\ t=$", (int64_t)0x1F, "ab\x81" "cd");
+}
+
+/* error() also prints an int64 in hex (\\) and stops the message at the
+ * first byte >= 127 (core/MMBasic.c error: a token would start there). */
+static void hex_is_printed_and_a_token_byte_ends_the_message(void **state)
+{
+    (void)state;
+    const char *m = standin_catch(raise_hex_and_token);
+    assert_string_equal(m, "h=1F t=ab");
+}
+
 static void catch_returns_null_when_nothing_is_raised(void **state)
 {
     (void)state;
@@ -94,17 +108,42 @@ static void getcsargs_puts_arguments_in_even_slots(void **state)
     assert_null(split("1,,3"));
     assert_int_equal(split_argc, 5);
     assert_string_equal(split_out[2], "");
-    assert_null(split("x,"));
+    assert_string_equal(split_out[3], ",");
+    /* spaces inside an argument stay, around it they go; ' ends the text */
+    assert_null(split(" a b ,c ' d, e"));
     assert_int_equal(split_argc, 3);
-    assert_string_equal(split_out[2], "");
+    assert_string_equal(split_out[0], "a b");
+    assert_string_equal(split_out[2], "c");
 }
 
-static void getcsargs_beyond_its_slots_is_an_argument_count_error(void **state)
+/* MakeCommaSeparatedArgs (core/MMBasic.c, rp2350): no empty argument is
+ * made after a trailing comma or before a leading one, so argc is even. */
+static void getcsargs_makes_no_empty_argument_at_either_end(void **state)
+{
+    (void)state;
+    assert_null(split("x,"));
+    assert_int_equal(split_argc, 2);
+    assert_string_equal(split_out[0], "x");
+    assert_string_equal(split_out[1], ",");
+    assert_null(split(",x"));
+    assert_int_equal(split_argc, 2);
+    assert_string_equal(split_out[0], ",");
+    assert_string_equal(split_out[1], "x");
+    assert_null(split(","));
+    assert_int_equal(split_argc, 1);
+}
+
+/* A slot beyond maxargs, or a quote left open, is the splitter's own
+ * SyntaxError(); a bracket left open is getclosebracket's message. */
+static void getcsargs_beyond_its_slots_is_invalid_syntax(void **state)
 {
     (void)state;
     assert_null(split("1,2,3,4"));
     assert_int_equal(split_argc, 7);
-    assert_string_equal(split("1,2,3,4,5"), "Argument count");
+    assert_string_equal(split("1,2,3,4,"), "Invalid syntax");
+    assert_string_equal(split("1,2,3,4,5"), "Invalid syntax");
+    assert_string_equal(split("1,\"ab"), "Invalid syntax");
+    assert_string_equal(split("f(1,2"), "Expected closing bracket");
 }
 
 static void checkstring_matches_whole_keywords_without_case(void **state)
@@ -160,14 +199,20 @@ static void evaluate_literals_signs_brackets_and_variables(void **state)
     standin_str_var("s$", "V");
     assert_null(eval("-BIG!", T_NOTYPE));
     assert_true(isinf(eval_f) && eval_f < 0);
+    /* asked for a float, an integer is converted into *fa but *ta reports
+     * the type found (core/MMBasic.c evaluate: *ta = t) */
     assert_null(eval("n%", T_NBR));
-    assert_int_equal(eval_want, T_NBR);
+    assert_int_equal(eval_want, T_INT);
     assert_true(eval_f == 77.0);
     assert_null(eval("s$", T_STR));
     assert_int_equal(eval_s[0], 1);
     assert_string_equal(eval("nope", T_NOTYPE), "NOPE is not declared");
     assert_string_equal(eval("1 2", T_NOTYPE), "Expression syntax");
-    assert_string_equal(eval("", T_NOTYPE), "Syntax error");
+    assert_string_equal(eval("", T_NOTYPE), "Invalid syntax");
+    /* followed by ',' ')' or '\'' is the end of an expression */
+    assert_null(eval("7 , 8", T_NOTYPE));
+    assert_null(eval("7)", T_NOTYPE));
+    assert_null(eval("7 ' note", T_NOTYPE));
     standin_reset();
 }
 
@@ -181,6 +226,26 @@ static void evaluate_converts_or_rejects_the_requested_type(void **state)
     assert_string_equal(eval("\"a\"", T_NBR), "Expected a number");
     assert_string_equal(eval("1", T_STR), "Expected a string");
     assert_string_equal(eval("1e300", T_INT), "Number too large");
+}
+
+static void eval_noerror(void)
+{
+    evaluate(eval_text, &eval_f, &eval_i, &eval_s, &eval_want, E_NOERROR);
+}
+
+/* evaluate's last argument is a flags word: E_NOERROR only skips the check
+ * of what follows the expression; type errors are raised all the same
+ * (core/MMBasic.c evaluate). */
+static void e_noerror_skips_only_the_end_check(void **state)
+{
+    (void)state;
+    snprintf((char *)eval_text, sizeof eval_text, "1 2");
+    eval_want = T_NOTYPE;
+    assert_null(standin_catch(eval_noerror));
+    assert_int_equal(eval_i, 1);
+    snprintf((char *)eval_text, sizeof eval_text, "\"a\"");
+    eval_want = T_NBR;
+    assert_string_equal(standin_catch(eval_noerror), "Expected a number");
 }
 
 static unsigned char int_text[32];
@@ -203,6 +268,15 @@ static void getint_raises_the_firmware_range_message(void **state)
     snprintf((char *)int_text, sizeof int_text, "254.6");
     assert_null(standin_catch(getint_once));
     assert_int_equal(int_got, 255);
+    /* the value and the bounds are int64 (~), not cut to int */
+    snprintf((char *)int_text, sizeof int_text, "4294967297");
+    assert_string_equal(standin_catch(getint_once),
+                        "4294967297 is invalid (valid is 0 to 255)");
+    snprintf((char *)int_text, sizeof int_text, "-9000000000");
+    int_lo = -5000000000LL;
+    int_hi = 5000000000LL;
+    assert_string_equal(standin_catch(getint_once),
+                        "-9000000000 is invalid (valid is -5000000000 to 5000000000)");
 }
 
 static unsigned char array_text[32];
@@ -232,17 +306,17 @@ static void arrays_are_found_by_name_with_their_type_and_layout(void **state)
 {
     (void)state;
     const int64_t ints[] = {5, 6, 7, 8};
-    standin_int_array("Map%", ints, 4, 1);
+    standin_int_array("Map%", ints, 4);
     const char *rows[] = {"ab", "", "xyz"};
     standin_str_array("rows$", rows, 3, 5);
-    const double fl[] = {1.5};
-    standin_float_array("f!", fl, 1);
+    const double fl[] = {1.5, 2.5};
+    standin_float_array("f!", fl, 2);
 
     snprintf((char *)array_text, sizeof array_text, "map%%()");
     assert_null(standin_catch(parse_int_array));
     assert_int_equal(array_type & T_INT, T_INT);
     assert_int_equal(array_count, 4);
-    assert_int_equal(array_stride, 1);
+    assert_int_equal(array_stride, 8); /* bytes: sizeof(int64_t) */
     assert_int_equal(array_ints[3], 8);
 
     snprintf((char *)array_text, sizeof array_text, "ROWS$( )");
@@ -257,10 +331,51 @@ static void arrays_are_found_by_name_with_their_type_and_layout(void **state)
     assert_string_equal(standin_catch(parse_int_array),
                         "Argument 3 must be an integer array");
     snprintf((char *)array_text, sizeof array_text, "gone%%()");
-    assert_string_equal(standin_catch(parse_int_array), "GONE is not declared");
+    assert_string_equal(standin_catch(parse_int_array), "Cannot find GONE");
     standin_int_var("k%", 1);
-    snprintf((char *)array_text, sizeof array_text, "k%%");
+    snprintf((char *)array_text, sizeof array_text, "k%%()");
     assert_string_equal(standin_catch(parse_int_array), "Array dimensions");
+    snprintf((char *)array_text, sizeof array_text, "k%%");
+    assert_string_equal(standin_catch(parse_int_array), "Invalid syntax");
+    snprintf((char *)array_text, sizeof array_text, "map%%");
+    assert_string_equal(standin_catch(parse_int_array), "Array dimensions");
+    const int64_t sq[6] = {0};
+    standin_int_array_2d("sq%", sq, 2, 3);
+    snprintf((char *)array_text, sizeof array_text, "sq%%()");
+    assert_string_equal(standin_catch(parse_int_array),
+                        "Argument 3 must be a 1D integer point array");
+    snprintf((char *)array_text, sizeof array_text, "map%%()");
+    assert_string_equal(standin_catch(parse_str_array),
+                        "Argument 3 must be a string array");
+    standin_reset();
+}
+
+/* A structure array's INTEGER member: element 0's member, the structure's
+ * size as the stride in bytes, the array's element count
+ * (core/MATHS.c parseintegerarray, STRUCTENABLED). */
+static void struct_member_arrays_report_the_structure_size(void **state)
+{
+    (void)state;
+    unsigned char *data = standin_struct_array("pts", 5, 24);
+    standin_struct_member("pts", "x", T_NBR, 0);
+    standin_struct_member("pts", "id", T_INT, 8);
+    standin_struct_member("pts", "tag", T_STR, 16);
+    snprintf((char *)array_text, sizeof array_text, "pts().id");
+    assert_null(standin_catch(parse_int_array));
+    assert_int_equal(array_type, T_STRUCT);
+    assert_int_equal(g_StructMemberType, T_INT);
+    assert_int_equal(array_stride, 24);
+    assert_int_equal(array_count, 5);
+    assert_ptr_equal(array_ints, data + 8);
+    snprintf((char *)array_text, sizeof array_text, "pts().x");
+    assert_string_equal(standin_catch(parse_int_array),
+                        "Argument 3 must be an integer array");
+    snprintf((char *)array_text, sizeof array_text, "pts()");
+    assert_string_equal(standin_catch(parse_int_array),
+                        "Argument 3 must be an integer array");
+    snprintf((char *)array_text, sizeof array_text, "pts().tag");
+    assert_string_equal(standin_catch(parse_str_array),
+                        "Argument 3 must be a string array");
     standin_reset();
 }
 
@@ -284,7 +399,7 @@ static void heap_zeroes_counts_and_enforces_its_cap(void **state)
     assert_int_equal(standin_heap_bytes(), 100);
     standin_heap_limit(150);
     get_size = 51;
-    assert_string_equal(standin_catch(get_block), "Not enough memory");
+    assert_string_equal(standin_catch(get_block), "Not enough Heap memory");
     get_size = 50;
     assert_null(standin_catch(get_block));
     FreeMemory(got_block);
@@ -314,14 +429,18 @@ int main(void)
         cmocka_unit_test(format_language_inserts_int_int64_string_char_double),
         cmocka_unit_test(printf_style_percent_d_leaves_a_stray_d),
         cmocka_unit_test(messages_are_cut_to_63_characters),
+        cmocka_unit_test(hex_is_printed_and_a_token_byte_ends_the_message),
         cmocka_unit_test(catch_returns_null_when_nothing_is_raised),
         cmocka_unit_test(getcsargs_puts_arguments_in_even_slots),
-        cmocka_unit_test(getcsargs_beyond_its_slots_is_an_argument_count_error),
+        cmocka_unit_test(getcsargs_makes_no_empty_argument_at_either_end),
+        cmocka_unit_test(getcsargs_beyond_its_slots_is_invalid_syntax),
         cmocka_unit_test(checkstring_matches_whole_keywords_without_case),
         cmocka_unit_test(evaluate_literals_signs_brackets_and_variables),
         cmocka_unit_test(evaluate_converts_or_rejects_the_requested_type),
+        cmocka_unit_test(e_noerror_skips_only_the_end_check),
         cmocka_unit_test(getint_raises_the_firmware_range_message),
         cmocka_unit_test(arrays_are_found_by_name_with_their_type_and_layout),
+        cmocka_unit_test(struct_member_arrays_report_the_structure_size),
         cmocka_unit_test(heap_zeroes_counts_and_enforces_its_cap),
         cmocka_unit_test(sprites_are_packed_continuously_across_rows),
     };

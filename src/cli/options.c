@@ -94,6 +94,13 @@ static int set_record(cli_opts *o, const char *arg, char *err, size_t errlen)
     return 0;
 }
 
+static int set_record_audio(cli_opts *o, const char *arg, char *err, size_t errlen)
+{
+    (void)err, (void)errlen;
+    o->record_audio = arg;
+    return 0;
+}
+
 static int set_timeout(cli_opts *o, const char *arg, char *err, size_t errlen)
 {
     char *end;
@@ -135,6 +142,13 @@ static int set_strict(cli_opts *o, const char *arg, char *err, size_t errlen)
     return 0;
 }
 
+static int set_prompt(cli_opts *o, const char *arg, char *err, size_t errlen)
+{
+    (void)arg, (void)err, (void)errlen;
+    o->prompt = 1;
+    return 0;
+}
+
 static int set_has_display(cli_opts *o, const char *arg, char *err, size_t errlen)
 {
     (void)arg, (void)err, (void)errlen;
@@ -164,10 +178,12 @@ static const opt_def options[] = {
     {"--keys", "SCRIPT", set_keys, "headless key presses \"T:KEY[*N] ...\", T in 1/60 s (repeatable)"},
     {"--screenshot", "FILE", set_screenshot, "headless: write the last frame as a PNG"},
     {"--record", "FILE", set_record, "headless: write the presented frames as a GIF"},
+    {"--record-audio", "FILE", set_record_audio, "headless: write the sound output as a 44.1 kHz WAV"},
     {"--timeout", "S", set_timeout, "stop after S seconds of wall time (exit 124)"},
     {"--seed", "N", set_seed, "seed RND with N for a repeatable run"},
     {"--continuation", NULL, set_continuation, "join lines ending in \" _\" (OPTION CONTINUATION LINES)"},
     {"--strict", NULL, set_strict, "reject raymite extensions to the firmware's language"},
+    {"--prompt", NULL, set_prompt, "the PicoMite prompt (also with no PROG); PROG runs first"},
     {"--has-display", NULL, set_has_display, "exit 0 if a window can open here, else 1"},
     {"--version", NULL, set_version, "print the version and exit"},
     {"--help", NULL, set_help, "print this help and exit"},
@@ -181,13 +197,14 @@ const char *cli_usage(void)
     size_t n = (size_t)snprintf(text, sizeof text,
         "usage: raymite run [options] PROG.bas [args]\n"
         "       raymite [options] PROG.bas [args]\n"
+        "       raymite [--prompt] [options] [PROG.bas [args]]   (the prompt)\n"
         "       raymite --version | --help\n\noptions:\n");
     for (size_t i = 0; i < sizeof options / sizeof options[0] && n < sizeof text; i++) {
         char head[40];
         snprintf(head, sizeof head, "%s%s%s", options[i].name,
                  options[i].arg_name ? " " : "",
                  options[i].arg_name ? options[i].arg_name : "");
-        n += (size_t)snprintf(text + n, sizeof text - n, "  %-18s %s\n", head,
+        n += (size_t)snprintf(text + n, sizeof text - n, "  %-20s %s\n", head,
                               options[i].help);
     }
     return text;

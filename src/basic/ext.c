@@ -394,3 +394,10 @@ bas_value bas_lib_string(bas_vm *vm, const void *s, size_t n)
     memcpy(p, s, n);
     return bas_string((const char *)p, n);
 }
+
+bas_args *bas_args_sub(bas_args *a, int pc, int end)
+{
+    bas_args *n = (bas_args *)bas_alloc(a->vm, sizeof *n);
+    args_init(a->vm, n, pc, end);
+    return n;
+}

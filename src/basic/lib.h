@@ -19,6 +19,9 @@ int bas_lib_time_register(bas_vm *vm);
 /* The tokens [*pc, *end) of the arguments not yet consumed by bas_arg_word:
  * for handlers that parse a variable or an '=' themselves. */
 void bas_args_range(bas_args *a, int *pc, int *end);
+/* Arguments over the tokens [pc, end) of the same statement (for the
+ * inside of a bracket); lives until the end of the statement. */
+bas_args *bas_args_sub(bas_args *a, int pc, int end);
 /* A string result copied into the statement's memory (a handler's local
  * buffer does not outlive its return). */
 bas_value bas_lib_string(bas_vm *vm, const void *s, size_t n);

@@ -45,6 +45,7 @@ double bas_math_det(double *m, int n);
 
 int bas_lib_math_register(bas_vm *vm);
 int bas_lib_array_register(bas_vm *vm);
+int bas_lib_long_register(bas_vm *vm);
 int bas_lib_mathfn_register(bas_vm *vm);
 
 #endif

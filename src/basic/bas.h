@@ -23,8 +23,20 @@ typedef enum bas_status {
     BAS_ERROR = 1,  /* a BASIC error was reported through host->err */
     BAS_BREAK = 2,  /* stopped by bas_break (Ctrl-C) */
     BAS_BUDGET = 3, /* the statement budget ran out */
-    BAS_NOMEM = 4   /* the host ran out of memory outside any BASIC error */
+    BAS_NOMEM = 4,  /* the host ran out of memory outside any BASIC error */
+    BAS_NOINPUT = 5 /* the program waited for console input and host->in
+                       said none will ever come (BAS_IN_EOF): the run ended
+                       as at END (MM.END is not called); the embedder says
+                       so ("no more console input") */
 } bas_status;
+
+/* Results of a channel read besides a byte 0..255. */
+#define BAS_IN_NONE (-1) /* no byte is available now */
+#define BAS_IN_EOF (-2)  /* no byte will ever come (end of input / file) */
+
+/* Channel numbers: 0 is the console, 1..BAS_MAX_CHANNEL the files (and, on
+ * the firmware, serial ports) opened by OPEN ... AS #n. */
+#define BAS_MAX_CHANNEL 10
 
 /* Calendar time handed in by the host (local time, no time zone). */
 typedef struct bas_datetime {
@@ -65,6 +77,15 @@ typedef struct bas_host {
     /* Called every BAS_POLL_INTERVAL statements, so the embedder can pump
      * window events and present frames. It may call bas_break. */
     void (*poll)(void *ctx);
+    /* Console input (channel 0: INPUT, LINE INPUT, INKEY$, INPUT$(n, #0),
+     * EOF(#0)): the next byte typed, 0..255 (Enter is 13, the key codes of
+     * INKEY$ above 127 included). wait = 0: return BAS_IN_NONE at once when
+     * nothing is pending. wait = 1: wait for a byte, pumping events; return
+     * BAS_IN_NONE early when bas_break was called, BAS_IN_EOF when no byte
+     * can ever come (a key script or piped stdin is used up). Default (NULL):
+     * BAS_IN_EOF. The core echoes what INPUT and LINE INPUT read through
+     * out, as the firmware's console does. */
+    int (*in)(void *ctx, int wait);
 } bas_host;
 
 #define BAS_POLL_INTERVAL 256
@@ -119,6 +140,33 @@ int bas_error_line(const bas_vm *vm);
 /* A pointer for the embedder, reachable from every handler. */
 void bas_set_userdata(bas_vm *vm, void *user);
 void *bas_userdata(const bas_vm *vm);
+
+/* ---- channels 1..10 -----------------------------------------------------
+ * PRINT #n, INPUT #n, LINE INPUT #n, INPUT$(k, #n) and EOF(#n) with n in
+ * 1..BAS_MAX_CHANNEL go to this hook (the files layer installs it; channel
+ * 0 is the console of bas_host). The core checks the number's range first
+ * ("File number"); without a hook every such channel raises "File number
+ * is not open". The hook raises its own errors with bas_error (a closed
+ * channel: "File number is not open"). Line assembly (a line ends at "\n",
+ * "\r" is dropped, at most 255 bytes), INPUT's field splitting and PRINT's
+ * formatting are the core's: the hook moves bytes only. PRINT #n ends its
+ * lines with "\r\n" as the firmware writes files. */
+typedef struct bas_channels {
+    void *ctx;
+    /* write n bytes to channel ch */
+    void (*write)(void *ctx, bas_vm *vm, int ch, const char *s, size_t n);
+    /* the next byte of channel ch, 0..255, or BAS_IN_EOF at its end */
+    int (*read)(void *ctx, bas_vm *vm, int ch);
+    /* EOF(#ch): nonzero when no byte is left to read */
+    int (*eof)(void *ctx, bas_vm *vm, int ch);
+} bas_channels;
+
+/* Install (copied) or remove (NULL) the channel hook; any time. */
+void bas_set_channels(bas_vm *vm, const bas_channels *hook);
+
+/* Write to a channel from a handler (0 = console, as PRINT): for commands
+ * such as the files layer's own that print to #n. Raises as above. */
+void bas_channel_write(bas_vm *vm, int ch, const char *s, size_t n);
 
 /* ---- values ------------------------------------------------------------ */
 

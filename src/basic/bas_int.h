@@ -101,7 +101,7 @@ enum {
     KW_ENDSELECT, KW_GOTO, KW_GOSUB, KW_RETURN, KW_ON, KW_SUB, KW_ENDSUB,
     KW_FUNCTION, KW_ENDFUNCTION, KW_CALL, KW_END, KW_INC, KW_DATA, KW_READ,
     KW_RESTORE, KW_RANDOMIZE, KW_PAUSE, KW_ERROR, KW_REM, KW_EXIT,
-    KW_CONTINUE, KW_WHILE, KW_UNTIL,
+    KW_CONTINUE, KW_WHILE, KW_UNTIL, KW_INPUT, KW_LINEINPUT,
     KW_THEN, KW_TO, KW_STEP, KW_AS,
     KW_COUNT
 };
@@ -261,7 +261,8 @@ typedef struct catcher {
     struct catcher *outer;
 } catcher;
 
-enum { THROW_ERROR = 1, THROW_END, THROW_BREAK, THROW_BUDGET, THROW_TRAP };
+enum { THROW_ERROR = 1, THROW_END, THROW_BREAK, THROW_BUDGET, THROW_TRAP,
+       THROW_NOINPUT };
 
 struct bas_vm {
     bas_host host;
@@ -333,6 +334,16 @@ struct bas_vm {
     int32_t data_idx, data_pc;
     int32_t data_save_idx[8], data_save_pc[8];
     int nsave;
+
+    /* channels: the files layer's hook, and one byte of console input
+     * read ahead by EOF(#0) (-1: none) */
+    bas_channels chans;
+    int have_chans;
+    int in_peek;
+    int skip_lf;         /* the last console line ended at CR */
+    char in_char;        /* INKEY$'s result until the core copies it */
+    int out_ch;          /* PRINT #n running: obuf holds channel n's bytes */
+    int out_col_save;    /* the console column meanwhile */
 
     /* output */
     int col;             /* tracked 0-based output column */
@@ -448,6 +459,12 @@ void bas_fn_args(bas_vm *vm, int *pc, val *argv, int min, int max, int *argc);
 void bas_expect_rp(bas_vm *vm, int *pc);
 void bas_date_text(bas_vm *vm, char *out, int date);       /* fn_misc.c */
 void bas_set_clock(bas_vm *vm, const uint8_t *s, int n, int date);
+
+/* ---- st_input.c: channels and console input ------------------------------ */
+int bas_st_input(bas_vm *vm, int kw, int pc);   /* INPUT, LINE INPUT */
+int bas_print_channel(bas_vm *vm, int *pc);     /* after PRINT: #n, -> n or 0 */
+void bas_chan_out(bas_vm *vm, int ch, const char *s, size_t n);
+int bas_input_register(bas_vm *vm);             /* INKEY$, INPUT$, EOF */
 
 /* ---- format.c ---------------------------------------------------------- */
 int bas_fmt_float(double f, char *out);  /* PRINT / STR$(x); returns length */

@@ -26,7 +26,8 @@ const char *const bas_kw_names[KW_COUNT] = {
     [KW_RESTORE] = "RESTORE", [KW_RANDOMIZE] = "RANDOMIZE",
     [KW_PAUSE] = "PAUSE", [KW_ERROR] = "ERROR", [KW_REM] = "REM",
     [KW_EXIT] = "EXIT", [KW_CONTINUE] = "CONTINUE", [KW_WHILE] = "WHILE",
-    [KW_UNTIL] = "UNTIL", [KW_THEN] = "THEN", [KW_TO] = "TO",
+    [KW_UNTIL] = "UNTIL", [KW_INPUT] = "INPUT", [KW_LINEINPUT] = "LINE INPUT",
+    [KW_THEN] = "THEN", [KW_TO] = "TO",
     [KW_STEP] = "STEP", [KW_AS] = "AS",
 };
 
@@ -410,6 +411,19 @@ int bas_lex_line(bas_vm *vm, const char *s, int n, int first_stmt)
                     if (kw == KW_THEN || kw == KW_ELSE)
                         start = 1;
                     i = j;
+                    continue;
+                }
+            }
+            if (!suffix && was_start && wl == 4 && !memcmp(w, "LINE", 4)) {
+                /* LINE INPUT: one keyword, so the graphics LINE command of
+                 * the extension table never sees it */
+                int e = next_word_is(s, n, j, "INPUT");
+                if (e >= 0) {
+                    tok *t = push(vm, TK_KW, i, e - i);
+                    if (!t)
+                        return -1;
+                    t->x = KW_LINEINPUT;
+                    i = e;
                     continue;
                 }
             }

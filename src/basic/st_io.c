@@ -35,7 +35,14 @@ static void print_value(bas_vm *vm, const val *v)
 static int st_print(bas_vm *vm, int pc)
 {
     int p = pc + 1;
-    if (vm->toks[p].k == TK_AT) {
+    int ch = bas_print_channel(vm, &p);
+    if (ch) {
+        bas_flush(vm);
+        vm->out_col_save = vm->col;
+        vm->col = 0;
+        vm->out_ch = ch;
+    }
+    if (!ch && vm->toks[p].k == TK_AT) {
         p++;
         if (vm->toks[p].k != TK_LP)
             bas_raise(vm, "Invalid syntax");
@@ -75,9 +82,15 @@ static int st_print(bas_vm *vm, int pc)
         print_value(vm, &v);
         newline = 1;
     }
-    if (newline)
+    if (newline && ch)
+        bas_output(vm, "\r\n", 2); /* as the firmware writes files */
+    else if (newline)
         bas_output(vm, "\n", 1); /* [compat] the firmware's console sends \r\n */
     bas_flush(vm);
+    if (ch) {
+        vm->out_ch = 0;
+        vm->col = vm->out_col_save;
+    }
     return p;
 }
 

@@ -34,7 +34,8 @@ bas_vm *bas_new(const bas_host *host)
     vm->arena->used = 0;
     vm->amk.b = vm->arena;
     vm->amk.used = 0;
-    if (bas_intern_words(vm)) {
+    vm->in_peek = -1;
+    if (bas_intern_words(vm) || bas_input_register(vm)) {
         bas_free(vm);
         return NULL;
     }
@@ -156,9 +157,25 @@ void *bas_xcalloc(bas_vm *vm, size_t n)
 
 void bas_flush(bas_vm *vm)
 {
-    if (vm->nobuf && vm->host.out)
-        vm->host.out(vm->host.ctx, vm->obuf, (size_t)vm->nobuf);
+    int n = vm->nobuf;
     vm->nobuf = 0;
+    if (!n)
+        return;
+    if (vm->out_ch)
+        bas_chan_out(vm, vm->out_ch, vm->obuf, (size_t)n);
+    else if (vm->host.out)
+        vm->host.out(vm->host.ctx, vm->obuf, (size_t)n);
+}
+
+/* An error or a jump out of PRINT #n: its unwritten bytes are dropped, so
+ * that they can never reach the console. */
+static void drop_channel_output(bas_vm *vm)
+{
+    if (vm->out_ch) {
+        vm->out_ch = 0;
+        vm->nobuf = 0;
+        vm->col = vm->out_col_save;
+    }
 }
 
 void bas_output(bas_vm *vm, const char *s, size_t n)
@@ -218,6 +235,7 @@ double bas_now_ms(bas_vm *vm)
 
 _Noreturn void bas_throw(bas_vm *vm, int code)
 {
+    drop_channel_output(vm);
     if (!vm->top_catch)
         abort(); /* a handler API was used outside bas_run */
     longjmp(vm->top_catch->jb, code);
@@ -226,6 +244,7 @@ _Noreturn void bas_throw(bas_vm *vm, int code)
 _Noreturn void bas_raise(bas_vm *vm, const char *msg)
 {
     snprintf(vm->lasterr, sizeof vm->lasterr, "%s", msg);
+    drop_channel_output(vm);
     if (!vm->top_catch)
         abort();
     if (vm->on_error || vm->skip > 0) {
@@ -390,6 +409,9 @@ static void reset_run(bas_vm *vm)
     vm->nsave = 0;
     vm->col = 0;
     vm->nobuf = 0;
+    vm->out_ch = 0;
+    vm->in_peek = -1;
+    vm->skip_lf = 0;
     vm->amk.b = vm->arena;
     vm->amk.used = 0;
     bas_srand(vm, vm->host.seed ? vm->host.seed(vm->host.ctx) : bas_default_seed());
@@ -432,6 +454,8 @@ bas_status bas_run(bas_vm *vm)
         st = BAS_BREAK;
     } else if (code == THROW_BUDGET) {
         st = BAS_BUDGET;
+    } else if (code == THROW_NOINPUT) {
+        st = BAS_NOINPUT;
     }
     bas_flush(vm);
     vm->top_catch = vm->catch = NULL;
@@ -461,6 +485,9 @@ int bas_exec_stmt(bas_vm *vm, int pc)
         case KW_ERROR:
         case KW_REM:
             return bas_st_io(vm, t->x, pc);
+        case KW_INPUT:
+        case KW_LINEINPUT:
+            return bas_st_input(vm, t->x, pc);
         case KW_LET:
         case KW_DIM:
         case KW_LOCAL:

@@ -22,7 +22,6 @@ typedef struct bind_ctx {
     bas_vm *vm;          /* set by bind_register */
     char *base_dir;      /* folder relative file names start from ("" =
                             the current folder); owned */
-    char key_text[1];    /* INKEY$'s result, alive until the core copies it */
 } bind_ctx;
 
 /* Prepares b in the boot mode (MODE 1) with empty sprites and a closed
@@ -60,6 +59,12 @@ void bind_print(bind_ctx *b, const char *text, size_t len);
 
 /* PRINT @(x, y): the screen console's cursor moves to pixel (x, y). */
 void bind_print_at(bind_ctx *b, int x_px, int y_px);
+
+/* Console input from the platform's keys, for bas_host.in: the next
+ * queued key code; wait = 1 waits (the window in real time, headless on the
+ * virtual clock, a tick at a time) and gives BAS_IN_EOF when no scripted
+ * key is left to come, BAS_IN_NONE after a stop request. */
+int bind_console_in(bind_ctx *b, int wait);
 
 /* Stops the VM (bas_break) when the platform says the program must end:
  * Ctrl-C, a closed window, or the headless frame limit. Returns the

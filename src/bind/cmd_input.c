@@ -1,5 +1,7 @@
-/* cmd_input.c - INKEY$ and KEYDOWN(n) (spec 11) over the platform's key
- * queue and held keys. Without a platform the queue is always empty. */
+/* cmd_input.c - KEYDOWN(n) (spec 11) over the platform's held keys, and
+ * the platform's keys as console input (INKEY$ and INPUT are the core's,
+ * reading the console through bas_host.in). Without a platform there are
+ * no keys. */
 #include "bind_int.h"
 
 static bind_ctx *ctx(void *ud)
@@ -7,17 +9,22 @@ static bind_ctx *ctx(void *ud)
     return ud;
 }
 
-/* INKEY$: the next queued key as a one-character string, or "" */
-static bas_value fun_inkey(bas_vm *vm, bas_args *a, void *ud)
+int bind_console_in(bind_ctx *b, int wait)
 {
-    (void)vm, (void)a;
-    bind_ctx *b = ctx(ud);
-    int code = b->plat ? plat_key_pop(b->plat) : -1;
-    if (code < 0)
-        return bas_string("", 0);
-    /* the core copies the string after we return, so it must outlive us */
-    b->key_text[0] = (char)code;
-    return bas_string(b->key_text, 1);
+    if (!b->plat)
+        return BAS_IN_EOF;
+    for (;;) {
+        int code = plat_key_pop(b->plat);
+        if (code >= 0)
+            return code;
+        if (!wait)
+            return BAS_IN_NONE;
+        if (!plat_keys_to_come(b->plat))
+            return BAS_IN_EOF;
+        plat_pause(b->plat, 1000.0 / 60.0);
+        if (bind_check_stop(b) != PLAT_RUNNING)
+            return BAS_IN_NONE;
+    }
 }
 
 /* KEYDOWN(n), n 0..8; every call empties the INKEY$ queue [S] */
@@ -36,8 +43,7 @@ static bas_value fun_keydown(bas_vm *vm, bas_args *a, void *ud)
 
 int bind_input_register(bind_ctx *b, bas_vm *vm)
 {
-    if (bas_add_function(vm, "INKEY$", fun_inkey, b, BAS_FN_BARE) ||
-        bas_add_function(vm, "KEYDOWN", fun_keydown, b, BAS_FN_BRACKETS))
+    if (bas_add_function(vm, "KEYDOWN", fun_keydown, b, BAS_FN_BRACKETS))
         return -1;
     return 0;
 }

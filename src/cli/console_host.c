@@ -4,8 +4,11 @@
 #define _POSIX_C_SOURCE 200809L
 #include "console_host.h"
 
+#include <errno.h>
+#include <poll.h>
 #include <stdio.h>
 #include <time.h>
+#include <unistd.h>
 
 double console_wall_s(void)
 {
@@ -113,7 +116,7 @@ static uint64_t seed(void *ctx)
     return (uint64_t)ts.tv_sec * 1000000007ull ^ (uint64_t)ts.tv_nsec;
 }
 
-static void poll(void *ctx)
+static void host_poll(void *ctx)
 {
     console_host *ch = ctx;
     check_timeout(ch);
@@ -121,8 +124,62 @@ static void poll(void *ctx)
     bind_check_stop(ch->bind);
 }
 
+/* One byte of stdin: 0..255, BAS_IN_NONE when none is ready within
+ * wait_ms, BAS_IN_EOF at its end. */
+static int stdin_byte(console_host *ch, int wait_ms)
+{
+    if (!ch->stdin_input || ch->stdin_done)
+        return BAS_IN_EOF;
+    struct pollfd pf = {STDIN_FILENO, POLLIN, 0};
+    if (poll(&pf, 1, wait_ms) == 0)
+        return BAS_IN_NONE;
+    unsigned char c;
+    ssize_t r = read(STDIN_FILENO, &c, 1);
+    if (r == 1)
+        return c;
+    if (r < 0 && (errno == EINTR || errno == EAGAIN))
+        return BAS_IN_NONE;
+    ch->stdin_done = 1;
+    return BAS_IN_EOF;
+}
+
+/* Console input: a pending key first, then stdin; waiting, the platform
+ * moves on a tick at a time (headless: the key script's clock) while stdin
+ * is polled between. No input can come any more when the key script is
+ * used up and stdin has ended. */
+static int in(void *ctx, int wait)
+{
+    console_host *ch = ctx;
+    for (;;) {
+        int c = bind_console_in(ch->bind, 0);
+        if (c >= 0)
+            return c;
+        c = stdin_byte(ch, 0);
+        if (c >= 0)
+            return c;
+        if (!wait)
+            return BAS_IN_NONE;
+        check_timeout(ch);
+        if (ch->timed_out || bind_check_stop(ch->bind) != PLAT_RUNNING)
+            return BAS_IN_NONE;
+        int keys = plat_keys_to_come(ch->plat);
+        if (!keys && c == BAS_IN_EOF)
+            return BAS_IN_EOF;
+        if (!keys) {
+            /* only stdin can still bring a byte: wait on it */
+            c = stdin_byte(ch, 50);
+            if (c != BAS_IN_NONE)
+                return c;
+            continue;
+        }
+        plat_pause(ch->plat, 1000.0 / 60.0);
+    }
+}
+
 void console_host_init(console_host *ch, bas_host *h)
 {
+    h->in = in;
+    ch->stdin_input = !isatty(STDIN_FILENO);
     h->ctx = ch;
     h->out = out;
     h->err = err;
@@ -132,6 +189,6 @@ void console_host_init(console_host *ch, bas_host *h)
     h->pause_ms = pause_ms;
     h->calendar = calendar;
     h->seed = seed;
-    h->poll = poll;
+    h->poll = host_poll;
     ch->start_wall_s = console_wall_s();
 }

@@ -2,7 +2,9 @@
  * the screen console (bind), errors to stderr, TIMER and PAUSE on the
  * platform's clock (real time in the window, the virtual clock headless),
  * a calendar from 01-01-2024 00:00:00 on that clock, the platform polled
- * for frames, keys and stop requests, and a wall-clock timeout. */
+ * for frames, keys and stop requests, a wall-clock timeout, and console
+ * input: the platform's keys (window keyboard, headless key script), then
+ * standard input when it is not a terminal. */
 #ifndef RAYMITE_CLI_CONSOLE_HOST_H
 #define RAYMITE_CLI_CONSOLE_HOST_H
 
@@ -19,6 +21,8 @@ typedef struct console_host {
     int timed_out;
     int have_seed;
     uint64_t seed;
+    int stdin_input;      /* stdin is a pipe or file: it feeds the console */
+    int stdin_done;       /* it reached its end (or failed) */
 } console_host;
 
 /* Fill *h for ch (ctx = ch); ch must outlive the VM. */

@@ -1,7 +1,7 @@
 /* main.c - the raymite executable: parse the command line, set up the
  * display, engine and platform (bind), load the program, run it, finish
- * the captures, map the end status to an exit code (0 end or --frames
- * reached, 1 BASIC error, 124 timeout, 130 Ctrl-C or window closed). */
+ * the captures, map the end status to an exit code (0 end, --frames or
+ * --seconds reached or console input used up, 1 BASIC error, 124 timeout, 130 Ctrl-C or window closed). */
 #define _POSIX_C_SOURCE 200809L
 #include "bas.h"
 #include "bind.h"
@@ -27,7 +27,8 @@ static uint64_t count_statements(void *ctx)
  * option was given, otherwise whichever the machine allows. */
 static plat_kind kind_of(const cli_opts *o)
 {
-    if (o->headless || o->frames || o->keys || o->screenshot || o->record)
+    if (o->headless || o->frames || o->keys || o->screenshot || o->record ||
+        o->seconds > 0)
         return PLAT_HEADLESS;
     return o->window ? PLAT_WINDOW : PLAT_AUTO;
 }
@@ -122,6 +123,7 @@ static int run_cli(int argc, char **argv, cli_opts *o)
     cfg.screenshot_scale = o->scale;
     cfg.keys = o->keys;
     cfg.max_frames = o->frames;
+    cfg.max_seconds = o->seconds;
     cfg.screenshot = o->screenshot;
     cfg.record = o->record;
     cfg.statements = count_statements;
@@ -153,8 +155,13 @@ static int run_cli(int argc, char **argv, cli_opts *o)
     case BAS_OK:
         code = 0;
         break;
+    case BAS_NOINPUT:
+        fflush(stdout);
+        fprintf(stderr, "raymite: no more console input\n");
+        code = 0;
+        break;
     case BAS_BREAK:
-        if (stop == PLAT_STOP_FRAMES) {
+        if (stop == PLAT_STOP_FRAMES || stop == PLAT_STOP_TIME) {
             code = 0;
         } else if (ch.timed_out) {
             fprintf(stderr, "raymite: stopped after the %g s timeout\n", o->timeout_s);

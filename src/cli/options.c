@@ -107,6 +107,19 @@ static int set_timeout(cli_opts *o, const char *arg, char *err, size_t errlen)
     return 0;
 }
 
+static int set_seconds(cli_opts *o, const char *arg, char *err, size_t errlen)
+{
+    char *end;
+    errno = 0;
+    double s = strtod(arg, &end);
+    if (errno || end == arg || *end || !(s > 0) || s > 1e9) {
+        snprintf(err, errlen, "--seconds needs a positive number of seconds, not '%s'", arg);
+        return -1;
+    }
+    o->seconds = s;
+    return 0;
+}
+
 static int set_seed(cli_opts *o, const char *arg, char *err, size_t errlen)
 {
     char *end;
@@ -161,7 +174,8 @@ static const opt_def options[] = {
     {"--window", NULL, set_window, "open the window, fail without a display"},
     {"--scale", "N", set_scale, "window pixel size (default 3); headless PNG/GIF size (1)"},
     {"--frames", "N", set_frames, "headless: end after N presented frames (exit 0)"},
-    {"--keys", "SCRIPT", set_keys, "headless key presses \"T:KEY[*N] ...\", T in 1/60 s (repeatable)"},
+    {"--keys", "SCRIPT", set_keys, "headless keys and text \"T:KEY[*N] T:\\\"text\\n\\\" ...\", T in 1/60 s"},
+    {"--seconds", "S", set_seconds, "headless: end when the virtual clock reaches S s (exit 0)"},
     {"--screenshot", "FILE", set_screenshot, "headless: write the last frame as a PNG"},
     {"--record", "FILE", set_record, "headless: write the presented frames as a GIF"},
     {"--timeout", "S", set_timeout, "stop after S seconds of wall time (exit 124)"},

@@ -21,6 +21,7 @@ typedef struct cli_opts {
     const char *screenshot; /* --screenshot FILE.png: the last frame */
     const char *record;   /* --record FILE.gif: every presented frame */
     double timeout_s;     /* --timeout S: wall-clock limit, 0 = none */
+    double seconds;       /* --seconds S: virtual-clock limit, 0 = none */
     int have_seed;        /* --seed N: deterministic RND */
     uint64_t seed;
     int continuation;     /* --continuation: OPTION CONTINUATION LINES ON */

@@ -37,6 +37,7 @@ typedef struct headless {
     held_key holds[PLAT_HELD_MAX];
     int nholds;
     long max_frames;
+    int64_t max_t;      /* --seconds as clock units, 0 = no limit */
     char *shot;
     int shot_scale;
     plat_gif *gif;
@@ -111,7 +112,7 @@ static void sync(plat *p)
         const plat_key_event *ev = &h->script.events[h->next_event];
         int id = (int)h->next_event++;
         plat_keys_push(&p->keys, ev->code);
-        if (h->nholds < PLAT_HELD_MAX) {
+        if (ev->hold > 0 && h->nholds < PLAT_HELD_MAX) {
             plat_keys_press(&p->keys, id, ev->code);
             h->holds[h->nholds].id = id;
             h->holds[h->nholds].release = ev->tick + ev->hold;
@@ -128,6 +129,8 @@ static void sync(plat *p)
     }
     if (plat_sigint_seen() && p->stop == PLAT_RUNNING)
         p->stop = PLAT_STOP_BREAK;
+    if (h->max_t > 0 && t >= h->max_t && p->stop == PLAT_RUNNING)
+        p->stop = PLAT_STOP_TIME;
 }
 
 static double hl_now_ms(plat *p)
@@ -217,9 +220,15 @@ static void hl_sync_keys(plat *p)
     sync(p);
 }
 
+static bool hl_keys_to_come(plat *p)
+{
+    headless *h = H(p);
+    return h->next_event < h->script.count;
+}
+
 static const plat_ops headless_ops = {
     hl_now_ms, hl_pause, hl_poll, hl_frame_wait, hl_copy_to_n, hl_sync_keys,
-    hl_finish, hl_destroy,
+    hl_keys_to_come, hl_finish, hl_destroy,
 };
 
 int plat_headless_open(plat *p, const plat_config *cfg, char *err,
@@ -238,6 +247,10 @@ int plat_headless_open(plat *p, const plat_config *cfg, char *err,
     h->stmts_ctx = cfg->statements_ctx;
     h->stmt0 = h->stmts ? h->stmts(h->stmts_ctx) : 0;
     h->max_frames = cfg->max_frames;
+    if (cfg->max_seconds > 0)
+        h->max_t = cfg->max_seconds * 1000.0 * T_PER_MS >= (double)T_MAX
+                       ? T_MAX
+                       : (int64_t)llround(cfg->max_seconds * 1000.0 * T_PER_MS);
     h->shot_scale = cfg->screenshot_scale > 0 ? cfg->screenshot_scale : 1;
     if (cfg->screenshot) {
         if (plat_out_probe(cfg->screenshot, err, err_len) != 0)

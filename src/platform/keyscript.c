@@ -60,6 +60,35 @@ static int compare(const void *a, const void *b)
     return i < j ? -1 : i > j;
 }
 
+/* The bytes of a text item's "..." (escapes \n and \r for Enter, \t, \e for
+ * ESC, \b for backspace, \\ and \"); -1 if malformed. */
+static int text_codes(const char *k, size_t klen, int *codes, size_t *n)
+{
+    *n = 0;
+    if (klen < 2 || k[0] != '"' || k[klen - 1] != '"')
+        return -1;
+    for (size_t i = 1; i + 1 < klen; i++) {
+        int c = (unsigned char)k[i];
+        if (c == '\\') {
+            if (i + 2 >= klen)
+                return -1;
+            switch (k[++i]) {
+            case 'n': case 'r': c = 13; break;
+            case 't': c = 9; break;
+            case 'e': c = 27; break;
+            case 'b': c = 8; break;
+            case '\\': c = '\\'; break;
+            case '"': c = '"'; break;
+            default: return -1;
+            }
+        } else if (c == '"' || c < 32 || c > 126) {
+            return -1;
+        }
+        codes[(*n)++] = c;
+    }
+    return 0;
+}
+
 static int item(const char *s, size_t len, plat_key_event *ev, char *err,
                 size_t err_len)
 {
@@ -99,6 +128,35 @@ static int item(const char *s, size_t len, plat_key_event *ev, char *err,
     return bad(err, err_len, s, len, "unknown key"), -1;
 }
 
+/* Appends one event; its script index rides in code's high bits for the
+ * stable sort. */
+static int add_event(plat_key_script *out, size_t *cap, long tick, int code,
+                     long hold, char *err, size_t err_len)
+{
+    if (out->count >= 32768) {
+        if (err && err_len)
+            snprintf(err, err_len, "key script: more than 32768 items");
+        return -1;
+    }
+    if (out->count == *cap) {
+        size_t ncap = *cap ? *cap * 2 : 16;
+        plat_key_event *ne = realloc(out->events, ncap * sizeof *ne);
+        if (!ne) {
+            if (err && err_len)
+                snprintf(err, err_len, "key script: out of memory");
+            return -1;
+        }
+        out->events = ne;
+        *cap = ncap;
+    }
+    plat_key_event *ev = &out->events[out->count];
+    ev->tick = tick;
+    ev->code = code | (int)out->count << 16;
+    ev->hold = hold;
+    out->count++;
+    return 0;
+}
+
 int plat_key_script_parse(const char *text, plat_key_script *out, char *err,
                           size_t err_len)
 {
@@ -112,33 +170,52 @@ int plat_key_script_parse(const char *text, plat_key_script *out, char *err,
         if (!*p)
             break;
         const char *start = p;
-        while (*p && *p != ' ' && *p != '\t' && *p != '\n' && *p != '\r')
+        bool quoted = false;
+        while (*p && (quoted || (*p != ' ' && *p != '\t' && *p != '\n' && *p != '\r'))) {
+            if (*p == '\\' && quoted && p[1]) {
+                p += 2;
+                continue;
+            }
+            if (*p == '"')
+                quoted = !quoted;
             p++;
-        if (out->count == cap) {
-            size_t ncap = cap ? cap * 2 : 16;
-            plat_key_event *ne = realloc(out->events, ncap * sizeof *ne);
-            if (!ne) {
+        }
+        size_t ilen = (size_t)(p - start);
+        const char *colon = memchr(start, ':', ilen);
+        if (colon && colon + 2 < p && colon[1] == '"') {
+            /* (a lone '"' after the colon is the quote key itself) */
+            /* a text item: one queued key per character, none held */
+            int codes[512];
+            size_t nc;
+            long tick;
+            size_t tl = (size_t)(colon - start);
+            if (!number(start, tl, 100000000L, &tick)) {
+                bad(err, err_len, start, ilen, "T must be a number of ticks");
                 plat_key_script_free(out);
-                if (err && err_len)
-                    snprintf(err, err_len, "key script: out of memory");
                 return -1;
             }
-            out->events = ne;
-            cap = ncap;
+            if ((size_t)(p - colon - 1) > 512 + 2 ||
+                text_codes(colon + 1, (size_t)(p - colon - 1), codes, &nc) != 0 ||
+                nc > 512) {
+                bad(err, err_len, start, ilen,
+                    "text must be \"...\" of at most 512 printable characters or escapes");
+                plat_key_script_free(out);
+                return -1;
+            }
+            for (size_t i = 0; i < nc; i++) {
+                if (add_event(out, &cap, tick, codes[i], 0, err, err_len) != 0) {
+                    plat_key_script_free(out);
+                    return -1;
+                }
+            }
+            continue;
         }
         plat_key_event ev;
-        if (item(start, (size_t)(p - start), &ev, err, err_len) != 0) {
+        if (item(start, ilen, &ev, err, err_len) != 0 ||
+            add_event(out, &cap, ev.tick, ev.code, ev.hold, err, err_len) != 0) {
             plat_key_script_free(out);
             return -1;
         }
-        if (out->count >= 32768) {
-            plat_key_script_free(out);
-            if (err && err_len)
-                snprintf(err, err_len, "key script: more than 32768 items");
-            return -1;
-        }
-        ev.code |= (int)out->count << 16;
-        out->events[out->count++] = ev;
     }
     if (out->count)
         qsort(out->events, out->count, sizeof *out->events, compare);

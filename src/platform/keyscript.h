@@ -1,6 +1,8 @@
 /* The headless key script (--keys): space-separated `T:KEY[*N]` items, T
  * in ticks of 1/60 s, KEY a single character or a key name, N the ticks
- * the key stays held for KEYDOWN (default 1). */
+ * the key stays held for KEYDOWN (default 1); and text items `T:"text"`
+ * (blanks allowed inside the quotes), each character queued at tick T for
+ * INKEY$ and INPUT, not held. */
 #ifndef RAYMITE_KEYSCRIPT_H
 #define RAYMITE_KEYSCRIPT_H
 
@@ -9,7 +11,7 @@
 typedef struct plat_key_event {
     long tick;  /* when the press happens: the clock reaches tick / 60 s */
     int code;   /* INKEY$ / KEYDOWN code (spec 11.1) */
-    long hold;  /* ticks held, >= 1 */
+    long hold;  /* ticks held, >= 1; 0: queued only (a text item) */
 } plat_key_event;
 
 typedef struct plat_key_script {
@@ -21,7 +23,9 @@ typedef struct plat_key_script {
  * DOWN, LEFT, RIGHT, F1-F12, DELETE, INSERT, HOME, END, PGUP, PGDN; any
  * other single printable character stands for itself (so `30:*` is the
  * star key and `30:**3` holds it 3 ticks). T and N are decimal, T >= 0,
- * 1 <= N <= 1000000. Returns 0, or -1 with one line naming the bad item
+ * 1 <= N <= 1000000. Text: printable characters and the escapes \n or \r
+ * (Enter, 13), \t, \e (ESC), \b (backspace), \\ and \", at most 512
+ * characters an item. Returns 0, or -1 with one line naming the bad item
  * in err ("bad key script item '30:xyz': unknown key"). The events are
  * malloc'ed; free them with plat_key_script_free. */
 int plat_key_script_parse(const char *text, plat_key_script *out, char *err,

@@ -121,6 +121,13 @@ int plat_key_pop(plat *p)
     return plat_keys_pop(&p->keys);
 }
 
+bool plat_keys_to_come(plat *p)
+{
+    if (p->ops->sync_keys)
+        p->ops->sync_keys(p);
+    return p->keys.count > 0 || !p->ops->keys_to_come || p->ops->keys_to_come(p);
+}
+
 void plat_key_flush(plat *p)
 {
     plat_keys_flush(&p->keys);

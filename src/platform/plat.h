@@ -32,6 +32,8 @@ typedef enum plat_stop {
                          end the program as a break */
     PLAT_STOP_FRAMES, /* headless: the requested number of frames has been
                          presented; end normally, exit status 0 */
+    PLAT_STOP_TIME,   /* headless: the virtual clock reached max_seconds;
+                         end normally, exit status 0 */
 } plat_stop;
 
 /* The number of BASIC statements executed so far (monotonic). */
@@ -46,6 +48,8 @@ typedef struct plat_config {
     const char *keys;       /* key script, "T:KEY[*N] ..." (NULL: none) */
     long max_frames;        /* stop after this many presented frames (0: no
                                limit) */
+    double max_seconds;     /* stop when the virtual clock reaches this many
+                               seconds (0: no limit) */
     const char *screenshot; /* PNG of the last presented frame, written by
                                plat_finish (NULL: none) */
     int screenshot_scale;   /* its pixel size (default 1 when 0) */
@@ -105,6 +109,10 @@ void plat_copy_to_n(plat *p);
 
 /* INKEY$: the next key code of spec 11.1 (1..255), or -1 when none. */
 int plat_key_pop(plat *p);
+
+/* Whether a key can still arrive: the window always; headless while keys
+ * are queued or the key script has presses left. */
+bool plat_keys_to_come(plat *p);
 
 /* Empties the INKEY$ queue (every KEYDOWN call does this). */
 void plat_key_flush(plat *p);

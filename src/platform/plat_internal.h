@@ -34,6 +34,7 @@ typedef struct plat_ops {
     void (*frame_wait)(plat *p);
     void (*copy_to_n)(plat *p);
     void (*sync_keys)(plat *p); /* before key reads; may be NULL */
+    bool (*keys_to_come)(plat *p); /* NULL: always */
     int (*finish)(plat *p, char *err, size_t err_len);
     void (*destroy)(plat *p);
 } plat_ops;

@@ -427,7 +427,7 @@ static void sdl_destroy(plat *p)
 }
 
 static const plat_ops sdl_ops = {
-    sdl_now_ms, sdl_pause, sdl_poll, sdl_frame_wait, sdl_copy_to_n, NULL,
+    sdl_now_ms, sdl_pause, sdl_poll, sdl_frame_wait, sdl_copy_to_n, NULL, NULL,
     sdl_finish, sdl_destroy,
 };
 

@@ -8,6 +8,8 @@
 #   NAME.status    expected exit status, when it is neither 0 nor 1
 #   NAME.stderr    exact stderr for non-BASIC failures (timeouts, ...)
 #   NAME.args      extra raymite options (default: --seed 1)
+#   NAME.keys      one --keys SCRIPT argument (text items may hold blanks)
+#   NAME.stdin     standard input (default: /dev/null)
 # The actual output is written to OUTDIR/NAME.out (and .errout); a
 # mismatch prints a unified diff and fails.
 set -u
@@ -26,8 +28,16 @@ want_status=0
 [ -f "$dir/$name.status" ] && want_status=$(cat "$dir/$name.status")
 # Always headless: a display must not turn a test into a window run on real
 # time.
-# shellcheck disable=SC2086
-"$raymite" --headless $args "$bas" >"$out" 2>"$errout" </dev/null
+stdin=/dev/null
+[ -f "$dir/$name.stdin" ] && stdin="$dir/$name.stdin"
+if [ -f "$dir/$name.keys" ]; then
+    # shellcheck disable=SC2086
+    "$raymite" --headless $args --keys "$(cat "$dir/$name.keys")" "$bas" \
+        >"$out" 2>"$errout" <"$stdin"
+else
+    # shellcheck disable=SC2086
+    "$raymite" --headless $args "$bas" >"$out" 2>"$errout" <"$stdin"
+fi
 status=$?
 fail=0
 if ! diff -u "$dir/$name.expected" "$out" >"$outdir/$name.diff"; then

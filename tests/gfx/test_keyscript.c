@@ -92,6 +92,40 @@ static void bad_items_are_named_in_one_line(void **state)
     }
 }
 
+static void text_items_queue_each_character_unheld(void **state)
+{
+    (void)state;
+    plat_key_script s;
+    char err[128] = "";
+    assert_int_equal(plat_key_script_parse("5:\"a b\\n\" 1:x 5:\"\\t\\e\\b\\\\\\\"\" 7:\"", &s,
+                                           err, sizeof err), 0);
+    /* 1:x, then a ' ' 'b' Enter TAB ESC BS '\\' '"' at tick 5, then the
+     * quote key itself at 7 */
+    const int codes[10] = {'x', 'a', ' ', 'b', 13, 9, 27, 8, '\\', '"'};
+    assert_int_equal(s.count, 11);
+    for (int i = 0; i < 10; i++)
+        assert_int_equal(s.events[i].code, codes[i]);
+    assert_int_equal(s.events[0].hold, 1);
+    assert_int_equal(s.events[1].hold, 0);
+    assert_int_equal(s.events[1].tick, 5);
+    assert_int_equal(s.events[10].code, '"');
+    assert_int_equal(s.events[10].hold, 1);
+    plat_key_script_free(&s);
+}
+
+static void bad_text_items_are_named(void **state)
+{
+    (void)state;
+    plat_key_script s;
+    char err[160];
+    assert_int_equal(plat_key_script_parse("1:\"abc", &s, err, sizeof err), -1);
+    assert_non_null(strstr(err, "'1:\"abc'"));
+    assert_int_equal(plat_key_script_parse("x:\"abc\"", &s, err, sizeof err), -1);
+    assert_non_null(strstr(err, "T must be"));
+    assert_int_equal(plat_key_script_parse("1:\"a\\qb\"", &s, err, sizeof err), -1);
+    assert_non_null(strstr(err, "text must be"));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -99,6 +133,8 @@ int main(void)
         cmocka_unit_test(names_any_case_and_special_characters),
         cmocka_unit_test(items_are_sorted_by_tick_keeping_script_order),
         cmocka_unit_test(bad_items_are_named_in_one_line),
+        cmocka_unit_test(text_items_queue_each_character_unheld),
+        cmocka_unit_test(bad_text_items_are_named),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -1,0 +1,2 @@
+x = 1
+LINE INPUT "no? ", x

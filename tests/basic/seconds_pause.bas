@@ -1,0 +1,4 @@
+PAUSE 1500
+PRINT "one"; INT(TIMER / 1000)
+PAUSE 60000
+PRINT "not reached"

@@ -133,13 +133,13 @@ static void check_result(const host_ctx *h, bas_vm *vm, bas_status st,
                          int lines)
 {
     if (st != BAS_OK && st != BAS_ERROR && st != BAS_BREAK &&
-        st != BAS_BUDGET && st != BAS_NOMEM)
+        st != BAS_BUDGET && st != BAS_NOMEM && st != BAS_NOINPUT)
         __builtin_trap();
     if (st == BAS_BREAK) /* nothing here calls bas_break */
         __builtin_trap();
     if (st == BAS_ERROR && (h->err_calls != 1 || h->err_bad))
         __builtin_trap();
-    if ((st == BAS_OK || st == BAS_BUDGET) && h->err_calls != 0)
+    if ((st == BAS_OK || st == BAS_BUDGET || st == BAS_NOINPUT) && h->err_calls != 0)
         __builtin_trap();
     const char *msg = bas_error_message(vm);
     if (!msg || strlen(msg) > 200)

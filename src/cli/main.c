@@ -28,7 +28,7 @@ static uint64_t count_statements(void *ctx)
 static plat_kind kind_of(const cli_opts *o)
 {
     if (o->headless || o->frames || o->keys || o->screenshot || o->record ||
-        o->seconds > 0)
+        o->record_audio || o->seconds > 0)
         return PLAT_HEADLESS;
     return o->window ? PLAT_WINDOW : PLAT_AUTO;
 }
@@ -126,6 +126,7 @@ static int run_cli(int argc, char **argv, cli_opts *o)
     cfg.max_seconds = o->seconds;
     cfg.screenshot = o->screenshot;
     cfg.record = o->record;
+    cfg.record_audio = o->record_audio;
     cfg.statements = count_statements;
     cfg.statements_ctx = vm;
     plat *p = plat_create(&cfg, &b.gfx, msg, sizeof msg);

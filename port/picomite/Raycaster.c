@@ -115,26 +115,71 @@ static ray_state *mapped_state(int *w, int *h)
 }
 
 /* ---- arguments -------------------------------------------------------------- */
-/* Number of arguments in a getcsargs split, raising "Argument count" outside
- * lo..hi. The rp2350 splitter (MakeCommaSeparatedArgs) gives every argument
- * and every comma a slot of its own, so k arguments are argc == 2k - 1. It
- * makes no empty argument after a trailing comma or before a leading one:
- * an even argc is such a stray comma ("RAY TURN 5,") and counts as a missing
- * argument rather than being dropped. Callers size argv for hi + 1
- * arguments, so one argument too many is counted here; more than that the
- * splitter itself rejects with "Invalid syntax" (it raises when argv is
- * full). */
-static int count_args(int argc, int lo, int hi)
+/* The arguments of a command, from the rp2350 splitter's slots
+ * (MakeCommaSeparatedArgs, core/MMBasic.c). It gives every argument and
+ * every comma a slot of its own and makes an empty argument between two
+ * commas, but none before a leading comma or after a trailing one ("5,"
+ * is "5" ","). take_args counts those too, so an argument list means what
+ * it means on the desktop (docs/ray-commands.md): "RAY TURN 5," is two
+ * arguments, "RAY CAMERA 1, 2, 3," three and an empty fourth, which an
+ * optional argument takes as omitted and a required one as missing
+ * ("Argument count"). */
+#define RAY_MAX_ARGS 6
+
+typedef struct ray_args {
+    int n;
+    unsigned char *text[RAY_MAX_ARGS]; /* NULL: empty */
+} ray_args;
+
+static void add_arg(ray_args *a, int hi, unsigned char *text)
 {
-    if (argc % 2 == 0 && argc > 0)
+    if (a->n >= hi || a->n >= RAY_MAX_ARGS)
         error("Argument count");
-    int n = argc == 0 ? 0 : (argc + 1) / 2;
-    if (n < lo || n > hi)
-        error("Argument count");
-    return n;
+    a->text[a->n++] = text;
 }
 
-#define SLOTS(max_args) (2 * (max_args) + 1)
+/* Arguments lo..hi, else "Argument count". argv is sized (ARGS below) for
+ * hi + 1 arguments and a trailing comma, so up to one argument too many
+ * is counted here; beyond that the splitter, finding argv full, raises
+ * "Invalid syntax" itself before the command runs. */
+static void take_args(unsigned char **argv, int argc, int lo, int hi, ray_args *a)
+{
+    bool expect = true; /* an argument is due: none since the last comma */
+    a->n = 0;
+    for (int i = 0; i < argc; i++) {
+        if (argv[i][0] == ',' && argv[i][1] == '\0') {
+            if (expect)
+                add_arg(a, hi, NULL);
+            expect = true;
+        } else {
+            add_arg(a, hi, argv[i][0] ? argv[i] : NULL);
+            expect = false;
+        }
+    }
+    if (argc > 0 && expect)
+        add_arg(a, hi, NULL);
+    if (a->n < lo)
+        error("Argument count");
+}
+
+/* getcsargs must be expanded in the command's own scope (it declares argv). */
+#define ARGS(p, lo, hi, a)                                                     \
+    getcsargs(&(p), 2 * (hi) + 2);                                             \
+    ray_args a;                                                                \
+    take_args(argv, argc, lo, hi, &a)
+
+/* Argument i, which must be there and not empty. */
+static unsigned char *arg(const ray_args *a, int i)
+{
+    if (i >= a->n || a->text[i] == NULL)
+        error("Argument count");
+    return a->text[i];
+}
+
+static bool present(const ray_args *a, int i)
+{
+    return i < a->n && a->text[i] != NULL;
+}
 
 static int int_arg(unsigned char *p, int lo, int hi)
 {
@@ -328,28 +373,27 @@ static int array_type(unsigned char *p, bool *member)
  * h rows of w map characters. */
 static void cmd_ray_map(unsigned char *p)
 {
-    getcsargs(&p, SLOTS(3));
-    count_args(argc, 3, 3);
-    int w = int_arg(argv[0], 1, RAY_MAP_MAX);
-    int h = int_arg(argv[2], 1, RAY_MAP_MAX);
+    ARGS(p, 3, 3, a);
+    int w = int_arg(arg(&a, 0), 1, RAY_MAP_MAX);
+    int h = int_arg(arg(&a, 1), 1, RAY_MAP_MAX);
     int dims[MAXDIM] = {0};
     ray_map_error err = {0};
     ray_status s;
     bool member;
-    int type = array_type(argv[4], &member);
+    int type = array_type(arg(&a, 2), &member);
     if ((type & T_STR) && member) {
         /* parsestringarray takes no structure member (core/MATHS.c) */
         error(MSG_STRUCT_MEMBER);
         return;
     } else if (type & T_STR) {
         unsigned char *base = NULL, length = 0;
-        int count = parsestringarray(argv[4], &base, 3, 1, dims, false, &length);
+        int count = parsestringarray(arg(&a, 2), &base, 3, 1, dims, false, &length);
         string_rows rows = {base, length + 1};
         s = ray_map_rows(state_to_open(), w, h, count, string_row, &rows, &err);
     } else if (type & T_INT) {
         int64_t *cells = NULL;
         int stride = (int)sizeof(int64_t);
-        int count = parseintegerarray(argv[4], &cells, 3, 1, dims, false, &stride);
+        int count = parseintegerarray(arg(&a, 2), &cells, 3, 1, dims, false, &stride);
         if (stride == (int)sizeof(int64_t) && (uintptr_t)cells % _Alignof(int64_t) == 0)
             s = ray_map_cells(state_to_open(), w, h, cells, count, &err);
         else
@@ -365,58 +409,55 @@ static void cmd_ray_map(unsigned char *p)
 /* RAY CAMERA x, y, angle [, fov] */
 static void cmd_ray_camera(unsigned char *p)
 {
-    getcsargs(&p, SLOTS(4));
-    int n = count_args(argc, 3, 4);
-    double x = finite_arg(argv[0]);
-    double y = finite_arg(argv[2]);
-    double angle = finite_arg(argv[4]);
-    double fov = n == 4 ? finite_arg(argv[6]) : 0.0;
-    raise_status(ray_camera(state_to_open(), x, y, angle, n == 4, fov));
+    ARGS(p, 3, 4, a);
+    double x = finite_arg(arg(&a, 0));
+    double y = finite_arg(arg(&a, 1));
+    double angle = finite_arg(arg(&a, 2));
+    bool fov_given = present(&a, 3);
+    double fov = fov_given ? finite_arg(arg(&a, 3)) : 0.0;
+    raise_status(ray_camera(state_to_open(), x, y, angle, fov_given, fov));
 }
 
 /* RAY MOVE speed [, strafe] */
 static void cmd_ray_move(unsigned char *p)
 {
-    getcsargs(&p, SLOTS(2));
-    int n = count_args(argc, 1, 2);
+    ARGS(p, 1, 2, a);
     int w, h;
     ray_state *st = mapped_state(&w, &h);
-    double forward = finite_arg(argv[0]);
-    double strafe = n == 2 ? finite_arg(argv[2]) : 0.0;
+    double forward = finite_arg(arg(&a, 0));
+    double strafe = present(&a, 1) ? finite_arg(arg(&a, 1)) : 0.0;
     raise_status(ray_move(st, forward, strafe));
 }
 
 /* RAY TURN degrees */
 static void cmd_ray_turn(unsigned char *p)
 {
-    getcsargs(&p, SLOTS(1));
-    count_args(argc, 1, 1);
+    ARGS(p, 1, 1, a);
     int w, h;
     ray_state *st = mapped_state(&w, &h);
-    raise_status(ray_turn(st, finite_arg(argv[0])));
+    raise_status(ray_turn(st, finite_arg(arg(&a, 0))));
 }
 
 /* RAY CAST angle */
 static void cmd_ray_cast(unsigned char *p)
 {
-    getcsargs(&p, SLOTS(1));
-    count_args(argc, 1, 1);
+    ARGS(p, 1, 1, a);
     int w, h;
     ray_state *st = mapped_state(&w, &h);
-    raise_status(ray_cast(st, finite_arg(argv[0])));
+    raise_status(ray_cast(st, finite_arg(arg(&a, 0))));
 }
 
 /* ---- appearance and the map's cells --------------------------------------- */
 /* RAY COLOUR floor, ceiling [, floor_bg, ceil_bg, floor_pat, ceil_pat] */
 static void cmd_ray_colour(unsigned char *p)
 {
-    getcsargs(&p, SLOTS(6));
-    int n = count_args(argc, 2, 6);
+    ARGS(p, 2, 6, a);
+    int n = a.n;
     if (n != 2 && n != 6)
         error("Argument count");
     int v[6];
     for (int i = 0; i < n; i++)
-        v[i] = int_arg(argv[2 * i], 0, i < 4 ? RAY_COLOURS - 1 : RAY_PATTERNS - 1);
+        v[i] = int_arg(arg(&a, i), 0, i < 4 ? RAY_COLOURS - 1 : RAY_PATTERNS - 1);
     ray_state *st = state_to_open();
     if (n == 2)
         raise_status(ray_colour(st, v[0], v[1]));
@@ -427,26 +468,24 @@ static void cmd_ray_colour(unsigned char *p)
 /* RAY DEFINE type, fg, bg, pattern [, door] */
 static void cmd_ray_define(unsigned char *p)
 {
-    getcsargs(&p, SLOTS(5));
-    int n = count_args(argc, 4, 5);
-    int type = wall_arg(argv[0], 1);
-    int fg = int_arg(argv[2], 0, RAY_COLOURS - 1);
-    int bg = int_arg(argv[4], 0, RAY_COLOURS - 1);
-    int pattern = int_arg(argv[6], 0, RAY_PATTERNS - 1);
-    int door = n == 5 ? int_arg(argv[8], 0, 1) : 0;
+    ARGS(p, 4, 5, a);
+    int type = wall_arg(arg(&a, 0), 1);
+    int fg = int_arg(arg(&a, 1), 0, RAY_COLOURS - 1);
+    int bg = int_arg(arg(&a, 2), 0, RAY_COLOURS - 1);
+    int pattern = int_arg(arg(&a, 3), 0, RAY_PATTERNS - 1);
+    int door = present(&a, 4) ? int_arg(arg(&a, 4), 0, 1) : 0;
     raise_status(ray_define(state_to_open(), type, fg, bg, pattern, door));
 }
 
 /* RAY CELL x, y, value */
 static void cmd_ray_cell(unsigned char *p)
 {
-    getcsargs(&p, SLOTS(3));
-    count_args(argc, 3, 3);
+    ARGS(p, 3, 3, a);
     int w, h;
     ray_state *st = mapped_state(&w, &h);
-    int x = int_arg(argv[0], 0, w - 1);
-    int y = int_arg(argv[2], 0, h - 1);
-    int v = wall_arg(argv[4], 0);
+    int x = int_arg(arg(&a, 0), 0, w - 1);
+    int y = int_arg(arg(&a, 1), 0, h - 1);
+    int v = wall_arg(arg(&a, 2), 0);
     raise_status(ray_cell_set(st, x, y, v));
 }
 
@@ -454,29 +493,26 @@ static void cmd_ray_cell(unsigned char *p)
 /* RAY SPRITE REMOVE id */
 static void sprite_remove(unsigned char *p)
 {
-    getcsargs(&p, SLOTS(1));
-    count_args(argc, 1, 1);
+    ARGS(p, 1, 1, a);
     ray_state *st = open_state();
-    raise_status(ray_sprite_remove(st, int_arg(argv[0], 0, RAY_MAX_SPRITES - 1)));
+    raise_status(ray_sprite_remove(st, int_arg(arg(&a, 0), 0, RAY_MAX_SPRITES - 1)));
 }
 
 /* RAY SPRITE CLEAR */
 static void sprite_clear(unsigned char *p)
 {
-    getcsargs(&p, SLOTS(0));
-    count_args(argc, 0, 0);
+    ARGS(p, 0, 0, a);
     raise_status(ray_sprite_clear(open_state()));
 }
 
 /* RAY SPRITE id, buffer, x, y */
 static void sprite_place(unsigned char *p)
 {
-    getcsargs(&p, SLOTS(4));
-    count_args(argc, 4, 4);
-    int id = int_arg(argv[0], 0, RAY_MAX_SPRITES - 1);
-    int buffer = int_arg(argv[2], 1, RAY_MAX_BUFFERS);
-    double x = finite_arg(argv[4]);
-    double y = finite_arg(argv[6]);
+    ARGS(p, 4, 4, a);
+    int id = int_arg(arg(&a, 0), 0, RAY_MAX_SPRITES - 1);
+    int buffer = int_arg(arg(&a, 1), 1, RAY_MAX_BUFFERS);
+    double x = finite_arg(arg(&a, 2));
+    double y = finite_arg(arg(&a, 3));
     ray_sprite_src src = sprites();
     ray_status s = ray_sprite_set(state_to_open(), id, buffer, x, y, &src);
     if (s == RAY_ERR_SPRITE_NOT_LOADED)
@@ -509,33 +545,30 @@ static void raise_door(ray_state *st, ray_status s, int x, int y)
 /* RAY DOOR x, y, offset */
 static void door_set(unsigned char *p)
 {
-    getcsargs(&p, SLOTS(3));
-    count_args(argc, 3, 3);
+    ARGS(p, 3, 3, a);
     int w, h;
     ray_state *st = mapped_state(&w, &h);
-    int x = int_arg(argv[0], 0, w - 1);
-    int y = int_arg(argv[2], 0, h - 1);
-    double offset = finite_arg(argv[4]);
+    int x = int_arg(arg(&a, 0), 0, w - 1);
+    int y = int_arg(arg(&a, 1), 0, h - 1);
+    double offset = finite_arg(arg(&a, 2));
     raise_door(st, ray_door_set(st, x, y, offset), x, y);
 }
 
 /* RAY DOOR CLOSE x, y */
 static void door_close(unsigned char *p)
 {
-    getcsargs(&p, SLOTS(2));
-    count_args(argc, 2, 2);
+    ARGS(p, 2, 2, a);
     int w, h;
     ray_state *st = mapped_state(&w, &h);
-    int x = int_arg(argv[0], 0, w - 1);
-    int y = int_arg(argv[2], 0, h - 1);
+    int x = int_arg(arg(&a, 0), 0, w - 1);
+    int y = int_arg(arg(&a, 1), 0, h - 1);
     raise_door(st, ray_door_close(st, x, y), x, y);
 }
 
 /* RAY DOOR CLEAR */
 static void door_clear(unsigned char *p)
 {
-    getcsargs(&p, SLOTS(0));
-    count_args(argc, 0, 0);
+    ARGS(p, 0, 0, a);
     raise_status(ray_door_clear(open_state()));
 }
 
@@ -554,13 +587,12 @@ static void cmd_ray_door(unsigned char *p)
 /* RAY MINIMAP x, y, size */
 static void cmd_ray_minimap(unsigned char *p)
 {
-    getcsargs(&p, SLOTS(3));
-    count_args(argc, 3, 3);
+    ARGS(p, 3, 3, a);
     int w, h;
     ray_state *st = mapped_state(&w, &h);
-    int x = int_arg(argv[0], 0, HRes - 1);
-    int y = int_arg(argv[2], 0, VRes - 1);
-    int size = int_arg(argv[4], RAY_MINIMAP_MIN, RAY_MINIMAP_MAX);
+    int x = int_arg(arg(&a, 0), 0, HRes - 1);
+    int y = int_arg(arg(&a, 1), 0, VRes - 1);
+    int size = int_arg(arg(&a, 2), RAY_MINIMAP_MIN, RAY_MINIMAP_MAX);
     ray_fb fb = framebuffer();
     raise_status(ray_minimap(st, &fb, x, y, size));
 }
@@ -568,8 +600,7 @@ static void cmd_ray_minimap(unsigned char *p)
 /* RAY RENDER */
 static void cmd_ray_render(unsigned char *p)
 {
-    getcsargs(&p, SLOTS(0));
-    count_args(argc, 0, 0);
+    ARGS(p, 0, 0, a);
     int w, h;
     ray_state *st = mapped_state(&w, &h);
     ray_fb fb = framebuffer();
@@ -582,8 +613,7 @@ static void cmd_ray_render(unsigned char *p)
 /* RAY CLOSE */
 static void cmd_ray_close(unsigned char *p)
 {
-    getcsargs(&p, SLOTS(0));
-    count_args(argc, 0, 0);
+    ARGS(p, 0, 0, a);
     ray_close();
 }
 
@@ -628,8 +658,7 @@ static void return_float(float v)
 /* RAY(MAPW), RAY(MAPH) */
 static void fun_ray_map(unsigned char *p, int which)
 {
-    getcsargs(&p, SLOTS(0));
-    count_args(argc, 0, 0);
+    ARGS(p, 0, 0, a);
     int w, h;
     mapped_state(&w, &h);
     return_int(which == 0 ? w : h);
@@ -638,8 +667,7 @@ static void fun_ray_map(unsigned char *p, int which)
 /* RAY(CAMX), RAY(CAMY), RAY(CAMA) */
 static void fun_ray_camera(unsigned char *p, int which)
 {
-    getcsargs(&p, SLOTS(0));
-    count_args(argc, 0, 0);
+    ARGS(p, 0, 0, a);
     float v[4];
     raise_status(ray_camera_get(open_state(), &v[0], &v[1], &v[2], &v[3]));
     return_float(v[which]);
@@ -648,15 +676,14 @@ static void fun_ray_camera(unsigned char *p, int which)
 /* RAY(DIST col), RAY(WALL col) */
 static void fun_ray_column(unsigned char *p, int which)
 {
-    getcsargs(&p, SLOTS(1));
-    count_args(argc, 1, 1);
+    ARGS(p, 1, 1, a);
     ray_state *st = open_state();
     int columns = ray_column_count(st);
     if (columns == 0)
         error(RAY_MSG_NO_RENDER);
     float dist = 0;
     int wall = 0;
-    raise_status(ray_column_get(st, int_arg(argv[0], 0, columns - 1), &dist, &wall));
+    raise_status(ray_column_get(st, int_arg(arg(&a, 0), 0, columns - 1), &dist, &wall));
     if (which == 0)
         return_float(dist);
     else
@@ -666,12 +693,11 @@ static void fun_ray_column(unsigned char *p, int which)
 /* RAY(CELL x, y), RAY(DOOR x, y) */
 static void fun_ray_cell(unsigned char *p, int which)
 {
-    getcsargs(&p, SLOTS(2));
-    count_args(argc, 2, 2);
+    ARGS(p, 2, 2, a);
     int w, h;
     ray_state *st = mapped_state(&w, &h);
-    int x = int_arg(argv[0], 0, w - 1);
-    int y = int_arg(argv[2], 0, h - 1);
+    int x = int_arg(arg(&a, 0), 0, w - 1);
+    int y = int_arg(arg(&a, 1), 0, h - 1);
     if (which == 0) {
         int v = 0;
         raise_status(ray_cell_get(st, x, y, &v));
@@ -686,8 +712,7 @@ static void fun_ray_cell(unsigned char *p, int which)
 /* RAY(CASTDIST), RAY(CASTWALL), RAY(CASTSIDE), RAY(CASTX), RAY(CASTY) */
 static void fun_ray_cast(unsigned char *p, int which)
 {
-    getcsargs(&p, SLOTS(0));
-    count_args(argc, 0, 0);
+    ARGS(p, 0, 0, a);
     ray_cast_result r;
     raise_status(ray_cast_get(open_state(), &r));
     if (which == 0)
@@ -700,8 +725,7 @@ static void fun_ray_cast(unsigned char *p, int which)
 static void fun_ray_sprites(unsigned char *p, int which)
 {
     (void)which;
-    getcsargs(&p, SLOTS(0));
-    count_args(argc, 0, 0);
+    ARGS(p, 0, 0, a);
     int count = 0;
     raise_status(ray_sprite_count(open_state(), &count));
     return_int(count);
@@ -710,12 +734,11 @@ static void fun_ray_sprites(unsigned char *p, int which)
 /* RAY(SPRITEX id), RAY(SPRITEY id) */
 static void fun_ray_sprite(unsigned char *p, int which)
 {
-    getcsargs(&p, SLOTS(1));
-    count_args(argc, 1, 1);
+    ARGS(p, 1, 1, a);
     ray_state *st = open_state();
     float x = 0, y = 0;
     bool active = false;
-    raise_status(ray_sprite_get(st, int_arg(argv[0], 0, RAY_MAX_SPRITES - 1), &x, &y, &active));
+    raise_status(ray_sprite_get(st, int_arg(arg(&a, 0), 0, RAY_MAX_SPRITES - 1), &x, &y, &active));
     return_float(which == 0 ? x : y);
 }
 
@@ -723,11 +746,10 @@ static void fun_ray_sprite(unsigned char *p, int which)
 static void fun_ray_define(unsigned char *p, int which)
 {
     (void)which;
-    getcsargs(&p, SLOTS(2));
-    count_args(argc, 2, 2);
+    ARGS(p, 2, 2, a);
     ray_state *st = open_state();
-    int type = wall_arg(argv[0], 1);
-    int field = int_arg(argv[2], 0, 3);
+    int type = wall_arg(arg(&a, 0), 1);
+    int field = int_arg(arg(&a, 1), 0, 3);
     int v = 0;
     raise_status(ray_define_get(st, type, field, &v));
     return_int(v);

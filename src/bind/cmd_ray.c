@@ -274,7 +274,7 @@ static void cmd_ray(bas_vm *vm, bas_args *a, void *ud)
         ray_shutdown(&b->ray);
         return;
     }
-    bas_error(vm, "Syntax error");
+    bas_error(vm, "Invalid syntax"); /* the firmware's SyntaxError() text */
 }
 
 int bind_ray_register(bind_ctx *b, bas_vm *vm)

@@ -137,7 +137,7 @@ static bas_value fun_ray(bas_vm *vm, bas_args *a, void *ud)
     for (size_t i = 0; i < sizeof fns / sizeof fns[0]; i++)
         if (bas_arg_word(a, fns[i].word))
             return fns[i].run(vm, a, b, fns[i].which);
-    bas_error(vm, "Syntax error");
+    bas_error(vm, "Invalid syntax"); /* the firmware's SyntaxError() text */
 }
 
 int bind_ray_fun_register(bind_ctx *b, bas_vm *vm)

@@ -384,6 +384,23 @@ static void opening_commands_start_again_with_the_defaults(void **state)
     NEAR(FUN_FLOAT("CAMX"), 0.0);
 }
 
+/* An empty last argument after a trailing comma is an omitted optional
+ * one (docs/ray-commands.md; the desktop's bas_arg_present): the firmware's
+ * splitter leaves no slot for it, the adapter counts it anyway. */
+static void a_trailing_comma_omits_an_optional_argument(void **state)
+{
+    (void)state;
+    room();
+    CMD_OK("CAMERA 1.5, 1.5, 0, 90");
+    CMD_OK("CAMERA 2.5, 1.5, 0,");
+    NEAR(FUN_FLOAT("CAMX"), 2.5);
+    CMD_OK("MOVE 0.5,");
+    NEAR(FUN_FLOAT("CAMX"), 3.0);
+    CMD_OK("DEFINE 3, 4, 5, 6,");
+    assert_int_equal(FUN_INT("DEFINE 3, 3"), 0);
+    assert_int_equal(FUN_INT("DEFINE 3, 0"), 4);
+}
+
 static void sub_commands_are_matched_without_regard_to_case(void **state)
 {
     (void)state;
@@ -408,6 +425,7 @@ int main(void)
         T(map_reads_a_plain_integer_array_with_stride_8),
         T(map_reads_an_integer_member_of_a_structure_array),
         T(map_reads_a_one_member_structure_array),
+        T(a_trailing_comma_omits_an_optional_argument),
         T(map_resets_wall_definitions_and_releases_doors),
         T(camera_places_the_viewer_and_normalises_the_angle),
         T(colour_takes_two_or_six_arguments_and_color_is_the_same),

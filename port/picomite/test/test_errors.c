@@ -108,11 +108,14 @@ static void wrong_argument_counts_come_before_everything_else(void **state)
         {CLOSED, 0, "CAMERA 1, 2, 3, 4, 5, 6", "Invalid syntax"},
         {CLOSED, 0, "TURN 1, 2, 3", "Invalid syntax"},
         {CLOSED, 0, "RENDER 1, 2", "Invalid syntax"},
-        /* a trailing or leading comma makes no empty argument on the
-         * device (argc is even): a missing argument, not a dropped comma */
+        /* the splitter makes no empty argument for a trailing or leading
+         * comma (argc is even); the adapter counts one, as the desktop does */
         {CLOSED, 0, "TURN 5,", "Argument count"},
         {CLOSED, 0, "TURN ,5", "Argument count"},
-        {CLOSED, 0, "CAMERA 1, 2, 3,", "Argument count"},
+        {CLOSED, 0, "CAMERA ,2, 3", "Argument count"},
+        {CLOSED, 0, "CAMERA 1,, 3", "Argument count"},
+        {CLOSED, 0, "CAMERA 1, 2,", "Argument count"},
+        {CLOSED, 0, "COLOUR 1, 2, 3, 4, 5,", "Argument count"},
         {CLOSED, 0, "MAP 4, 4, r$(),", "Argument count"},
         {CLOSED, 0, "RENDER ,", "Argument count"},
         {CLOSED, 1, "DIST 1,", "Argument count"},

@@ -31,7 +31,7 @@ set(RAYMITE_DATA_DIR ${CMAKE_SOURCE_DIR}/data)
 # (e.g. -DRAYMITE_DIRS="src/engine;tests/engine") for focused work.
 set(RAYMITE_ALL_DIRS src/engine src/basic src/gfx src/platform src/bind
     src/cli bench tests/engine tests/basic tests/gfx tests/bind tests/e2e
-    tests/fuzz tests/matrix tests/limits port/picomite)
+    tests/fuzz tests/matrix tests/limits tests/pixels port/picomite)
 set(RAYMITE_DIRS "${RAYMITE_ALL_DIRS}" CACHE STRING "Folders to build")
 foreach(dir ${RAYMITE_DIRS})
   if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt)

@@ -136,7 +136,7 @@ static void cmd_circle(bas_vm *vm, bas_args *a, void *ud)
     int r = bind_arg_coord(a, 2);
     int lw = (int)bind_arg_int_or(a, 3, 0, 100, 1);
     double aspect = bas_arg_present(a, 4) ? bas_arg_float(a, 4) : 1.0;
-    if (!isfinite(aspect) || aspect < 0)
+    if (!isfinite(aspect)) /* any finite aspect draws, as on the device */
         bas_error(vm, "Number out of bounds");
     int32_t c = bind_arg_colour(a, 5, 0, RGB_MAX, gs->fg);
     int32_t fill = bind_arg_colour(a, 6, -1, RGB_MAX, -1);

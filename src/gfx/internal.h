@@ -39,6 +39,30 @@ void gfx_surf_put(const gfx_surf *s, int x, int y, uint8_t v);
  * clipped, with stored value v. */
 void gfx_surf_rect(const gfx_surf *s, int x0, int y0, int x1, int y1,
                    uint8_t v);
+/* The firmware's DrawRectangle: each corner coordinate is first clamped
+ * onto the surface (x to 0..w-1, y to 0..h-1), then the rectangle between
+ * them is filled. So a rectangle wholly off one edge still lights the
+ * edge pixels nearest to it, as on the device (RGB121.c's rectangle
+ * clamps rather than clips); every firmware algorithm that fills through
+ * DrawRectangle (BOX, filled circles, rings, short line runs, RBOX,
+ * triangles) draws through this. Any long long values are safe. */
+void gfx_fw_rect(const gfx_surf *s, long long x0, long long y0, long long x1,
+                 long long y1, uint8_t v);
+/* The firmware's DrawPixel: clipped (drawn only when on the surface). */
+void gfx_fw_pixel(const gfx_surf *s, long long x, long long y, uint8_t v);
+/* LINE with width 1 or -1 as the firmware draws it (fw_line.c). */
+void gfx_fw_line1(const gfx_surf *s, long long x1, long long y1, long long x2,
+                  long long y2, uint8_t v);
+/* LINE with a width of 2 or more (or -2 or less) off the axes (fw_line.c). */
+void gfx_fw_line_thick(const gfx_surf *s, long long x1, long long y1,
+                       long long x2, long long y2, int lw, uint8_t v);
+
+/* floor((a * b + c) / d) exactly, for 0 <= a, b, c with a * b + c below
+ * 2^70 and 0 < d < 2^62, the quotient fitting a long long (fwmath.c). */
+long long gfx_floor_muldiv(long long a, long long b, long long c, long long d);
+/* floor(sqrt(n)) exactly. */
+unsigned long long gfx_isqrt(unsigned long long n);
+
 /* Moves rows [dy, h) up to [0, h - dy) and fills the bottom dy rows with v
  * (dy >= h fills everything). */
 void gfx_surf_scroll_up(const gfx_surf *s, int dy, uint8_t v);

@@ -94,3 +94,21 @@ void gfx_surf_scroll_up(const gfx_surf *s, int dy, uint8_t v)
         dy = s->h;
     gfx_surf_rect(s, 0, s->h - dy, s->w - 1, s->h - 1, v);
 }
+
+static int clamp_to(long long v, int n)
+{
+    return v < 0 ? 0 : v >= n ? n - 1 : (int)v;
+}
+
+void gfx_fw_rect(const gfx_surf *s, long long x0, long long y0, long long x1,
+                 long long y1, uint8_t v)
+{
+    gfx_surf_rect(s, clamp_to(x0, s->w), clamp_to(y0, s->h), clamp_to(x1, s->w),
+                  clamp_to(y1, s->h), v);
+}
+
+void gfx_fw_pixel(const gfx_surf *s, long long x, long long y, uint8_t v)
+{
+    if (x >= 0 && y >= 0 && x < s->w && y < s->h)
+        gfx_surf_put(s, (int)x, (int)y, v);
+}

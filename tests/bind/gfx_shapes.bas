@@ -12,7 +12,10 @@ NEXT x
 LINE 0, 5, 4, 9, 1, RGB(RED)
 r$ = HEX$(PIXEL(0, 5)) + " " + HEX$(PIXEL(2, 7)) + " " + HEX$(PIXEL(4, 9))
 LINE 20, 20, , , 1, RGB(GREEN)
-r$ = r$ + " " + HEX$(PIXEL(20, 20)) + " " + HEX$(PIXEL(4, 9)) + " " + HEX$(PIXEL(12, 15))
+' (20, 20) back to (4, 9): at x = 12 the walk from (20, 20) has moved
+' floor((2 * 8 * 11 + 16) / 32) = 6 rows, a tie rounded away from the
+' first end: (12, 14) lights and (12, 15) does not
+r$ = r$ + " " + HEX$(PIXEL(20, 20)) + " " + HEX$(PIXEL(4, 9)) + " " + HEX$(PIXEL(12, 14)) + " " + HEX$(PIXEL(12, 15))
 LINE 30, 0, 30, 3, 3, RGB(BLUE)
 r$ = r$ + " " + HEX$(PIXEL(32, 3)) + " " + HEX$(PIXEL(33, 3))
 BOX 50, 50, 10, 8, 2, RGB(YELLOW)

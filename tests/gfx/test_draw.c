@@ -61,11 +61,14 @@ static void line_includes_both_endpoints_and_rounds_halves_up(void **state)
     assert_int_equal(count_px(gs, 8), 5);
     assert_int_equal(gs->last_x, 4);
     assert_int_equal(gs->last_y, 2);
-    /* drawn the other way round it covers the same pixels */
+    /* drawn the other way round the halves round away from (4, 2): the
+     * firmware's walk starts at the first end, m(i) = floor((4i + 4) / 8)
+     * steps down from y = 2 */
     gfx_cls(gs, 0);
     assert_int_equal(gfx_line(gs, 4, 2, 0, 0, -1, RED), GFX_OK);
+    const int back[5][2] = {{4, 2}, {3, 1}, {2, 1}, {1, 0}, {0, 0}};
     for (int i = 0; i < 5; i++)
-        assert_int_equal(px(gs, want[i][0], want[i][1]), 8);
+        assert_int_equal(px(gs, back[i][0], back[i][1]), 8);
     assert_int_equal(count_px(gs, 8), 5);
     /* steep line */
     gfx_cls(gs, 0);
@@ -100,37 +103,44 @@ static void line_widths_follow_the_horizontal_vertical_rules(void **state)
     assert_int_equal(count_px(gs, 8), 0);
     assert_int_equal(gfx_line(gs, 0, 0, 100, 100, 101, RED), GFX_ERR_RANGE);
     assert_int_equal(gfx_line(gs, 0, 0, 100, 100, -101, RED), GFX_ERR_RANGE);
-    /* negative width on a horizontal line is centred */
+    /* a negative width on a horizontal line takes the stepped path:
+     * across offsets -1.5 .. 1.5 in quarters, y = 50 + j rounded half away
+     * from zero: 48.5 -> 49 ... 51.5 -> 52, so rows 49 to 52 */
     assert_int_equal(gfx_line(gs, 0, 50, 9, 50, -3, RED), GFX_OK);
     for (int x = 0; x <= 9; x++)
-        assert_true(px(gs, x, 49) == 8 && px(gs, x, 50) == 8 &&
-                    px(gs, x, 51) == 8);
-    assert_int_equal(count_px(gs, 8), 30);
+        for (int y = 49; y <= 52; y++)
+            assert_int_equal(px(gs, x, y), 8);
+    assert_int_equal(count_px(gs, 8), 40);
+    /* a horizontal line wholly off the screen is a rectangle, and the
+     * firmware's rectangle clamps its corners: it lights the edge pixel */
+    gfx_cls(gs, 0);
+    assert_int_equal(gfx_line(gs, -100, 50, -10, 50, 1, RED), GFX_OK);
+    assert_int_equal(px(gs, 0, 50), 8);
+    assert_int_equal(count_px(gs, 8), 1);
+    /* a zero-length line of width -3 draws nothing here (NaN on the
+     * device, docs/gfx.md) */
+    gfx_cls(gs, 0);
+    assert_int_equal(gfx_line(gs, 9, 9, 9, 9, -3, RED), GFX_OK);
+    assert_int_equal(count_px(gs, 8), 0);
 }
 
-static void thick_diagonal_runs_across_the_minor_axis(void **state)
+static void short_runs_off_the_screen_clamp_onto_the_edge(void **state)
 {
     gfx_state *gs = *state;
-    /* positive: below the mostly horizontal line */
-    assert_int_equal(gfx_line(gs, 0, 0, 4, 2, 3, RED), GFX_OK);
-    const int ys[5] = {0, 1, 1, 2, 2};
-    for (int x = 0; x <= 4; x++)
-        for (int k = 0; k < 3; k++)
-            assert_int_equal(px(gs, x, ys[x] + k), 8);
-    assert_int_equal(count_px(gs, 8), 15);
-    /* negative: centred; -4 runs from -2 to +1 */
+    /* (-10, 3) to (2, 5): x-major, m(i) = floor((4i + 12) / 24): rows 3 for
+     * i 0..2, 4 for i 3..8, 5 for i 9..12. Row 3's run x -10..-8 and row
+     * 4's run -7..-2 are rectangles that clamp to (0, 3) and (0, 4); row 5
+     * is x -1..2, drawn as one run clamped to 0..2. */
+    assert_int_equal(gfx_line(gs, -10, 3, 2, 5, 1, RED), GFX_OK);
+    assert_int_equal(px(gs, 0, 3), 8);
+    assert_int_equal(px(gs, 0, 4), 8);
+    for (int x = 0; x <= 2; x++)
+        assert_int_equal(px(gs, x, 5), 8);
+    assert_int_equal(count_px(gs, 8), 5);
+    /* a 45-degree line off the screen is single pixels, which clip */
     gfx_cls(gs, 0);
-    assert_int_equal(gfx_line(gs, 100, 100, 104, 102, -4, RED), GFX_OK);
-    for (int x = 0; x <= 4; x++)
-        for (int k = -2; k <= 1; k++)
-            assert_int_equal(px(gs, 100 + x, 100 + ys[x] + k), 8);
-    assert_int_equal(count_px(gs, 8), 20);
-    /* mostly vertical: to the right */
-    gfx_cls(gs, 0);
-    assert_int_equal(gfx_line(gs, 10, 10, 11, 13, 2, RED), GFX_OK);
-    assert_true(px(gs, 10, 11) == 8 && px(gs, 11, 11) == 8);
-    assert_true(px(gs, 11, 13) == 8 && px(gs, 12, 13) == 8);
-    assert_int_equal(count_px(gs, 8), 8);
+    assert_int_equal(gfx_line(gs, -20, -20, -1, -1, 1, RED), GFX_OK);
+    assert_int_equal(count_px(gs, 8), 0);
 }
 
 static void lines_with_extreme_coordinates_clip_and_finish(void **state)
@@ -141,10 +151,10 @@ static void lines_with_extreme_coordinates_clip_and_finish(void **state)
         assert_int_equal(px(gs, x, 10), 8);
     assert_int_equal(count_px(gs, 8), 320);
     gfx_cls(gs, 0);
+    /* the full int range in floats: coarse (2^31 has 256-pixel float
+     * steps) but finite and quick */
     assert_int_equal(gfx_line(gs, INT_MIN, INT_MIN, INT_MAX, INT_MAX, -100,
                               RED), GFX_OK);
-    /* a 45-degree line through the origin region: (x, x) is on it */
-    assert_int_equal(px(gs, 100, 100), 8);
     assert_int_equal(gfx_line(gs, INT_MAX, INT_MIN, INT_MIN, INT_MAX, 100,
                               RED), GFX_OK);
     assert_int_equal(gfx_line(gs, 0, INT_MAX, 0, INT_MAX - 5, 100, RED),
@@ -152,11 +162,17 @@ static void lines_with_extreme_coordinates_clip_and_finish(void **state)
     assert_int_equal(gfx_line(gs, INT_MAX, 0, INT_MAX - 9, 0, 100, RED),
                      GFX_OK);
     gfx_cls(gs, 0);
-    /* a shallow line from far off: exact rounding still holds */
+    /* a shallow line from far off: row 0 holds x up to -5e8 - 1, row 1
+     * -5e8 .. 5e8 - 1 (first(k) = ceil((2k - 1) * 2e9 / 4)), row 2 the
+     * rest; rows 0 and 2 are off to the sides and clamp onto (0, 0) and
+     * (319, 2) */
     assert_int_equal(gfx_line(gs, -1000000000, 0, 1000000000, 2, 1, RED),
                      GFX_OK);
-    assert_int_equal(px(gs, 0, 1), 8); /* the middle point */
-    assert_int_equal(count_px(gs, 8), 320);
+    for (int x = 0; x < 320; x++)
+        assert_int_equal(px(gs, x, 1), 8);
+    assert_int_equal(px(gs, 0, 0), 8);
+    assert_int_equal(px(gs, 319, 2), 8);
+    assert_int_equal(count_px(gs, 8), 322);
 }
 
 static void box_outline_inside_the_rectangle(void **state)
@@ -193,8 +209,14 @@ static void box_width_is_limited_and_thin_boxes_need_a_fill(void **state)
     assert_int_equal(gfx_box(gs, 5, 5, 1, 10, 1, RED, WHITE), GFX_OK);
     assert_int_equal(count_px(gs, 15), 10);
     gfx_cls(gs, 0);
+    /* lw is limited to 2 (x 5..9, y 5..7): the sides cover everything,
+     * then the fill's crossed corners (7, 7)-(7, 5) are swapped and fill
+     * column 7 */
     assert_int_equal(gfx_box(gs, 5, 5, 5, 3, 100, RED, WHITE), GFX_OK);
-    assert_int_equal(count_px(gs, 8), 15); /* lw 2 covers it all */
+    assert_int_equal(count_px(gs, 8), 12);
+    assert_int_equal(count_px(gs, 15), 3);
+    assert_int_equal(px(gs, 7, 6), 15);
+    gfx_cls(gs, 0);
     assert_int_equal(gfx_box(gs, 5, 5, 0, 3, 1, RED, WHITE), GFX_OK);
     assert_int_equal(gfx_box(gs, 5, 5, 3, 0, 1, RED, WHITE), GFX_OK);
     assert_int_equal(count_px(gs, 15), 0);
@@ -265,10 +287,15 @@ static void circle_small_ring_and_fill_are_exact(void **state)
         }
     assert_int_equal(count_px(gs, 8), 12);
     assert_int_equal(count_px(gs, 15), 9);
+    /* radius 0 or less: the firmware's loops need radius > 0 */
     gfx_cls(gs, 0);
-    assert_int_equal(gfx_circle(gs, 10, 10, 0, 1, 1.0, RED, -1), GFX_OK);
-    assert_int_equal(count_px(gs, 8), 1);
+    assert_int_equal(gfx_circle(gs, 10, 10, 0, 1, 1.0, RED, WHITE), GFX_OK);
     assert_int_equal(gfx_circle(gs, 10, 10, -1, 1, 1.0, RED, -1), GFX_OK);
+    assert_int_equal(count_px(gs, 8) + count_px(gs, 15), 0);
+    /* ... except a ring (width 2+), whose outer step (0, 0) lights the
+     * centre */
+    assert_int_equal(gfx_circle(gs, 10, 10, 0, 3, 1.0, RED, -1), GFX_OK);
+    assert_int_equal(px(gs, 10, 10), 8);
     assert_int_equal(count_px(gs, 8), 1);
 }
 
@@ -291,15 +318,16 @@ static void circles_are_symmetric_in_both_axes_and_the_diagonal(void **state)
     assert_int_equal(circle_pixel(gs, 100, 100, 34, 0), 0);
     assert_int_equal(circle_pixel(gs, 100, 100, 38, 0), 0);
     assert_int_equal(circle_pixel(gs, 100, 100, 0, -37), 8);
-    /* an ellipse half as wide: horizontal radius 19 */
+    /* an ellipse half as wide: x is scaled by (37 * 512) >> 10 = 18 */
     gfx_cls(gs, 0);
     assert_int_equal(gfx_circle(gs, 100, 100, 37, 1, 0.5, RED, -1), GFX_OK);
-    assert_int_equal(circle_pixel(gs, 100, 100, 19, 0), 8);
-    assert_int_equal(circle_pixel(gs, 100, 100, 20, 0), 0);
-    assert_int_equal(circle_pixel(gs, 100, 100, -19, 0), 8);
+    assert_int_equal(circle_pixel(gs, 100, 100, 18, 0), 8);
+    assert_int_equal(circle_pixel(gs, 100, 100, 19, 0), 0);
+    assert_int_equal(circle_pixel(gs, 100, 100, -18, 0), 8);
     assert_int_equal(circle_pixel(gs, 100, 100, 0, 37), 8);
     assert_int_equal(gfx_circle(gs, 1, 1, 5, 1, NAN, RED, -1), GFX_ERR_RANGE);
-    assert_int_equal(gfx_circle(gs, 1, 1, 5, 1, -1.0, RED, -1), GFX_ERR_RANGE);
+    /* a negative aspect draws (mirrored, the same set of pixels) */
+    assert_int_equal(gfx_circle(gs, 1, 1, 5, 1, -1.0, RED, -1), GFX_OK);
     assert_int_equal(gfx_circle(gs, 1, 1, 5, 101, 1.0, RED, -1), GFX_ERR_RANGE);
 }
 
@@ -341,7 +369,7 @@ int main(void)
         T(pixel_packs_even_x_low_and_odd_x_high),
         T(line_includes_both_endpoints_and_rounds_halves_up),
         T(line_widths_follow_the_horizontal_vertical_rules),
-        T(thick_diagonal_runs_across_the_minor_axis),
+        T(short_runs_off_the_screen_clamp_onto_the_edge),
         T(lines_with_extreme_coordinates_clip_and_finish),
         T(box_outline_inside_the_rectangle),
         T(box_width_is_limited_and_thin_boxes_need_a_fill),

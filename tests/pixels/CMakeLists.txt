@@ -1,0 +1,12 @@
+# tests/pixels: drawing commands run through raymite and compared pixel for
+# pixel with fwdraw.py, an independent model of the firmware's drawing
+# (see README.md here). One test per command family.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  foreach(fam line circle box shapes text)
+    add_test(NAME pixels.${fam}
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_pixels.py
+                     $<TARGET_FILE:raymite> ${fam})
+    set_tests_properties(pixels.${fam} PROPERTIES TIMEOUT 300)
+  endforeach()
+endif()

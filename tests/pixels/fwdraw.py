@@ -1,0 +1,269 @@
+"""An independent model of how the PicoMite firmware 6.03 (VGA edition,
+MODE 2, RGB121) lights pixels, written from reading graphics/Draw.c and
+graphics/RGB121.c for their algorithms (not a translation of them):
+
+- DrawRectangle clamps both corners onto the screen, then fills between
+  them (so a rectangle wholly off one edge lights the nearest edge pixels);
+  DrawPixel clips.
+- LINE width 1: the classic error-term Bresenham loop from the first end,
+  whose pixels are collected (DrawBuffered) into runs of up to 6 pixels of
+  one row or column, a run of 2+ drawn as a rectangle, a single pixel as a
+  pixel. Horizontal / vertical lines with a positive width are rectangles.
+  Other widths: single-precision stepping along the line, quarter-pixel
+  steps across it, each position rounded.
+- CIRCLE: the integer midpoint circle with x scaled by int(aspect*1024)>>10;
+  outlines as pixels, fills as rectangles per step, thick outlines as the
+  outer disc's spans minus the inner disc's per row through a bit buffer.
+- BOX: the four sides as rectangles, then the fill rectangle.
+
+The model runs the loops literally, step by step, on a small grid; it is
+slow but simple, which is the point: the C code uses closed forms instead.
+"""
+import math
+import struct
+
+
+def f32(v):
+    return struct.unpack("f", struct.pack("f", v))[0]
+
+
+def roundf(v):
+    return math.floor(v + 0.5) if v >= 0 else -math.floor(-v + 0.5)
+
+
+def rgb121(c):
+    c &= 0xFFFFFFFF
+    return ((c >> 20) & 8) | ((c >> 13) & 6) | ((c >> 7) & 1)
+
+
+class Screen:
+    def __init__(self, w=320, h=240):
+        self.w, self.h = w, h
+        self.px = [[0] * w for _ in range(h)]
+
+    # -- the two primitives -------------------------------------------------
+    def pixel(self, x, y, c):
+        if 0 <= x < self.w and 0 <= y < self.h:
+            self.px[y][x] = rgb121(c)
+
+    def rect(self, x1, y1, x2, y2, c):
+        cl = lambda v, n: 0 if v < 0 else (n - 1 if v >= n else v)
+        x1, x2 = cl(x1, self.w), cl(x2, self.w)
+        y1, y2 = cl(y1, self.h), cl(y2, self.h)
+        if x2 < x1:
+            x1, x2 = x2, x1
+        if y2 < y1:
+            y1, y2 = y2, y1
+        v = rgb121(c)
+        for y in range(y1, y2 + 1):
+            row = self.px[y]
+            for x in range(x1, x2 + 1):
+                row[x] = v
+
+    # -- LINE -------------------------------------------------------------
+    def line(self, x1, y1, x2, y2, w, c):
+        if y1 == y2 and w > 0:
+            self.rect(x1, y1, x2, y2 + w - 1, c)
+            return
+        if x1 == x2 and w > 0:
+            self.rect(x1, y1, x2 + w - 1, y2, c)
+            return
+        if w in (1, -1):
+            self._bresenham(x1, y1, x2, y2, c)
+            return
+        if w < 0:
+            w = -w
+            start, end = f32(-(w / 2.0)), f32(w / 2.0)
+        else:
+            start, end = 0.0, float(w)
+        dx, dy = f32(x2 - x1), f32(y2 - y1)
+        length = f32(math.sqrt(f32(f32(dx * dx) + f32(dy * dy))))
+        if length == 0:
+            return  # NaN on the device: not modelled
+        nx, ny = f32(dx / length), f32(dy / length)
+        px, py = -ny, nx
+        i = 0
+        while i <= length:
+            lx = f32(f32(x1) + f32(f32(i) * nx))
+            ly = f32(f32(y1) + f32(f32(i) * ny))
+            j = start
+            while j <= end:
+                X = f32(lx + f32(j * px))
+                Y = f32(ly + f32(j * py))
+                self.pixel(int(roundf(X)), int(roundf(Y)), c)
+                j = f32(j + 0.25)
+            i += 1
+
+    def _bresenham(self, x1, y1, x2, y2, c):
+        runs = []  # the DrawBuffered collector: list of points of one run
+
+        def flush():
+            if len(runs) == 1:
+                self.pixel(runs[0][0], runs[0][1], c)
+            else:  # an axis-aligned line of width 1: a rectangle
+                self.rect(runs[0][0], runs[0][1], runs[-1][0], runs[-1][1], c)
+
+        def put(x, y):
+            if not runs:
+                runs.append((x, y))
+                return
+            x0, y0 = runs[0]
+            xl, yl = runs[-1]
+            vert = x == x0 and abs(y - yl) == 1
+            horiz = y == y0 and abs(x - xl) == 1
+            if (vert or horiz) and len(runs) < 6:
+                runs.append((x, y))
+            else:
+                flush()
+                runs[:] = [(x, y)]
+
+        dx = abs(x2 - x1)
+        sx = 1 if x1 < x2 else -1
+        dy = -abs(y2 - y1)
+        sy = 1 if y1 < y2 else -1
+        err = dx + dy
+        while True:
+            put(x1, y1)
+            e2 = 2 * err
+            if e2 >= dy:
+                if x1 == x2:
+                    break
+                err += dy
+                x1 += sx
+            if e2 <= dx:
+                if y1 == y2:
+                    break
+                err += dx
+                y1 += sy
+        flush()
+
+    # -- BOX --------------------------------------------------------------
+    def box(self, x, y, width, height, w=1, c=0xFFFFFF, fill=-1):
+        if width == 0 or height == 0:
+            return
+        x1, y1 = x, y
+        x2 = x + width + (-1 if width > 0 else 1)
+        y2 = y + height + (-1 if height > 0 else 1)
+        if x2 <= x1:
+            x1, x2 = x2, x1
+        if y2 <= y1:
+            y1, y2 = y2, y1
+        w = min(w, x2 - x1, y2 - y1)
+        if w > 0:
+            self.rect(x1, y1, x2, y1 + w - 1, c)
+            self.rect(x1, y2 - w + 1, x2, y2, c)
+            self.rect(x1, y1, x1 + w - 1, y2, c)
+            self.rect(x2 - w + 1, y1, x2, y2, c)
+        if fill >= 0:
+            self.rect(x1 + w, y1 + w, x2 - w, y2 - w, fill)
+
+    # -- CIRCLE -----------------------------------------------------------
+    @staticmethod
+    def _steps(r):
+        """The midpoint walk: the (a, b) pairs in order."""
+        a, b, p = 0, r, 1 - r
+        while True:
+            yield a, b
+            if p < 0:
+                p += 3 + 2 * a
+                a += 1
+            else:
+                p += 5 + 2 * (a - b)
+                a += 1
+                b -= 1
+            if not a <= b:
+                return
+
+    @staticmethod
+    def _fix(aspect):
+        return int(aspect * 1024.0)  # C truncation
+
+    def circle(self, x, y, r, w=1, aspect=1.0, c=0xFFFFFF, fill=-1):
+        if w > 1:
+            if fill >= 0:
+                self.circle(x, y, r, 0, aspect, c, c)
+                if r - w != 0:
+                    a2 = (aspect * r - w) / (r - w)
+                    self.circle(x, y, r - w, 0, a2, fill, fill)
+            else:
+                r1, r2 = r - w, r
+                a2 = (aspect * r2 - w) / r1 if r1 else math.inf
+                self._ring(x, y, r1, r2, c, aspect, a2)
+            return
+        w1, r1 = w, r
+        if fill >= 0:
+            asp = self._fix(aspect)
+            while w >= 0 and r > 0:
+                for a, b in self._steps(r):
+                    A, B = (a * asp) >> 10, (b * asp) >> 10
+                    self.rect(x - A, y + b, x + A, y + b, fill)
+                    self.rect(x - A, y - b, x + A, y - b, fill)
+                    self.rect(x - B, y + a, x + B, y + a, fill)
+                    self.rect(x - B, y - a, x + B, y - a, fill)
+                w -= 1
+                r -= 1
+        if c != fill:
+            w, r = w1, r1
+            asp = self._fix(aspect)
+            while w >= 0 and r > 0:
+                for a, b in self._steps(r):
+                    A, B = (a * asp) >> 10, (b * asp) >> 10
+                    if w:
+                        for px, py in ((A, b), (B, a), (-A, b), (-B, a),
+                                       (B, -a), (A, -b), (-A, -b), (-B, -a)):
+                            self.pixel(x + px, y + py, c)
+                w -= 1
+                r -= 1
+
+    def _ring(self, x, y, r1, r2, c, aspect, aspect2):
+        ll = int(r2 * aspect) if aspect > 1.0 else r2
+        nbits = ((2 * ll + 1 + 31) // 32) * 32
+        cxo = int(r2 * aspect)
+        xb, yb = x - cxo, y - r2
+        ao = self._fix(aspect)
+        ai = 2147483647 if math.isinf(aspect2) else self._fix(aspect2)
+
+        def spans(r, asp, scan, buf, val):
+            for a, b in self._steps_any(r):
+                A, B = (a * asp) >> 10, (b * asp) >> 10
+                for yy, h in ((r2 + b, A), (r2 - b, A), (r2 + a, B), (r2 - a, B)):
+                    if yy == scan:
+                        lo, hi = cxo - h, cxo + h
+                        if hi < lo:
+                            continue
+                        lo = max(lo, 0)
+                        if hi < 0 or lo > nbits - 1:
+                            continue
+                        hi = min(hi, nbits - 1)
+                        for k in range(lo, hi + 1):
+                            buf[k] = val
+
+        for scan in range(0, 2 * r2 + 1):
+            buf = [0] * nbits
+            spans(r2, ao, scan, buf, 1)
+            spans(r1, ai, scan, buf, 0)
+            k = 0
+            while k < nbits:
+                if buf[k]:
+                    s = k
+                    while k < nbits and buf[k]:
+                        k += 1
+                    self.rect(xb + s, yb + scan, xb + k - 1, yb + scan, c)
+                else:
+                    k += 1
+
+    @staticmethod
+    def _steps_any(r):
+        """The walk for any r (a ring's inner radius can be 0 or less)."""
+        a, b, p = 0, r, 1 - r
+        while True:
+            yield a, b
+            if p < 0:
+                p += 3 + 2 * a
+                a += 1
+            else:
+                p += 5 + 2 * (a - b)
+                a += 1
+                b -= 1
+            if not a <= b:
+                return

@@ -32,6 +32,14 @@ set(RAYMITE_DATA_DIR ${CMAKE_SOURCE_DIR}/data)
 set(RAYMITE_ALL_DIRS src/engine src/basic src/gfx src/platform src/bind
     src/cli bench tests/engine tests/basic tests/gfx tests/bind tests/e2e
     tests/fuzz tests/matrix tests/limits port/picomite)
+if(EMSCRIPTEN)
+  # The browser build (make web, scripts/web-build): the program's
+  # libraries (every src/ folder but the command line) and src/web.
+  file(GLOB RAYMITE_ALL_DIRS LIST_DIRECTORIES true RELATIVE ${CMAKE_SOURCE_DIR}
+       ${CMAKE_SOURCE_DIR}/src/*)
+  list(REMOVE_ITEM RAYMITE_ALL_DIRS src/cli)
+  set(CMAKE_C_FLAGS_RELEASE "-O2") # no DWARF in the page's wasm
+endif()
 set(RAYMITE_DIRS "${RAYMITE_ALL_DIRS}" CACHE STRING "Folders to build")
 foreach(dir ${RAYMITE_DIRS})
   if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt)

@@ -2,10 +2,11 @@
 # packages first (scripts/install-deps).
 BUILD      ?= build
 ASAN_BUILD ?= build-asan
+WEB_BUILD  ?= build-web
 JOBS       ?= $(shell nproc 2>/dev/null || echo 2)
 
 .PHONY: all deps build test unit-test sanitize demo bench target-bench \
-        target-size fuzz soak clean
+        target-size fuzz soak web web-test clean
 
 all: build
 
@@ -17,11 +18,22 @@ build: deps
 	@cmake --build $(BUILD) -j$(JOBS)
 
 # Every test: the normal build, the whole suite again under ASan+UBSan, then
-# each libFuzzer harness for a short smoke run from its seeds.
+# each libFuzzer harness for a short smoke run from its seeds, then the
+# browser build in headless Chromium.
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
 	@$(MAKE) --no-print-directory sanitize
 	@scripts/fuzz --smoke
+	@$(MAKE) --no-print-directory web-test
+
+# The browser build: $(WEB_BUILD)/index.html, raymite.js, raymite.wasm and
+# examples/ (a static site; python3 -m http.server -d $(WEB_BUILD) serves it).
+web: deps
+	@scripts/web-build $(WEB_BUILD)
+
+# The browser build in headless Chromium against the native headless run.
+web-test: web build
+	python3 tests/web/browser_test.py $(WEB_BUILD) $(BUILD)/src/cli/raymite
 
 sanitize: deps
 	@cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=Debug -DRAYMITE_SANITIZE=ON >/dev/null

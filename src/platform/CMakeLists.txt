@@ -1,8 +1,16 @@
 # src/platform: display, keyboard, clock, image files. The PNG writer (and
 # the temporary-and-rename of capture files, out_file.c) is
 # shared with the scene tool.
+if(EMSCRIPTEN)
+  # The browser build (make web): the page is the display, keyboard and
+  # clock (web.c); no SDL, libpng or giflib there.
+  add_library(raymite_platform STATIC plat.c keys.c palette.c web.c)
+  target_include_directories(raymite_platform PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(raymite_platform PUBLIC raymite_gfx PRIVATE m raymite_warnings)
+  return()
+endif()
 find_package(PNG REQUIRED)
-add_library(raymite_png STATIC png_out.c out_file.c)
+add_library(raymite_png STATIC png_out.c out_file.c palette.c)
 target_include_directories(raymite_png PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(raymite_png PUBLIC PNG::PNG PRIVATE raymite_warnings)
 

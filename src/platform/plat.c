@@ -47,12 +47,18 @@ plat *plat_create(const plat_config *cfg, gfx_state *gfx, char *err,
     plat_kind kind = cfg->kind;
     if (kind == PLAT_AUTO)
         kind = plat_display_available() ? PLAT_WINDOW : PLAT_HEADLESS;
+#ifdef __EMSCRIPTEN__
+    /* the browser build has one platform: the page (web.c) */
+    kind = PLAT_WINDOW;
+    int rc = plat_web_open(p, cfg, err, err_len);
+#else
     int rc = kind == PLAT_WINDOW ? plat_sdl_open(p, cfg, err, err_len)
                                  : plat_headless_open(p, cfg, err, err_len);
     if (rc != 0 && cfg->kind == PLAT_AUTO && kind == PLAT_WINDOW) {
         kind = PLAT_HEADLESS; /* a display that will not open a window */
         rc = plat_headless_open(p, cfg, err, err_len);
     }
+#endif
     if (rc != 0) {
         free(p);
         return NULL;

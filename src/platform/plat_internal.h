@@ -53,6 +53,7 @@ struct plat {
 int plat_headless_open(plat *p, const plat_config *cfg, char *err,
                        size_t err_len);
 int plat_sdl_open(plat *p, const plat_config *cfg, char *err, size_t err_len);
+int plat_web_open(plat *p, const plat_config *cfg, char *err, size_t err_len);
 
 /* True once SIGINT has arrived since plat_create (cleared by nothing: a
  * break ends the program). */

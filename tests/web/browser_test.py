@@ -1,0 +1,450 @@
+#!/usr/bin/env python3
+"""The browser build (build-web/) in headless Chromium, driven through
+chromedriver (W3C WebDriver over HTTP, Python's standard library only) and
+the DevTools protocol (key presses, screenshots) that chromedriver relays.
+
+Checks, each against an oracle that is not the page's own output:
+  pixels   ?prog=examples/demo.bas&frames=N: the canvas, and a DevTools
+           screenshot of it at scale 2 (every display pixel a crisp 2 x 2
+           block), equal the native headless run's --frames N --screenshot
+           PNG pixel for pixel (the same engine; an independent decoder)
+  keys     key codes of the manual's table (arrows 128-131, F1 145, F12
+           156, Enter 13, shifted Down 161, Ctrl-A 1) reach INKEY$, and
+           KEYDOWN sees a held key; examples/gameloop.bas walks forward
+           on "w" presses to the hand-computed camera position
+  loop     DO : LOOP keeps the page responsive (timers fire, scripts run)
+           and the Stop button ends it (data-state ended, code 130); Esc
+           ends a loop that does not read the keyboard
+  bad      a program that does not parse, binary bytes and a 10 MB program
+           give a clear message in the console panel, and the page runs
+           the next program afterwards
+  files    a file written into the program's folder survives a reload
+           (IndexedDB)
+Usage: browser_test.py BUILD_WEB RAYMITE_EXE [--fps]
+Exit 77 (skipped) when chromium or chromedriver is missing."""
+
+import base64
+import functools
+import http.server
+import json
+import os
+import shutil
+import socket
+import struct
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+import urllib.request
+import zlib
+
+FAILS = []
+
+
+def check(cond, what):
+    print(("ok   " if cond else "FAIL ") + what, flush=True)
+    if not cond:
+        FAILS.append(what)
+    return cond
+
+
+# ---- PNG decoding (8-bit greyscale, RGB, palette, RGBA; no interlace) ----
+def png_decode(data):
+    """Returns (w, h, rows) with rows a list of lists of (r, g, b)."""
+    assert data[:8] == b"\x89PNG\r\n\x1a\n", "not a PNG"
+    pos, idat, plte = 8, b"", None
+    while pos < len(data):
+        n, kind = struct.unpack(">I4s", data[pos:pos + 8])
+        chunk = data[pos + 8:pos + 8 + n]
+        pos += 12 + n
+        if kind == b"IHDR":
+            w, h, depth, ctype, _, _, inter = struct.unpack(">IIBBBBB", chunk)
+        elif kind == b"PLTE":
+            plte = chunk
+        elif kind == b"IDAT":
+            idat += chunk
+    assert depth == 8 and inter == 0, "unsupported PNG"
+    bpp = {0: 1, 2: 3, 3: 1, 4: 2, 6: 4}[ctype]
+    raw = zlib.decompress(idat)
+    stride = w * bpp
+    prev = bytearray(stride)
+    rows = []
+    p = 0
+    for _ in range(h):
+        f = raw[p]
+        line = bytearray(raw[p + 1:p + 1 + stride])
+        p += 1 + stride
+        for i in range(stride):
+            a = line[i - bpp] if i >= bpp else 0
+            b = prev[i]
+            c = prev[i - bpp] if i >= bpp else 0
+            if f == 1:
+                line[i] = (line[i] + a) & 255
+            elif f == 2:
+                line[i] = (line[i] + b) & 255
+            elif f == 3:
+                line[i] = (line[i] + (a + b) // 2) & 255
+            elif f == 4:
+                pa, pb, pc = abs(b - c), abs(a - c), abs(a + b - 2 * c)
+                pr = a if pa <= pb and pa <= pc else (b if pb <= pc else c)
+                line[i] = (line[i] + pr) & 255
+        prev = line
+        if ctype == 3:
+            rows.append([tuple(plte[3 * v:3 * v + 3]) for v in line])
+        elif ctype in (0, 4):
+            rows.append([(line[i],) * 3 for i in range(0, stride, bpp)])
+        else:
+            rows.append([tuple(line[i:i + 3]) for i in range(0, stride, bpp)])
+    return w, h, rows
+
+
+# ---- a minimal WebDriver client ----
+class Driver:
+    def __init__(self, port):
+        self.base = "http://127.0.0.1:%d" % port
+        caps = {"capabilities": {"alwaysMatch": {
+            "browserName": "chrome",
+            "goog:chromeOptions": {
+                "binary": shutil.which("chromium"),
+                "args": ["--headless=new", "--no-sandbox", "--disable-gpu",
+                         "--disable-dev-shm-usage", "--window-size=1200,1000",
+                         "--force-device-scale-factor=1",
+                         "--autoplay-policy=no-user-gesture-required"]}}}}
+        self.sid = self.call("POST", "/session", caps)["sessionId"]
+        self.call("POST", "/session/%s/timeouts" % self.sid,
+                  {"script": 30000, "pageLoad": 30000})
+
+    def call(self, method, path, body=None, timeout=60):
+        data = json.dumps(body).encode() if body is not None else None
+        req = urllib.request.Request(self.base + path, data=data, method=method,
+                                     headers={"Content-Type": "application/json"})
+        try:
+            with urllib.request.urlopen(req, timeout=timeout) as r:
+                return json.loads(r.read())["value"]
+        except urllib.error.HTTPError as e:
+            raise RuntimeError("webdriver %s %s: %s" % (method, path, e.read()[:300]))
+
+    def s(self, path):
+        return "/session/%s%s" % (self.sid, path)
+
+    def get(self, url):
+        self.call("POST", self.s("/url"), {"url": url})
+
+    def js(self, script, *args, timeout=60):
+        return self.call("POST", self.s("/execute/sync"),
+                         {"script": script, "args": list(args)}, timeout=timeout)
+
+    def cdp(self, cmd, params=None):
+        return self.call("POST", self.s("/goog/cdp/execute"),
+                         {"cmd": cmd, "params": params or {}})
+
+    def click(self, css):
+        el = self.call("POST", self.s("/element"), {"using": "css selector", "value": css})
+        eid = list(el.values())[0]
+        self.call("POST", self.s("/element/%s/click" % eid), {})
+
+    def quit(self):
+        try:
+            self.call("DELETE", self.s(""))
+        except Exception:
+            pass
+
+
+KEYS = {  # DevTools key descriptions: key, code, Windows virtual key
+    "ArrowUp": ("ArrowUp", "ArrowUp", 38), "ArrowDown": ("ArrowDown", "ArrowDown", 40),
+    "ArrowLeft": ("ArrowLeft", "ArrowLeft", 37), "ArrowRight": ("ArrowRight", "ArrowRight", 39),
+    "F1": ("F1", "F1", 112), "F12": ("F12", "F12", 123), "Enter": ("Enter", "Enter", 13),
+    "Escape": ("Escape", "Escape", 27), "Shift": ("Shift", "ShiftLeft", 16),
+    "Control": ("Control", "ControlLeft", 17),
+}
+
+
+def key_event(d, kind, name, modifiers=0):
+    if name in KEYS:
+        key, code, vk = KEYS[name]
+        text = "\r" if name == "Enter" else ""
+    else:  # a letter
+        key, code, vk = name, "Key" + name.upper(), ord(name.upper())
+        text = name if not modifiers & 2 else ""
+    p = {"type": kind, "key": key, "code": code, "windowsVirtualKeyCode": vk,
+         "nativeVirtualKeyCode": vk, "modifiers": modifiers}
+    if kind == "keyDown" and text:
+        p["text"] = text
+        p["unmodifiedText"] = text
+    if kind == "keyDown" and not text:
+        p["type"] = "rawKeyDown"
+    d.cdp("Input.dispatchKeyEvent", p)
+
+
+def press(d, name, modifiers=0):
+    key_event(d, "keyDown", name, modifiers)
+    key_event(d, "keyUp", name, modifiers)
+
+
+def wait_state(d, states, timeout=60):
+    end = time.time() + timeout
+    while time.time() < end:
+        st = d.js("return document.body.dataset.state")
+        if st in states:
+            return st
+        time.sleep(0.05)
+    return d.js("return document.body.dataset.state")
+
+
+def console_text(d):
+    return d.js("return document.getElementById('console').textContent")
+
+
+def canvas_rgb(d):
+    b64 = d.js("""
+        var c = document.getElementById('screen');
+        var px = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+        var s = '';
+        for (var i = 0; i < px.length; i += 32768)
+            s += String.fromCharCode.apply(null, px.subarray(i, i + 32768));
+        return [c.width, c.height, btoa(s)];""")
+    w, h, raw = b64[0], b64[1], base64.b64decode(b64[2])
+    return w, h, [[tuple(raw[(y * w + x) * 4:(y * w + x) * 4 + 3]) for x in range(w)]
+                  for y in range(h)]
+
+
+def diff_count(a, b):
+    return sum(1 for ra, rb in zip(a, b) for pa, pb in zip(ra, rb) if pa != pb)
+
+
+def run_page(d, site, query, states=("ended", "error"), timeout=90):
+    d.get(site + "/index.html?" + query)
+    return wait_state(d, states, timeout)
+
+
+def load(d, site):
+    d.get(site + "/index.html")
+    wait_state(d, ("ended",), 30)
+
+
+def run_prog(d, url, states=("ended", "error"), timeout=60):
+    d.js("window.raymitePage.runUrl(arguments[0])", url)
+    return wait_state(d, states, timeout)
+
+
+# ---- the checks ----
+def test_pixels(d, site, raymite, tmp):
+    frames = 40
+    ref = os.path.join(tmp, "demo.png")
+    subprocess.run([raymite, "run", "--headless", "--frames", str(frames),
+                    "--screenshot", ref, os.path.join(ROOT, "examples", "demo.bas")],
+                   check=True, stdout=subprocess.DEVNULL)
+    rw, rh, rrows = png_decode(open(ref, "rb").read())
+    st = run_page(d, site, "prog=examples/demo.bas&frames=%d&scale=2" % frames)
+    check(st == "ended", "demo.bas with frames=%d ends (state %s)" % (frames, st))
+    check(d.js("return document.body.dataset.frames") == str(frames),
+          "data-frames is %d" % frames)
+    w, h, rows = canvas_rgb(d)
+    check((w, h) == (rw, rh), "canvas is %dx%d like the native frame" % (rw, rh))
+    n = diff_count(rows, rrows)
+    check(n == 0, "canvas equals the native frame %d (%d pixels differ)" % (frames, n))
+    # a real screenshot of the page: the canvas at scale 2, crisp
+    rect = d.js("var r = document.getElementById('screen').getBoundingClientRect();"
+                "return [r.left, r.top, r.width, r.height];")
+    shot = d.cdp("Page.captureScreenshot", {"format": "png", "clip": {
+        "x": rect[0], "y": rect[1], "width": rect[2], "height": rect[3], "scale": 1}})
+    sw, sh, srows = png_decode(base64.b64decode(shot["data"]))
+    check((sw, sh) == (2 * rw, 2 * rh), "screenshot of the canvas is %dx%d" % (sw, sh))
+    bad = 0
+    for y in range(min(sh, 2 * rh)):
+        for x in range(min(sw, 2 * rw)):
+            if srows[y][x] != rrows[y // 2][x // 2]:
+                bad += 1
+    check(bad == 0, "screenshot shows the native frame in 2x2 blocks (%d pixels differ)" % bad)
+
+
+def test_keys(d, site):
+    load(d, site)
+    d.js("window.raymitePage.runUrl('tests/keys.bas')")
+    wait_state(d, ("running",), 20)
+    time.sleep(0.3)
+    for name, mods in (("ArrowUp", 0), ("ArrowDown", 0), ("ArrowLeft", 0),
+                       ("ArrowRight", 0), ("F1", 0), ("F12", 0), ("Enter", 0),
+                       ("ArrowDown", 8), ("a", 2), ("x", 0)):
+        press(d, name, mods)
+        time.sleep(0.05)
+    # hold "h": KEYDOWN(1) sees it held, then it is let go
+    key_event(d, "keyDown", "h")
+    time.sleep(0.3)
+    key_event(d, "keyUp", "h")
+    time.sleep(0.3)
+    press(d, "q")
+    st = wait_state(d, ("ended", "error"), 20)
+    out = console_text(d)
+    check(st == "ended", "keys.bas ends on q (state %s)" % st)
+    want = "128 129 130 131 145 156 13 161 1 120"
+    check(want in out, "key codes %s (console: %r)" % (want, out[-200:]))
+    check("held 104" in out, "KEYDOWN(1) saw h held")
+
+    # gameloop: five presses of w from (1.5, 1.5) facing angle 0 (east):
+    # x = 1.5 + 5 * 0.15 = 2.25, y stays 1.5 (the manual's RAY MOVE)
+    load(d, site)
+    d.js("window.raymitePage.runUrl('examples/gameloop.bas')")
+    wait_state(d, ("running",), 20)
+    time.sleep(0.5)
+    for _ in range(5):
+        press(d, "w")
+        time.sleep(0.1)
+    time.sleep(0.3)
+    press(d, "Escape")
+    st = wait_state(d, ("ended", "error"), 20)
+    out = console_text(d)
+    check(st == "ended", "gameloop.bas ends on Esc (state %s)" % st)
+    check("camera at 2.25, 1.5" in out, "camera moved to 2.25, 1.5 (console: %r)" % out[-120:])
+
+
+def test_loop(d, site):
+    load(d, site)
+    d.js("window.raymitePage.runUrl('tests/loop.bas')")
+    check(wait_state(d, ("running",), 20) == "running", "DO : LOOP runs")
+    time.sleep(1.0)
+    t0 = time.time()
+    worst = d.js("""
+        return new Promise(function (done) {
+            var worst = 0, n = 0, last = performance.now();
+            function tick() {
+                var t = performance.now();
+                worst = Math.max(worst, t - last); last = t;
+                if (++n < 20) setTimeout(tick, 0); else done(worst);
+            }
+            setTimeout(tick, 0);
+        });""", timeout=20)
+    took = time.time() - t0
+    check(worst < 100 and took < 5,
+          "page responsive during DO : LOOP (worst timer gap %.1f ms, script %.2f s)" % (worst, took))
+    check(d.js("return document.body.dataset.state") == "running", "still running")
+    d.click("#stop")
+    st = wait_state(d, ("ended", "error"), 5)
+    check(st == "ended" and d.js("return document.body.dataset.code") == "130",
+          "Stop ends it (state %s)" % st)
+    d.js("window.raymitePage.runUrl('tests/loop.bas')")
+    wait_state(d, ("running",), 20)
+    time.sleep(0.5)
+    press(d, "Escape")
+    st = wait_state(d, ("ended", "error"), 5)
+    check(st == "ended", "Esc ends a loop that does not read keys (state %s)" % st)
+
+
+def test_bad(d, site):
+    load(d, site)
+    cases = (("tests/syntax.bas", "Error"), ("tests/binary.bas", "Error"),
+             ("tests/huge.bas", "bytes: programs are limited"),
+             ("tests/missing.bas", "cannot load"))
+    for url, want in cases:
+        st = run_prog(d, url)
+        out = console_text(d)
+        check(st == "error" and want in out,
+              "%s: state %s, console says %r" % (url, st, out[:120]))
+        st = run_prog(d, "examples/quickstart.bas", ("running",), 20)
+        press(d, "Escape")
+        st = wait_state(d, ("ended", "error"), 10)
+        check(st == "ended", "the page runs quickstart.bas after %s" % url)
+
+
+def test_files(d, site):
+    load(d, site)
+    stamp = str(int(time.time()))
+    d.js("Module.FS.writeFile('/sd/score.txt', arguments[0]);"
+         "window.raymitePage.runUrl('tests/loop.bas');", stamp)
+    wait_state(d, ("running",), 20)
+    time.sleep(2.5)  # the page saves the folder every 2 s while running
+    d.click("#stop")
+    wait_state(d, ("ended",), 10)
+    time.sleep(0.5)
+    load(d, site)
+    got = d.js("try { return Module.FS.readFile('/sd/score.txt', {encoding: 'utf8'}); }"
+               " catch (e) { return String(e); }")
+    check(got == stamp, "a file in the program's folder survives a reload (%r)" % got)
+
+
+def measure_fps(d, site):
+    st = run_page(d, site, "prog=examples/demo.bas", ("running",), 30)
+    time.sleep(1)
+    f0, t0 = int(d.js("return document.body.dataset.frames")), time.time()
+    time.sleep(10)
+    f1, t1 = int(d.js("return document.body.dataset.frames")), time.time()
+    print("demo.bas in headless Chromium: %.1f frames/s (%s)" % ((f1 - f0) / (t1 - t0), st))
+
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+
+def free_port():
+    s = socket.socket()
+    s.bind(("127.0.0.1", 0))
+    p = s.getsockname()[1]
+    s.close()
+    return p
+
+
+def write_test_programs(site_dir):
+    t = os.path.join(site_dir, "tests")
+    os.makedirs(t, exist_ok=True)
+    src = os.path.join(ROOT, "tests", "web")
+    for n in ("keys.bas", "loop.bas", "syntax.bas"):
+        shutil.copy(os.path.join(src, n), t)
+    with open(os.path.join(t, "binary.bas"), "wb") as f:
+        f.write(bytes((i * 7919 + 13) % 256 for i in range(5000)))
+    with open(os.path.join(t, "huge.bas"), "w") as f:
+        line = "x = 1 ' a 10 MB program\n"
+        f.write(line * (10 * 1024 * 1024 // len(line) + 1))
+
+
+def main():
+    if len(sys.argv) < 3:
+        print(__doc__)
+        return 2
+    site_dir, raymite = sys.argv[1], sys.argv[2]
+    if not (shutil.which("chromium") and shutil.which("chromedriver")):
+        print("browser_test: chromium or chromedriver missing: skipped")
+        return 77
+    if not os.path.exists(os.path.join(site_dir, "raymite.wasm")):
+        print("browser_test: no %s/raymite.wasm (make web)" % site_dir)
+        return 1
+    write_test_programs(site_dir)
+    class Quiet(http.server.SimpleHTTPRequestHandler):
+        def log_message(self, *a):
+            pass
+    handler = functools.partial(Quiet, directory=site_dir)
+    httpd = http.server.ThreadingHTTPServer(("127.0.0.1", free_port()), handler)
+    threading.Thread(target=httpd.serve_forever, daemon=True).start()
+    site = "http://127.0.0.1:%d" % httpd.server_address[1]
+    dport = free_port()
+    drv = subprocess.Popen(["chromedriver", "--port=%d" % dport],
+                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    d = None
+    try:
+        for _ in range(100):
+            try:
+                urllib.request.urlopen("http://127.0.0.1:%d/status" % dport, timeout=1)
+                break
+            except Exception:
+                time.sleep(0.1)
+        d = Driver(dport)
+        with tempfile.TemporaryDirectory() as tmp:
+            if "--fps" in sys.argv:
+                measure_fps(d, site)
+                return 0
+            for t in (test_pixels, test_keys, test_loop, test_bad, test_files):
+                try:
+                    t(d, site, raymite, tmp) if t is test_pixels else t(d, site)
+                except Exception as e:  # a check that could not run fails
+                    check(False, "%s: %s" % (t.__name__, e))
+    finally:
+        if d:
+            d.quit()
+        drv.terminate()
+        drv.wait()
+        httpd.shutdown()
+    print("browser_test: %d failed" % len(FAILS) if FAILS else "browser_test: all passed")
+    return 1 if FAILS else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -148,7 +148,43 @@ plat_stop plat_stop_reason(plat *p)
     return p->stop;
 }
 
+void plat_clear_break(plat *p)
+{
+    if (!p)
+        return;
+    sigint_flag = 0;
+    if (p->stop == PLAT_STOP_BREAK && !p->closed)
+        p->stop = PLAT_RUNNING;
+}
+
+bool plat_window_closed(const plat *p)
+{
+    return p && p->closed;
+}
+
 long plat_frames(const plat *p)
 {
     return p->frames;
+}
+
+void plat_audio_source(plat *p, plat_audio_fn fn, void *ctx)
+{
+    plat_audio_lock(p);
+    p->audio_fn = fn;
+    p->audio_ctx = ctx;
+    plat_audio_unlock(p);
+    if (p->ops->audio_source)
+        p->ops->audio_source(p);
+}
+
+void plat_audio_lock(plat *p)
+{
+    if (p->ops->audio_lock)
+        p->ops->audio_lock(p);
+}
+
+void plat_audio_unlock(plat *p)
+{
+    if (p->ops->audio_unlock)
+        p->ops->audio_unlock(p);
 }

@@ -306,7 +306,7 @@ static void web_destroy(plat *p)
 
 static const plat_ops web_ops = {
     web_now_ms, web_pause, web_poll, web_frame_wait, web_copy_to_n,
-    web_sync_keys, web_finish, web_destroy,
+    web_sync_keys, web_finish, web_destroy, NULL, NULL, NULL,
 };
 
 bool plat_display_available(void)

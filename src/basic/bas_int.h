@@ -354,6 +354,7 @@ struct bas_vm {
     uint64_t lib_flags;  /* FLAG() / FLAGS / MM.FLAGS, kept across RUN */
     uint32_t lib_mt[624]; /* MATH RAND's Mersenne Twister (lib_marr.c) */
     int lib_mt_index, lib_mt_seeded;
+    uint8_t lib_pin_mode[30], lib_pin_level[30], lib_pin_pull[30]; /* GP0-29 */
 
     /* clocks, rng */
     double timer_base;

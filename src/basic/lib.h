@@ -14,6 +14,9 @@ int bas_lib_register(bas_vm *vm);
 
 int bas_lib_str_register(bas_vm *vm);
 int bas_lib_time_register(bas_vm *vm);
+int bas_lib_pins_register(bas_vm *vm);
+/* RUN's fresh state for the library (the simulated pins). */
+void bas_lib_pins_reset(bas_vm *vm);
 
 /* ---- helpers shared by the library files (ext.c) ----------------------- */
 /* The tokens [*pc, *end) of the arguments not yet consumed by bas_arg_word:

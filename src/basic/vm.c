@@ -427,6 +427,7 @@ static void reset_run(bas_vm *vm)
     vm->skip_lf = 0;
     vm->amk.b = vm->arena;
     vm->amk.used = 0;
+    bas_lib_pins_reset(vm);
     bas_srand(vm, vm->host.seed ? vm->host.seed(vm->host.ctx) : bas_default_seed());
 }
 

@@ -201,8 +201,12 @@ static int shown(long long v)
 }
 
 /* A wall type lo..31 given as a number or as one map character ("7", "A",
- * "v"). Evaluated once: the argument may have side effects. A float rounds
- * half away from zero, as getint does. */
+ * "v"). Evaluated once: the argument may have side effects. A number is an
+ * integer argument like any other: a float becomes an integer as getint
+ * makes it (FloatToInt64, MMBasic.h: rounded half away from zero, beyond
+ * the int64 range "Number too large", which NaN and the infinities are
+ * too, as on the desktop) and the range message is getint's, with the
+ * 64-bit value (core/MMBasic.c getint). */
 static int wall_arg(unsigned char *p, int lo)
 {
     MMFLOAT f = 0;
@@ -210,7 +214,7 @@ static int wall_arg(unsigned char *p, int lo)
     unsigned char *s = NULL;
     int type = T_NOTYPE;
     long long v;
-    evaluate(p, &f, &i, &s, &type, 0);
+    evaluate(p, &f, &i, &s, &type, E_ERROR);
     if (type & T_STR) {
         if (s[0] != 1)
             error(RAY_MSG_WALL_STRING);
@@ -220,13 +224,15 @@ static int wall_arg(unsigned char *p, int lo)
     } else if (type & T_INT) {
         v = i;
     } else {
-        if (!isfinite(f))
-            error(RAY_MSG_NOT_FINITE);
-        f = f >= 0 ? floor(f + 0.5) : ceil(f - 0.5);
-        v = f > 1e18 ? LLONG_MAX : f < -1e18 ? LLONG_MIN : (long long)f;
+        if (!(f > -9223372036854775808.0 && f < 9223372036854775808.0))
+            error("Number too large");
+        if (f > -4503599627370496.0 && f < 4503599627370496.0)
+            f = f >= 0 ? floor(f + 0.5) : ceil(f - 0.5);
+        v = (long long)f;
     }
     if (v < lo || v > RAY_WALL_TYPES)
-        error(RAY_MSG_RANGE, shown(v), lo, RAY_WALL_TYPES);
+        error("~ is invalid (valid is ~ to ~)", (int64_t)v, (int64_t)lo,
+              (int64_t)RAY_WALL_TYPES);
     return (int)v;
 }
 

@@ -14,7 +14,8 @@ const char *standin_catch(void (*fn)(void));
 
 /* Runs cmd_ray() on `text` (the part after RAY) or fun_ray() on `text` (the
  * part inside RAY( )); NULL or the error text. fun_ray's result is left in
- * iret / fret / targ (targ is T_NOTYPE on entry). */
+ * iret / fret / targ (targ is T_INT | T_NBR on entry, as the firmware sets
+ * it for "Ray("; a result type outside those aborts the test). */
 const char *standin_cmd(void (*cmd)(void), const char *text);
 const char *standin_fun(void (*fun)(void), const char *text);
 

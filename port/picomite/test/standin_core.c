@@ -131,11 +131,19 @@ const char *standin_fun(void (*fun)(void), const char *text)
 {
     copy_text(text);
     ep = text_buf;
-    targ = T_NOTYPE;
+    /* the function's types from its token (core/MMBasic.c getvalue: targ =
+     * TypeMask(tokentype)), "Ray(" being T_INT | T_NBR */
+    targ = T_INT | T_NBR;
     iret = 0;
     fret = 0;
     sret = NULL;
-    return standin_catch(fun);
+    const char *err = standin_catch(fun);
+    /* getvalue's check that the function returned one of its types */
+    if (!err && !(targ & (T_INT | T_NBR))) {
+        fprintf(stderr, "standin: Internal fault 2(sorry)\n");
+        abort();
+    }
+    return err;
 }
 
 /* ---- heap ------------------------------------------------------------------ */

@@ -251,6 +251,9 @@ static void integers_outside_their_range_give_the_firmware_message(void **state)
     static const error_case cases[] = {
         {CLOSED, 0, "MAP 0, 4, r$()", "0 is invalid (valid is 1 to 256)"},
         {CLOSED, 0, "MAP 4, 257, r$()", "257 is invalid (valid is 1 to 256)"},
+        /* getint prints the int64 value (~), not an int cut from it */
+        {CLOSED, 0, "MAP 4294967297, 4, r$()", "4294967297 is invalid (valid is 1 to 256)"},
+        {MAPPED, 0, "CELL -5000000000, 0, 1", "-5000000000 is invalid (valid is 0 to 3)"},
         {MAPPED, 0, "CELL 4, 0, 1", "4 is invalid (valid is 0 to 3)"},
         {MAPPED, 0, "CELL 0, -1, 1", "-1 is invalid (valid is 0 to 3)"},
         {MAPPED, 0, "CELL 0, 0, 32", "32 is invalid (valid is 0 to 31)"},
@@ -266,7 +269,9 @@ static void integers_outside_their_range_give_the_firmware_message(void **state)
         {CLOSED, 0, "DEFINE 32, 1, 1, 1", "32 is invalid (valid is 1 to 31)"},
         {CLOSED, 0, "DEFINE 31.5, 1, 1, 1", "32 is invalid (valid is 1 to 31)"},
         {CLOSED, 0, "DEFINE 0.4, 1, 1, 1", "0 is invalid (valid is 1 to 31)"},
-        {CLOSED, 0, "DEFINE 1e12, 1, 1, 1", "2147483647 is invalid (valid is 1 to 31)"},
+        {CLOSED, 0, "DEFINE 1e12, 1, 1, 1", "1000000000000 is invalid (valid is 1 to 31)"},
+        {CLOSED, 0, "DEFINE 1e30, 1, 1, 1", "Number too large"},
+        {CLOSED, 0, "DEFINE -5000000000.4, 1, 1, 1", "-5000000000 is invalid (valid is 1 to 31)"},
         {CLOSED, 0, "DEFINE \"0\", 1, 1, 1", "0 is invalid (valid is 1 to 31)"},
         {CLOSED, 0, "DEFINE 1, 16, 1, 1", "16 is invalid (valid is 0 to 15)"},
         {CLOSED, 0, "DEFINE 1, 1, 16, 1", "16 is invalid (valid is 0 to 15)"},
@@ -320,9 +325,9 @@ static void nan_and_infinite_numbers_are_rejected(void **state)
         {MAPPED, 0, "SPRITE 0, 7, inf!, 1", "Number is not finite"},
         {MAPPED, 0, "SPRITE 0, 7, 1, nan!", "Number is not finite"},
         {MAPPED, 0, "DOOR 1, 2, nan!", "Number is not finite"},
-        {MAPPED, 0, "DEFINE nan!, 1, 1, 1", "Number is not finite"},
-        {MAPPED, 0, "CELL 0, 0, inf!", "Number is not finite"},
-        {MAPPED, 1, "DEFINE ninf!, 0", "Number is not finite"},
+        {MAPPED, 0, "DEFINE nan!, 1, 1, 1", "Number too large"},
+        {MAPPED, 0, "CELL 0, 0, inf!", "Number too large"},
+        {MAPPED, 1, "DEFINE ninf!, 0", "Number too large"},
     };
     RUN(cases);
 }

@@ -400,6 +400,13 @@ static void cmd_ray_map(unsigned char *p)
         int64_t *cells = NULL;
         int stride = (int)sizeof(int64_t);
         int count = parseintegerarray(arg(&a, 2), &cells, 3, 1, dims, false, &stride);
+        /* a member array counts the whole structure array, so it must start
+         * in element 0: the same rule parseintegerarray applies to a plain
+         * array (findvar's pointer must be the array's data) */
+        const unsigned char *first = g_vartbl[g_VarIndex].val.s;
+        if (member && ((const unsigned char *)cells < first ||
+                       (const unsigned char *)cells >= first + stride))
+            SyntaxError();
         if (stride == (int)sizeof(int64_t) && (uintptr_t)cells % _Alignof(int64_t) == 0)
             s = ray_map_cells(state_to_open(), w, h, cells, count, &err);
         else

@@ -27,6 +27,6 @@ if grep -qF "$line" "$fw/CMakeLists.txt"; then
     echo "raymite installed into $fw"
 else
     echo "raymite copied into $fw; now add this line to its CMakeLists.txt,"
-    echo "under the rp2350 condition, after graphics/Raycaster.c is listed:"
+    echo "inside if(USES_RAYCASTER), after target_sources(PicoMite PRIVATE graphics/Raycaster.c):"
     echo "    $line"
 fi

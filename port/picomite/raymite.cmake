@@ -1,7 +1,7 @@
 # The raymite engine inside the PicoMite firmware build (RP2350 targets).
 # install.sh copies this file to graphics/raymite/; the firmware's
-# CMakeLists.txt then needs one line, after the PicoMite target exists and
-# next to its existing graphics/Raycaster.c entry:
+# CMakeLists.txt then needs one line, inside its if(USES_RAYCASTER) block
+# after the existing target_sources(PicoMite PRIVATE graphics/Raycaster.c):
 #   include(${CMAKE_CURRENT_LIST_DIR}/graphics/raymite/raymite.cmake)
 # engine/ holds the engine's sources and pattern_columns.c, which install.sh
 # generated from the same 32 patterns.

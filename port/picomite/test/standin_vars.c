@@ -70,6 +70,7 @@ static var *add_var(const char *name, int type, int count, size_t bytes)
     if (!v->data)
         abort();
     table[nvars].type = (unsigned char)type;
+    table[nvars].val.s = v->data;
     nvars++;
     return v;
 }
@@ -241,12 +242,23 @@ void *findvar(unsigned char *p, int action)
     }
     q = standin_skip_blanks(q);
     int empty = 0;
+    long index = -1;
     if (*q == '(') {
         q = standin_skip_blanks(q + 1);
-        /* [stand-in] only empty brackets: no test indexes an element */
-        if (*q != ')' || !(action & V_EMPTY_OK))
-            SyntaxError();
-        empty = 1;
+        if (*q == ')') {
+            if (!(action & V_EMPTY_OK))
+                SyntaxError();
+            empty = 1;
+        } else {
+            /* [stand-in] an index is one decimal literal */
+            char *end;
+            index = strtol((char *)q, &end, 10);
+            if (end == (char *)q || index < 0)
+                SyntaxError();
+            q = standin_skip_blanks((unsigned char *)end);
+            if (*q != ')')
+                SyntaxError();
+        }
         q = standin_skip_blanks(q + 1);
     }
     if (*q == '.' && !member_name[0]) {
@@ -260,23 +272,32 @@ void *findvar(unsigned char *p, int action)
     if (k < 0)
         missing(name, action);
     var *v = &vars[k];
-    /* a scalar needs no brackets, an array needs them */
-    if (empty ? v->dims[0] == 0 : v->dims[0] != 0)
+    /* a scalar is named without brackets, an array with them */
+    if ((empty || index >= 0) ? v->dims[0] == 0 : v->dims[0] != 0)
         error("Array dimensions");
+    if (index >= 0 && (v->dims[1] != 0 || index > v->dims[0]))
+        error("Index out of bounds");
     g_VarIndex = k;
     last_empty = empty;
+    unsigned char *base = v->data;
+    if (index >= 0) {
+        size_t size = v->type == T_STRUCT ? (size_t)v->struct_size
+                      : v->type == T_STR  ? (size_t)v->length + 1
+                                          : 8;
+        base += (size_t)index * size;
+    }
     if (member_name[0]) {
         if (v->type != T_STRUCT)
             SyntaxError();
         for (int i = 0; i < v->nmembers; i++) {
             if (same_name(v->members[i].name, member_name)) {
                 g_StructMemberType = v->members[i].type;
-                return (unsigned char *)v->data + v->members[i].offset;
+                return base + v->members[i].offset;
             }
         }
         error("Member not found");
     }
-    return v->data;
+    return base;
 }
 
 /* ---- the array parsers --------------------------------------------------------- */

@@ -102,6 +102,10 @@ static void map_reads_an_integer_member_of_a_structure_array(void **state)
     CMD_FAILS("Struct member arrays not supported for this command",
               "MAP 3, 2, t().name");
     CMD_FAILS("Argument 3 must be an integer or string array", "MAP 3, 2, t()");
+    /* the firmware would count 6 elements from element 2 */
+    CMD_FAILS("Invalid syntax", "MAP 2, 2, t(2).cell");
+    /* element 0's member starts the array: the same as t().cell */
+    CMD_OK("MAP 3, 2, t(0).cell");
     /* a bad value is found at its element, not at a byte offset */
     int64_t bad = 32;
     memcpy(data + 4 * SIZE + OFFSET, &bad, sizeof bad);

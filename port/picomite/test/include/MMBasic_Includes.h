@@ -54,10 +54,13 @@ extern unsigned char *sret;
 extern int targ;
 
 /* The variable table entry findvar() selected: g_vartbl[g_VarIndex].
- * [stand-in] only .type is declared; the firmware's entry (struct s_vartbl,
- * MMBasic.h) has more fields and g_vartbl is an array there. */
+ * [stand-in] only .type and val.s are declared; the firmware's entry (struct
+ * s_vartbl, MMBasic.h) has more fields and g_vartbl is an array there. */
 struct s_vartbl {
     unsigned char type;
+    union {
+        unsigned char *s; /* an array's (or structure's) data */
+    } val;
 };
 extern struct s_vartbl *g_vartbl;
 extern int g_VarIndex;
@@ -106,9 +109,9 @@ unsigned char *evaluate(unsigned char *p, MMFLOAT *fa, long long int *ia,
                         unsigned char **sa, int *ta, int flags);
 
 /* Finds the variable named at p (an array with empty brackets under
- * V_EMPTY_OK; a structure member as s.m or s().m), sets g_VarIndex and
- * g_StructMemberType and returns its data: for s().m the member inside
- * element 0. With V_NOFIND_ERR an unknown name raises "Cannot find NAME";
+ * V_EMPTY_OK, or one element a(i); a structure member as s.m, s().m or
+ * s(i).m), sets g_VarIndex and g_StructMemberType and returns its data:
+ * for s().m the member inside element 0, for s(i).m inside element i. With V_NOFIND_ERR an unknown name raises "Cannot find NAME";
  * an array named without brackets or a scalar with them "Array
  * dimensions" (MMBasic.c findvar). */
 void *findvar(unsigned char *p, int action);

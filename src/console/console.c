@@ -150,6 +150,85 @@ static bas_status autosave(console *c)
     return BAS_OK;
 }
 
+/* EDIT: the program, opening at the line of the last error when the
+ * program stopped with one, else where the last edit left the cursor. */
+static bas_status edit_program(console *c)
+{
+    int eline = bas_error_line(c->cfg.vm);
+    size_t start = eline > 0 ? (size_t)eline - 1 : c->edit_line;
+    size_t col = eline > 0 ? 0 : c->edit_col;
+    char *text;
+    size_t len, llen;
+    /* the editor shows the program as LIST does (the firmware edits its
+     * listing of the tokenised program) */
+    char *listed = con_list_text(c, &llen);
+    int r = listed ? con_edit(c, listed, llen, start, col, &text, &len) : -1;
+    free(listed);
+    if (r < 0) {
+        con_error(c, "Not enough memory");
+        return BAS_ERROR;
+    }
+    if (r == 0)
+        return BAS_OK;
+    int bad = con_set_program(c, text, len);
+    free(text);
+    if (bad) {
+        con_error(c, "Not enough memory");
+        return BAS_ERROR;
+    }
+    fresh(c);
+    if (r == 2) {
+        c->cmdline[0] = 0;
+        return run_program(c);
+    }
+    return BAS_OK;
+}
+
+/* EDIT FILE: the file named by c->edit_path (a new one when missing);
+ * F1 and F2 write it back (the old contents kept as NAME.bak). */
+static bas_status edit_file(console *c)
+{
+    FILE *f = fopen(c->edit_path, "rb");
+    char *old = NULL;
+    size_t olen = 0, cap = 0;
+    if (f) {
+        int ch;
+        while ((ch = fgetc(f)) != EOF) {
+            if (olen + 1 >= cap) {
+                char *n = realloc(old, cap ? cap * 2 : 4096);
+                if (!n) {
+                    fclose(f);
+                    free(old);
+                    con_error(c, "Not enough memory");
+                    return BAS_ERROR;
+                }
+                old = n;
+                cap = cap ? cap * 2 : 4096;
+            }
+            old[olen++] = (char)ch;
+        }
+        fclose(f);
+    }
+    char *text;
+    size_t len;
+    int r = con_edit(c, old ? old : "", olen, 0, 0, &text, &len);
+    if (r > 0) {
+        const char *msg = NULL;
+        if (old) {
+            char bak[CON_PATH_MAX + 8];
+            snprintf(bak, sizeof bak, "%s.bak", c->edit_path);
+            msg = con_write_file(bak, old, olen);
+        }
+        if (!msg)
+            msg = con_write_file(c->edit_path, text, len);
+        free(text);
+        if (msg)
+            con_error(c, msg);
+    }
+    free(old);
+    return r < 0 ? BAS_ERROR : BAS_OK;
+}
+
 /* After the interpreter stopped: do what a command asked for, as often as
  * the program asks again (RUN inside a program). */
 static void after(console *c, bas_status st)
@@ -169,6 +248,12 @@ static void after(console *c, bas_status st)
         case ACT_AUTOSAVE:
             st = autosave(c);
             break;
+        case ACT_EDIT:
+            st = edit_program(c);
+            break;
+        case ACT_EDIT_FILE:
+            st = edit_file(c);
+            break;
         default:
             st = BAS_OK;
             break;
@@ -177,6 +262,10 @@ static void after(console *c, bas_status st)
     if (st == BAS_NOMEM)
         con_error(c, "Not enough memory");
     plat_clear_break(c->cfg.plat);
+    if (c->dirty) {
+        con_state_save(c);
+        c->dirty = 0;
+    }
 }
 
 /* The prompt's shortcuts: "*prog args" is RUN "prog", "args"; "A:" and
@@ -261,6 +350,8 @@ int console_run(const console_cfg *cfg)
         return 1;
     }
     con_print(c, banner);
+    con_state_load(c);
+    c->dirty = 0;
     fresh(c);
     if (cfg->prog_path) {
         size_t len;

@@ -19,7 +19,9 @@ typedef enum con_action {
     ACT_NONE = 0,
     ACT_RUN,      /* run the program in memory from its start */
     ACT_CLEARED,  /* the program was replaced (NEW, LOAD): fresh state */
-    ACT_AUTOSAVE  /* read a program from the console */
+    ACT_AUTOSAVE, /* read a program from the console */
+    ACT_EDIT,     /* the full-screen editor on the program */
+    ACT_EDIT_FILE /* the editor on the file edit_path */
 } con_action;
 
 /* Result of reading a key or a line. */
@@ -30,7 +32,7 @@ enum {
     KEY_UP = 128, KEY_DOWN = 129, KEY_LEFT = 130, KEY_RIGHT = 131,
     KEY_INSERT = 132, KEY_DEL = 127, KEY_HOME = 134, KEY_END = 135,
     KEY_PGUP = 136, KEY_PGDN = 137, KEY_F1 = 145, KEY_F2 = 146,
-    KEY_F3 = 147, KEY_F4 = 148, KEY_F5 = 149, KEY_F10 = 154
+    KEY_F3 = 147, KEY_F4 = 148, KEY_F5 = 149, KEY_F10 = 154, KEY_SF3 = 179
 };
 
 typedef struct console {
@@ -40,6 +42,7 @@ typedef struct console {
     size_t prog_len, prog_cap;
     char cmdline[CON_LINE_MAX + 1]; /* MM.CMDLINE$ of the current run */
     con_action action;
+    int dirty;               /* the program changed since it was kept */
     int autosave_append;     /* AUTOSAVE APPEND: add to the program */
     /* input */
     int tty;                 /* stdin and stdout are a terminal */
@@ -51,6 +54,9 @@ typedef struct console {
     char *hist[CON_HISTORY];
     int nhist;
     int insert;              /* insert (1) or overtype (0) at the prompt */
+    int decode;              /* decode key sequences also from a pipe (EDIT) */
+    size_t edit_line, edit_col; /* where EDIT opens next (0-based) */
+    char edit_path[CON_PATH_MAX]; /* EDIT FILE's host file */
 } console;
 
 /* ---- output (console.c) ---------------------------------------------- */
@@ -64,8 +70,24 @@ int con_register(console *c);
 int con_set_program(console *c, const char *text, size_t len);
 /* LIST's Title-case form of one line into out (cap >= 2 * n + 1). */
 size_t con_list_line(const char *s, size_t n, char *out);
+/* The whole program as LIST shows it (malloc'd), NULL when out of memory. */
+char *con_list_text(console *c, size_t *len);
 /* Carries out c->action after the interpreter stopped with BAS_BREAK. */
 void con_do_action(console *c);
+
+/* ---- the full-screen editor (editor.c) -------------------------------- */
+/* Edits a copy of text (len bytes), the cursor at start_line, start_col
+ * (0-based, clamped).
+ * Returns 0 when abandoned (ESC), 1 to save (F1), 2 to save and run (F2)
+ * with the new text in *out_text (malloc'd) / *out_len, -1 out of memory.
+ * Leaves c->edit_line / edit_col at the cursor. */
+int con_edit(console *c, const char *text, size_t len, size_t start_line, size_t start_col,
+             char **out_text,
+             size_t *out_len);
+
+/* ---- kept across restarts (state.c) ----------------------------------- */
+void con_state_save(console *c); /* after every change of the program */
+void con_state_load(console *c); /* at the start */
 
 /* ---- keywords (keywords.c) ------------------------------------------- */
 /* The firmware's Title-case spelling of keyword w (len bytes, any case,

@@ -95,12 +95,15 @@ static int csi(console *c)
     int n = 0, b;
     while ((b = rd(c, 50)) >= '0' && b <= '9')
         n = n * 10 + (b - '0');
-    if (b == ';') { /* modifiers (Shift-F3 is ESC [ 1 ; 2 R): skip them */
+    int mod = 0;
+    if (b == ';') { /* a modifier: Shift-F3 is ESC [ 1 ; 2 R or ESC [ 13 ; 2 ~ */
         while ((b = rd(c, 50)) >= '0' && b <= '9')
-            ;
+            mod = mod * 10 + (b - '0');
     }
     if (b < 0)
         return 27;
+    if (mod == 2 && (b == 'R' || (b == '~' && n == 13)))
+        return KEY_SF3;
     switch (b) {
     case 'A': return KEY_UP;
     case 'B': return KEY_DOWN;
@@ -125,6 +128,7 @@ static int csi(console *c)
         case 13: return KEY_F3;
         case 14: return KEY_F4;
         case 15: return KEY_F5;
+        case 25: return KEY_SF3; /* the Linux console's Shift-F3 */
         case 21: return KEY_F10;
         default: return 0; /* a key the console does not use */
         }
@@ -136,7 +140,7 @@ static int csi(console *c)
 int con_key(console *c)
 {
     int b = rd(c, -1);
-    if (!c->tty)
+    if (!c->tty && !c->decode)
         return b;
     if (b == 0x7f)
         return 8; /* a terminal's Backspace key sends DEL */
@@ -245,6 +249,20 @@ int con_readline(console *c, char *buf, int promptlen)
         }
         if (k == '\r' || k == '\n')
             break;
+        /* the function keys' default commands (manual, Appendix H) */
+        const char *fk = k == KEY_F2 ? "RUN" : k == KEY_F3 ? "LIST" : k == KEY_F4 ? "EDIT"
+                       : k == KEY_F10 ? "AUTOSAVE" : NULL;
+        if (fk) {
+            len = pos = (int)strlen(fk);
+            memcpy(buf, fk, (size_t)len + 1);
+            redraw(c, buf, len, pos, promptlen);
+            break;
+        }
+        if (k == KEY_F5) { /* clear the screen, the prompt at the top */
+            fputs("\033[2J\033[H> ", stdout);
+            redraw(c, buf, len, pos, promptlen);
+            continue;
+        }
         switch (k) {
         case 8:
             if (pos > 0) {

@@ -1,6 +1,6 @@
 /* program.c - the program in memory and the commands that work on it:
  * RUN [f$][, cmdline$], NEW, LIST (Title case), LOAD f$[, R], SAVE f$,
- * AUTOSAVE, and MM.CMDLINE$. A handler that must restart the interpreter
+ * AUTOSAVE, EDIT [FILE f$], and MM.CMDLINE$. A handler that must restart the interpreter
  * (RUN, NEW, LOAD, AUTOSAVE) records the action and stops the VM with
  * bas_break; the prompt carries the action out (con_do_action). */
 #include "console_int.h"
@@ -28,6 +28,7 @@ int con_set_program(console *c, const char *text, size_t len)
     if (n && c->prog[n - 1] != '\n')
         c->prog[n++] = '\n';
     c->prog_len = n;
+    c->dirty = 1;
     return 0;
 }
 
@@ -81,6 +82,30 @@ size_t con_list_line(const char *s, size_t n, char *out)
     }
     out[o] = 0;
     return o;
+}
+
+char *con_list_text(console *c, size_t *len)
+{
+    char *out = malloc(c->prog_len * 2 + 2 * CON_LINE_MAX + 2);
+    if (!out)
+        return NULL;
+    size_t o = 0, i = 0;
+    while (i < c->prog_len) {
+        size_t j = i;
+        while (j < c->prog_len && c->prog[j] != '\n')
+            j++;
+        size_t n = j - i;
+        if (n > CON_LINE_MAX) { /* a line LIST could not show: kept as is */
+            memcpy(out + o, c->prog + i, n);
+            o += n;
+        } else {
+            o += con_list_line(c->prog + i, n, out + o);
+        }
+        out[o++] = '\n';
+        i = j + 1;
+    }
+    *len = o;
+    return out;
 }
 
 /* ---- LIST ---------------------------------------------------------------- */
@@ -199,6 +224,7 @@ static void cmd_new(bas_vm *vm, bas_args *a, void *ud)
         bas_error(vm, "Unexpected text: %.*s", (int)l, t ? t : "");
     }
     c->prog_len = 0;
+    c->dirty = 1;
     stop_for(c, vm, ACT_CLEARED);
 }
 
@@ -228,24 +254,10 @@ static void cmd_save(bas_vm *vm, bas_args *a, void *ud)
     char path[CON_PATH_MAX];
     con_file_name(vm, name, nlen, path, sizeof path); /* raises before any allocation */
     /* saved as LIST shows it: keywords in the firmware's spelling */
-    char *out = malloc(c->prog_len * 2 + 2 * CON_LINE_MAX + 2);
+    size_t o;
+    char *out = con_list_text(c, &o);
     if (!out)
         bas_error(vm, "Not enough memory");
-    size_t o = 0, i = 0;
-    while (i < c->prog_len) {
-        size_t j = i;
-        while (j < c->prog_len && c->prog[j] != '\n')
-            j++;
-        size_t n = j - i;
-        if (n > CON_LINE_MAX) { /* a line LIST could not show: kept as is */
-            memcpy(out + o, c->prog + i, n);
-            o += n;
-        } else {
-            o += con_list_line(c->prog + i, n, out + o);
-        }
-        out[o++] = '\n';
-        i = j + 1;
-    }
     const char *msg = con_write_file(path, out, o);
     free(out);
     if (msg)
@@ -261,6 +273,26 @@ static void cmd_autosave(bas_vm *vm, bas_args *a, void *ud)
     if (!bas_arg_empty(a))
         bas_error(vm, "Syntax");
     stop_for(c, vm, ACT_AUTOSAVE);
+}
+
+/* EDIT, or EDIT FILE f$ (the file is read when the editor starts). */
+static void cmd_edit(bas_vm *vm, bas_args *a, void *ud)
+{
+    console *c = ud;
+    if (bas_arg_word(a, "FILE")) {
+        bas_arg_check(a, 1, 1);
+        size_t nlen;
+        const char *name = bas_arg_str(a, 0, &nlen);
+        con_file_name(vm, name, nlen, c->edit_path, sizeof c->edit_path);
+        stop_for(c, vm, ACT_EDIT_FILE);
+        return;
+    }
+    if (!bas_arg_empty(a)) {
+        size_t l;
+        const char *t = bas_arg_text(a, 0, &l);
+        bas_error(vm, "Unexpected text: %.*s", (int)l, t ? t : "");
+    }
+    stop_for(c, vm, ACT_EDIT);
 }
 
 static bas_value fun_cmdline(bas_vm *vm, bas_args *a, void *ud)
@@ -279,5 +311,6 @@ int con_register(console *c)
            bas_add_command(vm, "LOAD", cmd_load, c) ||
            bas_add_command(vm, "SAVE", cmd_save, c) ||
            bas_add_command(vm, "AUTOSAVE", cmd_autosave, c) ||
+           bas_add_command(vm, "EDIT", cmd_edit, c) ||
            bas_add_function(vm, "MM.CMDLINE$", fun_cmdline, c, BAS_FN_BARE);
 }

@@ -13,3 +13,7 @@ endforeach()
 add_test(NAME console.tty COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tty.sh
                                   $<TARGET_FILE:raymite> ${CMAKE_CURRENT_BINARY_DIR}/out)
 set_tests_properties(console.tty PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77)
+
+add_test(NAME console.edit COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/edit.sh
+                                   $<TARGET_FILE:raymite> ${CMAKE_CURRENT_BINARY_DIR}/out)
+set_tests_properties(console.edit PROPERTIES TIMEOUT 90 SKIP_RETURN_CODE 77)

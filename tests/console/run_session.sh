@@ -16,7 +16,7 @@ rm -rf "$work"
 mkdir -p "$work"
 [ -d "$dir/$name.setup" ] && cp "$dir/$name.setup"/* "$work"/
 out="$outdir/$name.out"
-(cd "$work" && "$raymite" --headless --seed 1 --timeout 20 <"$in" >"$out" 2>"$outdir/$name.errout")
+(cd "$work" && XDG_STATE_HOME="$work/state" "$raymite" --headless --seed 1 --timeout 20 <"$in" >"$out" 2>"$outdir/$name.errout")
 status=$?
 fail=0
 if ! diff -u "$dir/$name.expected" "$out" >"$outdir/$name.diff"; then

@@ -1,0 +1,506 @@
+/* editor.c - EDIT and EDIT FILE f$: the full-screen editor of the manual's
+ * "Full Screen Editor" chapter on a VT100 terminal. The text is one buffer
+ * of lines ending in "\n" with the cursor as an offset into it (cut, paste
+ * and find work on offsets); every key redraws the screen. */
+#define _POSIX_C_SOURCE 200809L
+#include "console_int.h"
+
+#include <ctype.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/ioctl.h>
+#include <unistd.h>
+
+typedef struct ed {
+    console *c;
+    char *t;            /* the text; every line ends in "\n" */
+    size_t n, cap;
+    size_t cur;         /* cursor offset */
+    size_t top;         /* first line shown */
+    int rows, cols;     /* the terminal; rows - 2 lines of text */
+    int insert;
+    int changed;
+    int mark;           /* mark mode */
+    size_t mark_at;
+    char *clip;
+    size_t nclip;
+    char find[CON_LINE_MAX + 1];
+    char msg[80];       /* shown on the status line until the next key */
+    int last_key;
+} ed;
+
+static int grow(ed *e, size_t need)
+{
+    if (need <= e->cap)
+        return 0;
+    size_t cap = e->cap ? e->cap : 4096;
+    while (cap < need)
+        cap *= 2;
+    char *t = realloc(e->t, cap);
+    if (!t)
+        return -1;
+    e->t = t;
+    e->cap = cap;
+    return 0;
+}
+
+static size_t line_start(const ed *e, size_t p)
+{
+    while (p > 0 && e->t[p - 1] != '\n')
+        p--;
+    return p;
+}
+
+static size_t line_end(const ed *e, size_t p)
+{
+    while (p < e->n && e->t[p] != '\n')
+        p++;
+    return p;
+}
+
+static size_t line_no(const ed *e, size_t p)
+{
+    size_t l = 0;
+    for (size_t i = 0; i < p && i < e->n; i++)
+        l += e->t[i] == '\n';
+    return l;
+}
+
+static size_t lines(const ed *e)
+{
+    return line_no(e, e->n);
+}
+
+/* Offset of line l, column col (clamped to the line). */
+static size_t pos_of(const ed *e, size_t l, size_t col)
+{
+    size_t p = 0;
+    while (l > 0 && p < e->n) {
+        if (e->t[p++] == '\n')
+            l--;
+    }
+    size_t end = line_end(e, p);
+    return p + col < end ? p + col : end;
+}
+
+static int insert_text(ed *e, size_t at, const char *s, size_t len)
+{
+    if (grow(e, e->n + len + 1))
+        return -1;
+    memmove(e->t + at + len, e->t + at, e->n - at);
+    memcpy(e->t + at, s, len);
+    e->n += len;
+    e->changed = 1;
+    return 0;
+}
+
+static void delete_text(ed *e, size_t at, size_t len)
+{
+    memmove(e->t + at, e->t + at + len, e->n - at - len);
+    e->n -= len;
+    e->changed = 1;
+}
+
+/* ---- drawing ----------------------------------------------------------- */
+
+static void out(const char *s)
+{
+    fputs(s, stdout);
+}
+
+static void status_line(ed *e)
+{
+    char st[48], seq[32];
+    size_t ls = line_start(e, e->cur);
+    snprintf(st, sizeof st, "L:%zu C:%zu %s", line_no(e, e->cur) + 1, e->cur - ls + 1,
+             e->insert ? "INS" : "OVR");
+    snprintf(seq, sizeof seq, "\033[%d;1H\033[4m", e->rows - 1);
+    out(seq);
+    for (int i = 0; i < e->cols; i++)
+        out(" ");
+    out("\033[0m\r\n");
+    if (e->msg[0]) {
+        out("\033[7m");
+        out(e->msg);
+        out("\033[0m\033[K");
+    } else {
+        /* the widest legend of the firmware's that leaves room for the status */
+        static const char *const edit_keys[] = {
+            "ESC:Exit F1:Save F2:Run F3/6:Find/r F4:Mrk F5:Paste F7/8:Rpl/r F9:In F10:Out F12/^A:Beautify",
+            "F1:Save F2:Run F3:Find F4:Mark F5:Paste F7:Repl F7/8:Rpl/r F12/^A:Btfy",
+            "F1:Save F2:Run F3:Find F4:Mrk F5:Pst F9:In F10:Out ^A:Btfy",
+            "F1:Save F2:Run F3:Find F4:Mrk F5:Pst ^A:Btfy", "EDIT MODE"};
+        static const char *const mark_keys[] = {
+            "MARK MODE  ESC=Exit DEL:Delete F4:Cut F5:Copy F10:Export",
+            "MARK MODE  ESC:Exit DEL:Del F4:Cut F5:Cpy F10:Out", "MARK MODE"};
+        const char *const *list = e->mark ? mark_keys : edit_keys;
+        int nl = e->mark ? 3 : 5, avail = e->cols - (int)strlen(st) - 1;
+        const char *legend = list[nl - 1];
+        for (int i = 0; i < nl; i++)
+            if ((int)strlen(list[i]) <= avail) {
+                legend = list[i];
+                break;
+            }
+        out(legend);
+        out("\033[K");
+        snprintf(seq, sizeof seq, "\033[%d;%dH", e->rows, e->cols - (int)strlen(st) + 1);
+        out(seq);
+        out(st);
+    }
+}
+
+static void draw(ed *e)
+{
+    int text_rows = e->rows - 2;
+    size_t cl = line_no(e, e->cur);
+    if (cl < e->top)
+        e->top = cl;
+    if (cl >= e->top + (size_t)text_rows)
+        e->top = cl - (size_t)text_rows + 1;
+    size_t lo = e->mark_at < e->cur ? e->mark_at : e->cur;
+    size_t hi = e->mark_at < e->cur ? e->cur : e->mark_at;
+    out("\033[?25l\033[H");
+    size_t p = pos_of(e, e->top, 0);
+    for (int r = 0; r < text_rows; r++) {
+        if (p < e->n) {
+            size_t end = line_end(e, p);
+            int inv = 0;
+            for (size_t i = p; i < end && (int)(i - p) < e->cols; i++) {
+                int in = e->mark && i >= lo && i < hi;
+                if (in != inv) {
+                    out(in ? "\033[7m" : "\033[0m");
+                    inv = in;
+                }
+                fputc(e->t[i], stdout);
+            }
+            if (inv)
+                out("\033[0m");
+            p = end < e->n ? end + 1 : end;
+        }
+        out("\033[K\r\n");
+    }
+    status_line(e);
+    size_t ls = line_start(e, e->cur);
+    size_t col = e->cur - ls;
+    if (col >= (size_t)e->cols)
+        col = (size_t)e->cols - 1;
+    char seq[32];
+    snprintf(seq, sizeof seq, "\033[%d;%zuH\033[?25h", (int)(cl - e->top) + 1, col + 1);
+    out(seq);
+    fflush(stdout);
+}
+
+/* A line typed on the status line (F3's search text, ESC's question). */
+static int ask(ed *e, const char *prompt, char *buf, int cap)
+{
+    char seq[32];
+    int n = 0;
+    buf[0] = 0;
+    for (;;) {
+        snprintf(seq, sizeof seq, "\033[%d;1H", e->rows);
+        out(seq);
+        out(prompt);
+        fwrite(buf, 1, (size_t)n, stdout);
+        out("\033[K");
+        fflush(stdout);
+        int k = con_key(e->c);
+        if (k == CON_EOF || k == 27)
+            return -1;
+        if (k == '\r' || k == '\n')
+            return n;
+        if (k == 8 && n > 0)
+            buf[--n] = 0;
+        else if (k >= 32 && k < 127 && n < cap - 1) {
+            buf[n++] = (char)k;
+            buf[n] = 0;
+        } else if (k == KEY_F3 || k == KEY_SF3) {
+            return -2; /* F3 again: the last search */
+        }
+    }
+}
+
+/* ---- keys ---------------------------------------------------------------- */
+
+static void move_vert(ed *e, long d)
+{
+    size_t l = line_no(e, e->cur), col = e->cur - line_start(e, e->cur);
+    long nl = (long)l + d;
+    long last = (long)lines(e) - 1;
+    if (last < 0)
+        last = 0;
+    if (nl < 0)
+        nl = 0;
+    if (nl > last)
+        nl = last;
+    e->cur = pos_of(e, (size_t)nl, col);
+}
+
+static void do_find(ed *e)
+{
+    size_t len = strlen(e->find);
+    if (!len)
+        return;
+    for (size_t k = 1; k <= e->n; k++) {
+        size_t p = (e->cur + k) % (e->n ? e->n : 1);
+        if (p + len <= e->n) {
+            size_t i = 0;
+            while (i < len && toupper((unsigned char)e->t[p + i]) ==
+                                  toupper((unsigned char)e->find[i]))
+                i++;
+            if (i == len) {
+                e->cur = p;
+                return;
+            }
+        }
+    }
+    snprintf(e->msg, sizeof e->msg, " NOT FOUND ");
+}
+
+/* Mark mode's end: cut (F4), copy (F5) or delete (DEL) the marked text. */
+static void mark_end(ed *e, int k)
+{
+    size_t lo = e->mark_at < e->cur ? e->mark_at : e->cur;
+    size_t hi = e->mark_at < e->cur ? e->cur : e->mark_at;
+    if (k == KEY_F4 || k == KEY_F5) {
+        char *nc = malloc(hi - lo + 1);
+        if (nc) {
+            memcpy(nc, e->t + lo, hi - lo);
+            free(e->clip);
+            e->clip = nc;
+            e->nclip = hi - lo;
+        }
+    }
+    if (k == KEY_F4 || k == KEY_DEL) {
+        delete_text(e, lo, hi - lo);
+        e->cur = lo;
+    }
+    e->mark = 0;
+}
+
+/* The manual's control-key equivalents of the editor's keys. */
+static int ctrl_key(int k)
+{
+    switch (k) {
+    case 19: return KEY_LEFT;   /* Ctrl-S */
+    case 4: return KEY_RIGHT;   /* Ctrl-D */
+    case 5: return KEY_UP;      /* Ctrl-E */
+    case 24: return KEY_DOWN;   /* Ctrl-X */
+    case 21: return KEY_HOME;   /* Ctrl-U */
+    case 11: return KEY_END;    /* Ctrl-K */
+    case 16: return KEY_PGUP;   /* Ctrl-P */
+    case 12: return KEY_PGDN;   /* Ctrl-L */
+    case 29: return KEY_DEL;    /* Ctrl-] */
+    case 14: return KEY_INSERT; /* Ctrl-N */
+    case 17: return KEY_F1;     /* Ctrl-Q */
+    case 23: return KEY_F2;     /* Ctrl-W */
+    case 18: return KEY_F3;     /* Ctrl-R */
+    case 7: return KEY_SF3;     /* Ctrl-G */
+    case 20: return KEY_F4;     /* Ctrl-T */
+    case 25: return KEY_F5;     /* Ctrl-Y */
+    default: return k;
+    }
+}
+
+/* Longest line over 255 characters (1-based number), or 0. */
+static size_t long_line(const ed *e)
+{
+    size_t l = 0, p = 0;
+    while (p < e->n) {
+        size_t end = line_end(e, p);
+        l++;
+        if (end - p > CON_LINE_MAX)
+            return l;
+        p = end + 1;
+    }
+    return 0;
+}
+
+/* Returns the exit key: KEY_F1 (save), KEY_F2 (save and run), 27 (abandon). */
+static int edit_loop(ed *e)
+{
+    for (;;) {
+        draw(e);
+        int k = con_key(e->c);
+        e->msg[0] = 0;
+        if (k == CON_EOF)
+            return 27;
+        k = ctrl_key(k);
+        int twice = k == e->last_key;
+        e->last_key = k;
+        size_t ls = line_start(e, e->cur), le = line_end(e, e->cur);
+        int page = e->rows - 2;
+        if (e->mark) {
+            switch (k) {
+            case 27: e->mark = 0; continue;
+            case KEY_F4: case KEY_F5: case KEY_DEL: mark_end(e, k); continue;
+            default: break;
+            }
+        }
+        switch (k) {
+        case KEY_LEFT:
+            if (e->cur > 0)
+                e->cur--;
+            break;
+        case KEY_RIGHT:
+            if (e->cur < e->n)
+                e->cur++;
+            break;
+        case KEY_UP: move_vert(e, -1); break;
+        case KEY_DOWN: move_vert(e, 1); break;
+        case KEY_PGUP: move_vert(e, -page); break;
+        case KEY_PGDN: move_vert(e, page); break;
+        case KEY_HOME: /* twice: the start of the program */
+            e->cur = twice ? 0 : ls;
+            break;
+        case KEY_END: /* twice: the end of the program */
+            e->cur = twice ? line_start(e, e->n ? e->n - 1 : 0) : le;
+            if (twice)
+                e->cur = line_end(e, e->cur);
+            break;
+        case KEY_INSERT: e->insert = !e->insert; break;
+        case KEY_F4:
+            e->mark = 1;
+            e->mark_at = e->cur;
+            break;
+        case KEY_F5:
+            if (e->clip && !insert_text(e, e->cur, e->clip, e->nclip))
+                e->cur += e->nclip;
+            break;
+        case KEY_F3: {
+            char buf[CON_LINE_MAX + 1];
+            int r = ask(e, "Find (Use SHIFT-F3 to repeat): ", buf, sizeof buf);
+            if (r == -1 || (r == 0 && !buf[0]))
+                break;
+            if (r > 0)
+                memcpy(e->find, buf, sizeof buf);
+            do_find(e);
+            break;
+        }
+        case KEY_SF3: do_find(e); break;
+        case KEY_DEL:
+            if (e->mark)
+                break;
+            if (e->cur < e->n && !(e->t[e->cur] == '\n' && e->cur + 1 >= e->n))
+                delete_text(e, e->cur, 1);
+            break;
+        case 8: /* Backspace */
+            if (e->cur > 0) {
+                e->cur--;
+                delete_text(e, e->cur, 1);
+            }
+            break;
+        case '\r': case '\n':
+            if (!insert_text(e, e->cur, "\n", 1))
+                e->cur++;
+            break;
+        case '\t': { /* spaces to the next tab stop (OPTION TAB: 2) */
+            size_t col = e->cur - ls;
+            size_t nsp = 2 - col % 2;
+            if (!insert_text(e, e->cur, "  ", nsp))
+                e->cur += nsp;
+            break;
+        }
+        case 27: {
+            if (e->changed) {
+                char buf[8];
+                if (ask(e, "Exit and discard all changes (Y/N): ", buf, sizeof buf) < 1 ||
+                    toupper((unsigned char)buf[0]) != 'Y')
+                    break;
+            }
+            return 27;
+        }
+        case KEY_F1:
+        case KEY_F2: {
+            size_t bad = long_line(e);
+            if (bad) {
+                snprintf(e->msg, sizeof e->msg, " LINE %zu TOO LONG", bad);
+                break;
+            }
+            return k;
+        }
+        default:
+            if (k >= 32 && k < 127 && !e->mark) {
+                char ch = (char)k;
+                if (!e->insert && e->cur < e->n && e->t[e->cur] != '\n') {
+                    e->t[e->cur] = ch;
+                    e->changed = 1;
+                    e->cur++;
+                } else if (!insert_text(e, e->cur, &ch, 1)) {
+                    e->cur++;
+                }
+            }
+            break;
+        }
+    }
+}
+
+static void term_size(int *rows, int *cols)
+{
+    struct winsize ws;
+    *rows = 24;
+    *cols = 80;
+    if (ioctl(1, TIOCGWINSZ, &ws) == 0 && ws.ws_row >= 5 && ws.ws_col >= 20) {
+        *rows = ws.ws_row;
+        *cols = ws.ws_col;
+    }
+}
+
+int con_edit(console *c, const char *text, size_t len, size_t start_line, size_t start_col,
+             char **out_text,
+             size_t *out_len)
+{
+    ed e;
+    memset(&e, 0, sizeof e);
+    e.c = c;
+    e.insert = 1;
+    term_size(&e.rows, &e.cols);
+    /* tabs become spaces to even columns, as the loader reads them */
+    for (size_t i = 0; i < len; i++) {
+        char ch = text[i];
+        if (ch == '\r')
+            continue;
+        if (ch == '\t') {
+            size_t col = e.n - line_start(&e, e.n);
+            do {
+                if (grow(&e, e.n + 2))
+                    goto nomem;
+                e.t[e.n++] = ' ';
+            } while (++col % 2);
+            continue;
+        }
+        if (grow(&e, e.n + 2))
+            goto nomem;
+        e.t[e.n++] = ch;
+    }
+    if (e.n == 0 || e.t[e.n - 1] != '\n') {
+        if (grow(&e, e.n + 2))
+            goto nomem;
+        e.t[e.n++] = '\n';
+    }
+    e.cur = pos_of(&e, start_line, start_col);
+    con_term_raw(c, 1);
+    c->decode = 1;
+    out("\033[2J");
+    int k = edit_loop(&e);
+    c->decode = 0;
+    out("\033[2J\033[H");
+    fflush(stdout);
+    con_term_raw(c, 0);
+    c->cfg.host->col = 0;
+    c->edit_line = line_no(&e, e.cur);
+    c->edit_col = e.cur - line_start(&e, e.cur);
+    free(e.clip);
+    if (k == 27) {
+        free(e.t);
+        return 0;
+    }
+    if (e.n == 1) /* only the empty line the editor keeps */
+        e.n = 0;
+    *out_text = e.t;
+    *out_len = e.n;
+    return k == KEY_F2 ? 2 : 1;
+nomem:
+    free(e.t);
+    return -1;
+}

@@ -29,8 +29,8 @@ set(RAYMITE_DATA_DIR ${CMAKE_SOURCE_DIR}/data)
 
 # Each folder owns its own CMakeLists.txt. RAYMITE_DIRS can narrow the set
 # (e.g. -DRAYMITE_DIRS="src/engine;tests/engine") for focused work.
-set(RAYMITE_ALL_DIRS src/engine src/basic src/gfx src/platform src/bind
-    src/cli bench tests/engine tests/basic tests/gfx tests/bind tests/e2e
+set(RAYMITE_ALL_DIRS src/engine src/basic src/gfx src/platform src/fs src/bind
+    src/cli bench tests/engine tests/basic tests/gfx tests/fs tests/files tests/bind tests/e2e
     tests/fuzz tests/matrix tests/limits port/picomite)
 set(RAYMITE_DIRS "${RAYMITE_ALL_DIRS}" CACHE STRING "Folders to build")
 foreach(dir ${RAYMITE_DIRS})

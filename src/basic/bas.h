@@ -177,6 +177,12 @@ int bas_add_function(bas_vm *vm, const char *name, bas_fun_fn fn, void *ud,
 
 /* If the next token is the word (case-insensitive), consume it, return 1. */
 int bas_arg_word(bas_args *a, const char *word);
+/* Makes word (case-insensitive, at bracket depth 0) separate arguments
+ * like a comma from now on in this statement (at most three words), as in
+ * RENAME a$ AS b$, COPY a$ TO b$, OPEN f$ FOR mode AS #n. Returns the
+ * index of the argument that follows the first such word, or -1 if the
+ * word is not there. */
+int bas_arg_split_at(bas_args *a, const char *word);
 /* 1 if no tokens are left (after consumed words). */
 int bas_arg_empty(bas_args *a);
 /* Number of comma-separated arguments left (0 when nothing is left). */

@@ -12,6 +12,8 @@ struct bas_args {
     int pc, end;  /* tokens [pc, end) left */
     int n;        /* argument count, -1 until split */
     const char *text; /* the statement's line text */
+    const char *seps[3]; /* words that separate like a comma (bas_arg_split_at) */
+    int nseps;
     int32_t as[MAXARGS], ae[MAXARGS];
 };
 
@@ -106,6 +108,7 @@ static void args_init(bas_vm *vm, bas_args *a, int pc, int end)
     a->pc = pc;
     a->end = end;
     a->n = -1;
+    a->nseps = 0;
     int li = bas_line_of(vm, pc);
     a->text = li >= 0 ? vm->text + vm->lines[li].text : "";
 }
@@ -162,6 +165,30 @@ void bas_ext_function(bas_vm *vm, int exti, int *pc, int bracket, val *out)
 
 /* ---- argument helpers -------------------------------------------------- */
 
+/* 1 if token q is the word (case-insensitive) */
+static int tok_is(const bas_args *a, int q, const char *word)
+{
+    const tok *t = &a->vm->toks[q];
+    if (t->k != TK_NAME && t->k != TK_KW && t->k != TK_OP && t->k != TK_FN)
+        return 0;
+    size_t n = strlen(word);
+    if (t->len != n)
+        return 0;
+    for (size_t i = 0; i < n; i++)
+        if (toupper((unsigned char)a->text[t->col + i]) != toupper((unsigned char)word[i]))
+            return 0;
+    return 1;
+}
+
+/* 1 if token q is a separator word of bas_arg_split_at */
+static int is_sep(const bas_args *a, int q)
+{
+    for (int w = 0; w < a->nseps; w++)
+        if (tok_is(a, q, a->seps[w]))
+            return 1;
+    return 0;
+}
+
 static void split(bas_args *a)
 {
     if (a->n >= 0)
@@ -172,7 +199,8 @@ static void split(bas_args *a)
         return;
     int s = a->pc, depth = 0;
     for (int q = a->pc;; q++) {
-        if (q == a->end || (depth == 0 && vm->toks[q].k == TK_COMMA)) {
+        if (q == a->end ||
+            (depth == 0 && (vm->toks[q].k == TK_COMMA || (a->nseps && is_sep(a, q))))) {
             if (a->n >= MAXARGS)
                 bas_raise(vm, "Argument count");
             a->as[a->n] = s;
@@ -205,6 +233,18 @@ int bas_arg_word(bas_args *a, const char *word)
     a->pc++;
     a->n = -1;
     return 1;
+}
+
+int bas_arg_split_at(bas_args *a, const char *word)
+{
+    if (a->nseps < 3)
+        a->seps[a->nseps++] = word;
+    a->n = -1;
+    split(a);
+    for (int i = 1; i < a->n; i++)
+        if (tok_is(a, a->as[i] - 1, word))
+            return i;
+    return -1;
 }
 
 int bas_arg_empty(bas_args *a)

@@ -2,6 +2,7 @@
  * start and end, the screen side of PRINT, and the argument helpers every
  * command family shares. The only place gfx statuses become messages. */
 #include "bind_int.h"
+#include "files_int.h"
 
 #include <stdarg.h>
 #include <stdlib.h>
@@ -28,6 +29,7 @@ int bind_init(bind_ctx *b)
     ray_alloc heap = {heap_alloc, heap_release, NULL};
     ray_init(&b->ray, &heap);
     gfx_sprites_init(&b->sprites, &heap);
+    fs_init(&b->fs);
     if (gfx_init(&b->gfx, &heap) != GFX_OK)
         return -1;
     return bind_set_program_path(b, "");
@@ -40,6 +42,8 @@ void bind_free(bind_ctx *b)
     gfx_free(&b->gfx);
     free(b->base_dir);
     b->base_dir = NULL;
+    bind_files_free(b);
+    fs_free(&b->fs);
 }
 
 void bind_set_platform(bind_ctx *b, plat *p)
@@ -66,7 +70,8 @@ int bind_register(bind_ctx *b, bas_vm *vm)
     b->vm = vm;
     if (bind_graphics_register(b, vm) || bind_framebuffer_register(b, vm) ||
         bind_sprite_register(b, vm) || bind_input_register(b, vm) ||
-        bind_ray_register(b, vm) || bind_ray_fun_register(b, vm))
+        bind_ray_register(b, vm) || bind_ray_fun_register(b, vm) ||
+        bind_files_register(b, vm))
         return -1;
     return 0;
 }
@@ -79,6 +84,7 @@ void bind_program_start(bind_ctx *b)
 
 void bind_program_end(bind_ctx *b)
 {
+    bind_files_close_all(b); /* nothing a program wrote is lost */
     gfx_fb_close_all(&b->gfx);
     gfx_sprites_reset(&b->sprites);
     ray_shutdown(&b->ray);

@@ -8,6 +8,7 @@
 #include <stddef.h>
 
 #include "bas.h"
+#include "fs.h"
 #include "gfx.h"
 #include "gfx_sprite.h"
 #include "plat.h"
@@ -22,6 +23,12 @@ typedef struct bind_ctx {
     bas_vm *vm;          /* set by bind_register */
     char *base_dir;      /* folder relative file names start from ("" =
                             the current folder); owned */
+    fs_ctx fs;           /* drives A: and B:, cwd, sandbox (bind_files.h) */
+    struct bind_files *files; /* open files #1-#10, DIR$ state; owned */
+    /* console output of commands (FILES, LIST): the host's PRINT path;
+     * NULL drops it */
+    void (*out)(void *out_ctx, const char *text, size_t len);
+    void *out_ctx;
     char key_text[1];    /* INKEY$'s result, alive until the core copies it */
 } bind_ctx;
 

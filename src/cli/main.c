@@ -5,6 +5,7 @@
 #define _POSIX_C_SOURCE 200809L
 #include "bas.h"
 #include "bind.h"
+#include "bind_files.h"
 #include "console_host.h"
 #include "options.h"
 #include "plat.h"
@@ -95,7 +96,8 @@ static int run_cli(int argc, char **argv, cli_opts *o)
         return 1;
     }
     bind_ctx b;
-    if (bind_init(&b) || bind_set_program_path(&b, o->prog)) {
+    if (bind_init(&b) || bind_set_program_path(&b, o->prog) ||
+        bind_files_set_drives(&b, o->prog, o->drive[0], o->drive[1])) {
         free(src);
         bind_free(&b);
         fprintf(stderr, "raymite: out of memory\n");
@@ -108,6 +110,8 @@ static int run_cli(int argc, char **argv, cli_opts *o)
     ch.have_seed = o->have_seed;
     ch.seed = o->seed;
     ch.bind = &b;
+    b.out = host.out;
+    b.out_ctx = host.ctx;
     bas_vm *vm = bas_new(&host);
     if (!vm) {
         free(src);

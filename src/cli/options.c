@@ -142,6 +142,18 @@ static int set_has_display(cli_opts *o, const char *arg, char *err, size_t errle
     return 0;
 }
 
+/* --drive A=DIR or B=DIR (the letter in either case) */
+static int set_drive(cli_opts *o, const char *arg, char *err, size_t errlen)
+{
+    int d = (arg[0] == 'A' || arg[0] == 'a') ? 0 : (arg[0] == 'B' || arg[0] == 'b') ? 1 : -1;
+    if (d < 0 || arg[1] != '=' || !arg[2]) {
+        snprintf(err, errlen, "--drive needs A=DIR or B=DIR, not '%s'", arg);
+        return -1;
+    }
+    o->drive[d] = arg + 2;
+    return 0;
+}
+
 static int set_version(cli_opts *o, const char *arg, char *err, size_t errlen)
 {
     (void)arg, (void)err, (void)errlen;
@@ -168,6 +180,7 @@ static const opt_def options[] = {
     {"--seed", "N", set_seed, "seed RND with N for a repeatable run"},
     {"--continuation", NULL, set_continuation, "join lines ending in \" _\" (OPTION CONTINUATION LINES)"},
     {"--strict", NULL, set_strict, "reject raymite extensions to the firmware's language"},
+    {"--drive", "A=DIR", set_drive, "the folder of drive A: or B: (repeatable; docs/drives.md)"},
     {"--has-display", NULL, set_has_display, "exit 0 if a window can open here, else 1"},
     {"--version", NULL, set_version, "print the version and exit"},
     {"--help", NULL, set_help, "print this help and exit"},

@@ -26,6 +26,8 @@ typedef struct cli_opts {
     int continuation;     /* --continuation: OPTION CONTINUATION LINES ON */
     int strict;           /* --strict: reject raymite language extensions */
     int has_display;      /* --has-display: exit 0 when a window can open */
+    const char *drive[2]; /* --drive A=DIR / B=DIR: the folders of A: and B:
+                             (NULL: the defaults, docs/drives.md) */
     int version;          /* --version */
     int help;             /* --help */
 } cli_opts;

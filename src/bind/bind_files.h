@@ -1,0 +1,53 @@
+/* bind_files.h - how every command that touches a file names it: a BASIC
+ * file name resolved on the drives A: and B: (src/fs, the sandbox), with
+ * the firmware's error raised when that fails. Sound, images, sprites and
+ * the prompt open their files through these, so one place resolves every
+ * name (docs/drives.md). Every function that fails raises the BASIC error
+ * and does not return; b->vm must be set (bind_register). */
+#ifndef RAYMITE_BIND_FILES_H
+#define RAYMITE_BIND_FILES_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+#include "bind.h"
+
+/* Raises the firmware's text for e on drive d. */
+_Noreturn void bind_fs_fail(bind_ctx *b, fs_err e, int drive);
+
+/* name (len bytes, a BASIC string) as a drive path. ext (".bmp", or NULL):
+ * appended when the last component has no '.', as the firmware's
+ * AppendDefaultExtension does. */
+void bind_file_parse(bind_ctx *b, const char *name, size_t len, const char *ext,
+                     fs_path *out);
+
+/* Opens name for reading ("r"), writing ("w", truncated), appending ("a")
+ * or both ("r+", created when missing). Never returns NULL. The caller
+ * owns the FILE and must fclose it before raising any error of its own. */
+FILE *bind_file_open(bind_ctx *b, const char *name, size_t len, const char *mode,
+                     const char *ext);
+
+/* The sandboxed host path for loaders that open by name (malloc'd; free it
+ * before raising anything). must_exist: 1 to raise "Could not find the
+ * file" when it is not there; 0 when it is to be made (its folder must
+ * exist). */
+char *bind_file_path(bind_ctx *b, const char *name, size_t len, int must_exist,
+                     const char *ext);
+
+/* ---- the file table (files.c) ------------------------------------------ */
+
+/* Registers DRIVE, CWD$, CHDIR, MKDIR, RMDIR, DIR$, FILES, KILL, RENAME,
+ * COPY and the file channels; 0 or -1 (out of memory). */
+int bind_files_register(bind_ctx *b, bas_vm *vm);
+
+/* Flushes and closes every open file (program end, error or Ctrl-C). */
+void bind_files_close_all(bind_ctx *b);
+
+/* Sets the drive folders for a run of prog_path: B: is dir_b (NULL: the
+ * program's folder), A: is dir_a (NULL: $XDG_DATA_HOME/raymite/A, or
+ * ~/.local/share/raymite/A, made on first use). B: becomes current.
+ * Returns 0, or -1 when out of memory. */
+int bind_files_set_drives(bind_ctx *b, const char *prog_path, const char *dir_a,
+                          const char *dir_b);
+
+#endif

@@ -1,0 +1,137 @@
+/* files.c - the bind side of src/fs: BASIC names to drive paths with the
+ * firmware's errors raised (bind_files.h), the drive folders of a run, and
+ * the table of open files that program end flushes and closes. */
+#define _POSIX_C_SOURCE 200809L
+#include "bind_files.h"
+#include "files_int.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+_Noreturn void bind_fs_fail(bind_ctx *b, fs_err e, int drive)
+{
+    bas_error(b->vm, "%s", fs_message(&b->fs, e, drive));
+}
+
+void bind_file_parse(bind_ctx *b, const char *name, size_t len, const char *ext,
+                     fs_path *out)
+{
+    char buf[FS_NAME_MAX + 16];
+    if (ext && len <= FS_NAME_MAX && !memchr(name, 0, len)) {
+        /* AppendDefaultExtension: no '.' after the last separator */
+        size_t i = len;
+        while (i > 0 && name[i - 1] != '/' && name[i - 1] != '\\' && name[i - 1] != '.')
+            i--;
+        if (i == 0 || name[i - 1] != '.') {
+            memcpy(buf, name, len);
+            strcpy(buf + len, ext);
+            name = buf;
+            len += strlen(ext);
+        }
+    }
+    fs_err e = fs_parse(&b->fs, name, len, out);
+    if (e)
+        bind_fs_fail(b, e, b->fs.cur);
+}
+
+FILE *bind_file_open(bind_ctx *b, const char *name, size_t len, const char *mode,
+                     const char *ext)
+{
+    fs_path p;
+    bind_file_parse(b, name, len, ext, &p);
+    fs_err e;
+    FILE *f = fs_open(&b->fs, &p, mode, &e);
+    if (!f)
+        bind_fs_fail(b, e, p.drive);
+    return f;
+}
+
+char *bind_file_path(bind_ctx *b, const char *name, size_t len, int must_exist,
+                     const char *ext)
+{
+    fs_path p;
+    bind_file_parse(b, name, len, ext, &p);
+    fs_err e;
+    char *h = fs_host_path(&b->fs, &p, must_exist, &e);
+    if (!h)
+        bind_fs_fail(b, e, p.drive);
+    return h;
+}
+
+bind_files *bind_files_of(bind_ctx *b)
+{
+    if (!b->files) {
+        b->files = calloc(1, sizeof *b->files);
+        if (!b->files)
+            bas_error(b->vm, "Not enough memory");
+    }
+    return b->files;
+}
+
+void bind_files_close_all(bind_ctx *b)
+{
+    bind_files *t = b->files;
+    if (!t)
+        return;
+    for (int i = 1; i <= BIND_MAX_FILES; i++)
+        if (t->ch[i].f) {
+            fclose(t->ch[i].f);
+            t->ch[i].f = NULL;
+        }
+    fs_list_free(&t->dir);
+    t->dir_next = 0;
+}
+
+void bind_files_free(bind_ctx *b)
+{
+    bind_files_close_all(b);
+    free(b->files);
+    b->files = NULL;
+}
+
+int bind_files_set_drives(bind_ctx *b, const char *prog_path, const char *dir_a,
+                          const char *dir_b)
+{
+    int r = 0;
+    if (dir_b)
+        r |= fs_set_root(&b->fs, 1, dir_b, 0);
+    else {
+        const char *slash = prog_path ? strrchr(prog_path, '/') : NULL;
+        if (!slash)
+            r |= fs_set_root(&b->fs, 1, ".", 0);
+        else {
+            size_t n = (size_t)(slash - prog_path);
+            char *d = malloc(n + 2);
+            if (!d)
+                return -1;
+            memcpy(d, prog_path, n);
+            d[n] = 0;
+            if (n == 0)
+                strcpy(d, "/");
+            r |= fs_set_root(&b->fs, 1, d, 0);
+            free(d);
+        }
+    }
+    if (dir_a)
+        r |= fs_set_root(&b->fs, 0, dir_a, 0);
+    else {
+        const char *xdg = getenv("XDG_DATA_HOME");
+        const char *home = getenv("HOME");
+        char *d = NULL;
+        if (xdg && xdg[0] == '/') {
+            d = malloc(strlen(xdg) + 16);
+            if (d)
+                sprintf(d, "%s/raymite/A", xdg);
+        } else if (home && home[0] == '/') {
+            d = malloc(strlen(home) + 32);
+            if (d)
+                sprintf(d, "%s/.local/share/raymite/A", home);
+        }
+        if (d) {
+            r |= fs_set_root(&b->fs, 0, d, 1);
+            free(d);
+        } /* else A: has no folder: using it says so */
+    }
+    b->fs.cur = 1;
+    return r ? -1 : 0;
+}

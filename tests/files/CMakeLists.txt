@@ -1,0 +1,10 @@
+# tests/files: one BASIC program per file command, error and escape
+# attempt, run on fresh temporary drive folders by run_files_test.sh, which
+# also checks that a folder beside the drives is left alone.
+file(GLOB FILES_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.bas)
+foreach(bas ${FILES_TESTS})
+  get_filename_component(name ${bas} NAME_WE)
+  add_test(NAME files.${name}
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_files_test.sh
+                   $<TARGET_FILE:raymite> ${bas} ${CMAKE_CURRENT_BINARY_DIR}/out)
+endforeach()

@@ -1,0 +1,32 @@
+' CWD$, MKDIR, CHDIR: B:/ current at the start, ".." and "." resolved,
+' back slashes as slashes, ".." at the root stays at the root
+PRINT CWD$
+MKDIR "games"
+MKDIR "games\maze"
+CHDIR "games"
+PRINT CWD$
+CHDIR "maze"
+PRINT CWD$
+CHDIR ".."
+PRINT CWD$
+CHDIR "./maze/../maze"
+PRINT CWD$
+CHDIR "\"
+PRINT CWD$
+CHDIR "../../../.."
+PRINT CWD$
+CHDIR "/games/maze"
+CHDIR "B:/"
+PRINT CWD$
+CHDIR ""
+CHDIR "."
+PRINT CWD$
+DRIVE "A:"
+PRINT CWD$
+MKDIR "A:/data"
+CHDIR "data"
+PRINT CWD$
+DRIVE "B:"
+PRINT CWD$
+DRIVE "a:"
+PRINT CWD$

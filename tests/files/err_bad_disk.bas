@@ -1,0 +1,2 @@
+' a C: prefix in a name (no USB drive on this build)
+KILL "C:/x"

@@ -1,0 +1,2 @@
+' CHDIR into a file
+CHDIR "err_chdir_file.bas"

@@ -1,0 +1,2 @@
+' CHDIR into a folder that is not there
+CHDIR "nowhere"

@@ -1,0 +1,2 @@
+' CHDIR, MKDIR, RMDIR, RENAME work on the current drive only
+CHDIR "A:/"

@@ -1,0 +1,2 @@
+' COPY of a file that is not there
+COPY "nothing" TO "x"

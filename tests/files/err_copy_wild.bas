@@ -1,0 +1,2 @@
+' the bulk copy: not in a program
+COPY "*.bas" TO "A:/"

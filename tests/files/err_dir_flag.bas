@@ -1,0 +1,2 @@
+' DIR$'s type is FILE, DIR or ALL
+PRINT DIR$("*", FILES)

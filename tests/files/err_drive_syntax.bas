@@ -1,0 +1,2 @@
+' DRIVE knows A: and B: only
+DRIVE "C:"

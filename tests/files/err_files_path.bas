@@ -1,0 +1,2 @@
+' FILES in a folder that is not there
+FILES "nodir/*"

@@ -1,0 +1,2 @@
+' FILES's sort is NAME, TIME, SIZE or TYPE
+FILES "*", DATE

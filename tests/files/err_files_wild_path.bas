@@ -1,0 +1,2 @@
+' wildcards in the path part of FILES
+FILES "s*/x"

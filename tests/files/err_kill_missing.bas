@@ -1,0 +1,2 @@
+' KILL of a file that is not there
+KILL "nothing.txt"

@@ -1,0 +1,2 @@
+' the bulk erase asks for confirmation: not in a program
+KILL "*.bas", ALL

@@ -1,0 +1,2 @@
+' MKDIR on the drive that is not current
+MKDIR "A:/x"

@@ -1,0 +1,2 @@
+' a name with a character the firmware refuses
+KILL "a<b"

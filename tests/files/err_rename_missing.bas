@@ -1,0 +1,2 @@
+' RENAME of a name that is not there
+RENAME "x" AS "y"

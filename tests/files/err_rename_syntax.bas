@@ -1,0 +1,2 @@
+' RENAME needs AS
+RENAME "x", "y"

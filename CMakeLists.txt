@@ -43,6 +43,14 @@ if(RAYMITE_DIRS STREQUAL "all" OR "port/picomite" IN_LIST RAYMITE_DIRS)
 else()
   set(raymite_dirs ${RAYMITE_DIRS})
 endif()
+if(EMSCRIPTEN)
+  # The browser build (make web, scripts/web-build): the program's
+  # libraries (every src/ folder but the command line) and src/web.
+  file(GLOB raymite_dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_SOURCE_DIR}
+       ${CMAKE_SOURCE_DIR}/src/*)
+  list(REMOVE_ITEM raymite_dirs src/cli)
+  set(CMAKE_C_FLAGS_RELEASE "-O2") # no DWARF in the page's wasm
+endif()
 foreach(dir ${raymite_dirs})
   if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})

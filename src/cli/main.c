@@ -5,6 +5,7 @@
 #define _POSIX_C_SOURCE 200809L
 #include "bas.h"
 #include "bind.h"
+#include "bind_files.h"
 #include "console.h"
 #include "console_host.h"
 #include "options.h"
@@ -94,7 +95,8 @@ static int run_cli(int argc, char **argv, cli_opts *o)
         return 1;
     }
     bind_ctx b;
-    if (bind_init(&b) || bind_set_program_path(&b, o->prog ? o->prog : "./prompt")) {
+    if (bind_init(&b) || bind_set_program_path(&b, o->prog ? o->prog : "./prompt") ||
+        bind_files_set_drives(&b, o->prog ? o->prog : "./prompt", o->drive[0], o->drive[1])) {
         free(src);
         bind_free(&b);
         fprintf(stderr, "raymite: out of memory\n");
@@ -107,6 +109,10 @@ static int run_cli(int argc, char **argv, cli_opts *o)
     ch.have_seed = o->have_seed;
     ch.seed = o->seed;
     ch.bind = &b;
+    if (!o->prog)
+        b.fs.cur = 0; /* the prompt starts on A:, as the device does */
+    b.out = host.out;
+    b.out_ctx = host.ctx;
     bas_vm *vm = bas_new(&host);
     if (!vm) {
         free(src);

@@ -29,10 +29,10 @@ set(RAYMITE_DATA_DIR ${CMAKE_SOURCE_DIR}/data)
 
 # Each folder owns its own CMakeLists.txt. RAYMITE_DIRS can narrow the set
 # (e.g. -DRAYMITE_DIRS="src/engine;tests/engine") for focused work.
-set(RAYMITE_ALL_DIRS src/engine src/basic src/gfx src/platform src/audio src/bind
-    src/console src/cli bench tests/engine tests/basic tests/gfx tests/bind tests/audio tests/e2e
-    tests/console
-    tests/fuzz tests/matrix tests/limits port/picomite)
+set(RAYMITE_ALL_DIRS src/engine src/basic src/gfx src/platform src/audio src/fs src/bind
+    src/console src/cli bench tests/engine tests/basic tests/gfx tests/fs tests/files tests/bind
+    tests/audio tests/e2e tests/console
+    tests/fuzz tests/matrix tests/limits tests/pixels port/picomite)
 # The default is "all", so folders added later are built in an existing build
 # folder too; a cache from before holds the whole list then, recognised by
 # port/picomite (which no narrowed set names), and counts as "all".
@@ -42,6 +42,14 @@ if(RAYMITE_DIRS STREQUAL "all" OR "port/picomite" IN_LIST RAYMITE_DIRS)
   set(raymite_dirs ${RAYMITE_ALL_DIRS})
 else()
   set(raymite_dirs ${RAYMITE_DIRS})
+endif()
+if(EMSCRIPTEN)
+  # The browser build (make web, scripts/web-build): the program's
+  # libraries (every src/ folder but the command line) and src/web.
+  file(GLOB raymite_dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_SOURCE_DIR}
+       ${CMAKE_SOURCE_DIR}/src/*)
+  list(REMOVE_ITEM raymite_dirs src/cli)
+  set(CMAKE_C_FLAGS_RELEASE "-O2") # no DWARF in the page's wasm
 endif()
 foreach(dir ${raymite_dirs})
   if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt)

@@ -1,10 +1,11 @@
 /* main.c - the raymite executable: parse the command line, set up the
  * display, engine and platform (bind), load the program, run it, finish
- * the captures, map the end status to an exit code (0 end or --frames
- * reached, 1 BASIC error, 124 timeout, 130 Ctrl-C or window closed). */
+ * the captures, map the end status to an exit code (0 end, --frames or
+ * --seconds reached or console input used up, 1 BASIC error, 124 timeout, 130 Ctrl-C or window closed). */
 #define _POSIX_C_SOURCE 200809L
 #include "bas.h"
 #include "bind.h"
+#include "bind_files.h"
 #include "console.h"
 #include "console_host.h"
 #include "options.h"
@@ -29,7 +30,7 @@ static uint64_t count_statements(void *ctx)
 static plat_kind kind_of(const cli_opts *o)
 {
     if (o->headless || o->frames || o->keys || o->screenshot || o->record ||
-        o->record_audio)
+        o->record_audio || o->seconds > 0)
         return PLAT_HEADLESS;
     return o->window ? PLAT_WINDOW : PLAT_AUTO;
 }
@@ -94,7 +95,8 @@ static int run_cli(int argc, char **argv, cli_opts *o)
         return 1;
     }
     bind_ctx b;
-    if (bind_init(&b) || bind_set_program_path(&b, o->prog ? o->prog : "./prompt")) {
+    if (bind_init(&b) || bind_set_program_path(&b, o->prog ? o->prog : "./prompt") ||
+        bind_files_set_drives(&b, o->prog ? o->prog : "./prompt", o->drive[0], o->drive[1])) {
         free(src);
         bind_free(&b);
         fprintf(stderr, "raymite: out of memory\n");
@@ -107,6 +109,10 @@ static int run_cli(int argc, char **argv, cli_opts *o)
     ch.have_seed = o->have_seed;
     ch.seed = o->seed;
     ch.bind = &b;
+    if (!o->prog)
+        b.fs.cur = 0; /* the prompt starts on A:, as the device does */
+    b.out = host.out;
+    b.out_ctx = host.ctx;
     bas_vm *vm = bas_new(&host);
     if (!vm) {
         free(src);
@@ -121,6 +127,7 @@ static int run_cli(int argc, char **argv, cli_opts *o)
     cfg.screenshot_scale = o->scale;
     cfg.keys = o->keys;
     cfg.max_frames = o->frames;
+    cfg.max_seconds = o->seconds;
     cfg.screenshot = o->screenshot;
     cfg.record = o->record;
     cfg.record_audio = o->record_audio;
@@ -166,8 +173,13 @@ static int run_cli(int argc, char **argv, cli_opts *o)
     case BAS_OK:
         code = 0;
         break;
+    case BAS_NOINPUT:
+        fflush(stdout);
+        fprintf(stderr, "raymite: no more console input\n");
+        code = 0;
+        break;
     case BAS_BREAK:
-        if (stop == PLAT_STOP_FRAMES) {
+        if (stop == PLAT_STOP_FRAMES || stop == PLAT_STOP_TIME) {
             code = 0;
         } else if (ch.timed_out) {
             fprintf(stderr, "raymite: stopped after the %g s timeout\n", o->timeout_s);

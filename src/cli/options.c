@@ -114,6 +114,19 @@ static int set_timeout(cli_opts *o, const char *arg, char *err, size_t errlen)
     return 0;
 }
 
+static int set_seconds(cli_opts *o, const char *arg, char *err, size_t errlen)
+{
+    char *end;
+    errno = 0;
+    double s = strtod(arg, &end);
+    if (errno || end == arg || *end || !(s > 0) || s > 1e9) {
+        snprintf(err, errlen, "--seconds needs a positive number of seconds, not '%s'", arg);
+        return -1;
+    }
+    o->seconds = s;
+    return 0;
+}
+
 static int set_seed(cli_opts *o, const char *arg, char *err, size_t errlen)
 {
     char *end;
@@ -156,6 +169,18 @@ static int set_has_display(cli_opts *o, const char *arg, char *err, size_t errle
     return 0;
 }
 
+/* --drive A=DIR or B=DIR (the letter in either case) */
+static int set_drive(cli_opts *o, const char *arg, char *err, size_t errlen)
+{
+    int d = (arg[0] == 'A' || arg[0] == 'a') ? 0 : (arg[0] == 'B' || arg[0] == 'b') ? 1 : -1;
+    if (d < 0 || arg[1] != '=' || !arg[2]) {
+        snprintf(err, errlen, "--drive needs A=DIR or B=DIR, not '%s'", arg);
+        return -1;
+    }
+    o->drive[d] = arg + 2;
+    return 0;
+}
+
 static int set_version(cli_opts *o, const char *arg, char *err, size_t errlen)
 {
     (void)arg, (void)err, (void)errlen;
@@ -175,7 +200,8 @@ static const opt_def options[] = {
     {"--window", NULL, set_window, "open the window, fail without a display"},
     {"--scale", "N", set_scale, "window pixel size (default 3); headless PNG/GIF size (1)"},
     {"--frames", "N", set_frames, "headless: end after N presented frames (exit 0)"},
-    {"--keys", "SCRIPT", set_keys, "headless key presses \"T:KEY[*N] ...\", T in 1/60 s (repeatable)"},
+    {"--keys", "SCRIPT", set_keys, "headless keys and text \"T:KEY[*N] T:\\\"text\\n\\\" ...\", T in 1/60 s"},
+    {"--seconds", "S", set_seconds, "headless: end when the virtual clock reaches S s (exit 0)"},
     {"--screenshot", "FILE", set_screenshot, "headless: write the last frame as a PNG"},
     {"--record", "FILE", set_record, "headless: write the presented frames as a GIF"},
     {"--record-audio", "FILE", set_record_audio, "headless: write the sound output as a 44.1 kHz WAV"},
@@ -183,6 +209,7 @@ static const opt_def options[] = {
     {"--seed", "N", set_seed, "seed RND with N for a repeatable run"},
     {"--continuation", NULL, set_continuation, "join lines ending in \" _\" (OPTION CONTINUATION LINES)"},
     {"--strict", NULL, set_strict, "reject raymite extensions to the firmware's language"},
+    {"--drive", "A=DIR", set_drive, "the folder of drive A: or B: (repeatable; docs/drives.md)"},
     {"--prompt", NULL, set_prompt, "the PicoMite prompt (also with no PROG); PROG runs first"},
     {"--has-display", NULL, set_has_display, "exit 0 if a window can open here, else 1"},
     {"--version", NULL, set_version, "print the version and exit"},

@@ -34,6 +34,7 @@ typedef struct plat_ops {
     void (*frame_wait)(plat *p);
     void (*copy_to_n)(plat *p);
     void (*sync_keys)(plat *p); /* before key reads; may be NULL */
+    bool (*keys_to_come)(plat *p); /* NULL: always */
     int (*finish)(plat *p, char *err, size_t err_len);
     void (*destroy)(plat *p);
     void (*audio_source)(plat *p); /* p->audio_fn changed; may be NULL */
@@ -59,6 +60,7 @@ struct plat {
 int plat_headless_open(plat *p, const plat_config *cfg, char *err,
                        size_t err_len);
 int plat_sdl_open(plat *p, const plat_config *cfg, char *err, size_t err_len);
+int plat_web_open(plat *p, const plat_config *cfg, char *err, size_t err_len);
 
 /* True once SIGINT has arrived since plat_create (cleared by nothing: a
  * break ends the program). */

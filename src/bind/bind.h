@@ -27,10 +27,6 @@ typedef struct bind_ctx {
                             the current folder); owned */
     fs_ctx fs;           /* drives A: and B:, cwd, sandbox (bind_files.h) */
     struct bind_files *files; /* open files #1-#10, DIR$ state; owned */
-    /* console output of commands (FILES, LIST): the host's PRINT path;
-     * NULL drops it */
-    void (*out)(void *out_ctx, const char *text, size_t len);
-    void *out_ctx;
 } bind_ctx;
 
 /* Prepares b in the boot mode (MODE 1) with empty sprites and a closed

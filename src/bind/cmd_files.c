@@ -20,8 +20,7 @@ static bind_ctx *ctx(void *ud)
 /* Console output of a command (FILES, COPY's "Copying ..."). */
 static void say(bind_ctx *b, const char *s)
 {
-    if (b->out)
-        b->out(b->out_ctx, s, strlen(s));
+    bas_channel_write(b->vm, 0, s, strlen(s));
 }
 
 /* Argument i as a file name string; *len gets its length. */
@@ -382,5 +381,5 @@ int bind_files_register(bind_ctx *b, bas_vm *vm)
         bas_add_command(vm, "RENAME", cmd_rename, b) ||
         bas_add_command(vm, "COPY", cmd_copy, b))
         return -1;
-    return 0;
+    return bind_channels_register(b, vm);
 }

@@ -10,6 +10,8 @@
 typedef struct bind_file {
     FILE *f;   /* NULL: not open */
     char mode; /* 'I' INPUT, 'O' OUTPUT, 'A' APPEND, 'R' RANDOM */
+    char last; /* 'r' / 'w': the last transfer (stdio turns need a seek) */
+    int drive; /* 0 A:, 1 B: (the error texts) */
 } bind_file;
 
 typedef struct bind_files {
@@ -21,6 +23,8 @@ typedef struct bind_files {
 
 /* The table (allocated on first use; "Not enough memory" raised). */
 bind_files *bind_files_of(bind_ctx *b);
+/* OPEN, CLOSE, FLUSH, SEEK, LOC(), LOF() and the core's channel hook. */
+int bind_channels_register(bind_ctx *b, bas_vm *vm);
 /* bind_free's part. */
 void bind_files_free(bind_ctx *b);
 

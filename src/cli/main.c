@@ -12,6 +12,7 @@
 #include "plat.h"
 
 #include <errno.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -111,8 +112,6 @@ static int run_cli(int argc, char **argv, cli_opts *o)
     ch.bind = &b;
     if (!o->prog)
         b.fs.cur = 0; /* the prompt starts on A:, as the device does */
-    b.out = host.out;
-    b.out_ctx = host.ctx;
     bas_vm *vm = bas_new(&host);
     if (!vm) {
         free(src);
@@ -209,6 +208,8 @@ static int run_cli(int argc, char **argv, cli_opts *o)
 
 int main(int argc, char **argv)
 {
+    /* a file past `ulimit -f` is a BASIC error (EFBIG), not a killed run */
+    signal(SIGXFSZ, SIG_IGN);
     cli_opts o;
     int code = run_cli(argc, argv, &o);
     cli_free(&o);

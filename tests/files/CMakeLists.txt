@@ -8,3 +8,7 @@ foreach(bas ${FILES_TESTS})
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_files_test.sh
                    $<TARGET_FILE:raymite> ${bas} ${CMAKE_CURRENT_BINARY_DIR}/out)
 endforeach()
+
+add_test(NAME files.ctrl_c COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/ctrl_c.sh)
+set_tests_properties(files.ctrl_c PROPERTIES ENVIRONMENT
+  "RAYMITE=$<TARGET_FILE:raymite>;OUT=${CMAKE_CURRENT_BINARY_DIR}/out")

@@ -13,6 +13,8 @@
 #   NAME.tree     expected "find A B" listing after the run ("path size"
 #                 for files, "path/" for folders; NAME.bas left out)
 #   NAME.args     extra options
+#   NAME.status   expected exit status when it is neither 0 nor 1
+#   NAME.ulimit   a file-size limit (ulimit -f, 512-byte blocks) for the run
 # TZ is UTC so that FILES prints the times the setup gave.
 set -u
 raymite=$1
@@ -33,11 +35,15 @@ args=""
 [ -f "$dir/$name.args" ] && args=$(cat "$dir/$name.args")
 want_status=0
 [ -f "$dir/$name.err" ] && want_status=1
+[ -f "$dir/$name.status" ] && want_status=$(cat "$dir/$name.status")
+limit=unlimited
+[ -f "$dir/$name.ulimit" ] && limit=$(cat "$dir/$name.ulimit")
 out="$outdir/$name.out"
 errout="$outdir/$name.errout"
 # shellcheck disable=SC2086
-TZ=UTC "$raymite" --headless --seed 1 --drive "A=$run/A" --drive "B=$run/B" $args \
-    "$run/B/$name.bas" >"$out" 2>"$errout" </dev/null
+(ulimit -f "$limit" && exec env TZ=UTC "$raymite" --headless --seed 1 \
+    --drive "A=$run/A" --drive "B=$run/B" $args "$run/B/$name.bas") \
+    >"$out" 2>"$errout" </dev/null
 status=$?
 if ! diff -u "$dir/$name.expected" "$out"; then
     echo "FAIL $name: stdout differs"

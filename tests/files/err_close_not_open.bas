@@ -1,0 +1,2 @@
+' CLOSE of a file number that is not open
+CLOSE #3

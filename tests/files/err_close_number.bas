@@ -1,0 +1,2 @@
+' CLOSE's file numbers are 1 to 10
+CLOSE #0

@@ -1,0 +1,2 @@
+' LOF's file number out of range
+PRINT LOF(#12)

@@ -1,0 +1,2 @@
+' OPEN's mode is INPUT, OUTPUT, APPEND or RANDOM
+OPEN "x" FOR READ AS #1

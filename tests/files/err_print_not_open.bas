@@ -1,0 +1,2 @@
+' PRINT # to a file number that is not open
+PRINT #2, "x"

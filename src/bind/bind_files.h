@@ -50,4 +50,15 @@ void bind_files_close_all(bind_ctx *b);
 int bind_files_set_drives(bind_ctx *b, const char *prog_path, const char *dir_a,
                           const char *dir_b);
 
+/* The program text to load (malloc'd, *out_len bytes, NUL-terminated):
+ * src itself when it uses no loader directive, else what the firmware's
+ * CMM2 loader makes of it (include.c: #INCLUDE, #DEFINE, #COMMENT,
+ * #MMDEBUG; comment-only lines dropped as the device drops them, so error
+ * line numbers count the merged program as the device counts them).
+ * Included names are relative to the current folder of the current drive
+ * (the program's folder at a run's start). NULL with the firmware's
+ * message in err when it fails. */
+char *bind_files_load_text(bind_ctx *b, const char *src, size_t len, size_t *out_len,
+                           char *err, size_t errlen);
+
 #endif

@@ -158,8 +158,19 @@ static int run_cli(int argc, char **argv, cli_opts *o)
         bind_free(&b);
         return pc;
     }
-    bas_status st = bas_load(vm, src, len, o->prog);
+    char lerr[128];
+    size_t tlen = 0;
+    char *text = bind_files_load_text(&b, src, len, &tlen, lerr, sizeof lerr);
     free(src);
+    bas_status st = BAS_ERROR;
+    if (!text) {
+        /* as the firmware's loader reports it: no program line yet */
+        fflush(stdout);
+        fprintf(stderr, "Error : %s\n", lerr);
+    } else {
+        st = bas_load(vm, text, tlen, o->prog);
+        free(text);
+    }
     if (st == BAS_OK) {
         bind_program_start(&b);
         st = bas_run(vm);

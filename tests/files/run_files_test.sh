@@ -10,6 +10,8 @@
 #   NAME.expected exact stdout (required)
 #   NAME.err      the error report: line 1 compared without case or
 #                 spacing, line 2 exactly; exit status 1 implied
+#   NAME.stderr   exact stderr (a report without a program line); use
+#                 NAME.status for its exit status
 #   NAME.tree     expected "find A B" listing after the run ("path size"
 #                 for files, "path/" for folders; NAME.bas left out)
 #   NAME.args     extra options
@@ -64,6 +66,11 @@ if [ -f "$dir/$name.err" ]; then
         echo "FAIL $name: error report differs"
         echo "--- expected"; cat "$dir/$name.err"
         echo "+++ actual"; cat "$errout"
+        fail=1
+    fi
+elif [ -f "$dir/$name.stderr" ]; then
+    if ! diff -u "$dir/$name.stderr" "$errout"; then
+        echo "FAIL $name: stderr differs"
         fail=1
     fi
 elif [ -s "$errout" ]; then

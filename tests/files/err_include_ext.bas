@@ -1,0 +1,3 @@
+' #INCLUDE takes .inc files only
+#INCLUDE "other.bas"
+PRINT "not run"

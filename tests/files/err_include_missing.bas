@@ -1,0 +1,2 @@
+' an include file that is not there
+#INCLUDE "missing.inc"

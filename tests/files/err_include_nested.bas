@@ -1,0 +1,3 @@
+' an include inside an include
+#INCLUDE "a"
+PRINT "not run"

@@ -31,7 +31,34 @@ typedef enum au_mode {
     AU_TONE,
     AU_SOUND,
     AU_ARRAY,
+    AU_SAMPLE,
+    AU_WAV,
+    AU_FLAC,
+    AU_MP3,
+    AU_MOD,
 } au_mode;
+
+/* A source of PCM for the file modes (decode.h makes them): read fills up
+ * to `frames` stereo frames (left, right) at `rate` frames a second and
+ * returns how many it made (fewer: the source has ended); close frees it.
+ * The mixer owns a stream from au_play_stream on and closes it when the
+ * play ends or stops, inside au_render / au_stop (so under the caller's
+ * lock). */
+typedef struct au_stream {
+    size_t (*read)(void *ctx, int16_t *lr, size_t frames);
+    void (*close)(void *ctx);
+    void *ctx;
+    double rate;
+} au_stream;
+
+/* One side's PLAY SAMPLE envelope and pitch. */
+typedef struct au_adsr {
+    double hz;          /* 10-48000 */
+    int attack_ms;      /* 0-30000 */
+    int decay_ms;       /* 0-30000 */
+    int sustain_pct;    /* 0-100 (on the volume curve) */
+    int release_ms;     /* 0-30000 */
+} au_adsr;
 
 /* PLAY SOUND wave forms, by the manual's letters. */
 typedef enum au_wave {
@@ -94,6 +121,35 @@ void au_tone(au_mixer *m, double left_hz, double right_hz, int64_t duration_ms);
  * Returns 0, or -1 for AU_WAVE_USER without a loaded table. */
 int au_sound(au_mixer *m, int n, bool left, bool right, au_wave wave,
              double hz, int volume);
+
+/* Starts a file mode (AU_WAV, AU_FLAC, AU_MP3, AU_MOD) on stream s (copied;
+ * the mixer owns s->ctx from now on), replacing whatever played. The
+ * stream's frames are held for 44100 / rate output frames each (the
+ * device's sample-and-hold; a 44.1 kHz source is played frame for frame),
+ * then scaled by PLAY VOLUME as a tone is. */
+void au_play_stream(au_mixer *m, au_mode mode, const au_stream *s);
+
+/* The running stream's ctx when `mode` plays (paused or not), else NULL;
+ * valid until the caller's lock is released. */
+void *au_stream_ctx(const au_mixer *m, au_mode mode);
+
+/* PLAY ARRAY: n 16-bit samples for each side (copied), played once at
+ * `rate` (10-48000) frames a second, replacing whatever played. Returns 0,
+ * or -1 when out of memory. */
+int au_play_array(au_mixer *m, const int16_t *left, const int16_t *right,
+                  size_t n, double rate);
+
+/* PLAY SAMPLE: one cycle of n samples a side (copied), looped at each
+ * side's pitch under its ADSR envelope (levels 0-2000 on PLAY VOLUME's
+ * curve, linear ramps in whole output frames, as the firmware computes
+ * them at 44.1 kHz). Replaces whatever played. Returns 0, or -1 when out of
+ * memory. */
+int au_play_sample(au_mixer *m, const int16_t *left, const int16_t *right,
+                   size_t n, const au_adsr env[2]);
+
+/* PLAY RELEASE: both envelopes go to their release. Returns 0, or -1 when
+ * no sample plays. */
+int au_release(au_mixer *m);
 
 /* PLAY LOAD SOUND: 4096 values 0-4095 (the centre is 2000). Returns 0, or
  * -1 if a table is loaded already ("Already loaded"). */

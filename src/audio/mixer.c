@@ -34,6 +34,14 @@ typedef struct side {
     int level;        /* NOISE: the current random level */
 } side;
 
+typedef enum { ENV_IDLE, ENV_ATTACK, ENV_DECAY, ENV_SUSTAIN, ENV_RELEASE } env_phase;
+
+/* One side's ADSR envelope: levels 0-2000 in 16.16 fixed point. */
+typedef struct env_state {
+    env_phase phase;
+    int32_t level, attack_inc, decay_dec, sustain, release_dec;
+} env_state;
+
 struct au_mixer {
     au_mode mode;
     bool paused;
@@ -48,8 +56,21 @@ struct au_mixer {
     side snd[AU_SOUNDS][2];
     uint32_t rng;
     bool noise_made, user_loaded;
+    /* the file modes and ARRAY: a stream held by sample-and-hold */
+    au_stream stream;
+    bool has_stream, stream_eof;
+    int16_t sbuf[2 * 512];
+    size_t sbuf_n, sbuf_pos;
+    uint64_t hold_acc, hold_step; /* 32.32 source frames per output frame */
+    /* SAMPLE */
+    int16_t *cycle[2];
+    size_t cycle_n;
+    uint64_t sphase[2], sinc[2]; /* 16.16 positions in the cycle */
+    env_state env[2];
     uint16_t sine[TABLE], tri[TABLE], noise[TABLE], user[TABLE];
 };
+
+static void drop_sources(au_mixer *m);
 
 int au_volume_curve(int level)
 {
@@ -102,6 +123,8 @@ au_mixer *au_new(void)
 
 void au_free(au_mixer *m)
 {
+    if (m)
+        drop_sources(m);
     free(m);
 }
 
@@ -118,6 +141,7 @@ static void sounds_off(au_mixer *m)
 
 void au_reset(au_mixer *m)
 {
+    drop_sources(m);
     m->mode = AU_NOTHING;
     m->paused = false;
     m->vol[0] = m->vol[1] = m->vol_target[0] = m->vol_target[1] = 100;
@@ -147,8 +171,20 @@ uint64_t au_ended(const au_mixer *m)
     return m->ended;
 }
 
+static void drop_sources(au_mixer *m)
+{
+    if (m->has_stream && m->stream.close)
+        m->stream.close(m->stream.ctx);
+    m->has_stream = false;
+    free(m->cycle[0]);
+    free(m->cycle[1]);
+    m->cycle[0] = m->cycle[1] = NULL;
+    m->cycle_n = 0;
+}
+
 void au_stop(au_mixer *m)
 {
+    drop_sources(m);
     m->mode = AU_NOTHING;
     m->paused = false;
     m->tone_left = 0;
@@ -186,6 +222,133 @@ void au_volume(au_mixer *m, int left, int right)
         m->mono = false;
 }
 
+/* A new mode replaces the old one: its sources go, the volume ramp
+ * restarts. */
+static void start_mode(au_mixer *m, au_mode mode)
+{
+    if (m->mode != AU_NOTHING)
+        au_stop(m);
+    m->mode = mode;
+    m->paused = false;
+    m->vol_tick = 0;
+}
+
+void au_play_stream(au_mixer *m, au_mode mode, const au_stream *s)
+{
+    start_mode(m, mode);
+    m->stream = *s;
+    m->has_stream = true;
+    m->stream_eof = false;
+    m->sbuf_n = m->sbuf_pos = 0;
+    m->hold_acc = 0;
+    double r = s->rate > 0 ? s->rate : AU_RATE;
+    m->hold_step = (uint64_t)(r / AU_RATE * 4294967296.0);
+}
+
+void *au_stream_ctx(const au_mixer *m, au_mode mode)
+{
+    return m->mode == mode && m->has_stream ? m->stream.ctx : NULL;
+}
+
+/* PLAY ARRAY's samples, as a stream over the mixer's own copy. */
+typedef struct array_src {
+    int16_t *lr;
+    size_t n, pos;
+} array_src;
+
+static size_t array_read(void *ctx, int16_t *lr, size_t frames)
+{
+    array_src *a = ctx;
+    size_t k = a->n - a->pos < frames ? a->n - a->pos : frames;
+    memcpy(lr, a->lr + 2 * a->pos, k * 4);
+    a->pos += k;
+    return k;
+}
+
+static void array_close(void *ctx)
+{
+    array_src *a = ctx;
+    free(a->lr);
+    free(a);
+}
+
+int au_play_array(au_mixer *m, const int16_t *left, const int16_t *right,
+                  size_t n, double rate)
+{
+    array_src *a = malloc(sizeof *a);
+    int16_t *lr = n ? malloc(n * 4) : NULL;
+    if (!a || (n && !lr)) {
+        free(a);
+        free(lr);
+        return -1;
+    }
+    for (size_t i = 0; i < n; i++) {
+        lr[2 * i] = left[i];
+        lr[2 * i + 1] = right[i];
+    }
+    a->lr = lr;
+    a->n = n;
+    a->pos = 0;
+    au_stream s = {array_read, array_close, a, rate};
+    au_play_stream(m, AU_ARRAY, &s);
+    return 0;
+}
+
+/* The firmware's envelope rates for one side at 44 frames a millisecond. */
+static void env_setup(env_state *e, const au_adsr *a)
+{
+    const int per_ms = AU_RATE / 1000;
+    int32_t sustain = curve[a->sustain_pct < 0 ? 0 : a->sustain_pct > 100 ? 100 : a->sustain_pct];
+    e->attack_inc = a->attack_ms > 0 ? (2000 << 16) / (a->attack_ms * per_ms) : (2000 << 16);
+    e->decay_dec = a->decay_ms > 0 ? ((2000 - sustain) << 16) / (a->decay_ms * per_ms)
+                                   : ((2000 - sustain) << 16);
+    e->sustain = sustain << 16;
+    e->release_dec = a->release_ms > 0 && e->sustain > 0
+                         ? e->sustain / (a->release_ms * per_ms)
+                         : (2000 << 16);
+    if (e->attack_inc < 1)
+        e->attack_inc = 1;
+    if (e->decay_dec < 1 && 2000 - sustain > 0)
+        e->decay_dec = 1;
+    if (e->release_dec < 1 && sustain > 0)
+        e->release_dec = 1;
+    e->phase = ENV_ATTACK;
+    e->level = 0;
+}
+
+int au_play_sample(au_mixer *m, const int16_t *left, const int16_t *right,
+                   size_t n, const au_adsr env[2])
+{
+    if (n == 0)
+        return -1;
+    int16_t *c0 = malloc(n * 2), *c1 = malloc(n * 2);
+    if (!c0 || !c1) {
+        free(c0);
+        free(c1);
+        return -1;
+    }
+    memcpy(c0, left, n * 2);
+    memcpy(c1, right, n * 2);
+    start_mode(m, AU_SAMPLE);
+    m->cycle[0] = c0;
+    m->cycle[1] = c1;
+    m->cycle_n = n;
+    for (int s = 0; s < 2; s++) {
+        m->sphase[s] = 0;
+        m->sinc[s] = (uint64_t)((float)n * (float)env[s].hz / (float)AU_RATE * 65536.0f);
+        env_setup(&m->env[s], &env[s]);
+    }
+    return 0;
+}
+
+int au_release(au_mixer *m)
+{
+    if (m->mode != AU_SAMPLE)
+        return -1;
+    m->env[0].phase = m->env[1].phase = ENV_RELEASE;
+    return 0;
+}
+
 void au_tone(au_mixer *m, double left_hz, double right_hz, int64_t duration_ms)
 {
     bool playing = m->mode == AU_TONE;
@@ -208,16 +371,14 @@ void au_tone(au_mixer *m, double left_hz, double right_hz, int64_t duration_ms)
             frames = (uint64_t)total;
         }
     }
+    if (!playing) {
+        start_mode(m, AU_TONE);
+        m->tone_phase[0] = m->tone_phase[1] = 0;
+    }
     m->mono = fl == fr && m->vol_target[0] == m->vol_target[1];
     m->tone_inc[0] = fl / (float)AU_RATE * 4096.0f;
     m->tone_inc[1] = fr / (float)AU_RATE * 4096.0f;
     m->tone_left = frames;
-    if (!playing) {
-        m->mode = AU_TONE;
-        m->paused = false;
-        m->tone_phase[0] = m->tone_phase[1] = 0;
-        m->vol_tick = 0;
-    }
 }
 
 static const uint16_t *table_of(au_mixer *m, au_wave w)
@@ -248,6 +409,10 @@ int au_sound(au_mixer *m, int n, bool left, bool right, au_wave wave,
             m->noise[k] = (uint16_t)random_level(m);
         m->noise_made = true;
     }
+    if (m->mode != AU_SOUND) {
+        start_mode(m, AU_SOUND);
+        m->sound_tick = 0;
+    }
     int target = (volume < 0 ? 0 : volume > 25 ? 25 : volume) * 41 / 25;
     for (int s = 0; s < 2; s++) {
         if (!(s == 0 ? left : right))
@@ -262,11 +427,6 @@ int au_sound(au_mixer *m, int n, bool left, bool right, au_wave wave,
             d->phase = 0;
         d->target = target;
         d->wave = wave;
-    }
-    if (m->mode != AU_SOUND) {
-        m->mode = AU_SOUND;
-        m->paused = false;
-        m->sound_tick = 0;
     }
     return 0;
 }
@@ -294,19 +454,25 @@ static int16_t tone_raw(const au_mixer *m, int s)
     return (int16_t)((m->sine[(int)m->tone_phase[s]] - CENTRE) * 16);
 }
 
-static void tone_frame(au_mixer *m, int16_t *lr)
+/* PLAY VOLUME on a frame of the tone, file and array modes: the curve
+ * moves one step every 11 frames. */
+static void volume_stage(au_mixer *m, int16_t *lr, int16_t l, int16_t r)
 {
     if (++m->vol_tick >= VOL_STEP_FRAMES) {
         m->vol_tick = 0;
         step_toward(&m->vol[0], m->vol_target[0]);
         step_toward(&m->vol[1], m->vol_target[1]);
     }
+    lr[0] = (int16_t)(l * curve[m->vol[0]] / 2048);
+    lr[1] = (int16_t)(r * curve[m->vol[1]] / 2048);
+}
+
+static void tone_frame(au_mixer *m, int16_t *lr)
+{
     m->tone_left--;
     /* a mono tone reads the left phase for both sides and leaves the
      * right phase where it was, as the device does */
-    int16_t raw[2] = {tone_raw(m, 0), tone_raw(m, m->mono ? 0 : 1)};
-    for (int s = 0; s < 2; s++)
-        lr[s] = (int16_t)(raw[s] * curve[m->vol[s]] / 2048);
+    volume_stage(m, lr, tone_raw(m, 0), tone_raw(m, m->mono ? 0 : 1));
     for (int s = 0; s < (m->mono ? 1 : 2); s++) {
         m->tone_phase[s] += m->tone_inc[s];
         if (m->tone_phase[s] >= 4096.0f)
@@ -361,6 +527,85 @@ static void sound_frame(au_mixer *m, int16_t *lr)
     }
 }
 
+/* A play that ended by itself. */
+static void finish(au_mixer *m)
+{
+    au_stop(m);
+    m->ended++;
+}
+
+/* The next frame of the stream, held for 44100 / rate output frames.
+ * Returns false (and makes nothing) once the stream has ended. */
+static bool stream_frame(au_mixer *m, int16_t *lr)
+{
+    while (m->sbuf_pos >= m->sbuf_n) {
+        if (m->stream_eof)
+            return false;
+        m->sbuf_pos -= m->sbuf_n;
+        size_t want = sizeof m->sbuf / sizeof m->sbuf[0] / 2;
+        m->sbuf_n = m->stream.read(m->stream.ctx, m->sbuf, want);
+        if (m->sbuf_n < want)
+            m->stream_eof = true;
+        if (m->sbuf_n == 0)
+            return false;
+    }
+    const int16_t *f = &m->sbuf[2 * m->sbuf_pos];
+    volume_stage(m, lr, f[0], f[1]);
+    m->hold_acc += m->hold_step;
+    m->sbuf_pos += (size_t)(m->hold_acc >> 32);
+    m->hold_acc &= 0xFFFFFFFFu;
+    return true;
+}
+
+static void env_tick(env_state *e)
+{
+    switch (e->phase) {
+    case ENV_ATTACK:
+        e->level += e->attack_inc;
+        if (e->level >= (2000 << 16)) {
+            e->level = 2000 << 16;
+            e->phase = ENV_DECAY;
+        }
+        break;
+    case ENV_DECAY:
+        e->level -= e->decay_dec;
+        if (e->level <= e->sustain) {
+            e->level = e->sustain;
+            e->phase = e->sustain > 0 ? ENV_SUSTAIN : ENV_IDLE;
+        }
+        break;
+    case ENV_RELEASE:
+        e->level -= e->release_dec;
+        if (e->level <= 0) {
+            e->level = 0;
+            e->phase = ENV_IDLE;
+        }
+        break;
+    default:
+        break;
+    }
+}
+
+/* One frame of PLAY SAMPLE; false once both envelopes have died (that
+ * frame is still made, as on the device). */
+static bool sample_frame(au_mixer *m, int16_t *lr)
+{
+    int16_t v[2];
+    uint64_t wrap = (uint64_t)m->cycle_n << 16;
+    for (int s = 0; s < 2; s++) {
+        size_t k = (size_t)(m->sphase[s] >> 16) % m->cycle_n;
+        v[s] = (int16_t)(m->cycle[s][k] * (m->env[s].level >> 16) / 2000);
+        m->sphase[s] += m->sinc[s];
+        if (m->sphase[s] >= wrap)
+            m->sphase[s] -= wrap;
+    }
+    volume_stage(m, lr, v[0], v[1]);
+    env_tick(&m->env[0]);
+    env_tick(&m->env[1]);
+    return !(m->env[0].phase == ENV_IDLE && m->env[0].level <= 0 &&
+             m->env[1].phase == ENV_IDLE && m->env[1].level <= 0);
+}
+
 void au_render(au_mixer *m, int16_t *lr, size_t frames)
 {
     for (size_t f = 0; f < frames; f++, lr += 2) {
@@ -379,7 +624,15 @@ void au_render(au_mixer *m, int16_t *lr, size_t frames)
         case AU_SOUND:
             sound_frame(m, lr);
             break;
+        case AU_SAMPLE:
+            if (!sample_frame(m, lr))
+                finish(m);
+            break;
+        case AU_NOTHING:
+            break;
         default:
+            if (!stream_frame(m, lr))
+                finish(m);
             break;
         }
     }
@@ -429,6 +682,17 @@ void au_skip(au_mixer *m, uint64_t frames)
             ramp_by(&m->vol[s], m->vol_target[s], steps);
             if (s == 0 || !m->mono)
                 m->tone_phase[s] = advance_phase(m->tone_phase[s], m->tone_inc[s], frames);
+        }
+    } else if (m->mode != AU_SOUND && m->mode != AU_NOTHING) {
+        /* files, arrays and samples are made and dropped, so their ends
+         * come on time; a skip beyond a minute of audio leaves the rest
+         * unplayed (bounded work for an hour's PAUSE over a looping MOD) */
+        int16_t scratch[2 * 1024];
+        uint64_t todo = frames < (uint64_t)AU_RATE * 60 ? frames : (uint64_t)AU_RATE * 60;
+        while (todo > 0 && m->mode != AU_NOTHING) {
+            size_t k = todo > 1024 ? 1024 : (size_t)todo;
+            au_render(m, scratch, k);
+            todo -= k;
         }
     } else if (m->mode == AU_SOUND) {
         uint64_t steps = (m->sound_tick + frames) / SOUND_STEP_FRAMES;

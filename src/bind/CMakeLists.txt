@@ -5,5 +5,5 @@ add_library(raymite_bind STATIC
   ray_common.c cmd_ray.c fun_ray.c cmd_play.c)
 target_include_directories(raymite_bind PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(raymite_bind
-  PUBLIC raymite_basic raymite_gfx raymite_platform raymite_engine raymite_audio
+  PUBLIC raymite_basic raymite_gfx raymite_platform raymite_engine raymite_audio raymite_decode
   PRIVATE m raymite_warnings)

@@ -5,16 +5,21 @@
 #include "bind_int.h"
 
 #include <ctype.h>
+#include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "audio.h"
+#include "decode.h"
 
 /* What the output is used for, in the words of "Sound output in use for". */
 static const char *mode_name(const au_mixer *m)
 {
-    static const char *const playing[] = {"OFF", "TONE", "SOUND", "ARRAY"};
+    static const char *const playing[] = {"OFF", "TONE", "SOUND", "ARRAY", "SAMPLE",
+                                          "WAV", "FLAC", "MP3", "MOD"};
     static const char *const paused[] = {"OFF", "PAUSED TONE", "PAUSED SOUND",
-                                         "PAUSED ARRAY"};
+                                         "PAUSED ARRAY", "PAUSED SAMPLE", "PAUSED WAV",
+                                         "PAUSED FLAC", "PAUSED MP3", "PAUSED MOD"};
     au_mode mode = au_mode_of(m);
     return au_paused(m) ? paused[mode] : playing[mode];
 }
@@ -212,6 +217,211 @@ static void play_volume(bas_vm *vm, bind_ctx *b, bas_args *a)
     unlock(b);
 }
 
+/* 16-bit sample k of an integer array read as packed samples, four to an
+ * element, lowest bits first (the firmware reads the array's memory). */
+static int16_t packed(const bas_array *arr, size_t k)
+{
+    return (int16_t)((uint64_t)arr->ints[k / 4] >> (16 * (k % 4)));
+}
+
+/* The two same-sized integer arrays of PLAY ARRAY and PLAY SAMPLE. */
+static size_t two_arrays(bas_vm *vm, bas_args *a, bas_array *l, bas_array *r)
+{
+    size_t n = int_array_arg(vm, a, 0, l);
+    if (int_array_arg(vm, a, 1, r) != n)
+        bas_error(vm, "Array size mismatch");
+    return n;
+}
+
+static double freq_10_48000(bas_vm *vm, bas_args *a, int i)
+{
+    double f = bas_arg_float(a, i);
+    if (!(f >= 10.0 && f <= 48000.0))
+        bas_error(vm, "Invalid frequency 10.0 - 48000.0");
+    return f;
+}
+
+/* PLAY ARRAY left%(), right%(), rate [, start [, end [, interrupt]]]: the
+ * arrays' packed 16-bit samples from start to end - 1, once. As on the
+ * device, it takes the output from whatever played. */
+static void play_array(bas_vm *vm, bind_ctx *b, bas_args *a)
+{
+    int n = bas_arg_check(a, 3, 6);
+    bas_array l, r;
+    size_t size = two_arrays(vm, a, &l, &r) * 4;
+    double rate = freq_10_48000(vm, a, 2);
+    size_t start = 0, end = size;
+    if (n >= 4 && bas_arg_present(a, 3))
+        start = (size_t)bas_arg_int(a, 3, 0, (int64_t)size - 1);
+    if (n >= 5 && bas_arg_present(a, 4))
+        end = (size_t)bas_arg_int(a, 4, (int64_t)start, (int64_t)size);
+    if (n == 6)
+        no_interrupts(vm);
+    size_t count = end - start;
+    int16_t *lr = malloc(count * 4 + 4);
+    if (!lr)
+        bas_error(vm, "Not enough memory");
+    for (size_t k = 0; k < count; k++) {
+        lr[k] = packed(&l, start + k);
+        lr[count + k] = packed(&r, start + k);
+    }
+    int rc = au_play_array(lock(b), lr, lr + count, count, rate);
+    unlock(b);
+    free(lr);
+    if (rc)
+        bas_error(vm, "Not enough memory");
+}
+
+/* One side's pitch and ADSR from five arguments starting at i. */
+static void adsr_args(bas_vm *vm, bas_args *a, int i, au_adsr *e)
+{
+    e->hz = freq_10_48000(vm, a, i);
+    e->attack_ms = (int)bas_arg_int(a, i + 1, 0, 30000);
+    e->decay_ms = (int)bas_arg_int(a, i + 2, 0, 30000);
+    e->sustain_pct = (int)bas_arg_int(a, i + 3, 0, 100);
+    e->release_ms = (int)bas_arg_int(a, i + 4, 0, 30000);
+}
+
+/* PLAY SAMPLE l%(), r%(), freq, A, D, S, R [, freqR, AR, DR, SR, RR]
+ * [, interrupt] (docs/PLAY_SAMPLE_User_Manual.md): one waveform cycle an
+ * array, one sample an element (its low 16 bits). */
+static void play_sample(bas_vm *vm, bind_ctx *b, bas_args *a)
+{
+    int n = bas_arg_count(a);
+    if (!(n == 7 || n == 8 || n == 12 || n == 13))
+        bas_error(vm, "Argument count");
+    need_output(vm, b, AU_SAMPLE);
+    bas_array l, r;
+    size_t size = two_arrays(vm, a, &l, &r);
+    au_adsr env[2];
+    adsr_args(vm, a, 2, &env[0]);
+    env[1] = env[0];
+    if (n >= 12)
+        adsr_args(vm, a, 7, &env[1]);
+    if (n == 8 || n == 13)
+        no_interrupts(vm);
+    int16_t *c = malloc(size * 4 + 4);
+    if (!c)
+        bas_error(vm, "Not enough memory");
+    for (size_t k = 0; k < size; k++) {
+        c[k] = (int16_t)(uint16_t)(uint64_t)l.ints[k];
+        c[size + k] = (int16_t)(uint16_t)(uint64_t)r.ints[k];
+    }
+    int rc = au_play_sample(lock(b), c, c + size, size, env);
+    unlock(b);
+    free(c);
+    if (rc)
+        bas_error(vm, "Not enough memory");
+}
+
+/* MODSAMPLE n, channel [, volume]: an instrument of the playing MOD as a
+ * sound effect on one of four effect channels. */
+static void play_modsample(bas_vm *vm, bind_ctx *b, bas_args *a)
+{
+    int n = bas_arg_check(a, 2, 3);
+    au_mixer *m = lock(b);
+    bool mod = au_stream_ctx(m, AU_MOD) && !au_paused(m);
+    unlock(b);
+    if (!mod)
+        bas_error(vm, "Samples play over MOD file");
+    int ins = (int)bas_arg_int(a, 0, 1, 32) - 1;
+    int chn = (int)bas_arg_int(a, 1, 1, 4) - 1;
+    int vol = 63;
+    if (n == 3 && bas_arg_present(a, 2)) {
+        vol = (int)bas_arg_int(a, 2, 0, 64) - 1;
+        vol = vol < 0 ? 0 : vol;
+    }
+    m = lock(b);
+    void *ctx = au_stream_ctx(m, AU_MOD);
+    if (ctx)
+        au_decode_mod_effect(ctx, ins, chn, vol);
+    unlock(b);
+}
+
+/* The file a PLAY names, as a path to open: the extension added when the
+ * name has none, relative to the program's folder. [compat] until the
+ * drive and path code of the file commands lands, only relative names
+ * without ".." are taken. Returns a malloc'd path (the caller frees it
+ * before raising anything). */
+static char *file_path(bas_vm *vm, bind_ctx *b, bas_args *a, const char *ext)
+{
+    size_t len;
+    const char *name = bas_arg_str(a, 0, &len);
+    if (len == 0 || memchr(name, 0, len))
+        bas_error(vm, "Could not find the file");
+    bool dots = false;
+    for (size_t i = 0; i + 1 < len; i++)
+        if (name[i] == '.' && name[i + 1] == '.' && (i == 0 || name[i - 1] == '/' || name[i - 1] == '\\') &&
+            (i + 2 == len || name[i + 2] == '/' || name[i + 2] == '\\'))
+            dots = true;
+    if (name[0] == '/' || name[0] == '\\' || memchr(name, ':', len) || dots)
+        bas_error(vm, "Only relative file names without .. for now");
+    const char *last = name;
+    for (size_t i = 0; i < len; i++)
+        if (name[i] == '/' || name[i] == '\\')
+            last = name + i + 1;
+    bool has_ext = memchr(last, '.', len - (size_t)(last - name)) != NULL;
+    size_t dl = strlen(b->base_dir), el = has_ext ? 0 : strlen(ext);
+    char *path = malloc(dl + len + el + 1);
+    if (!path)
+        bas_error(vm, "Not enough memory");
+    memcpy(path, b->base_dir, dl);
+    memcpy(path + dl, name, len);
+    path[dl + len] = 0;
+    struct stat st;
+    if (stat(path, &st) == 0 && S_ISDIR(st.st_mode)) {
+        free(path);
+        /* [compat] the device plays every file of a folder in turn */
+        bas_error(vm, "Playing a folder is not supported yet");
+    }
+    memcpy(path + dl + len, ext, el);
+    path[dl + len + el] = 0;
+    return path;
+}
+
+/* PLAY WAV / FLAC / MP3 / MODFILE file$ [, interrupt] */
+static void play_file(bas_vm *vm, bind_ctx *b, bas_args *a, au_mode mode, const char *ext)
+{
+    bas_arg_check(a, 1, 2);
+    const char *name;
+    au_mode now = current_mode(b, &name);
+    if (now != AU_NOTHING) {
+        if (mode == AU_MOD)
+            bas_error(vm, "Sound output in use");
+        bas_error(vm, "Sound output in use for %s", name);
+    }
+    char *path = file_path(vm, b, a, ext);
+    if (bas_arg_count(a) == 2) {
+        free(path);
+        no_interrupts(vm);
+    }
+    au_stream s;
+    au_decode_status st = au_decode_open(path, mode, 1, &s);
+    if (st == AU_DECODE_NOT_FOUND && mode == AU_MOD) {
+        /* the firmware adds ".MOD"; FAT does not mind the case, Linux does */
+        size_t pl = strlen(path);
+        if (pl > 4 && strcmp(path + pl - 4, ".MOD") == 0) {
+            strcpy(path + pl - 4, ".mod");
+            st = au_decode_open(path, mode, 1, &s);
+        }
+    }
+    free(path);
+    switch (st) {
+    case AU_DECODE_OK:
+        break;
+    case AU_DECODE_NOT_FOUND:
+        bas_error(vm, "Could not find the file");
+    case AU_DECODE_RATE:
+        bas_error(vm, "Max %dKHz sample rate", AU_DECODE_MAX_RATE);
+    case AU_DECODE_NO_MEMORY:
+        bas_error(vm, "Not enough memory");
+    default:
+        bas_error(vm, "%s", mode == AU_MP3 ? "Mp3 init" : "Load failed");
+    }
+    au_play_stream(lock(b), mode, &s);
+    unlock(b);
+}
+
 static void cmd_play(bas_vm *vm, bas_args *a, void *ud)
 {
     bind_ctx *b = ud;
@@ -252,19 +462,44 @@ static void cmd_play(bas_vm *vm, bas_args *a, void *ud)
         play_sound(vm, b, a);
         return;
     }
-    /* No file, MOD or sample can be playing yet, so these say what the
-     * device says when none is. */
-    if (bas_arg_word(a, "NEXT") || bas_arg_word(a, "PREVIOUS"))
-        bas_error(vm, "Nothing to play");
-    if (bas_arg_word(a, "RELEASE"))
-        bas_error(vm, "Not playing a sample");
-    if (bas_arg_word(a, "MODSAMPLE"))
-        bas_error(vm, "Samples play over MOD file");
-    static const char *const later[] = {"ARRAY", "SAMPLE", "WAV", "FLAC", "MP3",
-                                        "MODFILE"};
-    for (size_t i = 0; i < sizeof later / sizeof later[0]; i++)
-        if (bas_arg_word(a, later[i]))
-            bas_error(vm, "PLAY %s is not supported yet", later[i]);
+    if (bas_arg_word(a, "NEXT") || bas_arg_word(a, "PREVIOUS")) {
+        /* one file plays: it is the first and the last track, which the
+         * device reports only at the prompt */
+        const char *name;
+        au_mode mode = current_mode(b, &name);
+        if (mode != AU_WAV && mode != AU_FLAC && mode != AU_MP3)
+            bas_error(vm, "Nothing to play");
+        return;
+    }
+    if (bas_arg_word(a, "RELEASE")) {
+        int rc = au_release(lock(b));
+        unlock(b);
+        if (rc)
+            bas_error(vm, "Not playing a sample");
+        return;
+    }
+    if (bas_arg_word(a, "ARRAY")) {
+        play_array(vm, b, a);
+        return;
+    }
+    if (bas_arg_word(a, "SAMPLE")) {
+        play_sample(vm, b, a);
+        return;
+    }
+    if (bas_arg_word(a, "MODSAMPLE")) {
+        play_modsample(vm, b, a);
+        return;
+    }
+    static const struct {
+        const char *word, *ext;
+        au_mode mode;
+    } files[] = {{"WAV", ".wav", AU_WAV}, {"FLAC", ".flac", AU_FLAC},
+                 {"MP3", ".mp3", AU_MP3}, {"MODFILE", ".MOD", AU_MOD}};
+    for (size_t i = 0; i < sizeof files / sizeof files[0]; i++)
+        if (bas_arg_word(a, files[i].word)) {
+            play_file(vm, b, a, files[i].mode, files[i].ext);
+            return;
+        }
     /* The forms for the VS1053 codec chip, which a desktop does not have. */
     static const char *const vs1053[] = {"MIDIFILE", "MIDI", "NOTE", "HALT",
                                          "CONTINUE", "STREAM"};

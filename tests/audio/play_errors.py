@@ -1,13 +1,31 @@
 #!/usr/bin/env python3
-"""play_errors.py RAYMITE OUTDIR - every bad PLAY argument gives the
+"""play_errors.py RAYMITE OUTDIR FIXTURES - every bad PLAY argument gives the
 firmware's error (io/Audio.c's texts, the interpreter's range message),
 reported at its line, and never a crash or a hang."""
 import os
 import subprocess
 import sys
 
-RAYMITE, OUT = sys.argv[1], sys.argv[2]
+RAYMITE, OUT, FIXTURES = sys.argv[1], sys.argv[2], sys.argv[3]
 os.makedirs(OUT, exist_ok=True)
+subprocess.run([FIXTURES, OUT], check=True, stdout=subprocess.DEVNULL)
+
+# Bad files: random bytes under each name, a truncated WAV, a MOD whose
+# sample lengths run past the end of the file, an empty file, a folder.
+noise = bytes((i * 7919 + 13) % 251 for i in range(6000))
+for name in ("junk.wav", "junk.flac", "junk.mp3", "junk.mod"):
+    open(os.path.join(OUT, name), "wb").write(noise)
+with open(os.path.join(OUT, "st44.flac"), "rb") as f:
+    flac = f.read()
+open(os.path.join(OUT, "short.wav"), "wb").write(b"RIFF\x24\x00\x00\x00WAVEfmt \x10\x00")
+open(os.path.join(OUT, "empty.wav"), "wb").write(b"")
+mod = bytearray(open(os.path.join(OUT, "song.mod"), "rb").read())
+for i in range(31):
+    mod[20 + 30 * i + 22:20 + 30 * i + 24] = b"\xff\xff"  # 128 KB a sample
+open(os.path.join(OUT, "badlen.mod"), "wb").write(bytes(mod[:1200]))
+open(os.path.join(OUT, "flacnamed.wav"), "wb").write(flac)
+os.makedirs(os.path.join(OUT, "album.wav"), exist_ok=True)
+os.makedirs(os.path.join(OUT, "music"), exist_ok=True)
 
 CASES = [
     ("PLAY TONE", "Argument count"),
@@ -45,6 +63,7 @@ CASES = [
     ("PLAY PREVIOUS", "Nothing to play"),
     ("PLAY RELEASE", "Not playing a sample"),
     ("PLAY MODSAMPLE 1, 1", "Samples play over MOD file"),
+    ("PLAY MODSAMPLE 1", "Argument count"),  # counted before the mode
     ("PLAY MIDI", "Only available with VS1053 audio"),
     ("PLAY MIDI CMD 1, 2", "Only available with VS1053 audio"),
     ("PLAY MIDIFILE \"x.mid\"", "Only available with VS1053 audio"),
@@ -52,6 +71,57 @@ CASES = [
     ("PLAY HALT", "Only available with VS1053 audio"),
     ("PLAY CONTINUE track$", "Only available with VS1053 audio"),
     ("PLAY STREAM a%(), b%, c%", "Only available with VS1053 audio"),
+    ('PLAY WAV "nothere"', "Could not find the file"),
+    ('PLAY FLAC "nothere.flac"', "Could not find the file"),
+    ('PLAY MP3 "nothere"', "Could not find the file"),
+    ('PLAY MODFILE "nothere"', "Could not find the file"),
+    ('PLAY WAV "junk"', "Load failed"),
+    ('PLAY FLAC "junk"', "Load failed"),
+    ('PLAY MP3 "junk"', "Mp3 init"),
+    ('PLAY MODFILE "junk"', "Load failed"),
+    ('PLAY WAV "short"', "Load failed"),
+    ('PLAY MODFILE "badlen"', "Load failed"),
+    ('PLAY WAV "empty"', "Load failed"),
+    ('PLAY WAV "flacnamed"', "Load failed"),
+    ('PLAY FLAC "st44.wav"', "Could not find the file"),
+    ('PLAY WAV "album.wav"', "Playing a folder is not supported yet"),
+    ('PLAY MP3 "music"', "Playing a folder is not supported yet"),
+    ('PLAY WAV "/etc/passwd"', "Only relative file names without .. for now"),
+    ('PLAY WAV "../x.wav"', "Only relative file names without .. for now"),
+    ('PLAY WAV "a/../../x.wav"', "Only relative file names without .. for now"),
+    ('PLAY WAV "B:x.wav"', "Only relative file names without .. for now"),
+    ('PLAY WAV ""', "Could not find the file"),
+    ('PLAY WAV 5', "Expected a string"),
+    ('PLAY WAV "st44.flac", done', "PLAY interrupts are not supported yet"),
+    ('PLAY FLAC "st44"\nPLAY WAV "st44.flac"', "Sound output in use for FLAC"),
+    ('PLAY FLAC "st44"\nPLAY TONE 1, 1', "Sound output in use for FLAC"),
+    ('PLAY FLAC "st44"\nPLAY PAUSE\nPLAY SOUND 1, B, S, 9', "Sound output in use for PAUSED FLAC"),
+    ('PLAY TONE 1, 1\nPLAY MODFILE "song"', "Sound output in use"),
+    ('PLAY MODFILE "song"\nPLAY MP3 "sine"', "Sound output in use for MOD"),
+    ('PLAY MODFILE "song"\nPLAY MODSAMPLE 33, 1', "33 is invalid (valid is 1 to 32)"),
+    ('PLAY MODFILE "song"\nPLAY MODSAMPLE 1, 5', "5 is invalid (valid is 1 to 4)"),
+    ('PLAY MODFILE "song"\nPLAY MODSAMPLE 1, 1, 65', "65 is invalid (valid is 0 to 64)"),
+    ('PLAY MODFILE "song"\nPLAY PAUSE\nPLAY MODSAMPLE 1, 1', "Samples play over MOD file"),
+    ("DIM a%(9), b%(8)\nPLAY ARRAY a%(), b%(), 8000", "Array size mismatch"),
+    ("DIM a%(9), b%(9)\nPLAY ARRAY a%(), b%(), 9.9", "Invalid frequency 10.0 - 48000.0"),
+    ("DIM a%(9), b%(9)\nPLAY ARRAY a%(), b%(), 48001", "Invalid frequency 10.0 - 48000.0"),
+    ("DIM a%(9), b%(9)\nPLAY ARRAY a%(), b%(), 8000, 40", "40 is invalid (valid is 0 to 39)"),
+    ("DIM a%(9), b%(9)\nPLAY ARRAY a%(), b%(), 8000, 10, 9", "9 is invalid (valid is 10 to 40)"),
+    ("DIM a(9), b%(9)\nPLAY ARRAY a(), b%(), 8000", "Argument 1 must be an integer array"),
+    ("DIM a%(9), b%(9, 2)\nPLAY ARRAY a%(), b%(), 8000", "Argument 2 must be a 1D integer point array"),
+    ("DIM a%(9), b%(9)\nPLAY ARRAY a%(), b%()", "Argument count"),
+    ("DIM a%(9), b%(9)\nPLAY ARRAY a%(), b%(), 8000, 0, 40, done", "PLAY interrupts are not supported yet"),
+    ("DIM w%(9)\nPLAY SAMPLE w%(), w%(), 440, 1, 1, 50", "Argument count"),
+    ("DIM w%(9)\nPLAY SAMPLE w%(), w%(), 440, 1, 1, 50, 1, 1, 1", "Argument count"),
+    ("DIM w%(9)\nPLAY SAMPLE w%(), w%(), 440, 1, 1, 101, 1", "101 is invalid (valid is 0 to 100)"),
+    ("DIM w%(9)\nPLAY SAMPLE w%(), w%(), 440, 30001, 1, 50, 1", "30001 is invalid (valid is 0 to 30000)"),
+    ("DIM w%(9)\nPLAY SAMPLE w%(), w%(), 5, 1, 1, 50, 1", "Invalid frequency 10.0 - 48000.0"),
+    ("DIM w%(9)\nPLAY SAMPLE w%(), w%(), 440, 1, 1, 50, 1, 440, 1, 1, 50, -1", "-1 is invalid (valid is 0 to 30000)"),
+    ("DIM w%(9)\nPLAY SAMPLE w%(), w%(), 440, 1, 1, 50, 1, done", "PLAY interrupts are not supported yet"),
+    ("DIM w%(9)\nPLAY SAMPLE w%(), w%(), 440, 1, 1, 50, 1\nPLAY TONE 1, 1", "Sound output in use for SAMPLE"),
+    ("PLAY TONE 1, 1\nDIM w%(9)\nPLAY SAMPLE w%(), w%(), 440, 1, 1, 50, 1", "Sound output in use for TONE"),
+    ("PLAY TONE 1, 1\nPLAY RELEASE", "Not playing a sample"),
+    ("PLAY TONE 1, 1\nPLAY NEXT", "Nothing to play"),
     ("PLAY BOGUS", "Unknown command"),
     ("PLAY", "Unknown command"),
 ]
@@ -71,6 +141,11 @@ GOOD = [
     "PLAY SOUND 1, l, q, 1, 1",
     "DIM a%(1023)\nPLAY LOAD SOUND a%()\nPLAY SOUND 1, R, U, 2.5",
     'PLAY SOUND 1, B, S, 440\nPLAY SOUND 1, B, "Z", 440',  # kept wave, as the device
+    'PLAY FLAC "st44.flac"\nPLAY STOP\nPLAY FLAC "st44"\nPLAY NEXT\nPLAY PREVIOUS',
+    'PLAY MODFILE "song"\nPLAY MODSAMPLE 1, 4, 0\nPLAY MODSAMPLE 32, 1\nPAUSE 50',
+    'PLAY TONE 440, 440\nDIM a%(9), b%(9)\nPLAY ARRAY a%(), b%(), 8000, 0, 0',  # ARRAY takes over
+    'DIM w%(9)\nPLAY SAMPLE w%(), w%(), 440, 0, 0, 100, 0\nPLAY SAMPLE w%(), w%(), 880, 0, 0, 100, 0\nPLAY RELEASE',
+    'PLAY MP3 "sine"\nPLAY PAUSE\nPAUSE 100\nPLAY RESUME\nPAUSE 2000000',
 ]
 
 fails = 0

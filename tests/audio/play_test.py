@@ -1,10 +1,14 @@
 #!/usr/bin/env python3
-"""play_test.py RAYMITE OUTDIR - PLAY checked on the samples of
+"""play_test.py RAYMITE OUTDIR FIXTURES - PLAY checked on the samples of
 --record-audio. The expected figures are computed here, independently of
 raymite: from the manual (frequencies, durations), from the firmware's
 documented levels worked out by hand (docs/sound.md: a tone's peak is
 1900 * 16 * curve(volume) / 2048, a sound's 1900 * curve(vol * 41 / 25) /
-2000 * 16), and the firmware's float32 duration rule re-done in Python."""
+2000 * 16), and the firmware's float32 duration rule re-done in Python.
+FIXTURES (make_fixtures.c) writes a FLAC and an MP3 with libsndfile's
+encoders, a MOD, and libxmp's own render of that MOD's first second.
+Files play through PLAY VOLUME 100, which scales a sample s to
+trunc(s * 2000 / 2048), as the device's I2S output does."""
 import os
 import struct
 import subprocess
@@ -12,8 +16,9 @@ import sys
 import wave
 import math
 
-RAYMITE, OUT = sys.argv[1], sys.argv[2]
+RAYMITE, OUT, FIXTURES = sys.argv[1], sys.argv[2], sys.argv[3]
 os.makedirs(OUT, exist_ok=True)
+subprocess.run([FIXTURES, OUT], check=True, stdout=subprocess.DEVNULL)
 RATE = 44100
 FULL = 32767
 # PLAY VOLUME's curve at the levels the tests use (the manual's logarithmic
@@ -195,5 +200,123 @@ check(abs(len(L) - RATE * 30 / 60) <= 2, f"with_gif: {len(L)} frames for 30 tick
 r = subprocess.run([RAYMITE, "--headless", "--record-audio", OUT, os.path.join(OUT, "tone_440.bas")],
                    capture_output=True, text=True)
 check(r.returncode == 2 and "it is a directory" in r.stderr, f"dir: {r.returncode} {r.stderr}")
+
+def vol100(v):
+    return int(v * 2000 / 2048)  # C's truncation toward zero
+
+
+def pattern(i, side):
+    return (i * 37) % 60000 - 30000 if side == 0 else -((i * 53) % 60000 - 30000)
+
+
+def write_wav(name, rate, frames):
+    w = wave.open(os.path.join(OUT, name), "wb")
+    w.setnchannels(len(frames[0]))
+    w.setsampwidth(2)
+    w.setframerate(rate)
+    w.writeframes(b"".join(struct.pack("<h", v) for f in frames for v in f))
+    w.close()
+
+
+# PLAY WAV at 44.1 kHz: frame for frame, bit-exact after the volume.
+write_wav("st44.wav", RATE, [(pattern(i, 0), pattern(i, 1)) for i in range(RATE // 2)])
+L, R = run("wav_exact", 'PLAY WAV "st44"\nPAUSE 600\n')
+bad = [i for i in range(RATE // 2) if L[i] != vol100(pattern(i, 0)) or R[i] != vol100(pattern(i, 1))]
+check(not bad, f"wav_exact: {len(bad)} frames differ, first {bad[:3]}")
+check(all(v == 0 for v in L[RATE // 2:]), "wav_exact: not silent after the end")
+
+# The same samples as FLAC (written by libsndfile's encoder).
+L, R = run("flac_exact", 'PLAY FLAC "st44.flac"\nPAUSE 600\n')
+bad = [i for i in range(RATE // 2) if L[i] != vol100(pattern(i, 0)) or R[i] != vol100(pattern(i, 1))]
+check(not bad, f"flac_exact: {len(bad)} frames differ")
+
+# A mono 22.05 kHz WAV: both sides, each sample held for two frames.
+write_wav("mono22.wav", 22050, [(int(20000 * math.sin(2 * math.pi * 1000 * i / 22050)),)
+                                for i in range(22050)])
+L, R = run("wav_mono22", 'PLAY WAV "mono22"\nPAUSE 1100\n')
+f = frequency(L, 0, RATE)
+check(abs(f - 1000) / 1000 < 0.005 and L == R, f"wav_mono22: {f:.2f} Hz, sides equal {L == R}")
+first, last = nonzero(L)
+check(abs(last + 1 - RATE) <= 2, f"wav_mono22: lasts {last + 1} frames, expected {RATE}")
+check(all(L[2 * k] == L[2 * k + 1] for k in range(RATE // 2)), "wav_mono22: samples not held in pairs")
+
+# MP3 (lossy): the pitch and the level of a 440 Hz sine of amplitude 20000.
+L, R = run("mp3_sine", 'PLAY MP3 "sine"\nPAUSE 1200\n')
+f = frequency(L, 4410, RATE - 4410)
+lv = level(L, 4410, RATE - 4410)
+check(abs(f - 440) / 440 < 0.005, f"mp3_sine: {f:.2f} Hz")
+check(abs(lv - vol100(20000)) < 0.05 * 20000, f"mp3_sine: level {lv}")
+
+# MODFILE: the first second is libxmp's own render, scaled by the volume.
+ref = open(os.path.join(OUT, "song_ref.raw"), "rb").read()
+ref = struct.unpack("<%dh" % (len(ref) // 2), ref)
+L, R = run("mod_first_second", 'PLAY MODFILE "song"\nPAUSE 1000\nPLAY STOP\n')
+best = 0
+for off in range(0, 4):
+    same = sum(1 for k in range(RATE - 10) if L[off + k] == vol100(ref[2 * k]) and
+               R[off + k] == vol100(ref[2 * k + 1]))
+    best = max(best, same)
+check(best == RATE - 10, f"mod_first_second: {best} of {RATE - 10} frames equal libxmp's render")
+check(level(L, 0, RATE) > 1000, "mod_first_second: silent")
+
+# A MOD loops for ever: still playing after its 7.68 s (64 rows, speed 6).
+L, R = run("mod_loop", 'PLAY MODFILE "song.mod"\nPAUSE 9000\n')
+check(level(L, int(8.0 * RATE), int(8.5 * RATE)) > 1000, "mod_loop: silent after the first pass")
+
+# MODSAMPLE plays an instrument over the music on an effect channel.
+L, R = run("mod_effect", 'PLAY MODFILE "song"\nPAUSE 100\nPLAY MODSAMPLE 1, 1, 64\nPAUSE 200\n')
+L0, _ = run("mod_noeffect", 'PLAY MODFILE "song"\nPAUSE 300\n')
+check(L[:int(0.1 * RATE)] == L0[:int(0.1 * RATE)] and L[int(0.1 * RATE) + 50:] != L0[int(0.1 * RATE) + 50:],
+      "mod_effect: MODSAMPLE changed nothing, or changed what came before it")
+
+# PLAY ARRAY: packed 16-bit samples (four an element), at 44.1 kHz frame
+# for frame; at 22.05 kHz each held twice; start and end positions.
+# (the arrays are filled by the program itself, which takes virtual time:
+# the play starts where the first sample appears)
+vals = [((k * 977) % 50000) - 25000 for k in range(4000)]
+neg = [-v - 1 for v in vals]  # -x - 1 of an element inverts each packed sample
+init = """DIM a%(999), b%(999)
+FOR e = 0 TO 999
+  x% = 0
+  FOR j = 3 TO 0 STEP -1
+    v% = (((4 * e + j) * 977) MOD 50000) - 25000
+    IF j = 3 THEN x% = v% ELSE x% = x% * 65536 + (v% AND &HFFFF)
+  NEXT
+  a%(e) = x%
+  b%(e) = -x% - 1
+NEXT
+"""
+L, R = run("array_exact", init + "PLAY ARRAY a%(), b%(), 44100\nPAUSE 200\n")
+s0, _ = nonzero(L)
+bad = [i for i in range(4000) if L[s0 + i] != vol100(vals[i]) or R[s0 + i] != vol100(neg[i])]
+check(not bad, f"array_exact: {len(bad)} frames differ, first {bad[:3]}")
+check(all(v == 0 for v in L[s0 + 4000:]), "array_exact: not silent after the last sample")
+L, R = run("array_half", init + "PLAY ARRAY a%(), b%(), 22050, 100, 300\nPAUSE 200\n")
+s0, _ = nonzero(L)
+bad = [k for k in range(400) if L[s0 + k] != vol100(vals[100 + k // 2])]
+check(not bad and all(v == 0 for v in L[s0 + 400:]), f"array_half: {len(bad)} frames differ")
+
+# PLAY SAMPLE: a square cycle under ADSR (docs/PLAY_SAMPLE_User_Manual.md):
+# attack 10 ms to full, decay 10 ms to sustain 50 (the volume curve: 656 of
+# 2000), held, PLAY RELEASE at 100 ms fades in 20 ms, then silence.
+cyc = "DIM w%(99)\nFOR i = 0 TO 99: w%(i) = IIF(i < 50, 32000, -32000): NEXT\n".replace(
+    "IIF(i < 50, 32000, -32000)", "32000 - 64000 * (i >= 50)")
+L, R = run("sample_adsr", cyc + "PLAY SAMPLE w%(), w%(), 441, 10, 10, 50, 20\nPAUSE 100\n"
+           "PLAY RELEASE\nPAUSE 100\n")
+ms = RATE // 1000
+peak = level(L, 0, 30 * ms)
+check(abs(peak - vol100(32000)) <= 2 * 32000 // 2000 + 1, f"sample_adsr: peak {peak}")
+where = next(i for i in range(len(L)) if abs(L[i]) >= peak - 16)
+check(abs(where - 10 * ms) <= ms, f"sample_adsr: attack ends at frame {where}, not 10 ms")
+sus = level(L, 40 * ms, 95 * ms)
+want = vol100(32000 * 656 // 2000)
+check(abs(sus - want) <= 32, f"sample_adsr: sustain {sus}, expected {want}")
+check(all(v == 0 for v in L[int(0.1 * RATE) + 21 * ms:]), "sample_adsr: not silent 20 ms after RELEASE")
+check(level(L, int(0.1 * RATE) + 2 * ms, int(0.1 * RATE) + 15 * ms) > 0, "sample_adsr: release cut at once")
+f = frequency(L, 40 * ms, 95 * ms)
+check(abs(f - 441) / 441 < 0.005, f"sample_adsr: {f:.2f} Hz")
+# sustain 0: the note dies after attack + decay by itself
+L, R = run("sample_pluck", cyc + "PLAY SAMPLE w%(), w%(), 441, 0, 50, 0, 0\nPAUSE 200\n")
+check(level(L, 0, 10 * ms) > 0 and all(v == 0 for v in L[51 * ms:]), "sample_pluck: does not die after decay")
 
 sys.exit(1 if failures else 0)

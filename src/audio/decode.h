@@ -1,0 +1,37 @@
+/* decode.h - sound files to mixer streams (audio.h's au_stream): WAV, FLAC
+ * and MP3 through libsndfile, MOD (and XM/S3M/IT) through libxmp. The only
+ * code that calls either library; the mixer itself reads no files. */
+#ifndef RAYMITE_DECODE_H
+#define RAYMITE_DECODE_H
+
+#include <stddef.h>
+
+#include "audio.h"
+
+typedef enum au_decode_status {
+    AU_DECODE_OK = 0,
+    AU_DECODE_NOT_FOUND, /* no such file */
+    AU_DECODE_BAD,       /* unreadable, a directory, or not of the kind asked */
+    AU_DECODE_RATE,      /* sample rate above AU_DECODE_MAX_RATE */
+    AU_DECODE_NO_MEMORY,
+} au_decode_status;
+
+/* The highest file sample rate PLAY WAV / FLAC accept (the firmware's
+ * limit at the RP2350 VGA editions' 252 MHz clock: 2 x 44100). */
+#define AU_DECODE_MAX_RATE 88200
+
+/* Opens `path` as `kind` (AU_WAV, AU_FLAC, AU_MP3 or AU_MOD) and fills *out.
+ * A WAV must be a RIFF/WAVE file, a FLAC a FLAC stream, an MP3 an MPEG
+ * audio stream; mono is played on both sides, more than two channels
+ * give their first two. A MOD plays in a loop for ever when `loop` is
+ * true, else once. */
+au_decode_status au_decode_open(const char *path, au_mode kind, int loop,
+                                au_stream *out);
+
+/* MODSAMPLE: plays instrument `ins` (0-based) of the MOD behind ctx (an
+ * au_stream_ctx of AU_MOD) on effect channel chn (0-3) at volume 0-64,
+ * pitched to play the sample at about 16 kHz, as the firmware does.
+ * Returns 0, or -1 when the module has no such instrument. */
+int au_decode_mod_effect(void *ctx, int ins, int chn, int vol);
+
+#endif

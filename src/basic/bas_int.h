@@ -101,7 +101,7 @@ enum {
     KW_ENDSELECT, KW_GOTO, KW_GOSUB, KW_RETURN, KW_ON, KW_SUB, KW_ENDSUB,
     KW_FUNCTION, KW_ENDFUNCTION, KW_CALL, KW_END, KW_INC, KW_DATA, KW_READ,
     KW_RESTORE, KW_RANDOMIZE, KW_PAUSE, KW_ERROR, KW_REM, KW_EXIT,
-    KW_CONTINUE, KW_WHILE, KW_UNTIL,
+    KW_CONTINUE, KW_WHILE, KW_UNTIL, KW_INPUT, KW_LINEINPUT,
     KW_THEN, KW_TO, KW_STEP, KW_AS,
     KW_COUNT
 };
@@ -261,7 +261,8 @@ typedef struct catcher {
     struct catcher *outer;
 } catcher;
 
-enum { THROW_ERROR = 1, THROW_END, THROW_BREAK, THROW_BUDGET, THROW_TRAP };
+enum { THROW_ERROR = 1, THROW_END, THROW_BREAK, THROW_BUDGET, THROW_TRAP,
+       THROW_NOINPUT };
 
 struct bas_vm {
     bas_host host;
@@ -334,6 +335,16 @@ struct bas_vm {
     int32_t data_save_idx[8], data_save_pc[8];
     int nsave;
 
+    /* channels: the files layer's hook, and one byte of console input
+     * read ahead by EOF(#0) (-1: none) */
+    bas_channels chans;
+    int have_chans;
+    int in_peek;
+    int skip_lf;         /* the last console line ended at CR */
+    char in_char;        /* INKEY$'s result until the core copies it */
+    int out_ch;          /* PRINT #n running: obuf holds channel n's bytes */
+    int out_col_save;    /* the console column meanwhile */
+
     /* output */
     int col;             /* tracked 0-based output column */
     char obuf[512];
@@ -341,6 +352,8 @@ struct bas_vm {
 
     /* the library's state (lib_*.c) */
     uint64_t lib_flags;  /* FLAG() / FLAGS / MM.FLAGS, kept across RUN */
+    uint32_t lib_mt[624]; /* MATH RAND's Mersenne Twister (lib_marr.c) */
+    int lib_mt_index, lib_mt_seeded;
 
     /* clocks, rng */
     double timer_base;
@@ -350,6 +363,12 @@ struct bas_vm {
     /* temporaries */
     ablock *arena;
     amark amk;
+
+    /* immediate mode (immediate.c) */
+    int32_t imm_first;   /* first token of the line typed at the prompt
+                            (INT32_MAX when none is being run) */
+    int32_t cont_pc;     /* where CONTINUE resumes, -1 when it cannot */
+    int32_t brk_pc;      /* the statement a break stopped before, or -1 */
 };
 
 /* ---- vm.c ---------------------------------------------------------------- */
@@ -361,6 +380,7 @@ uint8_t *bas_alloc(bas_vm *vm, size_t n); /* statement arena */
 void *bas_xmalloc(bas_vm *vm, size_t n);  /* raises Not enough memory */
 void *bas_xcalloc(bas_vm *vm, size_t n);
 void bas_exec_block(bas_vm *vm, int pc); /* run until the frame returns */
+bas_status bas_run_at(bas_vm *vm, int pc); /* the protected top level */
 int bas_stmt_end(const tok *t);          /* COLON, EOL, END or ELSE */
 void bas_expect_end(bas_vm *vm, int pc);
 void bas_output(bas_vm *vm, const char *s, size_t n);
@@ -369,6 +389,10 @@ int bas_line_of(const bas_vm *vm, int pc);
 void bas_srand(bas_vm *vm, uint64_t seed);
 double bas_rnd(bas_vm *vm);
 double bas_now_ms(bas_vm *vm);
+
+/* ---- load.c ------------------------------------------------------------- */
+int bas_clean_line(const char *s, size_t n, char *buf, int cap);
+int bas_add_line(bas_vm *vm, int src_no, const char *s, int n);
 
 /* ---- lex.c ------------------------------------------------------------- */
 int bas_lex_line(bas_vm *vm, const char *s, int n, int first_stmt);
@@ -452,6 +476,12 @@ void bas_expect_rp(bas_vm *vm, int *pc);
 void bas_date_text(bas_vm *vm, char *out, int date);       /* fn_misc.c */
 void bas_set_clock(bas_vm *vm, const val *v, int date);
 int bas_parse_date(bas_vm *vm, const uint8_t *s, int n, int *y, int *m, int *d);
+
+/* ---- st_input.c: channels and console input ------------------------------ */
+int bas_st_input(bas_vm *vm, int kw, int pc);   /* INPUT, LINE INPUT */
+int bas_print_channel(bas_vm *vm, int *pc);     /* after PRINT: #n, -> n or 0 */
+void bas_chan_out(bas_vm *vm, int ch, const char *s, size_t n);
+int bas_input_register(bas_vm *vm);             /* INKEY$, INPUT$, EOF */
 
 /* ---- format.c ---------------------------------------------------------- */
 int bas_fmt_float(double f, char *out);  /* PRINT / STR$(x); returns length */

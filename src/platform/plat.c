@@ -121,6 +121,13 @@ int plat_key_pop(plat *p)
     return plat_keys_pop(&p->keys);
 }
 
+bool plat_keys_to_come(plat *p)
+{
+    if (p->ops->sync_keys)
+        p->ops->sync_keys(p);
+    return p->keys.count > 0 || !p->ops->keys_to_come || p->ops->keys_to_come(p);
+}
+
 void plat_key_flush(plat *p)
 {
     plat_keys_flush(&p->keys);
@@ -140,6 +147,20 @@ plat_stop plat_stop_reason(plat *p)
         plat_keys_flush(&p->keys);
     }
     return p->stop;
+}
+
+void plat_clear_break(plat *p)
+{
+    if (!p)
+        return;
+    sigint_flag = 0;
+    if (p->stop == PLAT_STOP_BREAK && !p->closed)
+        p->stop = PLAT_RUNNING;
+}
+
+bool plat_window_closed(const plat *p)
+{
+    return p && p->closed;
 }
 
 long plat_frames(const plat *p)

@@ -310,10 +310,13 @@ static void pump(plat *p)
         switch (e.type) {
         case SDL_QUIT:
             p->stop = PLAT_STOP_BREAK;
+            p->closed = true;
             break;
         case SDL_WINDOWEVENT:
-            if (e.window.event == SDL_WINDOWEVENT_CLOSE)
+            if (e.window.event == SDL_WINDOWEVENT_CLOSE) {
                 p->stop = PLAT_STOP_BREAK;
+                p->closed = true;
+            }
             else if (e.window.event == SDL_WINDOWEVENT_RESIZED)
                 w->user_sized = true;
             else if (e.window.event == SDL_WINDOWEVENT_EXPOSED)
@@ -482,7 +485,7 @@ static void sdl_destroy(plat *p)
 }
 
 static const plat_ops sdl_ops = {
-    sdl_now_ms, sdl_pause, sdl_poll, sdl_frame_wait, sdl_copy_to_n, NULL,
+    sdl_now_ms, sdl_pause, sdl_poll, sdl_frame_wait, sdl_copy_to_n, NULL, NULL,
     sdl_finish, sdl_destroy, sdl_audio_source, sdl_audio_lock, sdl_audio_unlock,
 };
 

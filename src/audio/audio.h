@@ -40,7 +40,7 @@ typedef enum au_mode {
 
 /* A source of PCM for the file modes (decode.h makes them): read fills up
  * to `frames` stereo frames (left, right) at `rate` frames a second and
- * returns how many it made (fewer: the source has ended); close frees it.
+ * returns how many it made (0: the source has ended); close frees it.
  * The mixer owns a stream from au_play_stream on and closes it when the
  * play ends or stops, inside au_render / au_stop (so under the caller's
  * lock). */
@@ -49,6 +49,9 @@ typedef struct au_stream {
     void (*close)(void *ctx);
     void *ctx;
     double rate;
+    /* The rate of the frames the next read makes, for a stream whose rate
+     * changes (a folder of files); NULL: `rate` throughout. */
+    double (*rate_now)(void *ctx);
 } au_stream;
 
 /* One side's PLAY SAMPLE envelope and pitch. */
@@ -132,6 +135,10 @@ void au_play_stream(au_mixer *m, au_mode mode, const au_stream *s);
 /* The running stream's ctx when `mode` plays (paused or not), else NULL;
  * valid until the caller's lock is released. */
 void *au_stream_ctx(const au_mixer *m, au_mode mode);
+
+/* The running stream's source jumped (NEXT / PREVIOUS): the frames the
+ * mixer read ahead (up to 512) are dropped, so the jump is heard at once. */
+void au_stream_jumped(au_mixer *m);
 
 /* PLAY ARRAY: n 16-bit samples for each side (copied), played once at
  * `rate` (10-48000) frames a second, replacing whatever played. Returns 0,

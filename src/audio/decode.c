@@ -100,6 +100,7 @@ static au_decode_status open_sndfile(const char *path, au_mode kind, au_stream *
     out->close = snd_close;
     out->ctx = s;
     out->rate = info.samplerate;
+    out->rate_now = NULL;
     return AU_DECODE_OK;
 }
 
@@ -168,6 +169,7 @@ static au_decode_status open_mp3(const char *path, au_stream *out)
     out->close = mp3_close;
     out->ctx = s;
     out->rate = (double)rate;
+    out->rate_now = NULL;
     return AU_DECODE_OK;
 }
 
@@ -229,6 +231,7 @@ static au_decode_status open_mod(const char *path, int loop, au_stream *out)
     out->close = mod_close;
     out->ctx = s;
     out->rate = 44100;
+    out->rate_now = NULL;
     return AU_DECODE_OK;
 }
 
@@ -257,4 +260,121 @@ int au_decode_mod_effect(void *ctx, int ins, int chn, int vol)
     /* [compat] the firmware plays effects at Amiga period 223 (about
      * 16 kHz); libxmp's note 71 is the nearest (period 226) */
     return xmp_smix_play_instrument(s->x, ins, 71, vol, chn) == 0 ? 0 : -1;
+}
+
+/* ---- lists of files ------------------------------------------------------ */
+
+typedef struct list_src {
+    char **paths, **names;
+    size_t n, cur;
+    au_mode kind;
+    au_stream track; /* the current file's stream; track.ctx NULL when ended */
+} list_src;
+
+static void free_list(char **v, size_t n)
+{
+    for (size_t i = 0; v && i < n; i++)
+        free(v[i]);
+    free(v);
+}
+
+static void list_drop_track(list_src *l)
+{
+    if (l->track.ctx)
+        l->track.close(l->track.ctx);
+    l->track.ctx = NULL;
+}
+
+static au_decode_status list_open_track(list_src *l, size_t i)
+{
+    list_drop_track(l);
+    l->cur = i;
+    au_stream t;
+    au_decode_status st = au_decode_open(l->paths[i], l->kind, 0, &t);
+    if (st == AU_DECODE_OK)
+        l->track = t;
+    return st;
+}
+
+static size_t list_read(void *ctx, int16_t *lr, size_t frames)
+{
+    list_src *l = ctx;
+    size_t done = 0;
+    while (done < frames && l->track.ctx) {
+        size_t got = l->track.read(l->track.ctx, lr + 2 * done, frames - done);
+        done += got;
+        if (done < frames) {
+            /* this file has ended: the next one goes on in the same read
+             * only when its rate is the same (else at the next read, so
+             * the mixer's hold follows the new rate) */
+            double old = l->track.rate;
+            if (l->cur + 1 >= l->n || list_open_track(l, l->cur + 1) != AU_DECODE_OK) {
+                list_drop_track(l);
+                break;
+            }
+            if (l->track.rate != old)
+                return done > 0 ? done : list_read(ctx, lr, frames);
+        }
+    }
+    return done;
+}
+
+static double list_rate(void *ctx)
+{
+    list_src *l = ctx;
+    return l->track.ctx ? l->track.rate : 44100;
+}
+
+static void list_close(void *ctx)
+{
+    list_src *l = ctx;
+    list_drop_track(l);
+    free_list(l->paths, l->n);
+    free_list(l->names, l->n);
+    free(l);
+}
+
+au_decode_status au_decode_open_list(char **paths, char **names, size_t n,
+                                     au_mode kind, au_stream *out)
+{
+    list_src *l = n ? calloc(1, sizeof *l) : NULL;
+    if (!l) {
+        free_list(paths, n);
+        free_list(names, n);
+        return n ? AU_DECODE_NO_MEMORY : AU_DECODE_NOT_FOUND;
+    }
+    l->paths = paths;
+    l->names = names;
+    l->n = n;
+    l->kind = kind;
+    au_decode_status st = list_open_track(l, 0);
+    if (st != AU_DECODE_OK) {
+        list_close(l);
+        return st;
+    }
+    out->read = list_read;
+    out->close = list_close;
+    out->ctx = l;
+    out->rate = l->track.rate;
+    out->rate_now = list_rate;
+    return AU_DECODE_OK;
+}
+
+int au_decode_list_step(void *ctx, int delta)
+{
+    list_src *l = ctx;
+    if ((delta > 0 && l->cur + 1 >= l->n) || (delta < 0 && l->cur == 0))
+        return 1;
+    size_t i = delta > 0 ? l->cur + 1 : l->cur - 1;
+    if (list_open_track(l, i) != AU_DECODE_OK) {
+        list_drop_track(l);
+        return -1;
+    }
+    return 0;
+}
+
+const char *au_decode_list_name(void *ctx)
+{
+    list_src *l = ctx;
+    return l->names[l->cur];
 }

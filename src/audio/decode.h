@@ -28,6 +28,22 @@ typedef enum au_decode_status {
 au_decode_status au_decode_open(const char *path, au_mode kind, int loop,
                                 au_stream *out);
 
+/* A list of files of one kind played in turn (PLAY WAV/FLAC/MP3 of a file
+ * or of a folder): paths[i] is opened, names[i] is what MM.INFO(TRACK)
+ * says while it plays. Takes both arrays and their strings (malloc'd)
+ * whatever the outcome. The first file must open (its status is
+ * returned); a later one that does not ends the list. */
+au_decode_status au_decode_open_list(char **paths, char **names, size_t n,
+                                     au_mode kind, au_stream *out);
+
+/* NEXT (+1) / PREVIOUS (-1) on a list stream's ctx: the other file starts
+ * at once. Returns 0, 1 when there is none that way (the first or last
+ * plays), or -1 when it does not open (the list then ends). */
+int au_decode_list_step(void *ctx, int delta);
+
+/* The name of the list's current file. */
+const char *au_decode_list_name(void *ctx);
+
 /* MODSAMPLE: plays instrument `ins` (0-based) of the MOD behind ctx (an
  * au_stream_ctx of AU_MOD) on effect channel chn (0-3) at volume 0-64,
  * pitched to play the sample at about 16 kHz, as the firmware does.

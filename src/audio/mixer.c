@@ -250,6 +250,13 @@ void *au_stream_ctx(const au_mixer *m, au_mode mode)
     return m->mode == mode && m->has_stream ? m->stream.ctx : NULL;
 }
 
+void au_stream_jumped(au_mixer *m)
+{
+    m->sbuf_n = m->sbuf_pos = 0;
+    m->hold_acc = 0;
+    m->stream_eof = false;
+}
+
 /* PLAY ARRAY's samples, as a stream over the mixer's own copy. */
 typedef struct array_src {
     int16_t *lr;
@@ -289,7 +296,7 @@ int au_play_array(au_mixer *m, const int16_t *left, const int16_t *right,
     a->lr = lr;
     a->n = n;
     a->pos = 0;
-    au_stream s = {array_read, array_close, a, rate};
+    au_stream s = {array_read, array_close, a, rate, NULL};
     au_play_stream(m, AU_ARRAY, &s);
     return 0;
 }
@@ -543,11 +550,15 @@ static bool stream_frame(au_mixer *m, int16_t *lr)
             return false;
         m->sbuf_pos -= m->sbuf_n;
         size_t want = sizeof m->sbuf / sizeof m->sbuf[0] / 2;
+        if (m->stream.rate_now) {
+            double r = m->stream.rate_now(m->stream.ctx);
+            m->hold_step = (uint64_t)((r > 0 ? r : AU_RATE) / AU_RATE * 4294967296.0);
+        }
         m->sbuf_n = m->stream.read(m->stream.ctx, m->sbuf, want);
-        if (m->sbuf_n < want)
+        if (m->sbuf_n == 0) {
             m->stream_eof = true;
-        if (m->sbuf_n == 0)
             return false;
+        }
     }
     const int16_t *f = &m->sbuf[2 * m->sbuf_pos];
     volume_stage(m, lr, f[0], f[1]);

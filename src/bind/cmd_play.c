@@ -7,9 +7,10 @@
 #include <ctype.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
+#include <stdio.h>
 
 #include "audio.h"
+#include "bind_files.h"
 #include "decode.h"
 
 /* What the output is used for, in the words of "Sound output in use for". */
@@ -338,77 +339,85 @@ static void play_modsample(bas_vm *vm, bind_ctx *b, bas_args *a)
     unlock(b);
 }
 
-/* The file a PLAY names, as a path to open: the extension added when the
- * name has none, relative to the program's folder. [compat] until the
- * drive and path code of the file commands lands, only relative names
- * without ".." are taken. Returns a malloc'd path (the caller frees it
- * before raising anything). */
-static char *file_path(bas_vm *vm, bind_ctx *b, bas_args *a, const char *ext)
+#define ALBUM_MAX 20 /* the firmware's MAXALBUM: files of a folder */
+
+/* "B:/DIR/NAME" for MM.INFO(TRACK) (malloc'd). */
+static char *shown_name(const fs_path *p)
 {
-    size_t len;
-    const char *name = bas_arg_str(a, 0, &len);
-    if (len == 0 || memchr(name, 0, len))
-        bas_error(vm, "Could not find the file");
-    bool dots = false;
-    for (size_t i = 0; i + 1 < len; i++)
-        if (name[i] == '.' && name[i + 1] == '.' && (i == 0 || name[i - 1] == '/' || name[i - 1] == '\\') &&
-            (i + 2 == len || name[i + 2] == '/' || name[i + 2] == '\\'))
-            dots = true;
-    if (name[0] == '/' || name[0] == '\\' || memchr(name, ':', len) || dots)
-        bas_error(vm, "Only relative file names without .. for now");
-    const char *last = name;
-    for (size_t i = 0; i < len; i++)
-        if (name[i] == '/' || name[i] == '\\')
-            last = name + i + 1;
-    bool has_ext = memchr(last, '.', len - (size_t)(last - name)) != NULL;
-    size_t dl = strlen(b->base_dir), el = has_ext ? 0 : strlen(ext);
-    char *path = malloc(dl + len + el + 1);
-    if (!path)
-        bas_error(vm, "Not enough memory");
-    memcpy(path, b->base_dir, dl);
-    memcpy(path + dl, name, len);
-    path[dl + len] = 0;
-    struct stat st;
-    if (stat(path, &st) == 0 && S_ISDIR(st.st_mode)) {
-        free(path);
-        /* [compat] the device plays every file of a folder in turn */
-        bas_error(vm, "Playing a folder is not supported yet");
-    }
-    memcpy(path + dl + len, ext, el);
-    path[dl + len + el] = 0;
-    return path;
+    char *n = malloc(strlen(p->rel) + 3);
+    if (n)
+        sprintf(n, "%c:%s", p->drive == 0 ? 'A' : 'B', p->rel);
+    return n;
 }
 
-/* PLAY WAV / FLAC / MP3 / MODFILE file$ [, interrupt] */
-static void play_file(bas_vm *vm, bind_ctx *b, bas_args *a, au_mode mode, const char *ext)
+/* The files to play for name: the folder's files of the kind (B: only,
+ * up to 20, in name order) when it names a folder, else the one file
+ * (the extension added when it has none). Fills paths/names (malloc'd)
+ * and returns their count; raises the drive code's errors. */
+static size_t play_list(bas_vm *vm, bind_ctx *b, const char *name, size_t len,
+                        const char *ext, char ***paths, char ***names)
 {
-    bas_arg_check(a, 1, 2);
-    const char *name;
-    au_mode now = current_mode(b, &name);
-    if (now != AU_NOTHING) {
-        if (mode == AU_MOD)
-            bas_error(vm, "Sound output in use");
-        bas_error(vm, "Sound output in use for %s", name);
+    fs_path dir;
+    bind_file_parse(b, name, len, NULL, &dir);
+    fs_info info;
+    size_t n = 0;
+    *paths = calloc(ALBUM_MAX, sizeof **paths);
+    *names = calloc(ALBUM_MAX, sizeof **names);
+    if (!*paths || !*names) {
+        free(*paths);
+        free(*names);
+        bas_error(vm, "Not enough memory");
     }
-    char *path = file_path(vm, b, a, ext);
-    if (bas_arg_count(a) == 2) {
-        free(path);
-        no_interrupts(vm);
-    }
-    au_stream s;
-    au_decode_status st = au_decode_open(path, mode, 1, &s);
-    if (st == AU_DECODE_NOT_FOUND && mode == AU_MOD) {
-        /* the firmware adds ".MOD"; FAT does not mind the case, Linux does */
-        size_t pl = strlen(path);
-        if (pl > 4 && strcmp(path + pl - 4, ".MOD") == 0) {
-            strcpy(path + pl - 4, ".mod");
-            st = au_decode_open(path, mode, 1, &s);
+    if (dir.drive == 1 && fs_stat(&b->fs, &dir, &info) == FS_OK && info.is_dir) {
+        char pat[8];
+        snprintf(pat, sizeof pat, "*%s", ext);
+        fs_list l;
+        fs_err e = fs_list_dir(&b->fs, &dir, pat, FS_LIST_FILES, &l);
+        if (e == FS_OK) {
+            for (size_t i = 0; i < l.n && n < ALBUM_MAX; i++) {
+                fs_path f = dir;
+                size_t dl = strlen(f.rel);
+                if (dl + 1 + strlen(l.e[i].name) > FS_NAME_MAX + 1)
+                    continue;
+                snprintf(f.rel + dl, sizeof f.rel - dl, "%s%s", dl > 1 ? "/" : "",
+                         l.e[i].name);
+                char *h = fs_host_path(&b->fs, &f, 1, &e);
+                char *shown = shown_name(&f);
+                if (!h || !shown) {
+                    free(h);
+                    free(shown);
+                    continue;
+                }
+                (*paths)[n] = h;
+                (*names)[n] = shown;
+                n++;
+            }
+            fs_list_free(&l);
         }
+        return n;
     }
-    free(path);
+    fs_path f;
+    bind_file_parse(b, name, len, ext, &f);
+    fs_err e;
+    char *h = fs_host_path(&b->fs, &f, 1, &e);
+    if (!h) {
+        free(*paths);
+        free(*names);
+        bind_fs_fail(b, e, f.drive);
+    }
+    (*paths)[0] = h;
+    (*names)[0] = shown_name(&f);
+    if (!(*names)[0])
+        (*names)[0] = calloc(1, 1);
+    return 1;
+}
+
+/* Raises the text of a decoder's refusal. */
+static void decode_check(bas_vm *vm, au_decode_status st, au_mode mode)
+{
     switch (st) {
     case AU_DECODE_OK:
-        break;
+        return;
     case AU_DECODE_NOT_FOUND:
         bas_error(vm, "Could not find the file");
     case AU_DECODE_RATE:
@@ -418,8 +427,60 @@ static void play_file(bas_vm *vm, bind_ctx *b, bas_args *a, au_mode mode, const 
     default:
         bas_error(vm, "%s", mode == AU_MP3 ? "Mp3 init" : "Load failed");
     }
+}
+
+/* PLAY WAV / FLAC / MP3 / MODFILE file$ [, interrupt]: names go through
+ * the drives (bind_files.h); a folder on B: plays its files in turn. */
+static void play_file(bas_vm *vm, bind_ctx *b, bas_args *a, au_mode mode, const char *ext)
+{
+    int n = bas_arg_check(a, 1, 2);
+    const char *name;
+    au_mode now = current_mode(b, &name);
+    if (now != AU_NOTHING) {
+        if (mode == AU_MOD)
+            bas_error(vm, "Sound output in use");
+        bas_error(vm, "Sound output in use for %s", name);
+    }
+    size_t len;
+    const char *file = bas_arg_str(a, 0, &len);
+    if (n == 2)
+        no_interrupts(vm);
+    au_stream s;
+    au_decode_status st;
+    if (mode == AU_MOD) {
+        char *path = bind_file_path(b, file, len, 1, ext);
+        st = au_decode_open(path, mode, 1, &s);
+        free(path);
+    } else {
+        char **paths, **names;
+        size_t count = play_list(vm, b, file, len, ext, &paths, &names);
+        if (count == 0) {
+            free(paths);
+            free(names);
+            bas_error(vm, "Could not find the file");
+        }
+        st = au_decode_open_list(paths, names, count, mode, &s);
+    }
+    decode_check(vm, st, mode);
     au_play_stream(lock(b), mode, &s);
     unlock(b);
+}
+
+/* PLAY NEXT / PREVIOUS: the folder's next or previous file. */
+static void play_step(bas_vm *vm, bind_ctx *b, int delta)
+{
+    au_mixer *m = lock(b);
+    au_mode mode = au_mode_of(m);
+    void *ctx = mode == AU_WAV || mode == AU_FLAC || mode == AU_MP3 ? au_stream_ctx(m, mode) : NULL;
+    int rc = ctx ? au_decode_list_step(ctx, delta) : 2;
+    if (rc == 0)
+        au_stream_jumped(m);
+    unlock(b);
+    /* at the first or last file the device says so at the prompt only */
+    if (rc == 2)
+        bas_error(vm, "Nothing to play");
+    if (rc < 0)
+        bas_error(vm, "%s", mode == AU_MP3 ? "Mp3 init" : "Load failed");
 }
 
 static void cmd_play(bas_vm *vm, bas_args *a, void *ud)
@@ -462,13 +523,12 @@ static void cmd_play(bas_vm *vm, bas_args *a, void *ud)
         play_sound(vm, b, a);
         return;
     }
-    if (bas_arg_word(a, "NEXT") || bas_arg_word(a, "PREVIOUS")) {
-        /* one file plays: it is the first and the last track, which the
-         * device reports only at the prompt */
-        const char *name;
-        au_mode mode = current_mode(b, &name);
-        if (mode != AU_WAV && mode != AU_FLAC && mode != AU_MP3)
-            bas_error(vm, "Nothing to play");
+    if (bas_arg_word(a, "NEXT")) {
+        play_step(vm, b, 1);
+        return;
+    }
+    if (bas_arg_word(a, "PREVIOUS")) {
+        play_step(vm, b, -1);
         return;
     }
     if (bas_arg_word(a, "RELEASE")) {

@@ -25,6 +25,9 @@ for i in range(31):
 open(os.path.join(OUT, "badlen.mod"), "wb").write(bytes(mod[:1200]))
 open(os.path.join(OUT, "flacnamed.wav"), "wb").write(flac)
 os.makedirs(os.path.join(OUT, "album.wav"), exist_ok=True)
+with open(os.path.join(OUT, "..", "outside.wav"), "wb") as f:
+    f.write(b"RIFF$\x00\x00\x00WAVEfmt \x10\x00\x00\x00\x01\x00\x02\x00D\xac\x00\x00"
+            b"\x10\xb1\x02\x00\x04\x00\x10\x00data\x00\x00\x00\x00")
 os.makedirs(os.path.join(OUT, "music"), exist_ok=True)
 
 CASES = [
@@ -84,13 +87,17 @@ CASES = [
     ('PLAY WAV "empty"', "Load failed"),
     ('PLAY WAV "flacnamed"', "Load failed"),
     ('PLAY FLAC "st44.wav"', "Could not find the file"),
-    ('PLAY WAV "album.wav"', "Playing a folder is not supported yet"),
-    ('PLAY MP3 "music"', "Playing a folder is not supported yet"),
-    ('PLAY WAV "/etc/passwd"', "Only relative file names without .. for now"),
-    ('PLAY WAV "../x.wav"', "Only relative file names without .. for now"),
-    ('PLAY WAV "a/../../x.wav"', "Only relative file names without .. for now"),
-    ('PLAY WAV "B:x.wav"', "Only relative file names without .. for now"),
-    ('PLAY WAV ""', "Could not find the file"),
+    ('PLAY WAV "album.wav"', "Could not find the file"),  # a folder without WAVs
+    ('PLAY MP3 "music"', "Could not find the file"),
+    # names stay inside the drive's folder (docs/drives.md): a valid WAV
+    # beside the test folder is not reachable
+    ('PLAY WAV "/etc/passwd"', "Could not find the path"),
+    ('PLAY WAV "../outside"', "Could not find the file"),
+    ('PLAY WAV "a/../../outside.wav"', "Could not find the file"),
+    ('PLAY WAV "B:../outside.wav"', "Could not find the file"),
+    ('PLAY WAV "C:x.wav"', "Invalid disk"),
+    ('PLAY WAV "x<y"', "Invalid character in filename"),
+    ('PLAY WAV ""', "Load failed"),  # the current folder: its first WAV is empty.wav
     ('PLAY WAV 5', "Expected a string"),
     ('PLAY WAV "st44.flac", done', "PLAY interrupts are not supported yet"),
     ('PLAY FLAC "st44"\nPLAY WAV "st44.flac"', "Sound output in use for FLAC"),

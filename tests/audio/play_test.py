@@ -230,6 +230,26 @@ L, R = run("flac_exact", 'PLAY FLAC "st44.flac"\nPAUSE 600\n')
 bad = [i for i in range(RATE // 2) if L[i] != vol100(pattern(i, 0)) or R[i] != vol100(pattern(i, 1))]
 check(not bad, f"flac_exact: {len(bad)} frames differ")
 
+# A folder on B: plays its WAVs in turn, in name order, each at its rate;
+# PLAY NEXT moves on at once.
+os.makedirs(os.path.join(OUT, "album"), exist_ok=True)
+write_wav("album/1.wav", RATE, [(pattern(i, 0), pattern(i, 1)) for i in range(4410)])
+write_wav("album/2.wav", 22050, [(1000 + i,) for i in range(2205)])
+write_wav("album/3.txt", RATE, [(5, 5)] * 100)  # not a .wav: not played
+L, R = run("wav_folder", 'PLAY WAV "album"\nPAUSE 500\n')
+ok1 = all(L[i] == vol100(pattern(i, 0)) for i in range(4410))
+ok2 = all(L[4410 + k] == vol100(1000 + k // 2) for k in range(4410))
+check(ok1 and ok2 and all(v == 0 for v in L[8820:]), f"wav_folder: tracks {ok1} {ok2}")
+L, R = run("wav_next", 'PLAY WAV "album"\nPAUSE 50\nPLAY NEXT\nPAUSE 50\nPLAY PREVIOUS\nPAUSE 200\n')
+def find(x, want, lo):
+    for i in range(lo, len(x) - len(want)):
+        if x[i:i + len(want)] == want:
+            return i
+    return -1
+i2 = find(L, [vol100(1000 + k // 2) for k in range(40)], 0)
+j1 = find(L, [vol100(pattern(k, 0)) for k in range(100)], max(i2, 1))
+check(abs(i2 - 2205) <= 3 and abs(j1 - 4410) <= 4, f"wav_next: 2.wav at {i2} (50 ms), 1.wav again at {j1} (100 ms)")
+
 # A mono 22.05 kHz WAV: both sides, each sample held for two frames.
 write_wav("mono22.wav", 22050, [(int(20000 * math.sin(2 * math.pi * 1000 * i / 22050)),)
                                 for i in range(22050)])

@@ -44,6 +44,9 @@ static void prepare(enum setup s)
     memcpy(sl2 + 4 * 16 + 8, &forty, sizeof forty);
     const double f[16] = {0};
     standin_float_array("f!", f, 16);
+    int64_t sq[16] = {0};
+    standin_int_array_2d("sq%", sq, 4, 4);
+    standin_int_var("k%", 1);
     const char *wz[] = {"1111", "10W1", "1001", "1111"};
     standin_str_array("wz$", wz, 4, 4);
     const char *lz[] = {"1111", "1001", "1z01", "1111"};
@@ -358,6 +361,11 @@ static void bad_maps_name_the_problem(void **state)
         {CLOSED, 0, "MAP 3, 3, sl2().c", "Map value 40 at element 4 is invalid (valid is 0 to 31)"},
         {CLOSED, 0, "MAP 4, 4, f!()", "Argument 3 must be an integer or string array"},
         {CLOSED, 0, "MAP 4, 4, nope%()", "Cannot find NOPE"},
+        /* the firmware's own checks (core/MATHS.c, core/MMBasic.c findvar) */
+        {CLOSED, 0, "MAP 4, 4, sq%()", "Argument 3 must be a 1D integer point array"},
+        {CLOSED, 0, "MAP 4, 4, k%", "Invalid syntax"},
+        {CLOSED, 0, "MAP 4, 4, k%()", "Array dimensions"},
+        {CLOSED, 0, "MAP 4, 4, r$", "Array dimensions"},
         {CLOSED, 0, "MAP 4, 5, r$()", "String array too small: need 5 rows"},
         {CLOSED, 0, "MAP 5, 4, r$()", "Row 0 string too short: need 5 chars"},
         {CLOSED, 0, "MAP 4, 4, wz$()", "Invalid map character W at row 1 column 2"},

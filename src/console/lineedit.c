@@ -170,7 +170,8 @@ int con_key(console *c)
     return 0; /* Alt-something: ignored */
 }
 
-/* Plain lines from a pipe or file: bytes up to "\n" ("\r" dropped); bytes
+/* Plain lines from a pipe or file: bytes up to "\n" ("\r" and other
+ * control bytes dropped); bytes
  * past the line limit are kept up to a bound so the interpreter can say the
  * line is too long, the rest of the line is dropped. */
 static int plain_line(console *c, char *buf, int cap)
@@ -181,6 +182,10 @@ static int plain_line(console *c, char *buf, int cap)
         if (b == '\n')
             break;
         if (b == '\r')
+            continue;
+        /* control and 8-bit bytes are no part of a command line: dropped
+         * (a NUL must not cut the line short) */
+        if ((b < 32 && b != '\t') || b > 126)
             continue;
         if (n < cap)
             buf[n++] = (char)b;

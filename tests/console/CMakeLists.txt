@@ -17,3 +17,7 @@ set_tests_properties(console.tty PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77)
 add_test(NAME console.edit COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/edit.sh
                                    $<TARGET_FILE:raymite> ${CMAKE_CURRENT_BINARY_DIR}/out)
 set_tests_properties(console.edit PROPERTIES TIMEOUT 90 SKIP_RETURN_CODE 77)
+
+add_test(NAME console.hostile COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/hostile.sh
+                                      $<TARGET_FILE:raymite> ${CMAKE_CURRENT_BINARY_DIR}/out)
+set_tests_properties(console.hostile PROPERTIES TIMEOUT 120)

@@ -11,7 +11,7 @@
 
 #define CON_LINE_MAX 255   /* the firmware's input line (STRINGSIZE - 1) */
 #define CON_HISTORY 50     /* command lines kept for Up / Down */
-#define CON_PATH_MAX 160
+#define CON_PATH_MAX 4096
 
 /* What a handler (RUN, NEW, LOAD, AUTOSAVE) left for the prompt to do once
  * the interpreter has stopped (the handler stops it with bas_break). */
@@ -94,15 +94,16 @@ void con_state_load(console *c); /* at the start */
  * with its '$' if any), or NULL if w is not a keyword. */
 const char *con_keyword(const char *w, size_t len);
 
-/* ---- files (files.c) ---------------------------------------------------- */
-/* Reads a program file; the name gets ".BAS" when it has no extension.
+/* ---- files (files.c): names on the drives, through bind_files.h -------- */
+/* Reads a program file (".bas" added when the name has no extension).
  * Raises the BASIC error itself. Returns malloc'd text. */
-char *con_read_program(bas_vm *vm, const char *name, size_t nlen, size_t *len);
-/* A BASIC file name (nlen bytes) as a host path into out (CON_PATH_MAX):
- * ".bas" added when it has no extension; raises for names outside the
- * current folder and for bad characters. */
-void con_file_name(bas_vm *vm, const char *name, size_t nlen, char *out, size_t cap);
-/* Writes text to path; NULL, or the firmware's message for the failure. */
+char *con_read_program(console *c, const char *name, size_t nlen, size_t *len);
+/* SAVE: writes the program as LIST shows it (".bas" added as above). */
+void con_write_program(console *c, const char *name, size_t nlen);
+/* The sandboxed host path of a file to edit into out (CON_PATH_MAX). */
+void con_file_name(console *c, const char *name, size_t nlen, char *out, size_t cap);
+/* Writes text to a host path already resolved; NULL, or the firmware's
+ * message for the failure. */
 const char *con_write_file(const char *path, const char *text, size_t len);
 
 /* ---- input (lineedit.c) ------------------------------------------------- */

@@ -1,60 +1,19 @@
-/* files.c - the program files LOAD, SAVE and RUN f$ read and write.
- * [interim] until the drives of src/fs are on main, a name is a plain file
- * in the current folder: absolute paths, drive letters and ".." are
- * refused, so nothing is read or written outside it. */
+/* files.c - the program files LOAD, SAVE, RUN f$, LIST f$ and EDIT FILE
+ * read and write, named on the drives A: and B: through bind_files.h (the
+ * sandbox of src/fs: one place resolves every file name). */
 #include "console_int.h"
+
+#include "bind_files.h"
 
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-void con_file_name(bas_vm *vm, const char *name, size_t nlen, char *out, size_t cap)
+char *con_read_program(console *c, const char *name, size_t nlen, size_t *len)
 {
-    if (nlen == 0)
-        bas_error(vm, "The path name format is invalid");
-    if (nlen > 127)
-        bas_error(vm, "Filename > 127 characters");
-    for (size_t i = 0; i < nlen; i++) {
-        unsigned char ch = (unsigned char)name[i];
-        if (ch < 32 || ch == ':' || ch == '"' || ch == '<' || ch == '>' || ch == '|')
-            bas_error(vm, "The path name format is invalid");
-    }
-    if (name[0] == '/' || name[0] == '\\')
-        bas_error(vm, "The path name format is invalid");
-    /* ".." as any component */
-    for (size_t i = 0; i + 1 < nlen; i++)
-        if (name[i] == '.' && name[i + 1] == '.' &&
-            (i == 0 || name[i - 1] == '/' || name[i - 1] == '\\') &&
-            (i + 2 == nlen || name[i + 2] == '/' || name[i + 2] == '\\'))
-            bas_error(vm, "The path name format is invalid");
-    size_t base = 0;
-    for (size_t i = 0; i < nlen; i++)
-        if (name[i] == '/' || name[i] == '\\')
-            base = i + 1;
-    int has_ext = memchr(name + base, '.', nlen - base) != NULL;
-    snprintf(out, cap, "%.*s%s", (int)nlen, name, has_ext ? "" : ".bas");
-    for (char *p = out; *p; p++)
-        if (*p == '\\')
-            *p = '/';
-}
-
-char *con_read_program(bas_vm *vm, const char *name, size_t nlen, size_t *len)
-{
-    char path[CON_PATH_MAX];
-    con_file_name(vm, name, nlen, path, sizeof path);
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        /* the firmware adds ".BAS" to the name; on a case-sensitive host
-         * also try the upper-case extension */
-        size_t pl = strlen(path);
-        if (pl > 4 && strcmp(path + pl - 4, ".bas") == 0) {
-            memcpy(path + pl - 4, ".BAS", 4);
-            f = fopen(path, "rb");
-        }
-    }
-    if (!f)
-        bas_error(vm, "Could not find the file");
+    bas_vm *vm = c->cfg.vm;
+    FILE *f = bind_file_open(c->cfg.bind, name, nlen, "r", ".bas");
     size_t cap = 65536, n = 0;
     char *buf = malloc(cap);
     while (buf) {
@@ -80,6 +39,33 @@ char *con_read_program(bas_vm *vm, const char *name, size_t nlen, size_t *len)
     }
     *len = n;
     return buf;
+}
+
+void con_write_program(console *c, const char *name, size_t nlen)
+{
+    bas_vm *vm = c->cfg.vm;
+    FILE *f = bind_file_open(c->cfg.bind, name, nlen, "w", ".bas");
+    size_t len;
+    /* saved as LIST shows it: keywords in the firmware's spelling */
+    char *text = con_list_text(c, &len);
+    size_t w = text ? fwrite(text, 1, len, f) : 0;
+    free(text);
+    int bad = fclose(f) != 0 || w != len;
+    if (!text)
+        bas_error(vm, "Not enough memory");
+    if (bad)
+        bas_error(vm, "A hard error occurred in the low level disk I/O layer");
+}
+
+void con_file_name(console *c, const char *name, size_t nlen, char *out, size_t cap)
+{
+    char *p = bind_file_path(c->cfg.bind, name, nlen, 0, NULL);
+    int fits = strlen(p) < cap;
+    if (fits)
+        memcpy(out, p, strlen(p) + 1);
+    free(p);
+    if (!fits)
+        bas_error(c->cfg.vm, "Pathname > 127 characters");
 }
 
 const char *con_write_file(const char *path, const char *text, size_t len)

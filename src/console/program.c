@@ -173,7 +173,7 @@ static void cmd_list(bas_vm *vm, bas_args *a, void *ud)
     bas_arg_check(a, 1, 1);
     size_t nlen, len;
     const char *name = bas_arg_str(a, 0, &nlen);
-    char *text = con_read_program(vm, name, nlen, &len);
+    char *text = con_read_program(c, name, nlen, &len);
     list_text(c, text, len, !all, 0);
     free(text);
 }
@@ -184,7 +184,7 @@ static void load_file(console *c, bas_vm *vm, bas_args *a)
 {
     size_t nlen, len;
     const char *name = bas_arg_str(a, 0, &nlen);
-    char *text = con_read_program(vm, name, nlen, &len);
+    char *text = con_read_program(c, name, nlen, &len);
     int bad = con_set_program(c, text, len);
     free(text);
     if (bad)
@@ -251,17 +251,8 @@ static void cmd_save(bas_vm *vm, bas_args *a, void *ud)
     bas_arg_check(a, 1, 1);
     size_t nlen;
     const char *name = bas_arg_str(a, 0, &nlen);
-    char path[CON_PATH_MAX];
-    con_file_name(vm, name, nlen, path, sizeof path); /* raises before any allocation */
-    /* saved as LIST shows it: keywords in the firmware's spelling */
-    size_t o;
-    char *out = con_list_text(c, &o);
-    if (!out)
-        bas_error(vm, "Not enough memory");
-    const char *msg = con_write_file(path, out, o);
-    free(out);
-    if (msg)
-        bas_error(vm, "%s", msg);
+    (void)vm;
+    con_write_program(c, name, nlen);
 }
 
 static void cmd_autosave(bas_vm *vm, bas_args *a, void *ud)
@@ -283,7 +274,7 @@ static void cmd_edit(bas_vm *vm, bas_args *a, void *ud)
         bas_arg_check(a, 1, 1);
         size_t nlen;
         const char *name = bas_arg_str(a, 0, &nlen);
-        con_file_name(vm, name, nlen, c->edit_path, sizeof c->edit_path);
+        con_file_name(c, name, nlen, c->edit_path, sizeof c->edit_path);
         stop_for(c, vm, ACT_EDIT_FILE);
         return;
     }

@@ -12,7 +12,7 @@ out=$2/hostile.d
 rm -rf "$out"
 mkdir -p "$out"
 cd "$out" || exit 1
-export XDG_STATE_HOME="$out/state"
+export XDG_STATE_HOME="$out/state" XDG_DATA_HOME="$out/data"
 fail=0
 # 10,000 lines already in LIST's spelling, so SAVE must write them unchanged
 python3 - <<'PY'
@@ -27,7 +27,7 @@ want_sum=$(python3 -c 'print(sum(i % 7 for i in range(1, 9999)))')
     "$r" --headless --timeout 60 >paste.out 2>paste.err
 st=$?
 [ "$st" = 0 ] || { echo "FAIL paste: status $st"; fail=1; }
-cmp -s paste.bas back.bas || { echo "FAIL paste: SAVE did not write the 10,000 lines back"; fail=1; }
+cmp -s paste.bas "$XDG_DATA_HOME/raymite/A/back.bas" || { echo "FAIL paste: SAVE did not write the 10,000 lines back"; fail=1; }
 grep -qx "sum $want_sum" paste.out || { echo "FAIL paste: RUN did not print sum $want_sum"; tail -3 paste.out; fail=1; }
 [ -s paste.err ] && { echo "FAIL paste: stderr"; cat paste.err; fail=1; }
 # binary bytes, an escape sequence cut short, a 100,000-character line

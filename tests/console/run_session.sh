@@ -1,10 +1,12 @@
 #!/bin/sh
 # run_session.sh RAYMITE NAME.in OUTDIR - one prompt session: NAME.in piped
 # into `raymite --headless` (no program: the prompt) in an empty folder of
-# its own (LOAD / SAVE files land there), stdout compared with
-# NAME.expected, written by hand from the manual and the firmware's texts.
-# Files NAME.files (optional) lists "name" lines whose contents must exist
-# afterwards as OUTDIR/NAME.d/name == tests/console/NAME.name.
+# its own, with the state and the A: drive inside it (A: is current at the
+# prompt: LOAD / SAVE files land in NAME.d/data/raymite/A), stdout compared
+# with NAME.expected, written by hand from the manual and the firmware's
+# texts. NAME.setup/ (optional) is copied onto A: first; NAME.files
+# (optional) lists names whose contents on A: afterwards must equal
+# tests/console/NAME.name.
 set -u
 raymite=$1
 in=$2
@@ -14,9 +16,11 @@ name=$(basename "$in" .in)
 work="$outdir/$name.d"
 rm -rf "$work"
 mkdir -p "$work"
-[ -d "$dir/$name.setup" ] && cp "$dir/$name.setup"/* "$work"/
+drive_a="$work/data/raymite/A"
+mkdir -p "$drive_a"
+[ -d "$dir/$name.setup" ] && cp "$dir/$name.setup"/* "$drive_a"/
 out="$outdir/$name.out"
-(cd "$work" && XDG_STATE_HOME="$work/state" "$raymite" --headless --seed 1 --timeout 20 <"$in" >"$out" 2>"$outdir/$name.errout")
+(cd "$work" && XDG_STATE_HOME="$work/state" XDG_DATA_HOME="$work/data" "$raymite" --headless --seed 1 --timeout 20 <"$in" >"$out" 2>"$outdir/$name.errout")
 status=$?
 fail=0
 if ! diff -u "$dir/$name.expected" "$out" >"$outdir/$name.diff"; then
@@ -36,7 +40,7 @@ if [ -s "$outdir/$name.errout" ]; then
 fi
 if [ -f "$dir/$name.files" ]; then
     while read -r f; do
-        cmp -s "$dir/$name.$f" "$work/$f" || { echo "FAIL $name: file $f differs"; fail=1; }
+        cmp -s "$dir/$name.$f" "$drive_a/$f" || { echo "FAIL $name: file $f differs"; fail=1; }
     done <"$dir/$name.files"
 fi
 exit $fail

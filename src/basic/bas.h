@@ -234,7 +234,12 @@ typedef bas_value (*bas_fun_fn)(bas_vm *vm, bas_args *args, void *ud);
  * and a function. Registering before or after bas_load works; registering a
  * name twice replaces the handler. Returns 0, or -1 for an invalid name or
  * when out of memory. A statement whose first word is not a known command,
- * SUB or assignment fails with "Unknown command" only when it runs. */
+ * SUB or assignment fails with "Unknown command" only when it runs.
+ * A command registered as "OPTION" gets every OPTION statement whose
+ * first word the core does not handle itself (EXPLICIT, DEFAULT, BASE,
+ * ANGLE, ESCAPE, CONTINUATION LINES), its arguments starting at that word
+ * (OPTION LIST, OPTION CASE UPPER); without one such a statement fails
+ * with "Invalid syntax". */
 int bas_add_command(bas_vm *vm, const char *name, bas_cmd_fn fn, void *ud);
 int bas_add_function(bas_vm *vm, const char *name, bas_fun_fn fn, void *ud,
                      unsigned flags);

@@ -423,6 +423,16 @@ static int st_option(bas_vm *vm, int pc)
             bas_raise(vm, "Invalid syntax");
         p += 3;
     } else {
+        /* the options the core does not keep (the prompt's saved ones:
+         * LIST, CASE, TAB, ...) go to an embedder's command named OPTION */
+        int sy = bas_find_sym(vm, "OPTION", 6);
+        if (sy >= 0 && vm->syms[sy].ext_cmd >= 0) {
+            int end = p;
+            while (!bas_stmt_end(&vm->toks[end]))
+                end++;
+            bas_ext_command(vm, vm->syms[sy].ext_cmd, p, end);
+            return end;
+        }
         bas_raise(vm, "Invalid syntax");
     }
     bas_expect_end(vm, p);

@@ -19,6 +19,11 @@ static const char banner[] =
     "Copyright 2016-2026 Peter Mather\n"
     "\n";
 
+const char *con_banner_line(void)
+{
+    return "PicoMiteVGA MMBasic RP2350A Edition V6.03.00\n";
+}
+
 void con_write(console *c, const char *s, size_t n)
 {
     console_host_print(c->cfg.host, s, n);
@@ -349,10 +354,15 @@ int console_run(const console_cfg *cfg)
         fputs("raymite: out of memory\n", stderr);
         return 1;
     }
-    con_print(c, banner);
+    con_options_load(c);
     con_state_load(c);
     c->dirty = 0;
+    /* with OPTION AUTORUN and a program the firmware starts without it */
+    if (!(c->opt.autorun && c->prog_len))
+        con_print(c, banner);
     fresh(c);
+    if (c->opt.autorun && !cfg->prog_path && c->prog_len)
+        after(c, run_program(c)); /* OPTION AUTORUN ON */
     if (cfg->prog_path) {
         size_t len;
         char *text = read_host_file(cfg->prog_path, &len);

@@ -35,6 +35,14 @@ enum {
     KEY_F3 = 147, KEY_F4 = 148, KEY_F5 = 149, KEY_F10 = 154, KEY_SF3 = 179
 };
 
+/* The saved options (options.c). */
+typedef struct con_options {
+    int listcase;   /* 0 Title, 1 lower, 2 UPPER: LIST's keywords */
+    int tab;        /* 2, 3, 4 or 8: the editor's Tab */
+    int colourcode; /* stored and listed; the editor does not colour yet */
+    int autorun;    /* run the program in memory when the prompt starts */
+} con_options;
+
 typedef struct console {
     console_cfg cfg;
     /* the program in memory, as text (lines end in "\n") */
@@ -42,6 +50,7 @@ typedef struct console {
     size_t prog_len, prog_cap;
     char cmdline[CON_LINE_MAX + 1]; /* MM.CMDLINE$ of the current run */
     con_action action;
+    con_options opt;
     int dirty;               /* the program changed since it was kept */
     int autosave_append;     /* AUTOSAVE APPEND: add to the program */
     /* input */
@@ -69,7 +78,7 @@ int con_register(console *c);
 /* Replaces the program text (copied); -1 when out of memory. */
 int con_set_program(console *c, const char *text, size_t len);
 /* LIST's Title-case form of one line into out (cap >= 2 * n + 1). */
-size_t con_list_line(const char *s, size_t n, char *out);
+size_t con_list_line(const char *s, size_t n, char *out, int listcase);
 /* The whole program as LIST shows it (malloc'd), NULL when out of memory. */
 char *con_list_text(console *c, size_t *len);
 /* Carries out c->action after the interpreter stopped with BAS_BREAK. */
@@ -84,6 +93,12 @@ void con_do_action(console *c);
 int con_edit(console *c, const char *text, size_t len, size_t start_line, size_t start_col,
              char **out_text,
              size_t *out_len);
+
+/* ---- saved options (options.c) ------------------------------------------ */
+void con_options_load(console *c);
+int con_options_register(console *c);
+/* The first banner line ("PicoMiteVGA MMBasic ... V6.03.00\n"). */
+const char *con_banner_line(void);
 
 /* ---- kept across restarts (state.c) ----------------------------------- */
 void con_state_save(console *c); /* after every change of the program */

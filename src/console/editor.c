@@ -394,10 +394,10 @@ static int edit_loop(ed *e)
             if (!insert_text(e, e->cur, "\n", 1))
                 e->cur++;
             break;
-        case '\t': { /* spaces to the next tab stop (OPTION TAB: 2) */
-            size_t col = e->cur - ls;
-            size_t nsp = 2 - col % 2;
-            if (!insert_text(e, e->cur, "  ", nsp))
+        case '\t': { /* spaces to the next tab stop (OPTION TAB) */
+            size_t tab = (size_t)e->c->opt.tab, col = e->cur - ls;
+            size_t nsp = tab - col % tab;
+            if (!insert_text(e, e->cur, "        ", nsp))
                 e->cur += nsp;
             break;
         }

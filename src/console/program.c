@@ -32,7 +32,7 @@ int con_set_program(console *c, const char *text, size_t len)
     return 0;
 }
 
-size_t con_list_line(const char *s, size_t n, char *out)
+size_t con_list_line(const char *s, size_t n, char *out, int listcase)
 {
     size_t o = 0, i = 0;
     while (i < n) {
@@ -63,7 +63,10 @@ size_t con_list_line(const char *s, size_t n, char *out)
             int in_number = i > 0 && isdigit((unsigned char)s[i - 1]);
             const char *kw = in_number ? NULL : con_keyword(s + i, j - i);
             if (kw) {
-                memcpy(out + o, kw, j - i);
+                for (size_t k = 0; k < j - i; k++) /* OPTION CASE */
+                    out[o + k] = listcase == 1   ? (char)tolower((unsigned char)kw[k])
+                                 : listcase == 2 ? (char)toupper((unsigned char)kw[k])
+                                                 : kw[k];
             } else {
                 memcpy(out + o, s + i, j - i);
             }
@@ -99,7 +102,7 @@ char *con_list_text(console *c, size_t *len)
             memcpy(out + o, c->prog + i, n);
             o += n;
         } else {
-            o += con_list_line(c->prog + i, n, out + o);
+            o += con_list_line(c->prog + i, n, out + o, c->opt.listcase);
         }
         out[o++] = '\n';
         i = j + 1;
@@ -141,7 +144,7 @@ static void list_text(console *c, const char *text, size_t len, int paged, int t
             n = 2 * CON_LINE_MAX;
         size_t o;
         if (title) {
-            o = con_list_line(text + i, n > CON_LINE_MAX ? CON_LINE_MAX : n, out);
+            o = con_list_line(text + i, n > CON_LINE_MAX ? CON_LINE_MAX : n, out, c->opt.listcase);
         } else {
             memcpy(out, text + i, n);
             o = n;
@@ -303,5 +306,6 @@ int con_register(console *c)
            bas_add_command(vm, "SAVE", cmd_save, c) ||
            bas_add_command(vm, "AUTOSAVE", cmd_autosave, c) ||
            bas_add_command(vm, "EDIT", cmd_edit, c) ||
-           bas_add_function(vm, "MM.CMDLINE$", fun_cmdline, c, BAS_FN_BARE);
+           bas_add_function(vm, "MM.CMDLINE$", fun_cmdline, c, BAS_FN_BARE) ||
+           con_options_register(c);
 }

@@ -16,7 +16,7 @@ mkdir -p "$out/edit.d"
 s="raymite-edit-$$"
 export TMUX_TMPDIR="$out"
 tmux -f /dev/null new-session -d -s "$s" -x 60 -y 12 \
-    "cd '$out/edit.d' && XDG_STATE_HOME='$out/edit.d/state' XDG_DATA_HOME='$out/edit.d/data' '$r' --headless"
+    "cd '$out/edit.d' && XDG_STATE_HOME='$out/edit.d/state' XDG_DATA_HOME='$out/edit.d/data' XDG_CONFIG_HOME='$out/edit.d/config' '$r' --headless"
 trap 'tmux kill-session -t "$s" 2>/dev/null' EXIT
 keys() { tmux send-keys -t "$s" "$@"; sleep 0.15; }
 screen() { tmux capture-pane -t "$s" -p | sed -e 's/ *$//' | sed -e :a -e '/^\n*$/{$d;N;ba' -e '}'; }

@@ -12,7 +12,7 @@ out=$2/hostile.d
 rm -rf "$out"
 mkdir -p "$out"
 cd "$out" || exit 1
-export XDG_STATE_HOME="$out/state" XDG_DATA_HOME="$out/data"
+export XDG_STATE_HOME="$out/state" XDG_DATA_HOME="$out/data" XDG_CONFIG_HOME="$out/config"
 fail=0
 # 10,000 lines already in LIST's spelling, so SAVE must write them unchanged
 python3 - <<'PY'
@@ -56,4 +56,13 @@ grep -qx 'kept' cut2.out || { echo "FAIL restart: program does not run"; fail=1;
 # NEW is kept too
 printf 'new\n' | "$r" --headless >/dev/null 2>&1
 [ -s "$XDG_STATE_HOME/raymite/program.bas" ] && { echo "FAIL restart: NEW not kept"; fail=1; }
+# saved options survive a restart: OPTION CASE LOWER, then LIST in a new
+# process; OPTION AUTORUN ON runs the program at the start, without the
+# banner
+printf 'autosave\nprint "auto"\n\032option case lower\noption autorun on\n' |
+    "$r" --headless >opt1.out 2>&1
+printf 'list\n' | "$r" --headless >opt2.out 2>&1
+grep -qx 'print "auto"' opt2.out || { echo "FAIL options: CASE LOWER not kept"; cat opt2.out; fail=1; }
+[ "$(head -1 opt2.out)" = "auto" ] || { echo "FAIL options: AUTORUN did not run first"; cat opt2.out; fail=1; }
+grep -q 'PicoMiteVGA' opt2.out && { echo "FAIL options: banner with AUTORUN"; fail=1; }
 exit $fail

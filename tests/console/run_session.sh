@@ -20,7 +20,7 @@ drive_a="$work/data/raymite/A"
 mkdir -p "$drive_a"
 [ -d "$dir/$name.setup" ] && cp "$dir/$name.setup"/* "$drive_a"/
 out="$outdir/$name.out"
-(cd "$work" && XDG_STATE_HOME="$work/state" XDG_DATA_HOME="$work/data" "$raymite" --headless --seed 1 --timeout 20 <"$in" >"$out" 2>"$outdir/$name.errout")
+(cd "$work" && XDG_STATE_HOME="$work/state" XDG_DATA_HOME="$work/data" XDG_CONFIG_HOME="$work/config" "$raymite" --headless --seed 1 --timeout 20 <"$in" >"$out" 2>"$outdir/$name.errout")
 status=$?
 fail=0
 if ! diff -u "$dir/$name.expected" "$out" >"$outdir/$name.diff"; then

@@ -12,7 +12,7 @@ mkdir -p "$out/tty.d/data/raymite/A"
 printf 'n = 0\ndo\n  n = n + 1\nloop\n' >"$out/tty.d/data/raymite/A/loop.bas"
 s="raymite-tty-$$"
 export TMUX_TMPDIR="$out"
-tmux -f /dev/null new-session -d -s "$s" -x 60 -y 24 "cd '$out/tty.d' && XDG_STATE_HOME='$out/tty.d/state' XDG_DATA_HOME='$out/tty.d/data' '$r' --headless"
+tmux -f /dev/null new-session -d -s "$s" -x 60 -y 24 "cd '$out/tty.d' && XDG_STATE_HOME='$out/tty.d/state' XDG_DATA_HOME='$out/tty.d/data' XDG_CONFIG_HOME='$out/tty.d/config' '$r' --headless"
 trap 'tmux kill-session -t "$s" 2>/dev/null' EXIT
 # wait for the text wanted on the screen (up to 5 s)
 wait_for() {

@@ -1,0 +1,191 @@
+/* options.c - the OPTIONs the firmware keeps in flash and the prompt
+ * uses: CASE (LIST's keyword case), TAB (the editor's tab stops),
+ * COLOURCODE, AUTORUN; OPTION LIST prints the non-default ones as the
+ * firmware does, OPTION RESET restores the defaults. Kept across restarts
+ * in $XDG_CONFIG_HOME/raymite/options (default ~/.config/raymite), one
+ * "NAME VALUE" line each. Options that select the device's hardware raise
+ * "OPTION X needs PicoMite hardware". */
+#define _POSIX_C_SOURCE 200809L
+#include "console_int.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+static const char *const case_names[] = {"TITLE", "LOWER", "UPPER"};
+
+static void defaults(con_options *o)
+{
+    o->listcase = 0;
+    o->tab = 2;
+    o->colourcode = 0;
+    o->autorun = 0;
+}
+
+static int options_path(char *path, size_t cap, int make)
+{
+    const char *x = getenv("XDG_CONFIG_HOME"), *h = getenv("HOME");
+    char dir[4096];
+    if (x && x[0] == '/')
+        snprintf(dir, sizeof dir, "%s/raymite", x);
+    else if (h && h[0] == '/')
+        snprintf(dir, sizeof dir, "%s/.config/raymite", h);
+    else
+        return -1;
+    if (make) {
+        for (char *p = dir + 1; *p; p++)
+            if (*p == '/') {
+                *p = 0;
+                mkdir(dir, 0700);
+                *p = '/';
+            }
+        if (mkdir(dir, 0700) != 0 && errno != EEXIST)
+            return -1;
+    }
+    int n = snprintf(path, cap, "%s/options", dir);
+    return n > 0 && (size_t)n < cap ? 0 : -1;
+}
+
+/* The saved lines: what OPTION LIST shows, without "OPTION ". */
+static size_t option_lines(const con_options *o, char *buf, size_t cap)
+{
+    size_t n = 0;
+    buf[0] = 0;
+    if (o->autorun)
+        n += (size_t)snprintf(buf + n, cap - n, "AUTORUN ON\n");
+    if (o->colourcode)
+        n += (size_t)snprintf(buf + n, cap - n, "COLOURCODE ON\n");
+    if (o->listcase)
+        n += (size_t)snprintf(buf + n, cap - n, "CASE %s\n", case_names[o->listcase]);
+    if (o->tab != 2)
+        n += (size_t)snprintf(buf + n, cap - n, "TAB %d\n", o->tab);
+    return n;
+}
+
+static void save(console *c)
+{
+    char path[4200], tmp[4300], buf[256];
+    if (options_path(path, sizeof path, 1))
+        return;
+    snprintf(tmp, sizeof tmp, "%s.%ld.tmp", path, (long)getpid());
+    size_t n = option_lines(&c->opt, buf, sizeof buf);
+    if (con_write_file(tmp, buf, n) || rename(tmp, path) != 0)
+        unlink(tmp);
+}
+
+/* One "NAME VALUE" setting; 0, or -1 when it is not one of these. */
+static int apply(con_options *o, const char *name, const char *value)
+{
+    if (strcasecmp(name, "CASE") == 0) {
+        for (int i = 0; i < 3; i++)
+            if (strcasecmp(value, case_names[i]) == 0) {
+                o->listcase = i;
+                return 0;
+            }
+    } else if (strcasecmp(name, "TAB") == 0) {
+        int t = atoi(value);
+        if ((t == 2 || t == 3 || t == 4 || t == 8) && value[1] == 0) {
+            o->tab = t;
+            return 0;
+        }
+    } else if (strcasecmp(name, "COLOURCODE") == 0 || strcasecmp(name, "COLORCODE") == 0) {
+        if (strcasecmp(value, "ON") == 0 || strcasecmp(value, "OFF") == 0) {
+            o->colourcode = strcasecmp(value, "ON") == 0;
+            return 0;
+        }
+    } else if (strcasecmp(name, "AUTORUN") == 0) {
+        if (strcasecmp(value, "ON") == 0 || strcasecmp(value, "OFF") == 0) {
+            o->autorun = strcasecmp(value, "ON") == 0;
+            return 0;
+        }
+    }
+    return -1;
+}
+
+void con_options_load(console *c)
+{
+    defaults(&c->opt);
+    char path[4200], line[128];
+    if (options_path(path, sizeof path, 0))
+        return;
+    FILE *f = fopen(path, "r");
+    if (!f)
+        return;
+    while (fgets(line, sizeof line, f)) {
+        char name[32], value[32];
+        if (sscanf(line, "%31s %31s", name, value) == 2)
+            apply(&c->opt, name, value); /* a line it does not know is skipped */
+    }
+    fclose(f);
+}
+
+/* The option words that select the device's hardware (manual, "Options"). */
+static const char *const hardware[] = {
+    "AUDIO", "BAUDRATE", "COUNT", "CPUSPEED", "DISPLAY", "FLASH", "GPS", "HDMI",
+    "KEYBOARD", "LCDPANEL", "LIBRARY_FLASH_SIZE", "MOUSE", "PICO", "PIN", "PLATFORM",
+    "POWER", "PSRAM", "RESOLUTION", "RTC", "SDCARD", "SERIAL", "SYSTEM", "TOUCH",
+    "VGA", "WIFI", "WEB", "HEARTBEAT", "GUI", "LCD320", "MODBUFF", "SPLASH"};
+
+static void word_arg(bas_vm *vm, bas_args *a, int i, char *out, size_t cap)
+{
+    size_t l;
+    const char *t = bas_arg_text(a, i, &l);
+    if (!t || l == 0 || l >= cap)
+        bas_error(vm, "Invalid Option");
+    memcpy(out, t, l);
+    out[l] = 0;
+}
+
+static void cmd_option(bas_vm *vm, bas_args *a, void *ud)
+{
+    console *c = ud;
+    if (bas_arg_word(a, "LIST")) {
+        if (!bas_arg_empty(a))
+            bas_error(vm, "Invalid Option");
+        char buf[256];
+        con_print(c, con_banner_line());
+        option_lines(&c->opt, buf, sizeof buf);
+        for (char *p = buf; *p;) {
+            char *e = strchr(p, '\n');
+            con_print(c, "OPTION ");
+            con_write(c, p, (size_t)(e - p) + 1);
+            p = e + 1;
+        }
+        return;
+    }
+    if (bas_arg_word(a, "RESET")) {
+        if (!bas_arg_empty(a))
+            bas_error(vm, "Invalid Option");
+        defaults(&c->opt);
+        save(c);
+        return;
+    }
+    static const char *const mine[] = {"CASE", "TAB", "COLOURCODE", "COLORCODE", "AUTORUN"};
+    for (size_t i = 0; i < sizeof mine / sizeof mine[0]; i++) {
+        if (!bas_arg_word(a, mine[i]))
+            continue;
+        char value[32];
+        bas_arg_check(a, 1, 1);
+        word_arg(vm, a, 0, value, sizeof value);
+        con_options o = c->opt;
+        if (apply(&o, mine[i], value))
+            bas_error(vm, "Invalid Option");
+        c->opt = o;
+        save(c);
+        return;
+    }
+    for (size_t i = 0; i < sizeof hardware / sizeof hardware[0]; i++)
+        if (bas_arg_word(a, hardware[i]))
+            bas_error(vm, "OPTION %s needs PicoMite hardware", hardware[i]);
+    bas_error(vm, "Invalid Option");
+}
+
+int con_options_register(console *c)
+{
+    return bas_add_command(c->cfg.vm, "OPTION", cmd_option, c);
+}

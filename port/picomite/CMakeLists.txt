@@ -69,3 +69,9 @@ add_test(NAME port_dropin
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/dropin -DCC=${CMAKE_C_COMPILER}
           -DPATTERNS=${PORT_PATTERNS_C} -P ${PORT_DIR}/test/dropin_check.cmake)
 set_tests_properties(port_dropin PROPERTIES TIMEOUT 600)
+
+# build-firmware.sh's refusals: it names what is missing and builds nothing.
+add_test(NAME port_build_firmware_args
+  COMMAND sh ${PORT_DIR}/test/build_firmware_check.sh ${CMAKE_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/build_firmware_check)
+set_tests_properties(port_build_firmware_args PROPERTIES TIMEOUT 60)

@@ -86,6 +86,10 @@ typedef struct bas_host {
      * BAS_IN_EOF. The core echoes what INPUT and LINE INPUT read through
      * out, as the firmware's console does. */
     int (*in)(void *ctx, int wait);
+    /* OPTION CONSOLE: where PRINT's console output goes from now on, the
+     * serial console (1: stdout) and/or the screen (2); 3 at every RUN.
+     * Default: ignored (everything goes to out). */
+    void (*console)(void *ctx, int where);
 } bas_host;
 
 #define BAS_POLL_INTERVAL 256
@@ -239,6 +243,20 @@ int bas_add_command(bas_vm *vm, const char *name, bas_cmd_fn fn, void *ud);
 int bas_add_function(bas_vm *vm, const char *name, bas_fun_fn fn, void *ud,
                      unsigned flags);
 
+/* MM.INFO(NAME ...) and MM.INFO$(NAME ...) (one function, as on the
+ * firmware: the "$" is optional) dispatch on registered properties. name is
+ * one or more words separated by single blanks ("HEAP", "EXISTS FILE",
+ * "FLASH ADDRESS"), matched case-insensitively against the first tokens
+ * inside the brackets; the longest match wins. The handler gets the tokens
+ * after the name's words (bas_arg_int(a, 0, ...) is the n of MM.INFO(FLASH
+ * ADDRESS n)) and returns any type; like the firmware it may ignore tokens
+ * it does not need. No match raises "Invalid syntax". The core registers
+ * DEVICE, VERSION, UPTIME, HEAP, CPUSPEED, PLATFORM, ID, MAX GP, LINE,
+ * ERRNO, ERRMSG, VARCNT and OPTION ...; other families add theirs (FONTWIDTH,
+ * HPOS, SOUND, DRIVE, ...). Registering a name again replaces it. Returns 0,
+ * or -1 for an invalid name or when out of memory. */
+int bas_add_info(bas_vm *vm, const char *name, bas_fun_fn fn, void *ud);
+
 /* ---- argument access for handlers --------------------------------------
  * args covers the tokens after the command word (or inside the brackets of a
  * function call). Arguments are comma separated at bracket depth 0; empty
@@ -249,6 +267,9 @@ int bas_add_function(bas_vm *vm, const char *name, bas_fun_fn fn, void *ud,
 
 /* If the next token is the word (case-insensitive), consume it, return 1. */
 int bas_arg_word(bas_args *a, const char *word);
+/* If the next tokens are the blank-separated words (case-insensitive),
+ * consume them and return how many; else 0 and nothing is consumed. */
+int bas_arg_words(bas_args *a, const char *words);
 /* 1 if no tokens are left (after consumed words). */
 int bas_arg_empty(bas_args *a);
 /* Number of comma-separated arguments left (0 when nothing is left). */

@@ -132,6 +132,7 @@ enum {
     W_NOEND, W_SKIP, W_ABORT, W_IGNORE, W_CLEAR, W_EXPLICIT, W_DEFAULT,
     W_BASE, W_ANGLE, W_DEGREES, W_RADIANS, W_NONE, W_ESCAPE,
     W_CONTINUATION, W_LINES, W_ON, W_OFF, W_ENABLE, W_DISABLE, W_SAVE,
+    W_CONSOLE, W_BOTH, W_SERIAL, W_SCREEN,
     W_COUNT
 };
 
@@ -360,6 +361,10 @@ struct bas_vm {
     int64_t clock_offset_s; /* DATE$= / TIME$= adjustment */
     uint64_t rng[4];
 
+    /* MM.INFO properties (info.c) */
+    struct info_prop *infos;
+    int32_t ninfos, capinfos;
+
     /* temporaries */
     ablock *arena;
     amark amk;
@@ -483,6 +488,10 @@ int bas_print_channel(bas_vm *vm, int *pc);     /* after PRINT: #n, -> n or 0 */
 void bas_chan_out(bas_vm *vm, int ch, const char *s, size_t n);
 int bas_input_register(bas_vm *vm);             /* INKEY$, INPUT$, EOF */
 
+/* ---- info.c: MM.INFO, MM.DEVICE$, MM.VER ---------------------------------- */
+int bas_info_register(bas_vm *vm);
+void bas_info_free(bas_vm *vm);
+
 /* ---- format.c ---------------------------------------------------------- */
 int bas_fmt_float(double f, char *out);  /* PRINT / STR$(x); returns length */
 int bas_fmt_int(int64_t i, char *out);
@@ -494,6 +503,7 @@ int bas_fmt_format(bas_vm *vm, double x, const uint8_t *fmt, int n, char *out);
 void bas_ext_command(bas_vm *vm, int exti, int pc, int end);
 void bas_ext_function(bas_vm *vm, int exti, int *pc, int bracket, val *out);
 int bas_array_arg(bas_vm *vm, int pc, int end, var **out);
+int bas_args_match(const bas_args *a, const char *words); /* no consuming */
 
 /* ---- host.c: defaults for absent host callbacks ------------------------- */
 double bas_default_now_ms(void);

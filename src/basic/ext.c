@@ -208,6 +208,47 @@ int bas_arg_word(bas_args *a, const char *word)
     return 1;
 }
 
+/* Whether token t's text is w[0..n) in any case. */
+static int tok_is(const bas_args *a, const tok *t, const char *w, size_t n)
+{
+    if (t->k != TK_NAME && t->k != TK_KW && t->k != TK_OP && t->k != TK_FN)
+        return 0;
+    if (t->len != n)
+        return 0;
+    for (size_t i = 0; i < n; i++)
+        if (toupper((unsigned char)a->text[t->col + i]) != toupper((unsigned char)w[i]))
+            return 0;
+    return 1;
+}
+
+int bas_args_match(const bas_args *a, const char *words)
+{
+    int q = a->pc, k = 0;
+    const char *w = words;
+    while (*w) {
+        const char *e = strchr(w, ' ');
+        size_t n = e ? (size_t)(e - w) : strlen(w);
+        if (q >= a->end || !tok_is(a, &a->vm->toks[q], w, n))
+            return 0;
+        q++;
+        k++;
+        w += n;
+        while (*w == ' ')
+            w++;
+    }
+    return k;
+}
+
+int bas_arg_words(bas_args *a, const char *words)
+{
+    int k = bas_args_match(a, words);
+    if (k) {
+        a->pc += k;
+        a->n = -1;
+    }
+    return k;
+}
+
 int bas_arg_empty(bas_args *a)
 {
     return a->pc >= a->end;

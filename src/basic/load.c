@@ -194,13 +194,23 @@ static int register_subs(bas_vm *vm)
         s->type = nm->sub;
         s->def_pc = pc;
         s->nparams = -1;
-        s->body_pc = vm->lines[li].first;
-        while (vm->toks[s->body_pc].k != TK_EOL)
-            s->body_pc++;
-        s->body_pc++;
-        /* find the END line; a nested definition is an error */
         int endkw = is_fn ? KW_ENDFUNCTION : KW_ENDSUB;
         int found = -1;
+        int hdr = bas_skip_stmt(vm, pc);
+        if (vm->toks[hdr].k == TK_COLON) {
+            /* a one-line definition, SUB f(): ... : END SUB (the body is
+             * the statements after the header) */
+            s->body_pc = hdr + 1;
+            for (int q = hdr + 1; vm->toks[q].k != TK_EOL; q++)
+                if (vm->toks[q].k == TK_KW && vm->toks[q].x == endkw &&
+                    vm->toks[q - 1].k == TK_COLON) {
+                    found = q;
+                    break;
+                }
+        } else {
+            s->body_pc = hdr + 1;
+        }
+        /* find the END line; a nested definition is an error */
         for (int lj = li + 1; lj < vm->nlines && found < 0; lj++) {
             for (int q = vm->lines[lj].first; vm->toks[q].k != TK_EOL; q++) {
                 tok *u = &vm->toks[q];
@@ -240,10 +250,62 @@ static int collect_data(bas_vm *vm)
     return 0;
 }
 
+/* If s[*i..n) starts with word (any case) and a blank or the line's end
+ * follows, move *i past it and the blanks after it. */
+static int scan_word(const char *s, size_t n, size_t *i, const char *word)
+{
+    size_t k = 0, w = strlen(word);
+    while (k < w && *i + k < n && toupper((unsigned char)s[*i + k]) == word[k])
+        k++;
+    if (k < w)
+        return 0;
+    size_t j = *i + k;
+    if (j < n && s[j] != ' ' && s[j] != '\t' && s[j] != ':' && s[j] != '\'' && s[j] != '\r')
+        return 0;
+    while (j < n && (s[j] == ' ' || s[j] == '\t'))
+        j++;
+    *i = j;
+    return 1;
+}
+
+/* OPTION CONTINUATION LINES ON|ENABLE|OFF|DISABLE written at the start of
+ * a line of the program: the firmware keeps the option in flash and joins
+ * lines when the program is saved, so a program that sets it is always
+ * read with it. The last such line decides; -1 if there is none. */
+static int program_continuation(const char *src, size_t len)
+{
+    int found = -1;
+    size_t i = 0;
+    while (i < len) {
+        size_t j = i;
+        while (j < len && src[j] != '\n')
+            j++;
+        size_t k = i;
+        while (k < j && (src[k] == ' ' || src[k] == '\t'))
+            k++;
+        while (k < j && src[k] >= '0' && src[k] <= '9')
+            k++;
+        while (k < j && (src[k] == ' ' || src[k] == '\t'))
+            k++;
+        if (scan_word(src, j, &k, "OPTION") && scan_word(src, j, &k, "CONTINUATION") &&
+            scan_word(src, j, &k, "LINES")) {
+            size_t m = k;
+            if (scan_word(src, j, &m, "ON") || (m = k, scan_word(src, j, &m, "ENABLE")))
+                found = 1;
+            else if ((m = k, scan_word(src, j, &m, "OFF")) || (m = k, scan_word(src, j, &m, "DISABLE")))
+                found = 0;
+        }
+        i = j < len ? j + 1 : len;
+    }
+    return found;
+}
+
 bas_status bas_load(bas_vm *vm, const char *src, size_t len, const char *name)
 {
     (void)name;
     reset_program(vm);
+    int in_prog = program_continuation(src, len);
+    const int cont = in_prog >= 0 ? in_prog : vm->opt_continuation;
     char buf[MAXLINE + 2];
     char *joined = NULL;
     size_t jlen = 0, jcap = 0;
@@ -263,7 +325,7 @@ bas_status bas_load(bas_vm *vm, const char *src, size_t len, const char *name)
         size_t ln = e - i;
         i = j < len ? j + 1 : len;
         /* continuation: " _" at the end joins the next physical line */
-        if (vm->opt_continuation) {
+        if (cont) {
             while (ln >= 2 && ls[ln - 1] == '_' && ls[ln - 2] == ' ' && i < len) {
                 if (jlen + ln > jcap) {
                     jcap = (jlen + ln) * 2 + 256;

@@ -382,8 +382,19 @@ static int st_option(bas_vm *vm, int pc)
     int p = pc + 1;
     const tok *t = &vm->toks[p];
     if (bas_is_word(t, W_EXPLICIT)) {
+        /* the firmware ignores what follows (OPTION EXPLICIT ON) */
         vm->opt_explicit = 1;
-        p++;
+        return bas_skip_stmt(vm, p);
+    } else if (t->k == TK_NAME && t->sub == 0 && t->x == W_CONSOLE) {
+        const tok *u = t + 1;
+        int where = bas_is_word(u, W_BOTH) ? 3 : bas_is_word(u, W_SERIAL) ? 1
+                  : bas_is_word(u, W_SCREEN) ? 2 : bas_is_word(u, W_NONE) ? 0 : -1;
+        if (where < 0)
+            bas_raise(vm, "Invalid syntax");
+        bas_flush(vm);
+        if (vm->host.console)
+            vm->host.console(vm->host.ctx, where);
+        return bas_skip_stmt(vm, p + 1);
     } else if (bas_is_word(t, W_DEFAULT)) {
         const tok *u = &vm->toks[p + 1];
         int ty = type_word(u);
@@ -410,7 +421,7 @@ static int st_option(bas_vm *vm, int pc)
         p += 2;
     } else if (bas_is_word(t, W_ESCAPE)) {
         vm->opt_escape = 1;
-        p++;
+        return bas_skip_stmt(vm, p);
     } else if (bas_is_word(t, W_CONTINUATION) && bas_is_word(t + 1, W_LINES)) {
         /* [compat] a persistent option in the firmware that takes effect
          * when a program is loaded; here it is the loader switch

@@ -210,7 +210,7 @@ static int st_input(bas_vm *vm, int pc)
         p++;
         ch = chan_check(vm, bas_eval_int(vm, &p));
         if (!sep(&vm->toks[p]))
-            bas_raise(vm, "Syntax error");
+            bas_raise(vm, "Invalid syntax");
         p++;
     } else if (vm->toks[p].k == TK_STR) {
         /* the firmware takes a first item that starts with a quote and is
@@ -230,7 +230,7 @@ static int st_input(bas_vm *vm, int pc)
         bas_output(vm, "? ", 2);
     }
     if (bas_stmt_end(&vm->toks[p]))
-        bas_raise(vm, "Syntax error");
+        bas_raise(vm, "Invalid syntax");
     uint8_t lbuf[MAXSTR + 1], field[MAXSTR + 1];
     int n = read_line(vm, ch, lbuf), pos = 0;
     while (!bas_stmt_end(&vm->toks[p])) {
@@ -243,7 +243,7 @@ static int st_input(bas_vm *vm, int pc)
         bas_lvalue(vm, &p, &lv);
         store_field(vm, &lv, field, k);
         if (!bas_stmt_end(&vm->toks[p]) && !sep(&vm->toks[p]))
-            bas_raise(vm, "Syntax error");
+            bas_raise(vm, "Invalid syntax");
     }
     return p;
 }
@@ -253,7 +253,7 @@ static int st_line_input(bas_vm *vm, int pc)
 {
     int p = pc + 1, ch = 0;
     if (bas_stmt_end(&vm->toks[p]))
-        bas_raise(vm, "Syntax error");
+        bas_raise(vm, "Invalid syntax");
     /* one item, or prompt / channel, separator, item */
     int q = p, depth = 0, split = -1;
     for (; !bas_stmt_end(&vm->toks[q]); q++) {
@@ -261,18 +261,18 @@ static int st_line_input(bas_vm *vm, int pc)
         depth += TOK_OPENS(t) ? 1 : t->k == TK_RP ? -1 : 0;
         if (depth == 0 && sep(t)) {
             if (split >= 0)
-                bas_raise(vm, "Syntax error");
+                bas_raise(vm, "Invalid syntax");
             split = q;
         }
     }
     if (split >= 0) {
         if (split == p || bas_stmt_end(&vm->toks[split + 1]))
-            bas_raise(vm, "Syntax error");
+            bas_raise(vm, "Invalid syntax");
         if (vm->toks[p].k == TK_HASH && vm->toks[split].k == TK_COMMA) {
             int r = p + 1;
             ch = chan_check(vm, bas_eval_int(vm, &r));
             if (r != split)
-                bas_raise(vm, "Syntax error");
+                bas_raise(vm, "Invalid syntax");
         } else {
             int r = p;
             val pr;
@@ -280,7 +280,7 @@ static int st_line_input(bas_vm *vm, int pc)
             if (pr.t != T_STR)
                 bas_raise(vm, "Expected a string");
             if (r != split)
-                bas_raise(vm, "Syntax error");
+                bas_raise(vm, "Invalid syntax");
             bas_output(vm, (const char *)pr.s, (size_t)pr.n);
         }
         p = split + 1;
@@ -315,7 +315,7 @@ int bas_print_channel(bas_vm *vm, int *pc)
     if (vm->toks[p].k == TK_COMMA)
         p++;
     else if (!bas_stmt_end(&vm->toks[p]))
-        bas_raise(vm, "Syntax error");
+        bas_raise(vm, "Invalid syntax");
     *pc = p;
     return ch;
 }
@@ -336,7 +336,7 @@ static bas_value fun_input_str(bas_vm *vm, bas_args *a, void *ud)
 {
     (void)ud;
     if (bas_arg_count(a) != 2)
-        bas_raise(vm, "Syntax error");
+        bas_raise(vm, "Invalid syntax");
     int n = (int)bas_arg_int(a, 0, 1, MAXSTR);
     int ch = chan_check(vm, bas_arg_int(a, 1, INT64_MIN, INT64_MAX));
     char *buf = (char *)bas_alloc(vm, MAXSTR);
@@ -354,7 +354,7 @@ static bas_value fun_eof(bas_vm *vm, bas_args *a, void *ud)
 {
     (void)ud;
     if (bas_arg_count(a) < 1)
-        bas_raise(vm, "Syntax error");
+        bas_raise(vm, "Invalid syntax");
     bas_arg_check(a, 1, 1);
     int ch = chan_check(vm, bas_arg_int(a, 0, INT64_MIN, INT64_MAX));
     if (ch == 0) {

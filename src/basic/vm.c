@@ -38,7 +38,8 @@ bas_vm *bas_new(const bas_host *host)
     vm->amk.b = vm->arena;
     vm->amk.used = 0;
     vm->in_peek = -1;
-    if (bas_intern_words(vm) || bas_input_register(vm) || bas_lib_register(vm)) {
+    if (bas_intern_words(vm) || bas_input_register(vm) || bas_lib_register(vm) ||
+        bas_info_register(vm)) {
         bas_free(vm);
         return NULL;
     }
@@ -64,6 +65,7 @@ void bas_free(bas_vm *vm)
     free(vm->syms);
     free(vm->hash);
     free(vm->exts);
+    bas_info_free(vm);
     free(vm->locals);
     for (ablock *b = vm->arena, *n; b; b = n) {
         n = b->next;
@@ -424,6 +426,8 @@ static void reset_run(bas_vm *vm)
     vm->nobuf = 0;
     vm->out_ch = 0;
     vm->in_peek = -1;
+    if (vm->host.console)
+        vm->host.console(vm->host.ctx, 3);
     vm->skip_lf = 0;
     vm->amk.b = vm->arena;
     vm->amk.used = 0;

@@ -247,28 +247,30 @@ static bas_value fun_fontheight(bas_vm *vm, bas_args *a, void *ud)
     return bas_int(gfx_font_height(&ctx(ud)->gfx));
 }
 
-/* MM.INFO(FONTWIDTH | FONTHEIGHT | HPOS | VPOS | FCOLOUR | BCOLOUR) */
-static bas_value fun_info(bas_vm *vm, bas_args *a, void *ud)
+/* MM.INFO(HPOS | VPOS | FCOLOUR | BCOLOUR) (FONTWIDTH and FONTHEIGHT are
+ * the MM.FONT* functions above), properties of the core's MM.INFO */
+static bas_value info_hpos(bas_vm *vm, bas_args *a, void *ud)
 {
-    gfx_state *gs = &ctx(ud)->gfx;
-    int64_t v;
-    if (bas_arg_word(a, "FONTWIDTH"))
-        v = gfx_font_width(gs);
-    else if (bas_arg_word(a, "FONTHEIGHT"))
-        v = gfx_font_height(gs);
-    else if (bas_arg_word(a, "HPOS"))
-        v = gs->cursor_x;
-    else if (bas_arg_word(a, "VPOS"))
-        v = gs->cursor_y;
-    else if (bas_arg_word(a, "FCOLOUR") || bas_arg_word(a, "FCOLOR"))
-        v = gs->fg;
-    else if (bas_arg_word(a, "BCOLOUR") || bas_arg_word(a, "BCOLOR"))
-        v = gs->bg;
-    else
-        bas_error(vm, "Syntax error");
-    if (!bas_arg_empty(a))
-        bas_error(vm, "Syntax error");
-    return bas_int(v);
+    (void)vm, (void)a;
+    return bas_int(ctx(ud)->gfx.cursor_x);
+}
+
+static bas_value info_vpos(bas_vm *vm, bas_args *a, void *ud)
+{
+    (void)vm, (void)a;
+    return bas_int(ctx(ud)->gfx.cursor_y);
+}
+
+static bas_value info_fcolour(bas_vm *vm, bas_args *a, void *ud)
+{
+    (void)vm, (void)a;
+    return bas_int(ctx(ud)->gfx.fg);
+}
+
+static bas_value info_bcolour(bas_vm *vm, bas_args *a, void *ud)
+{
+    (void)vm, (void)a;
+    return bas_int(ctx(ud)->gfx.bg);
 }
 
 int bind_graphics_register(bind_ctx *b, bas_vm *vm)
@@ -287,7 +289,11 @@ int bind_graphics_register(bind_ctx *b, bas_vm *vm)
             return -1;
     if (bas_add_function(vm, "PIXEL", fun_pixel, b, BAS_FN_BRACKETS) ||
         bas_add_function(vm, "RGB", fun_rgb, b, BAS_FN_BRACKETS) ||
-        bas_add_function(vm, "MM.INFO", fun_info, b, BAS_FN_BRACKETS) ||
+        bas_add_info(vm, "FONTWIDTH", fun_fontwidth, b) ||
+        bas_add_info(vm, "FONTHEIGHT", fun_fontheight, b) ||
+        bas_add_info(vm, "HPOS", info_hpos, b) || bas_add_info(vm, "VPOS", info_vpos, b) ||
+        bas_add_info(vm, "FCOLOUR", info_fcolour, b) || bas_add_info(vm, "FCOLOR", info_fcolour, b) ||
+        bas_add_info(vm, "BCOLOUR", info_bcolour, b) || bas_add_info(vm, "BCOLOR", info_bcolour, b) ||
         bas_add_function(vm, "MM.HRES", fun_hres, b, BAS_FN_BARE) ||
         bas_add_function(vm, "MM.VRES", fun_vres, b, BAS_FN_BARE) ||
         bas_add_function(vm, "MM.FONTWIDTH", fun_fontwidth, b, BAS_FN_BARE) ||

@@ -27,7 +27,24 @@ void console_host_print(console_host *ch, const char *text, size_t len)
 
 static void out(void *ctx, const char *text, size_t len)
 {
-    console_host_print(ctx, text, len);
+    console_host *ch = ctx;
+    if (ch->console_off == 0) {
+        console_host_print(ctx, text, len);
+        return;
+    }
+    /* OPTION CONSOLE SERIAL / SCREEN / NONE */
+    if (!(ch->console_off & 1))
+        fwrite(text, 1, len, stdout);
+    if (!(ch->console_off & 2))
+        bind_print(ch->bind, text, len);
+    for (size_t i = 0; i < len; i++)
+        ch->col = text[i] == '\n' || text[i] == '\r' ? 0 : ch->col + 1;
+}
+
+static void console_where(void *ctx, int where)
+{
+    console_host *ch = ctx;
+    ch->console_off = 3 & ~where;
 }
 
 static void print_at(void *ctx, int x_px, int y_px)
@@ -194,6 +211,7 @@ static int in(void *ctx, int wait)
 void console_host_init(console_host *ch, bas_host *h)
 {
     h->in = in;
+    h->console = console_where;
     ch->stdin_input = !isatty(STDIN_FILENO);
     h->ctx = ch;
     h->out = out;

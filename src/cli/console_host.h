@@ -23,6 +23,7 @@ typedef struct console_host {
     uint64_t seed;
     int stdin_input;      /* stdin is a pipe or file: it feeds the console */
     int stdin_done;       /* it reached its end (or failed) */
+    int console_off;      /* OPTION CONSOLE: 1 stdout off, 2 screen off */
     /* The prompt (src/console): errors go where PRINT goes, on a line of
      * their own, as the firmware prints them on its console. */
     int errors_to_console;

@@ -369,6 +369,37 @@ static void prerun_error_form(void **state)
     bas_free(vm);
 }
 
+/* MM.INFO properties: FOO alone, FOO BAR n (the longer name wins) */
+static bas_value info_foo(bas_vm *vm, bas_args *a, void *ud)
+{
+    (void)vm, (void)a, (void)ud;
+    return bas_int(7);
+}
+
+static bas_value info_foo_bar(bas_vm *vm, bas_args *a, void *ud)
+{
+    (void)vm, (void)ud;
+    return bas_int(100 + bas_arg_int(a, 0, 0, 99));
+}
+
+static void info_properties_longest_name_wins(void **state)
+{
+    (void)state;
+    capture c;
+    bas_vm *vm = new_vm(&c);
+    assert_int_equal(bas_add_info(vm, "FOO", info_foo, NULL), 0);
+    assert_int_equal(bas_add_info(vm, "foo bar", info_foo_bar, NULL), 0);
+    assert_int_equal(bas_add_info(vm, "bad  name", info_foo, NULL), -1);
+    assert_int_equal(bas_add_info(vm, "", info_foo, NULL), -1);
+    assert_int_equal(bas_add_info(vm, "X-Y", info_foo, NULL), -1);
+    assert_int_equal(run(vm, "PRINT MM.INFO(foo); MM.INFO$(FOO BAR 5); MM.INFO(Foo Bar 2 + 3)\n"
+                             "PRINT MM.INFO(DEVICE)\nPRINT MM.INFO(BAR)\n"),
+                     BAS_ERROR);
+    assert_string_equal(c.out, " 7 105 105\nPicoMiteVGA\n");
+    assert_string_equal(c.err, "[3] PRINT MM.INFO(BAR)\nError : Invalid syntax\n");
+    bas_free(vm);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -388,6 +419,7 @@ int main(void)
         cmocka_unit_test(budget_and_statement_count),
         cmocka_unit_test(break_stops_the_program),
         cmocka_unit_test(prerun_error_form),
+        cmocka_unit_test(info_properties_longest_name_wins),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -270,6 +270,12 @@ int bas_arg_word(bas_args *a, const char *word);
 /* If the next tokens are the blank-separated words (case-insensitive),
  * consume them and return how many; else 0 and nothing is consumed. */
 int bas_arg_words(bas_args *a, const char *words);
+/* Makes word (case-insensitive, at bracket depth 0) separate arguments
+ * like a comma from now on in this statement (at most three words), as in
+ * RENAME a$ AS b$, COPY a$ TO b$, OPEN f$ FOR mode AS #n. Returns the
+ * index of the argument that follows the first such word, or -1 if the
+ * word is not there. */
+int bas_arg_split_at(bas_args *a, const char *word);
 /* 1 if no tokens are left (after consumed words). */
 int bas_arg_empty(bas_args *a);
 /* Number of comma-separated arguments left (0 when nothing is left). */

@@ -33,6 +33,7 @@ typedef struct host_ctx {
     int err_calls;     /* host->err calls in the current phase */
     int err_bad;       /* a report that was not two "\n"-ended lines */
     uint64_t last_count;
+    int clock_reads;   /* now_ms / calendar calls during the runs */
 } host_ctx;
 
 /* FUZZ_BASIC_ECHO=1 copies the program's output and errors to stderr, for
@@ -74,7 +75,10 @@ static double on_now(void *ctx)
     host_ctx *h = ctx;
     /* bas_new reads the clock before it returns the VM */
     double now = h->earlier_ms + h->paused_ms;
-    return h->vm ? now + (double)bas_statements(h->vm) * 0.005 : now;
+    if (!h->vm)
+        return now;
+    h->clock_reads++;
+    return now + (double)bas_statements(h->vm) * 0.005;
 }
 
 static void on_pause(void *ctx, double ms)
@@ -87,7 +91,8 @@ static void on_pause(void *ctx, double ms)
 
 static void on_calendar(void *ctx, bas_datetime *now)
 {
-    (void)ctx;
+    host_ctx *h = ctx;
+    h->clock_reads++;
     *now = (bas_datetime){2024, 2, 29, 23, 59, 58};
 }
 
@@ -147,24 +152,6 @@ static void check_result(const host_ctx *h, bas_vm *vm, bas_status st,
     int line = bas_error_line(vm);
     if (line < 0 || line > lines + 1)
         __builtin_trap();
-}
-
-/* Whether the program reads a clock that runs on across RUNs (TIMER, and
- * DATE$ / TIME$, which keep a setting as the firmware's RTC does). */
-static int reads_clock(const uint8_t *data, size_t size)
-{
-    static const char *const words[] = {"TIMER", "TIME$", "DATE$"};
-    for (size_t i = 0; i < size; i++) {
-        for (int w = 0; w < 3; w++) {
-            size_t n = strlen(words[w]), k = 0;
-            while (k < n && i + k < size &&
-                   (data[i + k] & 0xDF) == (uint8_t)(words[w][k] & 0xDF))
-                k++;
-            if (k == n)
-                return 1;
-        }
-    }
-    return 0;
 }
 
 /* A program's text decides its own switches, so every input is a plain
@@ -227,13 +214,18 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         check_result(&h, vm, st, lines);
         if (st == BAS_OK) {
             /* RUN twice: the second starts from RUN's fresh state, so it
-             * must print exactly what the first did, unless the program
-             * reads the running clock or the heap cap refused memory
-             * (which can differ between runs). */
+             * must print exactly what the first did, unless a run read
+             * the clock (it runs on across RUNs, and DATE$ / TIME$ keep a
+             * setting as the firmware's RTC does) or the heap cap refused
+             * memory (which can differ between runs). Whether the clock was
+             * read is what the runs did, counted at the host's clock and
+             * calendar callbacks, not a search of the source: the lexer
+             * drops control bytes, so PRINT T<0x18>IMER reads it unseen. */
             uint64_t hash[2];
             size_t bytes[2];
             bas_status rs[2];
             int ran = 2;
+            h.clock_reads = 0;
             for (int r = 0; r < 2; r++) {
                 h.err_calls = h.err_bad = 0;
                 h.out_hash = 1469598103934665603ull;
@@ -258,7 +250,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                     __builtin_trap();
                 h.earlier_ms += (double)bas_statements(vm) * 0.005;
             }
-            if (ran == 2 && fuzz_cap_refused() == 0 && !reads_clock(data, size) &&
+            if (ran == 2 && fuzz_cap_refused() == 0 && h.clock_reads == 0 &&
                 (rs[0] != rs[1] || hash[0] != hash[1] || bytes[0] != bytes[1]))
                 __builtin_trap();
         }

@@ -32,7 +32,7 @@ set(RAYMITE_DATA_DIR ${CMAKE_SOURCE_DIR}/data)
 set(RAYMITE_ALL_DIRS src/engine src/basic src/gfx src/platform src/audio src/fs src/bind
     src/console src/cli bench tests/engine tests/basic tests/gfx tests/fs tests/files tests/bind
     tests/audio tests/e2e tests/console
-    tests/fuzz tests/matrix tests/limits tests/pixels port/picomite)
+    tests/fuzz tests/matrix tests/limits tests/pixels tests/commands port/picomite)
 # The default is "all", so folders added later are built in an existing build
 # folder too; a cache from before holds the whole list then, recognised by
 # port/picomite (which no narrowed set names), and counts as "all".

@@ -312,6 +312,16 @@ const char *bas_array_str(const bas_array *arr, size_t k, size_t *len);
 void bas_array_set_str(bas_vm *vm, const bas_array *arr, size_t k,
                        const char *s, size_t len);
 
+/* Every name a program may use as a command or function, one call of fn
+ * each, for tools and for the test that keeps docs/commands.md true: the
+ * core's statement keywords (kind 'k', e.g. "EXIT DO"), its built-in
+ * functions ('f', "ABS(" with the bracket when it takes one, "PI"), and
+ * every registered command ('c', "RAY") and function ('f': "RGB(" for
+ * BAS_FN_BRACKETS, "INKEY$" for BAS_FN_BARE). name is valid during the
+ * call only. */
+void bas_list_names(bas_vm *vm, void (*fn)(void *ctx, const char *name, char kind),
+                    void *ctx);
+
 /* Raise a BASIC error with a printf-style message (cut to 63 characters). It
  * is trapped by ON ERROR like any other error and otherwise reported as
  * "[N] line" / "Error : message". Never returns. */

@@ -5,6 +5,7 @@
 #include "lib.h"
 
 #include <ctype.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -440,4 +441,33 @@ bas_args *bas_args_sub(bas_args *a, int pc, int end)
     bas_args *n = (bas_args *)bas_alloc(a->vm, sizeof *n);
     args_init(a->vm, n, pc, end);
     return n;
+}
+
+void bas_list_names(bas_vm *vm, void (*fn)(void *ctx, const char *name, char kind),
+                    void *ctx)
+{
+    char buf[MAXNAME + 4];
+    for (int k = 1; k < KW_COUNT; k++)
+        if (bas_kw_names[k])
+            fn(ctx, bas_kw_names[k], 'k');
+    for (int f = 0; f < FN_COUNT; f++)
+        fn(ctx, bas_fn_names[f], 'f');
+    for (int i = 0; i < vm->nsyms; i++) {
+        const sym *s = &vm->syms[i];
+        if (s->ext_cmd >= 0)
+            fn(ctx, s->name, 'c');
+        if (s->ext_fn >= 0) {
+            const ext *e = &vm->exts[s->ext_fn];
+            const char *sfx = e->suffix == T_STR ? "$" : e->suffix == T_INT ? "%"
+                            : e->suffix == T_FLT ? "!" : "";
+            if (e->flags & BAS_FN_BRACKETS) {
+                snprintf(buf, sizeof buf, "%s%s(", s->name, sfx);
+                fn(ctx, buf, 'f');
+            }
+            if (e->flags & BAS_FN_BARE) {
+                snprintf(buf, sizeof buf, "%s%s", s->name, sfx);
+                fn(ctx, buf, 'f');
+            }
+        }
+    }
 }

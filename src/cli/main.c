@@ -69,6 +69,12 @@ static char *read_file(const char *path, size_t *len)
     return buf;
 }
 
+static void print_name(void *ctx, const char *name, char kind)
+{
+    (void)ctx;
+    printf("%c %s\n", kind, name);
+}
+
 static int run_cli(int argc, char **argv, cli_opts *o)
 {
     char msg[256];
@@ -143,6 +149,16 @@ static int run_cli(int argc, char **argv, cli_opts *o)
     }
     ch.plat = p;
     bind_set_platform(&b, p);
+    if (o->list_names) {
+        /* the names a program can use (the prompt's own commands, which
+         * src/console adds at the prompt only, are not among them) */
+        bas_list_names(vm, print_name, NULL);
+        plat_destroy(p);
+        free(src);
+        bas_free(vm);
+        bind_free(&b);
+        return 0;
+    }
     bas_set_option(vm, BAS_OPT_CONTINUATION, o->continuation);
     bas_set_option(vm, BAS_OPT_STRICT, o->strict);
     if (prompt) {

@@ -188,6 +188,13 @@ static int set_version(cli_opts *o, const char *arg, char *err, size_t errlen)
     return 0;
 }
 
+static int set_list_names(cli_opts *o, const char *arg, char *err, size_t errlen)
+{
+    (void)arg, (void)err, (void)errlen;
+    o->list_names = 1;
+    return 0;
+}
+
 static int set_help(cli_opts *o, const char *arg, char *err, size_t errlen)
 {
     (void)arg, (void)err, (void)errlen;
@@ -213,6 +220,7 @@ static const opt_def options[] = {
     {"--prompt", NULL, set_prompt, "the PicoMite prompt (also with no PROG); PROG runs first"},
     {"--has-display", NULL, set_has_display, "exit 0 if a window can open here, else 1"},
     {"--version", NULL, set_version, "print the version and exit"},
+    {"--list-names", NULL, set_list_names, "print every command and function name a program can use, and exit"},
     {"--help", NULL, set_help, "print this help and exit"},
 };
 

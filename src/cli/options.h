@@ -32,6 +32,7 @@ typedef struct cli_opts {
     const char *drive[2]; /* --drive A=DIR / B=DIR: the folders of A: and B:
                              (NULL: the defaults, docs/drives.md) */
     int version;          /* --version */
+    int list_names;       /* --list-names */
     int help;             /* --help */
 } cli_opts;
 

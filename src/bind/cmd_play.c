@@ -5,16 +5,22 @@
 #include "bind_int.h"
 
 #include <ctype.h>
+#include <stdlib.h>
 #include <string.h>
+#include <stdio.h>
 
 #include "audio.h"
+#include "bind_files.h"
+#include "decode.h"
 
 /* What the output is used for, in the words of "Sound output in use for". */
 static const char *mode_name(const au_mixer *m)
 {
-    static const char *const playing[] = {"OFF", "TONE", "SOUND", "ARRAY"};
+    static const char *const playing[] = {"OFF", "TONE", "SOUND", "ARRAY", "SAMPLE",
+                                          "WAV", "FLAC", "MP3", "MOD"};
     static const char *const paused[] = {"OFF", "PAUSED TONE", "PAUSED SOUND",
-                                         "PAUSED ARRAY"};
+                                         "PAUSED ARRAY", "PAUSED SAMPLE", "PAUSED WAV",
+                                         "PAUSED FLAC", "PAUSED MP3", "PAUSED MOD"};
     au_mode mode = au_mode_of(m);
     return au_paused(m) ? paused[mode] : playing[mode];
 }
@@ -212,6 +218,271 @@ static void play_volume(bas_vm *vm, bind_ctx *b, bas_args *a)
     unlock(b);
 }
 
+/* 16-bit sample k of an integer array read as packed samples, four to an
+ * element, lowest bits first (the firmware reads the array's memory). */
+static int16_t packed(const bas_array *arr, size_t k)
+{
+    return (int16_t)((uint64_t)arr->ints[k / 4] >> (16 * (k % 4)));
+}
+
+/* The two same-sized integer arrays of PLAY ARRAY and PLAY SAMPLE. */
+static size_t two_arrays(bas_vm *vm, bas_args *a, bas_array *l, bas_array *r)
+{
+    size_t n = int_array_arg(vm, a, 0, l);
+    if (int_array_arg(vm, a, 1, r) != n)
+        bas_error(vm, "Array size mismatch");
+    return n;
+}
+
+static double freq_10_48000(bas_vm *vm, bas_args *a, int i)
+{
+    double f = bas_arg_float(a, i);
+    if (!(f >= 10.0 && f <= 48000.0))
+        bas_error(vm, "Invalid frequency 10.0 - 48000.0");
+    return f;
+}
+
+/* PLAY ARRAY left%(), right%(), rate [, start [, end [, interrupt]]]: the
+ * arrays' packed 16-bit samples from start to end - 1, once. As on the
+ * device, it takes the output from whatever played. */
+static void play_array(bas_vm *vm, bind_ctx *b, bas_args *a)
+{
+    int n = bas_arg_check(a, 3, 6);
+    bas_array l, r;
+    size_t size = two_arrays(vm, a, &l, &r) * 4;
+    double rate = freq_10_48000(vm, a, 2);
+    size_t start = 0, end = size;
+    if (n >= 4 && bas_arg_present(a, 3))
+        start = (size_t)bas_arg_int(a, 3, 0, (int64_t)size - 1);
+    if (n >= 5 && bas_arg_present(a, 4))
+        end = (size_t)bas_arg_int(a, 4, (int64_t)start, (int64_t)size);
+    if (n == 6)
+        no_interrupts(vm);
+    size_t count = end - start;
+    int16_t *lr = malloc(count * 4 + 4);
+    if (!lr)
+        bas_error(vm, "Not enough memory");
+    for (size_t k = 0; k < count; k++) {
+        lr[k] = packed(&l, start + k);
+        lr[count + k] = packed(&r, start + k);
+    }
+    int rc = au_play_array(lock(b), lr, lr + count, count, rate);
+    unlock(b);
+    free(lr);
+    if (rc)
+        bas_error(vm, "Not enough memory");
+}
+
+/* One side's pitch and ADSR from five arguments starting at i. */
+static void adsr_args(bas_vm *vm, bas_args *a, int i, au_adsr *e)
+{
+    e->hz = freq_10_48000(vm, a, i);
+    e->attack_ms = (int)bas_arg_int(a, i + 1, 0, 30000);
+    e->decay_ms = (int)bas_arg_int(a, i + 2, 0, 30000);
+    e->sustain_pct = (int)bas_arg_int(a, i + 3, 0, 100);
+    e->release_ms = (int)bas_arg_int(a, i + 4, 0, 30000);
+}
+
+/* PLAY SAMPLE l%(), r%(), freq, A, D, S, R [, freqR, AR, DR, SR, RR]
+ * [, interrupt] (docs/PLAY_SAMPLE_User_Manual.md): one waveform cycle an
+ * array, one sample an element (its low 16 bits). */
+static void play_sample(bas_vm *vm, bind_ctx *b, bas_args *a)
+{
+    int n = bas_arg_count(a);
+    if (!(n == 7 || n == 8 || n == 12 || n == 13))
+        bas_error(vm, "Argument count");
+    need_output(vm, b, AU_SAMPLE);
+    bas_array l, r;
+    size_t size = two_arrays(vm, a, &l, &r);
+    au_adsr env[2];
+    adsr_args(vm, a, 2, &env[0]);
+    env[1] = env[0];
+    if (n >= 12)
+        adsr_args(vm, a, 7, &env[1]);
+    if (n == 8 || n == 13)
+        no_interrupts(vm);
+    int16_t *c = malloc(size * 4 + 4);
+    if (!c)
+        bas_error(vm, "Not enough memory");
+    for (size_t k = 0; k < size; k++) {
+        c[k] = (int16_t)(uint16_t)(uint64_t)l.ints[k];
+        c[size + k] = (int16_t)(uint16_t)(uint64_t)r.ints[k];
+    }
+    int rc = au_play_sample(lock(b), c, c + size, size, env);
+    unlock(b);
+    free(c);
+    if (rc)
+        bas_error(vm, "Not enough memory");
+}
+
+/* MODSAMPLE n, channel [, volume]: an instrument of the playing MOD as a
+ * sound effect on one of four effect channels. */
+static void play_modsample(bas_vm *vm, bind_ctx *b, bas_args *a)
+{
+    int n = bas_arg_check(a, 2, 3);
+    au_mixer *m = lock(b);
+    bool mod = au_stream_ctx(m, AU_MOD) && !au_paused(m);
+    unlock(b);
+    if (!mod)
+        bas_error(vm, "Samples play over MOD file");
+    int ins = (int)bas_arg_int(a, 0, 1, 32) - 1;
+    int chn = (int)bas_arg_int(a, 1, 1, 4) - 1;
+    int vol = 63;
+    if (n == 3 && bas_arg_present(a, 2)) {
+        vol = (int)bas_arg_int(a, 2, 0, 64) - 1;
+        vol = vol < 0 ? 0 : vol;
+    }
+    m = lock(b);
+    void *ctx = au_stream_ctx(m, AU_MOD);
+    if (ctx)
+        au_decode_mod_effect(ctx, ins, chn, vol);
+    unlock(b);
+}
+
+#define ALBUM_MAX 20 /* the firmware's MAXALBUM: files of a folder */
+
+/* "B:/DIR/NAME" for MM.INFO(TRACK) (malloc'd). */
+static char *shown_name(const fs_path *p)
+{
+    char *n = malloc(strlen(p->rel) + 3);
+    if (n)
+        sprintf(n, "%c:%s", p->drive == 0 ? 'A' : 'B', p->rel);
+    return n;
+}
+
+/* The files to play for name: the folder's files of the kind (B: only,
+ * up to 20, in name order) when it names a folder, else the one file
+ * (the extension added when it has none). Fills paths/names (malloc'd)
+ * and returns their count; raises the drive code's errors. */
+static size_t play_list(bas_vm *vm, bind_ctx *b, const char *name, size_t len,
+                        const char *ext, char ***paths, char ***names)
+{
+    fs_path dir;
+    bind_file_parse(b, name, len, NULL, &dir);
+    fs_info info;
+    size_t n = 0;
+    *paths = calloc(ALBUM_MAX, sizeof **paths);
+    *names = calloc(ALBUM_MAX, sizeof **names);
+    if (!*paths || !*names) {
+        free(*paths);
+        free(*names);
+        bas_error(vm, "Not enough memory");
+    }
+    if (dir.drive == 1 && fs_stat(&b->fs, &dir, &info) == FS_OK && info.is_dir) {
+        char pat[8];
+        snprintf(pat, sizeof pat, "*%s", ext);
+        fs_list l;
+        fs_err e = fs_list_dir(&b->fs, &dir, pat, FS_LIST_FILES, &l);
+        if (e == FS_OK) {
+            for (size_t i = 0; i < l.n && n < ALBUM_MAX; i++) {
+                fs_path f = dir;
+                size_t dl = strlen(f.rel);
+                if (dl + 1 + strlen(l.e[i].name) > FS_NAME_MAX + 1)
+                    continue;
+                snprintf(f.rel + dl, sizeof f.rel - dl, "%s%s", dl > 1 ? "/" : "",
+                         l.e[i].name);
+                char *h = fs_host_path(&b->fs, &f, 1, &e);
+                char *shown = shown_name(&f);
+                if (!h || !shown) {
+                    free(h);
+                    free(shown);
+                    continue;
+                }
+                (*paths)[n] = h;
+                (*names)[n] = shown;
+                n++;
+            }
+            fs_list_free(&l);
+        }
+        return n;
+    }
+    fs_path f;
+    bind_file_parse(b, name, len, ext, &f);
+    fs_err e;
+    char *h = fs_host_path(&b->fs, &f, 1, &e);
+    if (!h) {
+        free(*paths);
+        free(*names);
+        bind_fs_fail(b, e, f.drive);
+    }
+    (*paths)[0] = h;
+    (*names)[0] = shown_name(&f);
+    if (!(*names)[0])
+        (*names)[0] = calloc(1, 1);
+    return 1;
+}
+
+/* Raises the text of a decoder's refusal. */
+static void decode_check(bas_vm *vm, au_decode_status st, au_mode mode)
+{
+    switch (st) {
+    case AU_DECODE_OK:
+        return;
+    case AU_DECODE_NOT_FOUND:
+        bas_error(vm, "Could not find the file");
+    case AU_DECODE_RATE:
+        bas_error(vm, "Max %dKHz sample rate", AU_DECODE_MAX_RATE);
+    case AU_DECODE_NO_MEMORY:
+        bas_error(vm, "Not enough memory");
+    default:
+        bas_error(vm, "%s", mode == AU_MP3 ? "Mp3 init" : "Load failed");
+    }
+}
+
+/* PLAY WAV / FLAC / MP3 / MODFILE file$ [, interrupt]: names go through
+ * the drives (bind_files.h); a folder on B: plays its files in turn. */
+static void play_file(bas_vm *vm, bind_ctx *b, bas_args *a, au_mode mode, const char *ext)
+{
+    int n = bas_arg_check(a, 1, 2);
+    const char *name;
+    au_mode now = current_mode(b, &name);
+    if (now != AU_NOTHING) {
+        if (mode == AU_MOD)
+            bas_error(vm, "Sound output in use");
+        bas_error(vm, "Sound output in use for %s", name);
+    }
+    size_t len;
+    const char *file = bas_arg_str(a, 0, &len);
+    if (n == 2)
+        no_interrupts(vm);
+    au_stream s;
+    au_decode_status st;
+    if (mode == AU_MOD) {
+        char *path = bind_file_path(b, file, len, 1, ext);
+        st = au_decode_open(path, mode, 1, &s);
+        free(path);
+    } else {
+        char **paths, **names;
+        size_t count = play_list(vm, b, file, len, ext, &paths, &names);
+        if (count == 0) {
+            free(paths);
+            free(names);
+            bas_error(vm, "Could not find the file");
+        }
+        st = au_decode_open_list(paths, names, count, mode, &s);
+    }
+    decode_check(vm, st, mode);
+    au_play_stream(lock(b), mode, &s);
+    unlock(b);
+}
+
+/* PLAY NEXT / PREVIOUS: the folder's next or previous file. */
+static void play_step(bas_vm *vm, bind_ctx *b, int delta)
+{
+    au_mixer *m = lock(b);
+    au_mode mode = au_mode_of(m);
+    void *ctx = mode == AU_WAV || mode == AU_FLAC || mode == AU_MP3 ? au_stream_ctx(m, mode) : NULL;
+    int rc = ctx ? au_decode_list_step(ctx, delta) : 2;
+    if (rc == 0)
+        au_stream_jumped(m);
+    unlock(b);
+    /* at the first or last file the device says so at the prompt only */
+    if (rc == 2)
+        bas_error(vm, "Nothing to play");
+    if (rc < 0)
+        bas_error(vm, "%s", mode == AU_MP3 ? "Mp3 init" : "Load failed");
+}
+
 static void cmd_play(bas_vm *vm, bas_args *a, void *ud)
 {
     bind_ctx *b = ud;
@@ -252,19 +523,43 @@ static void cmd_play(bas_vm *vm, bas_args *a, void *ud)
         play_sound(vm, b, a);
         return;
     }
-    /* No file, MOD or sample can be playing yet, so these say what the
-     * device says when none is. */
-    if (bas_arg_word(a, "NEXT") || bas_arg_word(a, "PREVIOUS"))
-        bas_error(vm, "Nothing to play");
-    if (bas_arg_word(a, "RELEASE"))
-        bas_error(vm, "Not playing a sample");
-    if (bas_arg_word(a, "MODSAMPLE"))
-        bas_error(vm, "Samples play over MOD file");
-    static const char *const later[] = {"ARRAY", "SAMPLE", "WAV", "FLAC", "MP3",
-                                        "MODFILE"};
-    for (size_t i = 0; i < sizeof later / sizeof later[0]; i++)
-        if (bas_arg_word(a, later[i]))
-            bas_error(vm, "PLAY %s is not supported yet", later[i]);
+    if (bas_arg_word(a, "NEXT")) {
+        play_step(vm, b, 1);
+        return;
+    }
+    if (bas_arg_word(a, "PREVIOUS")) {
+        play_step(vm, b, -1);
+        return;
+    }
+    if (bas_arg_word(a, "RELEASE")) {
+        int rc = au_release(lock(b));
+        unlock(b);
+        if (rc)
+            bas_error(vm, "Not playing a sample");
+        return;
+    }
+    if (bas_arg_word(a, "ARRAY")) {
+        play_array(vm, b, a);
+        return;
+    }
+    if (bas_arg_word(a, "SAMPLE")) {
+        play_sample(vm, b, a);
+        return;
+    }
+    if (bas_arg_word(a, "MODSAMPLE")) {
+        play_modsample(vm, b, a);
+        return;
+    }
+    static const struct {
+        const char *word, *ext;
+        au_mode mode;
+    } files[] = {{"WAV", ".wav", AU_WAV}, {"FLAC", ".flac", AU_FLAC},
+                 {"MP3", ".mp3", AU_MP3}, {"MODFILE", ".MOD", AU_MOD}};
+    for (size_t i = 0; i < sizeof files / sizeof files[0]; i++)
+        if (bas_arg_word(a, files[i].word)) {
+            play_file(vm, b, a, files[i].mode, files[i].ext);
+            return;
+        }
     /* The forms for the VS1053 codec chip, which a desktop does not have. */
     static const char *const vs1053[] = {"MIDIFILE", "MIDI", "NOTE", "HALT",
                                          "CONTINUE", "STREAM"};

@@ -5,6 +5,7 @@
 #include "lib.h"
 
 #include <ctype.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -236,6 +237,47 @@ int bas_arg_word(bas_args *a, const char *word)
     return 1;
 }
 
+/* Whether token t's text is w[0..n) in any case. */
+static int tok_text_is(const bas_args *a, const tok *t, const char *w, size_t n)
+{
+    if (t->k != TK_NAME && t->k != TK_KW && t->k != TK_OP && t->k != TK_FN)
+        return 0;
+    if (t->len != n)
+        return 0;
+    for (size_t i = 0; i < n; i++)
+        if (toupper((unsigned char)a->text[t->col + i]) != toupper((unsigned char)w[i]))
+            return 0;
+    return 1;
+}
+
+int bas_args_match(const bas_args *a, const char *words)
+{
+    int q = a->pc, k = 0;
+    const char *w = words;
+    while (*w) {
+        const char *e = strchr(w, ' ');
+        size_t n = e ? (size_t)(e - w) : strlen(w);
+        if (q >= a->end || !tok_text_is(a, &a->vm->toks[q], w, n))
+            return 0;
+        q++;
+        k++;
+        w += n;
+        while (*w == ' ')
+            w++;
+    }
+    return k;
+}
+
+int bas_arg_words(bas_args *a, const char *words)
+{
+    int k = bas_args_match(a, words);
+    if (k) {
+        a->pc += k;
+        a->n = -1;
+    }
+    return k;
+}
+
 int bas_arg_split_at(bas_args *a, const char *word)
 {
     if (a->nseps < 3)
@@ -440,4 +482,33 @@ bas_args *bas_args_sub(bas_args *a, int pc, int end)
     bas_args *n = (bas_args *)bas_alloc(a->vm, sizeof *n);
     args_init(a->vm, n, pc, end);
     return n;
+}
+
+void bas_list_names(bas_vm *vm, void (*fn)(void *ctx, const char *name, char kind),
+                    void *ctx)
+{
+    char buf[MAXNAME + 4];
+    for (int k = 1; k < KW_COUNT; k++)
+        if (bas_kw_names[k])
+            fn(ctx, bas_kw_names[k], 'k');
+    for (int f = 0; f < FN_COUNT; f++)
+        fn(ctx, bas_fn_names[f], 'f');
+    for (int i = 0; i < vm->nsyms; i++) {
+        const sym *s = &vm->syms[i];
+        if (s->ext_cmd >= 0)
+            fn(ctx, s->name, 'c');
+        if (s->ext_fn >= 0) {
+            const ext *e = &vm->exts[s->ext_fn];
+            const char *sfx = e->suffix == T_STR ? "$" : e->suffix == T_INT ? "%"
+                            : e->suffix == T_FLT ? "!" : "";
+            if (e->flags & BAS_FN_BRACKETS) {
+                snprintf(buf, sizeof buf, "%s%s(", s->name, sfx);
+                fn(ctx, buf, 'f');
+            }
+            if (e->flags & BAS_FN_BARE) {
+                snprintf(buf, sizeof buf, "%s%s", s->name, sfx);
+                fn(ctx, buf, 'f');
+            }
+        }
+    }
 }

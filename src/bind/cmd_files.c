@@ -368,8 +368,88 @@ static void cmd_copy(bas_vm *vm, bas_args *a, void *ud)
         bind_fs_fail(b, e, e == FS_ERR_NO_FILE ? from.drive : to.drive);
 }
 
+/* The entry a name of MM.INFO(EXISTS ... / FILESIZE ...) stands for: 0 when
+ * it is not there (or the sandbox refuses it: nothing is told about what
+ * lies outside); a bad name raises as everywhere. */
+static int info_stat(bind_ctx *b, bas_args *a, fs_info *st)
+{
+    size_t len;
+    const char *s = bas_arg_str(a, 0, &len);
+    fs_path p;
+    parse_or_fail(b, s, len, &p);
+    if (p.rel[1] == 0) {
+        st->is_dir = 1;
+        st->size = 0;
+        return 1;
+    }
+    return fs_stat(&b->fs, &p, st) == FS_OK;
+}
+
+/* MM.INFO(EXISTS FILE f$): 1 a file, -1 a folder, 0 nothing */
+static bas_value info_exists_file(bas_vm *vm, bas_args *a, void *ud)
+{
+    (void)vm;
+    fs_info st;
+    if (!info_stat(ctx(ud), a, &st))
+        return bas_int(0);
+    return bas_int(st.is_dir ? -1 : 1);
+}
+
+/* MM.INFO(EXISTS DIR d$) */
+static bas_value info_exists_dir(bas_vm *vm, bas_args *a, void *ud)
+{
+    (void)vm;
+    fs_info st;
+    return bas_int(info_stat(ctx(ud), a, &st) && st.is_dir);
+}
+
+/* MM.INFO(FILESIZE f$): the size, 0 for a folder or nothing */
+static bas_value info_filesize(bas_vm *vm, bas_args *a, void *ud)
+{
+    (void)vm;
+    fs_info st;
+    if (!info_stat(ctx(ud), a, &st) || st.is_dir)
+        return bas_int(0);
+    return bas_int(st.size);
+}
+
+/* MM.INFO(FREE SPACE) / MM.INFO(DISK SIZE): of the current drive's host
+ * file system */
+static bas_value space(bind_ctx *b, int want_free)
+{
+    int64_t total, free_b;
+    check(b, fs_space(&b->fs, b->fs.cur, &total, &free_b), b->fs.cur);
+    return bas_int(want_free ? free_b : total);
+}
+
+static bas_value info_free_space(bas_vm *vm, bas_args *a, void *ud)
+{
+    (void)vm, (void)a;
+    return space(ctx(ud), 1);
+}
+
+static bas_value info_disk_size(bas_vm *vm, bas_args *a, void *ud)
+{
+    (void)vm, (void)a;
+    return space(ctx(ud), 0);
+}
+
+/* MM.INFO$(DRIVE): "A:" or "B:" */
+static bas_value info_drive(bas_vm *vm, bas_args *a, void *ud)
+{
+    (void)vm, (void)a;
+    return bas_string(ctx(ud)->fs.cur ? "B:" : "A:", 2);
+}
+
 int bind_files_register(bind_ctx *b, bas_vm *vm)
 {
+    if (bas_add_info(vm, "EXISTS FILE", info_exists_file, b) ||
+        bas_add_info(vm, "EXISTS DIR", info_exists_dir, b) ||
+        bas_add_info(vm, "FILESIZE", info_filesize, b) ||
+        bas_add_info(vm, "FREE SPACE", info_free_space, b) ||
+        bas_add_info(vm, "DISK SIZE", info_disk_size, b) ||
+        bas_add_info(vm, "DRIVE", info_drive, b))
+        return -1;
     if (bas_add_command(vm, "DRIVE", cmd_drive, b) ||
         bas_add_function(vm, "CWD$", fun_cwd, b, BAS_FN_BARE) ||
         bas_add_command(vm, "CHDIR", cmd_chdir, b) ||

@@ -387,7 +387,8 @@ int console_run(const console_cfg *cfg)
         int n = con_readline(c, line, 2);
         /* the typed line is on the terminal; the column is back at 0 */
         c->cfg.host->col = 0;
-        if (!c->tty && n >= 0) { /* echoed, as the firmware echoes what it is sent */
+        int window = plat_kind_of(c->cfg.plat) == PLAT_WINDOW;
+        if (!c->tty && !window && n >= 0) { /* echoed, as the firmware echoes what it is sent */
             for (int i = 0; i < n; i++)
                 if (line[i] >= 32 && line[i] < 127)
                     con_write(c, &line[i], 1);

@@ -64,6 +64,9 @@ typedef struct console {
     int nhist;
     int insert;              /* insert (1) or overtype (0) at the prompt */
     int decode;              /* decode key sequences also from a pipe (EDIT) */
+    int win_key;             /* the last rd() result was a window key code */
+    int line_x, line_y;      /* where the edited line starts on the screen */
+    int line_shown;          /* its length drawn there last */
     size_t edit_line, edit_col; /* where EDIT opens next (0-based) */
     char edit_path[CON_PATH_MAX]; /* EDIT FILE's host file */
 } console;

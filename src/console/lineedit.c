@@ -47,22 +47,44 @@ void con_term_restore(console *c)
     c->raw = 0;
 }
 
-/* The next byte, CON_EOF, or TIMEOUT after timeout_ms (< 0: wait). */
+static int window_of(const console *c)
+{
+    return c->cfg.plat && plat_kind_of(c->cfg.plat) == PLAT_WINDOW;
+}
+
+/* The next byte from stdin, or (in the window) the next key code of the
+ * window with c->win_key set; CON_EOF at the end of stdin (in the window:
+ * when it is closed), TIMEOUT after timeout_ms (< 0: wait). */
 static int rd(console *c, int timeout_ms)
 {
     if (c->ipos < c->ilen)
         return c->ibuf[c->ipos++];
-    if (c->eof)
+    int window = window_of(c);
+    if (c->eof && !window)
         return CON_EOF;
-    int window = c->cfg.plat && plat_kind_of(c->cfg.plat) == PLAT_WINDOW;
     int waited = 0;
     for (;;) {
+        if (window) {
+            plat *p = c->cfg.plat;
+            plat_poll(p); /* the window stays responsive, its keys come in */
+            if (plat_window_closed(p))
+                return CON_EOF;
+            int k = plat_key_pop(p);
+            if (k > 0 || plat_stop_reason(p) == PLAT_STOP_BREAK) {
+                if (k <= 0) { /* the window's Ctrl-C is never queued */
+                    plat_clear_break(p);
+                    k = 3;
+                }
+                c->win_key = 1;
+                return k;
+            }
+        }
         fflush(stdout);
         int slice = window ? 20 : timeout_ms;
         if (timeout_ms >= 0 && slice > timeout_ms - waited)
             slice = timeout_ms - waited;
         struct pollfd pf = {0, POLLIN, 0};
-        int r = poll(&pf, 1, slice);
+        int r = poll(&pf, c->eof ? 0 : 1, slice);
         if (r < 0 && errno == EINTR)
             continue;
         if (r > 0) {
@@ -71,7 +93,9 @@ static int rd(console *c, int timeout_ms)
                 continue;
             if (n <= 0) {
                 c->eof = 1;
-                return CON_EOF;
+                if (!window)
+                    return CON_EOF;
+                continue;
             }
             c->ipos = 1;
             c->ilen = (size_t)n;
@@ -79,10 +103,9 @@ static int rd(console *c, int timeout_ms)
         }
         if (r < 0) {
             c->eof = 1;
-            return CON_EOF;
+            if (!window)
+                return CON_EOF;
         }
-        if (window)
-            plat_poll(c->cfg.plat); /* the window stays responsive */
         waited += slice;
         if (timeout_ms >= 0 && waited >= timeout_ms)
             return TIMEOUT;
@@ -140,6 +163,10 @@ static int csi(console *c)
 int con_key(console *c)
 {
     int b = rd(c, -1);
+    if (c->win_key) { /* the window's keys come as the firmware's codes */
+        c->win_key = 0;
+        return b == 145 + 2 + 64 ? KEY_SF3 : b == 13 ? '\r' : b;
+    }
     if (!c->tty && !c->decode)
         return b;
     if (b == 0x7f)
@@ -209,24 +236,48 @@ static void add_history(console *c, const char *s)
     c->hist[c->nhist++] = d;
 }
 
-/* Redraw the edited line after the prompt and put the cursor at pos. */
+/* Redraw the edited line after the prompt and put the cursor at pos: on
+ * the terminal with VT100 moves, on the window's screen console by
+ * printing the line again where it began (the screen has no cursor to
+ * move, so pos is not shown there). */
 static void redraw(console *c, const char *buf, int len, int pos, int promptlen)
 {
-    char seq[32];
-    snprintf(seq, sizeof seq, "\r\033[%dC", promptlen);
-    fputs(promptlen ? seq : "\r", stdout);
-    fwrite(buf, 1, (size_t)len, stdout);
-    fputs("\033[K", stdout);
-    if (len > pos) {
-        snprintf(seq, sizeof seq, "\033[%dD", len - pos);
-        fputs(seq, stdout);
+    if (c->tty) {
+        char seq[32];
+        snprintf(seq, sizeof seq, "\r\033[%dC", promptlen);
+        fputs(promptlen ? seq : "\r", stdout);
+        fwrite(buf, 1, (size_t)len, stdout);
+        fputs("\033[K", stdout);
+        if (len > pos) {
+            snprintf(seq, sizeof seq, "\033[%dD", len - pos);
+            fputs(seq, stdout);
+        }
     }
-    (void)c;
+    if (window_of(c)) {
+        bind_ctx *b = c->cfg.bind;
+        bind_print_at(b, c->line_x, c->line_y);
+        bind_print(b, buf, (size_t)len);
+        for (int i = len; i < c->line_shown; i++)
+            bind_print(b, " ", 1);
+        c->line_shown = len;
+    }
+}
+
+/* The end of an edited line: a new line on the terminal and the screen;
+ * stdout that is no terminal gets the line itself (the window's keys),
+ * so it reads as a transcript. */
+static void line_done(console *c, const char *buf, int len)
+{
+    if (!c->tty)
+        fwrite(buf, 1, (size_t)len, stdout);
+    fputs("\n", stdout);
+    if (window_of(c))
+        bind_print(c->cfg.bind, "\n", 1);
 }
 
 int con_readline(console *c, char *buf, int promptlen)
 {
-    if (!c->tty) {
+    if (!c->tty && !window_of(c)) {
         /* read a little past the limit: such a line is reported too long */
         static const int over = CON_LINE_MAX + 1;
         char tmp[CON_LINE_MAX + 2];
@@ -237,18 +288,21 @@ int con_readline(console *c, char *buf, int promptlen)
         return n;
     }
     con_term_raw(c, 1);
+    c->line_x = c->cfg.bind->gfx.cursor_x; /* where the line starts on the screen */
+    c->line_y = c->cfg.bind->gfx.cursor_y;
+    c->line_shown = 0;
     int len = 0, pos = 0, h = c->nhist;
     char saved[CON_LINE_MAX + 1] = "";
     buf[0] = 0;
     for (;;) {
         int k = con_key(c);
         if (k == CON_EOF || (k == 4 && len == 0)) {
-            fputs("\n", stdout);
+            line_done(c, buf, 0);
             con_term_raw(c, 0);
             return CON_EOF;
         }
         if (k == 3) { /* Ctrl-C: the line is dropped */
-            fputs("\n", stdout);
+            line_done(c, buf, 0);
             con_term_raw(c, 0);
             return CON_INTR;
         }
@@ -330,7 +384,7 @@ int con_readline(console *c, char *buf, int promptlen)
         redraw(c, buf, len, pos, promptlen);
     }
     buf[len] = 0;
-    fputs("\n", stdout);
+    line_done(c, buf, len);
     con_term_raw(c, 0);
     add_history(c, buf);
     return len;

@@ -50,6 +50,8 @@ if(EMSCRIPTEN)
        ${CMAKE_SOURCE_DIR}/src/*)
   list(REMOVE_ITEM raymite_dirs src/cli)
   set(CMAKE_C_FLAGS_RELEASE "-O2") # no DWARF in the page's wasm
+  # OFF only to measure what Asyncify costs (docs/web.md): that page blocks.
+  option(RAYMITE_WEB_ASYNCIFY "Suspend the interpreter with Asyncify" ON)
 endif()
 foreach(dir ${raymite_dirs})
   if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt)

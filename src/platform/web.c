@@ -70,6 +70,7 @@ EM_JS(int, js_event, (int *ev), {
 
 EM_JS(void, js_clear_events, (void), { Module.raymite.events.length = 0; });
 
+#ifndef RAYMITE_WEB_BLOCKING
 /* A zero-delay task switch: the browser handles input and draws. */
 EM_ASYNC_JS(void, js_yield, (void), { await Module.raymite.yieldNow(); });
 
@@ -78,6 +79,13 @@ EM_ASYNC_JS(void, js_next_frame, (void), { await Module.raymite.nextFrame(); });
 
 /* ms milliseconds, cut short by a Stop. */
 EM_ASYNC_JS(void, js_sleep, (double ms), { await Module.raymite.sleep(ms); });
+#else
+/* The measuring build without Asyncify (-DRAYMITE_WEB_ASYNCIFY=OFF, see
+ * docs/web.md): what a Worker would run. Nothing yields; PAUSE spins. */
+static void js_yield(void) {}
+static void js_next_frame(void) {}
+static void js_sleep(double ms) { (void)ms; }
+#endif
 
 /* ---- presentation -------------------------------------------------------- */
 
@@ -305,8 +313,14 @@ static void web_destroy(plat *p)
 }
 
 static const plat_ops web_ops = {
-    web_now_ms, web_pause, web_poll, web_frame_wait, web_copy_to_n,
-    web_sync_keys, web_finish, web_destroy, NULL, NULL, NULL,
+    .now_ms = web_now_ms,
+    .pause = web_pause,
+    .poll = web_poll,
+    .frame_wait = web_frame_wait,
+    .copy_to_n = web_copy_to_n,
+    .sync_keys = web_sync_keys,
+    .finish = web_finish,
+    .destroy = web_destroy,
 };
 
 bool plat_display_available(void)

@@ -13,8 +13,10 @@ target_link_libraries(raymite_web PRIVATE raymite_bind raymite_basic raymite_war
 # Asyncify lets the program's waits (and plat_poll's slices) return to the
 # browser and resume; 64 KB holds the deepest interpreter stack that is
 # saved at a wait (nested SUBs and expressions).
+if(RAYMITE_WEB_ASYNCIFY)
+  target_link_options(raymite_web PRIVATE -sASYNCIFY=1 -sASYNCIFY_STACK_SIZE=65536)
+endif()
 target_link_options(raymite_web PRIVATE
-  -sASYNCIFY=1 -sASYNCIFY_STACK_SIZE=65536
   -sALLOW_MEMORY_GROWTH=1 -sENVIRONMENT=web -sFORCE_FILESYSTEM=1
   -sEXPORTED_FUNCTIONS=_main,_raymite_web_run
   -sEXPORTED_RUNTIME_METHODS=ccall,FS

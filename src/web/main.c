@@ -33,6 +33,15 @@ static void err(void *ctx, const char *text, size_t len)
     js_console(text, len, 1);
 }
 
+/* Console input (INPUT, LINE INPUT, INPUT$): the keys typed on the page,
+ * the same queue as INKEY$; a wait gives the browser its thread (plat_pause)
+ * and ends at Stop. There is no stdin in a page. */
+static int in(void *ctx, int wait)
+{
+    console_host *ch = ctx;
+    return bind_console_in(ch->bind, wait);
+}
+
 static void say(const char *msg)
 {
     js_console(msg, strlen(msg), 1);
@@ -94,6 +103,7 @@ EMSCRIPTEN_KEEPALIVE int raymite_web_run(const char *path, int frames)
     console_host_init(&ch, &host);
     host.out = out;
     host.err = err;
+    host.in = in;
     ch.bind = &b;
     bas_vm *vm = bas_new(&host);
     if (!vm) {

@@ -20,7 +20,8 @@ Checks, each against an oracle that is not the page's own output:
            the next program afterwards
   files    a file written into the program's folder survives a reload
            (IndexedDB)
-Usage: browser_test.py BUILD_WEB RAYMITE_EXE [--fps]
+Usage: browser_test.py BUILD_WEB RAYMITE_EXE [--fps | --bench]
+(--fps: the demo's frames a second; --bench: tests/web/bench.bas's times)
 Exit 77 (skipped) when chromium or chromedriver is missing."""
 
 import base64
@@ -282,6 +283,19 @@ def test_keys(d, site):
     check(want in out, "key codes %s (console: %r)" % (want, out[-200:]))
     check("held 104" in out, "KEYDOWN(1) saw h held")
 
+    # INPUT: the typed line, echoed, then the program's answer
+    load(d, site)
+    d.js("window.raymitePage.runUrl('tests/input.bas')")
+    wait_state(d, ("running",), 20)
+    time.sleep(0.3)
+    for k in "bob":
+        press(d, k)
+    press(d, "Enter")
+    st = wait_state(d, ("ended", "error"), 20)
+    out = console_text(d)
+    check(st == "ended" and "name? bob" in out and "hello bob!" in out,
+          "INPUT reads typed keys (state %s, console %r)" % (st, out[-80:]))
+
     # gameloop: five presses of w from (1.5, 1.5) facing angle 0 (east):
     # x = 1.5 + 5 * 0.15 = 2.25, y stays 1.5 (the manual's RAY MOVE)
     load(d, site)
@@ -363,6 +377,12 @@ def test_files(d, site):
     check(got == stamp, "a file in the program's folder survives a reload (%r)" % got)
 
 
+def measure_bench(d, site):
+    for _ in range(3):
+        st = run_page(d, site, "prog=tests/bench.bas", ("ended", "error"), 120)
+        print("bench.bas (%s): %s" % (st, console_text(d).strip().replace("\n", ", ")))
+
+
 def measure_fps(d, site):
     st = run_page(d, site, "prog=examples/demo.bas", ("running",), 30)
     time.sleep(1)
@@ -387,7 +407,7 @@ def write_test_programs(site_dir):
     t = os.path.join(site_dir, "tests")
     os.makedirs(t, exist_ok=True)
     src = os.path.join(ROOT, "tests", "web")
-    for n in ("keys.bas", "loop.bas", "syntax.bas"):
+    for n in ("keys.bas", "loop.bas", "syntax.bas", "bench.bas", "input.bas"):
         shutil.copy(os.path.join(src, n), t)
     with open(os.path.join(t, "binary.bas"), "wb") as f:
         f.write(bytes((i * 7919 + 13) % 256 for i in range(5000)))
@@ -430,6 +450,9 @@ def main():
         with tempfile.TemporaryDirectory() as tmp:
             if "--fps" in sys.argv:
                 measure_fps(d, site)
+                return 0
+            if "--bench" in sys.argv:
+                measure_bench(d, site)
                 return 0
             for t in (test_pixels, test_keys, test_loop, test_bad, test_files):
                 try:

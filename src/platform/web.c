@@ -31,6 +31,13 @@
 /* A frame wait accepts a refresh this much early (rAF timestamps jitter). */
 #define FRAME_SLACK_MS 2.0
 
+/* Audio: the mixer's frames are made on this thread as the page clock
+ * passes them, AUDIO_LEAD_MS ahead, and queued into Web Audio; between two
+ * makings at most AUDIO_CHUNK frames (a longer gap is skipped, silently). */
+#define AUDIO_LEAD_MS 100.0
+#define AUDIO_EVERY_MS 10.0
+#define AUDIO_CHUNK 8192
+
 /* Event kinds in the page's queue: {kind, code, held, id, bits}. */
 enum { EV_KEY_DOWN = 1, EV_KEY_UP = 2, EV_STOP = 3 };
 
@@ -47,6 +54,11 @@ typedef struct webplat {
     size_t frame_cap;
     uint32_t *rgba;     /* the frame in display colours, canvas order */
     size_t rgba_cap;
+    bool audio_on;      /* a source is set and its clock runs */
+    double audio_t0;    /* page clock when the audio source was set */
+    uint64_t audio_done; /* frames made since then */
+    double last_audio;  /* when audio was last made */
+    int16_t audio_buf[2 * AUDIO_CHUNK];
 } webplat;
 
 /* ---- the page's side ---------------------------------------------------- */
@@ -87,12 +99,20 @@ static void js_next_frame(void) {}
 static void js_sleep(double ms) { (void)ms; }
 #endif
 
+/* Queues frames (left, right interleaved) after those queued before;
+ * returns 0 when the page has no running audio (they are dropped). */
+EM_JS(int, js_audio_play, (const int16_t *lr, int frames, int rate), {
+    return Module.raymite.audioPlay(lr, frames, rate);
+});
+
 /* ---- presentation -------------------------------------------------------- */
 
 static webplat *WP(plat *p)
 {
     return p->impl;
 }
+
+static void audio_pump(plat *p);
 
 static double now_ms(const webplat *w)
 {
@@ -155,6 +175,7 @@ static void count_frame(plat *p)
 static void refresh(plat *p)
 {
     webplat *w = WP(p);
+    audio_pump(p);
     double t = now_ms(w);
     if (t < w->next_show || p->stop == PLAT_STOP_FRAMES)
         return;
@@ -167,6 +188,49 @@ static void refresh(plat *p)
     }
     if (w->pending)
         show(p);
+}
+
+/* ---- audio ---------------------------------------------------------------- */
+
+/* Makes the mixer's frames up to AUDIO_LEAD_MS past the page clock and
+ * hands them to Web Audio. */
+static void audio_pump(plat *p)
+{
+    webplat *w = WP(p);
+    if (!p->audio_fn || !w->audio_on)
+        return;
+    double t = now_ms(w);
+    if (t - w->last_audio < AUDIO_EVERY_MS)
+        return;
+    w->last_audio = t;
+    uint64_t want = (uint64_t)((t - w->audio_t0 + AUDIO_LEAD_MS) *
+                               (PLAT_AUDIO_RATE / 1000.0));
+    if (want <= w->audio_done)
+        return;
+    uint64_t n = want - w->audio_done;
+    w->audio_done = want;
+    if (n > AUDIO_CHUNK) { /* a long stall: those frames are in the past */
+        p->audio_fn(p->audio_ctx, NULL, (size_t)(n - AUDIO_CHUNK));
+        n = AUDIO_CHUNK;
+    }
+    p->audio_fn(p->audio_ctx, w->audio_buf, (size_t)n);
+    js_audio_play(w->audio_buf, (int)n, PLAT_AUDIO_RATE);
+}
+
+static void web_audio_source(plat *p)
+{
+    webplat *w = WP(p);
+    if (!p->audio_fn) {
+        w->audio_on = false;
+        return;
+    }
+    if (!w->audio_on) { /* the page clock's present is the mixer's 0 */
+        w->audio_on = true;
+        w->audio_t0 = now_ms(w);
+        w->audio_done = 0;
+        w->last_audio = -AUDIO_EVERY_MS;
+        audio_pump(p);
+    }
 }
 
 /* ---- keys and stop ------------------------------------------------------- */
@@ -321,6 +385,7 @@ static const plat_ops web_ops = {
     .sync_keys = web_sync_keys,
     .finish = web_finish,
     .destroy = web_destroy,
+    .audio_source = web_audio_source,
 };
 
 bool plat_display_available(void)

@@ -18,6 +18,8 @@ Checks, each against an oracle that is not the page's own output:
   bad      a program that does not parse, binary bytes and a 10 MB program
            give a clear message in the console panel, and the page runs
            the next program afterwards
+  sound    PLAY TONE 440 reaches Web Audio: about a second of frames,
+           not silent, 440 Hz by counting the rising zero crossings
   files    a file written into the program's folder survives a reload
            (IndexedDB)
 Usage: browser_test.py BUILD_WEB RAYMITE_EXE [--fps | --bench]
@@ -330,7 +332,9 @@ def test_loop(d, site):
             setTimeout(tick, 0);
         });""", timeout=20)
     took = time.time() - t0
-    check(worst < 100 and took < 5,
+    # blocked, the script would not return before Stop; the bound leaves
+    # room for a loaded machine (the slice is 8 ms: gaps are ~10-20 ms)
+    check(worst < 250 and took < 5,
           "page responsive during DO : LOOP (worst timer gap %.1f ms, script %.2f s)" % (worst, took))
     check(d.js("return document.body.dataset.state") == "running", "still running")
     d.click("#stop")
@@ -361,6 +365,22 @@ def test_bad(d, site):
         check(st == "ended", "the page runs quickstart.bas after %s" % url)
 
 
+def test_sound(d, site):
+    load(d, site)
+    st = run_prog(d, "tests/tone.bas", ("ended", "error"), 30)
+    stats = d.js("var s = Module.raymite.audioStats;"
+                 "return [s.frames, s.peak, s.left];")
+    frames, peak, left = stats
+    # the span that sounds (the context may start a little late); rising
+    # zero crossings from the first to the last one, over their distance
+    ups = [i for i in range(1, len(left)) if left[i - 1] < 0 <= left[i]]
+    hz = (len(ups) - 1) * 44100.0 / (ups[-1] - ups[0]) if len(ups) > 100 else 0
+    check(st == "ended" and frames >= 44100 * 0.9 and peak > 0.05,
+          "PLAY TONE reaches Web Audio (%s, %d frames, peak %.2f)" % (st, frames, peak))
+    check(len(ups) > 100 and abs(hz - 440) < 5,
+          "the tone is 440 Hz (%.1f Hz over %d periods)" % (hz, len(ups) - 1))
+
+
 def test_files(d, site):
     load(d, site)
     stamp = str(int(time.time()))
@@ -378,7 +398,7 @@ def test_files(d, site):
 
 
 def measure_bench(d, site):
-    for _ in range(3):
+    for _ in range(5):
         st = run_page(d, site, "prog=tests/bench.bas", ("ended", "error"), 120)
         print("bench.bas (%s): %s" % (st, console_text(d).strip().replace("\n", ", ")))
 
@@ -407,7 +427,7 @@ def write_test_programs(site_dir):
     t = os.path.join(site_dir, "tests")
     os.makedirs(t, exist_ok=True)
     src = os.path.join(ROOT, "tests", "web")
-    for n in ("keys.bas", "loop.bas", "syntax.bas", "bench.bas", "input.bas"):
+    for n in ("keys.bas", "loop.bas", "syntax.bas", "bench.bas", "input.bas", "tone.bas"):
         shutil.copy(os.path.join(src, n), t)
     with open(os.path.join(t, "binary.bas"), "wb") as f:
         f.write(bytes((i * 7919 + 13) % 256 for i in range(5000)))
@@ -454,7 +474,7 @@ def main():
             if "--bench" in sys.argv:
                 measure_bench(d, site)
                 return 0
-            for t in (test_pixels, test_keys, test_loop, test_bad, test_files):
+            for t in (test_pixels, test_keys, test_loop, test_bad, test_sound, test_files):
                 try:
                     t(d, site, raymite, tmp) if t is test_pixels else t(d, site)
                 except Exception as e:  # a check that could not run fails

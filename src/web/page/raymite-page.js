@@ -171,6 +171,43 @@
     mods = 0;
   });
 
+  /* ---- sound: web.c's mixer frames, queued back to back ---- */
+  var actx = null, audioNext = 0;
+  var audioStats = { frames: 0, peak: 0, left: [] }; /* for the tests */
+  function audioStart() { /* on a user gesture: browsers start audio then */
+    try {
+      if (!actx) actx = new AudioContext();
+      if (actx.state !== "running") actx.resume();
+    } catch (e) { actx = null; }
+  }
+  function audioPlay(ptr, n, rate) {
+    audioStart();
+    if (!actx || actx.state !== "running") return 0;
+    var buf = actx.createBuffer(2, n, rate);
+    var l = buf.getChannelData(0), r = buf.getChannelData(1);
+    var src = new Int16Array(Module.HEAPU8.buffer, ptr, n * 2);
+    for (var i = 0; i < n; i++) {
+      l[i] = src[2 * i] / 32768;
+      r[i] = src[2 * i + 1] / 32768;
+      var a = Math.abs(l[i]);
+      if (a > audioStats.peak) audioStats.peak = a;
+      if (audioStats.left.length < 44100) audioStats.left.push(src[2 * i]);
+    }
+    audioStats.frames += n;
+    var node = actx.createBufferSource();
+    node.buffer = buf;
+    node.connect(actx.destination);
+    var now = actx.currentTime;
+    if (audioNext < now + 0.005 || audioNext > now + 0.5)
+      audioNext = now + 0.02; /* an underrun or a stall: start afresh */
+    node.start(audioNext);
+    audioNext += n / rate;
+    return 1;
+  }
+  ["keydown", "mousedown", "touchstart"].forEach(function (t) {
+    window.addEventListener(t, audioStart, true);
+  });
+
   function stop() {
     if (!running) return;
     events.push([3, 0, 0, 0, 0]);
@@ -346,7 +383,8 @@
   window.Module = {
     raymite: {
       events: events, present: present, yieldNow: yieldNow,
-      nextFrame: nextFrame, sleep: sleep, console: consoleText
+      nextFrame: nextFrame, sleep: sleep, console: consoleText,
+      audioPlay: audioPlay, audioStats: audioStats
     },
     print: function (t) { consoleText(t + "\n", false); },
     printErr: function (t) { consoleText(t + "\n", true); },

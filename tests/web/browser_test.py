@@ -22,8 +22,9 @@ Checks, each against an oracle that is not the page's own output:
            not silent, 440 Hz by counting the rising zero crossings
   files    a file written into the program's folder survives a reload
            (IndexedDB)
-Usage: browser_test.py BUILD_WEB RAYMITE_EXE [--fps | --bench]
-(--fps: the demo's frames a second; --bench: tests/web/bench.bas's times)
+Usage: browser_test.py BUILD_WEB RAYMITE_EXE [--fps | --bench | --shot PNG]
+(--fps: the demo's frames a second; --bench: tests/web/bench.bas's times;
+--shot: a screenshot of the page running the demo)
 Exit 77 (skipped) when chromium or chromedriver is missing."""
 
 import base64
@@ -111,7 +112,7 @@ class Driver:
             "goog:chromeOptions": {
                 "binary": shutil.which("chromium"),
                 "args": ["--headless=new", "--no-sandbox", "--disable-gpu",
-                         "--disable-dev-shm-usage", "--window-size=1200,1000",
+                         "--disable-dev-shm-usage", "--window-size=1000,820",
                          "--force-device-scale-factor=1",
                          "--autoplay-policy=no-user-gesture-required"]}}}}
         self.sid = self.call("POST", "/session", caps)["sessionId"]
@@ -403,6 +404,15 @@ def measure_bench(d, site):
         print("bench.bas (%s): %s" % (st, console_text(d).strip().replace("\n", ", ")))
 
 
+def page_shot(d, site, path):
+    run_page(d, site, "prog=examples/demo.bas&scale=2", ("running",), 30)
+    time.sleep(4)
+    shot = d.cdp("Page.captureScreenshot", {"format": "png"})
+    with open(path, "wb") as f:
+        f.write(base64.b64decode(shot["data"]))
+    print("wrote", path)
+
+
 def measure_fps(d, site):
     st = run_page(d, site, "prog=examples/demo.bas", ("running",), 30)
     time.sleep(1)
@@ -470,6 +480,9 @@ def main():
         with tempfile.TemporaryDirectory() as tmp:
             if "--fps" in sys.argv:
                 measure_fps(d, site)
+                return 0
+            if "--shot" in sys.argv:
+                page_shot(d, site, sys.argv[sys.argv.index("--shot") + 1])
                 return 0
             if "--bench" in sys.argv:
                 measure_bench(d, site)

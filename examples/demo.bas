@@ -157,6 +157,7 @@ DO  ' Main loop - runs continuously until ESC
                 CASE "P"
             END SELECT
             AnimateDoor
+            Sounds cmd$, i%
             DrawFrame
             k$ = INKEY$
             IF k$ = CHR$(27) THEN GOTO Done
@@ -167,6 +168,7 @@ DO  ' Main loop - runs continuously until ESC
 LOOP
 
 Done:
+PLAY STOP
 RAY CLOSE
 FRAMEBUFFER CLOSE
 SPRITE CLOSE ALL
@@ -189,6 +191,21 @@ SUB AnimateDoor
     IF door_offset! = door_target! THEN
         door_animating% = 0
         IF door_target! = 0.0 THEN RAY DOOR CLOSE door_x%, door_y%
+    ENDIF
+END SUB
+
+' The sounds of one step: a footstep (a short burst of noise) on every
+' second step of a walk, and the door's motor humming while it slides.
+SUB Sounds c$, n%
+    IF (c$ = "W" OR c$ = "S") AND (n% MOD 2) = 1 THEN
+        PLAY SOUND 1, B, N, 40, 10
+    ELSE
+        PLAY SOUND 1, B, O, 40, 10
+    ENDIF
+    IF door_animating% THEN
+        PLAY SOUND 2, B, W, 55, 12
+    ELSE
+        PLAY SOUND 2, B, O, 55, 12
     ENDIF
 END SUB
 

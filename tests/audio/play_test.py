@@ -339,4 +339,16 @@ check(abs(f - 441) / 441 < 0.005, f"sample_adsr: {f:.2f} Hz")
 L, R = run("sample_pluck", cyc + "PLAY SAMPLE w%(), w%(), 441, 0, 50, 0, 0\nPAUSE 200\n")
 check(level(L, 0, 10 * ms) > 0 and all(v == 0 for v in L[51 * ms:]), "sample_pluck: does not die after decay")
 
+# The demo has footsteps (noise at volume 10) and the door's hum (a 55 Hz
+# saw at 12): heard, and never louder than the two together can be.
+demo = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "examples", "demo.bas")
+wav = os.path.join(OUT, "demo.wav")
+r = subprocess.run([RAYMITE, "--headless", "--frames", "400", "--record-audio", wav, demo],
+                   capture_output=True, text=True, timeout=120)
+w = wave.open(wav)
+d = struct.unpack("<%dh" % (2 * w.getnframes()), w.readframes(w.getnframes()))
+bound = (1899 * 241 // 2000 + 1899 * 241 // 2000) * 16  # both at most at the boot volume 25
+check(r.returncode == 0 and any(d) and max(abs(v) for v in d) <= bound,
+      f"demo: exit {r.returncode}, heard {any(d)}, peak {max(abs(v) for v in d)}")
+
 sys.exit(1 if failures else 0)

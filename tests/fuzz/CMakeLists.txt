@@ -1,5 +1,5 @@
-# tests/fuzz: the four fuzz harnesses (BASIC programs, engine call
-# sequences, .spr files, bench scenes). Every build makes a plain replay
+# tests/fuzz: the fuzz harnesses (BASIC programs, engine call sequences,
+# .spr files, bench scenes, sound files). Every build makes a plain replay
 # program per harness and a CTest test that runs the seed corpus and the kept
 # crash inputs (regress/<fuzzer>/) through it; with -DRAYMITE_FUZZ=ON (clang
 # only, configured by scripts/fuzz in build-fuzz) the libFuzzer binaries too.
@@ -96,6 +96,12 @@ if(TARGET raymite_gfx)
   raymite_fuzz_harness(spr SOURCES ${FUZZ_SRC}/fuzz_spr.c LIBS raymite_gfx)
   add_test(NAME fuzz.regress.spr
     COMMAND fuzz_replay_spr ${FUZZ_SRC}/seeds/spr ${FUZZ_SRC}/regress/spr)
+endif()
+
+if(TARGET raymite_decode)
+  raymite_fuzz_harness(sound SOURCES ${FUZZ_SRC}/fuzz_sound.c LIBS raymite_decode)
+  add_test(NAME fuzz.regress.sound
+    COMMAND fuzz_replay_sound ${FUZZ_SRC}/seeds/sound --any ${FUZZ_SRC}/regress/sound)
 endif()
 
 if(TARGET raymite_scene_parse AND TARGET raymite_engine)

@@ -69,6 +69,12 @@ static char *read_file(const char *path, size_t *len)
     return buf;
 }
 
+static void print_name(void *ctx, const char *name, char kind)
+{
+    (void)ctx;
+    printf("%c %s\n", kind, name);
+}
+
 static int run_cli(int argc, char **argv, cli_opts *o)
 {
     char msg[256];
@@ -143,6 +149,16 @@ static int run_cli(int argc, char **argv, cli_opts *o)
     }
     ch.plat = p;
     bind_set_platform(&b, p);
+    if (o->list_names) {
+        /* the names a program can use (the prompt's own commands, which
+         * src/console adds at the prompt only, are not among them) */
+        bas_list_names(vm, print_name, NULL);
+        plat_destroy(p);
+        free(src);
+        bas_free(vm);
+        bind_free(&b);
+        return 0;
+    }
     bas_set_option(vm, BAS_OPT_CONTINUATION, o->continuation);
     bas_set_option(vm, BAS_OPT_STRICT, o->strict);
     if (prompt) {
@@ -158,8 +174,19 @@ static int run_cli(int argc, char **argv, cli_opts *o)
         bind_free(&b);
         return pc;
     }
-    bas_status st = bas_load(vm, src, len, o->prog);
+    char lerr[128];
+    size_t tlen = 0;
+    char *text = bind_files_load_text(&b, src, len, &tlen, lerr, sizeof lerr);
     free(src);
+    bas_status st = BAS_ERROR;
+    if (!text) {
+        /* as the firmware's loader reports it: no program line yet */
+        fflush(stdout);
+        fprintf(stderr, "Error : %s\n", lerr);
+    } else {
+        st = bas_load(vm, text, tlen, o->prog);
+        free(text);
+    }
     if (st == BAS_OK) {
         bind_program_start(&b);
         st = bas_run(vm);

@@ -101,7 +101,7 @@ enum {
     KW_ENDSELECT, KW_GOTO, KW_GOSUB, KW_RETURN, KW_ON, KW_SUB, KW_ENDSUB,
     KW_FUNCTION, KW_ENDFUNCTION, KW_CALL, KW_END, KW_INC, KW_DATA, KW_READ,
     KW_RESTORE, KW_RANDOMIZE, KW_PAUSE, KW_ERROR, KW_REM, KW_EXIT,
-    KW_CONTINUE, KW_WHILE, KW_UNTIL, KW_INPUT, KW_LINEINPUT,
+    KW_CONTINUE, KW_WHILE, KW_UNTIL, KW_INPUT, KW_LINEINPUT, KW_REDIM,
     KW_THEN, KW_TO, KW_STEP, KW_AS,
     KW_COUNT
 };
@@ -132,7 +132,7 @@ enum {
     W_NOEND, W_SKIP, W_ABORT, W_IGNORE, W_CLEAR, W_EXPLICIT, W_DEFAULT,
     W_BASE, W_ANGLE, W_DEGREES, W_RADIANS, W_NONE, W_ESCAPE,
     W_CONTINUATION, W_LINES, W_ON, W_OFF, W_ENABLE, W_DISABLE, W_SAVE,
-    W_CONSOLE, W_BOTH, W_SERIAL, W_SCREEN,
+    W_CONSOLE, W_BOTH, W_SERIAL, W_SCREEN, W_PRESERVE,
     W_COUNT
 };
 
@@ -516,6 +516,7 @@ uint64_t bas_default_seed(void);
 int bas_intern_words(bas_vm *vm);
 int bas_call_mm_end(bas_vm *vm);
 int bas_st_call(bas_vm *vm, int pc);
+int bas_st_clear(bas_vm *vm, int pc); /* st_decl.c */
 
 /* Token helpers. */
 static inline int bas_is_word(const tok *t, int w)

@@ -27,6 +27,7 @@ const char *const bas_kw_names[KW_COUNT] = {
     [KW_PAUSE] = "PAUSE", [KW_ERROR] = "ERROR", [KW_REM] = "REM",
     [KW_EXIT] = "EXIT", [KW_CONTINUE] = "CONTINUE", [KW_WHILE] = "WHILE",
     [KW_UNTIL] = "UNTIL", [KW_INPUT] = "INPUT", [KW_LINEINPUT] = "LINE INPUT",
+    [KW_REDIM] = "REDIM",
     [KW_THEN] = "THEN", [KW_TO] = "TO",
     [KW_STEP] = "STEP", [KW_AS] = "AS",
 };
@@ -56,7 +57,7 @@ static const char *const word_names[W_COUNT] = {
     "NOEND", "SKIP", "ABORT", "IGNORE", "CLEAR", "EXPLICIT", "DEFAULT",
     "BASE", "ANGLE", "DEGREES", "RADIANS", "NONE", "ESCAPE",
     "CONTINUATION", "LINES", "ON", "OFF", "ENABLE", "DISABLE", "SAVE",
-    "CONSOLE", "BOTH", "SERIAL", "SCREEN",
+    "CONSOLE", "BOTH", "SERIAL", "SCREEN", "PRESERVE",
 };
 
 static unsigned hash_name(const char *s, int n)

@@ -405,6 +405,9 @@ int bas_st_name(bas_vm *vm, int pc)
         bas_call_sub(vm, subi, p, end);
         return end;
     }
+    if (t->x == W_CLEAR && t->sub == 0 && !(t->flags & TF_PAREN) &&
+        !(vm->toks[pc + 1].k == TK_OP && vm->toks[pc + 1].x == OP_EQ))
+        return bas_st_clear(vm, pc);
     return bas_st_assign(vm, pc);
 }
 

@@ -3,6 +3,7 @@
  * INC. */
 #include "bas_int.h"
 
+#include <stdlib.h>
 #include <string.h>
 
 static int type_word(const tok *t)
@@ -377,6 +378,133 @@ static int st_erase(bas_vm *vm, int pc)
     }
 }
 
+/* The variable that owns data (not a by-reference alias of it). */
+static var *data_owner(bas_vm *vm, const void *data)
+{
+    for (var *v = vm->globals; v; v = v->gnext)
+        if (v->data == data && !(v->flags & V_REF))
+            return v;
+    for (var *v = vm->statics; v; v = v->gnext)
+        if (v->data == data && !(v->flags & V_REF))
+            return v;
+    for (int i = 0; i < vm->nlocals; i++)
+        if (vm->locals[i].data == data && !(vm->locals[i].flags & V_REF))
+            return &vm->locals[i];
+    return NULL;
+}
+
+/* Gives every alias of old (by-reference parameters, a STATIC's local
+ * name) the array's new shape, so none keeps a pointer to freed memory. */
+static void patch_aliases(bas_vm *vm, const void *old, const var *owner)
+{
+    for (int i = 0; i < vm->nlocals; i++) {
+        var *a = &vm->locals[i];
+        if (a != owner && a->data == old) {
+            a->data = owner->data;
+            a->ndim = owner->ndim;
+            memcpy(a->dim, owner->dim, sizeof a->dim);
+            a->count = owner->count;
+        }
+    }
+}
+
+/* REDIM [PRESERVE] a(d1 [, d2 ...]) [, b(...) ...]: an existing array gets
+ * new dimensions; PRESERVE keeps the elements that still fit, in storage
+ * order (only the last dimension may change), otherwise every element is
+ * 0 or "". The type and string LENGTH stay. */
+static int st_redim(bas_vm *vm, int pc)
+{
+    int p = pc + 1;
+    int preserve = 0;
+    if (bas_is_word(&vm->toks[p], W_PRESERVE)) {
+        preserve = 1;
+        p++;
+    }
+    for (;;) {
+        const tok *nt = &vm->toks[p];
+        if (nt->k != TK_NAME || vm->toks[p + 1].k != TK_LP)
+            bas_raise(vm, "Invalid syntax");
+        var *v = bas_lookup(vm, nt, 0);
+        if (!(v->flags & V_ARRAY)) {
+            /* the firmware names the argument as written: "x(3)" */
+            int rp = bas_match_rp(vm, p + 1);
+            const char *txt = vm->text + vm->lines[bas_line_of(vm, p)].text;
+            int c0 = nt->col, c1 = vm->toks[rp].col + 1;
+            bas_raisef(vm, "%.*s is not an array ", c1 - c0 > 40 ? 40 : c1 - c0, txt + c0);
+        }
+        p += 2;
+        int32_t dims[MAXDIM];
+        int ndim = 0;
+        int64_t count = 1;
+        for (;;) {
+            int64_t ub = bas_eval_int(vm, &p);
+            if (ndim >= MAXDIM || ub <= vm->opt_base || ub > 0x7fffffff)
+                bas_raise(vm, "Dimensions");
+            dims[ndim++] = (int32_t)(ub - vm->opt_base + 1);
+            count *= ub - vm->opt_base + 1;
+            if (count > 0x7fffffff / 256)
+                bas_raise(vm, "Not enough memory");
+            if (vm->toks[p].k == TK_COMMA) {
+                p++;
+                continue;
+            }
+            if (vm->toks[p].k != TK_RP)
+                bas_raise(vm, "Dimensions");
+            p++;
+            break;
+        }
+        if (preserve && v->count > 0 &&
+            (ndim != v->ndim || memcmp(dims, v->dim, sizeof(int32_t) * (size_t)(ndim - 1)) != 0))
+            bas_raise(vm, "Only the last array index can be changed");
+        var *owner = data_owner(vm, v->data);
+        if (!owner)
+            bas_raise(vm, "Invalid variable");
+        size_t es = owner->type == T_STR ? (size_t)owner->cap + 1 : 8;
+        size_t bytes = es * (size_t)count;
+        size_t room = MAXVARMEM - vm->var_bytes + owner->bytes;
+        void *data = bytes <= room ? calloc(1, bytes) : NULL;
+        if (!data)
+            bas_raise(vm, "Not enough memory");
+        void *old = owner->data;
+        if (preserve)
+            memcpy(data, old, owner->bytes < bytes ? owner->bytes : bytes);
+        /* FOR loops over an element would point at freed memory */
+        for (int i = 0; i < vm->nfors; i++)
+            if ((char *)vm->fors[i].p >= (char *)old &&
+                (char *)vm->fors[i].p < (char *)old + owner->bytes) {
+                vm->nfors = i;
+                break;
+            }
+        vm->var_bytes -= owner->bytes;
+        if (owner->bytes)
+            free(old);
+        owner->data = data;
+        owner->bytes = bytes;
+        vm->var_bytes += bytes;
+        owner->ndim = (uint8_t)ndim;
+        memset(owner->dim, 0, sizeof owner->dim);
+        memcpy(owner->dim, dims, sizeof(int32_t) * (size_t)ndim);
+        owner->count = (int32_t)count;
+        patch_aliases(vm, old, owner);
+        if (vm->toks[p].k != TK_COMMA)
+            break;
+        p++;
+    }
+    bas_expect_end(vm, p);
+    return p;
+}
+
+/* CLEAR: every variable is deleted (at the program's top level only) */
+int bas_st_clear(bas_vm *vm, int pc)
+{
+    bas_expect_end(vm, pc + 1);
+    if (vm->level > 0)
+        bas_raise(vm, "Invalid in a subroutine");
+    vm->nfors = 0; /* their loop variables are gone */
+    bas_free_globals(vm);
+    return pc + 1;
+}
+
 static int st_option(bas_vm *vm, int pc)
 {
     int p = pc + 1;
@@ -500,6 +628,8 @@ int bas_st_decl(bas_vm *vm, int kw, int pc)
         return st_option(vm, pc);
     case KW_INC:
         return st_inc(vm, pc);
+    case KW_REDIM:
+        return st_redim(vm, pc);
     default:
         bas_raise(vm, "Unknown command");
     }

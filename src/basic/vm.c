@@ -540,6 +540,7 @@ int bas_exec_stmt(bas_vm *vm, int pc)
         case KW_ERASE:
         case KW_OPTION:
         case KW_INC:
+        case KW_REDIM:
             return bas_st_decl(vm, t->x, pc);
         case KW_CALL:
             return bas_st_call(vm, pc);

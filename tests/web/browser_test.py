@@ -18,9 +18,13 @@ Checks, each against an oracle that is not the page's own output:
   bad      a program that does not parse, binary bytes and a 10 MB program
            give a clear message in the console panel, and the page runs
            the next program afterwards
+  sound    PLAY TONE 440 reaches Web Audio: about a second of frames,
+           not silent, 440 Hz by counting the rising zero crossings
   files    a file written into the program's folder survives a reload
            (IndexedDB)
-Usage: browser_test.py BUILD_WEB RAYMITE_EXE [--fps]
+Usage: browser_test.py BUILD_WEB RAYMITE_EXE [--fps | --bench | --shot PNG]
+(--fps: the demo's frames a second; --bench: tests/web/bench.bas's times;
+--shot: a screenshot of the page running the demo)
 Exit 77 (skipped) when chromium or chromedriver is missing."""
 
 import base64
@@ -108,7 +112,7 @@ class Driver:
             "goog:chromeOptions": {
                 "binary": shutil.which("chromium"),
                 "args": ["--headless=new", "--no-sandbox", "--disable-gpu",
-                         "--disable-dev-shm-usage", "--window-size=1200,1000",
+                         "--disable-dev-shm-usage", "--window-size=1000,820",
                          "--force-device-scale-factor=1",
                          "--autoplay-policy=no-user-gesture-required"]}}}}
         self.sid = self.call("POST", "/session", caps)["sessionId"]
@@ -282,6 +286,19 @@ def test_keys(d, site):
     check(want in out, "key codes %s (console: %r)" % (want, out[-200:]))
     check("held 104" in out, "KEYDOWN(1) saw h held")
 
+    # INPUT: the typed line, echoed, then the program's answer
+    load(d, site)
+    d.js("window.raymitePage.runUrl('tests/input.bas')")
+    wait_state(d, ("running",), 20)
+    time.sleep(0.3)
+    for k in "bob":
+        press(d, k)
+    press(d, "Enter")
+    st = wait_state(d, ("ended", "error"), 20)
+    out = console_text(d)
+    check(st == "ended" and "name? bob" in out and "hello bob!" in out,
+          "INPUT reads typed keys (state %s, console %r)" % (st, out[-80:]))
+
     # gameloop: five presses of w from (1.5, 1.5) facing angle 0 (east):
     # x = 1.5 + 5 * 0.15 = 2.25, y stays 1.5 (the manual's RAY MOVE)
     load(d, site)
@@ -316,7 +333,9 @@ def test_loop(d, site):
             setTimeout(tick, 0);
         });""", timeout=20)
     took = time.time() - t0
-    check(worst < 100 and took < 5,
+    # blocked, the script would not return before Stop; the bound leaves
+    # room for a loaded machine (the slice is 8 ms: gaps are ~10-20 ms)
+    check(worst < 250 and took < 5,
           "page responsive during DO : LOOP (worst timer gap %.1f ms, script %.2f s)" % (worst, took))
     check(d.js("return document.body.dataset.state") == "running", "still running")
     d.click("#stop")
@@ -347,6 +366,22 @@ def test_bad(d, site):
         check(st == "ended", "the page runs quickstart.bas after %s" % url)
 
 
+def test_sound(d, site):
+    load(d, site)
+    st = run_prog(d, "tests/tone.bas", ("ended", "error"), 30)
+    stats = d.js("var s = Module.raymite.audioStats;"
+                 "return [s.frames, s.peak, s.left];")
+    frames, peak, left = stats
+    # the span that sounds (the context may start a little late); rising
+    # zero crossings from the first to the last one, over their distance
+    ups = [i for i in range(1, len(left)) if left[i - 1] < 0 <= left[i]]
+    hz = (len(ups) - 1) * 44100.0 / (ups[-1] - ups[0]) if len(ups) > 100 else 0
+    check(st == "ended" and frames >= 44100 * 0.9 and peak > 0.05,
+          "PLAY TONE reaches Web Audio (%s, %d frames, peak %.2f)" % (st, frames, peak))
+    check(len(ups) > 100 and abs(hz - 440) < 5,
+          "the tone is 440 Hz (%.1f Hz over %d periods)" % (hz, len(ups) - 1))
+
+
 def test_files(d, site):
     load(d, site)
     stamp = str(int(time.time()))
@@ -361,6 +396,21 @@ def test_files(d, site):
     got = d.js("try { return Module.FS.readFile('/sd/score.txt', {encoding: 'utf8'}); }"
                " catch (e) { return String(e); }")
     check(got == stamp, "a file in the program's folder survives a reload (%r)" % got)
+
+
+def measure_bench(d, site):
+    for _ in range(5):
+        st = run_page(d, site, "prog=tests/bench.bas", ("ended", "error"), 120)
+        print("bench.bas (%s): %s" % (st, console_text(d).strip().replace("\n", ", ")))
+
+
+def page_shot(d, site, path):
+    run_page(d, site, "prog=examples/demo.bas&scale=2", ("running",), 30)
+    time.sleep(4)
+    shot = d.cdp("Page.captureScreenshot", {"format": "png"})
+    with open(path, "wb") as f:
+        f.write(base64.b64decode(shot["data"]))
+    print("wrote", path)
 
 
 def measure_fps(d, site):
@@ -387,7 +437,7 @@ def write_test_programs(site_dir):
     t = os.path.join(site_dir, "tests")
     os.makedirs(t, exist_ok=True)
     src = os.path.join(ROOT, "tests", "web")
-    for n in ("keys.bas", "loop.bas", "syntax.bas"):
+    for n in ("keys.bas", "loop.bas", "syntax.bas", "bench.bas", "input.bas", "tone.bas"):
         shutil.copy(os.path.join(src, n), t)
     with open(os.path.join(t, "binary.bas"), "wb") as f:
         f.write(bytes((i * 7919 + 13) % 256 for i in range(5000)))
@@ -431,7 +481,13 @@ def main():
             if "--fps" in sys.argv:
                 measure_fps(d, site)
                 return 0
-            for t in (test_pixels, test_keys, test_loop, test_bad, test_files):
+            if "--shot" in sys.argv:
+                page_shot(d, site, sys.argv[sys.argv.index("--shot") + 1])
+                return 0
+            if "--bench" in sys.argv:
+                measure_bench(d, site)
+                return 0
+            for t in (test_pixels, test_keys, test_loop, test_bad, test_sound, test_files):
                 try:
                     t(d, site, raymite, tmp) if t is test_pixels else t(d, site)
                 except Exception as e:  # a check that could not run fails

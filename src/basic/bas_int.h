@@ -101,7 +101,7 @@ enum {
     KW_ENDSELECT, KW_GOTO, KW_GOSUB, KW_RETURN, KW_ON, KW_SUB, KW_ENDSUB,
     KW_FUNCTION, KW_ENDFUNCTION, KW_CALL, KW_END, KW_INC, KW_DATA, KW_READ,
     KW_RESTORE, KW_RANDOMIZE, KW_PAUSE, KW_ERROR, KW_REM, KW_EXIT,
-    KW_CONTINUE, KW_WHILE, KW_UNTIL, KW_INPUT, KW_LINEINPUT, KW_REDIM,
+    KW_CONTINUE, KW_WHILE, KW_UNTIL, KW_INPUT, KW_LINEINPUT, KW_REDIM, KW_SETTICK, KW_IRETURN,
     KW_THEN, KW_TO, KW_STEP, KW_AS,
     KW_COUNT
 };
@@ -362,6 +362,17 @@ struct bas_vm {
     int64_t clock_offset_s; /* DATE$= / TIME$= adjustment */
     uint64_t rng[4];
 
+    /* SETTICK timers (st_event.c): ticks_on counts the enabled ones, so
+     * the statement loop tests one word when none is */
+    struct tick {
+        double period_ms, next_ms;
+        int32_t sub;       /* SUB index, or -1 for a label target */
+        int32_t target_pc; /* label / line number target */
+        uint8_t on, paused;
+    } ticks[4];
+    int ticks_on;
+    int in_int;          /* an interrupt routine runs (never nested) */
+
     /* MM.INFO properties (info.c) */
     struct info_prop *infos;
     int32_t ninfos, capinfos;
@@ -488,6 +499,11 @@ int bas_st_input(bas_vm *vm, int kw, int pc);   /* INPUT, LINE INPUT */
 int bas_print_channel(bas_vm *vm, int *pc);     /* after PRINT: #n, -> n or 0 */
 void bas_chan_out(bas_vm *vm, int ch, const char *s, size_t n);
 int bas_input_register(bas_vm *vm);             /* INKEY$, INPUT$, EOF */
+
+/* ---- st_event.c: SETTICK, IRETURN, running interrupt routines ----------- */
+int bas_st_event(bas_vm *vm, int kw, int pc);
+void bas_check_ticks(bas_vm *vm);         /* before a statement */
+double bas_next_tick_ms(const bas_vm *vm); /* earliest due time, or -1 */
 
 /* ---- info.c: MM.INFO, MM.DEVICE$, MM.VER ---------------------------------- */
 int bas_info_register(bas_vm *vm);

@@ -27,7 +27,7 @@ const char *const bas_kw_names[KW_COUNT] = {
     [KW_PAUSE] = "PAUSE", [KW_ERROR] = "ERROR", [KW_REM] = "REM",
     [KW_EXIT] = "EXIT", [KW_CONTINUE] = "CONTINUE", [KW_WHILE] = "WHILE",
     [KW_UNTIL] = "UNTIL", [KW_INPUT] = "INPUT", [KW_LINEINPUT] = "LINE INPUT",
-    [KW_REDIM] = "REDIM",
+    [KW_REDIM] = "REDIM", [KW_SETTICK] = "SETTICK", [KW_IRETURN] = "IRETURN",
     [KW_THEN] = "THEN", [KW_TO] = "TO",
     [KW_STEP] = "STEP", [KW_AS] = "AS",
 };

@@ -262,6 +262,14 @@ static int st_restore(bas_vm *vm, int pc)
 
 /* ---- timing, random numbers, errors ------------------------------------- */
 
+static void pause_for(bas_vm *vm, double ms)
+{
+    if (vm->host.pause_ms)
+        vm->host.pause_ms(vm->host.ctx, ms);
+    else
+        bas_default_pause(vm, ms);
+}
+
 static int st_pause(bas_vm *vm, int pc)
 {
     int p = pc + 1;
@@ -272,13 +280,22 @@ static int st_pause(bas_vm *vm, int pc)
     if (ms * 1000.0 > 2147483647.0)
         bas_raise(vm, "Number too large");
     bas_flush(vm);
-    if (ms >= 0.002) {
-        if (vm->host.pause_ms) {
-            vm->host.pause_ms(vm->host.ctx, ms);
-        } else {
-            bas_default_pause(vm, ms);
-        }
+    /* SETTICK routines run during a PAUSE, as on the firmware: the wait is
+     * cut at each one's due time */
+    double end = bas_now_ms(vm) + ms;
+    while (vm->ticks_on && !vm->in_int) {
+        double due = bas_next_tick_ms(vm), now = bas_now_ms(vm);
+        if (due < 0 || due >= end)
+            break;
+        if (due > now)
+            pause_for(vm, due - now);
+        if (vm->brk)
+            bas_throw(vm, THROW_BREAK);
+        bas_check_ticks(vm);
+        ms = end - bas_now_ms(vm);
     }
+    if (ms >= 0.002)
+        pause_for(vm, ms);
     if (vm->host.poll)
         vm->host.poll(vm->host.ctx);
     if (vm->brk)

@@ -374,6 +374,10 @@ void bas_exec_block(bas_vm *vm, int pc)
         }
         if (++vm->nstmt >= vm->check_at)
             slow_check(vm, pc);
+        if (vm->ticks_on && !vm->in_int) {
+            vm->stmt_pc = pc;
+            bas_check_ticks(vm);
+        }
         vm->stmt_pc = pc;
         pc = bas_exec_stmt(vm, pc);
         vm->amk = m;
@@ -426,6 +430,9 @@ static void reset_run(bas_vm *vm)
     vm->nobuf = 0;
     vm->out_ch = 0;
     vm->in_peek = -1;
+    memset(vm->ticks, 0, sizeof vm->ticks);
+    vm->ticks_on = 0;
+    vm->in_int = 0;
     if (vm->host.console)
         vm->host.console(vm->host.ctx, 3);
     vm->skip_lf = 0;
@@ -532,6 +539,9 @@ int bas_exec_stmt(bas_vm *vm, int pc)
         case KW_INPUT:
         case KW_LINEINPUT:
             return bas_st_input(vm, t->x, pc);
+        case KW_SETTICK:
+        case KW_IRETURN:
+            return bas_st_event(vm, t->x, pc);
         case KW_LET:
         case KW_DIM:
         case KW_LOCAL:

@@ -1,0 +1,145 @@
+/* st_event.c - SETTICK timers and IRETURN: interrupt routines run between
+ * statements (and during PAUSE), one at a time, never nested, with the
+ * program's ON ERROR state kept aside while they run, as the firmware's
+ * CheckInterrupts does. */
+#include "bas_int.h"
+
+#include <string.h>
+
+#define NTICKS 4
+
+static void count_on(bas_vm *vm)
+{
+    int n = 0;
+    for (int i = 0; i < NTICKS; i++)
+        n += vm->ticks[i].on && !vm->ticks[i].paused;
+    vm->ticks_on = n;
+}
+
+/* SETTICK period, target [, nbr]   SETTICK PAUSE | RESUME, target [, nbr]
+ * period in ms (0 turns the timer off); target a SUB without parameters
+ * to call, or a label / line number that ends in IRETURN. */
+static int st_settick(bas_vm *vm, int pc)
+{
+    int p = pc + 1;
+    int ends[3], starts[3], n = 0, depth = 0;
+    starts[0] = p;
+    for (int q = p;; q++) {
+        const tok *t = &vm->toks[q];
+        if (bas_stmt_end(t) || (depth == 0 && t->k == TK_COMMA)) {
+            if (n >= 3)
+                bas_raise(vm, "Argument count");
+            ends[n++] = q;
+            if (bas_stmt_end(t))
+                break;
+            starts[n] = q + 1;
+            continue;
+        }
+        depth += TOK_OPENS(t) ? 1 : t->k == TK_RP ? -1 : 0;
+    }
+    if (n != 2 && n != 3)
+        bas_raise(vm, "Argument count");
+    int irq = 0;
+    if (n == 3) {
+        int q = starts[2];
+        int64_t k = bas_eval_int(vm, &q);
+        if (q != ends[2])
+            bas_raise(vm, "Expression syntax");
+        if (k < 1 || k > NTICKS)
+            bas_range(vm, k, 1, NTICKS);
+        irq = (int)k - 1;
+    }
+    struct tick *tk = &vm->ticks[irq];
+    const tok *a0 = &vm->toks[starts[0]];
+    if (ends[0] == starts[0] + 1 && a0->k == TK_NAME && a0->sub == 0 &&
+        (!strcmp(vm->syms[a0->x].name, "PAUSE") || !strcmp(vm->syms[a0->x].name, "RESUME"))) {
+        tk->paused = vm->syms[a0->x].name[0] == 'P';
+        count_on(vm);
+        return ends[n - 1];
+    }
+    if (a0->k == TK_KW && a0->x == KW_PAUSE && ends[0] == starts[0] + 1) {
+        tk->paused = 1;
+        count_on(vm);
+        return ends[n - 1];
+    }
+    int q = starts[0];
+    int64_t period = bas_eval_int(vm, &q);
+    if (q != ends[0])
+        bas_raise(vm, "Expression syntax");
+    if (period < -1 || period > 2147483647)
+        bas_range(vm, period, -1, 2147483647);
+    if (period <= 0) {
+        memset(tk, 0, sizeof *tk);
+        count_on(vm);
+        return ends[n - 1];
+    }
+    const tok *t = &vm->toks[starts[1]];
+    int subi = -1, target = -1;
+    if (t->k == TK_NAME && ends[1] == starts[1] + 1 && vm->syms[t->x].sub >= 0 &&
+        !vm->subs[vm->syms[t->x].sub].is_fn) {
+        subi = vm->syms[t->x].sub;
+    } else {
+        target = bas_line_target(vm, starts[1]);
+    }
+    tk->period_ms = (double)period;
+    tk->next_ms = bas_now_ms(vm) + (double)period;
+    tk->sub = subi;
+    tk->target_pc = target;
+    tk->on = 1;
+    tk->paused = 0;
+    count_on(vm);
+    return ends[n - 1];
+}
+
+double bas_next_tick_ms(const bas_vm *vm)
+{
+    double due = -1;
+    for (int i = 0; i < NTICKS; i++) {
+        const struct tick *tk = &vm->ticks[i];
+        if (tk->on && !tk->paused && (due < 0 || tk->next_ms < due))
+            due = tk->next_ms;
+    }
+    return due;
+}
+
+/* Runs the first timer that is due (one routine per statement boundary,
+ * as the firmware checks them in order). */
+void bas_check_ticks(bas_vm *vm)
+{
+    double now = bas_now_ms(vm);
+    for (int i = 0; i < NTICKS; i++) {
+        struct tick *tk = &vm->ticks[i];
+        if (!tk->on || tk->paused || now < tk->next_ms)
+            continue;
+        tk->next_ms = now + tk->period_ms;
+        /* the routine's errors are its own: ON ERROR state is set aside */
+        int on_error = vm->on_error;
+        int64_t skip = vm->skip, err = vm->errno_;
+        char msg[MAXERRMSG + 1];
+        memcpy(msg, vm->errmsg, sizeof msg);
+        vm->in_int = 1;
+        int at = vm->stmt_pc;
+        if (tk->sub >= 0)
+            bas_call_sub(vm, tk->sub, at, at);
+        else
+            bas_gosub(vm, tk->target_pc);
+        vm->stmt_pc = at;
+        vm->in_int = 0;
+        vm->on_error = on_error;
+        vm->skip = skip;
+        vm->errno_ = err;
+        memcpy(vm->errmsg, msg, sizeof msg);
+        return;
+    }
+}
+
+int bas_st_event(bas_vm *vm, int kw, int pc)
+{
+    if (kw == KW_SETTICK)
+        return st_settick(vm, pc);
+    /* IRETURN ends the label routine of an interrupt */
+    if (!vm->in_int || vm->nframes == 0)
+        bas_raise(vm, "Not in interrupt");
+    bas_expect_end(vm, pc + 1);
+    return -1;
+}

@@ -4,6 +4,15 @@ add_library(raymite_audio STATIC mixer.c)
 target_include_directories(raymite_audio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(raymite_audio PRIVATE m raymite_warnings)
 
+# The browser build (make web) has none of the decoders' libraries: its
+# decode_web.c refuses every file with AU_DECODE_UNAVAILABLE.
+if(EMSCRIPTEN)
+  add_library(raymite_decode STATIC decode_web.c)
+  target_include_directories(raymite_decode PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(raymite_decode PUBLIC raymite_audio PRIVATE raymite_warnings)
+  return()
+endif()
+
 # The decoders (decode.h): libsndfile for WAV/FLAC, libmpg123 for MP3,
 # libxmp for MODs.
 find_package(PkgConfig REQUIRED)

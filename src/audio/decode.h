@@ -14,6 +14,7 @@ typedef enum au_decode_status {
     AU_DECODE_BAD,       /* unreadable, a directory, or not of the kind asked */
     AU_DECODE_RATE,      /* sample rate above AU_DECODE_MAX_RATE */
     AU_DECODE_NO_MEMORY,
+    AU_DECODE_UNAVAILABLE, /* the browser build: no decoders (decode_web.c) */
 } au_decode_status;
 
 /* The highest file sample rate PLAY WAV / FLAC accept (the firmware's

@@ -424,6 +424,8 @@ static void decode_check(bas_vm *vm, au_decode_status st, au_mode mode)
         bas_error(vm, "Max %dKHz sample rate", AU_DECODE_MAX_RATE);
     case AU_DECODE_NO_MEMORY:
         bas_error(vm, "Not enough memory");
+    case AU_DECODE_UNAVAILABLE:
+        bas_error(vm, "Sound files cannot be played in the browser version");
     default:
         bas_error(vm, "%s", mode == AU_MP3 ? "Mp3 init" : "Load failed");
     }

@@ -6,6 +6,7 @@
  * suspend it) and reads the returned status. */
 #include "bas.h"
 #include "bind.h"
+#include "bind_files.h"
 #include "console_host.h"
 #include "plat.h"
 
@@ -92,7 +93,10 @@ EMSCRIPTEN_KEEPALIVE int raymite_web_run(const char *path, int frames)
         return 1;
     }
     bind_ctx b;
-    if (bind_init(&b) || bind_set_program_path(&b, path)) {
+    /* B: is the program's folder (the page's /sd, kept in IndexedDB), A:
+     * its A folder there: both survive a reload */
+    if (bind_init(&b) || bind_set_program_path(&b, path) ||
+        bind_files_set_drives(&b, path, "/sd/A", NULL)) {
         free(src);
         bind_free(&b);
         say("raymite: out of memory\n");
@@ -129,8 +133,19 @@ EMSCRIPTEN_KEEPALIVE int raymite_web_run(const char *path, int frames)
     }
     ch.plat = p;
     bind_set_platform(&b, p);
-    bas_status st = bas_load(vm, src, len, path);
+    char lerr[128];
+    size_t tlen = 0;
+    char *text = bind_files_load_text(&b, src, len, &tlen, lerr, sizeof lerr);
     free(src);
+    bas_status st = BAS_ERROR;
+    if (!text) {
+        /* as the firmware's loader reports it: no program line yet */
+        snprintf(msg, sizeof msg, "Error : %s\n", lerr);
+        say(msg);
+    } else {
+        st = bas_load(vm, text, tlen, path);
+        free(text);
+    }
     if (st == BAS_OK) {
         bind_program_start(&b);
         st = bas_run(vm);

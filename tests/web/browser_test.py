@@ -20,8 +20,8 @@ Checks, each against an oracle that is not the page's own output:
            the next program afterwards
   sound    PLAY TONE 440 reaches Web Audio: about a second of frames,
            not silent, 440 Hz by counting the rising zero crossings
-  files    a file written into the program's folder survives a reload
-           (IndexedDB)
+  files    a file a program writes (OPEN ... FOR OUTPUT) survives a
+           reload (IndexedDB): another program reads it back
 Usage: browser_test.py BUILD_WEB RAYMITE_EXE [--fps | --bench | --shot PNG]
 (--fps: the demo's frames a second; --bench: tests/web/bench.bas's times;
 --shot: a screenshot of the page running the demo)
@@ -383,19 +383,18 @@ def test_sound(d, site):
 
 
 def test_files(d, site):
+    # a BASIC program writes a file (OPEN ... FOR OUTPUT); after a reload
+    # another reads it back
     load(d, site)
-    stamp = str(int(time.time()))
-    d.js("Module.FS.writeFile('/sd/score.txt', arguments[0]);"
-         "window.raymitePage.runUrl('tests/loop.bas');", stamp)
-    wait_state(d, ("running",), 20)
-    time.sleep(2.5)  # the page saves the folder every 2 s while running
-    d.click("#stop")
-    wait_state(d, ("ended",), 10)
-    time.sleep(0.5)
+    d.js("try { Module.FS.unlink('/sd/score.txt'); } catch (e) {}")
+    st = run_prog(d, "tests/save.bas")
+    check(st == "ended" and "saved" in console_text(d), "save.bas writes score.txt (%s)" % st)
+    time.sleep(0.5)  # the page saves the folder when a program ends
     load(d, site)
-    got = d.js("try { return Module.FS.readFile('/sd/score.txt', {encoding: 'utf8'}); }"
-               " catch (e) { return String(e); }")
-    check(got == stamp, "a file in the program's folder survives a reload (%r)" % got)
+    st = run_prog(d, "tests/load.bas")
+    out = console_text(d)
+    check(st == "ended" and "read: high score 4711" in out,
+          "the file survives a reload (IndexedDB): %r" % out[-60:])
 
 
 def measure_bench(d, site):
@@ -437,7 +436,8 @@ def write_test_programs(site_dir):
     t = os.path.join(site_dir, "tests")
     os.makedirs(t, exist_ok=True)
     src = os.path.join(ROOT, "tests", "web")
-    for n in ("keys.bas", "loop.bas", "syntax.bas", "bench.bas", "input.bas", "tone.bas"):
+    for n in ("keys.bas", "loop.bas", "syntax.bas", "bench.bas", "input.bas", "tone.bas",
+              "save.bas", "load.bas"):
         shutil.copy(os.path.join(src, n), t)
     with open(os.path.join(t, "binary.bas"), "wb") as f:
         f.write(bytes((i * 7919 + 13) % 256 for i in range(5000)))

@@ -76,9 +76,11 @@ static void scale_add(bas_vm *vm, bas_args *a, int add)
     bas_value s = bas_arg_value(a, 1);
     if (s.type == BAS_STRING)
         bas_lib_syntax(vm);
-    int sint = s.type == BAS_INTEGER || (double)(int64_t)s.f == s.f;
+    /* a float scale with an integer value counts as an integer */
+    int sint = s.type == BAS_INTEGER ||
+               (s.f > -9.2e18 && s.f < 9.2e18 && (double)(int64_t)s.f == s.f);
     double sf = s.type == BAS_INTEGER ? (double)s.i : s.f;
-    int64_t si = s.type == BAS_INTEGER ? s.i : (int64_t)s.f;
+    int64_t si = s.type == BAS_INTEGER ? s.i : sint ? (int64_t)s.f : 0;
     size_t n2 = bas_marr(vm, a, 2, 3, MA_NUM, 0, &out);
     same_card(vm, n1, n2, add ? "Array size mismatch" : "Size mismatch");
     for (size_t k = 0; k < n1; k++) {
@@ -196,7 +198,7 @@ static void store_num(bas_vm *vm, bas_args *a, int i, double v)
     if (p != q)
         bas_lib_syntax(vm);
     if (lv.type == T_INT)
-        *(int64_t *)lv.p = (int64_t)v;
+        *(int64_t *)lv.p = bas_f2i(vm, trunc(v));
     else if (lv.type == T_FLT)
         *(double *)lv.p = v;
     else

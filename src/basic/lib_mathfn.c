@@ -7,6 +7,7 @@
 #include "lib_marr.h"
 
 #include <complex.h>
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -15,6 +16,18 @@
 #define DEG_PER_RAD 57.2957795130823229
 #define PI_ 3.14159265358979323846
 
+
+/* double to float without the undefined behaviour of an out-of-range
+ * conversion: beyond FLT_MAX it saturates to an infinity, as the
+ * firmware's FPU does */
+static float to_float(double d)
+{
+    if (d > FLT_MAX)
+        return INFINITY;
+    if (d < -FLT_MAX)
+        return -INFINITY;
+    return (float)d;
+}
 
 static double optangle(bas_vm *vm)
 {
@@ -224,7 +237,8 @@ static bas_value crc(bas_vm *vm, bas_args *a, int bits)
             double v = marr_get(&arr, (size_t)i);
             if (v > 255)
                 bas_raise(vm, "Variable > 255");
-            b = (uint64_t)(uint8_t)(int64_t)v;
+            /* the firmware truncates to a byte */
+            b = (uint64_t)(uint8_t)bas_f2i(vm, trunc(v));
         }
         if (rin)
             b = reflect(b, 8);
@@ -297,6 +311,15 @@ static float complex cget(bas_args *a, int i)
     return z;
 }
 
+/* re + im i built from its parts, not by arithmetic (inf * I is NaN) */
+static float complex mkc(float re, float im)
+{
+    float p[2] = {re, im};
+    float complex z;
+    memcpy(&z, p, sizeof z);
+    return z;
+}
+
 static bas_value cret(float complex z)
 {
     int64_t v = 0;
@@ -343,12 +366,12 @@ static bas_value complex_fn(bas_vm *vm, bas_args *a)
         }
     if (bas_arg_word(a, "C_CPLX")) {
         argc_is(vm, a, 2);
-        return cret((float)bas_arg_float(a, 0) + (float)bas_arg_float(a, 1) * I);
+        return cret(mkc(to_float(bas_arg_float(a, 0)), to_float(bas_arg_float(a, 1))));
     }
     if (bas_arg_word(a, "C_POLAR")) {
         argc_is(vm, a, 2);
         double r = bas_arg_float(a, 0), th = bas_arg_float(a, 1) / optangle(vm);
-        return cret((float)(cos(th) * r) + (float)(sin(th) * r) * I);
+        return cret(mkc(to_float(cos(th) * r), to_float(sin(th) * r)));
     }
     char w[16];
     for (int i = 0; i < 17; i++) {

@@ -5,9 +5,22 @@
  * 255 bytes. */
 #include "lib.h"
 
+#include <float.h>
 #include <math.h>
 #include <string.h>
 
+
+/* double to float without the undefined behaviour of an out-of-range
+ * conversion: beyond FLT_MAX it saturates to an infinity, as the
+ * firmware's FPU does */
+static float to_float(double d)
+{
+    if (d > FLT_MAX)
+        return INFINITY;
+    if (d < -FLT_MAX)
+        return -INFINITY;
+    return (float)d;
+}
 
 /* ---- TRIM$(s$ [, chars$ [, L|R|B]]) ------------------------------------ */
 
@@ -214,7 +227,7 @@ static bas_value fn_bin2str(bas_vm *vm, bas_args *a, void *ud)
         if (t->bytes == 8) {
             memcpy(&bits, &f, 8);
         } else {
-            float g = (float)f;
+            float g = to_float(f);
             uint32_t b32;
             memcpy(&b32, &g, 4);
             bits = b32;

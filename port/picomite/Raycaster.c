@@ -66,7 +66,9 @@ static void raise_status(ray_status s)
         error(RAY_MSG_NO_MAP);
         break;
     case RAY_ERR_NO_MEMORY:
-        error(RAY_MSG_NO_MEMORY);
+        /* only a request beyond int (heap_alloc) gets here; GetMemory
+         * itself raises this text (core/Memory.c) */
+        error("Not enough Heap memory");
         break;
     case RAY_ERR_NOT_FINITE:
         error(RAY_MSG_NOT_FINITE);

@@ -25,11 +25,11 @@
 #define FRAME_MS (1000.0 / 60.0)
 /* Running time between two yields to the browser: short enough that key
  * events and the Stop button are handled within a frame, long enough that
- * the cost of a yield (an Asyncify unwind and rewind, a task switch: about
- * 0.05 ms measured) stays under one per cent. */
+ * the cost of a yield (an Asyncify unwind and rewind of a few frames and a
+ * task switch, a small fraction of a millisecond) stays small. */
 #define SLICE_MS 8.0
 /* A frame wait accepts a refresh this much early (rAF timestamps jitter). */
-#define FRAME_SLACK_MS 2.0
+#define FRAME_SLACK_MS 4.0
 
 /* Audio: the mixer's frames are made on this thread as the page clock
  * passes them, AUDIO_LEAD_MS ahead, and queued into Web Audio; between two
@@ -46,7 +46,7 @@ typedef struct webplat {
     double last_yield;  /* when the running slice began */
     double last_show;   /* when the canvas was last drawn */
     double next_show;   /* the next 60 Hz boundary for a refresh */
-    double last_wake;   /* when the last frame wait returned */
+    double next_wake;   /* the 60 Hz grid point the next frame wait aims at */
     bool pending;       /* N changed (COPY) since the canvas was drawn */
     bool reads_keys;    /* the program has read the keyboard */
     long max_frames;    /* stop after this many frames (0: never) */
@@ -318,21 +318,25 @@ static void web_poll(plat *p)
     }
 }
 
-/* The next requestAnimationFrame at least a 60 Hz period after the last
- * one this returned at: on a 60 Hz display every refresh, on a faster one
- * every second or so. */
+/* The first requestAnimationFrame at or after the next point of a 60 Hz
+ * grid (less a slack for the timestamps' jitter): on a 60 Hz display every
+ * refresh, on a faster one every second or so. A program that fell more
+ * than a period behind restarts the grid at the present. */
 static void web_frame_wait(plat *p)
 {
     webplat *w = WP(p);
-    double earliest = w->last_wake + FRAME_MS - FRAME_SLACK_MS;
+    double t = now_ms(w);
+    double target = w->next_wake;
+    if (target < t - FRAME_MS || target > t + 2 * FRAME_MS)
+        target = t;
     do {
         pump(p);
         if (p->stop != PLAT_RUNNING)
             break;
         js_next_frame();
-    } while (now_ms(w) < earliest);
-    w->last_wake = now_ms(w);
-    w->last_yield = w->last_wake;
+    } while (now_ms(w) < target - FRAME_SLACK_MS);
+    w->next_wake = target + FRAME_MS;
+    w->last_yield = now_ms(w);
     pump(p);
     refresh(p);
 }
@@ -402,7 +406,7 @@ int plat_web_open(plat *p, const plat_config *cfg, char *err, size_t err_len)
     }
     w->t0 = js_now();
     w->max_frames = cfg->max_frames;
-    w->last_wake = -FRAME_MS;
+    w->next_wake = 0;
     p->impl = w;
     p->ops = &web_ops;
     js_clear_events();

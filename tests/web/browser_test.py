@@ -12,6 +12,7 @@ Checks, each against an oracle that is not the page's own output:
            156, Enter 13, shifted Down 161, Ctrl-A 1) reach INKEY$, and
            KEYDOWN sees a held key; examples/gameloop.bas walks forward
            on "w" presses to the hand-computed camera position
+  pacing   120 FRAMEBUFFER WAITs take 2 s (60 Hz via requestAnimationFrame)
   loop     DO : LOOP keeps the page responsive (timers fire, scripts run)
            and the Stop button ends it (data-state ended, code 130); Esc
            ends a loop that does not read the keyboard
@@ -316,6 +317,19 @@ def test_keys(d, site):
     check("camera at 2.25, 1.5" in out, "camera moved to 2.25, 1.5 (console: %r)" % out[-120:])
 
 
+def test_pacing(d, site):
+    # 120 FRAMEBUFFER WAITs at the device's 60 Hz: 2 s (a loaded machine may
+    # miss a refresh now and then, so up to 15 % more)
+    load(d, site)
+    st = run_prog(d, "tests/wait.bas", ("ended", "error"), 30)
+    out = console_text(d)
+    import re
+    m = re.search(r"waited (\d+) ms", out)
+    ms = int(m.group(1)) if m else -1
+    check(st == "ended" and 1950 <= ms <= 2300,
+          "120 FRAMEBUFFER WAITs take %d ms (2000 at 60 Hz)" % ms)
+
+
 def test_loop(d, site):
     load(d, site)
     d.js("window.raymitePage.runUrl('tests/loop.bas')")
@@ -437,7 +451,7 @@ def write_test_programs(site_dir):
     os.makedirs(t, exist_ok=True)
     src = os.path.join(ROOT, "tests", "web")
     for n in ("keys.bas", "loop.bas", "syntax.bas", "bench.bas", "input.bas", "tone.bas",
-              "save.bas", "load.bas"):
+              "save.bas", "load.bas", "wait.bas"):
         shutil.copy(os.path.join(src, n), t)
     with open(os.path.join(t, "binary.bas"), "wb") as f:
         f.write(bytes((i * 7919 + 13) % 256 for i in range(5000)))
@@ -487,7 +501,7 @@ def main():
             if "--bench" in sys.argv:
                 measure_bench(d, site)
                 return 0
-            for t in (test_pixels, test_keys, test_loop, test_bad, test_sound, test_files):
+            for t in (test_pixels, test_keys, test_pacing, test_loop, test_bad, test_sound, test_files):
                 try:
                     t(d, site, raymite, tmp) if t is test_pixels else t(d, site)
                 except Exception as e:  # a check that could not run fails

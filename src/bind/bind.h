@@ -22,6 +22,8 @@ typedef struct bind_ctx {
     plat *plat;          /* clock, keys, frames; NULL: INKEY$ is always
                             empty, KEYDOWN 0, waits return at once */
     au_mixer *audio;     /* PLAY's state; the platform pulls its samples */
+    char play_mod[FS_NAME_MAX + 4]; /* the playing MOD's name (MM.INFO(TRACK)) */
+    char play_text[FS_NAME_MAX + 4]; /* an MM.INFO string until the core copies it */
     bas_vm *vm;          /* set by bind_register */
     char *base_dir;      /* folder relative file names start from ("" =
                             the current folder); owned */

@@ -451,6 +451,9 @@ static void play_file(bas_vm *vm, bind_ctx *b, bas_args *a, au_mode mode, const 
         char *path = bind_file_path(b, file, len, 1, ext);
         st = au_decode_open(path, mode, 1, &s);
         free(path);
+        fs_path f;
+        bind_file_parse(b, file, len, ext, &f);
+        snprintf(b->play_mod, sizeof b->play_mod, "%c:%s", f.drive == 0 ? 'A' : 'B', f.rel);
     } else {
         char **paths, **names;
         size_t count = play_list(vm, b, file, len, ext, &paths, &names);
@@ -585,7 +588,40 @@ void bind_audio_attach(bind_ctx *b)
         plat_audio_source(b->plat, pull, b);
 }
 
+/* MM.INFO(SOUND): what the output is used for, in the firmware's words
+ * ("OFF", "TONE", "PAUSED SOUND", "WAV", "MOD", ...). */
+static bas_value info_sound(bas_vm *vm, bas_args *a, void *ud)
+{
+    (void)vm, (void)a;
+    bind_ctx *b = ud;
+    const char *name;
+    current_mode(b, &name);
+    snprintf(b->play_text, sizeof b->play_text, "%s", name);
+    return bas_string(b->play_text, strlen(b->play_text));
+}
+
+/* MM.INFO(TRACK): the file playing ("B:/MUSIC/ONE.WAV" as given, with its
+ * drive), or "OFF" (also while paused, as on the device). */
+static bas_value info_track(bas_vm *vm, bas_args *a, void *ud)
+{
+    (void)vm, (void)a;
+    bind_ctx *b = ud;
+    au_mixer *m = lock(b);
+    au_mode mode = au_mode_of(m);
+    const char *t = "OFF";
+    if (!au_paused(m) && mode == AU_MOD)
+        t = b->play_mod;
+    else if (!au_paused(m) && (mode == AU_WAV || mode == AU_FLAC || mode == AU_MP3))
+        t = au_decode_list_name(au_stream_ctx(m, mode));
+    snprintf(b->play_text, sizeof b->play_text, "%s", t);
+    unlock(b);
+    return bas_string(b->play_text, strlen(b->play_text));
+}
+
 int bind_play_register(bind_ctx *b, bas_vm *vm)
 {
-    return bas_add_command(vm, "PLAY", cmd_play, b);
+    if (bas_add_command(vm, "PLAY", cmd_play, b) ||
+        bas_add_info(vm, "SOUND", info_sound, b) || bas_add_info(vm, "TRACK", info_track, b))
+        return -1;
+    return 0;
 }

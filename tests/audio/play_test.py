@@ -250,6 +250,21 @@ i2 = find(L, [vol100(1000 + k // 2) for k in range(40)], 0)
 j1 = find(L, [vol100(pattern(k, 0)) for k in range(100)], max(i2, 1))
 check(abs(i2 - 2205) <= 3 and abs(j1 - 4410) <= 4, f"wav_next: 2.wav at {i2} (50 ms), 1.wav again at {j1} (100 ms)")
 
+# MM.INFO(SOUND) and MM.INFO(TRACK): the firmware's words for the mode, the
+# playing file with its drive (the name as given, its extension added).
+prog = ('PRINT MM.INFO(SOUND); " "; MM.INFO$(TRACK)\nPLAY TONE 440, 440\nPRINT MM.INFO(SOUND)\n'
+        'PLAY PAUSE\nPRINT MM.INFO$(SOUND)\nPLAY STOP\nPLAY WAV "album"\n'
+        'PRINT MM.INFO(SOUND); " "; MM.INFO(TRACK)\nPLAY NEXT\nPRINT MM.INFO(TRACK)\nPLAY PAUSE\n'
+        'PRINT MM.INFO(SOUND); " "; MM.INFO(TRACK)\nPLAY STOP\nPLAY MODFILE "song"\n'
+        'PRINT MM.INFO(TRACK); " "; MM.INFO(SOUND)\nDIM w%(9)\nPLAY STOP\n'
+        'PLAY SAMPLE w%(), w%(), 440, 0, 0, 100, 0\nPRINT MM.INFO(SOUND)\n')
+bas = os.path.join(OUT, "info.bas")
+open(bas, "w").write(prog)
+r = subprocess.run([RAYMITE, "--headless", bas], capture_output=True, text=True, timeout=30)
+want = ("OFF OFF\nTONE\nPAUSED TONE\nWAV B:/album/1.wav\nB:/album/2.wav\nPAUSED WAV OFF\n"
+        "B:/song.MOD MOD\nSAMPLE\n")
+check(r.stdout == want and r.returncode == 0, f"mm_info: {r.stdout!r} {r.stderr!r}")
+
 # A mono 22.05 kHz WAV: both sides, each sample held for two frames.
 write_wav("mono22.wav", 22050, [(int(20000 * math.sin(2 * math.pi * 1000 * i / 22050)),)
                                 for i in range(22050)])

@@ -1,7 +1,7 @@
 # src/bind: the BASIC commands and functions of the display, sprites, keys
 # and the RAY engine, registered into an interpreter VM (bind.h).
 add_library(raymite_bind STATIC
-  bind.c fwfmt.c cmd_graphics.c cmd_framebuffer.c cmd_sprite.c cmd_input.c
+  bind.c fwfmt.c cmd_graphics.c cmd_shapes.c cmd_framebuffer.c cmd_sprite.c cmd_input.c
   ray_common.c cmd_ray.c fun_ray.c cmd_play.c)
 target_include_directories(raymite_bind PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(raymite_bind

@@ -30,17 +30,6 @@ static void cmd_cls(bas_vm *vm, bas_args *a, void *ud)
     gfx_cls(&ctx(ud)->gfx, bind_arg_colour(a, 0, 0, RGB_MAX, -1));
 }
 
-/* PIXEL x, y [, c] */
-static void cmd_pixel(bas_vm *vm, bas_args *a, void *ud)
-{
-    (void)vm;
-    gfx_state *gs = &ctx(ud)->gfx;
-    bas_arg_check(a, 2, 3);
-    int x = bind_arg_coord(a, 0);
-    int y = bind_arg_coord(a, 1);
-    gfx_pixel(gs, x, y, bind_arg_colour(a, 2, -1, RGB_MAX, gs->fg));
-}
-
 /* PIXEL(x, y): the nominal 24-bit colour of a pixel of the write target */
 static bas_value fun_pixel(bas_vm *vm, bas_args *a, void *ud)
 {
@@ -277,7 +266,7 @@ int bind_graphics_register(bind_ctx *b, bas_vm *vm)
         const char *name;
         bas_cmd_fn fn;
     } cmds[] = {
-        {"MODE", cmd_mode},     {"CLS", cmd_cls},       {"PIXEL", cmd_pixel},
+        {"MODE", cmd_mode},     {"CLS", cmd_cls},       {"PIXEL", bind_cmd_pixel},
         {"LINE", cmd_line},     {"BOX", cmd_box},       {"CIRCLE", cmd_circle},
         {"TEXT", cmd_text},     {"COLOUR", cmd_colour}, {"COLOR", cmd_colour},
         {"FONT", cmd_font},

@@ -1,7 +1,7 @@
 # src/gfx: 4bpp/1bpp surfaces, framebuffers, drawing, fonts, console and
 # sprite buffers. Pure C (libm only); no SDL, libpng or giflib.
 add_library(raymite_gfx STATIC
-  colour.c surface.c display.c draw.c fw_line.c circle.c fwmath.c text.c
+  colour.c surface.c display.c draw.c fw_line.c circle.c fwmath.c shapes.c text.c
   console.c font_data.c
   sprite.c spr_parse.c spr_file.c)
 target_include_directories(raymite_gfx PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}

@@ -266,6 +266,19 @@ gfx_status gfx_box(gfx_state *gs, int x, int y, int w, int h, int lw,
 gfx_status gfx_circle(gfx_state *gs, int x, int y, int r, int lw,
                       double aspect, int32_t c, int32_t fill);
 
+/* RBOX x, y, w, h, r, c, fill: the box of BOX x, y, w, h with corners of
+ * radius r (0..100, else GFX_ERR_RANGE; limited to half the shorter
+ * side), drawn as the firmware's DrawRBox (docs/gfx.md). */
+gfx_status gfx_rbox(gfx_state *gs, int x, int y, int w, int h, int r,
+                    int32_t c, int32_t fill);
+
+/* TRIANGLE x0, y0, x1, y1, x2, y2, c, fill: the outline as three width-1
+ * lines over the fill (fill < 0: none) of the firmware's scan-line edge
+ * walk; collinear corners draw one line. GFX_ERR_NO_MEMORY when the span
+ * table (16 bytes a visible row) cannot be had. */
+gfx_status gfx_triangle(gfx_state *gs, int x0, int y0, int x1, int y1,
+                        int x2, int y2, int32_t c, int32_t fill);
+
 /* ---- fonts and TEXT (spec 8.10, 8.12) ------------------------------------------ */
 #define GFX_FONT_SLOTS 16
 #define GFX_SCALE_MAX 15

@@ -267,3 +267,153 @@ class Screen:
                 b -= 1
             if not a <= b:
                 return
+
+    # -- RBOX -------------------------------------------------------------
+    def rbox(self, x, y, width, height, r=10, c=0xFFFFFF, fill=-1):
+        if width == 0 or height == 0:
+            return
+        self._drawrbox(x, y, x + width + (-1 if width > 0 else 1),
+                       y + height + (-1 if height > 0 else 1), r, c, fill)
+
+    def _drawrbox(self, x1, y1, x2, y2, radius, c, fill):
+        if x2 < x1:
+            x1, x2 = x2, x1
+        if y2 < y1:
+            y1, y2 = y2, y1
+        radius = max(radius, 0)
+        # C division truncates towards zero; the sides are >= 0 here
+        maxr = min((x2 - x1) // 2, (y2 - y1) // 2)
+        radius = min(radius, maxr)
+        if radius < 1:
+            if fill >= 0:
+                self.rect(x1 + 1, y1 + 1, x2 - 1, y2 - 1, fill)
+            self.rect(x1, y1, x2, y1, c)
+            self.rect(x1, y2, x2, y2, c)
+            self.rect(x1, y1, x1, y2, c)
+            self.rect(x2, y1, x2, y2, c)
+            return
+        r = radius
+        f, ddx, ddy, xx, yy = 1 - r, 1, -2 * r, 0, r
+        while xx < yy:
+            if f >= 0:
+                yy -= 1
+                ddy += 2
+                f += ddy
+            xx += 1
+            ddx += 2
+            f += ddx
+            if fill >= 0:
+                self.rect(x2 + xx - r - 1, y2 + yy - r, x1 - xx + r + 1, y2 + yy - r, fill)
+                self.rect(x2 + yy - r - 1, y2 + xx - r, x1 - yy + r + 1, y2 + xx - r, fill)
+                self.rect(x2 + xx - r - 1, y1 - yy + r, x1 - xx + r + 1, y1 - yy + r, fill)
+                self.rect(x2 + yy - r - 1, y1 - xx + r, x1 - yy + r + 1, y1 - xx + r, fill)
+            else:
+                for px, py in ((x2 + xx - r, y2 + yy - r), (x2 + yy - r, y2 + xx - r),
+                               (x1 - xx + r, y2 + yy - r), (x1 - yy + r, y2 + xx - r),
+                               (x2 + xx - r, y1 - yy + r), (x2 + yy - r, y1 - xx + r),
+                               (x1 - xx + r, y1 - yy + r), (x1 - yy + r, y1 - xx + r)):
+                    self.pixel(px, py, c)
+        if fill >= 0:
+            self.rect(x1 + 1, y1 + r, x2 - 1, y2 - r, fill)
+            self._drawrbox(x1, y1, x2, y2, radius, c, -1)
+        else:
+            self.rect(x1 + r - 1, y1, x2 - r + 1, y1, c)
+            self.rect(x1 + r - 1, y2, x2 - r + 1, y2, c)
+            self.rect(x1, y1 + r, x1, y2 - r, c)
+            self.rect(x2, y1 + r, x2, y2 - r, c)
+
+    # -- TRIANGLE -----------------------------------------------------------
+    def triangle(self, x0, y0, x1, y1, x2, y2, c=0xFFFFFF, f=-1):
+        if x0 * (y1 - y2) + x1 * (y2 - y0) + x2 * (y0 - y1) == 0:
+            pts = sorted([(y0, x0), (y1, x1), (y2, x2)], key=lambda p: p[0])
+            # the firmware's sorting network; a stable sort by y gives the
+            # same extremes for the line drawn
+            (y0, x0), _, (y2, x2) = self._sortnet((x0, y0), (x1, y1), (x2, y2))
+            self.line(x0, y0, x2, y2, 1, c)
+            return
+        if f == -1:
+            self.line(x0, y0, x1, y1, 1, c)
+            self.line(x1, y1, x2, y2, 1, c)
+            self.line(x2, y2, x0, y0, 1, c)
+            return
+        (a0, b0), (a1, b1), (a2, b2) = [(p[1], p[0]) for p in
+                                        self._sortnet((x0, y0), (x1, y1), (x2, y2))]
+        ymin = max(b0, 0)
+        ymax = min(b2, self.h - 1)
+        if not (ymin >= self.h or ymax < 0):
+            rng = ymax - ymin + 1
+            xmin = [32767] * rng
+            xmax = [-32768] * rng
+            self._calcline(a0, b0, a1, b1, xmin, xmax, ymin)
+            self._calcline(a1, b1, a2, b2, xmin, xmax, ymin)
+            self._calcline(a2, b2, a0, b0, xmin, xmax, ymin)
+            for y in range(ymin, ymax + 1):
+                i = y - ymin
+                if xmax[i] >= xmin[i]:
+                    self.rect(xmin[i], y, xmax[i], y, f)
+        self.line(x0, y0, x1, y1, 1, c)
+        self.line(x1, y1, x2, y2, 1, c)
+        self.line(x2, y2, x0, y0, 1, c)
+
+    @staticmethod
+    def _sortnet(p0, p1, p2):
+        """The sorting network by y; returns [(y, x)] in order."""
+        (x0, y0), (x1, y1), (x2, y2) = p0, p1, p2
+        if y0 > y2:
+            x0, y0, x2, y2 = x2, y2, x0, y0
+        if y0 > y1:
+            x0, y0, x1, y1 = x1, y1, x0, y0
+        if y1 > y2:
+            x1, y1, x2, y2 = x2, y2, x1, y1
+        return [(y0, x0), (y1, x1), (y2, x2)]
+
+    def _calcline(self, x1, y1, x2, y2, xmin, xmax, yoff):
+        H = self.h
+
+        def upd(x, y):
+            i = y - yoff
+            if 0 <= i < len(xmin):
+                xmin[i] = min(xmin[i], x)
+                xmax[i] = max(xmax[i], x)
+
+        if y1 == y2:
+            if y1 < 0 or y1 >= H:
+                return
+            upd(min(x1, x2), y1)
+            upd(max(x1, x2), y1)
+            return
+        if x1 == x2:
+            if y2 < y1:
+                y1, y2 = y2, y1
+            cl = lambda v: 0 if v < 0 else (H - 1 if v >= H else v)
+            for y in range(cl(y1), cl(y2) + 1):
+                upd(x1, y)
+            return
+        if y1 > y2:
+            x1, y1, x2, y2 = x2, y2, x1, y1
+        ax, ay = abs(x1 - x2), abs(y1 - y2)
+        ox = 1 if x2 < x1 else -1
+        oy = 1 if y2 < y1 else -1
+        x, y = x2, y2
+        if 0 <= y < H:
+            upd(x, y)
+        if ax > ay:
+            err = ax >> 1
+            while x != x1:
+                err -= ay
+                if err < 0:
+                    y += oy
+                    err += ax
+                x += ox
+                if 0 <= y < H:
+                    upd(x, y)
+        else:
+            err = ay >> 1
+            while y != y1:
+                err -= ax
+                if err < 0:
+                    x += ox
+                    err += ay
+                y += oy
+                if 0 <= y < H:
+                    upd(x, y)

@@ -132,6 +132,46 @@ def cases():
         fill = "" if f < 0 else ",%d" % f
         add("box", "box_%d" % k, ["BOX %d,%d,%d,%d,%d,RGB(WHITE)%s" % (x, y, w, h, lw, fill)],
             lambda s, x=x, y=y, w=w, h=h, lw=lw, f=f: s.box(x, y, w, h, lw, WHITE, f))
+    # RBOX: radii limited by the sides, fills, off the edges, negative sizes.
+    rb = [(10, 10, 60, 40, 10, -1), (10, 10, 60, 40, 10, BLUE), (50, 50, 30, 30, 100, -1),
+          (50, 50, 30, 30, 100, YELLOW), (100, 100, -40, -20, 5, -1), (100, 100, 3, 3, 10, -1),
+          (100, 100, 5, 9, 0, BLUE), (300, 220, 50, 50, 12, BLUE), (-20, -20, 50, 40, 8, -1),
+          (-60, 100, 40, 20, 6, CYAN), (150, 150, 2, 40, 4, BLUE)]
+    for k, (x, y, w, h, r, f) in enumerate(rb):
+        fill = "" if f < 0 else ",%d" % f
+        add("shapes", "rbox_%d" % k, ["RBOX %d,%d,%d,%d,%d,RGB(RED)%s" % (x, y, w, h, r, fill)],
+            lambda s, x=x, y=y, w=w, h=h, r=r, f=f: s.rbox(x, y, w, h, r, RED, f))
+    add("shapes", "rbox_default", ["RBOX 20,20,100,50"], lambda s: s.rbox(20, 20, 100, 50))
+    # TRIANGLE: outlines, fills in every vertex order, flat tops and
+    # bottoms, collinear corners, clipped at each edge and off the screen.
+    tri = [(10, 10, 60, 20, 30, 70, -1), (10, 10, 60, 20, 30, 70, BLUE),
+           (30, 70, 60, 20, 10, 10, BLUE), (100, 100, 200, 100, 150, 30, CYAN),
+           (100, 30, 200, 30, 150, 100, CYAN), (10, 100, 20, 200, 15, 150, BLUE),
+           (5, 5, 50, 50, 95, 95, -1), (5, 5, 50, 50, 95, 95, BLUE),
+           (-40, 50, 60, 80, 20, 200, YELLOW), (250, -30, 400, 100, 280, 300, YELLOW),
+           (-100, -100, -10, -50, -60, -10, BLUE), (160, 120, 161, 121, 159, 140, BLUE),
+           (0, 0, 319, 1, 0, 239, CYAN), (100, 200, 100, 260, 130, 230, BLUE)]
+    for k, (a, b, c, d, e, f_, fl) in enumerate(tri):
+        fill = "" if fl < 0 else ",%d" % fl
+        add("shapes", "triangle_%d" % k,
+            ["TRIANGLE %d,%d,%d,%d,%d,%d,RGB(RED)%s" % (a, b, c, d, e, f_, fill)],
+            lambda s, a=a, b=b, c=c, d=d, e=e, f_=f_, fl=fl: s.triangle(a, b, c, d, e, f_, RED, fl))
+    # the array forms: several shapes from arrays, stopping at all -1
+    add("shapes", "triangle_array",
+        ["DIM x1(2) = (10, 100, -1)", "DIM y1(2) = (10, 20, -1)", "DIM x2(2) = (60, 150, -1)",
+         "DIM y2(2) = (30, 90, -1)", "DIM x3(2) = (20, 110, -1)", "DIM y3(2) = (80, 120, -1)",
+         "DIM c(2) = (RGB(RED), RGB(GREEN), 0)",
+         "TRIANGLE x1(), y1(), x2(), y2(), x3(), y3(), c(), RGB(BLUE)"],
+        lambda s: (s.triangle(10, 10, 60, 30, 20, 80, RED, BLUE),
+                   s.triangle(100, 20, 150, 90, 110, 120, GREEN, BLUE)))
+    add("shapes", "pixel_array",
+        ["DIM FLOAT x(3) = (1.9, 5, -3, 319.5)", "DIM y(3) = (2, 7, 4, 239)",
+         "DIM c(3) = (RGB(RED), RGB(GREEN), RGB(BLUE), RGB(WHITE))", "PIXEL x(), y(), c()"],
+        lambda s: (s.pixel(1, 2, RED), s.pixel(5, 7, GREEN), s.pixel(319, 239, WHITE)))
+    add("shapes", "rbox_array",
+        ["DIM x(1) = (10, 100)", "DIM y(1) = (10, 50)", "DIM w(1) = (40, 60)",
+         "DIM h(1) = (30, 20)", "RBOX x(), y(), w(), h(), , RGB(RED)"],
+        lambda s: (s.rbox(10, 10, 40, 30, 1, RED, 0), s.rbox(100, 50, 60, 20, 1, RED, 0)))
     return out
 
 

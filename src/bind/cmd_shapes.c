@@ -1,0 +1,203 @@
+/* cmd_shapes.c - RBOX, TRIANGLE and the array forms of PIXEL, RBOX and
+ * TRIANGLE: argument parsing as the firmware does it (an argument is a
+ * whole array NAME() or a single value), range checks, drawing left to
+ * gfx. */
+#include "bind_int.h"
+
+#include <math.h>
+
+#define RGB_MAX 0xFFFFFF
+
+/* One argument that may be a whole numeric array or a single value. */
+typedef struct vec {
+    bool is_array;
+    bas_array arr;
+    int64_t value;
+} vec;
+
+/* Argument i as a vec; returns its element count (1 for a value). String
+ * arrays raise `Expected a number`. A single value is read with `lo`..`hi`
+ * checks (coordinates: saturated instead). */
+static size_t vec_arg(bas_vm *vm, bas_args *a, int i, vec *v, bool coord,
+                      int64_t lo, int64_t hi)
+{
+    v->is_array = bas_arg_array(a, i, &v->arr) != 0;
+    if (v->is_array) {
+        if (v->arr.type == BAS_STRING)
+            bas_error(vm, "Expected a number");
+        return v->arr.count;
+    }
+    v->value = coord ? bind_arg_coord(a, i) : bas_arg_int(a, i, lo, hi);
+    return 1;
+}
+
+/* Element k: integers as they are, floats truncated towards zero (the
+ * firmware's (int) cast), both held within +-BIND_COORD_MAX so they clip
+ * like any coordinate. */
+static int64_t vec_at(const vec *v, size_t k)
+{
+    if (!v->is_array)
+        return v->value;
+    if (v->arr.type == BAS_INTEGER)
+        return bind_coord_clip(v->arr.ints[k]);
+    double f = v->arr.floats[k];
+    if (!(f == f))
+        return 0;
+    if (f > BIND_COORD_MAX)
+        return BIND_COORD_MAX;
+    if (f < -BIND_COORD_MAX)
+        return -BIND_COORD_MAX;
+    return (int64_t)f;
+}
+
+/* A colour (or width) array: every element is checked against lo..hi
+ * before anything is drawn, as the firmware does. */
+static void vec_check(bas_vm *vm, const vec *v, int64_t lo, int64_t hi)
+{
+    if (!v->is_array)
+        return;
+    for (size_t k = 0; k < v->arr.count; k++) {
+        int64_t c = v->arr.type == BAS_INTEGER ? v->arr.ints[k]
+                                               : (int64_t)v->arr.floats[k];
+        if (c < lo || c > hi)
+            bas_error(vm, "%lld is invalid (valid is %lld to %lld)",
+                      (long long)c, (long long)lo, (long long)hi);
+    }
+}
+
+static size_t min_n(size_t n, size_t m)
+{
+    return m > 1 && m < n ? m : n;
+}
+
+/* PIXEL x, y [, c] and PIXEL x(), y() [, c()] */
+void bind_cmd_pixel(bas_vm *vm, bas_args *a, void *ud)
+{
+    bind_ctx *b = ud;
+    gfx_state *gs = &b->gfx;
+    bas_arg_check(a, 2, 3);
+    bas_array probe;
+    if (!bas_arg_array(a, 0, &probe)) {
+        int x = bind_arg_coord(a, 0);
+        int y = bind_arg_coord(a, 1);
+        gfx_pixel(gs, x, y, bind_arg_colour(a, 2, -1, RGB_MAX, gs->fg));
+        return;
+    }
+    vec vx, vy, vc;
+    size_t n = vec_arg(vm, a, 0, &vx, true, 0, 0);
+    size_t ny = vec_arg(vm, a, 1, &vy, true, 0, 0);
+    if (ny < n) /* [compat] the firmware takes y's count and reads past x */
+        n = ny;
+    vc.is_array = false;
+    vc.value = gs->fg;
+    if (bas_arg_present(a, 2)) {
+        size_t nc = vec_arg(vm, a, 2, &vc, false, 0, RGB_MAX);
+        vec_check(vm, &vc, 0, RGB_MAX);
+        n = min_n(n, nc);
+    }
+    int lx = gs->last_x, ly = gs->last_y;
+    for (size_t k = 0; k < n; k++)
+        gfx_pixel(gs, (int)vec_at(&vx, k), (int)vec_at(&vy, k),
+                  (int32_t)vec_at(&vc, k));
+    gs->last_x = lx; /* the array form leaves the graphics position */
+    gs->last_y = ly;
+}
+
+/* RBOX x, y, w, h [, r [, c [, fill]]] and the array form */
+static void cmd_rbox(bas_vm *vm, bas_args *a, void *ud)
+{
+    gfx_state *gs = &((bind_ctx *)ud)->gfx;
+    bas_arg_check(a, 4, 7);
+    bas_array probe;
+    if (!bas_arg_array(a, 0, &probe)) {
+        int x = bind_arg_coord(a, 0), y = bind_arg_coord(a, 1);
+        int w = bind_arg_coord(a, 2), h = bind_arg_coord(a, 3);
+        int r = (int)bind_arg_int_or(a, 4, 0, 100, 10);
+        int32_t c = bind_arg_colour(a, 5, 0, RGB_MAX, gs->fg);
+        int32_t f = bind_arg_colour(a, 6, -1, RGB_MAX, -1);
+        bind_gfx_check(vm, gfx_rbox(gs, x, y, w, h, r, c, f));
+        return;
+    }
+    /* [compat] as the firmware: in the array form the radius defaults to
+     * 1 and the fill to 0 (black), and a single fill value must be 0 or
+     * more */
+    vec vx, vy, vw, vh, vr, vc, vf;
+    size_t n = vec_arg(vm, a, 0, &vx, true, 0, 0);
+    size_t m;
+    m = vec_arg(vm, a, 1, &vy, true, 0, 0);
+    n = m < n ? m : n;
+    m = vec_arg(vm, a, 2, &vw, true, 0, 0);
+    n = m < n ? m : n;
+    m = vec_arg(vm, a, 3, &vh, true, 0, 0);
+    n = m < n ? m : n;
+    vr = (vec){.is_array = false, .value = 1};
+    vc = (vec){.is_array = false, .value = gs->fg};
+    vf = (vec){.is_array = false, .value = 0};
+    if (bas_arg_present(a, 4)) {
+        n = min_n(n, vec_arg(vm, a, 4, &vr, false, 0, 100));
+        vec_check(vm, &vr, 0, 100);
+    }
+    if (bas_arg_present(a, 5)) {
+        n = min_n(n, vec_arg(vm, a, 5, &vc, false, 0, RGB_MAX));
+        vec_check(vm, &vc, 0, RGB_MAX);
+    }
+    if (bas_arg_present(a, 6)) {
+        n = min_n(n, vec_arg(vm, a, 6, &vf, false, 0, RGB_MAX));
+        vec_check(vm, &vf, -1, RGB_MAX);
+    }
+    for (size_t k = 0; k < n; k++)
+        bind_gfx_check(vm, gfx_rbox(gs, (int)vec_at(&vx, k), (int)vec_at(&vy, k),
+                                    (int)vec_at(&vw, k), (int)vec_at(&vh, k),
+                                    (int)vec_at(&vr, k), (int32_t)vec_at(&vc, k),
+                                    (int32_t)vec_at(&vf, k)));
+}
+
+/* TRIANGLE x1, y1, x2, y2, x3, y3 [, c [, fill]] and the array form, which
+ * stops at a triangle whose six coordinates are all -1 */
+static void cmd_triangle(bas_vm *vm, bas_args *a, void *ud)
+{
+    gfx_state *gs = &((bind_ctx *)ud)->gfx;
+    bas_arg_check(a, 6, 8);
+    vec v[6], vc, vf;
+    size_t n = SIZE_MAX;
+    bas_array probe;
+    bool arrays = bas_arg_array(a, 0, &probe) != 0;
+    for (int i = 0; i < 6; i++) {
+        size_t m = vec_arg(vm, a, i, &v[i], true, 0, 0);
+        if (m < n)
+            n = m;
+    }
+    vc = (vec){.is_array = false, .value = gs->fg};
+    vf = (vec){.is_array = false, .value = -1};
+    if (bas_arg_present(a, 6)) {
+        size_t m = vec_arg(vm, a, 6, &vc, false, 0, RGB_MAX);
+        vec_check(vm, &vc, 0, RGB_MAX);
+        n = min_n(n, m);
+    }
+    if (bas_arg_present(a, 7)) {
+        size_t m = vec_arg(vm, a, 7, &vf, false, -1, RGB_MAX);
+        vec_check(vm, &vf, -1, RGB_MAX);
+        n = min_n(n, m);
+    }
+    for (size_t k = 0; k < n; k++) {
+        int p[6];
+        bool all_minus_one = true;
+        for (int i = 0; i < 6; i++) {
+            p[i] = (int)vec_at(&v[i], k);
+            all_minus_one = all_minus_one && p[i] == -1;
+        }
+        if (arrays && all_minus_one)
+            break;
+        bind_gfx_check(vm, gfx_triangle(gs, p[0], p[1], p[2], p[3], p[4], p[5],
+                                        (int32_t)vec_at(&vc, k),
+                                        (int32_t)vec_at(&vf, k)));
+    }
+}
+
+int bind_shapes_register(bind_ctx *b, bas_vm *vm)
+{
+    if (bas_add_command(vm, "RBOX", cmd_rbox, b) ||
+        bas_add_command(vm, "TRIANGLE", cmd_triangle, b))
+        return -1;
+    return 0;
+}

@@ -1,13 +1,8 @@
 # src/bind: the BASIC commands and functions of the display, sprites, keys
 # and the RAY engine, registered into an interpreter VM (bind.h).
 add_library(raymite_bind STATIC
-<<<<<<< HEAD
   bind.c fwfmt.c cmd_graphics.c cmd_shapes.c cmd_framebuffer.c cmd_sprite.c cmd_input.c
-  ray_common.c cmd_ray.c fun_ray.c cmd_play.c)
-=======
-  bind.c fwfmt.c cmd_graphics.c cmd_framebuffer.c cmd_sprite.c cmd_input.c
   ray_common.c cmd_ray.c fun_ray.c cmd_play.c files.c cmd_files.c)
->>>>>>> main
 target_include_directories(raymite_bind PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(raymite_bind
   PUBLIC raymite_basic raymite_gfx raymite_platform raymite_engine raymite_audio raymite_fs

@@ -192,6 +192,35 @@ static void cmd_font(bas_vm *vm, bas_args *a, void *ud)
     bind_gfx_check(vm, s);
 }
 
+/* TILE x, y [, fc [, bc [, w [, h]]]] | TILE RESET | TILE HEIGHT h (MODE 1) */
+static void cmd_tile(bas_vm *vm, bas_args *a, void *ud)
+{
+    gfx_state *gs = &ctx(ud)->gfx;
+    if (!gs->tile_fg)
+        bas_error(vm, "Invalid for this screen mode");
+    if (bas_arg_word(a, "RESET")) {
+        bind_gfx_check(vm, gfx_tile_reset(gs));
+        return;
+    }
+    if (bas_arg_word(a, "HEIGHT")) {
+        if (gs->target != GFX_BUF_N)
+            bas_error(vm, "Not available when write is set to a buffer");
+        bas_arg_check(a, 1, 1);
+        bind_gfx_check(vm, gfx_tile_height(gs, (int)bas_arg_int(a, 0, 12, gs->vres)));
+        return;
+    }
+    if (bas_arg_count(a) < 3)
+        bas_error(vm, "Syntax error");
+    bas_arg_check(a, 3, 6);
+    int x = (int)bas_arg_int(a, 0, 0, gs->tiles_x);
+    int y = (int)bas_arg_int(a, 1, 0, gs->tiles_y);
+    int32_t fc = bind_arg_colour(a, 2, 0, COLOUR_MAX, -1);
+    int32_t bc = bind_arg_colour(a, 3, 0, COLOUR_MAX, -1);
+    int w = (int)bind_arg_int_or(a, 4, 1, gs->tiles_x - x, 1);
+    int h = (int)bind_arg_int_or(a, 5, 1, gs->tiles_y - y, 1);
+    bind_gfx_check(vm, gfx_tile(gs, x, y, fc, bc, w, h));
+}
+
 /* RGB(r, g, b) or RGB(name) */
 static bas_value fun_rgb(bas_vm *vm, bas_args *a, void *ud)
 {
@@ -269,7 +298,7 @@ int bind_graphics_register(bind_ctx *b, bas_vm *vm)
         {"MODE", cmd_mode},     {"CLS", cmd_cls},       {"PIXEL", bind_cmd_pixel},
         {"LINE", cmd_line},     {"BOX", cmd_box},       {"CIRCLE", cmd_circle},
         {"TEXT", cmd_text},     {"COLOUR", cmd_colour}, {"COLOR", cmd_colour},
-        {"FONT", cmd_font},
+        {"FONT", cmd_font},     {"TILE", cmd_tile},
     };
     for (size_t i = 0; i < sizeof cmds / sizeof cmds[0]; i++)
         if (bas_add_command(vm, cmds[i].name, cmds[i].fn, b))

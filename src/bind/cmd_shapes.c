@@ -5,6 +5,7 @@
 #include "bind_int.h"
 
 #include <math.h>
+#include <stdlib.h>
 
 #define RGB_MAX 0xFFFFFF
 
@@ -194,10 +195,147 @@ static void cmd_triangle(bas_vm *vm, bas_args *a, void *ud)
     }
 }
 
+
+/* The firmware's angle normalisation: whole degrees 0..359. */
+static int norm_angle(bas_vm *vm, double a)
+{
+    if (!(a == a) || a > 2e18 || a < -2e18)
+        bas_error(vm, "Number too large");
+    long long d = (long long)a % 360; /* the int conversion truncates */
+    return (int)(d < 0 ? d + 360 : d);
+}
+
+/* ARC x, y, r1, [r2], a1, a2 [, c] */
+static void cmd_arc(bas_vm *vm, bas_args *a, void *ud)
+{
+    gfx_state *gs = &((bind_ctx *)ud)->gfx;
+    bas_arg_check(a, 6, 7);
+    int x = bind_arg_coord(a, 0), y = bind_arg_coord(a, 1);
+    int r1 = bind_arg_coord(a, 2), r2;
+    if (bas_arg_present(a, 3)) {
+        r2 = bind_arg_coord(a, 3);
+    } else { /* a one-pixel arc just inside r1 */
+        r2 = r1;
+        r1--;
+    }
+    if (r2 < r1)
+        bas_error(vm, "Inner radius < outer");
+    int a1 = norm_angle(vm, bas_arg_float(a, 4));
+    int a2 = norm_angle(vm, bas_arg_float(a, 5));
+    if (a1 == a2)
+        bas_error(vm, "Radials");
+    int32_t c = bind_arg_colour(a, 6, 0, RGB_MAX, gs->fg);
+    bind_gfx_check(vm, gfx_arc(gs, x, y, r1, r2, a1, a2, c));
+}
+
+/* Element k of a numeric array as a float (the firmware's TFLOAT). */
+static float vec_float(const vec *v, size_t k)
+{
+    if (!v->is_array)
+        return (float)v->value;
+    return v->arr.type == BAS_INTEGER ? (float)v->arr.ints[k]
+                                      : (float)v->arr.floats[k];
+}
+
+/* One polygon of `count` corners starting at element `first`. */
+static void polygon_one(bas_vm *vm, gfx_state *gs, const vec *vx,
+                        const vec *vy, size_t first, int count, bool filled,
+                        int32_t c, int32_t f)
+{
+    if (filled) {
+        float *px = malloc(2 * (size_t)count * sizeof(float));
+        if (!px)
+            bas_error(vm, "Not enough memory");
+        for (int i = 0; i < count; i++) {
+            px[i] = vec_float(vx, first + (size_t)i);
+            px[count + i] = vec_float(vy, first + (size_t)i);
+        }
+        gfx_status s = gfx_polygon_fill(gs, px, px + count, count, c, f);
+        free(px);
+        bind_gfx_check(vm, s);
+        return;
+    }
+    int lx = gs->last_x, ly = gs->last_y;
+    for (int i = 0; i < count; i++) {
+        size_t j = first + (size_t)(i + 1 < count ? i + 1 : 0);
+        size_t k = first + (size_t)i;
+        bind_gfx_check(vm, gfx_line(gs, (int)vec_at(vx, k), (int)vec_at(vy, k),
+                                    (int)vec_at(vx, j), (int)vec_at(vy, j), 1, c));
+    }
+    gs->last_x = lx; /* DrawLine leaves the graphics position alone */
+    gs->last_y = ly;
+}
+
+/* POLYGON n, x(), y() [, c [, fill]] and POLYGON n(), x(), y() [, c() [,
+ * fill()]] (several polygons, their corner counts in n(), ending at a 0) */
+static void cmd_polygon(bas_vm *vm, bas_args *a, void *ud)
+{
+    gfx_state *gs = &((bind_ctx *)ud)->gfx;
+    bas_arg_check(a, 3, 5);
+    vec vn, vx, vy, vc, vf;
+    size_t nn = vec_arg(vm, a, 0, &vn, false, INT64_MIN, INT64_MAX);
+    bool filled = bas_arg_present(a, 4);
+    if (nn == 1) {
+        int64_t count = vec_at(&vn, 0);
+        if ((count < 3 || count > 9999) && count != 0)
+            bas_error(vm, "Invalid number of vertices");
+        size_t nx = vec_arg(vm, a, 1, &vx, true, 0, 0);
+        if (count == 0)
+            count = (int64_t)nx;
+        if (nx < (size_t)count)
+            bas_error(vm, "X Dimensions %d", (int)nx);
+        size_t ny = vec_arg(vm, a, 2, &vy, true, 0, 0);
+        if (ny < (size_t)count)
+            bas_error(vm, "Y Dimensions %d", (int)ny);
+        int32_t c = bind_arg_colour(a, 3, 0, RGB_MAX, gs->fg);
+        int32_t f = filled ? bind_arg_colour(a, 4, 0, RGB_MAX, 0) : -1;
+        polygon_one(vm, gs, &vx, &vy, 0, (int)count, filled, c, f);
+        return;
+    }
+    size_t polys = 0, total = 0;
+    for (; polys < nn; polys++) {
+        int64_t k = vec_at(&vn, polys);
+        if (k == 0)
+            break;
+        total += (size_t)(k > 0 ? k : 0);
+        if (k < 3 || k > 9999)
+            bas_error(vm, "Invalid number of vertices, polygon %d", (int)polys);
+    }
+    size_t nx = vec_arg(vm, a, 1, &vx, true, 0, 0);
+    if (nx < total)
+        bas_error(vm, "X Dimensions %d", (int)nx);
+    size_t ny = vec_arg(vm, a, 2, &vy, true, 0, 0);
+    if (ny < total)
+        bas_error(vm, "Y Dimensions %d", (int)ny);
+    vc = (vec){.is_array = false, .value = gs->fg};
+    vf = (vec){.is_array = false, .value = 0};
+    if (bas_arg_present(a, 3)) {
+        size_t m = vec_arg(vm, a, 3, &vc, false, 0, RGB_MAX);
+        if (m > 1 && m < polys)
+            bas_error(vm, "Foreground colour Dimensions");
+        vec_check(vm, &vc, 0, RGB_MAX);
+    }
+    if (filled) {
+        size_t m = vec_arg(vm, a, 4, &vf, false, 0, RGB_MAX);
+        if (m > 1 && m < polys)
+            bas_error(vm, "Background colour Dimensions");
+        vec_check(vm, &vf, 0, RGB_MAX);
+    }
+    size_t first = 0;
+    for (size_t i = 0; i < polys; i++) {
+        int count = (int)vec_at(&vn, i);
+        polygon_one(vm, gs, &vx, &vy, first, count, filled,
+                    (int32_t)vec_at(&vc, i), (int32_t)vec_at(&vf, i));
+        first += (size_t)count;
+    }
+}
+
 int bind_shapes_register(bind_ctx *b, bas_vm *vm)
 {
     if (bas_add_command(vm, "RBOX", cmd_rbox, b) ||
-        bas_add_command(vm, "TRIANGLE", cmd_triangle, b))
+        bas_add_command(vm, "TRIANGLE", cmd_triangle, b) ||
+        bas_add_command(vm, "ARC", cmd_arc, b) ||
+        bas_add_command(vm, "POLYGON", cmd_polygon, b))
         return -1;
     return 0;
 }

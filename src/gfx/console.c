@@ -38,10 +38,9 @@ static void put_cell(gfx_state *gs, const gfx_surf *s, const gfx_font_info *f,
 {
     if ((long long)gs->cursor_x + cw > s->w && gs->cursor_x > 0)
         newline(gs, s, ch, bg);
-    if (!gfx_draw_glyph(s, f, c, gs->cursor_x, gs->cursor_y, gs->font_scale,
-                        'N', fg, bg))
-        gfx_surf_rect(s, gs->cursor_x, gs->cursor_y, gs->cursor_x + cw - 1,
-                      gs->cursor_y + ch - 1, bg); /* not in the font: blank */
+    (void)fg;
+    gfx_draw_glyph(s, f, c, gs->cursor_x, gs->cursor_y, gs->font_scale, 'N',
+                   gs->fg, gs->bg); /* a code not in the font: a blank */
     gs->cursor_x += cw;
 }
 

@@ -105,6 +105,9 @@ void gfx_free(gfx_state *gs)
         return;
     for (int b = 0; b < GFX_BUF_COUNT; b++)
         release(gs, (gfx_buf)b);
+    if (gs->tile_fg)
+        gs->mem.release(gs->mem.ctx, gs->tile_fg);
+    gs->tile_fg = gs->tile_bg = NULL;
 }
 
 gfx_status gfx_mode(gfx_state *gs, int n)
@@ -118,6 +121,23 @@ gfx_status gfx_mode(gfx_state *gs, int n)
     uint8_t *display = fresh(gs, bytes);
     if (!display)
         return GFX_ERR_NO_MEMORY;
+    uint8_t *tiles = NULL;
+    if (n == 1) {
+        tiles = fresh(gs, 2 * (size_t)GFX_TILES_X * GFX_TILES_Y_MAX);
+        if (!tiles) {
+            gs->mem.release(gs->mem.ctx, display);
+            return GFX_ERR_NO_MEMORY;
+        }
+    }
+    if (gs->tile_fg)
+        gs->mem.release(gs->mem.ctx, gs->tile_fg);
+    gs->tile_fg = tiles;
+    gs->tile_bg = tiles ? tiles + GFX_TILES_X * GFX_TILES_Y_MAX : NULL;
+    gs->tiles_x = tiles ? GFX_TILES_X : 0;
+    gs->tile_h = 12; /* the boot font's height */
+    gs->tiles_y = tiles ? (h + gs->tile_h - 1) / gs->tile_h : 0;
+    if (tiles) /* white on black, the firmware's default colours */
+        memset(tiles, 15, (size_t)GFX_TILES_X * GFX_TILES_Y_MAX);
     for (int b = 0; b < GFX_BUF_COUNT; b++)
         release(gs, (gfx_buf)b);
     gs->buf[GFX_BUF_N] = display;
@@ -299,8 +319,12 @@ void gfx_composite(const gfx_state *gs, uint8_t *out)
         gfx_surf n = gfx_surf_of(gs, GFX_BUF_N);
         for (int y = 0; y < gs->vres; y++)
             for (int x = 0; x < gs->hres; x += 2) {
-                uint8_t a = gfx_surf_get(&n, x, y) ? 15 : 0;
-                uint8_t b = gfx_surf_get(&n, x + 1, y) ? 15 : 0;
+                /* x and x + 1 share a tile (tiles are 8 wide) */
+                size_t t = (size_t)(y / gs->tile_h) * (size_t)gs->tiles_x +
+                           (size_t)(x / 8);
+                uint8_t fg = gs->tile_fg[t], bg = gs->tile_bg[t];
+                uint8_t a = gfx_surf_get(&n, x, y) ? fg : bg;
+                uint8_t b = gfx_surf_get(&n, x + 1, y) ? fg : bg;
                 out[(size_t)y * row_bytes + (size_t)(x / 2)] =
                     (uint8_t)(a | b << 4);
             }

@@ -4,6 +4,7 @@
 
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 void gfx_colour(gfx_state *gs, int32_t fg, bool has_bg, int32_t bg)
 {
@@ -15,6 +16,16 @@ void gfx_colour(gfx_state *gs, int32_t fg, bool has_bg, int32_t bg)
 void gfx_cls(gfx_state *gs, int32_t c)
 {
     gfx_surf s = gfx_surf_target(gs);
+    if (gs->tile_fg && gs->target == GFX_BUF_N) {
+        /* MODE 1's display: every pixel clear, every tile the current
+         * foreground on the clearing colour */
+        memset(s.p, 0, gs->bytes);
+        size_t n = (size_t)GFX_TILES_X * GFX_TILES_Y_MAX;
+        memset(gs->tile_fg, gfx_rgb121((uint32_t)gs->fg), n);
+        memset(gs->tile_bg, gfx_rgb121((uint32_t)(c >= 0 ? c : gs->bg)), n);
+        gs->cursor_x = gs->cursor_y = 0;
+        return;
+    }
     uint8_t v;
     if (c >= 0)
         v = gfx_surf_colour(&s, c);
@@ -43,7 +54,11 @@ gfx_status gfx_pixel_get(const gfx_state *gs, int x, int y, uint32_t *rgb)
     if (x < 0 || y < 0 || x >= s.w || y >= s.h)
         return GFX_ERR_RANGE;
     uint8_t v = gfx_surf_get(&s, x, y);
-    *rgb = s.bpp == 1 ? (v ? 0xFFFFFFu : 0u) : gfx_palette_nominal[v];
+    if (s.bpp == 1) { /* the colour its tile shows, whichever buffer */
+        size_t t = (size_t)(y / gs->tile_h) * (size_t)gs->tiles_x + (size_t)(x / 8);
+        v = v ? gs->tile_fg[t] : gs->tile_bg[t];
+    }
+    *rgb = gfx_palette_nominal[v];
     return GFX_OK;
 }
 

@@ -193,6 +193,15 @@ void gfx_fw_line1(const gfx_surf *s, long long x1, long long y1, long long x2,
     }
 }
 
+void gfx_fw_drawline1(const gfx_surf *s, long long x1, long long y1,
+                      long long x2, long long y2, uint8_t v)
+{
+    if (y1 == y2 || x1 == x2) /* DrawLine's rectangle cases */
+        gfx_fw_rect(s, x1, y1, x2, y2, v);
+    else
+        gfx_fw_line1(s, x1, y1, x2, y2, v);
+}
+
 /* LINE with |lw| >= 2 that is not drawn as a rectangle: the firmware steps
  * along the line one pixel length at a time in single-precision floats
  * and, at each step, across it in quarter pixels from `start` to `end`

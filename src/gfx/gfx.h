@@ -71,6 +71,8 @@ const char *gfx_status_text(gfx_status status);
 #define GFX_MODE_MAX 3
 #define GFX_MODE_BOOT 1     /* the start-up mode (spec 8.1) */
 #define GFX_MAX_W 640       /* widest mode */
+#define GFX_TILES_X 80      /* MODE 1 colour tiles across (8 pixels each) */
+#define GFX_TILES_Y_MAX 40  /* and down at most (TILE HEIGHT >= 12) */
 #define GFX_MAX_H 480
 
 /* Buffer codes of FRAMEBUFFER (spec 9.1). */
@@ -109,6 +111,11 @@ typedef struct gfx_state {
     bool n_drawn;                /* N (or a layer over it) changed since
                                     gfx_take_n_drawn */
     unsigned long copies_to_n;   /* FRAMEBUFFER COPY ... , N count */
+    /* MODE 1's colour tiles, 8 pixels wide and tile_h rows tall (80 x 40
+     * at the boot font): the RGB121 index a set / a clear pixel of the tile
+     * shows. NULL in the 4-bit modes. */
+    uint8_t *tile_fg, *tile_bg;
+    int tiles_x, tiles_y, tile_h;
 } gfx_state;
 
 /* Prepares `gs` in the boot mode (MODE 1, white on black, font 1) with the
@@ -125,9 +132,10 @@ void gfx_free(gfx_state *gs);
  * white on black, the cursor to (0, 0), the font to 7 (MODE 2) or 1
  * (MODE 1 and 3) with scale 1. The new display is allocated before the old
  * one is freed, so GFX_ERR_NO_MEMORY also leaves everything unchanged.
- * MODE 1 is 640 x 480 at 1 bit a pixel: [compat] the firmware keeps per-tile
- * colours; here a pixel is set when its colour's RGB121 index is non-zero
- * and is always shown white (index 15), and reads back as &HFFFFFF. */
+ * MODE 1 is 640 x 480 at 1 bit a pixel with the firmware's colour tiles:
+ * a pixel is set when its colour is not 0 and shows its tile's foreground,
+ * a clear one the tile's background (all white on black after MODE 1);
+ * CLS, TILE and text drawn on tile boundaries colour tiles (docs/gfx.md). */
 gfx_status gfx_mode(gfx_state *gs, int n);
 
 /* ---- FRAMEBUFFER (spec 9.2) ------------------------------------------------ */
@@ -278,6 +286,31 @@ gfx_status gfx_rbox(gfx_state *gs, int x, int y, int w, int h, int r,
  * table (16 bytes a visible row) cannot be had. */
 gfx_status gfx_triangle(gfx_state *gs, int x0, int y0, int x1, int y1,
                         int x2, int y2, int32_t c, int32_t fill);
+
+/* ARC x, y, r1, r2, a1, a2, c: the pixels of rows y-r2..y+r2 between the
+ * radii (per row: x +- (int)sqrtf(r^2 - dy^2)) whose whole-degree angle,
+ * clockwise from up, lies from a1 to a2 (0..359, a1 != a2; the sweep
+ * passes 0 when a2 < a1). r2 >= r1. Else GFX_ERR_RANGE. */
+gfx_status gfx_arc(gfx_state *gs, int x, int y, int r1, int r2, int a1,
+                   int a2, int32_t c);
+
+/* POLYGON with a fill: n corners x[], y[] (floats, as the firmware keeps
+ * them), closed back to the first, outline c, fill f; 5+ corners are
+ * filled by scan lines, 4 as two triangles, 3 as a triangle
+ * (docs/gfx.md). GFX_ERR_NO_MEMORY when its tables cannot be had. The
+ * outline-only POLYGON is width-1 LINEs, drawn by the binder. */
+gfx_status gfx_polygon_fill(gfx_state *gs, const float *x, const float *y,
+                            int n, int32_t c, int32_t f);
+
+/* TILE x, y, fc, bc, w, h (MODE 1 only, else GFX_ERR_MODE): tiles x..x+w-1,
+ * y..y+h-1 (clipped to the tile grid) get foreground fc and background bc
+ * (RGB888; < 0 leaves that colour). gfx_tile_reset: every tile to the
+ * current COLOUR. gfx_tile_height: TILE HEIGHT h (12..VRES, else
+ * GFX_ERR_RANGE): a new grid, the display cleared. */
+gfx_status gfx_tile(gfx_state *gs, int x, int y, int32_t fc, int32_t bc, int w,
+                    int h);
+gfx_status gfx_tile_reset(gfx_state *gs);
+gfx_status gfx_tile_height(gfx_state *gs, int h);
 
 /* ---- fonts and TEXT (spec 8.10, 8.12) ------------------------------------------ */
 #define GFX_FONT_SLOTS 16

@@ -11,6 +11,10 @@
 typedef struct gfx_surf {
     uint8_t *p;
     int w, h, stride, bpp;
+    /* MODE 1: the state's colour tiles (text on tile boundaries and
+     * scrolling change them), else NULL */
+    uint8_t *tfg, *tbg;
+    int tcols, trows, th;
 } gfx_surf;
 
 /* Whether drawing into b changes what the screen shows (N and the layers
@@ -53,6 +57,11 @@ void gfx_fw_pixel(const gfx_surf *s, long long x, long long y, uint8_t v);
 /* LINE with width 1 or -1 as the firmware draws it (fw_line.c). */
 void gfx_fw_line1(const gfx_surf *s, long long x1, long long y1, long long x2,
                   long long y2, uint8_t v);
+/* The firmware's DrawLine(x1, y1, x2, y2, 1, c), which shapes call for
+ * their outlines: a rectangle when the line is horizontal or vertical
+ * (clamped, even a single point), else gfx_fw_line1. */
+void gfx_fw_drawline1(const gfx_surf *s, long long x1, long long y1,
+                      long long x2, long long y2, uint8_t v);
 /* LINE with a width of 2 or more (or -2 or less) off the axes (fw_line.c). */
 void gfx_fw_line_thick(const gfx_surf *s, long long x1, long long y1,
                        long long x2, long long y2, int lw, uint8_t v);
@@ -67,10 +76,14 @@ unsigned long long gfx_isqrt(unsigned long long n);
  * (dy >= h fills everything). */
 void gfx_surf_scroll_up(const gfx_surf *s, int dy, uint8_t v);
 
-/* The stored value for an RGB888 colour on s. */
+/* The stored value for an RGB888 colour on s: its RGB121 index, or on a
+ * 1-bit surface whether the colour is not 0 (the firmware's MODE 1 test:
+ * even &H000001, black in RGB121, sets the pixel). */
 static inline uint8_t gfx_surf_colour(const gfx_surf *s, int32_t rgb)
 {
-    return gfx_surf_ink(s, gfx_rgb121((uint32_t)rgb));
+    if (s->bpp == 1)
+        return (uint8_t)(rgb != 0);
+    return gfx_rgb121((uint32_t)rgb);
 }
 
 /* Font access (text.c). */
@@ -80,9 +93,11 @@ typedef struct gfx_font_info {
 } gfx_font_info;
 bool gfx_font_info_get(int n, gfx_font_info *out);
 /* Draws glyph code `ch` of font f scaled by `scale` with its top-left at
- * (x, y), rotated by orientation o ('N', 'I', 'U', 'D'); bc < 0 is
- * transparent. Returns false (nothing drawn) when ch is not in the font. */
+ * (x, y), rotated by orientation o ('N', 'I', 'U', 'D'), in RGB888
+ * colours fc and bc (bc < 0: transparent). A code not in the font fills
+ * its cell and one pixel more right and down with bc, as the firmware
+ * does (bc -1 is then white), and returns false. */
 bool gfx_draw_glyph(const gfx_surf *s, const gfx_font_info *f, int ch, int x,
-                    int y, int scale, char o, uint8_t fg, int bg);
+                    int y, int scale, char o, int32_t fc, int32_t bc);
 
 #endif

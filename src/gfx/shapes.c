@@ -194,7 +194,7 @@ gfx_status gfx_triangle(gfx_state *gs, int ix0, int iy0, int ix1, int iy1,
             SWAP_PT(y0, y1, x0, x1);
         if (y1 > y2)
             SWAP_PT(y1, y2, x1, x2);
-        gfx_fw_line1(&s, x0, y0, x2, y2, vc);
+        gfx_fw_drawline1(&s, x0, y0, x2, y2, vc);
         return GFX_OK;
     }
     if (fill >= 0) {
@@ -229,8 +229,8 @@ gfx_status gfx_triangle(gfx_state *gs, int ix0, int iy0, int ix1, int iy1,
         }
     }
 #undef SWAP_PT
-    gfx_fw_line1(&s, x0, y0, x1, y1, vc);
-    gfx_fw_line1(&s, x1, y1, x2, y2, vc);
-    gfx_fw_line1(&s, x2, y2, x0, y0, vc);
+    gfx_fw_drawline1(&s, x0, y0, x1, y1, vc);
+    gfx_fw_drawline1(&s, x1, y1, x2, y2, vc);
+    gfx_fw_drawline1(&s, x2, y2, x0, y0, vc);
     return GFX_OK;
 }

@@ -6,7 +6,8 @@
 
 gfx_surf gfx_surf_of(const gfx_state *gs, gfx_buf b)
 {
-    gfx_surf s = {gs->buf[b], gs->hres, gs->vres, gs->stride, gs->bpp};
+    gfx_surf s = {gs->buf[b], gs->hres, gs->vres, gs->stride, gs->bpp,
+                  gs->tile_fg, gs->tile_bg, gs->tiles_x, gs->tiles_y, gs->tile_h};
     return s;
 }
 
@@ -87,6 +88,14 @@ void gfx_surf_scroll_up(const gfx_surf *s, int dy, uint8_t v)
 {
     if (dy <= 0)
         return;
+    if (s->tfg && s->th > 0 && dy % s->th == 0 && dy / s->th < s->trows) {
+        /* MODE 1 scrolls whole tile rows with the pixels; the rows that
+         * come in keep the colours they had, as on the device */
+        size_t off = (size_t)(dy / s->th) * (size_t)s->tcols;
+        size_t n = (size_t)s->tcols * (size_t)s->trows - off;
+        memmove(s->tfg, s->tfg + off, n);
+        memmove(s->tbg, s->tbg + off, n);
+    }
     if (dy < s->h)
         memmove(s->p, s->p + (size_t)dy * (size_t)s->stride,
                 (size_t)(s->h - dy) * (size_t)s->stride);

@@ -57,22 +57,74 @@ static bool glyph_bit(const gfx_font_info *f, int k, int gx, int gy)
     return (f->bits[bit >> 3] >> (7 - (bit & 7))) & 1;
 }
 
+/* What a glyph's set ("on") and clear ("off") pixels store; -1 = leave.
+ * 4-bit: the colours' indexes (bc < 0 transparent). 1-bit (the firmware's
+ * DrawBitmap for MODE 1): a glyph whose box lies on tile boundaries
+ * colours those tiles fc on bc first; then black text on a colour outside
+ * the tiles is drawn inverted, and otherwise the text's pixels are set
+ * (cleared for black text) and the rest set for a colour background,
+ * cleared for black, left for a transparent one. */
+static void glyph_inks(const gfx_surf *s, int x, int y, int bw, int bh,
+                       int scale, int32_t fc, int32_t bc, int *on, int *off)
+{
+    if (s->bpp != 1) {
+        *on = gfx_rgb121((uint32_t)fc);
+        *off = bc < 0 ? -1 : gfx_rgb121((uint32_t)bc);
+        return;
+    }
+    bool match = s->tfg && x % 8 == 0 && y % s->th == 0 &&
+                 (bw * scale) % 8 == 0 && (bh * scale) % s->th == 0;
+    if (fc == 0 && bc > 0 && !match) {
+        *on = 0;
+        *off = 1;
+        return;
+    }
+    if (match) {
+        long long xt = x / 8, yt = y / s->th;
+        long long ex = xt + (long long)bw * scale / 8, ey = yt + (long long)bh * scale / s->th;
+        if (ex > s->tcols)
+            ex = s->tcols;
+        if (ey > s->trows)
+            ey = s->trows;
+        for (long long ty = yt < 0 ? 0 : yt; ty < ey; ty++)
+            for (long long tx = xt < 0 ? 0 : xt; tx < ex; tx++) {
+                s->tfg[ty * s->tcols + tx] = gfx_rgb121((uint32_t)fc);
+                s->tbg[ty * s->tcols + tx] = gfx_rgb121((uint32_t)bc);
+            }
+    }
+    if (fc == 0 && bc != 0 && fc != bc && bc != -1)
+        fc = 1;
+    if (bc <= 0 || fc == 0) {
+        *on = fc ? 1 : 0;
+        *off = bc > 0 ? 1 : bc == 0 ? 0 : -1;
+    } else {
+        *on = 1;
+        *off = 0;
+    }
+}
+
 bool gfx_draw_glyph(const gfx_surf *s, const gfx_font_info *f, int ch, int x,
-                    int y, int scale, char o, uint8_t fg, int bg)
+                    int y, int scale, char o, int32_t fc, int32_t bc)
 {
     int k = ch - f->first;
-    if (k < 0 || k >= f->count)
-        return false;
     bool turned = o == 'U' || o == 'D';
-    long long cw = (long long)(turned ? f->h : f->w) * scale;
-    long long chh = (long long)(turned ? f->w : f->h) * scale;
+    int bw = turned ? f->h : f->w, bh = turned ? f->w : f->h;
+    long long cw = (long long)bw * scale, chh = (long long)bh * scale;
+    if (k < 0 || k >= f->count) { /* the firmware's blank: one pixel more */
+        gfx_fw_rect(s, x, y, (long long)x + cw, (long long)y + chh,
+                    gfx_surf_colour(s, bc));
+        return false;
+    }
     if ((long long)x + cw <= 0 || (long long)y + chh <= 0 || x >= s->w ||
         y >= s->h)
         return true; /* entirely off the surface */
+    int on_v, off_v;
+    glyph_inks(s, x, y, bw, bh, scale, fc, bc, &on_v, &off_v);
     for (int gy = 0; gy < f->h; gy++) {
         for (int gx = 0; gx < f->w; gx++) {
             bool on = glyph_bit(f, k, gx, gy);
-            if (!on && bg < 0)
+            int v = on ? on_v : off_v;
+            if (v < 0)
                 continue;
             int ox, oy; /* the glyph pixel's place in the turned cell */
             switch (o) {
@@ -87,7 +139,7 @@ bool gfx_draw_glyph(const gfx_surf *s, const gfx_font_info *f, int ch, int x,
                 continue;
             gfx_surf_rect(s, (int)(px < 0 ? 0 : px), (int)(py < 0 ? 0 : py),
                           (int)(px + scale - 1), (int)(py + scale - 1),
-                          on ? fg : (uint8_t)bg);
+                          (uint8_t)v);
         }
     }
     return true;
@@ -165,8 +217,6 @@ gfx_status gfx_text(gfx_state *gs, int x, int y, const char *s, size_t len,
     /* Inverted text reads right to left and U text bottom to top, so
      * their first character sits at the far end of the box. */
     bool reverse = o == 'I' || o == 'U';
-    uint8_t fg = gfx_surf_colour(&sf, st->fc);
-    int bg = st->bc < 0 ? -1 : gfx_surf_colour(&sf, st->bc);
     char glyph_o = o == 'V' ? 'N' : o;
     for (long long i = 0; i < n; i++) {
         long long slot = reverse ? n - 1 - i : i;
@@ -176,7 +226,7 @@ gfx_status gfx_text(gfx_state *gs, int x, int y, const char *s, size_t len,
         if (px < -(long long)GFX_MAX_W * 16 || py < -(long long)GFX_MAX_H * 16)
             continue; /* far off: cannot reach the surface */
         gfx_draw_glyph(&sf, &f, (unsigned char)s[i], (int)px, (int)py,
-                       st->scale, glyph_o, fg, bg);
+                       st->scale, glyph_o, st->fc, st->bc);
     }
     return GFX_OK;
 }

@@ -205,15 +205,15 @@ static void composite_in_mode_1_expands_bits_to_white(void **state)
     (void)state;
     gfx_state gs;
     assert_int_equal(gfx_init(&gs, NULL), GFX_OK);
-    gfx_pixel(&gs, 3, 0, 0x0000FF);  /* any non-zero index sets the bit */
-    gfx_pixel(&gs, 4, 0, 0x000001);  /* index 0: clear */
+    gfx_pixel(&gs, 3, 0, 0x0000FF);  /* any colour but 0 sets the bit, */
+    gfx_pixel(&gs, 4, 0, 0x000001);  /* even one of RGB121 index 0 */
     gfx_pixel(&gs, 639, 479, 0xFF0000);
-    assert_int_equal(gs.buf[GFX_BUF_N][0], 1 << 3);
+    assert_int_equal(gs.buf[GFX_BUF_N][0], 1 << 3 | 1 << 4);
     uint8_t *out = malloc(gfx_composite_bytes(&gs));
     assert_non_null(out);
     gfx_composite(&gs, out);
     assert_int_equal(out[1], 0xF0);
-    assert_int_equal(out[2], 0x00);
+    assert_int_equal(out[2], 0x0F); /* x 4 set, shown in its tile's white */
     assert_int_equal(out[320 * 480 - 1], 0xF0);
     uint32_t rgb;
     assert_int_equal(gfx_pixel_get(&gs, 3, 0, &rgb), GFX_OK);

@@ -355,10 +355,20 @@ static void drawing_in_mode_1_sets_bits(void **state)
     assert_int_equal(gs.buf[GFX_BUF_N][0], 0xF8);
     assert_int_equal(gs.buf[GFX_BUF_N][1], 0x1F);
     assert_int_equal(gs.buf[GFX_BUF_N][2], 0x00);
+    /* CLS of the MODE 1 display clears every pixel and colours the tiles:
+     * the COLOUR foreground (white) on the CLS colour */
     gfx_cls(&gs, RED);
-    assert_int_equal(count_px(&gs, 1), 640L * 480);
-    gfx_cls(&gs, 0x7F0000); /* index 0 */
     assert_int_equal(count_px(&gs, 0), 640L * 480);
+    assert_int_equal(gs.tile_fg[0], 15);
+    assert_int_equal(gs.tile_bg[79 * 40 - 1], 8);
+    uint32_t rgb = 0;
+    assert_int_equal(gfx_pixel_get(&gs, 639, 479, &rgb), GFX_OK);
+    assert_int_equal(rgb, 0xFF0000);
+    /* in a framebuffer it is a rectangle: set, as the colour is not 0 */
+    assert_int_equal(gfx_fb_create(&gs, GFX_BUF_F), GFX_OK);
+    assert_int_equal(gfx_fb_write(&gs, GFX_BUF_F), GFX_OK);
+    gfx_cls(&gs, 0x7F0000); /* RGB121 index 0, but not 0 */
+    assert_int_equal(count_px(&gs, 1), 640L * 480);
     gfx_free(&gs);
 }
 

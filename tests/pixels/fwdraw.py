@@ -417,3 +417,106 @@ class Screen:
                 y += oy
                 if 0 <= y < H:
                     upd(x, y)
+
+    # -- DrawLine(..., 1, c) as called by shapes --------------------------
+    # (self.line already is DrawLine)
+
+    # -- ARC --------------------------------------------------------------
+    def arc(self, x, y, r1, r2, a1, a2, c):
+        """r2 None: the firmware's default (r2 = r1, r1 = r1 - 1)."""
+        if r2 is None:
+            r2, r1 = r1, r1 - 1
+        a1 = int(a1) % 360 if int(a1) >= 0 else -((-int(a1)) % 360)
+        a2 = int(a2) % 360 if int(a2) >= 0 else -((-int(a2)) % 360)
+        a1 = a1 + 360 if a1 < 0 else a1
+        a2 = a2 + 360 if a2 < 0 else a2
+        if a2 < a1:
+            a2 += 360
+
+        def inarc(px, py):
+            dx, dy = px - x, py - y
+            if dx == 0 and dy == 0:
+                return True
+            ang = f32(f32(math.atan2(f32(dx), f32(-dy))) * f32(57.29577951))
+            if ang < 0:
+                ang = f32(ang + 360.0)
+            d = int(ang)
+            s, e = a1, a2
+            if e < s:
+                e += 360
+            if d < s:
+                d += 360
+            return s <= d <= e
+
+        for sy in range(y - r2, y + r2 + 1):
+            dy = sy - y
+            dy2 = dy * dy
+            dxo = int(f32(math.sqrt(f32(r2 * r2 - dy2))))
+            dxi = int(f32(math.sqrt(f32(r1 * r1 - dy2)))) if r1 * r1 > dy2 else 0
+            for xs, xe in ((x - dxo, x - dxi), (x + dxi, x + dxo)):
+                start = -1
+                end = -1
+                for sx in range(xs, xe + 1):
+                    if inarc(sx, sy):
+                        if start == -1:
+                            start = sx
+                        end = sx
+                    elif start != -1:
+                        self.rect(start, sy, end, sy, c)
+                        start = -1
+                if start != -1:
+                    self.rect(start, sy, end, sy, c)
+
+    # -- POLYGON ----------------------------------------------------------
+    def polygon(self, xs, ys, c, f=None, count=None):
+        n = count or len(xs)
+        if f is None:
+            for i in range(n - 1):
+                self.line(int(xs[i]), int(ys[i]), int(xs[i + 1]), int(ys[i + 1]), 1, c)
+            self.line(int(xs[n - 1]), int(ys[n - 1]), int(xs[0]), int(ys[0]), 1, c)
+            return
+        px = [f32(v) for v in xs[:n]]
+        py = [f32(v) for v in ys[:n]]
+        ymax, ymin = 0, 1000000
+        for v in py:
+            if v > ymax:
+                ymax = int(v)
+            if v < ymin:
+                ymin = int(v)
+        if py[-1] != py[0] or px[-1] != px[0]:
+            px.append(px[0])
+            py.append(py[0])
+        nv = len(px)
+        T = lambda v: int(v)  # C float -> int
+        if nv > 5:
+            for y in range(ymin, ymax):
+                yf = f32(y)
+                nodes = []
+                for i in range(nv):
+                    j = (i + 1) % nv
+                    x0, y0, x1, y1 = px[i], py[i], px[j], py[j]
+                    dy = f32(y1 - y0)
+                    dx = f32(x1 - x0)
+                    if dy == 0:
+                        continue
+                    if (y0 < yf and y1 >= yf) or (y1 < yf and y0 >= yf):
+                        nodes.append(f32(x0 + f32(f32(f32(yf - y0) * dx) / dy)))
+                nodes.sort()
+                for i in range(0, len(nodes) - 1, 2):
+                    a = T(f32(nodes[i] + 1.0))
+                    b = T(nodes[i + 1])
+                    if a <= b:
+                        self.rect(a, y, b, y, f)
+            for i in range(nv):
+                j = (i + 1) % nv
+                self.line(T(f32(px[i] + 0.5)), T(f32(py[i] + 0.5)),
+                          T(f32(px[j] + 0.5)), T(f32(py[j] + 0.5)), 1, c)
+        elif nv == 5:
+            q = [(T(px[i]), T(py[i])) for i in range(5)]
+            self.triangle(*q[0], *q[1], *q[2], f, f)
+            self.triangle(*q[0], *q[2], *q[3], f, f)
+            if f != c:
+                for i in range(4):
+                    self.line(*q[i], *q[i + 1], 1, c)
+        else:
+            self.triangle(T(px[0]), T(py[0]), T(px[1]), T(py[1]), T(px[2]), T(py[2]), c, f)

@@ -172,6 +172,43 @@ def cases():
         ["DIM x(1) = (10, 100)", "DIM y(1) = (10, 50)", "DIM w(1) = (40, 60)",
          "DIM h(1) = (30, 20)", "RBOX x(), y(), w(), h(), , RGB(RED)"],
         lambda s: (s.rbox(10, 10, 40, 30, 1, RED, 0), s.rbox(100, 50, 60, 20, 1, RED, 0)))
+    # ARC: sectors across 0 degrees, thin default arcs, off the edges.
+    arcs = [(100, 100, 20, 30, 0, 90), (100, 100, 20, 30, 45, 300), (100, 100, 20, 30, 300, 45),
+            (160, 120, 50, None, 10, 350), (5, 120, 10, 40, 90, 270), (315, 10, 0, 25, 180, 359),
+            (160, 235, 30, 35, -45, 45), (160, 120, 0, 6, 0, 359), (50, -20, 30, 60, 100, 200),
+            (100, 100, 30, 30, 0, 180)]
+    for k, (x, y, r1, r2, a1, a2) in enumerate(arcs):
+        r2s = "" if r2 is None else str(r2)
+        add("shapes", "arc_%d" % k, ["ARC %d,%d,%d,%s,%d,%d,RGB(RED)" % (x, y, r1, r2s, a1, a2)],
+            lambda s, x=x, y=y, r1=r1, r2=r2, a1=a1, a2=a2: s.arc(x, y, r1, r2, a1, a2, RED))
+    # POLYGON: outlines, fills by scan line (5+ corners), as two triangles
+    # (4) and one (3), float corners, several polygons from arrays.
+    polys = [([10, 60, 80, 40, 5], [10, 5, 50, 90, 40], -1),
+             ([10, 60, 80, 40, 5], [10, 5, 50, 90, 40], BLUE),
+             ([100, 200, 180, 120], [20, 30, 120, 100], CYAN),
+             ([100, 200, 150], [150, 160, 230], YELLOW),
+             ([20.5, 90.25, 60.75, 15.1, 40, 3.9], [120.5, 130.2, 200.9, 210, 160.5, 150], BLUE),
+             ([-30, 100, 350, 200, -10, 40], [-20, 60, 10, 260, 250, 120], CYAN),
+             ([10, 60, 80, 40, 5, 10], [10, 5, 50, 90, 40, 10], BLUE)]
+    for k, (xs, ys, f) in enumerate(polys):
+        n = len(xs)
+        fl = any(isinstance(v, float) for v in xs + ys)
+        dim = "DIM FLOAT" if fl else "DIM INTEGER"
+        lines = ["%s px(%d) = (%s)" % (dim, n - 1, ", ".join(str(v) for v in xs)),
+                 "%s py(%d) = (%s)" % (dim, n - 1, ", ".join(str(v) for v in ys)),
+                 "POLYGON %d, px(), py(), RGB(RED)%s" % (n, "" if f < 0 else ", %d" % f)]
+        add("shapes", "polygon_%d" % k, lines,
+            lambda s, xs=xs, ys=ys, f=f: s.polygon(xs, ys, RED, None if f < 0 else f))
+    add("shapes", "polygon_multi",
+        ["DIM n(2) = (3, 5, 0)", "DIM x(7) = (10, 60, 30, 100, 150, 170, 130, 110)",
+         "DIM y(7) = (10, 20, 70, 100, 90, 150, 190, 160)",
+         "DIM c(1) = (RGB(RED), RGB(GREEN))", "DIM f(1) = (RGB(BLUE), RGB(YELLOW))",
+         "POLYGON n(), x(), y(), c(), f()"],
+        lambda s: (s.polygon([10, 60, 30], [10, 20, 70], RED, BLUE),
+                   s.polygon([100, 150, 170, 130, 110], [100, 90, 150, 190, 160], GREEN, YELLOW)))
+    # a triangle edge off the screen along a row: DrawLine's rectangle
+    add("shapes", "triangle_flat_off", ["TRIANGLE 10,-5,23,-5,15,30,RGB(RED),RGB(BLUE)"],
+        lambda s: s.triangle(10, -5, 23, -5, 15, 30, RED, BLUE))
     return out
 
 

@@ -15,6 +15,11 @@ int bind_framebuffer_register(bind_ctx *b, bas_vm *vm);
 int bind_shapes_register(bind_ctx *b, bas_vm *vm);
 /* PIXEL, single and array forms (cmd_shapes.c). */
 void bind_cmd_pixel(bas_vm *vm, bas_args *a, void *ud);
+/* The array forms of CIRCLE, LINE and BOX (cmd_shapes.c): false, touching
+ * nothing, when the first argument is not a whole array NAME(). */
+bool bind_circle_arrays(bas_vm *vm, bas_args *a, void *ud);
+bool bind_line_arrays(bas_vm *vm, bas_args *a, void *ud);
+bool bind_box_arrays(bas_vm *vm, bas_args *a, void *ud);
 int bind_sprite_register(bind_ctx *b, bas_vm *vm);
 int bind_input_register(bind_ctx *b, bas_vm *vm);
 int bind_ray_register(bind_ctx *b, bas_vm *vm);

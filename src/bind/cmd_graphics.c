@@ -85,6 +85,8 @@ static bool clip_far(int64_t *x1, int64_t *y1, int64_t *x2, int64_t *y2)
 static void cmd_line(bas_vm *vm, bas_args *a, void *ud)
 {
     gfx_state *gs = &ctx(ud)->gfx;
+    if (bind_line_arrays(vm, a, ud))
+        return;
     bas_arg_check(a, 2, 6);
     int64_t x1 = bas_arg_int(a, 0, INT64_MIN, INT64_MAX);
     int64_t y1 = bas_arg_int(a, 1, INT64_MIN, INT64_MAX);
@@ -104,6 +106,8 @@ static void cmd_line(bas_vm *vm, bas_args *a, void *ud)
 static void cmd_box(bas_vm *vm, bas_args *a, void *ud)
 {
     gfx_state *gs = &ctx(ud)->gfx;
+    if (bind_box_arrays(vm, a, ud))
+        return;
     bas_arg_check(a, 4, 7);
     int x = bind_arg_coord(a, 0);
     int y = bind_arg_coord(a, 1);
@@ -119,6 +123,8 @@ static void cmd_box(bas_vm *vm, bas_args *a, void *ud)
 static void cmd_circle(bas_vm *vm, bas_args *a, void *ud)
 {
     gfx_state *gs = &ctx(ud)->gfx;
+    if (bind_circle_arrays(vm, a, ud))
+        return;
     bas_arg_check(a, 3, 7);
     int x = bind_arg_coord(a, 0);
     int y = bind_arg_coord(a, 1);

@@ -330,6 +330,151 @@ static void cmd_polygon(bas_vm *vm, bas_args *a, void *ud)
     }
 }
 
+
+/* A width/colour argument of an array form: absent -> dflt; a single
+ * value checked lo..hi; an array, every element checked against
+ * elo..ehi (the firmware's error 26 text uses its own bounds). */
+static void vec_opt(bas_vm *vm, bas_args *a, int i, vec *v, int64_t dflt,
+                    int64_t lo, int64_t hi, int64_t elo, int64_t ehi,
+                    int64_t tlo, int64_t thi, size_t *n)
+{
+    *v = (vec){.is_array = false, .value = dflt};
+    if (!bas_arg_present(a, i))
+        return;
+    size_t m = vec_arg(vm, a, i, v, false, lo, hi);
+    if (v->is_array) {
+        for (size_t k = 0; k < v->arr.count; k++) {
+            int64_t e = v->arr.type == BAS_INTEGER ? v->arr.ints[k]
+                                                   : (int64_t)v->arr.floats[k];
+            if (e < elo || e > ehi)
+                bas_error(vm, "%lld is invalid (valid is %lld to %lld)",
+                          (long long)e, (long long)tlo, (long long)thi);
+        }
+    }
+    *n = min_n(*n, m);
+}
+
+/* CIRCLE x(), y(), r() [, lw() [, aspect() [, c() [, fill()]]]]: returns
+ * false when the first argument is not an array (the single form). */
+bool bind_circle_arrays(bas_vm *vm, bas_args *a, void *ud)
+{
+    gfx_state *gs = &((bind_ctx *)ud)->gfx;
+    bas_array probe;
+    if (!bas_arg_array(a, 0, &probe))
+        return false;
+    bas_arg_check(a, 3, 7);
+    vec vx, vy, vr, vw, va, vc, vf;
+    /* [compat] the firmware takes r's count and reads past shorter x, y */
+    size_t n = vec_arg(vm, a, 0, &vx, true, 0, 0);
+    size_t m = vec_arg(vm, a, 1, &vy, true, 0, 0);
+    if (m < n)
+        n = m;
+    m = vec_arg(vm, a, 2, &vr, true, 0, 0);
+    if (m < n)
+        n = m;
+    vec_opt(vm, a, 3, &vw, 1, 0, 100, 0, 100, 0, 100, &n);
+    double asp1 = 1.0;
+    va = (vec){.is_array = false};
+    if (bas_arg_present(a, 4)) {
+        va.is_array = bas_arg_array(a, 4, &va.arr) != 0;
+        if (va.is_array) {
+            if (va.arr.type == BAS_STRING)
+                bas_error(vm, "Expected a number");
+            n = min_n(n, va.arr.count);
+        } else {
+            asp1 = bas_arg_float(a, 4);
+        }
+    }
+    vec_opt(vm, a, 5, &vc, gs->fg, 0, RGB_MAX, 0, RGB_MAX, 0, RGB_MAX, &n);
+    vec_opt(vm, a, 6, &vf, -1, -1, RGB_MAX, -1, RGB_MAX, -1, RGB_MAX, &n);
+    for (size_t k = 0; k < n; k++) {
+        double asp = asp1;
+        if (va.is_array)
+            asp = va.arr.type == BAS_INTEGER ? (double)va.arr.ints[k] : va.arr.floats[k];
+        if (!isfinite(asp))
+            bas_error(vm, "Number out of bounds");
+        /* [compat] the array form draws radius r - 1, as the firmware */
+        bind_gfx_check(vm, gfx_circle(gs, (int)vec_at(&vx, k), (int)vec_at(&vy, k),
+                                      (int)vec_at(&vr, k) - 1, (int)vec_at(&vw, k),
+                                      asp, (int32_t)vec_at(&vc, k),
+                                      (int32_t)vec_at(&vf, k)));
+    }
+    return true;
+}
+
+/* LINE x1(), y1(), x2(), y2() [, lw() [, c()]] */
+bool bind_line_arrays(bas_vm *vm, bas_args *a, void *ud)
+{
+    gfx_state *gs = &((bind_ctx *)ud)->gfx;
+    bas_array probe;
+    if (!bas_arg_array(a, 0, &probe))
+        return false;
+    if (bas_arg_count(a) < 4)
+        bas_error(vm, "Argument count");
+    bas_arg_check(a, 4, 6);
+    vec v[4], vw, vc;
+    size_t n = SIZE_MAX;
+    for (int i = 0; i < 4; i++) {
+        size_t m = vec_arg(vm, a, i, &v[i], true, 0, 0);
+        if (m < n)
+            n = m;
+    }
+    vec_opt(vm, a, 4, &vw, 1, -100, 100, -100, 100, 0, 100, &n);
+    vec_opt(vm, a, 5, &vc, gs->fg, 0, RGB_MAX, 0, RGB_MAX, 0, RGB_MAX, &n);
+    int lx = gs->last_x, ly = gs->last_y;
+    for (size_t k = 0; k < n; k++) {
+        int w = (int)vec_at(&vw, k);
+        if (w)
+            bind_gfx_check(vm, gfx_line(gs, (int)vec_at(&v[0], k), (int)vec_at(&v[1], k),
+                                        (int)vec_at(&v[2], k), (int)vec_at(&v[3], k), w,
+                                        (int32_t)vec_at(&vc, k)));
+    }
+    gs->last_x = lx;
+    gs->last_y = ly;
+    return true;
+}
+
+/* BOX x(), y(), w(), h() [, lw() [, c() [, fill()]]] */
+bool bind_box_arrays(bas_vm *vm, bas_args *a, void *ud)
+{
+    gfx_state *gs = &((bind_ctx *)ud)->gfx;
+    bas_array probe;
+    if (!bas_arg_array(a, 0, &probe))
+        return false;
+    bas_arg_check(a, 4, 7);
+    vec vx, vy, vw, vh, vl, vc, vf;
+    size_t n = vec_arg(vm, a, 0, &vx, true, 0, 0);
+    size_t ny = vec_arg(vm, a, 1, &vy, true, 0, 0);
+    if (ny < n)
+        n = ny;
+    size_t m = vec_arg(vm, a, 2, &vw, false, 1, gs->hres);
+    if (vw.is_array)
+        for (size_t k = 0; k < vw.arr.count; k++) {
+            int64_t e = vw.arr.type == BAS_INTEGER ? vw.arr.ints[k] : (int64_t)vw.arr.floats[k];
+            if (e < 1 || e > gs->hres)
+                bas_error(vm, "Width %lld is invalid (valid is 1 to %d)", (long long)e, gs->hres);
+        }
+    n = min_n(n, m);
+    m = vec_arg(vm, a, 3, &vh, false, 1, gs->vres);
+    if (vh.is_array)
+        for (size_t k = 0; k < vh.arr.count; k++) {
+            int64_t e = vh.arr.type == BAS_INTEGER ? vh.arr.ints[k] : (int64_t)vh.arr.floats[k];
+            if (e < 1 || e > gs->vres)
+                bas_error(vm, "Height %lld is invalid (valid is 1 to %d)", (long long)e, gs->vres);
+        }
+    n = min_n(n, m);
+    vec_opt(vm, a, 4, &vl, 1, 0, 100, 0, 100, 0, 100, &n);
+    vec_opt(vm, a, 5, &vc, gs->fg, 0, RGB_MAX, 0, RGB_MAX, 0, RGB_MAX, &n);
+    /* [compat] a single fill must be 0 or more here, as the firmware */
+    vec_opt(vm, a, 6, &vf, -1, 0, RGB_MAX, -1, RGB_MAX, -1, RGB_MAX, &n);
+    for (size_t k = 0; k < n; k++)
+        bind_gfx_check(vm, gfx_box(gs, (int)vec_at(&vx, k), (int)vec_at(&vy, k),
+                                   (int)vec_at(&vw, k), (int)vec_at(&vh, k),
+                                   (int)vec_at(&vl, k), (int32_t)vec_at(&vc, k),
+                                   (int32_t)vec_at(&vf, k)));
+    return true;
+}
+
 int bind_shapes_register(bind_ctx *b, bas_vm *vm)
 {
     if (bas_add_command(vm, "RBOX", cmd_rbox, b) ||

@@ -209,6 +209,19 @@ def cases():
     # a triangle edge off the screen along a row: DrawLine's rectangle
     add("shapes", "triangle_flat_off", ["TRIANGLE 10,-5,23,-5,15,30,RGB(RED),RGB(BLUE)"],
         lambda s: s.triangle(10, -5, 23, -5, 15, 30, RED, BLUE))
+    add("shapes", "circle_array",
+        ["DIM x(2) = (50, 120, 200)", "DIM y(2) = (50, 80, 150)", "DIM r(2) = (10, 21, 30)",
+         "DIM c(2) = (RGB(RED), RGB(GREEN), RGB(BLUE))", "CIRCLE x(), y(), r(), 2, 1.5, c()"],
+        lambda s: (s.circle(50, 50, 9, 2, 1.5, RED), s.circle(120, 80, 20, 2, 1.5, GREEN),
+                   s.circle(200, 150, 29, 2, 1.5, BLUE)))
+    add("shapes", "line_array",
+        ["DIM x1(1) = (10, 200)", "DIM y1(1) = (10, 30)", "DIM x2(1) = (100, 150)",
+         "DIM y2(1) = (50, 200)", "DIM w(1) = (1, -4)", "LINE x1(), y1(), x2(), y2(), w(), RGB(RED)"],
+        lambda s: (s.line(10, 10, 100, 50, 1, RED), s.line(200, 30, 150, 200, -4, RED)))
+    add("shapes", "box_array",
+        ["DIM x(1) = (10, 100)", "DIM y(1) = (10, 60)", "DIM w(1) = (50, 30)",
+         "DIM h(1) = (20, 40)", "BOX x(), y(), w(), h(), 2, RGB(RED), RGB(BLUE)"],
+        lambda s: (s.box(10, 10, 50, 20, 2, RED, BLUE), s.box(100, 60, 30, 40, 2, RED, BLUE)))
     return out
 
 

@@ -1,6 +1,7 @@
 /* cmd_sprite.c - SPRITE LOADARRAY / LOAD / SET TRANSPARENT (and the short
  * TRANSPARENT) / CLOSE (spec 10): the buffers 1-64 RAY SPRITE draws from.
- * File names are relative to the program's folder. */
+ * File names are resolved on the drives A: and B: (bind_files.h). */
+#include "bind_files.h"
 #include "bind_int.h"
 
 #include <stdlib.h>
@@ -45,13 +46,9 @@ static void sprite_load(bas_vm *vm, bas_args *a, bind_ctx *b)
     int mode = (int)bind_arg_int_or(a, 2, 0, 1, 0);
     if (len == 0 || memchr(name, 0, len))
         bas_error(vm, "File not found");
-    size_t dl = name[0] == '/' ? 0 : strlen(b->base_dir);
-    char *path = malloc(dl + len + 1);
-    if (!path)
-        bas_error(vm, "Not enough memory");
-    memcpy(path, b->base_dir, dl);
-    memcpy(path + dl, name, len);
-    path[dl + len] = 0;
+    /* The name is resolved on the drives (the sandbox), ".spr" appended when
+     * it has no extension, as the firmware's loadsprite does. */
+    char *path = bind_file_path(b, name, len, 0, ".spr");
     gfx_spr_error err = {0};
     gfx_status s = gfx_sprite_load_file(&b->sprites, path, start, mode, b->gfx.hres,
                                         b->gfx.vres, &err);

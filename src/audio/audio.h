@@ -97,6 +97,12 @@ bool au_paused(const au_mixer *m);
  * interrupt is due by watching this grow. */
 uint64_t au_ended(const au_mixer *m);
 
+/* Output frames until the current play ends by itself (a timed tone,
+ * ARRAY), so an end-of-play interrupt can be timed exactly; -1 when that
+ * is not known ahead (files, a tone without duration, SOUND, nothing
+ * playing, paused). */
+int64_t au_frames_left(const au_mixer *m);
+
 /* PLAY STOP / PLAY CLOSE: everything stops (sounds switched off). */
 void au_stop(au_mixer *m);
 

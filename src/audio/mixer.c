@@ -171,6 +171,26 @@ uint64_t au_ended(const au_mixer *m)
     return m->ended;
 }
 
+static size_t array_left(const au_mixer *m);
+
+int64_t au_frames_left(const au_mixer *m)
+{
+    if (m->paused)
+        return -1;
+    if (m->mode == AU_TONE)
+        return m->tone_left == TONE_FOREVER ? -1 : (int64_t)m->tone_left;
+    if (m->mode != AU_ARRAY || !m->has_stream || m->hold_step == 0)
+        return -1;
+    /* source frames left (read and unread); each output frame moves the
+     * 32.32 position by hold_step, and the frame after the last one ends
+     * the play */
+    uint64_t r = array_left(m) + (m->sbuf_n > m->sbuf_pos ? m->sbuf_n - m->sbuf_pos : 0);
+    if (r == 0)
+        return 0;
+    uint64_t need = (r << 32) - m->hold_acc;
+    return (int64_t)((need + m->hold_step - 1) / m->hold_step);
+}
+
 static void drop_sources(au_mixer *m)
 {
     if (m->has_stream && m->stream.close)
@@ -270,6 +290,12 @@ static size_t array_read(void *ctx, int16_t *lr, size_t frames)
     memcpy(lr, a->lr + 2 * a->pos, k * 4);
     a->pos += k;
     return k;
+}
+
+static size_t array_left(const au_mixer *m)
+{
+    const array_src *a = m->stream.ctx;
+    return a ? a->n - a->pos : 0;
 }
 
 static void array_close(void *ctx)

@@ -338,6 +338,25 @@ const char *bas_array_str(const bas_array *arr, size_t k, size_t *len);
 void bas_array_set_str(bas_vm *vm, const bas_array *arr, size_t k,
                        const char *s, size_t len);
 
+/* ---- interrupts posted by the embedder ---------------------------------
+ * For events the core does not see (the end of a PLAY, ...). Argument i
+ * names the routine as SETTICK's target does: a SUB without parameters,
+ * or a label / line number whose code ends in IRETURN. bas_arg_interrupt
+ * returns a handle (the same one for the same target) valid until the
+ * next RUN; it raises "Cannot find label" or "Too many interrupts" (more
+ * than 8 distinct targets). bas_post_interrupt makes the routine run at
+ * the first statement boundary once the TIMER clock reaches due_ms (any
+ * past time: the next boundary); a PAUSE is cut there, as for SETTICK.
+ * Like SETTICK's routines it never nests inside another interrupt and
+ * waits until that one's IRETURN / END SUB; posting again before it ran
+ * just moves its due time. bas_cancel_interrupt takes a post back. Unknown
+ * handles are ignored. */
+int bas_arg_interrupt(bas_args *a, int i);
+void bas_post_interrupt(bas_vm *vm, int handle, double due_ms);
+void bas_cancel_interrupt(bas_vm *vm, int handle);
+/* The clock due_ms is on: host->now_ms's (ms, any origin). */
+double bas_clock_ms(bas_vm *vm);
+
 /* Every name a program may use as a command or function, one call of fn
  * each, for tools and for the test that keeps docs/commands.md true: the
  * core's statement keywords (kind 'k', e.g. "EXIT DO"), its built-in

@@ -370,7 +370,14 @@ struct bas_vm {
         int32_t target_pc; /* label / line number target */
         uint8_t on, paused;
     } ticks[4];
-    int ticks_on;
+    int ticks_on;        /* + the posted embedder interrupts (irqs) */
+    /* embedder interrupts (bas_arg_interrupt / bas_post_interrupt) */
+    struct irq {
+        int32_t sub, target_pc;
+        double due_ms;   /* when posted: runs once the clock is there */
+        uint8_t posted;
+    } irqs[8];
+    int nirqs;
     int in_int;          /* an interrupt routine runs (never nested) */
 
     /* MM.INFO properties (info.c) */
@@ -504,6 +511,7 @@ int bas_input_register(bas_vm *vm);             /* INKEY$, INPUT$, EOF */
 int bas_st_event(bas_vm *vm, int kw, int pc);
 void bas_check_ticks(bas_vm *vm);         /* before a statement */
 double bas_next_tick_ms(const bas_vm *vm); /* earliest due time, or -1 */
+int bas_irq_register(bas_vm *vm, int start, int end); /* bas_arg_interrupt */
 
 /* ---- info.c: MM.INFO, MM.DEVICE$, MM.VER ---------------------------------- */
 int bas_info_register(bas_vm *vm);

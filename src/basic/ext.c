@@ -389,6 +389,13 @@ int bas_arg_is_word(bas_args *a, int i)
     return t->k == TK_NAME && !(t->flags & TF_PAREN);
 }
 
+int bas_arg_interrupt(bas_args *a, int i)
+{
+    if (!bas_arg_present(a, i))
+        bas_raise(a->vm, "Argument count");
+    return bas_irq_register(a->vm, a->as[i], a->ae[i]);
+}
+
 int bas_arg_array(bas_args *a, int i, bas_array *out)
 {
     if (!bas_arg_present(a, i))

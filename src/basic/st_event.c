@@ -8,12 +8,69 @@
 
 #define NTICKS 4
 
+#define NIRQS ((int)(sizeof vm->irqs / sizeof vm->irqs[0]))
+
 static void count_on(bas_vm *vm)
 {
     int n = 0;
     for (int i = 0; i < NTICKS; i++)
         n += vm->ticks[i].on && !vm->ticks[i].paused;
+    for (int i = 0; i < vm->nirqs; i++)
+        n += vm->irqs[i].posted;
     vm->ticks_on = n;
+}
+
+/* The target of an interrupt, tokens [start, end): a SUB without
+ * parameters (*sub its index), else a label or line number (*pc). */
+static void parse_target(bas_vm *vm, int start, int end, int32_t *subp, int32_t *pcp)
+{
+    const tok *t = &vm->toks[start];
+    *subp = -1;
+    *pcp = -1;
+    if (t->k == TK_NAME && end == start + 1 && vm->syms[t->x].sub >= 0 &&
+        !vm->subs[vm->syms[t->x].sub].is_fn)
+        *subp = vm->syms[t->x].sub;
+    else
+        *pcp = bas_line_target(vm, start);
+}
+
+int bas_irq_register(bas_vm *vm, int start, int end)
+{
+    int32_t si, pc;
+    parse_target(vm, start, end, &si, &pc);
+    for (int i = 0; i < vm->nirqs; i++)
+        if (vm->irqs[i].sub == si && vm->irqs[i].target_pc == pc)
+            return i;
+    /* one slot a distinct target: a program names few */
+    if (vm->nirqs >= NIRQS)
+        bas_raise(vm, "Too many interrupts");
+    struct irq *q = &vm->irqs[vm->nirqs];
+    memset(q, 0, sizeof *q);
+    q->sub = si;
+    q->target_pc = pc;
+    return vm->nirqs++;
+}
+
+void bas_post_interrupt(bas_vm *vm, int handle, double due_ms)
+{
+    if (handle < 0 || handle >= vm->nirqs)
+        return;
+    vm->irqs[handle].posted = 1;
+    vm->irqs[handle].due_ms = due_ms;
+    count_on(vm);
+}
+
+double bas_clock_ms(bas_vm *vm)
+{
+    return bas_now_ms(vm);
+}
+
+void bas_cancel_interrupt(bas_vm *vm, int handle)
+{
+    if (handle < 0 || handle >= vm->nirqs)
+        return;
+    vm->irqs[handle].posted = 0;
+    count_on(vm);
 }
 
 /* SETTICK period, target [, nbr]   SETTICK PAUSE | RESUME, target [, nbr]
@@ -73,14 +130,8 @@ static int st_settick(bas_vm *vm, int pc)
         count_on(vm);
         return ends[n - 1];
     }
-    const tok *t = &vm->toks[starts[1]];
-    int subi = -1, target = -1;
-    if (t->k == TK_NAME && ends[1] == starts[1] + 1 && vm->syms[t->x].sub >= 0 &&
-        !vm->subs[vm->syms[t->x].sub].is_fn) {
-        subi = vm->syms[t->x].sub;
-    } else {
-        target = bas_line_target(vm, starts[1]);
-    }
+    int32_t subi, target;
+    parse_target(vm, starts[1], ends[1], &subi, &target);
     tk->period_ms = (double)period;
     tk->next_ms = bas_now_ms(vm) + (double)period;
     tk->sub = subi;
@@ -99,36 +150,56 @@ double bas_next_tick_ms(const bas_vm *vm)
         if (tk->on && !tk->paused && (due < 0 || tk->next_ms < due))
             due = tk->next_ms;
     }
+    for (int i = 0; i < vm->nirqs; i++)
+        if (vm->irqs[i].posted && (due < 0 || vm->irqs[i].due_ms < due))
+            due = vm->irqs[i].due_ms;
     return due;
 }
 
-/* Runs the first timer that is due (one routine per statement boundary,
- * as the firmware checks them in order). */
+/* Runs one interrupt routine: the routine's errors are its own, so the
+ * program's ON ERROR state is set aside while it runs. */
+static void run_routine(bas_vm *vm, int32_t si, int32_t target_pc)
+{
+    int on_error = vm->on_error;
+    int64_t skip = vm->skip, err = vm->errno_;
+    char msg[MAXERRMSG + 1];
+    memcpy(msg, vm->errmsg, sizeof msg);
+    vm->in_int = 1;
+    int at = vm->stmt_pc;
+    if (si >= 0)
+        bas_call_sub(vm, si, at, at);
+    else
+        bas_gosub(vm, target_pc);
+    vm->stmt_pc = at;
+    vm->in_int = 0;
+    vm->on_error = on_error;
+    vm->skip = skip;
+    vm->errno_ = err;
+    memcpy(vm->errmsg, msg, sizeof msg);
+}
+
+/* Runs the first routine that is due (one per statement boundary): the
+ * embedder's posted interrupts first, then the timers, in the order the
+ * firmware's CheckInterrupts tests them (its PLAY interrupt comes before
+ * SETTICK). */
 void bas_check_ticks(bas_vm *vm)
 {
     double now = bas_now_ms(vm);
+    for (int i = 0; i < vm->nirqs; i++) {
+        struct irq *q = &vm->irqs[i];
+        if (!q->posted || now < q->due_ms)
+            continue;
+        q->posted = 0;
+        count_on(vm);
+        run_routine(vm, q->sub, q->target_pc);
+        return;
+    }
     for (int i = 0; i < NTICKS; i++) {
         struct tick *tk = &vm->ticks[i];
         if (!tk->on || tk->paused || now < tk->next_ms)
             continue;
         tk->next_ms = now + tk->period_ms;
-        /* the routine's errors are its own: ON ERROR state is set aside */
-        int on_error = vm->on_error;
-        int64_t skip = vm->skip, err = vm->errno_;
-        char msg[MAXERRMSG + 1];
-        memcpy(msg, vm->errmsg, sizeof msg);
-        vm->in_int = 1;
-        int at = vm->stmt_pc;
-        if (tk->sub >= 0)
-            bas_call_sub(vm, tk->sub, at, at);
-        else
-            bas_gosub(vm, tk->target_pc);
-        vm->stmt_pc = at;
-        vm->in_int = 0;
-        vm->on_error = on_error;
-        vm->skip = skip;
-        vm->errno_ = err;
-        memcpy(vm->errmsg, msg, sizeof msg);
+        run_routine(vm, tk->sub, tk->target_pc);
         return;
     }
 }

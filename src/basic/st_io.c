@@ -287,8 +287,14 @@ static int st_pause(bas_vm *vm, int pc)
         double due = bas_next_tick_ms(vm), now = bas_now_ms(vm);
         if (due < 0 || due >= end)
             break;
-        if (due > now)
+        if (due > now) {
             pause_for(vm, due - now);
+            if (bas_now_ms(vm) <= now) {
+                /* a clock too coarse to reach due: no busy loop */
+                ms = end - now;
+                break;
+            }
+        }
         if (vm->brk)
             bas_throw(vm, THROW_BREAK);
         bas_check_ticks(vm);

@@ -431,6 +431,8 @@ static void reset_run(bas_vm *vm)
     vm->out_ch = 0;
     vm->in_peek = -1;
     memset(vm->ticks, 0, sizeof vm->ticks);
+    memset(vm->irqs, 0, sizeof vm->irqs);
+    vm->nirqs = 0;
     vm->ticks_on = 0;
     vm->in_int = 0;
     if (vm->host.console)

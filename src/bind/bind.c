@@ -96,6 +96,7 @@ static void audio_reset(bind_ctx *b, bool all)
         au_stop(b->audio);
     if (b->plat)
         plat_audio_unlock(b->plat);
+    b->play_irq = 0;
 }
 
 void bind_program_start(bind_ctx *b)
@@ -140,6 +141,7 @@ plat_stop bind_check_stop(bind_ctx *b)
 {
     if (!b->plat)
         return PLAT_RUNNING;
+    bind_play_poll(b);
     plat_stop s = plat_stop_reason(b->plat);
     if (s != PLAT_RUNNING && b->vm)
         bas_break(b->vm);

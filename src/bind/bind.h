@@ -24,6 +24,13 @@ typedef struct bind_ctx {
     au_mixer *audio;     /* PLAY's state; the platform pulls its samples */
     char play_mod[FS_NAME_MAX + 4]; /* the playing MOD's name (MM.INFO(TRACK)) */
     char play_text[FS_NAME_MAX + 4]; /* an MM.INFO string until the core copies it */
+    /* PLAY's end-of-play interrupt (cmd_play.c): handle + 1 (0 = none);
+     * timed: posted for play_due (a tone's duration, ARRAY), else found
+     * by bind_play_poll when au_ended grows past play_ended */
+    int play_irq;
+    bool play_timed;
+    double play_due;
+    uint64_t play_ended;
     bas_vm *vm;          /* set by bind_register */
     char *base_dir;      /* folder relative file names start from ("" =
                             the current folder); owned */

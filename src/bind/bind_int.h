@@ -25,6 +25,9 @@ int bind_input_register(bind_ctx *b, bas_vm *vm);
 int bind_ray_register(bind_ctx *b, bas_vm *vm);
 int bind_ray_fun_register(bind_ctx *b, bas_vm *vm);
 int bind_play_register(bind_ctx *b, bas_vm *vm);
+/* Posts PLAY's end-of-play interrupt of a file play that has ended
+ * (bind_check_stop calls it after every PAUSE and poll). */
+void bind_play_poll(bind_ctx *b);
 
 /* Makes b's platform pull b's mixer (cmd_play.c). */
 void bind_audio_attach(bind_ctx *b);

@@ -5,6 +5,7 @@
 #include "bind_int.h"
 
 #include <ctype.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <stdio.h>
@@ -83,11 +84,78 @@ static int letter_arg(bas_args *a, int i, const char *letters)
     return len == 1 ? toupper((unsigned char)s[0]) : 0;
 }
 
-/* [compat] interrupts on the end of a play need the interpreter's
- * interrupt support, which raymite does not have yet. */
-static _Noreturn void no_interrupts(bas_vm *vm)
+/* ---- the end-of-play interrupt ------------------------------------------
+ * The firmware keeps one PLAY interrupt and runs it when the play ends by
+ * itself (a tone's duration, an array's or file's last sample) or is
+ * stopped by PLAY STOP. A tone or array's end is known ahead, so it is
+ * posted for that time on the clock (a PAUSE is cut there, on the
+ * headless virtual clock exactly); a file's end is noticed after the next
+ * PAUSE or poll. [compat] a new play without an interrupt drops the
+ * previous one (the firmware would keep it). */
+
+/* The clock time frames from now, rounded up to a microsecond (a clock
+ * that counts in steps must reach it). */
+static double due_in(bas_vm *vm, int64_t frames)
 {
-    bas_error(vm, "PLAY interrupts are not supported yet");
+    double t = bas_clock_ms(vm) + (double)frames * 1000.0 / AU_RATE;
+    return ceil(t * 1000.0) / 1000.0;
+}
+
+/* Called under the audio lock, right after a play started. handle: from
+ * bas_arg_interrupt, or -1 for a play without one. */
+static void arm(bind_ctx *b, bas_vm *vm, au_mixer *m, int handle)
+{
+    if (b->play_irq)
+        bas_cancel_interrupt(vm, b->play_irq - 1);
+    b->play_irq = handle + 1;
+    if (handle < 0)
+        return;
+    b->play_ended = au_ended(m);
+    int64_t frames = au_frames_left(m);
+    b->play_timed = frames >= 0;
+    if (b->play_timed) {
+        b->play_due = due_in(vm, frames);
+        bas_post_interrupt(vm, handle, b->play_due);
+    }
+}
+
+/* PLAY PAUSE / RESUME move a timed end (under the lock). */
+static void rearm(bind_ctx *b, bas_vm *vm, au_mixer *m)
+{
+    if (!b->play_irq || !b->play_timed)
+        return;
+    int h = b->play_irq - 1;
+    int64_t frames = au_frames_left(m);
+    if (frames < 0) {
+        bas_cancel_interrupt(vm, h);
+        return;
+    }
+    b->play_due = due_in(vm, frames);
+    bas_post_interrupt(vm, h, b->play_due);
+}
+
+/* PLAY STOP runs the interrupt of a play that had not ended yet. */
+static void stopped(bind_ctx *b, bas_vm *vm, au_mode was, bool paused)
+{
+    if (!b->play_irq)
+        return;
+    int h = b->play_irq - 1;
+    b->play_irq = 0;
+    if (was != AU_NOTHING && (!b->play_timed || paused || bas_clock_ms(vm) < b->play_due))
+        bas_post_interrupt(vm, h, 0.0);
+}
+
+void bind_play_poll(bind_ctx *b)
+{
+    if (!b->play_irq || b->play_timed || !b->vm || !b->audio)
+        return;
+    au_mixer *m = lock(b);
+    bool ended = au_ended(m) != b->play_ended;
+    unlock(b);
+    if (ended) {
+        bas_post_interrupt(b->vm, b->play_irq - 1, 0.0);
+        b->play_irq = 0;
+    }
 }
 
 /* PLAY TONE left [, right [, ms [, interrupt]]] */
@@ -104,9 +172,10 @@ static void play_tone(bas_vm *vm, bind_ctx *b, bas_args *a)
     int64_t ms = -1;
     if (n >= 3 && bas_arg_present(a, 2))
         ms = bas_arg_int(a, 2, 0, 2147483647);
-    if (n == 4)
-        no_interrupts(vm);
-    au_tone(lock(b), fl, fr, ms);
+    int h = n == 4 ? bas_arg_interrupt(a, 3) : -1;
+    au_mixer *m = lock(b);
+    au_tone(m, fl, fr, ms);
+    arm(b, vm, m, h);
     unlock(b);
 }
 
@@ -256,8 +325,7 @@ static void play_array(bas_vm *vm, bind_ctx *b, bas_args *a)
         start = (size_t)bas_arg_int(a, 3, 0, (int64_t)size - 1);
     if (n >= 5 && bas_arg_present(a, 4))
         end = (size_t)bas_arg_int(a, 4, (int64_t)start, (int64_t)size);
-    if (n == 6)
-        no_interrupts(vm);
+    int h = n == 6 ? bas_arg_interrupt(a, 5) : -1;
     size_t count = end - start;
     int16_t *lr = malloc(count * 4 + 4);
     if (!lr)
@@ -266,7 +334,10 @@ static void play_array(bas_vm *vm, bind_ctx *b, bas_args *a)
         lr[k] = packed(&l, start + k);
         lr[count + k] = packed(&r, start + k);
     }
-    int rc = au_play_array(lock(b), lr, lr + count, count, rate);
+    au_mixer *m = lock(b);
+    int rc = au_play_array(m, lr, lr + count, count, rate);
+    if (!rc)
+        arm(b, vm, m, h);
     unlock(b);
     free(lr);
     if (rc)
@@ -299,8 +370,7 @@ static void play_sample(bas_vm *vm, bind_ctx *b, bas_args *a)
     env[1] = env[0];
     if (n >= 12)
         adsr_args(vm, a, 7, &env[1]);
-    if (n == 8 || n == 13)
-        no_interrupts(vm);
+    int h = n == 8 || n == 13 ? bas_arg_interrupt(a, n - 1) : -1;
     int16_t *c = malloc(size * 4 + 4);
     if (!c)
         bas_error(vm, "Not enough memory");
@@ -308,7 +378,10 @@ static void play_sample(bas_vm *vm, bind_ctx *b, bas_args *a)
         c[k] = (int16_t)(uint16_t)(uint64_t)l.ints[k];
         c[size + k] = (int16_t)(uint16_t)(uint64_t)r.ints[k];
     }
-    int rc = au_play_sample(lock(b), c, c + size, size, env);
+    au_mixer *m = lock(b);
+    int rc = au_play_sample(m, c, c + size, size, env);
+    if (!rc)
+        arm(b, vm, m, h);
     unlock(b);
     free(c);
     if (rc)
@@ -445,8 +518,7 @@ static void play_file(bas_vm *vm, bind_ctx *b, bas_args *a, au_mode mode, const 
     }
     size_t len;
     const char *file = bas_arg_str(a, 0, &len);
-    if (n == 2)
-        no_interrupts(vm);
+    int h = n == 2 ? bas_arg_interrupt(a, 1) : -1;
     au_stream s;
     au_decode_status st;
     if (mode == AU_MOD) {
@@ -467,7 +539,9 @@ static void play_file(bas_vm *vm, bind_ctx *b, bas_args *a, au_mode mode, const 
         st = au_decode_open_list(paths, names, count, mode, &s);
     }
     decode_check(vm, st, mode);
-    au_play_stream(lock(b), mode, &s);
+    au_mixer *m = lock(b);
+    au_play_stream(m, mode, &s);
+    arm(b, vm, m, h);
     unlock(b);
 }
 
@@ -492,8 +566,12 @@ static void cmd_play(bas_vm *vm, bas_args *a, void *ud)
 {
     bind_ctx *b = ud;
     if (bas_arg_word(a, "STOP") || bas_arg_word(a, "CLOSE")) {
-        au_stop(lock(b));
+        au_mixer *m = lock(b);
+        au_mode was = au_mode_of(m);
+        bool paused = au_paused(m);
+        au_stop(m);
         unlock(b);
+        stopped(b, vm, was, paused);
         return;
     }
     if (bas_arg_word(a, "LOAD")) {
@@ -503,14 +581,18 @@ static void cmd_play(bas_vm *vm, bas_args *a, void *ud)
         return;
     }
     if (bas_arg_word(a, "PAUSE")) {
-        int rc = au_pause(lock(b));
+        au_mixer *m = lock(b);
+        int rc = au_pause(m);
+        rearm(b, vm, m);
         unlock(b);
         if (rc)
             bas_error(vm, "Nothing playing");
         return;
     }
     if (bas_arg_word(a, "RESUME")) {
-        int rc = au_resume(lock(b));
+        au_mixer *m = lock(b);
+        int rc = au_resume(m);
+        rearm(b, vm, m);
         unlock(b);
         if (rc)
             bas_error(vm, "Nothing to resume");

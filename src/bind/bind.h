@@ -88,4 +88,9 @@ plat_stop bind_check_stop(bind_ctx *b);
  * always did (the e2e runs' frame counts and GIF timings rely on it). */
 void bind_check_break(bind_ctx *b);
 
+/* SAVE's image forms (cmd_image.c): when a's first word is IMAGE (or
+ * COMPRESSED IMAGE) runs SAVE IMAGE and returns 1 (or raises its error);
+ * else returns 0 with a untouched. The prompt's SAVE calls this first. */
+int bind_save_image(bind_ctx *b, bas_vm *vm, bas_args *a);
+
 #endif

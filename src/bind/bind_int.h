@@ -25,6 +25,7 @@ int bind_input_register(bind_ctx *b, bas_vm *vm);
 int bind_ray_register(bind_ctx *b, bas_vm *vm);
 int bind_ray_fun_register(bind_ctx *b, bas_vm *vm);
 int bind_play_register(bind_ctx *b, bas_vm *vm);
+int bind_image_register(bind_ctx *b, bas_vm *vm); /* cmd_image.c: SAVE */
 
 /* Makes b's platform pull b's mixer (cmd_play.c). */
 void bind_audio_attach(bind_ctx *b);

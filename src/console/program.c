@@ -251,10 +251,11 @@ static void cmd_load(bas_vm *vm, bas_args *a, void *ud)
 static void cmd_save(bas_vm *vm, bas_args *a, void *ud)
 {
     console *c = ud;
+    if (bind_save_image(c->cfg.bind, vm, a)) /* SAVE IMAGE: the display */
+        return;
     bas_arg_check(a, 1, 1);
     size_t nlen;
     const char *name = bas_arg_str(a, 0, &nlen);
-    (void)vm;
     con_write_program(c, name, nlen);
 }
 

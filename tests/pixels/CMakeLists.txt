@@ -10,3 +10,10 @@ if(Python3_Interpreter_FOUND)
     set_tests_properties(pixels.${fam} PROPERTIES TIMEOUT 300)
   endforeach()
 endif()
+# SAVE IMAGE byte for byte against save_image.py's model of the firmware's BMP
+if(Python3_Interpreter_FOUND)
+  add_test(NAME pixels.save_image
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/save_image.py
+                   $<TARGET_FILE:raymite>)
+  set_tests_properties(pixels.save_image PROPERTIES TIMEOUT 120)
+endif()

@@ -1,0 +1,23 @@
+/* gfx_bmp.h - BMP files of the display: SAVE IMAGE's bytes (bmp_save.c). */
+#ifndef RAYMITE_GFX_BMP_H
+#define RAYMITE_GFX_BMP_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "gfx.h"
+
+#define GFX_BMP_HEADER 118 /* file + info header + 16-colour palette */
+
+/* Bytes gfx_bmp_save writes for a w x h area. */
+size_t gfx_bmp_save_bytes(int w, int h);
+
+/* SAVE IMAGE: the 4-bit BMP the VGA firmware writes, in every mode, of
+ * the area x, y, w, h (w, h >= 1, inside the display) of the write target
+ * (with layer L over N as the firmware reads back; MODE 1 pixels in their
+ * tiles' colours) into out (gfx_bmp_save_bytes(w, h)). Returns the bytes
+ * written. [compat] as the firmware: rows are w / 2 bytes, so an odd
+ * width drops its last column, and the header's sizes use w * h / 2. */
+size_t gfx_bmp_save(const gfx_state *gs, int x, int y, int w, int h, uint8_t *out);
+
+#endif

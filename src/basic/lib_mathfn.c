@@ -340,7 +340,14 @@ static bas_value complex_fn(bas_vm *vm, bas_args *a)
         argc_is(vm, a, 1);
         return bas_float(cimagf(cget(a, 0)));
     }
-    if (bas_arg_word(a, "C_MOD") || bas_arg_word(a, "C_ABS")) {
+    if (bas_arg_word(a, "C_ABS")) {
+        /* a complex number (|z| + 0i), not a float: the firmware's C_ABS
+         * returns cabsf's value through its complex result path, C_MOD a
+         * float */
+        argc_is(vm, a, 1);
+        return cret(mkc(cabsf(cget(a, 0)), 0.0f));
+    }
+    if (bas_arg_word(a, "C_MOD")) {
         argc_is(vm, a, 1);
         float complex z = cget(a, 0);
         double re = crealf(z), im = cimagf(z);

@@ -132,6 +132,96 @@ def cases():
         fill = "" if f < 0 else ",%d" % f
         add("box", "box_%d" % k, ["BOX %d,%d,%d,%d,%d,RGB(WHITE)%s" % (x, y, w, h, lw, fill)],
             lambda s, x=x, y=y, w=w, h=h, lw=lw, f=f: s.box(x, y, w, h, lw, WHITE, f))
+    # RBOX: radii limited by the sides, fills, off the edges, negative sizes.
+    rb = [(10, 10, 60, 40, 10, -1), (10, 10, 60, 40, 10, BLUE), (50, 50, 30, 30, 100, -1),
+          (50, 50, 30, 30, 100, YELLOW), (100, 100, -40, -20, 5, -1), (100, 100, 3, 3, 10, -1),
+          (100, 100, 5, 9, 0, BLUE), (300, 220, 50, 50, 12, BLUE), (-20, -20, 50, 40, 8, -1),
+          (-60, 100, 40, 20, 6, CYAN), (150, 150, 2, 40, 4, BLUE)]
+    for k, (x, y, w, h, r, f) in enumerate(rb):
+        fill = "" if f < 0 else ",%d" % f
+        add("shapes", "rbox_%d" % k, ["RBOX %d,%d,%d,%d,%d,RGB(RED)%s" % (x, y, w, h, r, fill)],
+            lambda s, x=x, y=y, w=w, h=h, r=r, f=f: s.rbox(x, y, w, h, r, RED, f))
+    add("shapes", "rbox_default", ["RBOX 20,20,100,50"], lambda s: s.rbox(20, 20, 100, 50))
+    # TRIANGLE: outlines, fills in every vertex order, flat tops and
+    # bottoms, collinear corners, clipped at each edge and off the screen.
+    tri = [(10, 10, 60, 20, 30, 70, -1), (10, 10, 60, 20, 30, 70, BLUE),
+           (30, 70, 60, 20, 10, 10, BLUE), (100, 100, 200, 100, 150, 30, CYAN),
+           (100, 30, 200, 30, 150, 100, CYAN), (10, 100, 20, 200, 15, 150, BLUE),
+           (5, 5, 50, 50, 95, 95, -1), (5, 5, 50, 50, 95, 95, BLUE),
+           (-40, 50, 60, 80, 20, 200, YELLOW), (250, -30, 400, 100, 280, 300, YELLOW),
+           (-100, -100, -10, -50, -60, -10, BLUE), (160, 120, 161, 121, 159, 140, BLUE),
+           (0, 0, 319, 1, 0, 239, CYAN), (100, 200, 100, 260, 130, 230, BLUE)]
+    for k, (a, b, c, d, e, f_, fl) in enumerate(tri):
+        fill = "" if fl < 0 else ",%d" % fl
+        add("shapes", "triangle_%d" % k,
+            ["TRIANGLE %d,%d,%d,%d,%d,%d,RGB(RED)%s" % (a, b, c, d, e, f_, fill)],
+            lambda s, a=a, b=b, c=c, d=d, e=e, f_=f_, fl=fl: s.triangle(a, b, c, d, e, f_, RED, fl))
+    # the array forms: several shapes from arrays, stopping at all -1
+    add("shapes", "triangle_array",
+        ["DIM x1(2) = (10, 100, -1)", "DIM y1(2) = (10, 20, -1)", "DIM x2(2) = (60, 150, -1)",
+         "DIM y2(2) = (30, 90, -1)", "DIM x3(2) = (20, 110, -1)", "DIM y3(2) = (80, 120, -1)",
+         "DIM c(2) = (RGB(RED), RGB(GREEN), 0)",
+         "TRIANGLE x1(), y1(), x2(), y2(), x3(), y3(), c(), RGB(BLUE)"],
+        lambda s: (s.triangle(10, 10, 60, 30, 20, 80, RED, BLUE),
+                   s.triangle(100, 20, 150, 90, 110, 120, GREEN, BLUE)))
+    add("shapes", "pixel_array",
+        ["DIM FLOAT x(3) = (1.9, 5, -3, 319.5)", "DIM y(3) = (2, 7, 4, 239)",
+         "DIM c(3) = (RGB(RED), RGB(GREEN), RGB(BLUE), RGB(WHITE))", "PIXEL x(), y(), c()"],
+        lambda s: (s.pixel(1, 2, RED), s.pixel(5, 7, GREEN), s.pixel(319, 239, WHITE)))
+    add("shapes", "rbox_array",
+        ["DIM x(1) = (10, 100)", "DIM y(1) = (10, 50)", "DIM w(1) = (40, 60)",
+         "DIM h(1) = (30, 20)", "RBOX x(), y(), w(), h(), , RGB(RED)"],
+        lambda s: (s.rbox(10, 10, 40, 30, 1, RED, 0), s.rbox(100, 50, 60, 20, 1, RED, 0)))
+    # ARC: sectors across 0 degrees, thin default arcs, off the edges.
+    arcs = [(100, 100, 20, 30, 0, 90), (100, 100, 20, 30, 45, 300), (100, 100, 20, 30, 300, 45),
+            (160, 120, 50, None, 10, 350), (5, 120, 10, 40, 90, 270), (315, 10, 0, 25, 180, 359),
+            (160, 235, 30, 35, -45, 45), (160, 120, 0, 6, 0, 359), (50, -20, 30, 60, 100, 200),
+            (100, 100, 30, 30, 0, 180)]
+    for k, (x, y, r1, r2, a1, a2) in enumerate(arcs):
+        r2s = "" if r2 is None else str(r2)
+        add("shapes", "arc_%d" % k, ["ARC %d,%d,%d,%s,%d,%d,RGB(RED)" % (x, y, r1, r2s, a1, a2)],
+            lambda s, x=x, y=y, r1=r1, r2=r2, a1=a1, a2=a2: s.arc(x, y, r1, r2, a1, a2, RED))
+    # POLYGON: outlines, fills by scan line (5+ corners), as two triangles
+    # (4) and one (3), float corners, several polygons from arrays.
+    polys = [([10, 60, 80, 40, 5], [10, 5, 50, 90, 40], -1),
+             ([10, 60, 80, 40, 5], [10, 5, 50, 90, 40], BLUE),
+             ([100, 200, 180, 120], [20, 30, 120, 100], CYAN),
+             ([100, 200, 150], [150, 160, 230], YELLOW),
+             ([20.5, 90.25, 60.75, 15.1, 40, 3.9], [120.5, 130.2, 200.9, 210, 160.5, 150], BLUE),
+             ([-30, 100, 350, 200, -10, 40], [-20, 60, 10, 260, 250, 120], CYAN),
+             ([10, 60, 80, 40, 5, 10], [10, 5, 50, 90, 40, 10], BLUE)]
+    for k, (xs, ys, f) in enumerate(polys):
+        n = len(xs)
+        fl = any(isinstance(v, float) for v in xs + ys)
+        dim = "DIM FLOAT" if fl else "DIM INTEGER"
+        lines = ["%s px(%d) = (%s)" % (dim, n - 1, ", ".join(str(v) for v in xs)),
+                 "%s py(%d) = (%s)" % (dim, n - 1, ", ".join(str(v) for v in ys)),
+                 "POLYGON %d, px(), py(), RGB(RED)%s" % (n, "" if f < 0 else ", %d" % f)]
+        add("shapes", "polygon_%d" % k, lines,
+            lambda s, xs=xs, ys=ys, f=f: s.polygon(xs, ys, RED, None if f < 0 else f))
+    add("shapes", "polygon_multi",
+        ["DIM n(2) = (3, 5, 0)", "DIM x(7) = (10, 60, 30, 100, 150, 170, 130, 110)",
+         "DIM y(7) = (10, 20, 70, 100, 90, 150, 190, 160)",
+         "DIM c(1) = (RGB(RED), RGB(GREEN))", "DIM f(1) = (RGB(BLUE), RGB(YELLOW))",
+         "POLYGON n(), x(), y(), c(), f()"],
+        lambda s: (s.polygon([10, 60, 30], [10, 20, 70], RED, BLUE),
+                   s.polygon([100, 150, 170, 130, 110], [100, 90, 150, 190, 160], GREEN, YELLOW)))
+    # a triangle edge off the screen along a row: DrawLine's rectangle
+    add("shapes", "triangle_flat_off", ["TRIANGLE 10,-5,23,-5,15,30,RGB(RED),RGB(BLUE)"],
+        lambda s: s.triangle(10, -5, 23, -5, 15, 30, RED, BLUE))
+    add("shapes", "circle_array",
+        ["DIM x(2) = (50, 120, 200)", "DIM y(2) = (50, 80, 150)", "DIM r(2) = (10, 21, 30)",
+         "DIM c(2) = (RGB(RED), RGB(GREEN), RGB(BLUE))", "CIRCLE x(), y(), r(), 2, 1.5, c()"],
+        lambda s: (s.circle(50, 50, 9, 2, 1.5, RED), s.circle(120, 80, 20, 2, 1.5, GREEN),
+                   s.circle(200, 150, 29, 2, 1.5, BLUE)))
+    add("shapes", "line_array",
+        ["DIM x1(1) = (10, 200)", "DIM y1(1) = (10, 30)", "DIM x2(1) = (100, 150)",
+         "DIM y2(1) = (50, 200)", "DIM w(1) = (1, -4)", "LINE x1(), y1(), x2(), y2(), w(), RGB(RED)"],
+        lambda s: (s.line(10, 10, 100, 50, 1, RED), s.line(200, 30, 150, 200, -4, RED)))
+    add("shapes", "box_array",
+        ["DIM x(1) = (10, 100)", "DIM y(1) = (10, 60)", "DIM w(1) = (50, 30)",
+         "DIM h(1) = (20, 40)", "BOX x(), y(), w(), h(), 2, RGB(RED), RGB(BLUE)"],
+        lambda s: (s.box(10, 10, 50, 20, 2, RED, BLUE), s.box(100, 60, 30, 40, 2, RED, BLUE)))
     return out
 
 

@@ -92,5 +92,7 @@ void bind_check_break(bind_ctx *b);
  * COMPRESSED IMAGE) runs SAVE IMAGE and returns 1 (or raises its error);
  * else returns 0 with a untouched. The prompt's SAVE calls this first. */
 int bind_save_image(bind_ctx *b, bas_vm *vm, bas_args *a);
+/* The same for LOAD BMP / LOAD IMAGE f$ [, x, y, dither, xr, yr]. */
+int bind_load_image(bind_ctx *b, bas_vm *vm, bas_args *a);
 
 #endif

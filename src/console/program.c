@@ -234,6 +234,8 @@ static void cmd_new(bas_vm *vm, bas_args *a, void *ud)
 static void cmd_load(bas_vm *vm, bas_args *a, void *ud)
 {
     console *c = ud;
+    if (bind_load_image(c->cfg.bind, vm, a)) /* LOAD BMP / IMAGE: the display */
+        return;
     int n = bas_arg_check(a, 1, 2);
     int run = 0;
     if (n == 2) {

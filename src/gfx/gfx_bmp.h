@@ -20,4 +20,13 @@ size_t gfx_bmp_save_bytes(int w, int h);
  * width drops its last column, and the header's sizes use w * h / 2. */
 size_t gfx_bmp_save(const gfx_state *gs, int x, int y, int w, int h, uint8_t *out);
 
+/* LOAD BMP: draws the BMP file d (n bytes) into the write target with
+ * the image's top-left (xr, yr) at (x, y); off-screen pixels are skipped.
+ * 1, 4, 8 and 24-bit uncompressed files; each colour through RGB121 (MODE
+ * 1: set when a byte is &H40 or more). Returns NULL, or the firmware's
+ * error text for a file it refuses (or a "not supported yet" text for RLE
+ * and 16-bit files). [compat] a file cut short draws the rows it has. */
+const char *gfx_bmp_load(gfx_state *gs, const uint8_t *d, size_t n, int x, int y,
+                         int xr, int yr);
+
 #endif

@@ -17,3 +17,10 @@ if(Python3_Interpreter_FOUND)
                    $<TARGET_FILE:raymite>)
   set_tests_properties(pixels.save_image PROPERTIES TIMEOUT 120)
 endif()
+# LOAD BMP pixel for pixel against load_bmp.py's BMP files and model
+if(Python3_Interpreter_FOUND)
+  add_test(NAME pixels.load_bmp
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/load_bmp.py
+                   $<TARGET_FILE:raymite>)
+  set_tests_properties(pixels.load_bmp PROPERTIES TIMEOUT 120)
+endif()

@@ -1,0 +1,2 @@
+' LOAD BMP of a file that is not there (".bmp" added to the name)
+LOAD BMP "nothere"

@@ -1,0 +1,146 @@
+#!/usr/bin/env python3
+"""LOAD BMP: BMP files of 1, 4, 8 and 24 bits (bottom-up and top-down, odd
+widths, short palettes) built here from the BMP format are loaded in MODE 2
+at positions on and across the screen's edges, some cropped with xr, yr;
+the screenshot is compared pixel for pixel with the model: each image
+pixel's colour through RGB121 (fwdraw.rgb121) where it lands on the
+screen. Also the firmware's texts for files it refuses.
+
+usage: load_bmp.py RAYMITE
+"""
+import os
+import struct
+import subprocess
+import sys
+import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import fwdraw  # noqa: E402
+from run_pixels import decode_png  # noqa: E402
+
+W, H = 320, 240
+COLOURS = [0x000000, 0xFF0000, 0x00FF00, 0x0000FF, 0xFFFF00, 0x00FFFF, 0xFF00FF,
+           0xFFFFFF, 0x804000, 0x408080, 0x7F7F7F, 0xC0C0C0, 0x004000, 0x008000,
+           0xFF8000, 0x123456]
+
+
+def image(w, h, seed):
+    """w x h colours (rows top first): a pattern that differs everywhere."""
+    return [[COLOURS[(x * 3 + y * 5 + seed) % 16] for x in range(w)] for y in range(h)]
+
+
+def bmp(pixels, bpp, topdown=False, used=0):
+    h, w = len(pixels), len(pixels[0])
+    pal = []
+    if bpp <= 8:
+        pal = sorted({c for row in pixels for c in row})
+        n = used or (1 << bpp)
+        assert len(pal) <= n
+        pal += [0] * (n - len(pal))
+    row = (bpp * w + 31) // 32 * 4
+    data = b""
+    order = pixels if topdown else pixels[::-1]
+    for r in order:
+        line = bytearray(row)
+        for x, c in enumerate(r):
+            if bpp == 24:
+                line[x * 3:x * 3 + 3] = bytes([c & 255, c >> 8 & 255, c >> 16])
+            elif bpp == 8:
+                line[x] = pal.index(c)
+            elif bpp == 4:
+                line[x // 2] |= pal.index(c) << (0 if x & 1 else 4)
+            else:
+                line[x // 8] |= pal.index(c) << (7 - x % 8)
+        data += bytes(line)
+    palb = b"".join(bytes([c & 255, c >> 8 & 255, c >> 16, 0]) for c in pal)
+    off = 54 + len(palb)
+    hdr = b"BM" + struct.pack("<IHHI", off + len(data), 0, 0, off)
+    info = struct.pack("<IiiHHIIiiII", 40, w, -h if topdown else h, 1, bpp, 0, len(data),
+                       2835, 2835, used, 0)
+    return hdr + info + palb + data
+
+
+def two(seed):
+    """An image of two colours (for 1-bit files)."""
+    return lambda w, h: [[COLOURS[[1, 7][(x // 3 + y // 2 + seed) % 2]] for x in range(w)]
+                         for y in range(h)]
+
+
+# name, bpp, w, h, make, topdown, used, x, y, xr, yr
+CASES = [
+    ("c24", 24, 37, 21, lambda w, h: image(w, h, 0), False, 0, 5, 7, 0, 0),
+    ("c24t", 24, 30, 11, lambda w, h: image(w, h, 3), True, 0, -9, 200, 0, 0),
+    ("c8", 8, 41, 33, lambda w, h: image(w, h, 5), False, 0, 300, 220, 0, 0),
+    ("c8u", 8, 17, 9, lambda w, h: image(w, h, 1), False, 16, 60, 100, 4, 2),
+    ("c4", 4, 25, 19, lambda w, h: image(w, h, 7), False, 0, 100, -5, 0, 0),
+    ("c4t", 4, 26, 12, lambda w, h: image(w, h, 2), True, 0, 150, 60, 3, 5),
+    ("c1", 1, 45, 13, two(0), False, 0, 200, 120, 0, 0),
+    ("c1t", 1, 9, 30, two(1), True, 0, 10, 150, 0, 0),
+]
+
+ERRORS = [
+    ("notbmp", b"GIF89a" + b"\0" * 60, "BMP: Invalid file signature (not a BMP file)"),
+    ("short", b"BM" + b"\0" * 10, "BMP: Invalid file signature (not a BMP file)"),
+    ("huge", b"BM" + struct.pack("<IHHI", 0, 0, 0, 54) +
+     struct.pack("<IiiHHIIiiII", 40, 5000, 10, 1, 24, 0, 0, 0, 0, 0, 0),
+     "BMP: Image dimensions invalid or exceed 3840x2160"),
+    ("depth", b"BM" + struct.pack("<IHHI", 0, 0, 0, 54) +
+     struct.pack("<IiiHHIIiiII", 40, 5, 10, 1, 2, 0, 0, 0, 0, 0, 0),
+     "Unsupported bit depth"),
+    ("rle", b"BM" + struct.pack("<IHHI", 0, 0, 0, 54) +
+     struct.pack("<IiiHHIIiiII", 40, 5, 10, 1, 24, 1, 0, 0, 0, 0, 0),
+     "RLE8 compression requires 8-bit color"),
+]
+
+
+def main():
+    exe = sys.argv[1]
+    bad = 0
+    with tempfile.TemporaryDirectory() as d:
+        screen = [[0] * W for _ in range(H)]
+        lines = ["MODE 2", "CLS"]
+        for name, bpp, w, h, make, top, used, x, y, xr, yr in CASES:
+            px = make(w, h)
+            with open(os.path.join(d, name + ".bmp"), "wb") as f:
+                f.write(bmp(px, bpp, top, used))
+            lines.append('LOAD BMP "%s", %d, %d, , %d, %d' % (name, x, y, xr, yr))
+            for iy in range(yr, h):
+                for ix in range(xr, w):
+                    sx, sy = ix - xr + x, iy - yr + y
+                    if 0 <= sx < W and 0 <= sy < H:
+                        screen[sy][sx] = fwdraw.rgb121(px[iy][ix])
+        bas = os.path.join(d, "prog.bas")
+        png = os.path.join(d, "shot.png")
+        with open(bas, "w") as f:
+            f.write("\n".join(lines) + "\n")
+        r = subprocess.run([exe, "--headless", "--screenshot", png, bas],
+                           capture_output=True, text=True, timeout=60)
+        if r.returncode != 0:
+            print("run failed:", r.stdout, r.stderr)
+            return 1
+        w, h, got = decode_png(png)
+        if (w, h) != (W, H):
+            print("screenshot is %dx%d" % (w, h))
+            return 1
+        diffs = [(x, y) for y in range(H) for x in range(W) if got[y][x] != screen[y][x]]
+        if diffs:
+            x, y = diffs[0]
+            print("%d pixels differ, first at (%d, %d): got %d want %d"
+                  % (len(diffs), x, y, got[y][x], screen[y][x]))
+            bad += 1
+        for name, data, msg in ERRORS:
+            with open(os.path.join(d, name + ".bmp"), "wb") as f:
+                f.write(data)
+            with open(bas, "w") as f:
+                f.write('LOAD BMP "%s"\n' % name)
+            r = subprocess.run([exe, "--headless", bas], capture_output=True, text=True,
+                               timeout=60)
+            if "Error : " + msg not in r.stdout + r.stderr:
+                print("%s: want %r, got %r %r" % (name, msg, r.stdout, r.stderr))
+                bad += 1
+    print("load_bmp: %s" % ("FAIL" if bad else "ok"))
+    return 1 if bad else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """LOAD BMP: BMP files of 1, 4, 8 and 24 bits (bottom-up and top-down, odd
 widths, short palettes) built here from the BMP format are loaded in MODE 2
+(and one in MODE 1)
 at positions on and across the screen's edges, some cropped with xr, yr;
 the screenshot is compared pixel for pixel with the model: each image
 pixel's colour through RGB121 (fwdraw.rgb121) where it lands on the
@@ -127,6 +128,26 @@ def main():
             x, y = diffs[0]
             print("%d pixels differ, first at (%d, %d): got %d want %d"
                   % (len(diffs), x, y, got[y][x], screen[y][x]))
+            bad += 1
+        # MODE 1: a pixel is set (white on the boot tiles) when one of its
+        # colour's bytes is &H40 or more
+        mono = [[[0x000000, 0x3F3F3F, 0x400000, 0x004000, 0x000040, 0x123456,
+                  0xFFFFFF][(x + y) % 7] for x in range(23)] for y in range(11)]
+        with open(os.path.join(d, "m24.bmp"), "wb") as f:
+            f.write(bmp(mono, 24))
+        with open(bas, "w") as f:
+            f.write('MODE 1\nCLS\nLOAD BMP "m24", 630, 3\n')
+        r = subprocess.run([exe, "--headless", "--screenshot", png, bas],
+                           capture_output=True, text=True, timeout=60)
+        w, h, got = decode_png(png)
+        want = [[0] * 640 for _ in range(480)]
+        for iy in range(11):
+            for ix in range(23):
+                c = mono[iy][ix]
+                if 630 + ix < 640 and any((c >> k & 255) >= 0x40 for k in (0, 8, 16)):
+                    want[3 + iy][630 + ix] = 15
+        if (w, h) != (640, 480) or got != want:
+            print("MODE 1: pixels differ (%dx%d)" % (w, h))
             bad += 1
         for name, data, msg in ERRORS:
             with open(os.path.join(d, name + ".bmp"), "wb") as f:

@@ -139,6 +139,19 @@ bas_status bas_exec_line(bas_vm *vm, const char *line, size_t len);
  * after the stop (the firmware resumes there without them). */
 bas_status bas_continue(bas_vm *vm);
 
+/* RUN "file" and CHAIN: called from a command handler during a run, it
+ * replaces the loaded program with src (len bytes, copied) and the run goes
+ * on at the new program's first line; it does not return to the handler.
+ * keep = 0 gives RUN's fresh state (as bas_run); keep = 1 (CHAIN) keeps the
+ * global variables and constants with their values and OPTION BASE, and
+ * resets the rest as RUN does: loops, GOSUBs, error trapping, MM.ERRNO /
+ * MM.ERRMSG$, the DATA pointer, SETTICK, OPTION EXPLICIT / DEFAULT / ANGLE /
+ * ESCAPE, STATIC variables (they belong to the old program's routines).
+ * MM.END is not called. A problem found while loading the new program is
+ * reported as bas_load reports it and ends the run with BAS_ERROR. The
+ * embedder closes its own resources (open files) before calling this. */
+_Noreturn void bas_replace_program(bas_vm *vm, const char *src, size_t len, int keep);
+
 /* Stop after this many statements in total (0 = no limit, the default). */
 void bas_set_budget(bas_vm *vm, uint64_t max_statements);
 /* Statements executed since the current/last bas_run began. A headless

@@ -263,7 +263,7 @@ typedef struct catcher {
 } catcher;
 
 enum { THROW_ERROR = 1, THROW_END, THROW_BREAK, THROW_BUDGET, THROW_TRAP,
-       THROW_NOINPUT };
+       THROW_NOINPUT, THROW_REPLACE };
 
 struct bas_vm {
     bas_host host;
@@ -281,6 +281,9 @@ struct bas_vm {
     int32_t *datas;      /* pc of each DATA keyword, program order */
     int32_t ndatas, capdatas;
     int loaded;
+    char *repl;          /* bas_replace_program: the next program's text */
+    size_t repl_len;
+    int repl_keep;       /* 1: CHAIN (keep the variables), 0: RUN */
 
     /* symbols */
     sym *syms;

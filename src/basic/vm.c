@@ -63,6 +63,7 @@ void bas_free(bas_vm *vm)
     free(vm->strpool);
     free(vm->datas);
     free(vm->syms);
+    free(vm->repl);
     free(vm->hash);
     free(vm->exts);
     bas_info_free(vm);
@@ -395,17 +396,30 @@ void bas_exec_block(bas_vm *vm, int pc)
     vm->catch = c.outer;
 }
 
-static void reset_run(bas_vm *vm)
+/* RUN's fresh state; keep (CHAIN) keeps the global variables, constants
+ * and OPTION BASE, as the firmware's SaveContext / RestoreContext do around
+ * its ClearRuntime. STATIC variables belong to the old program's routines
+ * and go. */
+static void reset_state(bas_vm *vm, int keep)
 {
     bas_pop_locals(vm, 0);
-    bas_free_globals(vm);
+    if (keep) {
+        for (var *v = vm->statics, *n; v; v = n) {
+            n = v->gnext;
+            bas_free_var(vm, v);
+            free(v);
+        }
+        vm->statics = NULL;
+    } else {
+        bas_free_globals(vm);
+        vm->opt_base = 0;
+        vm->array_made = 0;
+    }
     vm->level = 0;
     vm->opt_explicit = 0;
     vm->opt_default = T_FLT;
-    vm->opt_base = 0;
     vm->opt_degrees = 0;
     vm->opt_escape = 0;
-    vm->array_made = 0;
     vm->nfors = vm->ndos = vm->nframes = vm->ncalls = vm->ngosubs = 0;
     vm->for_base = vm->do_base = 0;
     vm->depth = 0;
@@ -440,6 +454,26 @@ static void reset_run(bas_vm *vm)
     vm->amk.used = 0;
     bas_lib_pins_reset(vm);
     bas_srand(vm, vm->host.seed ? vm->host.seed(vm->host.ctx) : bas_default_seed());
+}
+
+static void reset_run(bas_vm *vm)
+{
+    reset_state(vm, 0);
+}
+
+_Noreturn void bas_replace_program(bas_vm *vm, const char *src, size_t len, int keep)
+{
+    if (!vm->top_catch)
+        abort(); /* only from a handler during a run */
+    char *copy = malloc(len ? len : 1);
+    if (!copy)
+        bas_raise(vm, "Not enough memory");
+    memcpy(copy, src, len);
+    free(vm->repl);
+    vm->repl = copy;
+    vm->repl_len = len;
+    vm->repl_keep = keep;
+    bas_throw(vm, THROW_REPLACE);
 }
 
 bas_status bas_run(bas_vm *vm)
@@ -477,12 +511,39 @@ bas_status bas_run_at(bas_vm *vm, int pc)
     vm->top_catch = vm->catch = &top;
     vm->brk_pc = -1;
     volatile int ran_end = 0;
-    int code = setjmp(top.jb);
+    volatile int start = pc;
+    int code;
+again:
+    code = setjmp(top.jb);
     if (code == 0) {
-        bas_exec_block(vm, pc);
+        bas_exec_block(vm, start);
         code = THROW_END;
     }
     vm->catch = &top;
+    if (code == THROW_REPLACE) {
+        /* RUN "file" / CHAIN: the old program is gone, the new one starts
+         * at its first line; a problem found while loading it ends the run
+         * as bas_load reports it */
+        bas_unwind_frames(vm, 0);
+        char *src = vm->repl;
+        size_t len = vm->repl_len;
+        int keep = vm->repl_keep;
+        vm->repl = NULL;
+        uint64_t nstmt = vm->nstmt;
+        int brk = vm->brk;
+        bas_status ls = bas_load(vm, src, len, NULL);
+        free(src);
+        if (ls != BAS_OK) {
+            vm->top_catch = vm->catch = NULL;
+            return ls;
+        }
+        reset_state(vm, keep);
+        vm->nstmt = nstmt; /* the budget and the virtual clock go on */
+        vm->brk = brk;
+        vm->brk_pc = -1;
+        start = 0;
+        goto again;
+    }
     if (vm->stmt_pc < vm->imm_first)
         vm->cont_pc = continue_point(vm, code);
     bas_unwind_frames(vm, 0);

@@ -47,6 +47,8 @@ void bind_free(bind_ctx *b)
     b->audio = NULL;
     free(b->base_dir);
     b->base_dir = NULL;
+    free(b->prog_text);
+    b->prog_text = NULL;
     bind_files_free(b);
     fs_free(&b->fs);
 }
@@ -78,7 +80,8 @@ int bind_register(bind_ctx *b, bas_vm *vm)
         bind_shapes_register(b, vm) ||
         bind_sprite_register(b, vm) || bind_input_register(b, vm) ||
         bind_ray_register(b, vm) || bind_ray_fun_register(b, vm) ||
-        bind_play_register(b, vm) || bind_files_register(b, vm))
+        bind_play_register(b, vm) || bind_files_register(b, vm) ||
+        bind_chain_register(b, vm))
         return -1;
     return 0;
 }

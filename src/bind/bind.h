@@ -29,6 +29,9 @@ typedef struct bind_ctx {
                             the current folder); owned */
     fs_ctx fs;           /* drives A: and B:, cwd, sandbox (bind_files.h) */
     struct bind_files *files; /* open files #1-#10, DIR$ state; owned */
+    char *prog_text;     /* the program running now, as loaded (RUN alone); owned */
+    size_t prog_len;
+    char cmdline[256];   /* MM.CMDLINE$ (cmd_chain.c) */
 } bind_ctx;
 
 /* Prepares b in the boot mode (MODE 1) with empty sprites and a closed
@@ -55,6 +58,10 @@ int bind_register(bind_ctx *b, bas_vm *vm);
 /* RUN's fresh state (spec 15.3): sprite buffers freed and SPRITE SET
  * TRANSPARENT 0, the raycaster closed. Call before bas_run. */
 void bind_program_start(bind_ctx *b);
+
+/* The program text about to run (copied: what RUN without a name runs
+ * again) and its MM.CMDLINE$ (NULL: empty). 0, or -1 when out of memory. */
+int bind_set_program_text(bind_ctx *b, const char *text, size_t len, const char *cmdline);
 
 /* Program end, also after an error or a break (spec 4.9, 12.3): the
  * framebuffers and layers are closed (writing to N again, the screen

@@ -25,6 +25,8 @@ int bind_input_register(bind_ctx *b, bas_vm *vm);
 int bind_ray_register(bind_ctx *b, bas_vm *vm);
 int bind_ray_fun_register(bind_ctx *b, bas_vm *vm);
 int bind_play_register(bind_ctx *b, bas_vm *vm);
+/* RUN f$, CHAIN f$ and MM.CMDLINE$ in a program (cmd_chain.c). */
+int bind_chain_register(bind_ctx *b, bas_vm *vm);
 
 /* Makes b's platform pull b's mixer (cmd_play.c). */
 void bind_audio_attach(bind_ctx *b);

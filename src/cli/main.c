@@ -184,7 +184,14 @@ static int run_cli(int argc, char **argv, cli_opts *o)
         fflush(stdout);
         fprintf(stderr, "Error : %s\n", lerr);
     } else {
+        char args[256] = "";
+        size_t ao = 0;
+        for (int i = 0; i < o->nargs && ao + 1 < sizeof args; i++)
+            ao += (size_t)snprintf(args + ao, sizeof args - ao, "%s%s", i ? " " : "",
+                                   o->args[i]);
         st = bas_load(vm, text, tlen, o->prog);
+        if (st == BAS_OK && bind_set_program_text(&b, text, tlen, args))
+            st = BAS_NOMEM;
         free(text);
     }
     if (st == BAS_OK) {

@@ -1,0 +1,2 @@
+' CHAIN cannot climb out of the drive: .. stops at B:/
+CHAIN "../../outside/canary"

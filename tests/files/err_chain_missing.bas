@@ -1,0 +1,4 @@
+' CHAIN to a file that is not there
+PRINT "a"
+CHAIN "nothere.bas"
+PRINT "b"

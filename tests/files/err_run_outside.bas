@@ -1,0 +1,2 @@
+' RUN of a name that reaches out of the drives: the link is refused
+RUN "escape.bas"

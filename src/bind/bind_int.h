@@ -28,6 +28,8 @@ int bind_play_register(bind_ctx *b, bas_vm *vm);
 /* Posts PLAY's end-of-play interrupt of a file play that has ended
  * (bind_check_stop calls it after every PAUSE and poll). */
 void bind_play_poll(bind_ctx *b);
+/* RUN f$, CHAIN f$ and MM.CMDLINE$ in a program (cmd_chain.c). */
+int bind_chain_register(bind_ctx *b, bas_vm *vm);
 int bind_image_register(bind_ctx *b, bas_vm *vm); /* cmd_image.c: SAVE */
 
 /* Makes b's platform pull b's mixer (cmd_play.c). */

@@ -56,6 +56,14 @@ grep -qx 'kept' cut2.out || { echo "FAIL restart: program does not run"; fail=1;
 # NEW is kept too
 printf 'new\n' | "$r" --headless >/dev/null 2>&1
 [ -s "$XDG_STATE_HOME/raymite/program.bas" ] && { echo "FAIL restart: NEW not kept"; fail=1; }
+# raymite --prompt PROG.bas args: the program runs first (MM.CMDLINE$ from
+# the arguments), fails, and the prompt stays with its variables
+printf 'x = 7\nprint "args "; mm.cmdline$\ny = 1/0\n' >first.bas
+printf 'print x\n' | "$r" --headless --prompt first.bas a b >first.out 2>&1
+st=$?
+[ "$st" = 0 ] || { echo "FAIL --prompt PROG: status $st"; fail=1; }
+printf '%s\n' 'args a b' '[3] y = 1/0' 'Error : Divide by zero' '> print x' ' 7' '> ' >first.want
+tail -6 first.out | cmp -s - first.want || { echo "FAIL --prompt PROG: output"; diff first.want first.out; fail=1; }
 # saved options survive a restart: OPTION CASE LOWER, then LIST in a new
 # process; OPTION AUTORUN ON runs the program at the start, without the
 # banner

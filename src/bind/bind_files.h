@@ -27,6 +27,12 @@ void bind_file_parse(bind_ctx *b, const char *name, size_t len, const char *ext,
 FILE *bind_file_open(bind_ctx *b, const char *name, size_t len, const char *mode,
                      const char *ext);
 
+/* The whole of file name (ext appended as bind_file_open does), malloc'd,
+ * *out_len bytes, no terminator. Raises the file's error, "Not enough
+ * memory", or the disk I/O error on a failed read. */
+char *bind_file_read_all(bind_ctx *b, const char *name, size_t len, const char *ext,
+                         size_t *out_len);
+
 /* The sandboxed host path for loaders that open by name (malloc'd; free it
  * before raising anything). must_exist: 1 to raise "Could not find the
  * file" when it is not there; 0 when it is to be made (its folder must

@@ -22,30 +22,8 @@ static bind_ctx *ctx(void *ud)
  * error, or the loader's message, at the RUN / CHAIN line. */
 static char *read_program(bind_ctx *b, const char *name, size_t nlen, size_t *len)
 {
-    FILE *f = bind_file_open(b, name, nlen, "r", ".bas");
-    size_t cap = 65536, n = 0;
-    char *buf = malloc(cap);
-    while (buf) {
-        n += fread(buf + n, 1, cap - n, f);
-        if (n < cap)
-            break;
-        char *nb = realloc(buf, cap * 2);
-        if (!nb) {
-            free(buf);
-            buf = NULL;
-            break;
-        }
-        buf = nb;
-        cap *= 2;
-    }
-    const char *msg = !buf ? "Not enough memory"
-                    : ferror(f) ? "A hard error occurred in the low level disk I/O layer"
-                    : NULL;
-    fclose(f);
-    if (msg) {
-        free(buf);
-        bas_error(b->vm, "%s", msg);
-    }
+    size_t n;
+    char *buf = bind_file_read_all(b, name, nlen, ".bas", &n);
     char err[128];
     char *text = bind_files_load_text(b, buf, n, len, err, sizeof err);
     free(buf);

@@ -46,6 +46,37 @@ FILE *bind_file_open(bind_ctx *b, const char *name, size_t len, const char *mode
     return f;
 }
 
+char *bind_file_read_all(bind_ctx *b, const char *name, size_t len, const char *ext,
+                         size_t *out_len)
+{
+    FILE *f = bind_file_open(b, name, len, "r", ext);
+    size_t cap = 65536, n = 0;
+    char *buf = malloc(cap);
+    while (buf) {
+        n += fread(buf + n, 1, cap - n, f);
+        if (n < cap)
+            break;
+        char *nb = realloc(buf, cap * 2);
+        if (!nb) {
+            free(buf);
+            buf = NULL;
+            break;
+        }
+        buf = nb;
+        cap *= 2;
+    }
+    const char *msg = !buf ? "Not enough memory"
+                    : ferror(f) ? "A hard error occurred in the low level disk I/O layer"
+                    : NULL;
+    fclose(f); /* before any error: bas_error does not return */
+    if (msg) {
+        free(buf);
+        bas_error(b->vm, "%s", msg);
+    }
+    *out_len = n;
+    return buf;
+}
+
 char *bind_file_path(bind_ctx *b, const char *name, size_t len, int must_exist,
                      const char *ext)
 {

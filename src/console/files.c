@@ -12,33 +12,7 @@
 
 char *con_read_program(console *c, const char *name, size_t nlen, size_t *len)
 {
-    bas_vm *vm = c->cfg.vm;
-    FILE *f = bind_file_open(c->cfg.bind, name, nlen, "r", ".bas");
-    size_t cap = 65536, n = 0;
-    char *buf = malloc(cap);
-    while (buf) {
-        n += fread(buf + n, 1, cap - n, f);
-        if (n < cap)
-            break;
-        char *nb = realloc(buf, cap * 2);
-        if (!nb) {
-            free(buf);
-            buf = NULL;
-            break;
-        }
-        buf = nb;
-        cap *= 2;
-    }
-    const char *msg = !buf ? "Not enough memory"
-                    : ferror(f) ? "A hard error occurred in the low level disk I/O layer"
-                    : NULL;
-    fclose(f);
-    if (msg) {
-        free(buf);
-        bas_error(vm, "%s", msg);
-    }
-    *len = n;
-    return buf;
+    return bind_file_read_all(c->cfg.bind, name, nlen, ".bas", len);
 }
 
 void con_write_program(console *c, const char *name, size_t nlen)

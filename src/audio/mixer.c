@@ -725,11 +725,11 @@ void au_skip(au_mixer *m, uint64_t frames)
          * come on time; a skip beyond a minute of audio leaves the rest
          * unplayed (bounded work for an hour's PAUSE over a looping MOD) */
         int16_t scratch[2 * 1024];
-        uint64_t todo = frames < (uint64_t)AU_RATE * 60 ? frames : (uint64_t)AU_RATE * 60;
-        while (todo > 0 && m->mode != AU_NOTHING) {
-            size_t k = todo > 1024 ? 1024 : (size_t)todo;
+        uint64_t left = frames < (uint64_t)AU_RATE * 60 ? frames : (uint64_t)AU_RATE * 60;
+        while (left > 0 && m->mode != AU_NOTHING) {
+            size_t k = left > 1024 ? 1024 : (size_t)left;
             au_render(m, scratch, k);
-            todo -= k;
+            left -= k;
         }
     } else if (m->mode == AU_SOUND) {
         uint64_t steps = (m->sound_tick + frames) / SOUND_STEP_FRAMES;

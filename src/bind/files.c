@@ -50,29 +50,14 @@ char *bind_file_read_all(bind_ctx *b, const char *name, size_t len, const char *
                          size_t *out_len)
 {
     FILE *f = bind_file_open(b, name, len, "r", ext);
-    size_t cap = 65536, n = 0;
-    char *buf = malloc(cap);
-    while (buf) {
-        n += fread(buf + n, 1, cap - n, f);
-        if (n < cap)
-            break;
-        char *nb = realloc(buf, cap * 2);
-        if (!nb) {
-            free(buf);
-            buf = NULL;
-            break;
-        }
-        buf = nb;
-        cap *= 2;
-    }
-    const char *msg = !buf ? "Not enough memory"
+    size_t n = 0;
+    char *buf = fs_read_stream(f, &n);
+    const char *msg = buf ? NULL
                     : ferror(f) ? "A hard error occurred in the low level disk I/O layer"
-                    : NULL;
+                    : "Not enough memory";
     fclose(f); /* before any error: bas_error does not return */
-    if (msg) {
-        free(buf);
+    if (msg)
         bas_error(b->vm, "%s", msg);
-    }
     *out_len = n;
     return buf;
 }

@@ -117,6 +117,11 @@ fs_err fs_stat(fs_ctx *fs, const fs_path *p, fs_info *out);
  * (the firmware's RANDOM). Devices, FIFOs and directories are refused. */
 FILE *fs_open(fs_ctx *fs, const fs_path *p, const char *mode, fs_err *err);
 
+/* The rest of the open stream f (not closed), malloc'd, *len bytes, no
+ * terminator. NULL when out of memory or when a read fails (ferror(f) then
+ * says which). The one whole-file reader of program files and loaders. */
+char *fs_read_stream(FILE *f, size_t *len);
+
 /* The sandboxed host path of p (malloc'd, caller frees), for libraries that
  * open by name (libpng, the sprite loader). must_exist: 1 the entry must
  * exist, 0 only its folder. */

@@ -84,11 +84,11 @@ static int st_settick(bas_vm *vm, int pc)
     for (int q = p;; q++) {
         const tok *t = &vm->toks[q];
         if (bas_stmt_end(t) || (depth == 0 && t->k == TK_COMMA)) {
-            if (n >= 3)
-                bas_raise(vm, "Argument count");
             ends[n++] = q;
             if (bas_stmt_end(t))
                 break;
+            if (n >= 3) /* a fourth argument follows */
+                bas_raise(vm, "Argument count");
             starts[n] = q + 1;
             continue;
         }

@@ -5,7 +5,7 @@ add_library(raymite_bind STATIC
   ray_common.c cmd_ray.c fun_ray.c cmd_play.c files.c cmd_files.c cmd_channels.c include.c
   cmd_chain.c)
 # the drawing commands of issue 13 beyond cmd_graphics.c
-target_sources(raymite_bind PRIVATE cmd_shapes.c cmd_image.c)
+target_sources(raymite_bind PRIVATE cmd_shapes.c cmd_image.c cmd_display.c)
 target_include_directories(raymite_bind PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(raymite_bind
   PUBLIC raymite_basic raymite_gfx raymite_platform raymite_engine raymite_audio raymite_decode

@@ -45,6 +45,13 @@ typedef struct bind_ctx {
  * engine. Returns 0, or -1 when out of memory (bind_free is still safe). */
 int bind_init(bind_ctx *b);
 
+/* The device raymite is (--edition, --resolution): gfx_configure, and
+ * MM.DEVICE$ / MM.INFO(DEVICE) follow ("PicoMiteVGA", "PicoMiteHDMI",
+ * "PicoMite" for an LCD panel). Call before bind_register and the
+ * platform. Returns 0, or -1 for a resolution the edition has not (or no
+ * memory); b is unchanged then. */
+int bind_configure_display(bind_ctx *b, gfx_edition ed, int res_w, int res_h);
+
 /* Frees everything bind_init and the program allocated. Safe twice. */
 void bind_free(bind_ctx *b);
 

@@ -12,6 +12,7 @@
 /* Each family registers its own names; 0 or -1 (out of memory). */
 int bind_graphics_register(bind_ctx *b, bas_vm *vm);
 int bind_framebuffer_register(bind_ctx *b, bas_vm *vm);
+int bind_display_register(bind_ctx *b, bas_vm *vm); /* cmd_display.c: MODE, RESOLUTION */
 int bind_shapes_register(bind_ctx *b, bas_vm *vm);
 /* PIXEL, single and array forms (cmd_shapes.c). */
 void bind_cmd_pixel(bas_vm *vm, bas_args *a, void *ud);

@@ -37,7 +37,7 @@ static void fb_layer(bas_vm *vm, bas_args *a, bind_ctx *b)
 {
     bool top = bas_arg_word(a, "TOP") != 0;
     bas_arg_check(a, 0, 1);
-    int c = (int)bind_arg_int_or(a, 0, 0, 15, 0);
+    int c = (int)bind_arg_int_or(a, 0, 0, b->gfx.bpp == 8 ? 255 : 15, 0);
     bind_gfx_check(vm, gfx_fb_layer(&b->gfx, top, c));
 }
 
@@ -85,6 +85,8 @@ static void fb_close(bas_vm *vm, bas_args *a, bind_ctx *b)
 static void cmd_framebuffer(bas_vm *vm, bas_args *a, void *ud)
 {
     bind_ctx *b = ctx(ud);
+    if (b->gfx.edition == GFX_ED_LCD) /* 4-bit buffers over an RGB565 panel */
+        bas_error(vm, "FRAMEBUFFER on an LCD panel is not supported yet (raymite)");
     if (bas_arg_word(a, "CREATE"))
         fb_create(vm, a, b);
     else if (bas_arg_word(a, "LAYER"))

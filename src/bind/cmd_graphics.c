@@ -14,14 +14,6 @@ static bind_ctx *ctx(void *ud)
     return ud;
 }
 
-/* MODE n */
-static void cmd_mode(bas_vm *vm, bas_args *a, void *ud)
-{
-    bas_arg_check(a, 1, 1);
-    int n = (int)bas_arg_int(a, 0, GFX_MODE_MIN, GFX_MODE_MAX);
-    bind_gfx_check(vm, gfx_mode(&ctx(ud)->gfx, n));
-}
-
 /* CLS [colour] */
 static void cmd_cls(bas_vm *vm, bas_args *a, void *ud)
 {
@@ -303,7 +295,7 @@ int bind_graphics_register(bind_ctx *b, bas_vm *vm)
         const char *name;
         bas_cmd_fn fn;
     } cmds[] = {
-        {"MODE", cmd_mode},     {"CLS", cmd_cls},       {"PIXEL", bind_cmd_pixel},
+        {"CLS", cmd_cls},       {"PIXEL", bind_cmd_pixel},
         {"LINE", cmd_line},     {"BOX", cmd_box},       {"CIRCLE", cmd_circle},
         {"TEXT", cmd_text},     {"COLOUR", cmd_colour}, {"COLOR", cmd_colour},
         {"FONT", cmd_font},     {"TILE", cmd_tile},

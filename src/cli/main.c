@@ -88,6 +88,13 @@ static int run_cli(int argc, char **argv, cli_opts *o)
         fprintf(stderr, "raymite: out of memory\n");
         return 1;
     }
+    if (bind_configure_display(&b, (gfx_edition)o->edition, o->res_w, o->res_h)) {
+        free(src);
+        bind_free(&b);
+        fprintf(stderr, "raymite: --resolution %dx%d is not a resolution of the %s edition\n",
+                o->res_w, o->res_h, o->edition == 1 ? "hdmi" : o->edition == 2 ? "lcd" : "vga");
+        return 2;
+    }
     console_host ch = {0};
     bas_host host;
     console_host_init(&ch, &host);

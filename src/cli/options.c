@@ -55,6 +55,36 @@ static int set_scale(cli_opts *o, const char *arg, char *err, size_t errlen)
     return 0;
 }
 
+/* --edition vga | hdmi | picocalc | lcd */
+static int set_edition(cli_opts *o, const char *arg, char *err, size_t errlen)
+{
+    static const char *const names[] = {"vga", "hdmi", "lcd", "picocalc"};
+    for (int i = 0; i < 4; i++)
+        if (strcmp(arg, names[i]) == 0) {
+            o->edition = i == 3 ? 2 : i;
+            if (i == 3 && !o->res_w) {
+                o->res_w = 320;
+                o->res_h = 320;
+            }
+            return 0;
+        }
+    snprintf(err, errlen, "--edition needs vga, hdmi, picocalc or lcd, not '%s'", arg);
+    return -1;
+}
+
+/* --resolution WxH (checked against the edition once all options are read) */
+static int set_resolution(cli_opts *o, const char *arg, char *err, size_t errlen)
+{
+    int w = 0, h = 0, n = 0;
+    if (sscanf(arg, "%5dx%5d%n", &w, &h, &n) != 2 || arg[n] || w < 1 || h < 1) {
+        snprintf(err, errlen, "--resolution needs WIDTHxHEIGHT such as 800x600, not '%s'", arg);
+        return -1;
+    }
+    o->res_w = w;
+    o->res_h = h;
+    return 0;
+}
+
 static int set_frames(cli_opts *o, const char *arg, char *err, size_t errlen)
 {
     return whole("--frames", arg, 1, 1000000000L, &o->frames, err, errlen);
@@ -206,6 +236,8 @@ static const opt_def options[] = {
     {"--headless", NULL, set_headless, "no window: virtual clock, scripted keys, captures"},
     {"--window", NULL, set_window, "open the window, fail without a display"},
     {"--scale", "N", set_scale, "window pixel size (default 3); headless PNG/GIF size (1)"},
+    {"--edition", "E", set_edition, "the device: vga (default), hdmi, picocalc (320x320 LCD), lcd"},
+    {"--resolution", "WxH", set_resolution, "OPTION RESOLUTION (vga/hdmi) or the LCD panel's size"},
     {"--frames", "N", set_frames, "headless: end after N presented frames (exit 0)"},
     {"--keys", "SCRIPT", set_keys, "headless keys and text \"T:KEY[*N] T:\\\"text\\n\\\" ...\", T in 1/60 s"},
     {"--seconds", "S", set_seconds, "headless: end when the virtual clock reaches S s (exit 0)"},

@@ -27,6 +27,9 @@ typedef struct cli_opts {
     uint64_t seed;
     int continuation;     /* --continuation: OPTION CONTINUATION LINES ON */
     int strict;           /* --strict: reject raymite language extensions */
+    int edition;          /* --edition: 0 vga (default), 1 hdmi, 2 lcd
+                             (gfx_edition); picocalc = lcd 320x320 */
+    int res_w, res_h;     /* --resolution WxH (0 x 0: the edition's default) */
     int prompt;           /* --prompt (or no PROG given): the console */
     int has_display;      /* --has-display: exit 0 when a window can open */
     const char *drive[2]; /* --drive A=DIR / B=DIR: the folders of A: and B:

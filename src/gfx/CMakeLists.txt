@@ -1,7 +1,7 @@
 # src/gfx: 4bpp/1bpp surfaces, framebuffers, drawing, fonts, console and
 # sprite buffers. Pure C (libm only); no SDL, libpng or giflib.
 add_library(raymite_gfx STATIC
-  colour.c surface.c display.c draw.c fw_line.c circle.c fwmath.c shapes.c text.c
+  colour.c modes.c surface.c display.c draw.c fw_line.c circle.c fwmath.c shapes.c text.c
   console.c font_data.c
   sprite.c spr_parse.c spr_file.c)
 # issue 13's shapes and MODE 1 tiles, off the shared list

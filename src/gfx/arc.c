@@ -14,7 +14,7 @@
 typedef struct arc_ctx {
     long long x, y, r1, r2;
     int start, end; /* 0..359, end > start (end may exceed 359) */
-    uint8_t v;
+    gfx_ink v;
 } arc_ctx;
 
 /* The whole-degree angle of (dx, dy), clockwise from straight up. */
@@ -147,7 +147,7 @@ gfx_status gfx_arc(gfx_state *gs, int x, int y, int r1, int r2, int a1,
  * in floats, spans from (int)(x + 1) to (int)x' between pairs. */
 static gfx_status scan_fill(gfx_state *gs, const gfx_surf *s, const float *px,
                             const float *py, int nv, long long ymin,
-                            long long ymax, uint8_t vf)
+                            long long ymax, gfx_ink vf)
 {
     float *node = gs->mem.alloc(gs->mem.ctx, (size_t)nv * sizeof(float));
     if (!node)
@@ -250,7 +250,7 @@ gfx_status gfx_polygon_fill(gfx_state *gs, const float *x, const float *y,
         nv++;
     }
     gfx_status st = GFX_OK;
-    uint8_t vc = gfx_surf_colour(&s, c);
+    gfx_ink vc = gfx_surf_colour(&s, c);
     if (nv > 5) {
         st = scan_fill(gs, &s, px, py, nv, ymin, ymax, gfx_surf_colour(&s, f));
         if (st == GFX_OK)

@@ -17,11 +17,11 @@ static unsigned rd16(const uint8_t *p)
 
 /* The stored value a 24-bit colour becomes: RGB121 in the 4-bit modes;
  * in MODE 1 set when any of its bytes is &H40 or more. */
-static uint8_t ink(const gfx_surf *s, uint32_t rgb)
+static gfx_ink ink(const gfx_surf *s, uint32_t rgb)
 {
     if (s->bpp == 1)
         return (rgb & 0xC0C0C0u) != 0;
-    return gfx_rgb121(rgb);
+    return gfx_fmt_colour(s->fmt, rgb);
 }
 
 const char *gfx_bmp_load(gfx_state *gs, const uint8_t *d, size_t n, int x, int y,

@@ -25,9 +25,49 @@ static size_t row_bytes(int w)
     return n % 4 ? n + 4 - n % 4 : n;
 }
 
+static size_t row_bytes24(int w)
+{
+    size_t n = (size_t)w * 3;
+    return n % 4 ? n + 4 - n % 4 : n;
+}
+
 size_t gfx_bmp_save_bytes(int w, int h)
 {
-    return GFX_BMP_HEADER + row_bytes(w) * (size_t)h;
+    size_t a = GFX_BMP_HEADER + row_bytes(w) * (size_t)h;
+    size_t b = 54 + row_bytes24(w) * (size_t)h;
+    return a > b ? a : b;
+}
+
+/* The 8- and 16-bit modes: the firmware's 24-bit form (54-byte header,
+ * no resolution fields, rows of the read-back's blue, green, red bytes,
+ * padded to 4 with zeros; the size field 54 + 3 * w * h). */
+static size_t save24(const gfx_state *gs, int x, int y, int w, int h, uint8_t *out)
+{
+    memset(out, 0, 54);
+    out[0] = 'B';
+    out[1] = 'M';
+    put32(out + 2, (uint32_t)(54 + 3 * (size_t)w * (size_t)h));
+    out[10] = 54;
+    uint8_t *ih = out + 14;
+    ih[0] = 40;
+    put32(ih + 4, (uint32_t)w);
+    put32(ih + 8, (uint32_t)h);
+    ih[12] = 1;
+    ih[14] = 24;
+    gfx_surf s = gfx_surf_of(gs, gs->target);
+    size_t rb = row_bytes24(w);
+    uint8_t *p = out + 54;
+    for (int row = y + h - 1; row >= y; row--) {
+        memset(p, 0, rb);
+        for (int k = 0; k < w; k++) {
+            uint32_t c = gfx_fmt_read(s.fmt, gfx_surf_get(&s, x + k, row));
+            p[3 * k] = (uint8_t)c;
+            p[3 * k + 1] = (uint8_t)(c >> 8);
+            p[3 * k + 2] = (uint8_t)(c >> 16);
+        }
+        p += rb;
+    }
+    return (size_t)(p - out);
 }
 
 /* The display's RGB121 index as the file's palette numbers it. */
@@ -42,13 +82,13 @@ static uint8_t file_index(uint8_t v)
 static uint8_t read_index(const gfx_state *gs, const gfx_surf *s,
                           const gfx_surf *l, int x, int y)
 {
-    uint8_t v = gfx_surf_get(s, x, y);
+    uint8_t v = (uint8_t)gfx_surf_get(s, x, y);
     if (s->bpp == 1) {
         size_t t = (size_t)(y / gs->tile_h) * (size_t)gs->tiles_x + (size_t)(x / 8);
         return v ? gs->tile_fg[t] : gs->tile_bg[t];
     }
     if (l) {
-        uint8_t lv = gfx_surf_get(l, x, y);
+        uint8_t lv = (uint8_t)gfx_surf_get(l, x, y);
         if (lv != gs->transparent[GFX_BUF_L])
             v = lv;
     }
@@ -57,6 +97,8 @@ static uint8_t read_index(const gfx_state *gs, const gfx_surf *s,
 
 size_t gfx_bmp_save(const gfx_state *gs, int x, int y, int w, int h, uint8_t *out)
 {
+    if (gs->bpp > 4)
+        return save24(gs, x, y, w, h, out);
     size_t half = (size_t)w * (size_t)h / 2;
     memset(out, 0, GFX_BMP_HEADER);
     out[0] = 'B';

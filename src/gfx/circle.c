@@ -127,7 +127,7 @@ static long long fill_half(const mcircle *c, long long t, bool swapped)
 /* Outline pixels of row offset t at screen row py: DrawPixel at x +- A for
  * the steps on this row and at x +- B for the step a = t. */
 static void outline_row(const gfx_surf *s, const mcircle *c, long long x,
-                        long long py, long long t, uint8_t v)
+                        long long py, long long t, gfx_ink v)
 {
     long long lo, hi;
     steps_on_row(c, t, &lo, &hi);
@@ -209,7 +209,7 @@ typedef struct fill_ctx {
     mcircle c[2];
     int n;
     long long x;
-    uint8_t v;
+    gfx_ink v;
 } fill_ctx;
 
 static void fill_row(const gfx_surf *s, long long py, long long t, void *vp)
@@ -228,7 +228,7 @@ static void fill_row(const gfx_surf *s, long long py, long long t, void *vp)
 typedef struct ring_ctx {
     mcircle outer, inner;
     long long x;
-    uint8_t v;
+    gfx_ink v;
 } ring_ctx;
 
 static void ring_row(const gfx_surf *s, long long py, long long t, void *vp)
@@ -249,7 +249,7 @@ static void ring_row(const gfx_surf *s, long long py, long long t, void *vp)
 typedef struct outline_ctx {
     mcircle c;
     long long x;
-    uint8_t v;
+    gfx_ink v;
 } outline_ctx;
 
 static void outline_fn(const gfx_surf *s, long long py, long long t, void *vp)
@@ -274,7 +274,7 @@ static long long fixed_aspect(double aspect)
  * `two`, the one of radius r - 1 merged in (the firmware's fill loop runs
  * once per unit of width, and CIRCLE's default width 1 gives two). */
 static void filled(const gfx_surf *s, long long x, long long y, long long r,
-                   int runs, double aspect, uint8_t v)
+                   int runs, double aspect, gfx_ink v)
 {
     fill_ctx f;
     f.n = 0;
@@ -297,7 +297,7 @@ gfx_status gfx_circle(gfx_state *gs, int x, int y, int r, int lw,
     if (r > (1 << 30))
         r = 1 << 30;
     gfx_surf s = gfx_surf_target(gs);
-    uint8_t vc = gfx_surf_colour(&s, c);
+    gfx_ink vc = gfx_surf_colour(&s, c);
     if (lw > 1) {
         if (fill >= 0) {
             /* a disc in the outline colour, then one of the fill colour

@@ -19,7 +19,7 @@ int gfx_console_column(const gfx_state *gs)
 
 /* Moves to the start of the next line, scrolling the target when that line
  * would not fit above the bottom edge. */
-static void newline(gfx_state *gs, const gfx_surf *s, int ch, uint8_t bg)
+static void newline(gfx_state *gs, const gfx_surf *s, int ch, gfx_ink bg)
 {
     gs->cursor_x = 0;
     long long y = (long long)gs->cursor_y + ch;
@@ -34,7 +34,7 @@ static void newline(gfx_state *gs, const gfx_surf *s, int ch, uint8_t bg)
 }
 
 static void put_cell(gfx_state *gs, const gfx_surf *s, const gfx_font_info *f,
-                     int c, int cw, int ch, uint8_t fg, uint8_t bg)
+                     int c, int cw, int ch, gfx_ink fg, gfx_ink bg)
 {
     if ((long long)gs->cursor_x + cw > s->w && gs->cursor_x > 0)
         newline(gs, s, ch, bg);
@@ -51,7 +51,7 @@ void gfx_print(gfx_state *gs, const char *str, size_t len)
         return;
     gfx_surf s = gfx_surf_target(gs);
     int cw = f.w * gs->font_scale, ch = f.h * gs->font_scale;
-    uint8_t fg = gfx_surf_colour(&s, gs->fg), bg = gfx_surf_colour(&s, gs->bg);
+    gfx_ink fg = gfx_surf_colour(&s, gs->fg), bg = gfx_surf_colour(&s, gs->bg);
     /* A cursor placed far off the target (PRINT @) is clamped so the
      * arithmetic below stays within int. */
     if (gs->cursor_x < -GFX_MAX_W || gs->cursor_x > GFX_MAX_W * 2)

@@ -21,7 +21,7 @@ static void std_release(void *ctx, void *block)
 static const char *const status_text[GFX_STATUS_COUNT] = {
     [GFX_OK] = "ok",
     [GFX_ERR_NO_MEMORY] = "not enough memory",
-    [GFX_ERR_MODE] = "mode outside 1 to 3",
+    [GFX_ERR_MODE] = "no such mode in this edition",
     [GFX_ERR_RANGE] = "argument out of range",
     [GFX_ERR_BAD_BUFFER] = "buffer code not allowed here",
     [GFX_ERR_FB_EXISTS] = "framebuffer already exists",
@@ -42,6 +42,7 @@ static const char *const status_text[GFX_STATUS_COUNT] = {
     [GFX_ERR_SPR_SHORT] = "sprite file too short",
     [GFX_ERR_FILE_NOT_FOUND] = "file not found",
     [GFX_ERR_FILE_READ] = "file cannot be read",
+    [GFX_ERR_MODE_RES] = "mode not available in this resolution",
 };
 
 const char *gfx_status_text(gfx_status status)
@@ -80,13 +81,6 @@ static uint8_t *fresh(gfx_state *gs, size_t bytes)
     return p;
 }
 
-static void geometry(int n, int *w, int *h, int *bpp)
-{
-    *w = n == 2 ? 320 : 640;
-    *h = n == 2 ? 240 : 480;
-    *bpp = n == 1 ? 1 : 4;
-}
-
 gfx_status gfx_init(gfx_state *gs, const ray_alloc *mem)
 {
     memset(gs, 0, sizeof *gs);
@@ -96,6 +90,9 @@ gfx_status gfx_init(gfx_state *gs, const ray_alloc *mem)
         gs->mem.alloc = std_alloc;
         gs->mem.release = std_release;
     }
+    gs->edition = GFX_ED_VGA;
+    gs->res_w = 640;
+    gs->res_h = 480;
     return gfx_mode(gs, GFX_MODE_BOOT);
 }
 
@@ -110,20 +107,60 @@ void gfx_free(gfx_state *gs)
     gs->tile_fg = gs->tile_bg = NULL;
 }
 
+gfx_status gfx_configure(gfx_state *gs, gfx_edition edition, int res_w,
+                         int res_h)
+{
+    if (res_w == 0 && res_h == 0) {
+        res_w = edition == GFX_ED_LCD ? 320 : 640;
+        res_h = edition == GFX_ED_LCD ? 320 : 480;
+    }
+    if (!gfx_resolution_ok(edition, res_w, res_h))
+        return GFX_ERR_RANGE;
+    gfx_edition e0 = gs->edition;
+    int w0 = gs->res_w, h0 = gs->res_h;
+    gs->edition = edition;
+    gs->res_w = res_w;
+    gs->res_h = res_h;
+    gfx_status st = gfx_mode(gs, GFX_MODE_BOOT);
+    if (st != GFX_OK) {
+        gs->edition = e0;
+        gs->res_w = w0;
+        gs->res_h = h0;
+    }
+    return st;
+}
+
+/* The font setmode() starts a mode with: font 7 in the half-size modes,
+ * font 1 otherwise, except at the HDMI build's 1280x720 and 1024x768
+ * (neither "FullColour" nor "MediumRes"), where MODE 1 starts in font 3. */
+static int boot_font(const gfx_state *gs, int n)
+{
+    bool big = gs->edition == GFX_ED_HDMI && gs->res_w >= 1024 && gs->res_h >= 720;
+    if (n == 2 || n == 4 || n == 5)
+        return 7;
+    return big && n == 1 ? 3 : 1;
+}
+
 gfx_status gfx_mode(gfx_state *gs, int n)
 {
-    if (n < GFX_MODE_MIN || n > GFX_MODE_MAX)
-        return GFX_ERR_MODE;
-    int w, h, bpp;
-    geometry(n, &w, &h, &bpp);
-    int stride = bpp == 1 ? w / 8 : w / 2;
+    int w, h;
+    gfx_fmt fmt;
+    gfx_status st = gfx_mode_geometry(gs->edition, gs->res_w, gs->res_h, n,
+                                      &w, &h, &fmt);
+    if (st != GFX_OK)
+        return st;
+    int bpp = fmt == GFX_FMT_MONO ? 1 : fmt == GFX_FMT_121 ? 4
+              : fmt == GFX_FMT_332 ? 8 : 16;
+    int stride = w * bpp / 8;
     size_t bytes = (size_t)stride * (size_t)h;
     uint8_t *display = fresh(gs, bytes);
     if (!display)
         return GFX_ERR_NO_MEMORY;
     uint8_t *tiles = NULL;
-    if (n == 1) {
-        tiles = fresh(gs, 2 * (size_t)GFX_TILES_X * GFX_TILES_Y_MAX);
+    int tiles_x = (w + 7) / 8;
+    size_t cap = (size_t)tiles_x * (size_t)((h + 7) / 8);
+    if (fmt == GFX_FMT_MONO) {
+        tiles = fresh(gs, 2 * cap);
         if (!tiles) {
             gs->mem.release(gs->mem.ctx, display);
             return GFX_ERR_NO_MEMORY;
@@ -132,18 +169,23 @@ gfx_status gfx_mode(gfx_state *gs, int n)
     if (gs->tile_fg)
         gs->mem.release(gs->mem.ctx, gs->tile_fg);
     gs->tile_fg = tiles;
-    gs->tile_bg = tiles ? tiles + GFX_TILES_X * GFX_TILES_Y_MAX : NULL;
-    gs->tiles_x = tiles ? GFX_TILES_X : 0;
-    gs->tile_h = 12; /* the boot font's height */
+    gs->tile_bg = tiles ? tiles + cap : NULL;
+    gs->tiles_cap = tiles ? cap : 0;
+    gs->tiles_x = tiles ? tiles_x : 0;
+    gs->font = boot_font(gs, n);
+    int fw = 8, fh = 12;
+    gfx_font_cell(gs->font, &fw, &fh);
+    gs->tile_h = fh < 8 ? 8 : fh; /* the boot font's height */
     gs->tiles_y = tiles ? (h + gs->tile_h - 1) / gs->tile_h : 0;
     if (tiles) /* white on black, the firmware's default colours */
-        memset(tiles, 15, (size_t)GFX_TILES_X * GFX_TILES_Y_MAX);
+        memset(tiles, 15, cap);
     for (int b = 0; b < GFX_BUF_COUNT; b++)
         release(gs, (gfx_buf)b);
     gs->buf[GFX_BUF_N] = display;
     gs->mode = n;
     gs->hres = w;
     gs->vres = h;
+    gs->fmt = fmt;
     gs->bpp = bpp;
     gs->stride = stride;
     gs->bytes = bytes;
@@ -151,7 +193,6 @@ gfx_status gfx_mode(gfx_state *gs, int n)
     memset(gs->transparent, 0, sizeof gs->transparent);
     gs->fg = 0xFFFFFF;
     gs->bg = 0x000000;
-    gs->font = n == 2 ? 7 : 1;
     gs->font_scale = 1;
     gs->cursor_x = gs->cursor_y = 0;
     gs->last_x = gs->last_y = 0;
@@ -172,7 +213,7 @@ gfx_status gfx_fb_create(gfx_state *gs, gfx_buf which)
 gfx_status gfx_fb_layer(gfx_state *gs, bool top, int transparent)
 {
     gfx_buf which = top ? GFX_BUF_T : GFX_BUF_L;
-    if (transparent < 0 || transparent > 15)
+    if (transparent < 0 || transparent > (gs->bpp == 8 ? 255 : 15))
         return GFX_ERR_RANGE;
     if (gs->buf[which])
         return GFX_ERR_FB_EXISTS;
@@ -183,7 +224,7 @@ gfx_status gfx_fb_layer(gfx_state *gs, bool top, int transparent)
     gs->transparent[which] = (uint8_t)transparent;
     gfx_surf s = gfx_surf_of(gs, which);
     gfx_surf_rect(&s, 0, 0, s.w - 1, s.h - 1,
-                  gfx_surf_ink(&s, (uint8_t)transparent));
+                  gfx_surf_ink(&s, (uint32_t)transparent));
     return GFX_OK;
 }
 
@@ -277,7 +318,7 @@ gfx_status gfx_blit(gfx_state *gs, gfx_buf from, gfx_buf to, int xin, int yin,
         return GFX_OK;
     if (gfx_buf_shown(db))
         gs->n_drawn = true;
-    int skipv = skip < 0 ? -1 : gfx_surf_ink(&s, (uint8_t)skip);
+    long skipv = skip < 0 ? -1 : (long)gfx_surf_ink(&s, (uint32_t)skip);
     /* Same buffer: walk away from the overlap so no source pixel is
      * overwritten before it is read. */
     bool back_y = sb == db && y1 > y0;
@@ -286,8 +327,8 @@ gfx_status gfx_blit(gfx_state *gs, gfx_buf from, gfx_buf to, int xin, int yin,
         long long jj = back_y ? ch - 1 - j : j;
         for (long long i = 0; i < cw; i++) {
             long long ii = back_x ? cw - 1 - i : i;
-            uint8_t v = gfx_surf_get(&s, (int)(x0 + ii), (int)(y0 + jj));
-            if (v != skipv)
+            gfx_ink v = gfx_surf_get(&s, (int)(x0 + ii), (int)(y0 + jj));
+            if ((long)v != skipv)
                 gfx_surf_put(&d, (int)(x1 + ii), (int)(y1 + jj), v);
         }
     }
@@ -312,9 +353,74 @@ size_t gfx_composite_bytes(const gfx_state *gs)
     return (size_t)(gs->hres / 2) * (size_t)gs->vres;
 }
 
+bool gfx_deep(const gfx_state *gs)
+{
+    return gs->bpp > 4;
+}
+
+/* The stored value the screen shows at (x, y): T over L over N. */
+static gfx_ink shown_at(const gfx_state *gs, const gfx_surf *n,
+                        const gfx_surf *l, const gfx_surf *t, int x, int y)
+{
+    if (t->p) {
+        gfx_ink v = gfx_surf_get(t, x, y);
+        if (v != gs->transparent[GFX_BUF_T])
+            return v;
+    }
+    if (l->p) {
+        gfx_ink v = gfx_surf_get(l, x, y);
+        if (v != gs->transparent[GFX_BUF_L])
+            return v;
+    }
+    return gfx_surf_get(n, x, y);
+}
+
+void gfx_composite_rgb(const gfx_state *gs, const uint8_t pal16[16][3],
+                       uint32_t *out)
+{
+    if (gs->bpp <= 4) { /* the 16-colour image, through the palette */
+        size_t rb = (size_t)(gs->hres / 2), need = rb * (size_t)gs->vres;
+        uint8_t *tmp = gs->mem.alloc(gs->mem.ctx, need ? need : 1);
+        if (!tmp) {
+            memset(out, 0, sizeof *out * (size_t)gs->hres * (size_t)gs->vres);
+            return;
+        }
+        gfx_composite(gs, tmp);
+        for (int y = 0; y < gs->vres; y++)
+            for (int x = 0; x < gs->hres; x++) {
+                uint8_t b = tmp[(size_t)y * rb + (size_t)(x / 2)];
+                out[(size_t)y * (size_t)gs->hres + (size_t)x] = gfx_fmt_show(
+                    GFX_FMT_121, (x & 1) ? b >> 4 : b & 15, pal16);
+            }
+        gs->mem.release(gs->mem.ctx, tmp);
+        return;
+    }
+    gfx_surf n = gfx_surf_of(gs, GFX_BUF_N), none = n;
+    none.p = NULL;
+    gfx_surf l = gs->buf[GFX_BUF_L] ? gfx_surf_of(gs, GFX_BUF_L) : none;
+    gfx_surf t = gs->buf[GFX_BUF_T] ? gfx_surf_of(gs, GFX_BUF_T) : none;
+    for (int y = 0; y < gs->vres; y++)
+        for (int x = 0; x < gs->hres; x++)
+            out[(size_t)y * (size_t)gs->hres + (size_t)x] =
+                gfx_fmt_show(gs->fmt, shown_at(gs, &n, &l, &t, x, y), pal16);
+}
+
 void gfx_composite(const gfx_state *gs, uint8_t *out)
 {
     size_t row_bytes = (size_t)(gs->hres / 2);
+    if (gs->bpp > 4) { /* the nearest of the 16 colours, for 4-bit users */
+        gfx_surf n = gfx_surf_of(gs, GFX_BUF_N), none = n;
+        none.p = NULL;
+        gfx_surf l = gs->buf[GFX_BUF_L] ? gfx_surf_of(gs, GFX_BUF_L) : none;
+        gfx_surf t = gs->buf[GFX_BUF_T] ? gfx_surf_of(gs, GFX_BUF_T) : none;
+        memset(out, 0, row_bytes * (size_t)gs->vres);
+        for (int y = 0; y < gs->vres; y++)
+            for (int x = 0; x < gs->hres; x++) {
+                uint8_t v = gfx_rgb121(gfx_fmt_read(gs->fmt, shown_at(gs, &n, &l, &t, x, y)));
+                out[(size_t)y * row_bytes + (size_t)(x / 2)] |= (uint8_t)((x & 1) ? v << 4 : v);
+            }
+        return;
+    }
     if (gs->bpp == 1) {
         gfx_surf n = gfx_surf_of(gs, GFX_BUF_N);
         for (int y = 0; y < gs->vres; y++)
@@ -324,7 +430,7 @@ void gfx_composite(const gfx_state *gs, uint8_t *out)
                            (size_t)(x / 8);
                 uint8_t fg = gs->tile_fg[t], bg = gs->tile_bg[t];
                 uint8_t a = gfx_surf_get(&n, x, y) ? fg : bg;
-                uint8_t b = gfx_surf_get(&n, x + 1, y) ? fg : bg;
+                uint8_t b = x + 1 < gs->hres && gfx_surf_get(&n, x + 1, y) ? fg : bg;
                 out[(size_t)y * row_bytes + (size_t)(x / 2)] =
                     (uint8_t)(a | b << 4);
             }

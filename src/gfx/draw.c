@@ -20,16 +20,16 @@ void gfx_cls(gfx_state *gs, int32_t c)
         /* MODE 1's display: every pixel clear, every tile the current
          * foreground on the clearing colour */
         memset(s.p, 0, gs->bytes);
-        size_t n = (size_t)GFX_TILES_X * GFX_TILES_Y_MAX;
+        size_t n = gs->tiles_cap;
         memset(gs->tile_fg, gfx_rgb121((uint32_t)gs->fg), n);
         memset(gs->tile_bg, gfx_rgb121((uint32_t)(c >= 0 ? c : gs->bg)), n);
         gs->cursor_x = gs->cursor_y = 0;
         return;
     }
-    uint8_t v;
+    gfx_ink v;
     if (c >= 0)
         v = gfx_surf_colour(&s, c);
-    else if (gs->bpp == 4 &&
+    else if (gs->bpp >= 4 &&
              (gs->target == GFX_BUF_L || gs->target == GFX_BUF_T))
         v = gs->transparent[gs->target];
     else
@@ -53,12 +53,13 @@ gfx_status gfx_pixel_get(const gfx_state *gs, int x, int y, uint32_t *rgb)
     gfx_surf s = gfx_surf_of(gs, gs->target);
     if (x < 0 || y < 0 || x >= s.w || y >= s.h)
         return GFX_ERR_RANGE;
-    uint8_t v = gfx_surf_get(&s, x, y);
+    gfx_ink v = gfx_surf_get(&s, x, y);
     if (s.bpp == 1) { /* the colour its tile shows, whichever buffer */
         size_t t = (size_t)(y / gs->tile_h) * (size_t)gs->tiles_x + (size_t)(x / 8);
-        v = v ? gs->tile_fg[t] : gs->tile_bg[t];
+        *rgb = gfx_palette_nominal[v ? gs->tile_fg[t] : gs->tile_bg[t]];
+        return GFX_OK;
     }
-    *rgb = gfx_palette_nominal[v];
+    *rgb = gfx_fmt_read(s.fmt, v);
     return GFX_OK;
 }
 
@@ -72,7 +73,7 @@ gfx_status gfx_line(gfx_state *gs, int x1, int y1, int x2, int y2, int lw,
     if (lw == 0)
         return GFX_OK;
     gfx_surf s = gfx_surf_target(gs);
-    uint8_t v = gfx_surf_colour(&s, c);
+    gfx_ink v = gfx_surf_colour(&s, c);
     if (y1 == y2 && lw > 0) /* DrawRectangle: clamped onto the surface */
         gfx_fw_rect(&s, x1, y1, x2, (long long)y2 + lw - 1, v);
     else if (x1 == x2 && lw > 0)
@@ -113,7 +114,7 @@ gfx_status gfx_box(gfx_state *gs, int x, int y, int w, int h, int lw,
     if (t > y1 - y0)
         t = y1 - y0;
     if (t > 0) {
-        uint8_t v = gfx_surf_colour(&s, c);
+        gfx_ink v = gfx_surf_colour(&s, c);
         gfx_fw_rect(&s, x0, y0, x1, y0 + t - 1, v);     /* top */
         gfx_fw_rect(&s, x0, y1 - t + 1, x1, y1, v);     /* bottom */
         gfx_fw_rect(&s, x0, y0, x0 + t - 1, y1, v);     /* left */

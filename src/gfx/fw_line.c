@@ -40,7 +40,7 @@ static long long first_step(const walk *w, long long k)
  * row (or column) and draws them as a rectangle, which clamps onto the
  * surface; a run of one pixel is a DrawPixel, which clips. */
 static void run(const gfx_surf *s, const walk *w, long long ia, long long ib,
-                long long mn, uint8_t v)
+                long long mn, gfx_ink v)
 {
     long long a = w->maj0 + w->smaj * ia, b = w->maj0 + w->smaj * ib;
     if (ia == ib) {
@@ -77,7 +77,7 @@ static void visible_steps(const walk *w, long long size, long long *lo,
  * surface along the major axis all clamp onto the same edge pixel, so only
  * the visible ones and one run on each side are drawn. */
 static void segment(const gfx_surf *s, const walk *w, long long k,
-                    long long vlo, long long vhi, uint8_t v)
+                    long long vlo, long long vhi, gfx_ink v)
 {
     long long ia = first_step(w, k), ib = first_step(w, k + 1) - 1;
     long long mn = w->min0 + w->smin * k;
@@ -113,7 +113,7 @@ static bool has_long_segment(const walk *w, long long k0, long long k1)
 }
 
 void gfx_fw_line1(const gfx_surf *s, long long x1, long long y1, long long x2,
-                  long long y2, uint8_t v)
+                  long long y2, gfx_ink v)
 {
     walk w;
     long long dx = llabs(x2 - x1), dy = llabs(y2 - y1);
@@ -194,7 +194,7 @@ void gfx_fw_line1(const gfx_surf *s, long long x1, long long y1, long long x2,
 }
 
 void gfx_fw_drawline1(const gfx_surf *s, long long x1, long long y1,
-                      long long x2, long long y2, uint8_t v)
+                      long long x2, long long y2, gfx_ink v)
 {
     if (y1 == y2 || x1 == x2) /* DrawLine's rectangle cases */
         gfx_fw_rect(s, x1, y1, x2, y2, v);
@@ -211,7 +211,7 @@ void gfx_fw_drawline1(const gfx_surf *s, long long x1, long long y1,
  * surface are evaluated. [compat] a zero-length line divides 0 by 0 on
  * the device and lights whatever NaN converts to; here it draws nothing. */
 void gfx_fw_line_thick(const gfx_surf *s, long long x1, long long y1,
-                       long long x2, long long y2, int lw, uint8_t v)
+                       long long x2, long long y2, int lw, gfx_ink v)
 {
     float start, end;
     if (lw < 0) {

@@ -22,7 +22,8 @@ extern "C" {
 typedef enum gfx_status {
     GFX_OK = 0,
     GFX_ERR_NO_MEMORY,    /* allocation failed: `Not enough memory` */
-    GFX_ERR_MODE,         /* MODE n outside 1..3: `n is invalid (valid is 1 to 3)` */
+    GFX_ERR_MODE,         /* MODE n outside 1..gfx_mode_max: `n is invalid
+                             (valid is 1 to max)` */
     GFX_ERR_RANGE,        /* an argument outside its documented range (the
                              binder range-checks first and raises
                              `v is invalid (valid is lo to hi)`; gfx still
@@ -60,6 +61,8 @@ typedef enum gfx_status {
     GFX_ERR_FILE_NOT_FOUND, /* SPRITE LOAD of a missing file: `File not found` */
     GFX_ERR_FILE_READ,    /* a file that exists but cannot be read (a
                              directory, I/O error, over 16 MB): `File error` */
+    GFX_ERR_MODE_RES,     /* a MODE the resolution has not: `Mode not
+                             available in this resolution` */
     GFX_STATUS_COUNT
 } gfx_status;
 
@@ -68,12 +71,42 @@ const char *gfx_status_text(gfx_status status);
 
 /* ---- display geometry ------------------------------------------------------ */
 #define GFX_MODE_MIN 1
-#define GFX_MODE_MAX 3
+#define GFX_MODE_MAX 3      /* the VGA edition's; gfx_mode_max() per edition */
 #define GFX_MODE_BOOT 1     /* the start-up mode (spec 8.1) */
-#define GFX_MAX_W 640       /* widest mode */
-#define GFX_TILES_X 80      /* MODE 1 colour tiles across (8 pixels each) */
-#define GFX_TILES_Y_MAX 40  /* and down at most (TILE HEIGHT >= 12) */
-#define GFX_MAX_H 480
+#define GFX_MAX_W 1280      /* widest display of any edition */
+#define GFX_MAX_H 768
+
+/* The device raymite is (docs/gfx.md "Editions"): the RP2350 VGA build
+ * (the default), the HDMI build, or an LCD-panel PicoMite such as the
+ * ClockworkPi PicoCalc (OPTION LCDPANEL ST7796SP: 320 x 320, RGB565, no
+ * MODE). */
+typedef enum gfx_edition {
+    GFX_ED_VGA = 0,
+    GFX_ED_HDMI,
+    GFX_ED_LCD,
+} gfx_edition;
+
+/* How a buffer stores a pixel. */
+typedef enum gfx_fmt {
+    GFX_FMT_MONO = 1, /* MODE 1: 1 bit, shown in its tile's colours */
+    GFX_FMT_121,      /* 4 bits: RGB121 index (MODE 2, 3) */
+    GFX_FMT_332,      /* 8 bits: RGB332 (HDMI MODE 5) */
+    GFX_FMT_555,      /* 16 bits: RGB555 (HDMI MODE 4) */
+    GFX_FMT_565,      /* 16 bits: RGB565 (SPI LCD panels) */
+} gfx_fmt;
+
+/* The size and format of MODE n at the resolution res_w x res_h of
+ * `edition`. Returns GFX_OK, GFX_ERR_MODE (n outside 1..gfx_mode_max) or
+ * GFX_ERR_MODE_RES (the firmware's `Mode not available in this
+ * resolution`: MODE 4 off the full-colour HDMI resolutions). */
+gfx_status gfx_mode_geometry(gfx_edition edition, int res_w, int res_h, int n,
+                             int *w, int *h, gfx_fmt *fmt);
+/* The highest MODE of an edition: 3 (VGA), 5 (HDMI), 0 (LCD: no MODE). */
+int gfx_mode_max(gfx_edition edition);
+/* Whether res_w x res_h is one of the edition's OPTION RESOLUTION values
+ * (VGA: 640x480 720x400 800x600 848x480; HDMI also 800x480 1024x600
+ * 1280x720 1024x768; LCD: any panel size 8..1280 x 8..768). */
+bool gfx_resolution_ok(gfx_edition edition, int res_w, int res_h);
 
 /* Buffer codes of FRAMEBUFFER (spec 9.1). */
 typedef enum gfx_buf {
@@ -94,10 +127,13 @@ gfx_status gfx_buf_from_char(char c, gfx_buf *out);
  * font_scale, cursor_x/y, last_x/y); change them only through the calls. */
 typedef struct gfx_state {
     ray_alloc mem;               /* allocation hooks (copied at init) */
-    int mode;                    /* 1..3 */
+    gfx_edition edition;         /* gfx_configure; VGA after gfx_init */
+    int res_w, res_h;            /* OPTION RESOLUTION (LCD: the panel) */
+    int mode;                    /* 1..gfx_mode_max (LCD: 1) */
     int hres, vres;              /* MM.HRES, MM.VRES */
-    int bpp;                     /* 1 (MODE 1) or 4 */
-    int stride;                  /* bytes a row: hres / 8 or hres / 2 */
+    gfx_fmt fmt;                 /* how N stores a pixel */
+    int bpp;                     /* 1 (MODE 1), 4, 8 or 16 */
+    int stride;                  /* bytes a row: hres * bpp / 8 */
     size_t bytes;                /* bytes of one buffer: stride * vres */
     uint8_t *buf[GFX_BUF_COUNT]; /* NULL = not created; buf[N] never NULL
                                     after a successful gfx_init */
@@ -116,6 +152,7 @@ typedef struct gfx_state {
      * shows. NULL in the 4-bit modes. */
     uint8_t *tile_fg, *tile_bg;
     int tiles_x, tiles_y, tile_h;
+    size_t tiles_cap;            /* entries of each tile array */
 } gfx_state;
 
 /* Prepares `gs` in the boot mode (MODE 1, white on black, font 1) with the
@@ -124,10 +161,20 @@ typedef struct gfx_state {
  * safe). */
 gfx_status gfx_init(gfx_state *gs, const ray_alloc *mem);
 
+/* Chooses the device: edition and resolution (res_w x res_h; 0 x 0 the
+ * edition's default: 640 x 480, the LCD edition 320 x 320), then starts
+ * it as at power-on (gfx_mode of the boot mode). GFX_ERR_RANGE for a
+ * resolution the edition has not (gfx_resolution_ok), GFX_ERR_NO_MEMORY;
+ * on failure nothing changes. */
+gfx_status gfx_configure(gfx_state *gs, gfx_edition edition, int res_w,
+                         int res_h);
+
 /* Frees every buffer. Safe twice and after a failed gfx_init. */
 void gfx_free(gfx_state *gs);
 
-/* MODE n (spec 8.2): n 1..3 (else GFX_ERR_MODE, nothing changes). Closes
+/* MODE n (spec 8.2): n 1..gfx_mode_max (else GFX_ERR_MODE or
+ * GFX_ERR_MODE_RES, nothing changes; the LCD edition has mode 1 only,
+ * its panel). Geometry and format from gfx_mode_geometry. Closes
  * F, L, T and 2, writes to N, clears N to black, resets the colours to
  * white on black, the cursor to (0, 0), the font to 7 (MODE 2) or 1
  * (MODE 1 and 3) with scale 1. The new display is allocated before the old
@@ -182,7 +229,7 @@ gfx_status gfx_blit(gfx_state *gs, gfx_buf from, gfx_buf to, int xin, int yin,
                     int xout, int yout, int w, int h, int skip);
 
 /* A ray_fb view of the current write target for the engine (RAY RENDER,
- * RAY MINIMAP). GFX_ERR_MONO in MODE 1. Marks N drawn when the target is
+ * RAY MINIMAP). GFX_ERR_MONO unless the mode stores 4-bit pixels. Marks N drawn when the target is
  * N, L or T, because the caller is about to draw into it. */
 gfx_status gfx_target_view(gfx_state *gs, ray_fb *out);
 
@@ -194,6 +241,19 @@ gfx_status gfx_target_view(gfx_state *gs, ray_fb *out);
  * modes). */
 size_t gfx_composite_bytes(const gfx_state *gs);
 void gfx_composite(const gfx_state *gs, uint8_t *out);
+
+/* Whether the display needs more than the 16 colours of gfx_composite
+ * (the 8- and 16-bit formats); the platform then takes
+ * gfx_composite_rgb. */
+bool gfx_deep(const gfx_state *gs);
+/* What the screen shows as 0x00RRGGBB a pixel, hres x vres, rows hres
+ * apart, into `out` (hres * vres entries): layers composited as in
+ * gfx_composite; 4-bit indexes in the display colours `pal16`, RGB332 as
+ * the HDMI firmware's default 256-colour map (levels k * 255 / 7 and
+ * k * 255 / 3), RGB555 / RGB565 with each field's top bits repeated
+ * into the low ones. */
+void gfx_composite_rgb(const gfx_state *gs, const uint8_t pal16[16][3],
+                       uint32_t *out);
 
 /* Returns whether N was drawn on since the previous call, and clears the
  * flag (the headless platform's "N was drawn on in this tick"). Drawing

@@ -12,7 +12,9 @@
 /* Bytes gfx_bmp_save writes for a w x h area. */
 size_t gfx_bmp_save_bytes(int w, int h);
 
-/* SAVE IMAGE: the 4-bit BMP the VGA firmware writes, in every mode, of
+/* SAVE IMAGE: the 4-bit BMP the VGA firmware writes in MODE 1-3 (the
+ * 8- and 16-bit modes: the firmware's 24-bit BMP of the read-back
+ * colours, 54-byte header), of
  * the area x, y, w, h (w, h >= 1, inside the display) of the write target
  * (with layer L over N as the firmware reads back; MODE 1 pixels in their
  * tiles' colours) into out (gfx_bmp_save_bytes(w, h)). Returns the bytes

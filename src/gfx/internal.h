@@ -11,6 +11,7 @@
 typedef struct gfx_surf {
     uint8_t *p;
     int w, h, stride, bpp;
+    gfx_fmt fmt;
     /* MODE 1: the state's colour tiles (text on tile boundaries and
      * scrolling change them), else NULL */
     uint8_t *tfg, *tbg;
@@ -29,20 +30,27 @@ gfx_surf gfx_surf_of(const gfx_state *gs, gfx_buf b);
 /* The write target's surface; marks N drawn when the target is shown. */
 gfx_surf gfx_surf_target(gfx_state *gs);
 
-/* Index as stored: a 4-bit index, or 0/1 on a 1-bit surface. */
-static inline uint8_t gfx_surf_ink(const gfx_surf *s, uint8_t idx)
+/* A pixel as stored: 0/1 (MODE 1), a 4-bit RGB121 index, an RGB332 byte
+ * or an RGB555 / RGB565 word. */
+typedef uint32_t gfx_ink;
+
+/* Index as stored: a 4-bit index, or 0/1 on a 1-bit surface (8 and 16
+ * bits: the index as it is, a palette index of a layer). */
+static inline gfx_ink gfx_surf_ink(const gfx_surf *s, uint32_t idx)
 {
-    return s->bpp == 1 ? (uint8_t)(idx != 0) : (uint8_t)(idx & 15);
+    return s->bpp == 1 ? (gfx_ink)(idx != 0)
+           : s->bpp == 4 ? (gfx_ink)(idx & 15)
+           : s->bpp == 8 ? (gfx_ink)(idx & 255) : (gfx_ink)(idx & 0xFFFF);
 }
 
 /* Stored value at (x, y), which must be on the surface. */
-uint8_t gfx_surf_get(const gfx_surf *s, int x, int y);
+gfx_ink gfx_surf_get(const gfx_surf *s, int x, int y);
 /* Sets (x, y) to stored value v when it is on the surface. */
-void gfx_surf_put(const gfx_surf *s, int x, int y, uint8_t v);
+void gfx_surf_put(const gfx_surf *s, int x, int y, gfx_ink v);
 /* Fills the inclusive rectangle (x0..x1, y0..y1), corners in any order,
  * clipped, with stored value v. */
 void gfx_surf_rect(const gfx_surf *s, int x0, int y0, int x1, int y1,
-                   uint8_t v);
+                   gfx_ink v);
 /* The firmware's DrawRectangle: each corner coordinate is first clamped
  * onto the surface (x to 0..w-1, y to 0..h-1), then the rectangle between
  * them is filled. So a rectangle wholly off one edge still lights the
@@ -51,20 +59,20 @@ void gfx_surf_rect(const gfx_surf *s, int x0, int y0, int x1, int y1,
  * DrawRectangle (BOX, filled circles, rings, short line runs, RBOX,
  * triangles) draws through this. Any long long values are safe. */
 void gfx_fw_rect(const gfx_surf *s, long long x0, long long y0, long long x1,
-                 long long y1, uint8_t v);
+                 long long y1, gfx_ink v);
 /* The firmware's DrawPixel: clipped (drawn only when on the surface). */
-void gfx_fw_pixel(const gfx_surf *s, long long x, long long y, uint8_t v);
+void gfx_fw_pixel(const gfx_surf *s, long long x, long long y, gfx_ink v);
 /* LINE with width 1 or -1 as the firmware draws it (fw_line.c). */
 void gfx_fw_line1(const gfx_surf *s, long long x1, long long y1, long long x2,
-                  long long y2, uint8_t v);
+                  long long y2, gfx_ink v);
 /* The firmware's DrawLine(x1, y1, x2, y2, 1, c), which shapes call for
  * their outlines: a rectangle when the line is horizontal or vertical
  * (clamped, even a single point), else gfx_fw_line1. */
 void gfx_fw_drawline1(const gfx_surf *s, long long x1, long long y1,
-                      long long x2, long long y2, uint8_t v);
+                      long long x2, long long y2, gfx_ink v);
 /* LINE with a width of 2 or more (or -2 or less) off the axes (fw_line.c). */
 void gfx_fw_line_thick(const gfx_surf *s, long long x1, long long y1,
-                       long long x2, long long y2, int lw, uint8_t v);
+                       long long x2, long long y2, int lw, gfx_ink v);
 
 /* floor((a * b + c) / d) exactly, for 0 <= a, b, c with a * b + c below
  * 2^70 and 0 < d < 2^62, the quotient fitting a long long (fwmath.c). */
@@ -74,17 +82,25 @@ unsigned long long gfx_isqrt(unsigned long long n);
 
 /* Moves rows [dy, h) up to [0, h - dy) and fills the bottom dy rows with v
  * (dy >= h fills everything). */
-void gfx_surf_scroll_up(const gfx_surf *s, int dy, uint8_t v);
+void gfx_surf_scroll_up(const gfx_surf *s, int dy, gfx_ink v);
 
 /* The stored value for an RGB888 colour on s: its RGB121 index, or on a
  * 1-bit surface whether the colour is not 0 (the firmware's MODE 1 test:
  * even &H000001, black in RGB121, sets the pixel). */
-static inline uint8_t gfx_surf_colour(const gfx_surf *s, int32_t rgb)
+gfx_ink gfx_fmt_colour(gfx_fmt fmt, uint32_t rgb);
+static inline gfx_ink gfx_surf_colour(const gfx_surf *s, int32_t rgb)
 {
     if (s->bpp == 1)
-        return (uint8_t)(rgb != 0);
-    return gfx_rgb121((uint32_t)rgb);
+        return (gfx_ink)(rgb != 0);
+    return gfx_fmt_colour(s->fmt, (uint32_t)rgb);
 }
+/* The 24-bit value PIXEL() reads for a stored pixel of a 4-, 8- or 16-bit
+ * format, as the firmware's ReadBuffer builds it (RGB121: the nominal
+ * palette; RGB332 / 555 / 565: the fields shifted to the top of their
+ * bytes, low bits 0). */
+uint32_t gfx_fmt_read(gfx_fmt fmt, gfx_ink v);
+/* The colour the screen shows for a stored pixel (gfx_composite_rgb). */
+uint32_t gfx_fmt_show(gfx_fmt fmt, gfx_ink v, const uint8_t pal16[16][3]);
 
 /* Font access (text.c). */
 typedef struct gfx_font_info {

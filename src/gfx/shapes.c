@@ -15,7 +15,7 @@ gfx_status gfx_rbox(gfx_state *gs, int x, int y, int w, int h, int radius,
     if (w == 0 || h == 0)
         return GFX_OK;
     gfx_surf s = gfx_surf_target(gs);
-    uint8_t vc = gfx_surf_colour(&s, c);
+    gfx_ink vc = gfx_surf_colour(&s, c);
     long long x1 = x, y1 = y;
     long long x2 = (long long)x + w + (w > 0 ? -1 : 1);
     long long y2 = (long long)y + h + (h > 0 ? -1 : 1);
@@ -49,7 +49,7 @@ gfx_status gfx_rbox(gfx_state *gs, int x, int y, int w, int h, int radius,
      * before it draws, so (0, r) itself is never drawn); with a fill, each
      * step fills four rows across the box instead of eight pixels. */
     for (int pass = fill >= 0 ? 0 : 1; pass < 2; pass++) {
-        uint8_t vf = pass == 0 ? gfx_surf_colour(&s, fill) : vc;
+        gfx_ink vf = pass == 0 ? gfx_surf_colour(&s, fill) : vc;
         long long f = 1 - r, ddx = 1, ddy = -2 * r, xx = 0, yy = r;
         while (xx < yy) {
             if (f >= 0) {
@@ -172,7 +172,7 @@ gfx_status gfx_triangle(gfx_state *gs, int ix0, int iy0, int ix1, int iy1,
                         int ix2, int iy2, int32_t c, int32_t fill)
 {
     gfx_surf s = gfx_surf_target(gs);
-    uint8_t vc = gfx_surf_colour(&s, c);
+    gfx_ink vc = gfx_surf_colour(&s, c);
     /* [compat] corners are held within +-10^9 (the binder's coordinate
      * range), which keeps the collinearity products inside 64 bits */
     long long x0 = lim(ix0), y0 = lim(iy0), x1 = lim(ix1), y1 = lim(iy1),
@@ -221,7 +221,7 @@ gfx_status gfx_triangle(gfx_state *gs, int ix0, int iy0, int ix1, int iy1,
             edge(&sp, a0, b0, a1, b1, s.h);
             edge(&sp, a1, b1, a2, b2, s.h);
             edge(&sp, a2, b2, a0, b0, s.h);
-            uint8_t vf = gfx_surf_colour(&s, fill);
+            gfx_ink vf = gfx_surf_colour(&s, fill);
             for (long long i = 0; i < sp.n; i++)
                 if (sp.hi[i] >= sp.lo[i])
                     gfx_fw_rect(&s, sp.lo[i], sp.y0 + i, sp.hi[i], sp.y0 + i, vf);

@@ -6,7 +6,7 @@
 
 gfx_surf gfx_surf_of(const gfx_state *gs, gfx_buf b)
 {
-    gfx_surf s = {gs->buf[b], gs->hres, gs->vres, gs->stride, gs->bpp,
+    gfx_surf s = {gs->buf[b], gs->hres, gs->vres, gs->stride, gs->bpp, gs->fmt,
                   gs->tile_fg, gs->tile_bg, gs->tiles_x, gs->tiles_y, gs->tile_h};
     return s;
 }
@@ -18,21 +18,30 @@ gfx_surf gfx_surf_target(gfx_state *gs)
     return gfx_surf_of(gs, gs->target);
 }
 
-uint8_t gfx_surf_get(const gfx_surf *s, int x, int y)
+gfx_ink gfx_surf_get(const gfx_surf *s, int x, int y)
 {
     const uint8_t *row = s->p + (size_t)y * (size_t)s->stride;
     if (s->bpp == 1)
         return (uint8_t)((row[x >> 3] >> (x & 7)) & 1);
+    if (s->bpp == 8)
+        return row[x];
+    if (s->bpp == 16) /* little-endian words, as the RP2350 stores them */
+        return (gfx_ink)(row[2 * x] | row[2 * x + 1] << 8);
     uint8_t b = row[x >> 1];
     return (x & 1) ? (uint8_t)(b >> 4) : (uint8_t)(b & 15);
 }
 
-void gfx_surf_put(const gfx_surf *s, int x, int y, uint8_t v)
+void gfx_surf_put(const gfx_surf *s, int x, int y, gfx_ink v)
 {
     if (x < 0 || y < 0 || x >= s->w || y >= s->h)
         return;
     uint8_t *row = s->p + (size_t)y * (size_t)s->stride;
-    if (s->bpp == 1) {
+    if (s->bpp == 8) {
+        row[x] = (uint8_t)v;
+    } else if (s->bpp == 16) {
+        row[2 * x] = (uint8_t)v;
+        row[2 * x + 1] = (uint8_t)(v >> 8);
+    } else if (s->bpp == 1) {
         uint8_t m = (uint8_t)(1u << (x & 7));
         row[x >> 3] = v ? (uint8_t)(row[x >> 3] | m) : (uint8_t)(row[x >> 3] & ~m);
     } else if (x & 1) {
@@ -44,9 +53,20 @@ void gfx_surf_put(const gfx_surf *s, int x, int y, uint8_t v)
 
 /* One clipped row x0..x1 (x0 <= x1, both on the surface): whole bytes in
  * the middle with memset, the partial ends pixel by pixel. */
-static void span(const gfx_surf *s, int x0, int x1, int y, uint8_t v)
+static void span(const gfx_surf *s, int x0, int x1, int y, gfx_ink v)
 {
     uint8_t *row = s->p + (size_t)y * (size_t)s->stride;
+    if (s->bpp == 8) {
+        memset(row + x0, (int)(v & 255), (size_t)(x1 - x0 + 1));
+        return;
+    }
+    if (s->bpp == 16) {
+        for (int x = x0; x <= x1; x++) {
+            row[2 * x] = (uint8_t)v;
+            row[2 * x + 1] = (uint8_t)(v >> 8);
+        }
+        return;
+    }
     int ppb = s->bpp == 1 ? 8 : 2;
     uint8_t fill = s->bpp == 1 ? (v ? 0xFF : 0x00) : (uint8_t)(v * 0x11);
     while (x0 <= x1 && x0 % ppb)
@@ -58,7 +78,7 @@ static void span(const gfx_surf *s, int x0, int x1, int y, uint8_t v)
 }
 
 void gfx_surf_rect(const gfx_surf *s, int x0, int y0, int x1, int y1,
-                   uint8_t v)
+                   gfx_ink v)
 {
     if (x0 > x1) {
         int t = x0;
@@ -84,7 +104,7 @@ void gfx_surf_rect(const gfx_surf *s, int x0, int y0, int x1, int y1,
         span(s, x0, x1, y, v);
 }
 
-void gfx_surf_scroll_up(const gfx_surf *s, int dy, uint8_t v)
+void gfx_surf_scroll_up(const gfx_surf *s, int dy, gfx_ink v)
 {
     if (dy <= 0)
         return;
@@ -110,13 +130,13 @@ static int clamp_to(long long v, int n)
 }
 
 void gfx_fw_rect(const gfx_surf *s, long long x0, long long y0, long long x1,
-                 long long y1, uint8_t v)
+                 long long y1, gfx_ink v)
 {
     gfx_surf_rect(s, clamp_to(x0, s->w), clamp_to(y0, s->h), clamp_to(x1, s->w),
                   clamp_to(y1, s->h), v);
 }
 
-void gfx_fw_pixel(const gfx_surf *s, long long x, long long y, uint8_t v)
+void gfx_fw_pixel(const gfx_surf *s, long long x, long long y, gfx_ink v)
 {
     if (x >= 0 && y >= 0 && x < s->w && y < s->h)
         gfx_surf_put(s, (int)x, (int)y, v);

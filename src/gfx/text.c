@@ -68,8 +68,8 @@ static void glyph_inks(const gfx_surf *s, int x, int y, int bw, int bh,
                        int scale, int32_t fc, int32_t bc, int *on, int *off)
 {
     if (s->bpp != 1) {
-        *on = gfx_rgb121((uint32_t)fc);
-        *off = bc < 0 ? -1 : gfx_rgb121((uint32_t)bc);
+        *on = (int)gfx_surf_colour(s, fc);
+        *off = bc < 0 ? -1 : (int)gfx_surf_colour(s, bc);
         return;
     }
     bool match = s->tfg && x % 8 == 0 && y % s->th == 0 &&
@@ -139,7 +139,7 @@ bool gfx_draw_glyph(const gfx_surf *s, const gfx_font_info *f, int ch, int x,
                 continue;
             gfx_surf_rect(s, (int)(px < 0 ? 0 : px), (int)(py < 0 ? 0 : py),
                           (int)(px + scale - 1), (int)(py + scale - 1),
-                          (uint8_t)v);
+                          (gfx_ink)v);
         }
     }
     return true;

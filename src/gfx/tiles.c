@@ -26,7 +26,7 @@ gfx_status gfx_tile_reset(gfx_state *gs)
 {
     if (!gs->tile_fg)
         return GFX_ERR_MODE;
-    size_t n = (size_t)GFX_TILES_X * GFX_TILES_Y_MAX;
+    size_t n = gs->tiles_cap;
     memset(gs->tile_fg, gfx_rgb121((uint32_t)gs->fg), n);
     memset(gs->tile_bg, gfx_rgb121((uint32_t)gs->bg), n);
     gs->n_drawn = true;

@@ -27,6 +27,10 @@ struct plat_gif {
     uint8_t *shown;     /* what the GIF shows after the frames written */
     bool has_shown;
     uint8_t *row;       /* one scaled output row */
+    uint8_t *idx;       /* a frame's indexes before merging */
+    size_t idx_cap;
+    bool started;       /* the first frame chose the palette: */
+    bool deep;          /* 256 RGB332 colours (else the 16 display colours) */
     long frames;
     int write_errno;    /* first failure: errno of the write, or -1 */
 };
@@ -117,16 +121,23 @@ static int header(plat_gif *g, int w, int h)
     g->row = malloc((size_t)w * (size_t)g->scale);
     if (!g->pending || !g->shown || !g->row)
         return errno = ENOMEM, -1;
-    GifColorType colours[16];
-    for (int i = 0; i < 16; i++) {
-        colours[i].Red = plat_palette_display[i][0];
-        colours[i].Green = plat_palette_display[i][1];
-        colours[i].Blue = plat_palette_display[i][2];
+    GifColorType colours[256];
+    int n = g->deep ? 256 : 16;
+    for (int i = 0; i < n; i++) {
+        if (g->deep) { /* the HDMI build's default map of RGB332 */
+            colours[i].Red = (GifByteType)(((i >> 5) * 255 + 3) / 7);
+            colours[i].Green = (GifByteType)((((i >> 2) & 7) * 255 + 3) / 7);
+            colours[i].Blue = (GifByteType)((i & 3) * 0x55);
+        } else {
+            colours[i].Red = plat_palette_display[i][0];
+            colours[i].Green = plat_palette_display[i][1];
+            colours[i].Blue = plat_palette_display[i][2];
+        }
     }
-    ColorMapObject *map = GifMakeMapObject(16, colours);
+    ColorMapObject *map = GifMakeMapObject(n, colours);
     if (!map)
         return errno = ENOMEM, -1;
-    int rc = EGifPutScreenDesc(g->gif, w * g->scale, h * g->scale, 4, 0, map);
+    int rc = EGifPutScreenDesc(g->gif, w * g->scale, h * g->scale, g->deep ? 8 : 4, 0, map);
     GifFreeMapObject(map);
     if (rc != GIF_OK)
         return -1;
@@ -205,8 +216,8 @@ static int flush_pending(plat_gif *g, int64_t delay)
     return 0;
 }
 
-int plat_gif_frame(plat_gif *g, const uint8_t *pixels, int w, int h,
-                   int stride, int64_t t_cs)
+/* Takes a frame of one index byte a pixel (w x h, rows w apart). */
+static int frame_idx(plat_gif *g, const uint8_t *idx, int w, int h, int64_t t_cs)
 {
     if (g->write_errno)
         return -1;
@@ -220,11 +231,7 @@ int plat_gif_frame(plat_gif *g, const uint8_t *pixels, int w, int h,
         bool same = true;
         for (int y = 0; y < g->h && same; y++)
             for (int x = 0; x < g->w; x++) {
-                uint8_t v = 0;
-                if (x < w && y < h) {
-                    uint8_t b = pixels[(size_t)y * (size_t)stride + (size_t)(x >> 1)];
-                    v = (x & 1) ? (uint8_t)(b >> 4) : (uint8_t)(b & 15);
-                }
+                uint8_t v = x < w && y < h ? idx[(size_t)y * (size_t)w + (size_t)x] : 0;
                 if (g->pending[(size_t)y * (size_t)g->w + (size_t)x] != v) {
                     same = false;
                     break;
@@ -239,15 +246,91 @@ int plat_gif_frame(plat_gif *g, const uint8_t *pixels, int w, int h,
     }
     memset(g->pending, 0, px);
     for (int y = 0; y < g->h && y < h; y++)
-        for (int x = 0; x < g->w && x < w; x++) {
-            uint8_t b = pixels[(size_t)y * (size_t)stride + (size_t)(x >> 1)];
+        for (int x = 0; x < g->w && x < w; x++)
             g->pending[(size_t)y * (size_t)g->w + (size_t)x] =
-                (x & 1) ? (uint8_t)(b >> 4) : (uint8_t)(b & 15);
-        }
+                idx[(size_t)y * (size_t)w + (size_t)x];
     if (!g->has_pending || t_cs > g->pending_cs)
         g->pending_cs = t_cs;
     g->has_pending = true;
     return 0;
+}
+
+/* RGB332 of a colour: the deep GIF's palette index. */
+static uint8_t idx332(uint32_t c)
+{
+    return (uint8_t)((c >> 16 & 0xE0) | (c >> 11 & 0x1C) | (c >> 6 & 0x03));
+}
+
+/* The nearest of the 16 display colours (a deep frame in a 16-colour GIF). */
+static uint8_t idx16(uint32_t c)
+{
+    int best = 0;
+    long bd = -1;
+    for (int i = 0; i < 16; i++) {
+        long dr = (long)(c >> 16 & 255) - plat_palette_display[i][0];
+        long dg = (long)(c >> 8 & 255) - plat_palette_display[i][1];
+        long db = (long)(c & 255) - plat_palette_display[i][2];
+        long d = dr * dr + dg * dg + db * db;
+        if (bd < 0 || d < bd) {
+            bd = d;
+            best = i;
+        }
+    }
+    return (uint8_t)best;
+}
+
+static uint8_t *scratch(plat_gif *g, size_t n)
+{
+    if (n > g->idx_cap) {
+        uint8_t *p = realloc(g->idx, n);
+        if (!p)
+            return NULL;
+        g->idx = p;
+        g->idx_cap = n;
+    }
+    return g->idx;
+}
+
+int plat_gif_frame(plat_gif *g, const uint8_t *pixels, int w, int h,
+                   int stride, int64_t t_cs)
+{
+    if (!g->w && !g->started)
+        g->started = true; /* a 16-colour GIF */
+    uint8_t *idx = scratch(g, (size_t)w * (size_t)h);
+    if (!idx) {
+        errno = ENOMEM;
+        fail(g);
+        return -1;
+    }
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++) {
+            uint8_t b = pixels[(size_t)y * (size_t)stride + (size_t)(x >> 1)];
+            uint8_t v = (x & 1) ? (uint8_t)(b >> 4) : (uint8_t)(b & 15);
+            if (g->deep) {
+                const uint8_t *c = plat_palette_display[v];
+                v = idx332((uint32_t)c[0] << 16 | (uint32_t)c[1] << 8 | c[2]);
+            }
+            idx[(size_t)y * (size_t)w + (size_t)x] = v;
+        }
+    return frame_idx(g, idx, w, h, t_cs);
+}
+
+int plat_gif_frame_rgb(plat_gif *g, const uint32_t *rgb, int w, int h,
+                       int64_t t_cs)
+{
+    if (!g->w && !g->started) {
+        g->started = true;
+        g->deep = true;
+    }
+    uint8_t *idx = scratch(g, (size_t)w * (size_t)h);
+    if (!idx) {
+        errno = ENOMEM;
+        fail(g);
+        return -1;
+    }
+    for (size_t i = 0; i < (size_t)w * (size_t)h; i++)
+        idx[i] = g->deep ? idx332(rgb[i]) : idx16(rgb[i]);
+    return frame_idx(g, idx, w, h, t_cs);
 }
 
 long plat_gif_frames(const plat_gif *g)
@@ -260,6 +343,7 @@ static void release(plat_gif *g)
     free(g->pending);
     free(g->shown);
     free(g->row);
+    free(g->idx);
     free(g->path);
     free(g);
 }

@@ -45,4 +45,13 @@ void plat_gif_abort(plat_gif *g);
 /* Frames written so far (after merging). */
 long plat_gif_frames(const plat_gif *g);
 
+/* plat_gif_frame for a frame of 0x00RRGGBB pixels (rows w apart; the 8-
+ * and 16-bit modes). The first frame chooses the GIF's one palette: a
+ * 4-bit first frame the 16 display colours (later RGB frames take the
+ * nearest), an RGB first frame the 256 colours of RGB332 (levels
+ * k * 255 / 7, k * 255 / 3; each RGB pixel its RGB332 value; later 4-bit
+ * frames are mapped the same way). */
+int plat_gif_frame_rgb(plat_gif *g, const uint32_t *rgb, int w, int h,
+                       int64_t t_cs);
+
 #endif

@@ -42,8 +42,10 @@ typedef struct headless {
     char *shot;
     int shot_scale;
     plat_gif *gif;
-    uint8_t *frame;     /* last presented frame (4 bpp) */
+    uint8_t *frame;     /* last presented frame (4 bpp, or 0xRRGGBB words
+                           when frame_deep: the 8- and 16-bit modes) */
     size_t frame_cap;
+    bool frame_deep;
     int fw, fh;
     bool has_frame;
     int64_t last_frame_t;
@@ -72,26 +74,44 @@ static int64_t cs_of(int64_t t)
     return (t + T_PER_CS / 2) / T_PER_CS;
 }
 
+/* Copies what the screen shows into h->frame; false when out of memory
+ * (the previous frame is kept). */
+static bool grab(plat *p)
+{
+    headless *h = H(p);
+    bool deep = gfx_deep(p->gfx);
+    size_t need = deep ? (size_t)p->gfx->hres * (size_t)p->gfx->vres * 4
+                       : gfx_composite_bytes(p->gfx);
+    if (need > h->frame_cap) {
+        uint8_t *f = realloc(h->frame, need);
+        if (!f)
+            return false;
+        h->frame = f;
+        h->frame_cap = need;
+    }
+    if (deep)
+        gfx_composite_rgb(p->gfx, plat_palette_display, (uint32_t *)(void *)h->frame);
+    else
+        gfx_composite(p->gfx, h->frame);
+    h->frame_deep = deep;
+    h->fw = p->gfx->hres;
+    h->fh = p->gfx->vres;
+    return true;
+}
+
 /* Takes the current display as a presented frame at time t. */
 static void present(plat *p, int64_t t)
 {
     headless *h = H(p);
     if (p->stop == PLAT_STOP_FRAMES)
         return; /* the requested frames are complete */
-    size_t need = gfx_composite_bytes(p->gfx);
-    if (need > h->frame_cap) {
-        uint8_t *f = realloc(h->frame, need);
-        if (!f)
-            return; /* keeps the previous frame; nothing else to do */
-        h->frame = f;
-        h->frame_cap = need;
-    }
-    gfx_composite(p->gfx, h->frame);
-    h->fw = p->gfx->hres;
-    h->fh = p->gfx->vres;
+    if (!grab(p))
+        return; /* keeps the previous frame; nothing else to do */
     h->has_frame = true;
     h->last_frame_t = t;
-    if (h->gif)
+    if (h->gif && h->frame_deep)
+        plat_gif_frame_rgb(h->gif, (const uint32_t *)(void *)h->frame, h->fw, h->fh, cs_of(t));
+    else if (h->gif)
         plat_gif_frame(h->gif, h->frame, h->fw, h->fh, h->fw / 2, cs_of(t));
     p->frames++;
     if (h->max_frames > 0 && p->frames >= h->max_frames)
@@ -230,22 +250,17 @@ static int hl_finish(plat *p, char *err, size_t err_len)
             rc = wrc;
     }
     if (h->shot && rc == 0) {
-        if (!h->has_frame) { /* nothing presented: what the screen shows */
-            size_t need = gfx_composite_bytes(p->gfx);
-            uint8_t *f = realloc(h->frame, need);
-            if (!f) {
-                plat_say(err, err_len, "cannot write %s: out of memory", h->shot);
-                return -1;
-            }
-            h->frame = f;
-            h->frame_cap = need;
-            gfx_composite(p->gfx, h->frame);
-            h->fw = p->gfx->hres;
-            h->fh = p->gfx->vres;
+        if (!h->has_frame && !grab(p)) { /* nothing presented: what the screen shows */
+            plat_say(err, err_len, "cannot write %s: out of memory", h->shot);
+            return -1;
         }
-        rc = plat_png_write_4bpp(h->shot, h->frame, h->fw, h->fh, h->fw / 2,
-                                 plat_palette_display, h->shot_scale, err,
-                                 err_len);
+        if (h->frame_deep)
+            rc = plat_png_write_rgb(h->shot, (const uint32_t *)(void *)h->frame,
+                                    h->fw, h->fh, h->shot_scale, err, err_len);
+        else
+            rc = plat_png_write_4bpp(h->shot, h->frame, h->fw, h->fh, h->fw / 2,
+                                     plat_palette_display, h->shot_scale, err,
+                                     err_len);
     }
     return rc;
 }

@@ -23,6 +23,7 @@ typedef struct png_job {
     const uint8_t *pixels;
     int w, h, stride, scale;
     const uint8_t (*palette)[3];
+    const uint32_t *rgb; /* set: a 0xRRGGBB image, w a row, written as RGB */
     uint8_t *row;
     int write_errno; /* errno of the first failed write, 0 if none */
 } png_job;
@@ -75,6 +76,25 @@ static int encode(png_job *job)
     }
     png_set_write_fn(png, job, write_data, flush_data);
     int out_w = job->w * job->scale, out_h = job->h * job->scale;
+    if (job->rgb) {
+        png_set_IHDR(png, info, (png_uint_32)out_w, (png_uint_32)out_h, 8,
+                     PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+                     PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+        png_write_info(png, info);
+        for (int y = 0; y < out_h; y++) {
+            const uint32_t *src = job->rgb + (size_t)(y / job->scale) * (size_t)job->w;
+            for (int x = 0; x < out_w; x++) {
+                uint32_t c = src[x / job->scale];
+                job->row[3 * x] = (uint8_t)(c >> 16);
+                job->row[3 * x + 1] = (uint8_t)(c >> 8);
+                job->row[3 * x + 2] = (uint8_t)c;
+            }
+            png_write_row(png, job->row);
+        }
+        png_write_end(png, info);
+        png_destroy_write_struct(&png, &info);
+        return 0;
+    }
     png_set_IHDR(png, info, (png_uint_32)out_w, (png_uint_32)out_h, 8,
                  PNG_COLOR_TYPE_PALETTE, PNG_INTERLACE_NONE,
                  PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
@@ -100,6 +120,29 @@ static int encode(png_job *job)
     return 0;
 }
 
+static int write_job(const char *path, png_job *jobp, char *err, size_t err_len);
+
+int plat_png_write_rgb(const char *path, const uint32_t *rgb, int w, int h,
+                       int scale, char *err, size_t err_len)
+{
+    if (w < 1 || h < 1 || scale < 1 || (long)w * scale > 65536 ||
+        (long)h * scale > 65536) {
+        say(err, err_len, "cannot write", path, "bad image size");
+        return -1;
+    }
+    png_job job = {0};
+    job.rgb = rgb;
+    job.w = w;
+    job.h = h;
+    job.scale = scale;
+    job.row = malloc((size_t)w * (size_t)scale * 3);
+    if (!job.row) {
+        say(err, err_len, "cannot write", path, "out of memory");
+        return -1;
+    }
+    return write_job(path, &job, err, err_len);
+}
+
 int plat_png_write_4bpp(const char *path, const uint8_t *pixels, int w, int h,
                         int stride, const uint8_t palette[16][3], int scale,
                         char *err, size_t err_len)
@@ -120,18 +163,31 @@ int plat_png_write_4bpp(const char *path, const uint8_t *pixels, int w, int h,
         say(err, err_len, "cannot write", path, "out of memory");
         return -1;
     }
-    plat_out out;
-    if (plat_out_open(&out, path, err, err_len) != 0) {
-        free(job.row);
-        return -1;
-    }
-    job.file = out.f;
     job.pixels = pixels;
     job.w = w;
     job.h = h;
     job.stride = stride;
     job.scale = scale;
     job.palette = palette;
+    return write_job(path, &job, err, err_len);
+}
+
+/* Writes the prepared job to path (atomically); frees job->row. */
+static int write_job(const char *path, png_job *jobp, char *err, size_t err_len)
+{
+    png_job job = *jobp;
+    struct stat st;
+    if (stat(path, &st) == 0 && S_ISDIR(st.st_mode)) {
+        say(err, err_len, "cannot write", path, "it is a directory");
+        free(job.row);
+        return -1;
+    }
+    plat_out out;
+    if (plat_out_open(&out, path, err, err_len) != 0) {
+        free(job.row);
+        return -1;
+    }
+    job.file = out.f;
     int encoded = encode(&job) == 0;
     int e = plat_out_commit(&out, encoded);
     int rc = 0;

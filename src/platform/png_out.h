@@ -24,4 +24,9 @@ int plat_png_write_4bpp(const char *path, const uint8_t *pixels, int w, int h,
                         int stride, const uint8_t palette[16][3], int scale,
                         char *err, size_t err_len);
 
+/* The same for a w x h image of 0x00RRGGBB pixels (rows w apart): an
+ * 8-bit RGB PNG (the 8- and 16-bit display modes). */
+int plat_png_write_rgb(const char *path, const uint32_t *rgb, int w, int h,
+                       int scale, char *err, size_t err_len);
+
 #endif

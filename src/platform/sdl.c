@@ -139,7 +139,10 @@ static int ensure_frame(plat *p)
         w->argb = a;
         w->argb_cap = px;
     }
-    gfx_composite(p->gfx, w->frame);
+    if (gfx_deep(p->gfx))
+        gfx_composite_rgb(p->gfx, plat_palette_display, w->argb);
+    else
+        gfx_composite(p->gfx, w->frame);
     return 0;
 }
 
@@ -164,7 +167,7 @@ static void present(plat *p)
         w->tex_w = dw;
         w->tex_h = dh;
     }
-    for (int y = 0; y < dh; y++)
+    for (int y = 0; y < dh && !gfx_deep(p->gfx); y++)
         for (int x = 0; x < dw; x++) {
             uint8_t b = w->frame[(size_t)y * (size_t)(dw / 2) + (size_t)(x / 2)];
             int v = (x & 1) ? b >> 4 : b & 15;
@@ -172,6 +175,9 @@ static void present(plat *p)
             w->argb[(size_t)y * (size_t)dw + (size_t)x] =
                 0xFF000000u | (uint32_t)c[0] << 16 | (uint32_t)c[1] << 8 | c[2];
         }
+    if (gfx_deep(p->gfx)) /* 0x00RRGGBB: opaque */
+        for (size_t i = 0; i < (size_t)dw * (size_t)dh; i++)
+            w->argb[i] |= 0xFF000000u;
     SDL_UpdateTexture(w->tex, NULL, w->argb, dw * 4);
     int ww, wh;
     SDL_GetRendererOutputSize(w->ren, &ww, &wh);
@@ -209,9 +215,13 @@ static void screenshot(plat *p)
         snprintf(name, sizeof name, "raymite-%04d.png", ++w->shots);
     } while (stat(name, &st) == 0 && w->shots < 9999);
     char err[256];
-    if (plat_png_write_4bpp(name, w->frame, p->gfx->hres, p->gfx->vres,
-                            p->gfx->hres / 2, plat_palette_display, 1, err,
-                            sizeof err) == 0)
+    int rc = gfx_deep(p->gfx)
+                 ? plat_png_write_rgb(name, w->argb, p->gfx->hres, p->gfx->vres, 1,
+                                      err, sizeof err)
+                 : plat_png_write_4bpp(name, w->frame, p->gfx->hres, p->gfx->vres,
+                                       p->gfx->hres / 2, plat_palette_display, 1,
+                                       err, sizeof err);
+    if (rc == 0)
         fprintf(stderr, "raymite: screenshot saved to ./%s\n", name);
     else
         fprintf(stderr, "raymite: %s\n", err);

@@ -140,6 +140,17 @@ static void show(plat *p)
         w->rgba = a;
         w->rgba_cap = px;
     }
+    if (gfx_deep(p->gfx)) { /* ImageData bytes: R, G, B, A */
+        gfx_composite_rgb(p->gfx, plat_palette_display, w->rgba);
+        for (size_t i = 0; i < px; i++) {
+            uint32_t c = w->rgba[i];
+            w->rgba[i] = 0xFF000000u | (c & 0xFF) << 16 | (c & 0xFF00) | (c >> 16 & 0xFF);
+        }
+        js_present(w->rgba, dw, dh, (double)p->frames);
+        w->pending = false;
+        w->last_show = now_ms(w);
+        return;
+    }
     gfx_composite(p->gfx, w->frame);
     uint32_t lut[16];
     for (int i = 0; i < 16; i++) { /* ImageData bytes: R, G, B, A */

@@ -24,3 +24,10 @@ if(Python3_Interpreter_FOUND)
                    $<TARGET_FILE:raymite>)
   set_tests_properties(pixels.load_bmp PROPERTIES TIMEOUT 120)
 endif()
+# the editions' display modes, sizes, colour formats and errors (editions.py)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME pixels.editions
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/editions.py
+                   $<TARGET_FILE:raymite>)
+  set_tests_properties(pixels.editions PROPERTIES TIMEOUT 300)
+endif()

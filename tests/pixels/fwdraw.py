@@ -37,14 +37,18 @@ def rgb121(c):
 
 
 class Screen:
-    def __init__(self, w=320, h=240):
+    """conv turns a drawing colour into the stored value (RGB121 by
+    default; editions.py passes the 8- and 16-bit formats' conversions)."""
+
+    def __init__(self, w=320, h=240, conv=rgb121):
         self.w, self.h = w, h
+        self.conv = conv
         self.px = [[0] * w for _ in range(h)]
 
     # -- the two primitives -------------------------------------------------
     def pixel(self, x, y, c):
         if 0 <= x < self.w and 0 <= y < self.h:
-            self.px[y][x] = rgb121(c)
+            self.px[y][x] = self.conv(c)
 
     def rect(self, x1, y1, x2, y2, c):
         cl = lambda v, n: 0 if v < 0 else (n - 1 if v >= n else v)
@@ -54,7 +58,7 @@ class Screen:
             x1, x2 = x2, x1
         if y2 < y1:
             y1, y2 = y2, y1
-        v = rgb121(c)
+        v = self.conv(c)
         for y in range(y1, y2 + 1):
             row = self.px[y]
             for x in range(x1, x2 + 1):

@@ -23,6 +23,12 @@ YELLOW, CYAN = 0xFFFF00, 0x00FFFF
 
 
 def decode_png(path):
+    w, h, rows = decode_png_rgb(path)
+    return w, h, [[fwdraw.rgb121(c) for c in row] for row in rows]
+
+
+def decode_png_rgb(path):
+    """The PNG's pixels as 0xRRGGBB values, rows of w."""
     data = open(path, "rb").read()
     assert data[:8] == b"\x89PNG\r\n\x1a\n"
     i, idat, plte = 8, b"", None
@@ -67,8 +73,7 @@ def decode_png(path):
             rgb = [plte[v] for v in line]
         else:
             rgb = [bytes(line[k:k + 3]) for k in range(0, stride, 3)]
-        out.append([fwdraw.rgb121((t[0] << 16) | (t[1] << 8) | t[2])
-                    for t in rgb])
+        out.append([(t[0] << 16) | (t[1] << 8) | t[2] for t in rgb])
     return w, h, out
 
 

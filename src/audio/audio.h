@@ -52,6 +52,11 @@ typedef struct au_stream {
     /* The rate of the frames the next read makes, for a stream whose rate
      * changes (a folder of files); NULL: `rate` throughout. */
     double (*rate_now)(void *ctx);
+    /* Source frames still to come, all at the current rate, so the end of
+     * the play (and its interrupt) can be timed to the frame; -1 when that
+     * is not known ahead (a MOD, a folder whose later files change the
+     * rate). NULL: never known. */
+    int64_t (*frames_left)(void *ctx);
 } au_stream;
 
 /* One side's PLAY SAMPLE envelope and pitch. */
@@ -98,9 +103,10 @@ bool au_paused(const au_mixer *m);
 uint64_t au_ended(const au_mixer *m);
 
 /* Output frames until the current play ends by itself (a timed tone,
- * ARRAY), so an end-of-play interrupt can be timed exactly; -1 when that
- * is not known ahead (files, a tone without duration, SOUND, nothing
- * playing, paused). */
+ * ARRAY, a WAV, FLAC or MP3 whose stream knows its frames_left), so an
+ * end-of-play interrupt can be timed exactly; -1 when that is not known
+ * ahead (a MOD, SAMPLE, a tone without duration, SOUND, nothing playing,
+ * paused). */
 int64_t au_frames_left(const au_mixer *m);
 
 /* PLAY STOP / PLAY CLOSE: everything stops (sounds switched off). */

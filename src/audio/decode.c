@@ -19,6 +19,7 @@
 typedef struct snd_src {
     SNDFILE *sf;
     int channels;
+    int64_t frames, pos; /* the file's frames (-1: not known), frames read */
     short *buf; /* frames * channels */
     size_t cap;  /* frames */
 } snd_src;
@@ -26,8 +27,12 @@ typedef struct snd_src {
 static size_t snd_read(void *ctx, int16_t *lr, size_t frames)
 {
     snd_src *s = ctx;
-    if (s->channels == 2)
-        return (size_t)sf_readf_short(s->sf, lr, (sf_count_t)frames);
+    if (s->channels == 2) {
+        sf_count_t got = sf_readf_short(s->sf, lr, (sf_count_t)frames);
+        got = got < 0 ? 0 : got;
+        s->pos += got;
+        return (size_t)got;
+    }
     size_t done = 0;
     while (done < frames) {
         size_t want = frames - done < s->cap ? frames - done : s->cap;
@@ -43,7 +48,14 @@ static size_t snd_read(void *ctx, int16_t *lr, size_t frames)
         if ((size_t)got < want)
             break;
     }
+    s->pos += (int64_t)done;
     return done;
+}
+
+static int64_t snd_left(void *ctx)
+{
+    snd_src *s = ctx;
+    return s->frames < 0 ? -1 : s->frames > s->pos ? s->frames - s->pos : 0;
 }
 
 static void snd_close(void *ctx)
@@ -87,6 +99,8 @@ static au_decode_status open_sndfile(const char *path, au_mode kind, au_stream *
     if (s) {
         s->sf = sf;
         s->channels = info.channels;
+        /* libsndfile's count (SF_COUNT_MAX when a header does not say) */
+        s->frames = info.frames >= 0 && info.frames < SF_COUNT_MAX ? (int64_t)info.frames : -1;
         s->cap = 1024;
         if (info.channels != 2)
             s->buf = malloc(s->cap * (size_t)info.channels * sizeof(short));
@@ -101,11 +115,13 @@ static au_decode_status open_sndfile(const char *path, au_mode kind, au_stream *
     out->ctx = s;
     out->rate = info.samplerate;
     out->rate_now = NULL;
+    out->frames_left = snd_left;
     return AU_DECODE_OK;
 }
 
 typedef struct mp3_src {
     mpg123_handle *mh;
+    bool scanned;
 } mp3_src;
 
 static size_t mp3_read(void *ctx, int16_t *lr, size_t frames)
@@ -122,6 +138,22 @@ static size_t mp3_read(void *ctx, int16_t *lr, size_t frames)
             break;
     }
     return done;
+}
+
+/* The exact length needs a scan of every frame header (libmpg123 keeps
+ * the read position); done once, when a play with an interrupt asks. */
+static int64_t mp3_left(void *ctx)
+{
+    mp3_src *s = ctx;
+    if (!s->scanned) {
+        s->scanned = true;
+        if (mpg123_scan(s->mh) != MPG123_OK)
+            return -1;
+    }
+    off_t len = mpg123_length(s->mh), at = mpg123_tell(s->mh);
+    if (len < 0 || at < 0)
+        return -1;
+    return len > at ? (int64_t)(len - at) : 0;
 }
 
 static void mp3_close(void *ctx)
@@ -165,11 +197,13 @@ static au_decode_status open_mp3(const char *path, au_stream *out)
         return AU_DECODE_NO_MEMORY;
     }
     s->mh = mh;
+    s->scanned = false;
     out->read = mp3_read;
     out->close = mp3_close;
     out->ctx = s;
     out->rate = (double)rate;
     out->rate_now = NULL;
+    out->frames_left = mp3_left;
     return AU_DECODE_OK;
 }
 
@@ -177,21 +211,42 @@ typedef struct mod_src {
     xmp_context x;
     int loop;
     bool ended;
+    const int16_t *tick; /* the rest of the last tick libxmp rendered */
+    size_t tick_left;    /* frames */
 } mod_src;
 
+/* One tick (xmp_play_frame) at a time, so a module played once ends on
+ * the tick where its sequence ends: libxmp counts a pass when the next
+ * tick would start the sequence again, and that tick is not played. */
 static size_t mod_read(void *ctx, int16_t *lr, size_t frames)
 {
     mod_src *s = ctx;
-    if (s->ended)
-        return 0;
-    /* loop 0: libxmp does not stop at the end (the MOD repeats); 1: the
-     * first time the sequence comes round, it ends */
-    int rc = xmp_play_buffer(s->x, lr, (int)(frames * 4), s->loop ? 0 : 1);
-    if (rc != 0) {
-        s->ended = true;
-        return 0;
+    size_t done = 0;
+    while (done < frames) {
+        if (s->tick_left == 0) {
+            if (s->ended)
+                break;
+            struct xmp_frame_info fi;
+            if (xmp_play_frame(s->x) != 0) {
+                s->ended = true;
+                break;
+            }
+            xmp_get_frame_info(s->x, &fi);
+            if (!s->loop && fi.loop_count > 0) {
+                s->ended = true;
+                break;
+            }
+            s->tick = fi.buffer;
+            s->tick_left = fi.buffer_size > 0 ? (size_t)fi.buffer_size / 4 : 0;
+            continue;
+        }
+        size_t k = frames - done < s->tick_left ? frames - done : s->tick_left;
+        memcpy(lr + 2 * done, s->tick, k * 4);
+        s->tick += 2 * k;
+        s->tick_left -= k;
+        done += k;
     }
-    return frames;
+    return done;
 }
 
 static void mod_close(void *ctx)
@@ -232,6 +287,7 @@ static au_decode_status open_mod(const char *path, int loop, au_stream *out)
     out->ctx = s;
     out->rate = 44100;
     out->rate_now = NULL;
+    out->frames_left = NULL; /* libxmp knows a module's length in ms only */
     return AU_DECODE_OK;
 }
 
@@ -269,6 +325,9 @@ typedef struct list_src {
     size_t n, cur;
     au_mode kind;
     au_stream track; /* the current file's stream; track.ctx NULL when ended */
+    double read_rate; /* the rate of the frames the last read returned */
+    int64_t *len;     /* each file's frames, -2 until asked, -1 unknown */
+    double *rate;     /* and its rate */
 } list_src;
 
 static void free_list(char **v, size_t n)
@@ -300,6 +359,8 @@ static size_t list_read(void *ctx, int16_t *lr, size_t frames)
 {
     list_src *l = ctx;
     size_t done = 0;
+    if (l->track.ctx)
+        l->read_rate = l->track.rate;
     while (done < frames && l->track.ctx) {
         size_t got = l->track.read(l->track.ctx, lr + 2 * done, frames - done);
         done += got;
@@ -319,6 +380,44 @@ static size_t list_read(void *ctx, int16_t *lr, size_t frames)
     return done;
 }
 
+/* The frames and rate of file i, opened once to ask (only when a play
+ * with an interrupt wants its end). */
+static void list_measure(list_src *l, size_t i)
+{
+    if (l->len[i] != -2)
+        return;
+    l->len[i] = -1;
+    au_stream t;
+    if (au_decode_open(l->paths[i], l->kind, 0, &t) != AU_DECODE_OK)
+        return;
+    l->len[i] = t.frames_left ? t.frames_left(t.ctx) : -1;
+    l->rate[i] = t.rate;
+    t.close(t.ctx);
+}
+
+/* The current file's rest and every later file's frames, when all are at
+ * the rate of the frames the last read gave (the mixer holds them at that
+ * rate); else -1. A later file that does not open ends the list, so its
+ * frames are not counted. */
+static int64_t list_left(void *ctx)
+{
+    list_src *l = ctx;
+    if (!l->track.ctx)
+        return 0;
+    if (l->track.rate != l->read_rate || !l->track.frames_left)
+        return -1;
+    int64_t n = l->track.frames_left(l->track.ctx);
+    for (size_t i = l->cur + 1; n >= 0 && i < l->n; i++) {
+        list_measure(l, i);
+        if (l->len[i] == -1 && l->rate[i] == 0)
+            break; /* does not open: the list ends there */
+        if (l->len[i] < 0 || l->rate[i] != l->read_rate)
+            return -1;
+        n += l->len[i];
+    }
+    return n;
+}
+
 static double list_rate(void *ctx)
 {
     list_src *l = ctx;
@@ -331,6 +430,8 @@ static void list_close(void *ctx)
     list_drop_track(l);
     free_list(l->paths, l->n);
     free_list(l->names, l->n);
+    free(l->len);
+    free(l->rate);
     free(l);
 }
 
@@ -347,6 +448,14 @@ au_decode_status au_decode_open_list(char **paths, char **names, size_t n,
     l->names = names;
     l->n = n;
     l->kind = kind;
+    l->len = malloc(n * sizeof *l->len);
+    l->rate = calloc(n, sizeof *l->rate);
+    if (!l->len || !l->rate) {
+        list_close(l);
+        return AU_DECODE_NO_MEMORY;
+    }
+    for (size_t i = 0; i < n; i++)
+        l->len[i] = -2;
     au_decode_status st = list_open_track(l, 0);
     if (st != AU_DECODE_OK) {
         list_close(l);
@@ -357,6 +466,8 @@ au_decode_status au_decode_open_list(char **paths, char **names, size_t n,
     out->ctx = l;
     out->rate = l->track.rate;
     out->rate_now = list_rate;
+    out->frames_left = list_left;
+    l->read_rate = l->track.rate;
     return AU_DECODE_OK;
 }
 
@@ -370,6 +481,7 @@ int au_decode_list_step(void *ctx, int delta)
         list_drop_track(l);
         return -1;
     }
+    l->read_rate = l->track.rate; /* the mixer drops what it read ahead */
     return 0;
 }
 

@@ -171,20 +171,22 @@ uint64_t au_ended(const au_mixer *m)
     return m->ended;
 }
 
-static size_t array_left(const au_mixer *m);
-
 int64_t au_frames_left(const au_mixer *m)
 {
     if (m->paused)
         return -1;
     if (m->mode == AU_TONE)
         return m->tone_left == TONE_FOREVER ? -1 : (int64_t)m->tone_left;
-    if (m->mode != AU_ARRAY || !m->has_stream || m->hold_step == 0)
+    if (m->mode == AU_NOTHING || !m->has_stream || !m->stream.frames_left ||
+        m->hold_step == 0)
+        return -1;
+    int64_t unread = m->stream_eof ? 0 : m->stream.frames_left(m->stream.ctx);
+    if (unread < 0)
         return -1;
     /* source frames left (read and unread); each output frame moves the
      * 32.32 position by hold_step, and the frame after the last one ends
      * the play */
-    uint64_t r = array_left(m) + (m->sbuf_n > m->sbuf_pos ? m->sbuf_n - m->sbuf_pos : 0);
+    uint64_t r = (uint64_t)unread + (m->sbuf_n > m->sbuf_pos ? m->sbuf_n - m->sbuf_pos : 0);
     if (r == 0)
         return 0;
     uint64_t need = (r << 32) - m->hold_acc;
@@ -292,10 +294,10 @@ static size_t array_read(void *ctx, int16_t *lr, size_t frames)
     return k;
 }
 
-static size_t array_left(const au_mixer *m)
+static int64_t array_left(void *ctx)
 {
-    const array_src *a = m->stream.ctx;
-    return a ? a->n - a->pos : 0;
+    const array_src *a = ctx;
+    return (int64_t)(a->n - a->pos);
 }
 
 static void array_close(void *ctx)
@@ -322,7 +324,7 @@ int au_play_array(au_mixer *m, const int16_t *left, const int16_t *right,
     a->lr = lr;
     a->n = n;
     a->pos = 0;
-    au_stream s = {array_read, array_close, a, rate, NULL};
+    au_stream s = {array_read, array_close, a, rate, NULL, array_left};
     au_play_stream(m, AU_ARRAY, &s);
     return 0;
 }

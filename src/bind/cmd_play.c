@@ -101,6 +101,19 @@ static double due_in(bas_vm *vm, int64_t frames)
     return ceil(t * 1000.0) / 1000.0;
 }
 
+/* Posts the interrupt for the play's end when the mixer knows it ahead
+ * (au_frames_left), so a PAUSE is cut there; returns whether it did. */
+static bool post_end(bind_ctx *b, bas_vm *vm, au_mixer *m)
+{
+    int64_t frames = au_frames_left(m);
+    b->play_timed = frames >= 0;
+    if (b->play_timed) {
+        b->play_due = due_in(vm, frames);
+        bas_post_interrupt(vm, b->play_irq - 1, b->play_due);
+    }
+    return b->play_timed;
+}
+
 /* Called under the audio lock, right after a play started. handle: from
  * bas_arg_interrupt, or -1 for a play without one. */
 static void arm(bind_ctx *b, bas_vm *vm, au_mixer *m, int handle)
@@ -111,15 +124,11 @@ static void arm(bind_ctx *b, bas_vm *vm, au_mixer *m, int handle)
     if (handle < 0)
         return;
     b->play_ended = au_ended(m);
-    int64_t frames = au_frames_left(m);
-    b->play_timed = frames >= 0;
-    if (b->play_timed) {
-        b->play_due = due_in(vm, frames);
-        bas_post_interrupt(vm, handle, b->play_due);
-    }
+    post_end(b, vm, m);
 }
 
-/* PLAY PAUSE / RESUME move a timed end (under the lock). */
+/* PLAY PAUSE / RESUME move a timed end (under the lock); a paused play's
+ * end is not known, so its post is taken back and made again on RESUME. */
 static void rearm(bind_ctx *b, bas_vm *vm, au_mixer *m)
 {
     if (!b->play_irq || !b->play_timed)
@@ -134,6 +143,19 @@ static void rearm(bind_ctx *b, bas_vm *vm, au_mixer *m)
     bas_post_interrupt(vm, h, b->play_due);
 }
 
+/* PLAY NEXT / PREVIOUS change a folder's end (under the lock): timed
+ * again when it is known, else noticed by the poll. */
+static void retime(bind_ctx *b, bas_vm *vm, au_mixer *m)
+{
+    if (!b->play_irq)
+        return;
+    bool was = b->play_timed;
+    if (!post_end(b, vm, m) && was) {
+        bas_cancel_interrupt(vm, b->play_irq - 1);
+        b->play_ended = au_ended(m);
+    }
+}
+
 /* PLAY STOP runs the interrupt of a play that had not ended yet. */
 static void stopped(bind_ctx *b, bas_vm *vm, au_mode was, bool paused)
 {
@@ -145,12 +167,16 @@ static void stopped(bind_ctx *b, bas_vm *vm, au_mode was, bool paused)
         bas_post_interrupt(vm, h, 0.0);
 }
 
+/* An end not known ahead is noticed here (after a PAUSE, at a poll); a
+ * folder's end becomes known once its later files are all at one rate. */
 void bind_play_poll(bind_ctx *b)
 {
     if (!b->play_irq || b->play_timed || !b->vm || !b->audio)
         return;
     au_mixer *m = lock(b);
     bool ended = au_ended(m) != b->play_ended;
+    if (!ended && !au_paused(m))
+        post_end(b, b->vm, m);
     unlock(b);
     if (ended) {
         bas_post_interrupt(b->vm, b->play_irq - 1, 0.0);
@@ -522,8 +548,10 @@ static void play_file(bas_vm *vm, bind_ctx *b, bas_args *a, au_mode mode, const 
     au_stream s;
     au_decode_status st;
     if (mode == AU_MOD) {
+        /* with an interrupt the module plays once through, then ends
+         * (the manual); without one it loops for ever */
         char *path = bind_file_path(b, file, len, 1, ext);
-        st = au_decode_open(path, mode, 1, &s);
+        st = au_decode_open(path, mode, h < 0, &s);
         free(path);
         fs_path f;
         bind_file_parse(b, file, len, ext, &f);
@@ -552,8 +580,10 @@ static void play_step(bas_vm *vm, bind_ctx *b, int delta)
     au_mode mode = au_mode_of(m);
     void *ctx = mode == AU_WAV || mode == AU_FLAC || mode == AU_MP3 ? au_stream_ctx(m, mode) : NULL;
     int rc = ctx ? au_decode_list_step(ctx, delta) : 2;
-    if (rc == 0)
+    if (rc == 0) {
         au_stream_jumped(m);
+        retime(b, vm, m);
+    }
     unlock(b);
     /* at the first or last file the device says so at the prompt only */
     if (rc == 2)

@@ -23,3 +23,7 @@ add_test(NAME audio.play_errors
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/play_errors.py
                  $<TARGET_FILE:raymite> ${CMAKE_CURRENT_BINARY_DIR}/err
                  $<TARGET_FILE:audio_make_fixtures>)
+add_test(NAME audio.play_end
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/play_end.py
+                 $<TARGET_FILE:raymite> ${CMAKE_CURRENT_BINARY_DIR}/end
+                 $<TARGET_FILE:audio_make_fixtures>)

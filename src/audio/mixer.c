@@ -13,6 +13,19 @@
 #define VOL_STEP_FRAMES 11   /* PLAY VOLUME: one curve step per 11 frames */
 #define SOUND_STEP_FRAMES 44 /* PLAY SOUND volumes: one step per 44 frames */
 
+/* PLAY SAMPLE above 22,050 Hz: the device raises its output rate to 2.5 x
+ * the pitch (the manual: "raised automatically if the requested frequency
+ * exceeds the Nyquist limit"). raymite makes those samples at that rate
+ * and band-limits them to 44.1 kHz with a Kaiser-windowed sinc low-pass:
+ * cut at 20 kHz, 0.5 ms either side (so the sound comes 0.5 ms late),
+ * beta 6.2: flat to 18 kHz, 65 dB down from 22 kHz, so what the device's
+ * DAC would put above 22 kHz is not folded into the audible band. */
+#define LP_CUT 20000.0
+#define LP_HALF 0.0005 /* s */
+#define LP_BETA 6.2
+#define LP_TAB 2048    /* kernel samples over 0..LP_HALF */
+#define HIST 256       /* device samples kept (2 x LP_HALF x 120 kHz < 256) */
+
 /* PLAY VOLUME's logarithmic curve, 0-100 -> 0-2000 (the firmware's table). */
 static const short curve[101] = {
     0,    4,    11,   18,   25,   33,   41,   49,   57,   66,   75,
@@ -67,6 +80,13 @@ struct au_mixer {
     size_t cycle_n;
     uint64_t sphase[2], sinc[2]; /* 16.16 positions in the cycle */
     env_state env[2];
+    /* SAMPLE above 22,050 Hz: the device's samples at srate, filtered */
+    bool hires;
+    double srate;
+    uint64_t dev_n, out_n; /* device samples made, output frames made */
+    bool dev_done;         /* the envelopes died after dev_n samples */
+    int16_t hist[2][HIST];
+    float lp[LP_TAB + 2];  /* the low-pass kernel, lp[0] at 0 s */
     uint16_t sine[TABLE], tri[TABLE], noise[TABLE], user[TABLE];
 };
 
@@ -107,6 +127,33 @@ static int triangle(int k)
     return triangle(6142 - k);
 }
 
+/* The zeroth modified Bessel function (its power series), for the
+ * Kaiser window. */
+static double bessel_i0(double x)
+{
+    double sum = 1.0, term = 1.0;
+    for (int k = 1; k < 40; k++) {
+        term *= (x / (2.0 * k)) * (x / (2.0 * k));
+        sum += term;
+    }
+    return sum;
+}
+
+/* lp[i]: the kernel at i / LP_TAB x LP_HALF seconds (any scale: the
+ * filter divides by the sum of the weights it used). */
+static void make_lowpass(float *lp)
+{
+    const double pi = 3.141592653589793;
+    double i0b = bessel_i0(LP_BETA);
+    for (int i = 0; i <= LP_TAB; i++) {
+        double u = (double)i / LP_TAB, t = u * LP_HALF;
+        double x = 2.0 * pi * LP_CUT * t;
+        double sinc = i == 0 ? 1.0 : sin(x) / x;
+        lp[i] = (float)(sinc * bessel_i0(LP_BETA * sqrt(1.0 - u * u)) / i0b);
+    }
+    lp[LP_TAB + 1] = 0.0f;
+}
+
 au_mixer *au_new(void)
 {
     au_mixer *m = calloc(1, sizeof *m);
@@ -117,6 +164,7 @@ au_mixer *au_new(void)
         m->sine[k] = (uint16_t)lround(CENTRE + 1900.0 * sin(two_pi * k / TABLE));
         m->tri[k] = (uint16_t)triangle(k);
     }
+    make_lowpass(m->lp);
     au_reset(m);
     return m;
 }
@@ -329,10 +377,10 @@ int au_play_array(au_mixer *m, const int16_t *left, const int16_t *right,
     return 0;
 }
 
-/* The firmware's envelope rates for one side at 44 frames a millisecond. */
-static void env_setup(env_state *e, const au_adsr *a)
+/* The firmware's envelope rates for one side at per_ms samples a
+ * millisecond (44 at 44.1 kHz). */
+static void env_setup(env_state *e, const au_adsr *a, int per_ms)
 {
-    const int per_ms = AU_RATE / 1000;
     int32_t sustain = curve[a->sustain_pct < 0 ? 0 : a->sustain_pct > 100 ? 100 : a->sustain_pct];
     e->attack_inc = a->attack_ms > 0 ? (2000 << 16) / (a->attack_ms * per_ms) : (2000 << 16);
     e->decay_dec = a->decay_ms > 0 ? ((2000 - sustain) << 16) / (a->decay_ms * per_ms)
@@ -368,10 +416,21 @@ int au_play_sample(au_mixer *m, const int16_t *left, const int16_t *right,
     m->cycle[0] = c0;
     m->cycle[1] = c1;
     m->cycle_n = n;
+    /* the device's rate, in float32 as the firmware computes it */
+    float top = (float)(env[0].hz > env[1].hz ? env[0].hz : env[1].hz);
+    float rate = (float)AU_RATE;
+    if (top > rate / 2.0f)
+        rate = top * 2.5f;
+    m->hires = rate != (float)AU_RATE;
+    m->srate = rate;
+    m->dev_n = m->out_n = 0;
+    m->dev_done = false;
+    memset(m->hist, 0, sizeof m->hist);
+    int per_ms = (int)(rate / 1000.0f);
     for (int s = 0; s < 2; s++) {
         m->sphase[s] = 0;
-        m->sinc[s] = (uint64_t)((float)n * (float)env[s].hz / (float)AU_RATE * 65536.0f);
-        env_setup(&m->env[s], &env[s]);
+        m->sinc[s] = (uint64_t)((float)n * (float)env[s].hz / rate * 65536.0f);
+        env_setup(&m->env[s], &env[s], per_ms < 1 ? 1 : per_ms);
     }
     return 0;
 }
@@ -625,11 +684,10 @@ static void env_tick(env_state *e)
     }
 }
 
-/* One frame of PLAY SAMPLE; false once both envelopes have died (that
- * frame is still made, as on the device). */
-static bool sample_frame(au_mixer *m, int16_t *lr)
+/* One sample of PLAY SAMPLE at the device's rate; false once both
+ * envelopes have died (that sample is still made, as on the device). */
+static bool sample_dev(au_mixer *m, int16_t v[2])
 {
-    int16_t v[2];
     uint64_t wrap = (uint64_t)m->cycle_n << 16;
     for (int s = 0; s < 2; s++) {
         size_t k = (size_t)(m->sphase[s] >> 16) % m->cycle_n;
@@ -638,11 +696,66 @@ static bool sample_frame(au_mixer *m, int16_t *lr)
         if (m->sphase[s] >= wrap)
             m->sphase[s] -= wrap;
     }
-    volume_stage(m, lr, v[0], v[1]);
     env_tick(&m->env[0]);
     env_tick(&m->env[1]);
     return !(m->env[0].phase == ENV_IDLE && m->env[0].level <= 0 &&
              m->env[1].phase == ENV_IDLE && m->env[1].level <= 0);
+}
+
+/* Output frame out_n of a SAMPLE above 22,050 Hz: the device's samples
+ * made up to this frame's time, then the low-pass centred LP_HALF
+ * earlier. False once the last device sample has passed the kernel. */
+static bool sample_hires(au_mixer *m, int16_t *lr)
+{
+    double now = (double)m->out_n * m->srate / AU_RATE; /* in device samples */
+    uint64_t need = (uint64_t)floor(now) + 1;
+    while (m->dev_n < need && !m->dev_done) {
+        int16_t v[2];
+        if (!sample_dev(m, v))
+            m->dev_done = true;
+        m->hist[0][m->dev_n % HIST] = v[0];
+        m->hist[1][m->dev_n % HIST] = v[1];
+        m->dev_n++;
+    }
+    double half = LP_HALF * m->srate, centre = now - half;
+    double lo = ceil(centre - half);
+    if (m->dev_done && lo >= (double)m->dev_n)
+        return false;
+    double acc[2] = {0.0, 0.0}, wsum = 0.0, scale = LP_TAB / half;
+    for (double k = lo; k <= floor(now); k++) {
+        double pos = fabs(k - centre) * scale;
+        int i = (int)pos;
+        if (i >= LP_TAB)
+            continue;
+        double f = pos - i, w = m->lp[i] + (m->lp[i + 1] - m->lp[i]) * f;
+        wsum += w;
+        if (k < 0 || k >= (double)m->dev_n)
+            continue;
+        size_t at = (size_t)(uint64_t)k % HIST;
+        acc[0] += w * m->hist[0][at];
+        acc[1] += w * m->hist[1][at];
+    }
+    m->out_n++;
+    int16_t v[2];
+    for (int s = 0; s < 2; s++) {
+        double y = wsum > 0 ? acc[s] / wsum : 0.0;
+        y = y > 32767.0 ? 32767.0 : y < -32768.0 ? -32768.0 : y;
+        v[s] = (int16_t)lround(y);
+    }
+    volume_stage(m, lr, v[0], v[1]);
+    return true;
+}
+
+/* One frame of PLAY SAMPLE; false once both envelopes have died (that
+ * frame is still made, as on the device). */
+static bool sample_frame(au_mixer *m, int16_t *lr)
+{
+    if (m->hires)
+        return sample_hires(m, lr);
+    int16_t v[2];
+    bool alive = sample_dev(m, v);
+    volume_stage(m, lr, v[0], v[1]);
+    return alive;
 }
 
 void au_render(au_mixer *m, int16_t *lr, size_t frames)

@@ -27,3 +27,6 @@ add_test(NAME audio.play_end
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/play_end.py
                  $<TARGET_FILE:raymite> ${CMAKE_CURRENT_BINARY_DIR}/end
                  $<TARGET_FILE:audio_make_fixtures>)
+add_test(NAME audio.sample_hires
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/play_sample_hires.py
+                 $<TARGET_FILE:raymite> ${CMAKE_CURRENT_BINARY_DIR}/hires)

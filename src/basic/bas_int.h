@@ -383,6 +383,14 @@ struct bas_vm {
     int nirqs;
     int in_int;          /* an interrupt routine runs (never nested) */
 
+    /* the simulated address space of PEEK / POKE / MEMORY (memmap.c):
+     * blocks sorted by base, placed when a program first takes an address */
+    struct memblk {
+        uint32_t base, size;
+        uint8_t *host;
+    } *mem;
+    int32_t nmem, capmem;
+
     /* MM.INFO properties (info.c) */
     struct info_prop *infos;
     int32_t ninfos, capinfos;
@@ -519,6 +527,19 @@ int bas_irq_register(bas_vm *vm, int start, int end); /* bas_arg_interrupt */
 /* ---- info.c: MM.INFO, MM.DEVICE$, MM.VER ---------------------------------- */
 int bas_info_register(bas_vm *vm);
 void bas_info_free(bas_vm *vm);
+
+/* ---- memmap.c: the address space of PEEK, POKE, VARADDR, MEMORY ---------- */
+/* The simulated address of host byte p of a live variable's storage (its
+ * block gets an address the first time); raises "Invalid variable" when p
+ * is in no variable. */
+uint32_t bas_mem_addr(bas_vm *vm, const void *p);
+/* The host bytes [a, a + n) of one block, or the error naming the first
+ * address that is not in a variable (hardware ranges say so). */
+uint8_t *bas_mem_host(bas_vm *vm, uint32_t a, size_t n);
+_Noreturn void bas_mem_bad(bas_vm *vm, uint32_t a);
+/* Storage [p, p + n) is freed: its blocks lose their addresses. */
+void bas_mem_forget(bas_vm *vm, const void *p, size_t n);
+void bas_mem_free(bas_vm *vm);
 
 /* ---- format.c ---------------------------------------------------------- */
 int bas_fmt_float(double f, char *out);  /* PRINT / STR$(x); returns length */

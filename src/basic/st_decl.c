@@ -476,8 +476,10 @@ static int st_redim(bas_vm *vm, int pc)
                 break;
             }
         vm->var_bytes -= owner->bytes;
-        if (owner->bytes)
+        if (owner->bytes) {
+            bas_mem_forget(vm, old, owner->bytes);
             free(old);
+        }
         owner->data = data;
         owner->bytes = bytes;
         vm->var_bytes += bytes;

@@ -84,6 +84,11 @@ var *bas_new_local(bas_vm *vm, int s, int type, int suffix)
 
 void bas_free_var(bas_vm *vm, var *v)
 {
+    if (vm->nmem) {
+        bas_mem_forget(vm, &v->inl, sizeof v->inl);
+        if (!(v->flags & V_REF) && v->data != &v->inl)
+            bas_mem_forget(vm, v->data, v->bytes);
+    }
     if (!(v->flags & V_REF) && v->data != &v->inl) {
         free(v->data);
         vm->var_bytes -= v->bytes;

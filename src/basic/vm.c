@@ -67,6 +67,7 @@ void bas_free(bas_vm *vm)
     free(vm->hash);
     free(vm->exts);
     bas_info_free(vm);
+    bas_mem_free(vm);
     free(vm->locals);
     for (ablock *b = vm->arena, *n; b; b = n) {
         n = b->next;

@@ -1,0 +1,152 @@
+/* memmap.c - the simulated 32-bit address space of PEEK, POKE, VARADDR and
+ * MEMORY: the storage blocks of variables (a numeric scalar's 8 bytes, a
+ * string's length byte and characters, an array's elements) get addresses
+ * in the RP2350's SRAM range when a program first asks for one, and keep
+ * them until the block is freed. Every access is translated through this
+ * table and must lie inside one block: the host's memory is never reached
+ * through a number a program made up. */
+#include "bas_int.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+/* [compat] the device's SRAM starts at 0x20000000; its heap is a few
+ * hundred KB, our variables may take MAXVARMEM, so the range is larger
+ * than the chip's (still below the peripherals at 0x40000000) */
+#define MEM_BASE 0x20000000u
+#define MEM_LIMIT ((uint32_t)(MEM_BASE + MAXVARMEM))
+
+static size_t round8(size_t n)
+{
+    return (n + 7) & ~(size_t)7;
+}
+
+/* Index of the block holding host pointer p, or -1. */
+static int find_host(const bas_vm *vm, const uint8_t *p)
+{
+    for (int i = 0; i < vm->nmem; i++) {
+        const struct memblk *b = &vm->mem[i];
+        if (p >= b->host && p < b->host + b->size)
+            return i;
+    }
+    return -1;
+}
+
+/* The storage block of variable v: [*lo, *lo + *n). */
+static void var_block(var *v, uint8_t **lo, size_t *n)
+{
+    *lo = v->data;
+    *n = v->data == (void *)&v->inl ? sizeof v->inl : v->bytes;
+}
+
+static int in_var(var *v, const uint8_t *p, uint8_t **lo, size_t *n)
+{
+    if (v->flags & V_REF)
+        return 0;
+    var_block(v, lo, n);
+    return p >= *lo && p < *lo + *n;
+}
+
+/* The block of any live variable that holds p (a by-reference parameter
+ * points into its caller's variable). */
+static int owner_block(bas_vm *vm, const uint8_t *p, uint8_t **lo, size_t *n)
+{
+    for (var *v = vm->globals; v; v = v->gnext)
+        if (in_var(v, p, lo, n))
+            return 1;
+    for (var *v = vm->statics; v; v = v->gnext)
+        if (in_var(v, p, lo, n))
+            return 1;
+    for (int i = 0; i < vm->nlocals; i++)
+        if (in_var(&vm->locals[i], p, lo, n))
+            return 1;
+    return 0;
+}
+
+uint32_t bas_mem_addr(bas_vm *vm, const void *host)
+{
+    const uint8_t *p = host;
+    int i = find_host(vm, p);
+    if (i >= 0)
+        return vm->mem[i].base + (uint32_t)(p - vm->mem[i].host);
+    uint8_t *lo;
+    size_t n;
+    if (!owner_block(vm, p, &lo, &n))
+        bas_raise(vm, "Invalid variable");
+    /* first fit between the blocks already placed (sorted by base), so
+     * the addresses of freed variables are used again as on a heap */
+    size_t need = round8(n ? n : 1);
+    uint32_t at = MEM_BASE;
+    int k = 0;
+    for (; k < vm->nmem; k++) {
+        if ((size_t)(vm->mem[k].base - at) >= need)
+            break;
+        at = vm->mem[k].base + (uint32_t)round8(vm->mem[k].size);
+    }
+    if ((size_t)(MEM_LIMIT - at) < need)
+        bas_raise(vm, "Not enough memory");
+    if (vm->nmem == vm->capmem) {
+        int cap = vm->capmem ? vm->capmem * 2 : 16;
+        struct memblk *nb = realloc(vm->mem, (size_t)cap * sizeof *nb);
+        if (!nb)
+            bas_raise(vm, "Not enough memory");
+        vm->mem = nb;
+        vm->capmem = cap;
+    }
+    memmove(&vm->mem[k + 1], &vm->mem[k], (size_t)(vm->nmem - k) * sizeof *vm->mem);
+    vm->mem[k].base = at;
+    vm->mem[k].size = (uint32_t)n;
+    vm->mem[k].host = lo;
+    vm->nmem++;
+    return at + (uint32_t)(p - lo);
+}
+
+/* RP2350 ranges: boot ROM, flash (XIP), peripherals, SIO and the
+ * Cortex-M33's private bus */
+_Noreturn void bas_mem_bad(bas_vm *vm, uint32_t a)
+{
+    if ((a >= 0x40000000u && a < 0x60000000u) || (a >= 0xD0000000u && a < 0xE0100000u))
+        bas_raisef(vm, "Address &H%08X is hardware: needs a PicoMite", a);
+    if (a >= 0x10000000u && a < 0x20000000u)
+        bas_raisef(vm, "Address &H%08X is flash: not simulated", a);
+    if (a < 0x00008000u)
+        bas_raisef(vm, "Address &H%08X is the boot ROM: not simulated", a);
+    bas_raisef(vm, "Address &H%08X is not in a variable", a);
+}
+
+uint8_t *bas_mem_host(bas_vm *vm, uint32_t a, size_t n)
+{
+    int lo = 0, hi = vm->nmem - 1;
+    while (lo <= hi) {
+        int mid = (lo + hi) / 2;
+        const struct memblk *b = &vm->mem[mid];
+        if (a < b->base) {
+            hi = mid - 1;
+        } else if (a - b->base >= b->size) {
+            lo = mid + 1;
+        } else {
+            uint32_t off = a - b->base;
+            if (n > b->size - off)
+                bas_mem_bad(vm, (uint32_t)(b->base + b->size));
+            return b->host + off;
+        }
+    }
+    bas_mem_bad(vm, a);
+}
+
+void bas_mem_forget(bas_vm *vm, const void *host, size_t n)
+{
+    const uint8_t *p = host;
+    int k = 0;
+    for (int i = 0; i < vm->nmem; i++)
+        if (!(vm->mem[i].host >= p && vm->mem[i].host < p + n))
+            vm->mem[k++] = vm->mem[i];
+    vm->nmem = k;
+}
+
+void bas_mem_free(bas_vm *vm)
+{
+    free(vm->mem);
+    vm->mem = NULL;
+    vm->nmem = vm->capmem = 0;
+}

@@ -209,6 +209,18 @@ void bas_set_channels(bas_vm *vm, const bas_channels *hook);
  * such as the files layer's own that print to #n. Raises as above. */
 void bas_channel_write(bas_vm *vm, int ch, const char *s, size_t n);
 
+/* 1 while the running statement is on a line typed at the prompt (the
+ * firmware's CurrentLinePtr is NULL there; a SUB the line calls is in the
+ * program): for commands that are "Invalid in a program" or "Invalid at
+ * command prompt". */
+int bas_at_prompt(const bas_vm *vm);
+
+/* Waits for one console key as INPUT does (pending output flushed first),
+ * for commands that ask (KILL's Y/N, FILES' PRESS ANY KEY). Returns the
+ * byte 0..255, or BAS_IN_EOF when no key can ever come; a break stops the
+ * program as it stops INPUT. */
+int bas_console_key(bas_vm *vm);
+
 /* ---- values ------------------------------------------------------------ */
 
 typedef enum bas_type {

@@ -74,6 +74,30 @@ static int con_getc(bas_vm *vm, int wait)
     }
 }
 
+int bas_console_key(bas_vm *vm)
+{
+    if (vm->in_peek >= 0) {
+        int c = vm->in_peek;
+        vm->in_peek = -1;
+        return c;
+    }
+    bas_flush(vm);
+    for (;;) {
+        int c = vm->host.in ? vm->host.in(vm->host.ctx, 1) : BAS_IN_EOF;
+        if (c >= 0)
+            return c & 255;
+        if (vm->brk)
+            bas_throw(vm, THROW_BREAK);
+        if (c == BAS_IN_EOF)
+            return BAS_IN_EOF;
+    }
+}
+
+int bas_at_prompt(const bas_vm *vm)
+{
+    return vm->stmt_pc >= vm->imm_first;
+}
+
 static int chan_getc(bas_vm *vm, int ch)
 {
     if (!vm->chans.read)

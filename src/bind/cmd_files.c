@@ -207,6 +207,8 @@ static int by_type(const void *x, const void *y)
     return r ? r : strcasecmp(p->name, q->name);
 }
 
+#define FILES_PAGE_LINES 23
+
 /* FILES [fspec$] [, NAME | TIME | SIZE | TYPE] */
 static void cmd_files(bas_vm *vm, bas_args *a, void *ud)
 {
@@ -251,6 +253,7 @@ static void cmd_files(bas_vm *vm, bas_args *a, void *ud)
     snprintf(line, sizeof line, "%c:%s\n", 'A' + dir.drive, dir.rel);
     say(b, line);
     size_t dirs = 0;
+    int shown = 3, paging = 1; /* the firmware's ListCnt after the heading */
     for (size_t i = 0; i < l.n; i++) {
         const fs_entry *en = &l.e[i];
         if (en->info.is_dir) {
@@ -265,6 +268,19 @@ static void cmd_files(bas_vm *vm, bas_args *a, void *ud)
                      (long long)en->info.size, en->name);
         }
         say(b, line);
+        /* a pause every screen full: OPTION DISPLAY's 24 lines less the
+         * one the 480-line screen's whole rows of font 1 leave */
+        if (paging && ++shown >= FILES_PAGE_LINES) {
+            say(b, "PRESS ANY KEY ...");
+            int k = bas_console_key(vm);
+            say(b, "\r                 \r");
+            if (k == 3) { /* Ctrl-C: the listing ends there */
+                fs_list_free(&l);
+                return;
+            }
+            paging = k != BAS_IN_EOF; /* [compat] no key can come: no more pauses */
+            shown = 2;
+        }
     }
     size_t files = l.n - dirs;
     int drive = dir.drive;
@@ -282,6 +298,90 @@ static void cmd_files(bas_vm *vm, bas_args *a, void *ud)
     say(b, "\n");
 }
 
+/* A Y or N from the console, echoed (the firmware ignores other keys). No
+ * key left to come counts as N: nothing is removed that was not agreed. */
+static int ask_yes(bind_ctx *b)
+{
+    for (;;) {
+        int k = bas_console_key(b->vm);
+        if (k == BAS_IN_EOF) {
+            say(b, "\n");
+            return 0;
+        }
+        k = toupper(k);
+        if (k == 'Y' || k == 'N') {
+            char e[2] = {(char)k, 0};
+            say(b, e);
+            return k == 'Y';
+        }
+    }
+}
+
+/* "/dir" of a folder path (the firmware's fromdir) into out. */
+static void dir_text(const fs_path *p, char *out, size_t cap)
+{
+    snprintf(out, cap, "%s", p->rel);
+}
+
+/* KILL pattern [, ALL] at the prompt: each matching file (folders never)
+ * asked for with Y/N, or all of them after one question. In a program:
+ * "Invalid in a program" (the firmware's order: the pattern is parsed
+ * first). */
+static void bulk_kill(bind_ctx *b, bas_vm *vm, bas_args *a, const char *s, size_t len,
+                      int n)
+{
+    fs_path dir;
+    char pat[FS_NAME_MAX + 2];
+    fs_err e = fs_parse_pattern(&b->fs, s, len, &dir, pat);
+    if (e)
+        bind_fs_fail(b, e, b->fs.cur);
+    if (!bas_at_prompt(vm))
+        bas_error(vm, "Invalid in a program");
+    fs_info st;
+    char where[FS_NAME_MAX + 8];
+    dir_text(&dir, where, sizeof where);
+    if (dir.rel[1] && (fs_stat(&b->fs, &dir, &st) != FS_OK || !st.is_dir))
+        bas_error(vm, "%s not a directory", where);
+    int all = 0;
+    if (n == 2) {
+        size_t wl;
+        const char *w = bas_arg_text(a, 1, &wl);
+        all = bas_arg_is_word(a, 1) && wl == 3 && strncasecmp(w, "ALL", 3) == 0;
+    }
+    char line[3 * FS_NAME_MAX];
+    if (all) {
+        snprintf(line, sizeof line, "Deleting %s from %c:%s\nAre you sure ? (Y/N) ", pat,
+                 'A' + dir.drive, where);
+        say(b, line);
+        int yes = ask_yes(b);
+        say(b, "\n");
+        if (!yes)
+            return;
+    }
+    fs_list l;
+    check(b, fs_list_dir(&b->fs, &dir, pat, FS_LIST_FILES, &l), dir.drive);
+    for (size_t i = 0; i < l.n; i++) {
+        snprintf(line, sizeof line, "Deleting %s%s", l.e[i].name, all ? "" : " ? (Y/N) ");
+        say(b, line);
+        int yes = all || ask_yes(b);
+        say(b, "\n");
+        if (!yes)
+            continue;
+        fs_path f;
+        char full[2 * FS_NAME_MAX + 8];
+        snprintf(full, sizeof full, "%c:%s/%s", 'A' + dir.drive, dir.rel[1] ? dir.rel : "",
+                 l.e[i].name);
+        e = fs_parse(&b->fs, full, strlen(full), &f);
+        if (!e)
+            e = fs_remove(&b->fs, &f);
+        if (e) {
+            fs_list_free(&l);
+            bind_fs_fail(b, e, dir.drive);
+        }
+    }
+    fs_list_free(&l);
+}
+
 /* KILL file$ [, ALL] */
 static void cmd_kill(bas_vm *vm, bas_args *a, void *ud)
 {
@@ -289,9 +389,10 @@ static void cmd_kill(bas_vm *vm, bas_args *a, void *ud)
     int n = bas_arg_check(a, 1, 2);
     size_t len;
     const char *s = name_arg(a, 0, &len);
-    (void)n; /* ", ALL" matters to the bulk erase only */
-    if (fs_has_wild(s, len))
-        bas_error(vm, "Invalid in a program"); /* the bulk erase asks at the prompt */
+    if (fs_has_wild(s, len)) {
+        bulk_kill(b, vm, a, s, len, n);
+        return;
+    }
     fs_path p;
     parse_or_fail(b, s, len, &p);
     check(b, fs_remove(&b->fs, &p), p.drive);
@@ -314,6 +415,59 @@ static void cmd_rename(bas_vm *vm, bas_args *a, void *ud)
     check(b, fs_rename(&b->fs, &from, &to), from.drive);
 }
 
+/* COPY pattern TO dir$ at the prompt: every matching file (folders never)
+ * into the folder dir$, "Copying NAME" for each, as the firmware's bulk
+ * copy (no question asked). Its order of checks: dir$ is a folder, the
+ * pattern parses, not in a program, the source folder exists, the two
+ * folders differ. */
+static void bulk_copy(bind_ctx *b, bas_vm *vm, const char *s1, size_t l1, const char *s2,
+                      size_t l2)
+{
+    fs_path to, dir;
+    fs_info st;
+    fs_err e = fs_parse(&b->fs, s2, l2, &to);
+    if (e)
+        bind_fs_fail(b, e, b->fs.cur);
+    if (to.rel[1] && (fs_stat(&b->fs, &to, &st) != FS_OK || !st.is_dir))
+        bas_error(vm, "%.*s not a directory", (int)l2, s2);
+    char pat[FS_NAME_MAX + 2];
+    if ((e = fs_parse_pattern(&b->fs, s1, l1, &dir, pat)) != FS_OK)
+        bind_fs_fail(b, e, b->fs.cur);
+    if (!bas_at_prompt(vm))
+        bas_error(vm, "Invalid in a program");
+    if (dir.rel[1] && (fs_stat(&b->fs, &dir, &st) != FS_OK || !st.is_dir))
+        bas_error(vm, "%s not a directory", dir.rel);
+    if (dir.drive == to.drive && strcasecmp(dir.rel, to.rel) == 0)
+        bas_error(vm, "Source and destination are the same");
+    fs_list l;
+    check(b, fs_list_dir(&b->fs, &dir, pat, FS_LIST_FILES, &l), dir.drive);
+    char line[FS_NAME_MAX + 16];
+    for (size_t i = 0; i < l.n; i++) {
+        snprintf(line, sizeof line, "Copying %s\n", l.e[i].name);
+        say(b, line);
+        char full[2 * FS_NAME_MAX + 8];
+        fs_path f, t;
+        snprintf(full, sizeof full, "%c:%s/%s", 'A' + dir.drive, dir.rel[1] ? dir.rel : "",
+                 l.e[i].name);
+        e = fs_parse(&b->fs, full, strlen(full), &f);
+        int bad_drive = dir.drive;
+        if (!e) {
+            snprintf(full, sizeof full, "%c:%s/%s", 'A' + to.drive, to.rel[1] ? to.rel : "",
+                     l.e[i].name);
+            e = fs_parse(&b->fs, full, strlen(full), &t);
+        }
+        if (!e) {
+            e = fs_copy(&b->fs, &f, &t);
+            bad_drive = e == FS_ERR_NO_FILE ? f.drive : t.drive;
+        }
+        if (e) {
+            fs_list_free(&l);
+            bind_fs_fail(b, e, bad_drive);
+        }
+    }
+    fs_list_free(&l);
+}
+
 /* COPY [A2A | A2B | B2A | B2B] from$ TO to$ ; to$ ending in "/" is a folder */
 static void cmd_copy(bas_vm *vm, bas_args *a, void *ud)
 {
@@ -331,8 +485,10 @@ static void cmd_copy(bas_vm *vm, bas_args *a, void *ud)
     size_t l1, l2;
     const char *s1 = name_arg(a, 0, &l1);
     const char *s2 = name_arg(a, 1, &l2);
-    if (fs_has_wild(s1, l1))
-        bas_error(vm, "Invalid in a program"); /* the bulk copy is for the prompt */
+    if (df < 0 && fs_has_wild(s1, l1)) {
+        bulk_copy(b, vm, s1, l1, s2, l2);
+        return;
+    }
     fs_ctx view = b->fs; /* the mode word picks the drive of unprefixed names */
     fs_path from, to;
     fs_err e;

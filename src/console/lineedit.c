@@ -88,7 +88,10 @@ static int rd(console *c, int timeout_ms)
         if (r < 0 && errno == EINTR)
             continue;
         if (r > 0) {
-            ssize_t n = read(0, c->ibuf, sizeof c->ibuf);
+            /* from a pipe one byte at a time: what follows the command
+             * line stays in stdin for the command's own INPUT, KILL's Y/N
+             * (console_host.c reads it there) */
+            ssize_t n = read(0, c->ibuf, c->tty ? sizeof c->ibuf : 1);
             if (n < 0 && errno == EINTR)
                 continue;
             if (n <= 0) {

@@ -140,7 +140,18 @@ fs_err fs_chdir(fs_ctx *fs, const fs_path *p);
  * removed not followed; the folder itself stays. */
 fs_err fs_format(fs_ctx *fs, int d);
 
-/* Capacity and free bytes of the file system holding drive d's folder. */
+/* A: as the RP2350 VGA edition's flash file system on a 4 MB Pico 2: the
+ * flash less the firmware, saved variables, the three program slots and
+ * the program (TOP_OF_SYSTEM_FLASH = 1008K + 4K + 16K + 4 x 168K), in
+ * littlefs blocks of 4096 bytes. */
+#define FS_A_SIZE ((int64_t)4194304 - 1740800)
+#define FS_A_BLOCK 4096
+
+/* Capacity and free bytes of drive d. B: is the file system holding its
+ * folder. A: is FS_A_SIZE with the blocks its folder's tree would take on
+ * littlefs counted off (two a folder, a file's bytes in whole blocks; an
+ * estimate: littlefs keeps small files inside the folder's blocks), and no
+ * more free than the host has. */
 fs_err fs_space(fs_ctx *fs, int d, int64_t *total, int64_t *free_bytes);
 
 /* A directory listing: entries matching pat, "." and ".." left out, in

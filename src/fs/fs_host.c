@@ -590,6 +590,39 @@ fs_err fs_format(fs_ctx *fs, int d)
     return FS_OK;
 }
 
+/* littlefs blocks the A: folder's tree would take: a metadata pair (two
+ * blocks) for each folder, the root's included, and each file's bytes in
+ * whole 4096-byte blocks. Links are not followed; the walk stops at
+ * FS_A_WALK_MAX entries so a huge folder cannot stall a statement. */
+#define FS_A_WALK_MAX 100000
+static int64_t a_blocks(const char *h, int depth, long *budget)
+{
+    int64_t blocks = 2;
+    DIR *dir = depth < 64 ? opendir(h) : NULL;
+    if (!dir)
+        return blocks;
+    struct dirent *de;
+    while ((de = readdir(dir)) != NULL && --*budget > 0) {
+        if (!strcmp(de->d_name, ".") || !strcmp(de->d_name, ".."))
+            continue;
+        size_t n = strlen(h) + strlen(de->d_name) + 2;
+        char *c = malloc(n);
+        if (!c)
+            break;
+        snprintf(c, n, "%s/%s", h, de->d_name);
+        struct stat st;
+        if (lstat(c, &st) == 0) {
+            if (S_ISDIR(st.st_mode))
+                blocks += a_blocks(c, depth + 1, budget);
+            else if (S_ISREG(st.st_mode))
+                blocks += ((int64_t)st.st_size + FS_A_BLOCK - 1) / FS_A_BLOCK;
+        }
+        free(c);
+    }
+    closedir(dir);
+    return blocks;
+}
+
 fs_err fs_space(fs_ctx *fs, int d, int64_t *total, int64_t *free_bytes)
 {
     const char *root;
@@ -601,6 +634,14 @@ fs_err fs_space(fs_ctx *fs, int d, int64_t *total, int64_t *free_bytes)
         return fs_from_errno(errno);
     *total = (int64_t)sv.f_blocks * (int64_t)sv.f_frsize;
     *free_bytes = (int64_t)sv.f_bavail * (int64_t)sv.f_frsize;
+    if (d == 0) { /* the RP2350's flash file system, not the host's disk */
+        long budget = FS_A_WALK_MAX;
+        int64_t used = a_blocks(root, 0, &budget) * FS_A_BLOCK;
+        int64_t left = used < FS_A_SIZE ? FS_A_SIZE - used : 0;
+        *total = FS_A_SIZE;
+        if (left < *free_bytes)
+            *free_bytes = left;
+    }
     return FS_OK;
 }
 

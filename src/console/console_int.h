@@ -39,7 +39,7 @@ enum {
 typedef struct con_options {
     int listcase;   /* 0 Title, 1 lower, 2 UPPER: LIST's keywords */
     int tab;        /* 2, 3, 4 or 8: the editor's Tab */
-    int colourcode; /* stored and listed; the editor does not colour yet */
+    int colourcode; /* OPTION COLOURCODE: the editor colours the syntax */
     int autorun;    /* run the program in memory when the prompt starts */
 } con_options;
 
@@ -96,6 +96,47 @@ void con_do_action(console *c);
 int con_edit(console *c, const char *text, size_t len, size_t start_line, size_t start_col,
              char **out_text,
              size_t *out_len);
+
+/* ---- colour coding (colour.c) and the editor's screen (edscreen.c) ---- */
+/* Colour classes: the editor's colours (OPTION COLOURCODE). */
+enum { CC_NORMAL, CC_COMMENT, CC_KEYWORD, CC_QUOTE, CC_NUMBER, CC_STATUS, CC_ERROR, CC_LINE };
+/* The colour class of each of the n characters of line s into cls[n];
+ * *block: inside a block comment (carried from line to line, 0 at the
+ * program's start). */
+void con_colour_line(const char *s, size_t n, unsigned char *cls, int *block);
+
+enum { ED_MARK = 1, ED_RULE = 2, ED_MSG = 4 }; /* cell marks */
+typedef struct ed_cell {
+    char ch;
+    unsigned char cls, attr;
+} ed_cell;
+typedef struct ed_screen {
+    console *c;
+    int rows, cols;         /* cells; the window's: the screen in the current font */
+    int term, win;          /* drawn on the terminal (VT100), on the window */
+    int colour;             /* OPTION COLOURCODE */
+    ed_cell *cell, *shown;  /* what to show, what is shown */
+    int drawn;              /* shown is on the screen */
+    int cx, cy;             /* the cursor's cell */
+    int old_cx, old_cy;     /* where the window's cursor was drawn */
+    int fw, fh;             /* the window's cell in pixels */
+    int32_t fg, bg;         /* the window's colours while editing */
+    int32_t save_fg, save_bg;
+} ed_screen;
+/* Sizes the grid (the window's screen, else the terminal), clears the
+ * screen(s). -1 when out of memory. */
+int ed_screen_open(ed_screen *s, console *c);
+void ed_screen_clear(ed_screen *s);
+/* n characters of t at (row, col), clipped; colour classes from cls[] or,
+ * when cls is NULL, one_cls for all; attr the marks. */
+void ed_screen_put(ed_screen *s, int row, int col, const char *t, size_t n,
+                   const unsigned char *cls, int one_cls, int attr);
+/* Sets the marks (and the class when cls >= 0) of n cells. */
+void ed_screen_attr(ed_screen *s, int row, int col, int n, int cls, int attr);
+/* Draws what changed since the last show and puts the cursor at cx, cy. */
+void ed_screen_show(ed_screen *s);
+/* Clears the screen(s) (the window's colours as they were) and frees. */
+void ed_screen_close(ed_screen *s);
 
 /* ---- saved options (options.c) ------------------------------------------ */
 void con_options_load(console *c);

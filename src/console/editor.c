@@ -1,7 +1,9 @@
 /* editor.c - EDIT and EDIT FILE f$: the full-screen editor of the manual's
- * "Full Screen Editor" chapter on a VT100 terminal. The text is one buffer
- * of lines ending in "\n" with the cursor as an offset into it (cut, paste
- * and find work on offsets); every key redraws the screen. */
+ * "Full Screen Editor" chapter, on the VT100 terminal and on the window's
+ * screen (edscreen.c draws both). The text is one buffer of lines ending in
+ * "\n" with the cursor as an offset into it (cut, paste and find work on
+ * offsets); every key fills the screen grid again and what changed is
+ * drawn. */
 #define _POSIX_C_SOURCE 200809L
 #include "console_int.h"
 
@@ -9,7 +11,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/ioctl.h>
 #include <unistd.h>
 
 typedef struct ed {
@@ -18,7 +19,7 @@ typedef struct ed {
     size_t n, cap;
     size_t cur;         /* cursor offset */
     size_t top;         /* first line shown */
-    int rows, cols;     /* the terminal; rows - 2 lines of text */
+    ed_screen scr;      /* the terminal and/or the window; rows - 2 lines of text */
     int insert;
     int changed;
     int mark;           /* mark mode */
@@ -102,57 +103,64 @@ static void delete_text(ed *e, size_t at, size_t len)
     e->changed = 1;
 }
 
-/* ---- drawing ----------------------------------------------------------- */
+/* ---- drawing: the text, the rule and the status line into the grid ---- */
 
-static void out(const char *s)
+/* The legend of the function keys that fits beside the status (the widest
+ * of the firmware's that leaves room for it). */
+static const char *legend(const ed *e, int avail)
 {
-    fputs(s, stdout);
+    static const char *const edit_keys[] = {
+        "ESC:Exit F1:Save F2:Run F3/6:Find/r F4:Mrk F5:Paste F7/8:Rpl/r F9:In F10:Out F12/^A:Beautify",
+        "F1:Save F2:Run F3:Find F4:Mark F5:Paste F7:Repl F7/8:Rpl/r F12/^A:Btfy",
+        "F1:Save F2:Run F3:Find F4:Mrk F5:Pst F9:In F10:Out ^A:Btfy",
+        "F1:Save F2:Run F3:Find F4:Mrk F5:Pst ^A:Btfy", "EDIT MODE"};
+    static const char *const mark_keys[] = {
+        "MARK MODE  ESC=Exit DEL:Delete F4:Cut F5:Copy F10:Export",
+        "MARK MODE  ESC:Exit DEL:Del F4:Cut F5:Cpy F10:Out", "MARK MODE"};
+    const char *const *list = e->mark ? mark_keys : edit_keys;
+    int nl = e->mark ? 3 : 5;
+    for (int i = 0; i < nl; i++)
+        if ((int)strlen(list[i]) <= avail)
+            return list[i];
+    return list[nl - 1];
 }
 
 static void status_line(ed *e)
 {
-    char st[48], seq[32];
+    ed_screen *s = &e->scr;
+    char st[48];
     size_t ls = line_start(e, e->cur);
     snprintf(st, sizeof st, "L:%zu C:%zu %s", line_no(e, e->cur) + 1, e->cur - ls + 1,
              e->insert ? "INS" : "OVR");
-    snprintf(seq, sizeof seq, "\033[%d;1H\033[4m", e->rows - 1);
-    out(seq);
-    for (int i = 0; i < e->cols; i++)
-        out(" ");
-    out("\033[0m\r\n");
+    ed_screen_attr(s, s->rows - 2, 0, s->cols, -1, ED_RULE);
     if (e->msg[0]) {
-        out("\033[7m");
-        out(e->msg);
-        out("\033[0m\033[K");
-    } else {
-        /* the widest legend of the firmware's that leaves room for the status */
-        static const char *const edit_keys[] = {
-            "ESC:Exit F1:Save F2:Run F3/6:Find/r F4:Mrk F5:Paste F7/8:Rpl/r F9:In F10:Out F12/^A:Beautify",
-            "F1:Save F2:Run F3:Find F4:Mark F5:Paste F7:Repl F7/8:Rpl/r F12/^A:Btfy",
-            "F1:Save F2:Run F3:Find F4:Mrk F5:Pst F9:In F10:Out ^A:Btfy",
-            "F1:Save F2:Run F3:Find F4:Mrk F5:Pst ^A:Btfy", "EDIT MODE"};
-        static const char *const mark_keys[] = {
-            "MARK MODE  ESC=Exit DEL:Delete F4:Cut F5:Copy F10:Export",
-            "MARK MODE  ESC:Exit DEL:Del F4:Cut F5:Cpy F10:Out", "MARK MODE"};
-        const char *const *list = e->mark ? mark_keys : edit_keys;
-        int nl = e->mark ? 3 : 5, avail = e->cols - (int)strlen(st) - 1;
-        const char *legend = list[nl - 1];
-        for (int i = 0; i < nl; i++)
-            if ((int)strlen(list[i]) <= avail) {
-                legend = list[i];
-                break;
-            }
-        out(legend);
-        out("\033[K");
-        snprintf(seq, sizeof seq, "\033[%d;%dH", e->rows, e->cols - (int)strlen(st) + 1);
-        out(seq);
-        out(st);
+        ed_screen_put(s, s->rows - 1, 0, e->msg, strlen(e->msg), NULL, CC_ERROR, ED_MSG);
+        return;
     }
+    const char *l = legend(e, s->cols - (int)strlen(st) - 1);
+    ed_screen_put(s, s->rows - 1, 0, l, strlen(l), NULL, CC_STATUS, 0);
+    ed_screen_put(s, s->rows - 1, s->cols - (int)strlen(st), st, strlen(st), NULL, CC_STATUS,
+                  0);
+}
+
+/* The block-comment state at the start of line l (colour coding). */
+static int block_at(const ed *e, size_t l, unsigned char *cls)
+{
+    int block = 0;
+    size_t p = 0;
+    for (size_t i = 0; i < l && p < e->n; i++) {
+        size_t end = line_end(e, p);
+        size_t w = end - p > CON_LINE_MAX ? CON_LINE_MAX : end - p;
+        con_colour_line(e->t + p, w, cls, &block);
+        p = end < e->n ? end + 1 : end;
+    }
+    return block;
 }
 
 static void draw(ed *e)
 {
-    int text_rows = e->rows - 2;
+    ed_screen *s = &e->scr;
+    int text_rows = s->rows - 2;
     size_t cl = line_no(e, e->cur);
     if (cl < e->top)
         e->top = cl;
@@ -160,50 +168,46 @@ static void draw(ed *e)
         e->top = cl - (size_t)text_rows + 1;
     size_t lo = e->mark_at < e->cur ? e->mark_at : e->cur;
     size_t hi = e->mark_at < e->cur ? e->cur : e->mark_at;
-    out("\033[?25l\033[H");
+    unsigned char cls[CON_LINE_MAX + 1];
+    int block = s->colour ? block_at(e, e->top, cls) : 0;
+    ed_screen_clear(s);
     size_t p = pos_of(e, e->top, 0);
-    for (int r = 0; r < text_rows; r++) {
-        if (p < e->n) {
-            size_t end = line_end(e, p);
-            int inv = 0;
-            for (size_t i = p; i < end && (int)(i - p) < e->cols; i++) {
-                int in = e->mark && i >= lo && i < hi;
-                if (in != inv) {
-                    out(in ? "\033[7m" : "\033[0m");
-                    inv = in;
-                }
-                fputc(e->t[i], stdout);
-            }
-            if (inv)
-                out("\033[0m");
-            p = end < e->n ? end + 1 : end;
+    for (int r = 0; r < text_rows && p < e->n; r++) {
+        size_t end = line_end(e, p);
+        size_t w = end - p > (size_t)s->cols ? (size_t)s->cols : end - p;
+        if (s->colour) /* classes of the whole line, so the shown part is right */
+            con_colour_line(e->t + p, end - p > CON_LINE_MAX ? CON_LINE_MAX : end - p, cls,
+                            &block);
+        ed_screen_put(s, r, 0, e->t + p, w, s->colour ? cls : NULL, CC_NORMAL, 0);
+        if (e->mark && lo < hi) {
+            size_t a = lo > p ? lo : p, b = hi < p + w ? hi : p + w;
+            for (size_t i = a; i < b; i++)
+                ed_screen_attr(s, r, (int)(i - p), 1, -1, ED_MARK);
         }
-        out("\033[K\r\n");
+        p = end < e->n ? end + 1 : end;
     }
     status_line(e);
-    size_t ls = line_start(e, e->cur);
-    size_t col = e->cur - ls;
-    if (col >= (size_t)e->cols)
-        col = (size_t)e->cols - 1;
-    char seq[32];
-    snprintf(seq, sizeof seq, "\033[%d;%zuH\033[?25h", (int)(cl - e->top) + 1, col + 1);
-    out(seq);
-    fflush(stdout);
+    size_t col = e->cur - line_start(e, e->cur);
+    s->cx = col >= (size_t)s->cols ? s->cols - 1 : (int)col;
+    s->cy = (int)(cl - e->top);
+    ed_screen_show(s);
 }
 
 /* A line typed on the status line (F3's search text, ESC's question). */
 static int ask(ed *e, const char *prompt, char *buf, int cap)
 {
-    char seq[32];
+    ed_screen *s = &e->scr;
     int n = 0;
     buf[0] = 0;
     for (;;) {
-        snprintf(seq, sizeof seq, "\033[%d;1H", e->rows);
-        out(seq);
-        out(prompt);
-        fwrite(buf, 1, (size_t)n, stdout);
-        out("\033[K");
-        fflush(stdout);
+        for (int i = 0; i < s->cols; i++)
+            ed_screen_put(s, s->rows - 1, i, " ", 1, NULL, CC_STATUS, 0);
+        int pl = (int)strlen(prompt);
+        ed_screen_put(s, s->rows - 1, 0, prompt, (size_t)pl, NULL, CC_STATUS, 0);
+        ed_screen_put(s, s->rows - 1, pl, buf, (size_t)n, NULL, CC_STATUS, 0);
+        s->cx = pl + n;
+        s->cy = s->rows - 1;
+        ed_screen_show(s);
         int k = con_key(e->c);
         if (k == CON_EOF || k == 27)
             return -1;
@@ -329,7 +333,7 @@ static int edit_loop(ed *e)
         int twice = k == e->last_key;
         e->last_key = k;
         size_t ls = line_start(e, e->cur), le = line_end(e, e->cur);
-        int page = e->rows - 2;
+        int page = e->scr.rows - 2;
         if (e->mark) {
             switch (k) {
             case 27: e->mark = 0; continue;
@@ -435,17 +439,6 @@ static int edit_loop(ed *e)
     }
 }
 
-static void term_size(int *rows, int *cols)
-{
-    struct winsize ws;
-    *rows = 24;
-    *cols = 80;
-    if (ioctl(1, TIOCGWINSZ, &ws) == 0 && ws.ws_row >= 5 && ws.ws_col >= 20) {
-        *rows = ws.ws_row;
-        *cols = ws.ws_col;
-    }
-}
-
 int con_edit(console *c, const char *text, size_t len, size_t start_line, size_t start_col,
              char **out_text,
              size_t *out_len)
@@ -454,7 +447,6 @@ int con_edit(console *c, const char *text, size_t len, size_t start_line, size_t
     memset(&e, 0, sizeof e);
     e.c = c;
     e.insert = 1;
-    term_size(&e.rows, &e.cols);
     /* tabs become spaces to even columns, as the loader reads them */
     for (size_t i = 0; i < len; i++) {
         char ch = text[i];
@@ -479,13 +471,13 @@ int con_edit(console *c, const char *text, size_t len, size_t start_line, size_t
         e.t[e.n++] = '\n';
     }
     e.cur = pos_of(&e, start_line, start_col);
+    if (ed_screen_open(&e.scr, c))
+        goto nomem;
     con_term_raw(c, 1);
     c->decode = 1;
-    out("\033[2J");
     int k = edit_loop(&e);
     c->decode = 0;
-    out("\033[2J\033[H");
-    fflush(stdout);
+    ed_screen_close(&e.scr);
     con_term_raw(c, 0);
     c->cfg.host->col = 0;
     c->edit_line = line_no(&e, e.cur);

@@ -721,20 +721,25 @@ static bool sample_hires(au_mixer *m, int16_t *lr)
     double lo = ceil(centre - half);
     if (m->dev_done && lo >= (double)m->dev_n)
         return false;
-    double acc[2] = {0.0, 0.0}, wsum = 0.0, scale = LP_TAB / half;
-    for (double k = lo; k <= floor(now); k++) {
-        double pos = fabs(k - centre) * scale;
-        int i = (int)pos;
+    /* taps lo..hi; each one's distance from the centre in kernel-table
+     * steps goes down by `scale` a tap until the centre, then up */
+    int64_t k0 = (int64_t)lo, hi = (int64_t)floor(now);
+    double scale = LP_TAB / half, pos = (centre - (double)k0) * scale;
+    float acc0 = 0.0f, acc1 = 0.0f, wsum = 0.0f;
+    for (int64_t k = k0; k <= hi; k++, pos -= scale) {
+        double a = pos < 0 ? -pos : pos;
+        int i = (int)a;
         if (i >= LP_TAB)
             continue;
-        double f = pos - i, w = m->lp[i] + (m->lp[i + 1] - m->lp[i]) * f;
+        float f = (float)(a - i), w = m->lp[i] + (m->lp[i + 1] - m->lp[i]) * f;
         wsum += w;
-        if (k < 0 || k >= (double)m->dev_n)
+        if (k < 0 || k >= (int64_t)m->dev_n)
             continue;
-        size_t at = (size_t)(uint64_t)k % HIST;
-        acc[0] += w * m->hist[0][at];
-        acc[1] += w * m->hist[1][at];
+        size_t at = (size_t)k % HIST;
+        acc0 += w * m->hist[0][at];
+        acc1 += w * m->hist[1][at];
     }
+    double acc[2] = {acc0, acc1};
     m->out_n++;
     int16_t v[2];
     for (int s = 0; s < 2; s++) {

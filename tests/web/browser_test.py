@@ -17,13 +17,16 @@ Checks, each against an oracle that is not the page's own output:
            and the Stop button ends it (data-state ended, code 130); Esc
            ends a loop that does not read the keyboard
   bad      a program that does not parse, binary bytes and a 10 MB program
-           give a clear message in the console panel, and the page runs
+           give a clear message in the console panel (the statement's
+           number and text and "Error : ", or the size limit), from a URL,
+           from the file picker and dropped on the page, and the page runs
            the next program afterwards
   sound    PLAY TONE 440 reaches Web Audio: about a second of frames,
            not silent, 440 Hz by counting the rising zero crossings
   files    a file a program writes (OPEN ... FOR OUTPUT) survives a
            reload (IndexedDB): another program reads it back
-Usage: browser_test.py BUILD_WEB RAYMITE_EXE [--fps | --bench | --shot PNG]
+Usage: browser_test.py BUILD_WEB RAYMITE_EXE [--fps | --bench | --shot PNG |
+                                              --only test_bad,test_keys,...]
 (--fps: the demo's frames a second; --bench: tests/web/bench.bas's times;
 --shot: a screenshot of the page running the demo)
 Exit 77 (skipped) when chromium or chromedriver is missing."""
@@ -148,6 +151,12 @@ class Driver:
         el = self.call("POST", self.s("/element"), {"using": "css selector", "value": css})
         eid = list(el.values())[0]
         self.call("POST", self.s("/element/%s/click" % eid), {})
+
+    def upload(self, css, path):
+        """A file chosen in <input type=file> (WebDriver's send keys)."""
+        el = self.call("POST", self.s("/element"), {"using": "css selector", "value": css})
+        eid = list(el.values())[0]
+        self.call("POST", self.s("/element/%s/value" % eid), {"text": path})
 
     def quit(self):
         try:
@@ -364,20 +373,62 @@ def test_loop(d, site):
     check(st == "ended", "Esc ends a loop that does not read keys (state %s)" % st)
 
 
+# What the console must say for each bad program: the statement's number
+# and text as the test programs have them (syntax.bas's third line; the
+# first "line" of the binary bytes) and the firmware's "Error : " report,
+# or the page's size limit.
+BAD = (("syntax.bas", ("[3] FOR i = 1 TO", "Error : ")),
+       ("binary.bas", ("[1] ", "Error : ")),
+       ("huge.bas", ("huge.bas is 10485", "bytes: programs are limited to 1048576 bytes")))
+
+
+def still_usable(d, after):
+    """The page runs a good program after a bad one, and Esc ends it."""
+    st = run_prog(d, "examples/quickstart.bas", ("running",), 20)
+    press(d, "Escape")
+    st = wait_state(d, ("ended", "error"), 10)
+    check(st == "ended" and d.js("return document.getElementById('run').disabled") is False,
+          "the page runs quickstart.bas after %s" % after)
+
+
 def test_bad(d, site):
     load(d, site)
-    cases = (("tests/syntax.bas", "Error"), ("tests/binary.bas", "Error"),
-             ("tests/huge.bas", "bytes: programs are limited"),
-             ("tests/missing.bas", "cannot load"))
+    cases = [("tests/" + n, want) for n, want in BAD] + [("tests/missing.bas", ("cannot load",))]
     for url, want in cases:
         st = run_prog(d, url)
         out = console_text(d)
-        check(st == "error" and want in out,
+        check(st == "error" and all(w in out for w in want),
               "%s: state %s, console says %r" % (url, st, out[:120]))
-        st = run_prog(d, "examples/quickstart.bas", ("running",), 20)
-        press(d, "Escape")
-        st = wait_state(d, ("ended", "error"), 10)
-        check(st == "ended", "the page runs quickstart.bas after %s" % url)
+        still_usable(d, url)
+
+
+def test_bad_local(d, site, site_dir):
+    """The same programs opened from the user's disk: the file picker, and
+    a drop onto the page (a DataTransfer made in the page)."""
+    load(d, site)
+    for name, want in BAD:
+        path = os.path.join(os.path.abspath(site_dir), "tests", name)
+        d.js("document.body.dataset.state = 'test'")
+        d.upload("#file", path)
+        st = wait_state(d, ("error", "ended"), 60)
+        out = console_text(d)
+        check(st == "error" and all(w in out for w in want),
+              "Open... %s: state %s, console says %r" % (name, st, out[:120]))
+        still_usable(d, "Open... " + name)
+    for name, want in BAD:
+        d.js("document.body.dataset.state = 'test'")
+        d.js("""var url = arguments[0], name = arguments[1];
+                fetch(url).then(function (r) { return r.arrayBuffer(); }).then(function (b) {
+                  var dt = new DataTransfer();
+                  dt.items.add(new File([b], name));
+                  document.body.dispatchEvent(new DragEvent('drop',
+                      {dataTransfer: dt, bubbles: true, cancelable: true}));
+                });""", "tests/" + name, name)
+        st = wait_state(d, ("error", "ended"), 60)
+        out = console_text(d)
+        check(st == "error" and all(w in out for w in want),
+              "drop %s: state %s, console says %r" % (name, st, out[:120]))
+        still_usable(d, "drop " + name)
 
 
 def test_sound(d, site):
@@ -501,9 +552,19 @@ def main():
             if "--bench" in sys.argv:
                 measure_bench(d, site)
                 return 0
-            for t in (test_pixels, test_keys, test_pacing, test_loop, test_bad, test_sound, test_files):
+            tests = (test_pixels, test_keys, test_pacing, test_loop, test_bad, test_bad_local,
+                     test_sound, test_files)
+            if "--only" in sys.argv:  # --only test_bad,test_keys
+                names = sys.argv[sys.argv.index("--only") + 1].split(",")
+                tests = [t for t in tests if t.__name__ in names]
+            for t in tests:
                 try:
-                    t(d, site, raymite, tmp) if t is test_pixels else t(d, site)
+                    if t is test_pixels:
+                        t(d, site, raymite, tmp)
+                    elif t is test_bad_local:
+                        t(d, site, site_dir)
+                    else:
+                        t(d, site)
                 except Exception as e:  # a check that could not run fails
                     check(False, "%s: %s" % (t.__name__, e))
     finally:

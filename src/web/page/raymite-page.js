@@ -328,10 +328,29 @@
     var my = ++requested;
     setState("loading", "loading");
     var progFile = list.filter(function (f) { return /\.bas$/i.test(f.name); })[0] || list[0];
-    if (!progFile) return;
-    var files = await Promise.all(list.map(async function (f) {
-      return { name: f.name, data: new Uint8Array(await f.arrayBuffer()) };
-    }));
+    if (!progFile) {
+      outcome(my, "ended", "nothing to run");
+      return;
+    }
+    /* a program over the limit is refused before it is read (a dropped
+     * file of a gigabyte must not be loaded into the page's memory) */
+    if (progFile.size > MAX_PROGRAM) {
+      if (running) { stop(); await running; }
+      consoleEl.textContent = "";
+      consoleText("raymite: " + progFile.name + " is " + progFile.size +
+                  " bytes: programs are limited to " + MAX_PROGRAM + " bytes here\n", true);
+      outcome(my, "error");
+      return;
+    }
+    try {
+      var files = await Promise.all(list.map(async function (f) {
+        return { name: f.name, data: new Uint8Array(await f.arrayBuffer()) };
+      }));
+    } catch (e) {
+      consoleText("raymite: cannot read " + progFile.name + ": " + e + "\n", true);
+      outcome(my, "error");
+      return;
+    }
     await run(files, progFile.name, my);
   }
 

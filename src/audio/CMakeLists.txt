@@ -5,9 +5,10 @@ target_include_directories(raymite_audio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(raymite_audio PRIVATE m raymite_warnings)
 
 # The browser build (make web) has none of the decoders' libraries: its
-# decode_web.c refuses every file with AU_DECODE_UNAVAILABLE.
+# decode_web.c decodes WAV, FLAC and MP3 with the browser's own decoders
+# (Web Audio) and refuses MODs with AU_DECODE_UNAVAILABLE.
 if(EMSCRIPTEN)
-  add_library(raymite_decode STATIC decode_web.c)
+  add_library(raymite_decode STATIC decode_web.c decode_list.c)
   target_include_directories(raymite_decode PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(raymite_decode PUBLIC raymite_audio PRIVATE raymite_warnings)
   return()
@@ -19,7 +20,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
 pkg_check_modules(XMP REQUIRED IMPORTED_TARGET libxmp)
 pkg_check_modules(MPG123 REQUIRED IMPORTED_TARGET libmpg123)
-add_library(raymite_decode STATIC decode.c)
+add_library(raymite_decode STATIC decode.c decode_list.c)
 target_include_directories(raymite_decode PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(raymite_decode PUBLIC raymite_audio
   PRIVATE PkgConfig::SNDFILE PkgConfig::XMP PkgConfig::MPG123 raymite_warnings)

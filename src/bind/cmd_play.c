@@ -524,7 +524,9 @@ static void decode_check(bas_vm *vm, au_decode_status st, au_mode mode)
     case AU_DECODE_NO_MEMORY:
         bas_error(vm, "Not enough memory");
     case AU_DECODE_UNAVAILABLE:
-        bas_error(vm, "Sound files cannot be played in the browser version");
+        /* the browser build: no MOD decoder, or a browser without Web Audio */
+        bas_error(vm, "%s", mode == AU_MOD ? "MOD files cannot be played in the browser version"
+                                           : "This browser cannot decode sound files");
     default:
         bas_error(vm, "%s", mode == AU_MP3 ? "Mp3 init" : "Load failed");
     }

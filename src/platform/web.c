@@ -217,6 +217,23 @@ static void audio_pump(plat *p)
     js_audio_play(w->audio_buf, (int)n, PLAT_AUDIO_RATE);
 }
 
+/* Before a PLAY changes the mixer: a stall (the browser decoding a file
+ * for PLAY WAV, a long statement) has left the mixer behind the page
+ * clock; those frames are in the past and are skipped now, so the new
+ * play starts at the present instead of losing its start to the next
+ * pump's skip. */
+static void web_audio_lock(plat *p)
+{
+    webplat *w = WP(p);
+    if (!p->audio_fn || !w->audio_on)
+        return;
+    uint64_t want = (uint64_t)((now_ms(w) - w->audio_t0) * (PLAT_AUDIO_RATE / 1000.0));
+    if (want > w->audio_done + AUDIO_CHUNK) {
+        p->audio_fn(p->audio_ctx, NULL, (size_t)(want - w->audio_done));
+        w->audio_done = want;
+    }
+}
+
 static void web_audio_source(plat *p)
 {
     webplat *w = WP(p);
@@ -390,6 +407,7 @@ static const plat_ops web_ops = {
     .finish = web_finish,
     .destroy = web_destroy,
     .audio_source = web_audio_source,
+    .audio_lock = web_audio_lock,
 };
 
 bool plat_display_available(void)

@@ -365,5 +365,21 @@ d = struct.unpack("<%dh" % (2 * w.getnframes()), w.readframes(w.getnframes()))
 bound = (1899 * 241 // 2000 + 1899 * 241 // 2000) * 16  # both at most at the boot volume 25
 check(r.returncode == 0 and any(d) and max(abs(v) for v in d) <= bound,
       f"demo: exit {r.returncode}, heard {any(d)}, peak {max(abs(v) for v in d)}")
+# The two sounds by their shape, in 50 ms blocks: footsteps are noise
+# (a new random level every few frames: hundreds of zero crossings), the
+# door's 55 Hz saw has about 5 crossings and a strong 55 Hz component.
+dl = d[0::2]
+steps = hum = 0
+for b in range(len(dl) // 2205):
+    x = dl[b * 2205:(b + 1) * 2205]
+    if not any(x):
+        continue
+    zc = sum(1 for i in range(1, len(x)) if (x[i - 1] < 0) != (x[i] < 0))
+    if zc > 100:
+        steps += 1
+    elif zc <= 8 and harmonic(list(x), 55, 0, len(x)) > 1000:
+        hum += 1
+check(steps >= 20 and hum >= 5, f"demo: {steps} blocks of footsteps, {hum} of the door's 55 Hz hum")
+print(f"demo: {steps} 50-ms blocks of footsteps, {hum} of the door's hum in 400 frames")
 
 sys.exit(1 if failures else 0)

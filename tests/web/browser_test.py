@@ -22,7 +22,11 @@ Checks, each against an oracle that is not the page's own output:
            from the file picker and dropped on the page, and the page runs
            the next program afterwards
   sound    PLAY TONE 440 reaches Web Audio: about a second of frames,
-           not silent, 440 Hz by counting the rising zero crossings
+           not silent, 440 Hz by counting the rising zero crossings;
+           PLAY WAV of a 22.05 kHz WAV written by the test reaches it
+           sample for sample (the browser's decoder, at the file's rate)
+           and runs its interrupt; random bytes named .wav and a MOD give
+           their messages
   files    a file a program writes (OPEN ... FOR OUTPUT) survives a
            reload (IndexedDB): another program reads it back
 Usage: browser_test.py BUILD_WEB RAYMITE_EXE [--fps | --bench | --shot PNG |
@@ -48,6 +52,10 @@ import urllib.request
 import zlib
 
 FAILS = []
+# The WAV the sound-file test plays: 0.5 s of 441 Hz at 22.05 kHz, mono.
+WAV_N = 11025
+WAV_SAMPLES = [int(16000 * __import__("math").sin(2 * 3.141592653589793 * 441 * k / 22050))
+               for k in range(WAV_N)]
 
 
 def check(cond, what):
@@ -447,6 +455,42 @@ def test_sound(d, site):
           "the tone is 440 Hz (%.1f Hz over %d periods)" % (hz, len(ups) - 1))
 
 
+def test_sound_files(d, site, site_dir):
+    """PLAY WAV in the page (the browser's own decoder): a 22.05 kHz mono
+    WAV written here is heard sample for sample (each sample held for two
+    frames, scaled by PLAY VOLUME 100: trunc(s * 2000 / 2048)), its end
+    runs the interrupt; a WAV of random bytes is "Load failed", a MOD says
+    that the browser version has no MOD player."""
+    t = os.path.join(os.path.abspath(site_dir), "tests")
+    load(d, site)
+    d.js("var s = Module.raymite.audioStats; s.frames = 0; s.peak = 0; s.left.length = 0;")
+    press(d, "Shift")  # a key: the browser starts Web Audio after a gesture
+    d.js("document.body.dataset.state = 'test'")
+    d.upload("#file", os.path.join(t, "wavplay.bas") + "\n" + os.path.join(t, "wavtone.wav"))
+    st = wait_state(d, ("error", "ended"), 60)
+    out = console_text(d)
+    left = d.js("return Module.raymite.audioStats.left.slice(0)")
+    check(st == "ended" and "interrupt 1" in out, "PLAY WAV in the page: %s, %r" % (st, out[-80:]))
+    first = next((i for i, v in enumerate(left) if v != 0), None)
+    want = []
+    for k in range(WAV_N):
+        v = int(WAV_SAMPLES[k] * 2000 / 2048)
+        want += [v, v]
+    got = left[first:first + 4000] if first is not None else []
+    # the sine's first sample is 0: the first sound is sample 1
+    check(first is not None and got == want[2:4002],
+          "the WAV's samples reach Web Audio unchanged, each held twice (first at %s)" % first)
+    for name, data, want_text in (("noise.wav", None, "Load failed"),
+                                  ("song.mod", None, "MOD files cannot be played in the browser")):
+        d.js("document.body.dataset.state = 'test'")
+        d.upload("#file", os.path.join(t, "bad_" + name.split(".")[1] + ".bas") + "\n" +
+                 os.path.join(t, name))
+        st = wait_state(d, ("error", "ended"), 60)
+        out = console_text(d)
+        check(st == "error" and want_text in out, "PLAY of %s: %s, %r" % (name, st, out[-100:]))
+        still_usable(d, "PLAY of " + name)
+
+
 def test_files(d, site):
     # a BASIC program writes a file (OPEN ... FOR OUTPUT); after a reload
     # another reads it back
@@ -506,6 +550,25 @@ def write_test_programs(site_dir):
         shutil.copy(os.path.join(src, n), t)
     with open(os.path.join(t, "binary.bas"), "wb") as f:
         f.write(bytes((i * 7919 + 13) % 256 for i in range(5000)))
+    import math
+    import wave
+    w = wave.open(os.path.join(t, "wavtone.wav"), "wb")
+    w.setnchannels(1)
+    w.setsampwidth(2)
+    w.setframerate(22050)
+    w.writeframes(b"".join(struct.pack("<h", v) for v in WAV_SAMPLES))
+    w.close()
+    with open(os.path.join(t, "wavplay.bas"), "w") as f:
+        f.write('PLAY WAV "wavtone", done\nPAUSE 1500\nPRINT "interrupt"; n\nEND\n'
+                'SUB done\n  n = n + 1\nEND SUB\n')
+    with open(os.path.join(t, "noise.wav"), "wb") as f:
+        f.write(bytes((i * 48271 + 7) % 251 for i in range(20000)))
+    with open(os.path.join(t, "bad_wav.bas"), "w") as f:
+        f.write('PLAY WAV "noise"\nPAUSE 100\n')
+    with open(os.path.join(t, "song.mod"), "wb") as f:
+        f.write(b"\0" * 1080 + b"M.K." + b"\0" * 1024)
+    with open(os.path.join(t, "bad_mod.bas"), "w") as f:
+        f.write('PLAY MODFILE "song"\nPAUSE 100\n')
     with open(os.path.join(t, "huge.bas"), "w") as f:
         line = "x = 1 ' a 10 MB program\n"
         f.write(line * (10 * 1024 * 1024 // len(line) + 1))
@@ -553,7 +616,7 @@ def main():
                 measure_bench(d, site)
                 return 0
             tests = (test_pixels, test_keys, test_pacing, test_loop, test_bad, test_bad_local,
-                     test_sound, test_files)
+                     test_sound, test_sound_files, test_files)
             if "--only" in sys.argv:  # --only test_bad,test_keys
                 names = sys.argv[sys.argv.index("--only") + 1].split(",")
                 tests = [t for t in tests if t.__name__ in names]
@@ -561,7 +624,7 @@ def main():
                 try:
                     if t is test_pixels:
                         t(d, site, raymite, tmp)
-                    elif t is test_bad_local:
+                    elif t in (test_bad_local, test_sound_files):
                         t(d, site, site_dir)
                     else:
                         t(d, site)

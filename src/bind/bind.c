@@ -107,6 +107,7 @@ void bind_program_start(bind_ctx *b)
 {
     audio_reset(b, true);
     gfx_sprites_reset(&b->sprites);
+    b->spr_irq = b->spr_st_irq = 0;
     ray_shutdown(&b->ray);
 }
 

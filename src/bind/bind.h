@@ -31,6 +31,9 @@ typedef struct bind_ctx {
     bool play_timed;
     double play_due;
     uint64_t play_ended;
+    /* SPRITE INTERRUPT / STINTERRUPT routines: handle + 1 (0 = none),
+     * posted when the engine reports a collision (cmd_sprite.c) */
+    int spr_irq, spr_st_irq;
     bas_vm *vm;          /* set by bind_register */
     char *base_dir;      /* folder relative file names start from ("" =
                             the current folder); owned */

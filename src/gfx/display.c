@@ -40,6 +40,7 @@ static const char *const status_text[GFX_STATUS_COUNT] = {
     [GFX_ERR_SPR_SYNTAX] = "bad sprite file header",
     [GFX_ERR_SPR_SIZE] = "sprite size out of range",
     [GFX_ERR_SPR_SHORT] = "sprite file too short",
+    [GFX_ERR_SPRITE_MSG] = "sprite engine refused",
     [GFX_ERR_FILE_NOT_FOUND] = "file not found",
     [GFX_ERR_FILE_READ] = "file cannot be read",
 };

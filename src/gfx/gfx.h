@@ -60,6 +60,8 @@ typedef enum gfx_status {
     GFX_ERR_FILE_NOT_FOUND, /* SPRITE LOAD of a missing file: `File not found` */
     GFX_ERR_FILE_READ,    /* a file that exists but cannot be read (a
                              directory, I/O error, over 16 MB): `File error` */
+    GFX_ERR_SPRITE_MSG,   /* the sprite engine refused: the message is in
+                             gfx_sprites.err (fwfmt, % = err_n) */
     GFX_STATUS_COUNT
 } gfx_status;
 

@@ -143,6 +143,16 @@ gfx_status gfx_sprite_load_spr(gfx_sprites *sp, const char *text, size_t len,
         return fail(err, GFX_ERR_SPRITE_MAX, header_line, count, 1,
                     GFX_SPRITES - start + 1);
 
+    for (long long k = 0; k < count; k++) {
+        const gfx_sprite_buf *b = &sp->buf[start + k];
+        if (b->copies || b->master) {
+            /* [compat] the firmware reloads the shared image in place;
+             * here a buffer shared with copies is refused */
+            sp->err = b->copies ? "Copies still open" : "Can't read into a copy";
+            sp->err_n = 0;
+            return GFX_ERR_SPRITE_MSG;
+        }
+    }
     uint8_t *img[GFX_SPRITES] = {0};
     gfx_status st = GFX_OK;
     for (long long k = 0; k < count && st == GFX_OK; k++) {

@@ -28,13 +28,30 @@ void gfx_sprites_init(gfx_sprites *sp, const ray_alloc *mem)
         sp->mem.alloc = std_alloc;
         sp->mem.release = std_release;
     }
+    sp->which_collided = -1;
+    gfx_spr_static_clear(sp);
 }
 
 void gfx_sprite_close_all(gfx_sprites *sp)
 {
-    for (int n = 1; n <= GFX_SPRITES; n++)
-        if (sp->buf[n].pixels)
-            gfx_sprite_close(sp, n);
+    /* [compat] as the firmware's CLOSE ALL: the sprites are not taken off
+     * the screen, their memory and every static object go */
+    for (int n = 1; n <= GFX_SPRITES; n++) {
+        gfx_sprite_buf *b = &sp->buf[n];
+        if (b->pixels && !b->master)
+            sp->mem.release(sp->mem.ctx, b->pixels);
+        if (b->store)
+            sp->mem.release(sp->mem.ctx, b->store);
+        memset(b, 0, sizeof *b);
+    }
+    sp->norder = sp->nzorder = sp->in_use = 0;
+    memset(sp->layer_use, 0, sizeof sp->layer_use);
+    memset(sp->coll0, 0, sizeof sp->coll0);
+    sp->hidden_all = false;
+    sp->any_defined = false;
+    sp->coll_found = false;
+    sp->which_collided = -1;
+    gfx_spr_static_clear(sp);
 }
 
 void gfx_sprites_reset(gfx_sprites *sp)
@@ -45,14 +62,54 @@ void gfx_sprites_reset(gfx_sprites *sp)
 
 gfx_status gfx_sprite_close(gfx_sprites *sp, int n)
 {
+    return gfx_spr_close(sp, NULL, n);
+}
+
+gfx_status gfx_spr_close(gfx_sprites *sp, gfx_state *gs, int n)
+{
     if (n < 1 || n > GFX_SPRITES)
         return GFX_ERR_RANGE;
-    if (!sp->buf[n].pixels)
+    gfx_sprite_buf *b = &sp->buf[n];
+    if (sp->hidden_all) {
+        sp->err = "Sprites are hidden";
+        return GFX_ERR_SPRITE_MSG;
+    }
+    if (b->copies) {
+        sp->err = "Copies still open";
+        return GFX_ERR_SPRITE_MSG;
+    }
+    if (!b->pixels)
         return GFX_ERR_SPRITE_NOT_IN_USE;
-    sp->mem.release(sp->mem.ctx, sp->buf[n].pixels);
-    sp->buf[n].pixels = NULL;
-    sp->buf[n].w = sp->buf[n].h = 0;
+    gfx_sprite_release(sp, gs, n);
     return GFX_OK;
+}
+
+void gfx_sprite_release(gfx_sprites *sp, gfx_state *gs, int n)
+{
+    gfx_sprite_buf *b = &sp->buf[n];
+    if (b->active && gs) {
+        gfx_spr_hide(sp, gs, n, false);
+    } else if (b->layer >= 0) {
+        /* shown, but no display to restore on (or hidden by HIDE ALL) */
+        sp->layer_use[b->layer]--;
+        sp->in_use--;
+        int j = 0, *cnt = b->layer == 0 ? &sp->nzorder : &sp->norder;
+        uint8_t *l = b->layer == 0 ? sp->zorder : sp->order;
+        for (int i = 0; i < *cnt; i++)
+            if (l[i] != n)
+                l[j++] = l[i];
+        *cnt = j;
+    }
+    if (b->master)
+        sp->buf[b->master].copies--;
+    else if (b->pixels)
+        sp->mem.release(sp->mem.ctx, b->pixels);
+    if (b->store)
+        sp->mem.release(sp->mem.ctx, b->store);
+    memset(b, 0, sizeof *b);
+    b->defined = true; /* the firmware keeps the slot */
+    b->layer = -1;
+    b->x = b->y = b->next_x = b->next_y = GFX_SPR_INACTIVE;
 }
 
 gfx_status gfx_sprite_set_transparent(gfx_sprites *sp, int c)
@@ -98,9 +155,7 @@ static gfx_status check(const gfx_sprites *sp, int n, int w, int h, int max_w,
 
 static void install(gfx_sprites *sp, int n, int w, int h, uint8_t *p)
 {
-    sp->buf[n].w = w;
-    sp->buf[n].h = h;
-    sp->buf[n].pixels = p;
+    gfx_spr_install(sp, n, w, h, p);
 }
 
 gfx_status gfx_sprite_loadarray(gfx_sprites *sp, int n, int w, int h,
@@ -152,8 +207,8 @@ gfx_status gfx_sprite_loadarray_f(gfx_sprites *sp, int n, int w, int h,
 
 void gfx_sprite_replace(gfx_sprites *sp, int n, int w, int h, uint8_t *p)
 {
-    if (sp->buf[n].pixels)
-        gfx_sprite_close(sp, n);
+    if (sp->buf[n].pixels || sp->buf[n].store)
+        gfx_sprite_release(sp, NULL, n);
     install(sp, n, w, h, p);
 }
 

@@ -13,4 +13,9 @@ void gfx_sprite_set_pixel(uint8_t *pixels, long i, uint8_t v);
  * was there. */
 void gfx_sprite_replace(gfx_sprites *sp, int n, int w, int h, uint8_t *p);
 
+/* Frees buffer n (a copy leaves its master's pixels alone) and takes it
+ * out of the display order; with gs (may be NULL) a shown sprite is
+ * hidden first, its background put back. The caller checked copies. */
+void gfx_sprite_release(gfx_sprites *sp, gfx_state *gs, int n);
+
 #endif

@@ -21,3 +21,7 @@ set_tests_properties(console.edit PROPERTIES TIMEOUT 90 SKIP_RETURN_CODE 77)
 add_test(NAME console.hostile COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/hostile.sh
                                       $<TARGET_FILE:raymite> ${CMAKE_CURRENT_BINARY_DIR}/out)
 set_tests_properties(console.hostile PROPERTIES TIMEOUT 120)
+
+add_test(NAME console.colour COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/colour.sh
+                                     $<TARGET_FILE:raymite> ${CMAKE_CURRENT_BINARY_DIR}/out)
+set_tests_properties(console.colour PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77)

@@ -380,6 +380,36 @@ double bas_clock_ms(bas_vm *vm);
 void bas_list_names(bas_vm *vm, void (*fn)(void *ctx, const char *name, char kind),
                     void *ctx);
 
+/* ---- variables seen from outside (LIST VARIABLES, VAR SAVE / RESTORE) --- */
+typedef struct bas_var {
+    const char *name;   /* upper case, without its suffix */
+    char type;          /* 'i' INTEGER, 'f' FLOAT, 's' STRING */
+    int suffix;         /* it was created with its type suffix (% ! $) */
+    int local;          /* a LOCAL of a running SUB or FUNCTION */
+    int is_const;
+    int ndim;           /* 0 for a scalar */
+    int ubound[5];      /* each dimension's upper bound, as DIM gave it */
+    int cap;            /* a string's capacity (LENGTH), 1..255 */
+    size_t count;       /* elements (1 for a scalar) */
+    void *data;         /* count int64_t, double, or strings of cap + 1
+                           bytes each (a length byte, then the text);
+                           writable, valid until the program changes it */
+} bas_var;
+
+/* Calls fn once for every variable that exists now: the globals and
+ * constants, then the locals of the running SUBs and FUNCTIONs. */
+void bas_each_var(bas_vm *vm, void (*fn)(void *ctx, const bas_var *v), void *ctx);
+
+/* The global variable name (len bytes, any case, no suffix) into *out:
+ * 1, or 0 when there is none. */
+int bas_global_var(bas_vm *vm, const char *name, size_t len, bas_var *out);
+
+/* Creates the global scalar name of type 'i', 'f' or 's' (strings of 255),
+ * made with its suffix when suffix is set, and fills *out. 0, or -1 when
+ * the name is taken; raises "Not enough memory" (call it from a handler). */
+int bas_new_global_var(bas_vm *vm, const char *name, size_t len, char type, int suffix,
+                       bas_var *out);
+
 /* Raise a BASIC error with a printf-style message (cut to 63 characters). It
  * is trapped by ON ERROR like any other error and otherwise reported as
  * "[N] line" / "Error : message". Never returns. */

@@ -147,6 +147,7 @@ static bas_status autosave(console *c)
     free(buf);
     if (!keep)
         return BAS_OK;
+    con_saved_vars_clear(); /* a new program: the saved variables go */
     fresh(c);
     if (run) {
         c->cmdline[0] = 0;

@@ -82,6 +82,13 @@ int con_register(console *c);
 int con_set_program(console *c, const char *text, size_t len);
 /* LIST's Title-case form of one line into out (cap >= 2 * n + 1). */
 size_t con_list_line(const char *s, size_t n, char *out, int listcase);
+/* text (lines ending "\n") on the console as it is, a page at a time in a
+ * terminal (PRESS ANY KEY ...). */
+void con_list_paged(console *c, const char *text, size_t len);
+/* LIST COMMANDS (functions = 0) and LIST FUNCTIONS (listcmd.c). */
+void con_list_names(console *c, int functions);
+/* LIST VARIABLES [s%()] (vars.c). */
+void con_list_vars(console *c, bas_args *a);
 /* The whole program as LIST shows it (malloc'd), NULL when out of memory. */
 char *con_list_text(console *c, size_t *len);
 /* Carries out c->action after the interpreter stopped with BAS_BREAK. */
@@ -147,6 +154,13 @@ const char *con_banner_line(void);
 /* ---- kept across restarts (state.c) ----------------------------------- */
 void con_state_save(console *c); /* after every change of the program */
 void con_state_load(console *c); /* at the start */
+/* $XDG_STATE_HOME/raymite into dir (made when make); -1 when there is none. */
+int con_state_dir(char *dir, size_t cap, int make);
+
+/* ---- VAR SAVE / RESTORE / CLEAR (vars.c) -------------------------------- */
+int con_vars_register(console *c);
+/* Erases the saved variables (VAR CLEAR, NEW, a program loaded). */
+void con_saved_vars_clear(void);
 
 /* ---- keywords (keywords.c) ------------------------------------------- */
 /* The firmware's Title-case spelling of keyword w (len bytes, any case,

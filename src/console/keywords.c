@@ -29,7 +29,7 @@ static const char *const words[] = {
     "Load", "Loc", "Local", "Location", "Lof", "Log", "LongString", "Loop",
     "Mandelbrot", "Map", "Math", "Max", "Memory", "MID$", "Min", "Mkdir",
     "MM.Info", "Mod", "MODE", "Mouse", "Mov", "MsgBox", "New", "Next", "Nop",
-    "Not", "NOWAIT", "Nunchuck", "On", "OneShot", "OneWire", "Open", "Option",
+    "Not", "NOWAIT", "Nunchuck", "Oct$", "On", "OneShot", "OneWire", "Open", "Option",
     "Or", "Out", "Pause", "Peek", "Pi", "Pin", "PIO", "Pixel", "Play", "Poke",
     "Polygon", "Port", "Pos", "PREV", "Print", "program", "Pull", "Pulse",
     "Pulsin", "Push", "PWM", "Rad", "Ram", "Randomize", "Ray", "RBox", "Read",

@@ -161,14 +161,30 @@ static void list_text(console *c, const char *text, size_t len, int paged, int t
     free(out);
 }
 
+void con_list_paged(console *c, const char *text, size_t len)
+{
+    list_text(c, text, len, 1, 0);
+}
+
 static void cmd_list(bas_vm *vm, bas_args *a, void *ud)
 {
     console *c = ud;
     int all = bas_arg_word(a, "ALL");
-    if (!all && (bas_arg_word(a, "COMMANDS") || bas_arg_word(a, "FUNCTIONS") ||
-                 bas_arg_word(a, "VARIABLES") || bas_arg_word(a, "PINS") ||
-                 bas_arg_word(a, "SYSTEM")))
-        bas_error(vm, "LIST of that kind is not available in raymite yet");
+    if (!all) {
+        int cmds = bas_arg_word(a, "COMMANDS"), funs = !cmds && bas_arg_word(a, "FUNCTIONS");
+        if (cmds || funs) {
+            if (!bas_arg_empty(a))
+                bas_error(vm, "Syntax");
+            con_list_names(c, funs);
+            return;
+        }
+        if (bas_arg_word(a, "VARIABLES")) {
+            con_list_vars(c, a);
+            return;
+        }
+        if (bas_arg_word(a, "PINS") || bas_arg_word(a, "SYSTEM"))
+            bas_error(vm, "LIST PINS and LIST SYSTEM need PicoMite hardware");
+    }
     if (bas_arg_empty(a)) {
         list_text(c, c->prog, c->prog_len, !all, 1);
         return;
@@ -192,6 +208,7 @@ static void load_file(console *c, bas_vm *vm, bas_args *a)
     free(text);
     if (bad)
         bas_error(vm, "Not enough memory");
+    con_saved_vars_clear(); /* a new program: the saved variables go */
 }
 
 static void stop_for(console *c, bas_vm *vm, con_action act)
@@ -228,6 +245,7 @@ static void cmd_new(bas_vm *vm, bas_args *a, void *ud)
     }
     c->prog_len = 0;
     c->dirty = 1;
+    con_saved_vars_clear();
     stop_for(c, vm, ACT_CLEARED);
 }
 
@@ -310,5 +328,5 @@ int con_register(console *c)
            bas_add_command(vm, "AUTOSAVE", cmd_autosave, c) ||
            bas_add_command(vm, "EDIT", cmd_edit, c) ||
            bas_add_function(vm, "MM.CMDLINE$", fun_cmdline, c, BAS_FN_BARE) ||
-           con_options_register(c);
+           con_vars_register(c) || con_options_register(c);
 }

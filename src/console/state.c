@@ -14,6 +14,16 @@
 #include <unistd.h>
 
 /* The folder into dir (cap bytes); -1 when there is no home to keep it in. */
+static int state_dir(char *dir, size_t cap);
+static int make_dirs(char *dir);
+
+int con_state_dir(char *dir, size_t cap, int make)
+{
+    if (state_dir(dir, cap))
+        return -1;
+    return make ? make_dirs(dir) : 0;
+}
+
 static int state_dir(char *dir, size_t cap)
 {
     const char *x = getenv("XDG_STATE_HOME");

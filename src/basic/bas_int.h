@@ -321,7 +321,10 @@ struct bas_vm {
     int32_t err_pc;      /* >= 0: report errors at this line instead */
     int32_t then_else;   /* set by a true single-line IF that has an ELSE */
     int noend;           /* END NOEND: do not run MM.END */
-    uint64_t nstmt, budget, check_at;
+    /* the statement loop calls slow_check when nstmt reaches check_at:
+     * at poll_at (break key, budget, host poll: every BAS_POLL_INTERVAL
+     * statements), or at every statement while interrupts may be due */
+    uint64_t nstmt, budget, check_at, poll_at;
     volatile sig_atomic_t brk;
     catcher *catch;      /* innermost catch point */
     catcher *top_catch;
@@ -513,6 +516,7 @@ int bas_input_register(bas_vm *vm);             /* INKEY$, INPUT$, EOF */
 /* ---- st_event.c: SETTICK, IRETURN, running interrupt routines ----------- */
 int bas_st_event(bas_vm *vm, int kw, int pc);
 void bas_check_ticks(bas_vm *vm);         /* before a statement */
+void bas_attend(bas_vm *vm);              /* slow_check at the next statement */
 double bas_next_tick_ms(const bas_vm *vm); /* earliest due time, or -1 */
 int bas_irq_register(bas_vm *vm, int start, int end); /* bas_arg_interrupt */
 

@@ -72,8 +72,8 @@ bas_status bas_exec_line(bas_vm *vm, const char *text, size_t len)
             vm->then_else = 0;
             vm->err_pc = -1;
             vm->noend = 1; /* END typed at the prompt does not run MM.END */
-            if (vm->check_at > vm->nstmt + 1)
-                vm->check_at = vm->nstmt + 1;
+            vm->poll_at = vm->nstmt + 1;
+            bas_attend(vm);
             st = bas_run_at(vm, first);
             vm->noend = 0;
             drop_loops(vm, first);
@@ -95,7 +95,7 @@ bas_status bas_continue(bas_vm *vm)
     vm->brk = 0;
     vm->then_else = 0;
     vm->err_pc = -1;
-    if (vm->check_at > vm->nstmt + 1)
-        vm->check_at = vm->nstmt + 1;
+    vm->poll_at = vm->nstmt + 1;
+    bas_attend(vm);
     return bas_run_at(vm, vm->cont_pc);
 }

@@ -18,6 +18,8 @@ static void count_on(bas_vm *vm)
     for (int i = 0; i < vm->nirqs; i++)
         n += vm->irqs[i].posted;
     vm->ticks_on = n;
+    if (n)
+        bas_attend(vm);
 }
 
 /* The target of an interrupt, tokens [start, end): a SUB without
@@ -172,6 +174,7 @@ static void run_routine(bas_vm *vm, int32_t si, int32_t target_pc)
         bas_gosub(vm, target_pc);
     vm->stmt_pc = at;
     vm->in_int = 0;
+    bas_attend(vm); /* another may be due already */
     vm->on_error = on_error;
     vm->skip = skip;
     vm->errno_ = err;

@@ -317,22 +317,39 @@ static void report(bas_vm *vm)
 /* ---- the statement loop ------------------------------------------------ */
 
 /* pc: the statement about to run, where CONTINUE resumes after a break. */
+void bas_attend(bas_vm *vm)
+{
+    if (vm->check_at > vm->nstmt + 1)
+        vm->check_at = vm->nstmt + 1;
+}
+
+/* Off the hot path: the periodic poll, and the interrupt check, which
+ * runs before every statement only while a timer or interrupt is on (one
+ * counter compare a statement instead of a compare per concern). */
 static void slow_check(bas_vm *vm, int pc)
 {
-    vm->brk_pc = pc;
-    if (vm->brk)
-        bas_throw(vm, THROW_BREAK);
-    if (vm->budget && vm->nstmt > vm->budget)
-        bas_throw(vm, THROW_BUDGET);
-    if (vm->host.poll) {
-        vm->host.poll(vm->host.ctx);
+    if (vm->nstmt >= vm->poll_at) {
+        vm->brk_pc = pc;
         if (vm->brk)
             bas_throw(vm, THROW_BREAK);
+        if (vm->budget && vm->nstmt > vm->budget)
+            bas_throw(vm, THROW_BUDGET);
+        if (vm->host.poll) {
+            vm->host.poll(vm->host.ctx);
+            if (vm->brk)
+                bas_throw(vm, THROW_BREAK);
+        }
+        vm->brk_pc = -1;
+        vm->poll_at = vm->nstmt + BAS_POLL_INTERVAL;
+        if (vm->budget && vm->budget + 1 < vm->poll_at)
+            vm->poll_at = vm->budget + 1;
     }
-    vm->brk_pc = -1;
-    vm->check_at = vm->nstmt + BAS_POLL_INTERVAL;
-    if (vm->budget && vm->budget + 1 < vm->check_at)
-        vm->check_at = vm->budget + 1;
+    vm->check_at = vm->poll_at;
+    if (vm->ticks_on && !vm->in_int) {
+        vm->stmt_pc = pc;
+        bas_check_ticks(vm);
+        bas_attend(vm);
+    }
 }
 
 /* Run statements from pc until a RETURN-like statement ends the frame this
@@ -375,10 +392,6 @@ void bas_exec_block(bas_vm *vm, int pc)
         }
         if (++vm->nstmt >= vm->check_at)
             slow_check(vm, pc);
-        if (vm->ticks_on && !vm->in_int) {
-            vm->stmt_pc = pc;
-            bas_check_ticks(vm);
-        }
         vm->stmt_pc = pc;
         pc = bas_exec_stmt(vm, pc);
         vm->amk = m;
@@ -429,7 +442,7 @@ static void reset_state(bas_vm *vm, int keep)
     vm->noend = 0;
     vm->nstmt = 0;
     vm->brk = 0;
-    vm->check_at = 1;
+    vm->check_at = vm->poll_at = 1;
     vm->cont_pc = -1;
     vm->on_error = 0;
     vm->skip = 0;

@@ -317,17 +317,18 @@ void gfx_composite(const gfx_state *gs, uint8_t *out)
     size_t row_bytes = (size_t)(gs->hres / 2);
     if (gs->bpp == 1) {
         gfx_surf n = gfx_surf_of(gs, GFX_BUF_N);
-        for (int y = 0; y < gs->vres; y++)
+        for (int y = 0; y < gs->vres; y++) {
+            size_t tile_row = (size_t)(y / gs->tile_h) * (size_t)gs->tiles_x;
+            const uint8_t *fgs = gs->tile_fg + tile_row, *bgs = gs->tile_bg + tile_row;
+            uint8_t *o = out + (size_t)y * row_bytes;
             for (int x = 0; x < gs->hres; x += 2) {
                 /* x and x + 1 share a tile (tiles are 8 wide) */
-                size_t t = (size_t)(y / gs->tile_h) * (size_t)gs->tiles_x +
-                           (size_t)(x / 8);
-                uint8_t fg = gs->tile_fg[t], bg = gs->tile_bg[t];
+                uint8_t fg = fgs[x >> 3], bg = bgs[x >> 3];
                 uint8_t a = gfx_surf_get(&n, x, y) ? fg : bg;
                 uint8_t b = gfx_surf_get(&n, x + 1, y) ? fg : bg;
-                out[(size_t)y * row_bytes + (size_t)(x / 2)] =
-                    (uint8_t)(a | b << 4);
+                o[x >> 1] = (uint8_t)(a | b << 4);
             }
+        }
         return;
     }
     memcpy(out, gs->buf[GFX_BUF_N], gs->bytes);

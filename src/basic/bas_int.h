@@ -321,7 +321,10 @@ struct bas_vm {
     int32_t err_pc;      /* >= 0: report errors at this line instead */
     int32_t then_else;   /* set by a true single-line IF that has an ELSE */
     int noend;           /* END NOEND: do not run MM.END */
-    uint64_t nstmt, budget, check_at;
+    /* the statement loop calls slow_check when nstmt reaches check_at:
+     * at poll_at (break key, budget, host poll: every BAS_POLL_INTERVAL
+     * statements), or at every statement while interrupts may be due */
+    uint64_t nstmt, budget, check_at, poll_at;
     volatile sig_atomic_t brk;
     catcher *catch;      /* innermost catch point */
     catcher *top_catch;
@@ -382,6 +385,14 @@ struct bas_vm {
     } irqs[8];
     int nirqs;
     int in_int;          /* an interrupt routine runs (never nested) */
+
+    /* the simulated address space of PEEK / POKE / MEMORY (memmap.c):
+     * blocks sorted by base, placed when a program first takes an address */
+    struct memblk {
+        uint32_t base, size;
+        uint8_t *host;
+    } *mem;
+    int32_t nmem, capmem;
 
     /* MM.INFO properties (info.c) */
     struct info_prop *infos;
@@ -513,12 +524,26 @@ int bas_input_register(bas_vm *vm);             /* INKEY$, INPUT$, EOF */
 /* ---- st_event.c: SETTICK, IRETURN, running interrupt routines ----------- */
 int bas_st_event(bas_vm *vm, int kw, int pc);
 void bas_check_ticks(bas_vm *vm);         /* before a statement */
+void bas_attend(bas_vm *vm);              /* slow_check at the next statement */
 double bas_next_tick_ms(const bas_vm *vm); /* earliest due time, or -1 */
 int bas_irq_register(bas_vm *vm, int start, int end); /* bas_arg_interrupt */
 
 /* ---- info.c: MM.INFO, MM.DEVICE$, MM.VER ---------------------------------- */
 int bas_info_register(bas_vm *vm);
 void bas_info_free(bas_vm *vm);
+
+/* ---- memmap.c: the address space of PEEK, POKE, VARADDR, MEMORY ---------- */
+/* The simulated address of host byte p of a live variable's storage (its
+ * block gets an address the first time); raises "Invalid variable" when p
+ * is in no variable. */
+uint32_t bas_mem_addr(bas_vm *vm, const void *p);
+/* The host bytes [a, a + n) of one block, or the error naming the first
+ * address that is not in a variable (hardware ranges say so). */
+uint8_t *bas_mem_host(bas_vm *vm, uint32_t a, size_t n);
+_Noreturn void bas_mem_bad(bas_vm *vm, uint32_t a);
+/* Storage [p, p + n) is freed: its blocks lose their addresses. */
+void bas_mem_forget(bas_vm *vm, const void *p, size_t n);
+void bas_mem_free(bas_vm *vm);
 
 /* ---- format.c ---------------------------------------------------------- */
 int bas_fmt_float(double f, char *out);  /* PRINT / STR$(x); returns length */

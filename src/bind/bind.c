@@ -42,6 +42,7 @@ void bind_free(bind_ctx *b)
 {
     ray_shutdown(&b->ray);
     gfx_sprites_reset(&b->sprites);
+    gfx_blits_reset(&b->blits);
     gfx_free(&b->gfx);
     au_free(b->audio);
     b->audio = NULL;
@@ -78,7 +79,8 @@ int bind_register(bind_ctx *b, bas_vm *vm)
     b->vm = vm;
     if (bind_graphics_register(b, vm) || bind_framebuffer_register(b, vm) ||
         bind_shapes_register(b, vm) ||
-        bind_sprite_register(b, vm) || bind_input_register(b, vm) ||
+        bind_sprite_register(b, vm) || bind_blit_register(b, vm) ||
+        bind_input_register(b, vm) ||
         bind_ray_register(b, vm) || bind_ray_fun_register(b, vm) ||
         bind_play_register(b, vm) || bind_files_register(b, vm) ||
         bind_image_register(b, vm) ||
@@ -107,6 +109,7 @@ void bind_program_start(bind_ctx *b)
 {
     audio_reset(b, true);
     gfx_sprites_reset(&b->sprites);
+    gfx_blits_reset(&b->blits);
     b->spr_irq = b->spr_st_irq = 0;
     ray_shutdown(&b->ray);
 }
@@ -117,6 +120,7 @@ void bind_program_end(bind_ctx *b)
     audio_reset(b, false); /* the sound stops with the program */
     gfx_fb_close_all(&b->gfx);
     gfx_sprites_reset(&b->sprites);
+    gfx_blits_reset(&b->blits);
     ray_shutdown(&b->ray);
 }
 

@@ -11,6 +11,7 @@
 #include "bas.h"
 #include "fs.h"
 #include "gfx.h"
+#include "gfx_blit.h"
 #include "gfx_sprite.h"
 #include "plat.h"
 #include "raymite/ray.h"
@@ -19,6 +20,7 @@ typedef struct bind_ctx {
     ray_state ray;       /* the engine (malloc hooks) */
     gfx_state gfx;       /* display: MODE, N/F/L/T/2, drawing state */
     gfx_sprites sprites; /* sprite buffers 1-64, shared with RAY SPRITE */
+    gfx_blits blits;     /* BLIT READ / LOAD buffers 1-64 (cmd_blit.c) */
     plat *plat;          /* clock, keys, frames; NULL: INKEY$ is always
                             empty, KEYDOWN 0, waits return at once */
     au_mixer *audio;     /* PLAY's state; the platform pulls its samples */

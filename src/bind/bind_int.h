@@ -21,6 +21,7 @@ bool bind_circle_arrays(bas_vm *vm, bas_args *a, void *ud);
 bool bind_line_arrays(bas_vm *vm, bas_args *a, void *ud);
 bool bind_box_arrays(bas_vm *vm, bas_args *a, void *ud);
 int bind_sprite_register(bind_ctx *b, bas_vm *vm);
+int bind_blit_register(bind_ctx *b, bas_vm *vm); /* cmd_blit.c */
 int bind_input_register(bind_ctx *b, bas_vm *vm);
 int bind_ray_register(bind_ctx *b, bas_vm *vm);
 int bind_ray_fun_register(bind_ctx *b, bas_vm *vm);

@@ -1,5 +1,5 @@
 /* cmd_framebuffer.c - FRAMEBUFFER CREATE / LAYER / WRITE / COPY / CLOSE /
- * WAIT and BLIT FRAMEBUFFER (spec 9): parsing, the firmware's messages, and
+ * WAIT (spec 9); BLIT is cmd_blit.c: parsing, the firmware's messages, and
  * telling the platform when N was presented or a refresh is waited for. */
 #include "bind_int.h"
 
@@ -102,33 +102,7 @@ static void cmd_framebuffer(bas_vm *vm, bas_args *a, void *ud)
         bas_error(vm, "Invalid syntax");
 }
 
-/* BLIT FRAMEBUFFER from, to, xin, yin, xout, yout, w, h [, colour]: the
- * colour is RGB888 like every drawing colour (spec 8.4 lists the commands
- * that take palette indexes, and BLIT is not one), reduced to its index.
- * [compat] only the FRAMEBUFFER form of BLIT exists here; the others
- * raise `Invalid syntax`. */
-static void cmd_blit(bas_vm *vm, bas_args *a, void *ud)
-{
-    bind_ctx *b = ctx(ud);
-    if (!bas_arg_word(a, "FRAMEBUFFER"))
-        bas_error(vm, "Invalid syntax");
-    bas_arg_check(a, 8, 9);
-    gfx_buf from = bind_arg_buffer(vm, a, 0, NULL);
-    gfx_buf to = bind_arg_buffer(vm, a, 1, NULL);
-    int v[6];
-    for (int i = 0; i < 6; i++)
-        v[i] = bind_arg_coord(a, 2 + i);
-    int skip = -1;
-    if (bas_arg_present(a, 8))
-        skip = gfx_rgb121((uint32_t)bas_arg_int(a, 8, 0, RGB_MAX));
-    bind_gfx_check(vm, gfx_blit(&b->gfx, from, to, v[0], v[1], v[2], v[3],
-                                v[4], v[5], skip));
-}
-
 int bind_framebuffer_register(bind_ctx *b, bas_vm *vm)
 {
-    if (bas_add_command(vm, "FRAMEBUFFER", cmd_framebuffer, b) ||
-        bas_add_command(vm, "BLIT", cmd_blit, b))
-        return -1;
-    return 0;
+    return bas_add_command(vm, "FRAMEBUFFER", cmd_framebuffer, b) ? -1 : 0;
 }

@@ -3,7 +3,7 @@
 add_library(raymite_gfx STATIC
   colour.c surface.c display.c draw.c fw_line.c circle.c fwmath.c shapes.c text.c
   console.c font_data.c
-  sprite.c sprite_engine.c spr_parse.c spr_file.c)
+  sprite.c sprite_engine.c spr_parse.c spr_file.c blit.c)
 # issue 13's shapes and MODE 1 tiles, off the shared list
 target_sources(raymite_gfx PRIVATE arc.c tiles.c bmp_save.c bmp_load.c)
 target_include_directories(raymite_gfx PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}

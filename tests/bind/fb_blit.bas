@@ -1,5 +1,6 @@
 ' BLIT FRAMEBUFFER from, to, xin, yin, xout, yout, w, h [, colour]: a w x h
-' copy between buffers, skipping source pixels of the optional colour.
+' copy between buffers, skipping source pixels of the optional palette
+' index (RGB(BLACK) is 0).
 ' Results are printed at the end, since PRINT draws on N too.
 MODE 2
 FRAMEBUFFER CREATE
@@ -13,8 +14,8 @@ DIM r$
 r$ = HEX$(PIXEL(10, 10)) + " " + HEX$(PIXEL(11, 11)) + " " + HEX$(PIXEL(13, 13))
 BLIT FRAMEBUFFER F, N, 0, 0, 20, 20, 3, 3, RGB(BLACK)
 r$ = r$ + " " + HEX$(PIXEL(20, 20)) + " " + HEX$(PIXEL(21, 21))
-' within one buffer, overlapping, and clipped at the edge
-BLIT FRAMEBUFFER N, N, 10, 10, 11, 11, 3, 3
-BLIT FRAMEBUFFER N, N, 0, 0, 318, 238, 10, 10
+' within one buffer (the bare BLIT), overlapping, and clipped at the edge
+BLIT 10, 10, 11, 11, 3, 3
+BLIT 0, 0, 318, 238, 10, 10
 r$ = r$ + " " + HEX$(PIXEL(12, 12)) + " " + HEX$(PIXEL(319, 239))
 PRINT r$

@@ -1,0 +1,55 @@
+/* gfx_blit.h - BLIT's own buffers 1-64 (BLIT READ / WRITE / CLOSE /
+ * LOAD) and BLIT RESIZE; BLIT FRAMEBUFFER and the bare BLIT are gfx_blit
+ * (gfx.h). The buffers are the firmware's separate blit store, not the
+ * sprite buffers (docs/sprites.md). */
+#ifndef RAYMITE_GFX_BLIT_H
+#define RAYMITE_GFX_BLIT_H
+
+#include "gfx.h"
+
+#define GFX_BLITS 64
+
+/* One buffer: w x h RGB121 indexes, packed two a byte as sprites are
+ * (pixel i = y * w + x is nibble i). [compat] the firmware keeps 24-bit
+ * colours; every colour a 16-colour screen can hold is one index, so only
+ * a BMP's colours that are not palette colours differ (see sprites.md). */
+typedef struct gfx_blit_buf {
+    int w, h;
+    uint8_t *p; /* NULL: not in use */
+} gfx_blit_buf;
+
+typedef struct gfx_blits {
+    gfx_blit_buf b[GFX_BLITS + 1]; /* [0] unused */
+} gfx_blits;
+
+/* Frees every buffer (program start and end). */
+void gfx_blits_reset(gfx_blits *bl);
+
+/* BLIT READ n, x, y, w, h: the part of the area on the write target (the
+ * firmware trims the area to the screen first, so the buffer may come out
+ * smaller); w or h < 1, or nothing on screen, does nothing. In use:
+ * GFX_ERR_SPRITE_IN_USE (`Buffer in use`). */
+gfx_status gfx_blit_read(gfx_blits *bl, gfx_state *gs, int n, int x, int y, int w,
+                         int h);
+/* BLIT WRITE n, x, y, mode: bit 0 mirror left-right, bit 1 up-down, bit 2
+ * skip black (index 0) pixels. Empty: GFX_ERR_SPRITE_NOT_IN_USE. */
+gfx_status gfx_blit_write(gfx_blits *bl, gfx_state *gs, int n, int x, int y,
+                          int mode);
+/* BLIT CLOSE n. Empty: GFX_ERR_SPRITE_NOT_IN_USE. */
+gfx_status gfx_blit_close(gfx_blits *bl, int n);
+/* Puts a malloc'd w x h image into empty buffer n (BLIT LOAD). */
+void gfx_blit_install(gfx_blits *bl, int n, int w, int h, uint8_t *p);
+
+/* BLIT RESIZE from, to, sx, sy, sw, sh, dx, dy, dw, dh, skip: nearest
+ * neighbour in the firmware's 16.16 fixed point (source column of
+ * destination x: the running sum of (sw << 16) / dw from
+ * ((x0 - dx) * sw << 16) / dw, x0 the first visible column). The source
+ * must lie on the buffer (GFX_ERR_RANGE: `Number out of bounds`), the
+ * destination is clipped; sizes < 1 draw nothing; skip -1..15 (an index
+ * not copied); an overlap in one buffer reads a copy of the source. Both
+ * buffers must exist (the caller names the missing one) and be 4-bit
+ * (GFX_ERR_MONO). */
+gfx_status gfx_blit_resize(gfx_state *gs, gfx_buf from, gfx_buf to, int sx, int sy,
+                           int sw, int sh, int dx, int dy, int dw, int dh, int skip);
+
+#endif

@@ -471,6 +471,7 @@ static void reset_state(bas_vm *vm, int keep)
     bas_lib_pins_reset(vm);
     bas_srand(vm, vm->host.seed ? vm->host.seed(vm->host.ctx) : bas_default_seed());
     vm->lib_mt_seeded = 0; /* MATH(RAND) reseeds from the run's seed too */
+    vm->lib_flags = 0;     /* FLAGS: the firmware's ClearRuntime clears them */
 }
 
 static void reset_run(bas_vm *vm)

@@ -33,7 +33,12 @@
 #define MAXVARMEM ((size_t)256 << 20)
 
 /* ---- value types: bit flags so masks can be tested in one AND ---------- */
-enum { T_NONE = 0, T_INT = 1, T_FLT = 2, T_STR = 4 };
+enum { T_NONE = 0, T_INT = 1, T_FLT = 2, T_STR = 4, T_STRUCT = 8 };
+
+/* ---- user-defined structures (struct.c): the firmware's limits ---------- */
+#define MAXTYPES 32         /* TYPE definitions in one program */
+#define MAXMEMBERS 16       /* members of one TYPE */
+#define MAXNEST 8           /* member path depth a.b.c... */
 
 typedef struct val {
     int t;
@@ -132,7 +137,7 @@ enum {
     W_NOEND, W_SKIP, W_ABORT, W_IGNORE, W_CLEAR, W_EXPLICIT, W_DEFAULT,
     W_BASE, W_ANGLE, W_DEGREES, W_RADIANS, W_NONE, W_ESCAPE,
     W_CONTINUATION, W_LINES, W_ON, W_OFF, W_ENABLE, W_DISABLE, W_SAVE,
-    W_CONSOLE, W_BOTH, W_SERIAL, W_SCREEN, W_PRESERVE,
+    W_CONSOLE, W_BOTH, W_SERIAL, W_SCREEN, W_PRESERVE, W_TYPE, W_INT,
     W_COUNT
 };
 
@@ -150,6 +155,8 @@ typedef struct sym {
     int32_t ext_cmd;  /* index in vm->exts, or -1 */
     int32_t ext_fn;   /* index in vm->exts, or -1 */
     int32_t statics;  /* first STATIC var keyed on this routine, or -1 */
+    int32_t base;     /* a dotted name "P.X.Y": the symbol "P", else -1 */
+    uint8_t dot;      /* ... and the offset of its first '.', else 0 */
 } sym;
 
 #define V_CONST 1
@@ -175,10 +182,33 @@ struct var {
     } inl;          /* storage of a numeric scalar */
     var *gnext;     /* all globals (or all statics), for cleanup */
     int32_t owner;  /* STATIC: the routine's sub index */
+    int16_t stype;  /* T_STRUCT: index in vm->types */
 };
+
+/* A TYPE member: its place in the structure's one block of memory. */
+typedef struct smember {
+    char name[MAXNAME + 1];
+    uint8_t type;             /* T_INT, T_FLT, T_STR or T_STRUCT */
+    uint8_t cap;              /* T_STR: LENGTH */
+    uint8_t ndim;             /* 0: not an array */
+    int16_t stype;            /* T_STRUCT: the nested type */
+    int32_t off;              /* bytes from the start of the structure */
+    int32_t ub[MAXDIM];       /* upper bounds as written */
+    int32_t count;            /* elements (1 when not an array) */
+    int32_t esize;            /* bytes of one element */
+} smember;
+
+typedef struct stype {
+    char name[MAXNAME + 1];
+    int32_t nmem;
+    smember m[MAXMEMBERS];
+    int32_t size;             /* with the end padding */
+    int32_t def_line;         /* line index of the TYPE statement */
+} stype;
 
 typedef struct param {
     int32_t sym;
+    int16_t stype;  /* type T_STRUCT: its TYPE */
     uint8_t type;   /* T_* or T_NONE (use OPTION DEFAULT at call time) */
     uint8_t suffix; /* written with a suffix */
     uint8_t array;
@@ -190,6 +220,7 @@ typedef struct sub {
     uint8_t is_fn;
     uint8_t type;      /* FUNCTION return type, T_NONE = OPTION DEFAULT */
     uint8_t suffix;
+    int16_t stype;     /* FUNCTION ... AS a TYPE: its index */
     int32_t def_pc;    /* the SUB/FUNCTION token */
     int32_t body_pc;   /* first token after the definition line */
     int32_t end_pc;    /* the END SUB / END FUNCTION token */
@@ -291,6 +322,8 @@ struct bas_vm {
     int32_t *hash;       /* 1024 buckets */
     sub *subs;
     int32_t nsubs, capsubs;
+    stype *types;        /* TYPE definitions (struct.c), MAXTYPES slots */
+    int32_t ntypes;
     ext *exts;
     int32_t nexts, capexts;
 
@@ -420,6 +453,8 @@ double bas_now_ms(bas_vm *vm);
 /* ---- load.c ------------------------------------------------------------- */
 int bas_clean_line(const char *s, size_t n, char *buf, int cap);
 int bas_add_line(bas_vm *vm, int src_no, const char *s, int n);
+/* A program error found before it runs, reported at line index li. */
+bas_status bas_prerun_error(bas_vm *vm, int li, const char *msg);
 
 /* ---- lex.c ------------------------------------------------------------- */
 int bas_lex_line(bas_vm *vm, const char *s, int n, int first_stmt);
@@ -460,6 +495,7 @@ typedef struct lval {
     uint8_t cap;
     void *p;    /* int64_t*, double*, or uint8_t* (length byte, then bytes) */
     var *v;
+    int16_t stype; /* T_STRUCT: the structure's TYPE (p: its block) */
 } lval;
 
 var *bas_lookup(bas_vm *vm, const tok *t, int create);
@@ -476,6 +512,42 @@ void bas_free_var(bas_vm *vm, var *v);
 void bas_erase_global(bas_vm *vm, var *v);
 void bas_free_globals(bas_vm *vm);
 _Noreturn void bas_raise_name(bas_vm *vm, int sym, const char *suffix_msg);
+
+/* ---- struct.c: TYPE ... END TYPE and member access ------------------------ */
+int bas_types_scan(bas_vm *vm);      /* at load: BAS_OK or a pre-run error */
+void bas_types_free(bas_vm *vm);
+int bas_find_type(const bas_vm *vm, const char *name, int len); /* -1 */
+size_t bas_var_esize(const bas_vm *vm, const var *v);           /* one element */
+/* A name token at *pc that is a structure or a member path of one
+ * (p, p.x, ps(i).x.y, p.a(2).b): fill *out (type T_STRUCT for a whole
+ * structure), move *pc past it and return 1; 0 (nothing consumed) when the
+ * name is an ordinary variable. */
+int bas_struct_place(bas_vm *vm, int *pc, lval *out);
+/* The same after the base variable v is known and its name token consumed;
+ * path: the member path that followed a dot in the name token, or NULL. */
+void bas_struct_resolve(bas_vm *vm, var *v, const char *path, int *pc, lval *out);
+/* A structure written as a command argument: a whole array NAME(), a
+ * member across a whole array NAME().m (lv: element 0's member, off: its
+ * offset in an element), or what bas_struct_place gives (count 1). */
+typedef struct sref {
+    var *v;
+    lval lv;         /* T_STRUCT (lv.p the first element) or the member */
+    int whole;       /* NAME() */
+    int member;      /* a member, not a whole structure */
+    int32_t count;   /* elements */
+    size_t stride;   /* bytes from one element to the next */
+    size_t off;      /* whole && member: the member's offset in an element */
+} sref;
+/* At *pc: 1 and *out filled, *pc moved past, or 0 when no structure is
+ * written there (nothing consumed). */
+int bas_struct_ref(bas_vm *vm, int *pc, sref *out);
+/* Whole-structure assignment dst = <expression at *pc> (a structure or a
+ * FUNCTION returning one). */
+void bas_struct_assign(bas_vm *vm, const lval *dst, int *pc);
+/* The TYPE a name token t names (after AS), or -1 when it is none. */
+int bas_type_word(bas_vm *vm, const tok *t);
+/* A TYPE statement met while running: the pc after its END TYPE. */
+int bas_struct_skip_type(bas_vm *vm, int pc);
 
 /* ---- statements -------------------------------------------------------- */
 typedef int (*stmt_fn)(bas_vm *vm, int pc);
@@ -507,6 +579,7 @@ int bas_parse_date(bas_vm *vm, const uint8_t *s, int n, int *y, int *m, int *d);
 /* ---- st_input.c: channels and console input ------------------------------ */
 int bas_st_input(bas_vm *vm, int kw, int pc);   /* INPUT, LINE INPUT */
 int bas_print_channel(bas_vm *vm, int *pc);     /* after PRINT: #n, -> n or 0 */
+int bas_channel_getc(bas_vm *vm, int ch);       /* a byte of file ch, or BAS_IN_EOF */
 void bas_chan_out(bas_vm *vm, int ch, const char *s, size_t n);
 int bas_input_register(bas_vm *vm);             /* INKEY$, INPUT$, EOF */
 

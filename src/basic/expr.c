@@ -309,7 +309,16 @@ static void name_operand(bas_vm *vm, int *pc, const tok *t, val *v)
             bas_raise(vm, "Expression too complex");
         bas_call_fn(vm, s->sub, pc, v);
         vm->depth--;
+        if (v->t == T_STRUCT)
+            bas_raise(vm, "Expected a number");
         return;
+    }
+    if (vm->ntypes) {
+        lval lv;
+        if (bas_struct_place(vm, pc, &lv)) {
+            bas_load_lval(vm, &lv, v);
+            return;
+        }
     }
     var *x = bas_lookup(vm, t, !(t->flags & TF_PAREN));
     (*pc)++;

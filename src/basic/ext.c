@@ -452,6 +452,14 @@ void bas_args_range(bas_args *a, int *pc, int *end)
     *end = a->end;
 }
 
+void bas_arg_span(bas_args *a, int i, int *pc, int *end)
+{
+    if (!bas_arg_present(a, i))
+        bas_raise(a->vm, "Argument count");
+    *pc = a->as[i];
+    *end = a->ae[i];
+}
+
 _Noreturn void bas_lib_syntax(bas_vm *vm)
 {
     bas_raise(vm, "Invalid syntax");

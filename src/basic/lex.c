@@ -57,7 +57,7 @@ static const char *const word_names[W_COUNT] = {
     "NOEND", "SKIP", "ABORT", "IGNORE", "CLEAR", "EXPLICIT", "DEFAULT",
     "BASE", "ANGLE", "DEGREES", "RADIANS", "NONE", "ESCAPE",
     "CONTINUATION", "LINES", "ON", "OFF", "ENABLE", "DISABLE", "SAVE",
-    "CONSOLE", "BOTH", "SERIAL", "SCREEN", "PRESERVE",
+    "CONSOLE", "BOTH", "SERIAL", "SCREEN", "PRESERVE", "TYPE", "INT",
 };
 
 static unsigned hash_name(const char *s, int n)
@@ -83,6 +83,12 @@ int bas_intern(bas_vm *vm, const char *name, int len)
     int i = bas_find_sym(vm, name, len);
     if (i >= 0)
         return i;
+    /* a dotted name knows its first part, so member access p.x finds the
+     * structure p without a string search at run time */
+    const char *d = memchr(name, '.', (size_t)len);
+    int base = -1;
+    if (d && d > name && (base = bas_intern(vm, name, (int)(d - name))) < 0)
+        return -1;
     if (vm->nsyms == vm->capsyms) {
         int cap = vm->capsyms ? vm->capsyms * 2 : 256;
         sym *n = realloc(vm->syms, (size_t)cap * sizeof *n);
@@ -97,6 +103,8 @@ int bas_intern(bas_vm *vm, const char *name, int len)
     s->name[len] = 0;
     s->len = (uint8_t)len;
     s->sub = s->label = s->ext_cmd = s->ext_fn = s->statics = -1;
+    s->base = base;
+    s->dot = (uint8_t)(base >= 0 ? d - name : 0);
     unsigned h = hash_name(name, len);
     s->hnext = vm->hash[h];
     vm->hash[h] = vm->nsyms;
@@ -135,6 +143,20 @@ static int find_fn(const char *w, int n, int *paren)
         }
     }
     return -1;
+}
+
+/* Commands that only ever start a statement: anywhere else the word is a
+ * name, as the firmware tokenises commands only at a statement's start. */
+static int stmt_only(int kw)
+{
+    switch (kw) {
+    case KW_DATA: case KW_READ: case KW_RANDOMIZE:
+    case KW_DIM: case KW_LOCAL: case KW_STATIC: case KW_CONST: case KW_LET:
+    case KW_INC: case KW_PAUSE:
+        return 1;
+    default:
+        return 0;
+    }
 }
 
 static int name_char(int c)
@@ -376,6 +398,8 @@ int bas_lex_line(bas_vm *vm, const char *s, int n, int first_stmt)
                     i = j;
                     continue;
                 }
+                if (kw != KW_NONE && !was_start && stmt_only(kw))
+                    kw = KW_NONE; /* LOCAL data AS t: a command word later in a statement is a name */
                 if (kw != KW_NONE) {
                     int e;
                     if (kw == KW_REM && was_start)

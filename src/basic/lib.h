@@ -15,6 +15,7 @@ int bas_lib_register(bas_vm *vm);
 int bas_lib_str_register(bas_vm *vm);
 int bas_lib_time_register(bas_vm *vm);
 int bas_lib_pins_register(bas_vm *vm);
+int bas_lib_struct_register(bas_vm *vm);
 /* RUN's fresh state for the library (the simulated pins). */
 void bas_lib_pins_reset(bas_vm *vm);
 
@@ -22,6 +23,8 @@ void bas_lib_pins_reset(bas_vm *vm);
 /* The tokens [*pc, *end) of the arguments not yet consumed by bas_arg_word:
  * for handlers that parse a variable or an '=' themselves. */
 void bas_args_range(bas_args *a, int *pc, int *end);
+/* The tokens [*pc, *end) of argument i ("Argument count" if absent). */
+void bas_arg_span(bas_args *a, int i, int *pc, int *end);
 /* Arguments over the tokens [pc, end) of the same statement (for the
  * inside of a bracket); lives until the end of the statement. */
 bas_args *bas_args_sub(bas_args *a, int pc, int end);

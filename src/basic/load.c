@@ -17,6 +17,7 @@ static void reset_program(bas_vm *vm)
     for (int i = 0; i < vm->nsubs; i++)
         free(vm->subs[i].params);
     vm->nsubs = 0;
+    bas_types_free(vm);
     for (int i = 0; i < vm->nsyms; i++) {
         vm->syms[i].sub = -1;
         vm->syms[i].label = -1;
@@ -45,7 +46,7 @@ static int grow(void **p, int32_t *cap, int32_t need, size_t elem)
 /* Pre-run error: the firmware prints "[N] line" then "Error: msg" (no space
  * before the colon on this path). [compat] the firmware's N is one lower on
  * this path (unverified, spec 15.2 #31); we print the true line number. */
-static bas_status prerun_error(bas_vm *vm, int li, const char *msg)
+bas_status bas_prerun_error(bas_vm *vm, int li, const char *msg)
 {
     char buf[400];
     const line *L = &vm->lines[li];
@@ -178,14 +179,14 @@ static int register_subs(bas_vm *vm)
         int is_fn = t->x == KW_FUNCTION;
         tok *nm = &vm->toks[pc + 1];
         if (nm->k != TK_NAME)
-            return prerun_error(vm, li, "Invalid syntax");
+            return bas_prerun_error(vm, li, "Invalid syntax");
         sym *sy = &vm->syms[nm->x];
         if (sy->sub >= 0)
-            return prerun_error(vm, li, "Duplicate name");
+            return bas_prerun_error(vm, li, "Duplicate name");
         if (grow((void **)&vm->subs, &vm->capsubs, vm->nsubs + 1, sizeof(sub)))
             return BAS_NOMEM;
         if (vm->nsubs >= 512)
-            return prerun_error(vm, li, "Too many subroutines and functions");
+            return bas_prerun_error(vm, li, "Too many subroutines and functions");
         sub *s = &vm->subs[vm->nsubs];
         memset(s, 0, sizeof *s);
         s->sym = nm->x;
@@ -218,7 +219,7 @@ static int register_subs(bas_vm *vm)
                 if (!st || u->k != TK_KW)
                     continue;
                 if ((u->x == KW_SUB || u->x == KW_FUNCTION) && q == vm->lines[lj].first)
-                    return prerun_error(vm, li, "No matching END declaration");
+                    return bas_prerun_error(vm, li, "No matching END declaration");
                 if (u->x == endkw) {
                     found = q;
                     break;
@@ -226,7 +227,7 @@ static int register_subs(bas_vm *vm)
             }
         }
         if (found < 0)
-            return prerun_error(vm, li, "No matching END declaration");
+            return bas_prerun_error(vm, li, "No matching END declaration");
         s->end_pc = found;
         s->after_pc = bas_skip_stmt(vm, found);
         sy->sub = vm->nsubs++;
@@ -374,7 +375,7 @@ bas_status bas_load(bas_vm *vm, const char *src, size_t len, const char *name)
         }
         int li = vm->nlines - 1;
         if (too_long) {
-            st = prerun_error(vm, li, "Line is too long");
+            st = bas_prerun_error(vm, li, "Line is too long");
             break;
         }
         if (in_comment) {
@@ -422,6 +423,8 @@ bas_status bas_load(bas_vm *vm, const char *src, size_t len, const char *name)
     vm->toks[vm->ntoks].k = TK_END;
     vm->ntoks++;
     if ((st = register_subs(vm)) != BAS_OK)
+        return st;
+    if ((st = bas_types_scan(vm)) != BAS_OK)
         return st;
     if (collect_data(vm))
         return BAS_NOMEM;

@@ -132,6 +132,13 @@ void bas_parse_params(bas_vm *vm, sub *s)
             }
             if (bas_is_kw(&vm->toks[p], KW_AS)) {
                 int ty = type_word(&vm->toks[p + 1]);
+                int st = ty ? -1 : bas_type_word(vm, &vm->toks[p + 1]);
+                if (st >= 0) {
+                    if (pr.type)
+                        bas_raise(vm, "Conflicting variable type");
+                    ty = T_STRUCT;
+                    pr.stype = (int16_t)st;
+                }
                 if (!ty)
                     bas_raise(vm, "Variable type");
                 if (pr.type && pr.type != ty)
@@ -154,6 +161,11 @@ void bas_parse_params(bas_vm *vm, sub *s)
     }
     if (s->is_fn && bas_is_kw(&vm->toks[p], KW_AS)) {
         int ty = type_word(&vm->toks[p + 1]);
+        int st = ty ? -1 : bas_type_word(vm, &vm->toks[p + 1]);
+        if (st >= 0 && !s->suffix) {
+            ty = T_STRUCT;
+            s->stype = (int16_t)st;
+        }
         if (!ty)
             bas_raise(vm, "Variable type");
         if (s->suffix && s->suffix != ty)
@@ -169,7 +181,7 @@ void bas_parse_params(bas_vm *vm, sub *s)
 }
 
 typedef struct argb {
-    int kind; /* 0 missing, 1 value, 2 reference, 3 array */
+    int kind; /* 0 missing, 1 value, 2 reference, 3 array, 4 structure */
     val v;
     lval lv;
     var *arr;
@@ -197,7 +209,23 @@ static int plain_var_arg(bas_vm *vm, int a, int e)
            vm->toks[a + 2].k != TK_RP;
 }
 
-static void arg_text_err(bas_vm *vm, const char *what, int a, int e)
+static _Noreturn void arg_text_err(bas_vm *vm, const char *what, int a, int e);
+
+/* An argument that is exactly a member of a structure (p.x, ps(i).x):
+ * passed by reference as the firmware does. */
+static int struct_member_arg(bas_vm *vm, int a, int e, lval *lv)
+{
+    if (!vm->ntypes || vm->toks[a].k != TK_NAME)
+        return 0;
+    int p = a;
+    if (!bas_struct_place(vm, &p, lv))
+        return 0;
+    if (lv->type == T_STRUCT)
+        arg_text_err(vm, "Incompatible type: ", a, e);
+    return p == e;
+}
+
+static _Noreturn void arg_text_err(bas_vm *vm, const char *what, int a, int e)
 {
     int li = bas_line_of(vm, a);
     const char *txt = vm->text + vm->lines[li].text;
@@ -239,8 +267,29 @@ static int bind_args(bas_vm *vm, sub *s, int pc, int end, argb *ab)
                     bas_raise(vm, "Expected an array");
                 if (v->type != ty)
                     arg_text_err(vm, "Incompatible type: ", a, e);
+                if (ty == T_STRUCT && v->stype != pr->stype)
+                    arg_text_err(vm, "Structure type mismatch: ", a, e);
                 b->kind = 3;
                 b->arr = v;
+            } else if (ty == T_STRUCT) {
+                /* structures go by reference only (as arrays do) */
+                int p = a;
+                if (!bas_struct_place(vm, &p, &b->lv) || p != e || b->lv.type != T_STRUCT)
+                    arg_text_err(vm, "Expected a structure variable: ", a, e);
+                if (b->lv.stype != pr->stype)
+                    arg_text_err(vm, "Structure type mismatch: ", a, e);
+                b->kind = 4;
+            } else if (pr->mode != 1 && struct_member_arg(vm, a, e, &b->lv)) {
+                if ((b->lv.type == T_STR) != (ty == T_STR))
+                    arg_text_err(vm, "Incompatible type: ", a, e);
+                if (b->lv.type == ty) {
+                    b->kind = 2;
+                } else {
+                    if (pr->mode == 2)
+                        bas_raisef(vm, "BYREF requires same types: %s", vm->syms[pr->sym].name);
+                    bas_load_lval(vm, &b->lv, &b->v);
+                    b->kind = 1;
+                }
             } else if (pr->mode != 1 && plain_var_arg(vm, a, e) &&
                        !(bas_find_var(vm, vm->toks[a].x) &&
                          (bas_find_var(vm, vm->toks[a].x)->flags & V_CONST))) {
@@ -296,7 +345,14 @@ static void make_locals(bas_vm *vm, sub *s, argb *ab, int n)
             memcpy(v->dim, src->dim, sizeof v->dim);
             v->count = src->count;
             v->cap = src->cap;
+            v->stype = src->stype;
             v->data = src->data;
+        } else if (kind == 4) {
+            v->flags |= V_REF;
+            v->stype = b->lv.stype;
+            v->data = b->lv.p;
+        } else if (ty == T_STRUCT) {
+            bas_raisef(vm, "Expected a structure variable: %s", vm->syms[pr->sym].name);
         } else if (kind == 2) {
             v->flags |= V_REF;
             v->cap = b->lv.cap;
@@ -306,7 +362,7 @@ static void make_locals(bas_vm *vm, sub *s, argb *ab, int n)
         } else {
             bas_var_storage(vm, v, MAXSTR);
             if (kind == 1) {
-                lval lv = {v->type, v->cap, v->data, v};
+                lval lv = {v->type, v->cap, v->data, v, -1};
                 bas_store(vm, &lv, &b->v);
             }
         }
@@ -329,6 +385,7 @@ static void invoke(bas_vm *vm, int subi, int pc, int end, val *out)
         if (ty == T_NONE)
             bas_raise(vm, "Variable type not specified");
         rv = bas_new_local(vm, s->sym, ty, s->suffix != 0);
+        rv->stype = s->stype;
         bas_var_storage(vm, rv, MAXSTR);
     }
     make_locals(vm, s, ab, n);
@@ -341,7 +398,15 @@ static void invoke(bas_vm *vm, int subi, int pc, int end, val *out)
             out->i = rv->inl.i;
         else if (rv->type == T_FLT)
             out->f = rv->inl.f;
-        else {
+        else if (rv->type == T_STRUCT) {
+            /* the structure's bytes outlive the callee's locals */
+            size_t sz = (size_t)vm->types[rv->stype].size;
+            uint8_t *c = bas_alloc(vm, sz);
+            memcpy(c, rv->data, sz);
+            out->s = c;
+            out->n = (int)sz;
+            out->i = rv->stype;
+        } else {
             const uint8_t *q = rv->data;
             *out = bas_mkstr(vm, q + 1, q[0]);
         }
@@ -405,6 +470,9 @@ int bas_st_name(bas_vm *vm, int pc)
         bas_call_sub(vm, subi, p, end);
         return end;
     }
+    if (t->x == W_TYPE && t->sub == 0 && vm->ntypes && !(t->flags & TF_PAREN) &&
+        vm->toks[pc + 1].k == TK_NAME)
+        return bas_struct_skip_type(vm, pc);
     if (t->x == W_CLEAR && t->sub == 0 && !(t->flags & TF_PAREN) &&
         !(vm->toks[pc + 1].k == TK_OP && vm->toks[pc + 1].x == OP_EQ))
         return bas_st_clear(vm, pc);

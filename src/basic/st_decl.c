@@ -32,13 +32,15 @@ static int array_list(bas_vm *vm, int pc)
     if (v->flags & V_CONST)
         bas_raise(vm, "Cannot change a constant");
     int p = pc + 4;
-    size_t es = v->type == T_STR ? (size_t)v->cap + 1 : 8;
+    if (v->type == T_STRUCT)
+        bas_raise(vm, "Dimensions");
+    size_t es = bas_var_esize(vm, v);
     for (int k = 0;; k++) {
         if (k >= v->count)
             bas_raise(vm, "Number of initialising values");
         val x;
         bas_eval(vm, &p, &x);
-        lval lv = {v->type, v->cap, (char *)v->data + (size_t)k * es, v};
+        lval lv = {v->type, v->cap, (char *)v->data + (size_t)k * es, v, -1};
         bas_store(vm, &lv, &x);
         if (vm->toks[p].k != TK_COMMA)
             break;
@@ -55,6 +57,25 @@ int bas_st_assign(bas_vm *vm, int pc)
     int p;
     if (t->k != TK_NAME)
         bas_raise(vm, "Invalid syntax");
+    if (vm->ntypes) {
+        lval lv;
+        p = pc;
+        if (bas_struct_place(vm, &p, &lv)) {
+            if (!(vm->toks[p].k == TK_OP && vm->toks[p].x == OP_EQ))
+                bas_raise(vm, "Unknown command");
+            p++;
+            if (lv.type == T_STRUCT) {
+                bas_struct_assign(vm, &lv, &p);
+            } else {
+                val x;
+                bas_eval(vm, &p, &x);
+                bas_store(vm, &lv, &x);
+            }
+            if (!bas_stmt_end(&vm->toks[p]))
+                bas_raise(vm, "Expression syntax");
+            return p;
+        }
+    }
     if (n->k == TK_OP && n->x == OP_EQ) {
         /* the common case, kept short: scalar = expression */
         var *v = bas_lookup(vm, t, 1);
@@ -70,7 +91,7 @@ int bas_st_assign(bas_vm *vm, int pc)
         else if (v->type == T_FLT && x.t == T_FLT)
             *(double *)v->data = x.f;
         else {
-            lval lv = {v->type, v->cap, v->data, v};
+            lval lv = {v->type, v->cap, v->data, v, -1};
             bas_store(vm, &lv, &x);
         }
         return p;
@@ -117,6 +138,41 @@ static var *find_static(bas_vm *vm, int owner, int s)
     return NULL;
 }
 
+/* DIM x AS type = (v, v, ...): every member of every element in storage
+ * order, the elements of an array member one after another (the
+ * firmware's texts). */
+static int struct_init(bas_vm *vm, var *v, int p)
+{
+    if (vm->toks[p].k != TK_LP)
+        bas_raise(vm, "Expected '(' for structure initialisation");
+    p++;
+    const stype *sd = &vm->types[v->stype];
+    int n = (v->flags & V_ARRAY) ? v->count : 1;
+    for (int e = 0; e < n; e++) {
+        uint8_t *base = (uint8_t *)v->data + (size_t)e * (size_t)sd->size;
+        for (int mi = 0; mi < sd->nmem; mi++) {
+            const smember *m = &sd->m[mi];
+            for (int k = 0; k < m->count; k++) {
+                if (vm->toks[p].k == TK_RP || bas_stmt_end(&vm->toks[p]))
+                    bas_raise(vm, "Not enough initialisation values");
+                if (m->type == T_STRUCT)
+                    bas_raise(vm, "Unsupported member type in initialisation");
+                val x;
+                bas_eval(vm, &p, &x);
+                lval lv = {m->type, m->cap, base + m->off + (size_t)k * (size_t)m->esize, v, -1};
+                bas_store(vm, &lv, &x);
+                if (vm->toks[p].k == TK_COMMA)
+                    p++;
+                else if (vm->toks[p].k != TK_RP)
+                    bas_raise(vm, "Expected ',' or ')' in structure initialisation");
+            }
+        }
+    }
+    if (vm->toks[p].k != TK_RP)
+        bas_raise(vm, "Expected ')' at end of structure initialisation");
+    return p + 1;
+}
+
 enum { D_DIM, D_LOCAL, D_STATIC };
 
 static int st_dim(bas_vm *vm, int pc, int kind)
@@ -130,6 +186,11 @@ static int st_dim(bas_vm *vm, int pc, int kind)
         p++;
     }
     int gtype = type_word(&vm->toks[p]);
+    int gstype = gtype ? -1 : bas_type_word(vm, &vm->toks[p]);
+    if (gstype >= 0 && !as_first && vm->toks[p + 1].k != TK_NAME)
+        gstype = -1; /* DIM name ...: a variable named like a TYPE; DIM type name is a structure */
+    if (gstype >= 0)
+        gtype = T_STRUCT;
     if (gtype)
         p++;
     else if (as_first)
@@ -178,26 +239,31 @@ static int st_dim(bas_vm *vm, int pc, int kind)
                 bas_range(vm, l, 1, MAXSTR);
             cap = (int)l;
         }
-        int astype = 0;
+        int astype = 0, stix = gstype;
         if (bas_is_kw(&vm->toks[p], KW_AS)) {
             if (gtype)
                 bas_raise(vm, "Type specified twice");
             astype = type_word(&vm->toks[p + 1]);
+            if (!astype && (stix = bas_type_word(vm, &vm->toks[p + 1])) >= 0)
+                astype = T_STRUCT;
             if (!astype)
                 bas_raise(vm, "Variable type");
             if (suffix && suffix != astype)
                 bas_raise(vm, "Conflicting variable type");
             p += 2;
         }
+        if (gtype == T_STRUCT && suffix)
+            bas_raise(vm, "Conflicting variable type");
         int type = suffix ? suffix : astype ? astype : gtype ? gtype : vm->opt_default;
         if (type == T_NONE)
             bas_raise(vm, "Variable type not specified");
         /* far beyond any PicoMite heap; keeps a typo from taking the host.
          * Checked against what is left of MAXVARMEM too, before the
          * variable exists, so a refused DIM leaves no name behind. */
-        int64_t need = count * (type == T_STR ? cap + 1 : 8);
+        int64_t esz = type == T_STR ? cap + 1 : type == T_STRUCT ? vm->types[stix].size : 8;
+        int64_t need = count * esz;
         if (need > ((int64_t)256 << 20) ||
-            (kind != D_STATIC && (ndim || type == T_STR) &&
+            (kind != D_STATIC && (ndim || type == T_STR || type == T_STRUCT) &&
              (size_t)need > MAXVARMEM - vm->var_bytes))
             bas_raise(vm, "Not enough memory");
         if (vm->syms[s].sub >= 0)
@@ -208,11 +274,13 @@ static int st_dim(bas_vm *vm, int pc, int kind)
             if (vm->syms[s].global)
                 bas_raise_name(vm, s, " already declared");
             v = bas_new_global(vm, s, type, suffix != 0);
+            v->stype = (int16_t)stix;
         } else if (kind == D_LOCAL) {
             var *l = vm->syms[s].local;
             if (l && l->level == vm->level)
                 bas_raise_name(vm, s, " already declared");
             v = bas_new_local(vm, s, type, suffix != 0);
+            v->stype = (int16_t)stix;
         } else {
             frame *f = &vm->frames[vm->nframes - 1];
             int owner = f->sub;
@@ -230,6 +298,7 @@ static int st_dim(bas_vm *vm, int pc, int kind)
                 if (!st) {
                     st = bas_xcalloc(vm, sizeof *st);
                     st->type = (uint8_t)type;
+                    st->stype = (int16_t)stix;
                     st->flags = suffix ? V_SUFFIX : 0;
                     st->sym = s;
                     st->owner = owner;
@@ -249,6 +318,7 @@ static int st_dim(bas_vm *vm, int pc, int kind)
                     fresh = 0;
                 }
                 var *a = bas_new_local(vm, s, st->type, st->flags & V_SUFFIX);
+                a->stype = st->stype;
                 a->flags |= V_REF | (st->flags & V_ARRAY);
                 a->ndim = st->ndim;
                 memcpy(a->dim, st->dim, sizeof a->dim);
@@ -271,21 +341,23 @@ static int st_dim(bas_vm *vm, int pc, int kind)
         if (vm->toks[p].k == TK_OP && vm->toks[p].x == OP_EQ) {
             p++;
             if (!fresh) {
-                if (ndim && vm->toks[p].k == TK_LP)
+                if ((ndim || type == T_STRUCT) && vm->toks[p].k == TK_LP)
                     p = bas_match_rp(vm, p) + 1;
                 else
                     p = skip_expr(vm, p);
+            } else if (type == T_STRUCT) {
+                p = struct_init(vm, v, p);
             } else if (ndim) {
                 if (vm->toks[p].k != TK_LP)
                     bas_raise(vm, "Number of initialising values");
                 p++;
-                size_t es = v->type == T_STR ? (size_t)v->cap + 1 : 8;
+                size_t es = bas_var_esize(vm, v);
                 for (int k = 0;; k++) {
                     if (k >= v->count)
                         bas_raise(vm, "Number of initialising values");
                     val x;
                     bas_eval(vm, &p, &x);
-                    lval lv = {v->type, v->cap, (char *)v->data + (size_t)k * es, v};
+                    lval lv = {v->type, v->cap, (char *)v->data + (size_t)k * es, v, -1};
                     bas_store(vm, &lv, &x);
                     if (vm->toks[p].k == TK_COMMA) {
                         p++;
@@ -301,7 +373,7 @@ static int st_dim(bas_vm *vm, int pc, int kind)
             } else {
                 val x;
                 bas_eval(vm, &p, &x);
-                lval lv = {v->type, v->cap, v->data, v};
+                lval lv = {v->type, v->cap, v->data, v, -1};
                 bas_store(vm, &lv, &x);
             }
         }
@@ -345,7 +417,7 @@ static int st_const(bas_vm *vm, int pc)
             v = bas_new_local(vm, s, x.t, suffix != 0);
         }
         bas_var_storage(vm, v, MAXSTR);
-        lval lv = {v->type, v->cap, v->data, v};
+        lval lv = {v->type, v->cap, v->data, v, -1};
         bas_store(vm, &lv, &x);
         v->flags |= V_CONST;
         if (vm->toks[p].k != TK_COMMA) {
@@ -459,7 +531,7 @@ static int st_redim(bas_vm *vm, int pc)
         var *owner = data_owner(vm, v->data);
         if (!owner)
             bas_raise(vm, "Invalid variable");
-        size_t es = owner->type == T_STR ? (size_t)owner->cap + 1 : 8;
+        size_t es = bas_var_esize(vm, owner);
         size_t bytes = es * (size_t)count;
         size_t room = MAXVARMEM - vm->var_bytes + owner->bytes;
         void *data = bytes <= room ? calloc(1, bytes) : NULL;

@@ -561,6 +561,8 @@ int bas_st_flow(bas_vm *vm, int kw, int pc)
             bas_raise(vm, "Nothing to return to");
         return -1;
     case KW_END:
+        if (bas_is_word(&vm->toks[pc + 1], W_TYPE))
+            bas_raise(vm, "END TYPE without TYPE");
         if (bas_is_word(&vm->toks[pc + 1], W_NOEND))
             vm->noend = 1;
         else

@@ -82,6 +82,13 @@ static int chan_getc(bas_vm *vm, int ch)
     return c < 0 ? BAS_IN_EOF : c & 255;
 }
 
+int bas_channel_getc(bas_vm *vm, int ch)
+{
+    if (ch < 1 || ch > BAS_MAX_CHANNEL || !vm->have_chans)
+        bas_raise(vm, "File number is not open");
+    return chan_getc(vm, ch);
+}
+
 static int is_print(int c)
 {
     return c >= 32 && c <= 126;

@@ -202,7 +202,7 @@ static int st_read(bas_vm *vm, int pc)
                 bas_raise(vm, "Cannot change a constant");
             size_t es = v->type == T_STR ? (size_t)v->cap + 1 : 8;
             for (int k = 0; k < v->count; k++) {
-                lval lv = {v->type, v->cap, (char *)v->data + (size_t)k * es, v};
+                lval lv = {v->type, v->cap, (char *)v->data + (size_t)k * es, v, -1};
                 read_into(vm, &lv);
             }
             p += 3;

@@ -25,10 +25,12 @@ void bas_var_storage(bas_vm *vm, var *v, int cap)
     v->cap = (uint8_t)cap;
     size_t bytes = 0;
     if (v->flags & V_ARRAY) {
-        size_t es = v->type == T_STR ? (size_t)cap + 1 : 8;
+        size_t es = v->type == T_STR ? (size_t)cap + 1 : bas_var_esize(vm, v);
         bytes = es * (size_t)v->count;
     } else if (v->type == T_STR) {
         bytes = (size_t)cap + 1;
+    } else if (v->type == T_STRUCT) {
+        bytes = bas_var_esize(vm, v);
     }
     if (!bytes) {
         v->inl.i = 0;
@@ -121,7 +123,7 @@ void bas_free_globals(bas_vm *vm)
 void bas_erase_global(bas_vm *vm, var *v)
 {
     /* loops over the variable would point at freed memory */
-    size_t es = v->type == T_STR ? (size_t)v->cap + 1 : 8;
+    size_t es = bas_var_esize(vm, v);
     char *lo = v->data, *hi = lo + ((v->flags & V_ARRAY) ? es * (size_t)v->count : es);
     for (int i = 0; i < vm->nfors; i++)
         if ((char *)vm->fors[i].p >= lo && (char *)vm->fors[i].p < hi) {
@@ -202,7 +204,7 @@ void *bas_element(bas_vm *vm, var *v, int *pc)
     if (k != v->ndim)
         bas_raise(vm, "Array dimensions");
     *pc = p + 1;
-    size_t es = v->type == T_STR ? (size_t)v->cap + 1 : 8;
+    size_t es = bas_var_esize(vm, v);
     return (char *)v->data + (size_t)off * es;
 }
 
@@ -215,6 +217,8 @@ void bas_lvalue(bas_vm *vm, int *pc, lval *out)
             bas_raise(vm, t->x == BADTOK_NAME_LONG ? "Variable name too long" : "Type prefix");
         bas_raise(vm, "Invalid variable");
     }
+    if (vm->ntypes && bas_struct_place(vm, pc, out))
+        return;
     int paren = vm->toks[*pc + 1].k == TK_LP;
     var *v = bas_lookup(vm, t, !paren);
     if (v->flags & V_CONST)
@@ -223,6 +227,7 @@ void bas_lvalue(bas_vm *vm, int *pc, lval *out)
     out->type = v->type;
     out->cap = v->cap;
     out->v = v;
+    out->stype = -1;
     if (paren) {
         out->p = bas_element(vm, v, pc);
     } else {
@@ -251,6 +256,8 @@ void bas_store(bas_vm *vm, const lval *lv, const val *x)
         else
             bas_raise(vm, "Expected a number");
         break;
+    case T_STRUCT:
+        bas_raise(vm, "Expected a structure value");
     default:
         if (x->t != T_STR)
             bas_raise(vm, "Expected a string");
@@ -264,6 +271,8 @@ void bas_store(bas_vm *vm, const lval *lv, const val *x)
 
 void bas_load_lval(bas_vm *vm, const lval *lv, val *out)
 {
+    if (lv->type == T_STRUCT)
+        bas_raise(vm, "Expected a number");
     out->t = lv->type;
     if (lv->type == T_INT)
         out->i = *(int64_t *)lv->p;

@@ -57,6 +57,7 @@ void bas_free(bas_vm *vm)
     for (int i = 0; i < vm->nsubs; i++)
         free(vm->subs[i].params);
     free(vm->subs);
+    bas_types_free(vm);
     free(vm->toks);
     free(vm->lines);
     free(vm->text);

@@ -1,0 +1,2 @@
+Type A
+End Type

@@ -1,0 +1,2 @@
+Print "a"
+End Type

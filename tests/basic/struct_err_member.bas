@@ -1,0 +1,5 @@
+Type Point
+  x As INTEGER
+End Type
+Dim p As Point
+p.z = 1

@@ -1,0 +1,2 @@
+Type Point
+  x As INTEGER

@@ -1,0 +1,3 @@
+Type Line
+  a As Point
+End Type

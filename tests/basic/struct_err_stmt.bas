@@ -1,0 +1,3 @@
+Type Point
+  x As INTEGER
+Print 1

@@ -192,6 +192,8 @@ static void st_insert(bas_vm *vm, int p, int end)
 
 /* ---- PRINT ------------------------------------------------------------------- */
 
+/* Lines end in "\n" as PRINT's do on the console ([compat] the firmware sends
+ * "\r\n"). */
 static void out(bas_vm *vm, const char *s)
 {
     bas_output(vm, s, strlen(s));
@@ -237,19 +239,19 @@ static void print_struct(bas_vm *vm, const stype *sd, const uint8_t *e)
         int64_t n = live_count(vm, m);
         if (m->type == T_STRUCT) {
             const stype *nd = &vm->types[m->stype];
-            snprintf(buf, sizeof buf, "  .%s = %s:\r\n", m->name, nd->name);
+            snprintf(buf, sizeof buf, "  .%s = %s:\n", m->name, nd->name);
             out(vm, buf);
             for (int k = 0; k < nd->nmem; k++) {
                 snprintf(buf, sizeof buf, "    .%s = ", nd->m[k].name);
                 out(vm, buf);
                 print_scalar(vm, nd->m[k].type, mp + nd->m[k].off);
-                out(vm, "\r\n");
+                out(vm, "\n");
             }
         } else if (n == 1) {
             snprintf(buf, sizeof buf, "  .%s = ", m->name);
             out(vm, buf);
             print_scalar(vm, m->type, mp);
-            out(vm, "\r\n");
+            out(vm, "\n");
         } else {
             snprintf(buf, sizeof buf, "  .%s() = ", m->name);
             out(vm, buf);
@@ -258,7 +260,7 @@ static void print_struct(bas_vm *vm, const stype *sd, const uint8_t *e)
                     out(vm, ", ");
                 print_scalar(vm, m->type, mp + (size_t)k * (size_t)m->esize);
             }
-            out(vm, "\r\n");
+            out(vm, "\n");
         }
     }
 }
@@ -274,14 +276,14 @@ static void st_print(bas_vm *vm, int p, int end)
     char buf[100];
     out(vm, sd->name);
     if (r.whole) {
-        snprintf(buf, sizeof buf, " array (%d elements):\r\n", (int)r.count);
+        snprintf(buf, sizeof buf, " array (%d elements):\n", (int)r.count);
         out(vm, buf);
     } else {
-        out(vm, ":\r\n");
+        out(vm, ":\n");
     }
     for (int i = 0; i < r.count; i++) {
         if (r.whole) {
-            snprintf(buf, sizeof buf, "[%d]:\r\n", i + vm->opt_base);
+            snprintf(buf, sizeof buf, "[%d]:\n", i + vm->opt_base);
             out(vm, buf);
         }
         print_struct(vm, sd, (const uint8_t *)r.lv.p + (size_t)i * r.stride);

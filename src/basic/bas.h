@@ -324,6 +324,14 @@ const char *bas_arg_text(bas_args *a, int i, size_t *len);
  * TEXT x, y, s$, CM or FRAMEBUFFER WRITE F or RGB(RED). */
 int bas_arg_is_word(bas_args *a, int i);
 
+/* Argument i names a label (a bare word: else "Expected label"; unknown:
+ * "Cannot find label"): reads up to n integer DATA items from the first
+ * DATA statement at or after it into out[] (floats rounded, an empty item
+ * 0, a string "Expected a number") and returns how many there were (less
+ * than n when the program's DATA ends first). The program's own READ
+ * position is left where it was (TILEMAP CREATE / ATTR). */
+size_t bas_arg_data_ints(bas_args *a, int i, int64_t *out, size_t n);
+
 /* A whole array passed as NAME(). */
 typedef struct bas_array {
     bas_type type;

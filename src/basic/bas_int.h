@@ -493,6 +493,7 @@ void bas_parse_params(bas_vm *vm, sub *s);
 int bas_st_next(bas_vm *vm, int pc);
 void bas_unwind_frames(bas_vm *vm, int nframes);
 void bas_restore_data(bas_vm *vm, int pc);
+size_t bas_data_ints(bas_vm *vm, int target, int64_t *out, size_t n);
 
 /* ---- functions ----------------------------------------------------------- */
 void bas_fn_math(bas_vm *vm, int fn, int *pc, val *out);   /* fn_math.c */

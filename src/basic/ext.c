@@ -519,3 +519,14 @@ void bas_list_names(bas_vm *vm, void (*fn)(void *ctx, const char *name, char kin
         }
     }
 }
+
+size_t bas_arg_data_ints(bas_args *a, int i, int64_t *out, size_t n)
+{
+    if (!bas_arg_present(a, i))
+        bas_raise(a->vm, "Argument count");
+    const tok *t = &a->vm->toks[a->as[i]];
+    if (t->k != TK_NAME || a->ae[i] != a->as[i] + 1)
+        bas_raise(a->vm, "Expected label");
+    int target = bas_line_target(a->vm, a->as[i]);
+    return bas_data_ints(a->vm, target, out, n);
+}

@@ -219,6 +219,44 @@ static int st_read(bas_vm *vm, int pc)
     return p;
 }
 
+/* Integer DATA items from the first DATA statement at or after pc `target`
+ * (bas_data_ints, for TILEMAP CREATE / ATTR): the user's READ position is
+ * saved and put back, so a program's own READ carries on where it was. */
+size_t bas_data_ints(bas_vm *vm, int target, int64_t *out, size_t n)
+{
+    int32_t save_idx = vm->data_idx, save_pc = vm->data_pc;
+    bas_restore_data(vm, target);
+    size_t got = 0;
+    while (got < n) {
+        /* next_item raises at the end of the DATA; stop before that */
+        while (vm->data_pc < 0 && vm->data_idx < vm->ndatas) {
+            int p = vm->datas[vm->data_idx] + 1;
+            const tok *t = &vm->toks[p];
+            if (t->k == TK_COLON || t->k == TK_EOL || t->k == TK_END)
+                vm->data_idx++;
+            else
+                vm->data_pc = p;
+        }
+        if (vm->data_pc < 0)
+            break;
+        int s, e;
+        next_item(vm, &s, &e);
+        int64_t x = 0;
+        if (s != e) {
+            val v;
+            int p = s;
+            bas_eval(vm, &p, &v);
+            if (p != e)
+                bas_raise(vm, "Expression syntax");
+            x = bas_toint(vm, &v);
+        }
+        out[got++] = x;
+    }
+    vm->data_idx = save_idx;
+    vm->data_pc = save_pc;
+    return got;
+}
+
 void bas_restore_data(bas_vm *vm, int target)
 {
     int i = 0;

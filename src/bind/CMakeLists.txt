@@ -6,6 +6,8 @@ add_library(raymite_bind STATIC
   cmd_chain.c)
 # the drawing commands of issue 13 beyond cmd_graphics.c
 target_sources(raymite_bind PRIVATE cmd_shapes.c cmd_image.c)
+# issue 14's TILEMAP and its flash slots
+target_sources(raymite_bind PRIVATE flash_slots.c cmd_flash.c cmd_tilemap.c)
 target_include_directories(raymite_bind PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(raymite_bind
   PUBLIC raymite_basic raymite_gfx raymite_platform raymite_engine raymite_audio raymite_decode

@@ -3,6 +3,7 @@
  * command family shares. The only place gfx statuses become messages. */
 #include "bind_int.h"
 #include "files_int.h"
+#include "flash_slots.h"
 
 #include <stdarg.h>
 #include <stdlib.h>
@@ -23,12 +24,21 @@ static void heap_release(void *ctx, void *block)
     free(block);
 }
 
+/* TILEMAP CLOSE, and its DATA scratch freed. */
+static void tilemap_reset(bind_ctx *b)
+{
+    gfx_tilemaps_close(&b->tilemaps);
+    free(b->tm_data);
+    b->tm_data = NULL;
+}
+
 int bind_init(bind_ctx *b)
 {
     memset(b, 0, sizeof *b);
     ray_alloc heap = {heap_alloc, heap_release, NULL};
     ray_init(&b->ray, &heap);
     gfx_sprites_init(&b->sprites, &heap);
+    gfx_tilemaps_init(&b->tilemaps, &heap);
     fs_init(&b->fs);
     if (gfx_init(&b->gfx, &heap) != GFX_OK)
         return -1;
@@ -42,6 +52,8 @@ void bind_free(bind_ctx *b)
 {
     ray_shutdown(&b->ray);
     gfx_sprites_reset(&b->sprites);
+    tilemap_reset(b);
+    bind_flash_slots_free(b);
     gfx_free(&b->gfx);
     au_free(b->audio);
     b->audio = NULL;
@@ -82,7 +94,8 @@ int bind_register(bind_ctx *b, bas_vm *vm)
         bind_ray_register(b, vm) || bind_ray_fun_register(b, vm) ||
         bind_play_register(b, vm) || bind_files_register(b, vm) ||
         bind_image_register(b, vm) ||
-        bind_chain_register(b, vm))
+        bind_chain_register(b, vm) || bind_flash_register(b, vm) ||
+        bind_tilemap_register(b, vm))
         return -1;
     return 0;
 }
@@ -107,6 +120,7 @@ void bind_program_start(bind_ctx *b)
 {
     audio_reset(b, true);
     gfx_sprites_reset(&b->sprites);
+    tilemap_reset(b);
     ray_shutdown(&b->ray);
 }
 
@@ -116,6 +130,7 @@ void bind_program_end(bind_ctx *b)
     audio_reset(b, false); /* the sound stops with the program */
     gfx_fb_close_all(&b->gfx);
     gfx_sprites_reset(&b->sprites);
+    tilemap_reset(b);
     ray_shutdown(&b->ray);
 }
 

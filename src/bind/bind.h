@@ -12,6 +12,7 @@
 #include "fs.h"
 #include "gfx.h"
 #include "gfx_sprite.h"
+#include "gfx_tilemap.h"
 #include "plat.h"
 #include "raymite/ray.h"
 
@@ -39,6 +40,10 @@ typedef struct bind_ctx {
     char *prog_text;     /* the program running now, as loaded (RUN alone); owned */
     size_t prog_len;
     char cmdline[256];   /* MM.CMDLINE$ (cmd_chain.c) */
+    uint8_t *flash[3];   /* the flash slots' bytes, NULL = erased (flash_slots.h) */
+    size_t flash_len[3];
+    gfx_tilemaps tilemaps; /* TILEMAP maps and tile sprites (cmd_tilemap.c) */
+    int64_t *tm_data;    /* TILEMAP's DATA being read (freed at program end) */
 } bind_ctx;
 
 /* Prepares b in the boot mode (MODE 1) with empty sprites and a closed

@@ -31,6 +31,8 @@ void bind_play_poll(bind_ctx *b);
 /* RUN f$, CHAIN f$ and MM.CMDLINE$ in a program (cmd_chain.c). */
 int bind_chain_register(bind_ctx *b, bas_vm *vm);
 int bind_image_register(bind_ctx *b, bas_vm *vm); /* cmd_image.c: SAVE */
+int bind_flash_register(bind_ctx *b, bas_vm *vm);   /* cmd_flash.c: FLASH LOAD IMAGE */
+int bind_tilemap_register(bind_ctx *b, bas_vm *vm); /* cmd_tilemap.c: TILEMAP, TILEMAP() */
 
 /* Makes b's platform pull b's mixer (cmd_play.c). */
 void bind_audio_attach(bind_ctx *b);

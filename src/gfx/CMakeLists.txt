@@ -6,6 +6,8 @@ add_library(raymite_gfx STATIC
   sprite.c spr_parse.c spr_file.c)
 # issue 13's shapes and MODE 1 tiles, off the shared list
 target_sources(raymite_gfx PRIVATE arc.c tiles.c bmp_save.c bmp_load.c)
+# issue 14's TILEMAP engine
+target_sources(raymite_gfx PRIVATE tilemap.c)
 target_include_directories(raymite_gfx PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                               ${CMAKE_CURRENT_SOURCE_DIR}/../../include)
 target_link_libraries(raymite_gfx PUBLIC m PRIVATE raymite_warnings)

@@ -24,3 +24,11 @@ if(Python3_Interpreter_FOUND)
                    $<TARGET_FILE:raymite>)
   set_tests_properties(pixels.load_bmp PROPERTIES TIMEOUT 120)
 endif()
+# TILEMAP (and FLASH LOAD IMAGE's slots) against tilemap.py's per-pixel model,
+# its functions against hand-worked values, its error texts
+if(Python3_Interpreter_FOUND)
+  add_test(NAME pixels.tilemap
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tilemap.py
+                   $<TARGET_FILE:raymite>)
+  set_tests_properties(pixels.tilemap PROPERTIES TIMEOUT 120)
+endif()

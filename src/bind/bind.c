@@ -39,6 +39,7 @@ int bind_init(bind_ctx *b)
     ray_init(&b->ray, &heap);
     gfx_sprites_init(&b->sprites, &heap);
     gfx_tilemaps_init(&b->tilemaps, &heap);
+    gfx_3d_init(&b->d3, &heap);
     fs_init(&b->fs);
     if (gfx_init(&b->gfx, &heap) != GFX_OK)
         return -1;
@@ -53,6 +54,7 @@ void bind_free(bind_ctx *b)
     ray_shutdown(&b->ray);
     gfx_sprites_reset(&b->sprites);
     tilemap_reset(b);
+    gfx_3d_close_all(&b->d3);
     bind_flash_slots_free(b);
     gfx_free(&b->gfx);
     au_free(b->audio);
@@ -95,7 +97,7 @@ int bind_register(bind_ctx *b, bas_vm *vm)
         bind_play_register(b, vm) || bind_files_register(b, vm) ||
         bind_image_register(b, vm) ||
         bind_chain_register(b, vm) || bind_flash_register(b, vm) ||
-        bind_tilemap_register(b, vm))
+        bind_tilemap_register(b, vm) || bind_draw3d_register(b, vm))
         return -1;
     return 0;
 }
@@ -121,6 +123,8 @@ void bind_program_start(bind_ctx *b)
     audio_reset(b, true);
     gfx_sprites_reset(&b->sprites);
     tilemap_reset(b);
+    gfx_3d_close_all(&b->d3); /* objects and cameras go at every RUN */
+    b->spr_irq = b->spr_st_irq = 0;
     ray_shutdown(&b->ray);
 }
 

@@ -12,6 +12,7 @@
 #include "fs.h"
 #include "gfx.h"
 #include "gfx_sprite.h"
+#include "gfx_draw3d.h"
 #include "gfx_tilemap.h"
 #include "plat.h"
 #include "raymite/ray.h"
@@ -32,6 +33,9 @@ typedef struct bind_ctx {
     bool play_timed;
     double play_due;
     uint64_t play_ended;
+    /* SPRITE INTERRUPT / STINTERRUPT routines: handle + 1 (0 = none),
+     * posted when the engine reports a collision (cmd_sprite.c) */
+    int spr_irq, spr_st_irq;
     bas_vm *vm;          /* set by bind_register */
     char *base_dir;      /* folder relative file names start from ("" =
                             the current folder); owned */
@@ -44,6 +48,7 @@ typedef struct bind_ctx {
     size_t flash_len[3];
     gfx_tilemaps tilemaps; /* TILEMAP maps and tile sprites (cmd_tilemap.c) */
     int64_t *tm_data;    /* TILEMAP's DATA being read (freed at program end) */
+    gfx_3d d3;           /* DRAW3D objects and cameras (cmd_draw3d.c) */
 } bind_ctx;
 
 /* Prepares b in the boot mode (MODE 1) with empty sprites and a closed

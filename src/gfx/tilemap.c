@@ -120,9 +120,33 @@ static void put_tile(const gfx_surf *s, const gfx_tileset *ts, long long tx, lon
     long long x1 = min_ll(min_ll(dx + w, cx1), dx - tx + ts->w);
     long long y0 = max_ll(max_ll(dy, cy0), dy - ty);
     long long y1 = min_ll(min_ll(dy + h, cy1), dy - ty + ts->h);
+    if (x0 >= x1)
+        return;
     size_t sstride = ((size_t)ts->w + 1) / 2;
+    long long sx0 = tx + x0 - dx;
+    /* whole bytes when source and destination pixels share their nibble
+     * (the firmware's blit121 fast path); else pixel by pixel */
+    bool bytes = transparent < 0 && s->bpp == 4 && ((sx0 ^ x0) & 1) == 0;
     for (long long y = y0; y < y1; y++) {
         const uint8_t *src = ts->pixels + (size_t)(ty + y - dy) * sstride;
+        if (bytes) {
+            uint8_t *row = s->p + (size_t)y * (size_t)s->stride;
+            long long x = x0, sx = sx0;
+            if (x & 1) {
+                row[x >> 1] = (uint8_t)((row[x >> 1] & 0x0F) | (src[sx >> 1] & 0xF0));
+                x++;
+                sx++;
+            }
+            long long whole = (x1 - x) >> 1;
+            if (whole > 0) {
+                memcpy(row + (x >> 1), src + (sx >> 1), (size_t)whole);
+                x += 2 * whole;
+                sx += 2 * whole;
+            }
+            if (x < x1)
+                row[x >> 1] = (uint8_t)((row[x >> 1] & 0xF0) | (src[sx >> 1] & 0x0F));
+            continue;
+        }
         for (long long x = x0; x < x1; x++) {
             long long sx = tx + x - dx;
             uint8_t v = (uint8_t)((sx & 1) ? src[sx >> 1] >> 4 : src[sx >> 1] & 15);

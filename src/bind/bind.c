@@ -135,6 +135,7 @@ void bind_program_end(bind_ctx *b)
     gfx_fb_close_all(&b->gfx);
     gfx_sprites_reset(&b->sprites);
     tilemap_reset(b);
+    gfx_3d_close_all(&b->d3); /* the firmware's CloseAllFiles closes them */
     ray_shutdown(&b->ray);
 }
 

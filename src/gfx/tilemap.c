@@ -124,34 +124,54 @@ static void put_tile(const gfx_surf *s, const gfx_tileset *ts, long long tx, lon
         return;
     size_t sstride = ((size_t)ts->w + 1) / 2;
     long long sx0 = tx + x0 - dx;
-    /* whole bytes when source and destination pixels share their nibble
-     * (the firmware's blit121 fast path); else pixel by pixel */
-    bool bytes = transparent < 0 && s->bpp == 4 && ((sx0 ^ x0) & 1) == 0;
+    if (s->bpp != 4) { /* MODE 1 (TILEMAP refuses it; kept correct anyway) */
+        for (long long y = y0; y < y1; y++) {
+            const uint8_t *src = ts->pixels + (size_t)(ty + y - dy) * sstride;
+            for (long long x = x0, sx = sx0; x < x1; x++, sx++) {
+                uint8_t v = (uint8_t)((sx & 1) ? src[sx >> 1] >> 4 : src[sx >> 1] & 15);
+                if (v != transparent)
+                    gfx_surf_put(s, (int)x, (int)y, v);
+            }
+        }
+        return;
+    }
+    bool same = ((sx0 ^ x0) & 1) == 0;
     for (long long y = y0; y < y1; y++) {
         const uint8_t *src = ts->pixels + (size_t)(ty + y - dy) * sstride;
-        if (bytes) {
-            uint8_t *row = s->p + (size_t)y * (size_t)s->stride;
-            long long x = x0, sx = sx0;
-            if (x & 1) {
-                row[x >> 1] = (uint8_t)((row[x >> 1] & 0x0F) | (src[sx >> 1] & 0xF0));
-                x++;
-                sx++;
+        uint8_t *row = s->p + (size_t)y * (size_t)s->stride;
+        long long x = x0, sx = sx0;
+        if (transparent >= 0) {
+            for (; x < x1; x++, sx++) {
+                uint8_t v = (uint8_t)((sx & 1) ? src[sx >> 1] >> 4 : src[sx >> 1] & 15);
+                if (v == transparent)
+                    continue;
+                uint8_t *d = &row[x >> 1];
+                *d = (x & 1) ? (uint8_t)((*d & 0x0F) | (v << 4)) : (uint8_t)((*d & 0xF0) | v);
             }
-            long long whole = (x1 - x) >> 1;
-            if (whole > 0) {
-                memcpy(row + (x >> 1), src + (sx >> 1), (size_t)whole);
-                x += 2 * whole;
-                sx += 2 * whole;
-            }
-            if (x < x1)
-                row[x >> 1] = (uint8_t)((row[x >> 1] & 0xF0) | (src[sx >> 1] & 0x0F));
             continue;
         }
-        for (long long x = x0; x < x1; x++) {
-            long long sx = tx + x - dx;
+        if (x & 1) { /* a leading high nibble */
             uint8_t v = (uint8_t)((sx & 1) ? src[sx >> 1] >> 4 : src[sx >> 1] & 15);
-            if (v != transparent)
-                gfx_surf_put(s, (int)x, (int)y, v);
+            row[x >> 1] = (uint8_t)((row[x >> 1] & 0x0F) | (v << 4));
+            x++;
+            sx++;
+        }
+        long long whole = (x1 - x) >> 1;
+        if (whole > 0) {
+            if (same) { /* the nibbles line up: whole bytes (blit121's fast path) */
+                memcpy(row + (x >> 1), src + (sx >> 1), (size_t)whole);
+            } else { /* each byte from the high and the next low nibble */
+                uint8_t *d = row + (x >> 1);
+                const uint8_t *q = src + (sx >> 1);
+                for (long long k = 0; k < whole; k++)
+                    d[k] = (uint8_t)((q[k] >> 4) | (q[k + 1] << 4));
+            }
+            x += 2 * whole;
+            sx += 2 * whole;
+        }
+        if (x < x1) { /* a trailing low nibble */
+            uint8_t v = (uint8_t)((sx & 1) ? src[sx >> 1] >> 4 : src[sx >> 1] & 15);
+            row[x >> 1] = (uint8_t)((row[x >> 1] & 0xF0) | v);
         }
     }
 }

@@ -2,6 +2,7 @@
  * start and end, the screen side of PRINT, and the argument helpers every
  * command family shares. The only place gfx statuses become messages. */
 #include "bind_int.h"
+#include "bind_flash.h"
 #include "files_int.h"
 
 #include <stdarg.h>
@@ -50,6 +51,7 @@ void bind_free(bind_ctx *b)
     free(b->prog_text);
     b->prog_text = NULL;
     bind_files_free(b);
+    bind_flash_free(b);
     fs_free(&b->fs);
 }
 
@@ -82,7 +84,7 @@ int bind_register(bind_ctx *b, bas_vm *vm)
         bind_ray_register(b, vm) || bind_ray_fun_register(b, vm) ||
         bind_play_register(b, vm) || bind_files_register(b, vm) ||
         bind_image_register(b, vm) ||
-        bind_chain_register(b, vm))
+        bind_chain_register(b, vm) || bind_flash_register(b, vm))
         return -1;
     return 0;
 }

@@ -36,6 +36,8 @@ typedef struct bind_ctx {
                             the current folder); owned */
     fs_ctx fs;           /* drives A: and B:, cwd, sandbox (bind_files.h) */
     struct bind_files *files; /* open files #1-#10, DIR$ state; owned */
+    struct bind_flash *flash; /* flash slots, the prompt's program memory
+                                 (bind_flash.h); owned */
     char *prog_text;     /* the program running now, as loaded (RUN alone); owned */
     size_t prog_len;
     char cmdline[256];   /* MM.CMDLINE$ (cmd_chain.c) */

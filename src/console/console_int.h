@@ -87,6 +87,9 @@ char *con_list_text(console *c, size_t *len);
 /* Carries out c->action after the interpreter stopped with BAS_BREAK. */
 void con_do_action(console *c);
 
+/* ---- FLASH's view of the program in memory (flashmem.c) --------------- */
+void con_flash_install(console *c);
+
 /* ---- the full-screen editor (editor.c) -------------------------------- */
 /* Edits a copy of text (len bytes), the cursor at start_line, start_col
  * (0-based, clamped).

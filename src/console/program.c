@@ -302,6 +302,7 @@ static bas_value fun_cmdline(bas_vm *vm, bas_args *a, void *ud)
 int con_register(console *c)
 {
     bas_vm *vm = c->cfg.vm;
+    con_flash_install(c);
     return bas_add_command(vm, "RUN", cmd_run, c) ||
            bas_add_command(vm, "NEW", cmd_new, c) ||
            bas_add_command(vm, "LIST", cmd_list, c) ||

@@ -4,6 +4,8 @@
 #include "gfx_bmp.h"
 #include "internal.h"
 
+#include <string.h>
+
 static uint32_t rd32(const uint8_t *p)
 {
     return (uint32_t)p[0] | (uint32_t)p[1] << 8 | (uint32_t)p[2] << 16 |
@@ -24,8 +26,20 @@ static uint8_t ink(const gfx_surf *s, uint32_t rgb)
     return gfx_rgb121(rgb);
 }
 
-const char *gfx_bmp_load(gfx_state *gs, const uint8_t *d, size_t n, int x, int y,
-                         int xr, int yr)
+/* A BMP file's header as the decoder needs it. */
+typedef struct bmp_hdr {
+    const uint8_t *d;
+    size_t n;
+    uint32_t off;
+    int32_t w, hs;
+    long long h;
+    unsigned bpp;
+    size_t row;
+    uint32_t pal[256];
+} bmp_hdr;
+
+/* The firmware's checks of the header, in its order; NULL or its text. */
+static const char *bmp_parse(const uint8_t *d, size_t n, bmp_hdr *b)
 {
     if (n < 54 || d[0] != 'B' || d[1] != 'M')
         return "BMP: Invalid file signature (not a BMP file)";
@@ -52,41 +66,102 @@ const char *gfx_bmp_load(gfx_state *gs, const uint8_t *d, size_t n, int x, int y
         return "Unsupported bit depth";
     if (comp != 0 || bpp == 16)
         return "LOAD BMP of RLE or 16-bit files is not supported yet";
-    uint32_t pal[256] = {0};
+    b->d = d;
+    b->n = n;
+    b->off = off;
+    b->w = w;
+    b->hs = hs;
+    b->h = h;
+    b->bpp = bpp;
+    memset(b->pal, 0, sizeof b->pal);
     if (bpp <= 8) {
         uint32_t np = 1u << bpp;
         if (used && used < np)
             np = used;
         size_t po = 14 + (size_t)isz;
         for (uint32_t i = 0; i < np && po + 4 * i + 3 < n; i++)
-            pal[i] = (uint32_t)d[po + 4 * i + 2] << 16 | (uint32_t)d[po + 4 * i + 1] << 8 |
-                     d[po + 4 * i];
+            b->pal[i] = (uint32_t)d[po + 4 * i + 2] << 16 | (uint32_t)d[po + 4 * i + 1] << 8 |
+                        d[po + 4 * i];
     }
-    size_t row = ((size_t)bpp * (size_t)w + 31) / 32 * 4;
+    b->row = ((size_t)bpp * (size_t)w + 31) / 32 * 4;
+    return NULL;
+}
+
+/* The bytes of image row iy (0 = top), NULL when the file is cut short
+ * before it. */
+static const uint8_t *bmp_row(const bmp_hdr *b, long long iy)
+{
+    long long r = b->hs < 0 ? iy : b->h - 1 - iy; /* the file's row */
+    size_t at = (size_t)b->off + (size_t)r * b->row;
+    if (b->off > b->n || at + b->row > b->n)
+        return NULL;
+    return b->d + at;
+}
+
+/* The RGB888 colour of pixel ix of a row. */
+static uint32_t bmp_pixel(const bmp_hdr *b, const uint8_t *p, int32_t ix)
+{
+    if (b->bpp == 24)
+        return (uint32_t)p[ix * 3 + 2] << 16 | (uint32_t)p[ix * 3 + 1] << 8 | p[ix * 3];
+    if (b->bpp == 8)
+        return b->pal[p[ix]];
+    if (b->bpp == 4)
+        return b->pal[(p[ix / 2] >> (ix & 1 ? 0 : 4)) & 15];
+    return b->pal[(p[ix / 8] >> (7 - ix % 8)) & 1];
+}
+
+const char *gfx_bmp_load(gfx_state *gs, const uint8_t *d, size_t n, int x, int y,
+                         int xr, int yr)
+{
+    bmp_hdr b;
+    const char *msg = bmp_parse(d, n, &b);
+    if (msg)
+        return msg;
     gfx_surf s = gfx_surf_target(gs);
-    for (long long r = 0; r < h; r++) {
-        size_t at = (size_t)off + (size_t)r * row;
-        if (off > n || at + row > n)
-            break; /* [compat] a short file: the rows that are there */
-        const uint8_t *p = d + at;
-        long long iy = hs < 0 ? r : h - 1 - r; /* image row, 0 = top */
+    for (long long iy = 0; iy < b.h; iy++) {
+        const uint8_t *p = bmp_row(&b, iy);
+        if (!p)
+            continue; /* [compat] a short file: the rows that are there */
         long long sy = iy - yr + y;
         if (iy < yr || sy < 0 || sy >= s.h)
             continue;
-        for (int32_t ix = xr; ix < w; ix++) {
+        for (int32_t ix = xr; ix < b.w; ix++) {
             long long sx = (long long)ix - xr + x;
             if (sx < 0 || sx >= s.w)
                 continue;
-            uint32_t c;
-            if (bpp == 24)
-                c = (uint32_t)p[ix * 3 + 2] << 16 | (uint32_t)p[ix * 3 + 1] << 8 | p[ix * 3];
-            else if (bpp == 8)
-                c = pal[p[ix]];
-            else if (bpp == 4)
-                c = pal[(p[ix / 2] >> (ix & 1 ? 0 : 4)) & 15];
-            else
-                c = pal[(p[ix / 8] >> (7 - ix % 8)) & 1];
-            gfx_surf_put(&s, (int)sx, (int)sy, ink(&s, c));
+            gfx_surf_put(&s, (int)sx, (int)sy, ink(&s, bmp_pixel(&b, p, ix)));
+        }
+    }
+    return NULL;
+}
+
+const char *gfx_bmp_size(const uint8_t *d, size_t n, int *w, int *h)
+{
+    bmp_hdr b;
+    const char *msg = bmp_parse(d, n, &b);
+    if (!msg) {
+        *w = b.w;
+        *h = (int)b.h;
+    }
+    return msg;
+}
+
+const char *gfx_bmp_rgb121(const uint8_t *d, size_t n, uint8_t *out, size_t cap)
+{
+    bmp_hdr b;
+    const char *msg = bmp_parse(d, n, &b);
+    if (msg)
+        return msg;
+    size_t rowb = (size_t)b.w / 2;
+    for (long long iy = 0; iy < b.h; iy++) {
+        const uint8_t *p = bmp_row(&b, iy);
+        uint8_t *o = out + (size_t)iy * rowb;
+        if ((size_t)(iy + 1) * rowb > cap)
+            break;
+        for (size_t k = 0; k < rowb; k++) {
+            uint8_t lo = p ? gfx_rgb121(bmp_pixel(&b, p, (int32_t)(2 * k))) : 0;
+            uint8_t hi = p ? gfx_rgb121(bmp_pixel(&b, p, (int32_t)(2 * k + 1))) : 0;
+            o[k] = (uint8_t)(lo | hi << 4);
         }
     }
     return NULL;

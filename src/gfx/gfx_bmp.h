@@ -29,4 +29,15 @@ size_t gfx_bmp_save(const gfx_state *gs, int x, int y, int w, int h, uint8_t *ou
 const char *gfx_bmp_load(gfx_state *gs, const uint8_t *d, size_t n, int x, int y,
                          int xr, int yr);
 
+/* The width and height of BMP file d, or the text LOAD BMP gives for a
+ * file it refuses. */
+const char *gfx_bmp_size(const uint8_t *d, size_t n, int *w, int *h);
+
+/* FLASH LOAD IMAGE's pixels: the image of BMP file d, top row first, each
+ * colour through RGB121, two pixels a byte (the even one in the low
+ * nibble), w / 2 bytes a row (an odd width drops its last column, as the
+ * firmware packs it), at most cap bytes written. Rows a short file lacks
+ * are 0. NULL, or the text of gfx_bmp_size. */
+const char *gfx_bmp_rgb121(const uint8_t *d, size_t n, uint8_t *out, size_t cap);
+
 #endif

@@ -17,6 +17,9 @@
 #   NAME.args     extra options
 #   NAME.status   expected exit status when it is neither 0 nor 1
 #   NAME.ulimit   a file-size limit (ulimit -f, 512-byte blocks) for the run
+#   NAME.check    shell run in OUTDIR/NAME.d after the run; nonzero fails
+#                 (the flash slots are in state/raymite/flash: XDG_STATE_HOME
+#                 is OUTDIR/NAME.d/state, never the user's)
 # TZ is UTC so that FILES prints the times the setup gave.
 set -u
 raymite=$1
@@ -43,7 +46,7 @@ limit=unlimited
 out="$outdir/$name.out"
 errout="$outdir/$name.errout"
 # shellcheck disable=SC2086
-(ulimit -f "$limit" && exec env TZ=UTC "$raymite" --headless --seed 1 \
+(ulimit -f "$limit" && exec env TZ=UTC XDG_STATE_HOME="$run/state" "$raymite" --headless --seed 1 \
     --drive "A=$run/A" --drive "B=$run/B" $args "$run/B/$name.bas") \
     >"$out" 2>"$errout" </dev/null
 status=$?
@@ -77,6 +80,9 @@ elif [ -s "$errout" ]; then
     echo "FAIL $name: unexpected stderr"
     cat "$errout"
     fail=1
+fi
+if [ -f "$dir/$name.check" ]; then
+    (cd "$run" && sh "$dir/$name.check") || { echo "FAIL $name: check"; fail=1; }
 fi
 # the sandbox: outside holds the canary and nothing else
 if [ "$(cd "$run/outside" && ls -A)" != "canary" ] ||

@@ -1,0 +1,2 @@
+' second prog
+print "two"

@@ -2,8 +2,8 @@
  * start and end, the screen side of PRINT, and the argument helpers every
  * command family shares. The only place gfx statuses become messages. */
 #include "bind_int.h"
+#include "bind_flash.h"
 #include "files_int.h"
-#include "flash_slots.h"
 
 #include <stdarg.h>
 #include <stdlib.h>
@@ -55,7 +55,6 @@ void bind_free(bind_ctx *b)
     gfx_sprites_reset(&b->sprites);
     tilemap_reset(b);
     gfx_3d_close_all(&b->d3);
-    bind_flash_slots_free(b);
     gfx_free(&b->gfx);
     au_free(b->audio);
     b->audio = NULL;
@@ -64,6 +63,7 @@ void bind_free(bind_ctx *b)
     free(b->prog_text);
     b->prog_text = NULL;
     bind_files_free(b);
+    bind_flash_free(b);
     fs_free(&b->fs);
 }
 

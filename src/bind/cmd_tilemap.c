@@ -2,9 +2,9 @@
  * (docs/TILEMAP_User_Manual.md of the firmware): argument counts, ranges
  * and the order of the checks as the firmware's TileMap.c makes them, the
  * map and attribute DATA read from a label, the tile sets from the flash
- * slots (flash_slots.h); the engine is src/gfx/tilemap.c. */
+ * slots (bind_flash.h); the engine is src/gfx/tilemap.c. */
 #include "bind_int.h"
-#include "flash_slots.h"
+#include "bind_flash.h"
 
 #include <stdlib.h>
 
@@ -106,6 +106,27 @@ static size_t heap_used(const gfx_tilemaps *t, int except)
     return used;
 }
 
+/* Slot n read as the firmware's TILEMAP reads it: the header's width
+ * (1..3840) and height (1..2160) little-endian words, then the pixels,
+ * read with rows (w + 1) / 2 bytes apart as blit121 does (FLASH LOAD IMAGE
+ * stores w / 2: an odd width reads askew, as on the device); rows beyond
+ * the slot's end are cut off. 0 when the header is not an image's. */
+static int flash_image(bind_ctx *b, int n, gfx_tileset *ts)
+{
+    const uint8_t *d = bind_flash_slot(b, n);
+    if (!d)
+        bas_error(b->vm, "Not enough memory");
+    uint32_t w = (uint32_t)d[0] | (uint32_t)d[1] << 8 | (uint32_t)d[2] << 16 | (uint32_t)d[3] << 24;
+    uint32_t h = (uint32_t)d[4] | (uint32_t)d[5] << 8 | (uint32_t)d[6] << 16 | (uint32_t)d[7] << 24;
+    if (w < 1 || w > 3840 || h < 1 || h > 2160)
+        return 0;
+    uint32_t rows = (BIND_FLASH_SLOT_BYTES - 8) / ((w + 1) / 2);
+    ts->w = (int)w;
+    ts->h = (int)(h < rows ? h : rows);
+    ts->pixels = d + 8;
+    return 1;
+}
+
 /* TILEMAP CREATE label, id, slot, tileW, tileH, tilesPerRow, cols, rows */
 static void tm_create(bas_vm *vm, bas_args *a, bind_ctx *b)
 {
@@ -118,9 +139,8 @@ static void tm_create(bas_vm *vm, bas_args *a, bind_ctx *b)
     int tpr = (int)bas_arg_int(a, 5, 1, 1024);
     int cols = (int)bas_arg_int(a, 6, 1, 10000);
     int rows = (int)bas_arg_int(a, 7, 1, 10000);
-    int w, h;
-    const uint8_t *px;
-    if (!bind_flash_image(b, slot, &w, &h, &px))
+    gfx_tileset ts;
+    if (!flash_image(b, slot, &ts))
         bind_fail(vm, "Invalid flash image in slot %", slot);
     gfx_tilemap_destroy(&b->tilemaps, id); /* before the DATA, as the firmware */
     size_t cells = (size_t)cols * (size_t)rows;
@@ -171,9 +191,7 @@ typedef struct ts_cache {
 static const gfx_tileset *tileset_of(void *c, int slot)
 {
     ts_cache *tc = c;
-    if (!bind_flash_image(tc->b, slot, &tc->ts.w, &tc->ts.h, &tc->ts.pixels))
-        return NULL;
-    return &tc->ts;
+    return flash_image(tc->b, slot, &tc->ts) ? &tc->ts : NULL;
 }
 
 /* TILEMAP DRAW id, dest, viewX, viewY, screenX, screenY, viewW, viewH [, transparent] */

@@ -63,6 +63,17 @@ SPRITES = [(1, 5, 240, 200), (2, 12, 316, 100), (3, 7, -3, 236), (5, 1, 65536 + 
 SPR_TR = 4
 
 
+RUNS = [0]
+
+
+def fresh_run(d, args, **kw):
+    """raymite with its own erased flash slots (XDG_STATE_HOME in d), so no
+    run sees what an earlier one (or the user) left in the slots."""
+    RUNS[0] += 1
+    env = dict(os.environ, XDG_STATE_HOME=os.path.join(d, "state%d" % RUNS[0]))
+    return subprocess.run(args, env=env, **kw)
+
+
 def tile_pixel(tile, u, v):
     """The picture's index for pixel (u, v) of tile, or None beyond it."""
     x = (tile - 1) % TPR * TW + u
@@ -126,7 +137,7 @@ def main():
         png = os.path.join(d, "shot.png")
         with open(bas, "w") as f:
             f.write("\n".join(lines) + "\n")
-        r = subprocess.run([exe, "--headless", "--screenshot", png, bas],
+        r = fresh_run(d, [exe, "--headless", "--screenshot", png, bas],
                            capture_output=True, text=True, timeout=60)
         if r.returncode != 0:
             print("draw run failed:", r.stdout, r.stderr)
@@ -243,7 +254,7 @@ def functions(exe, d):
     bas = os.path.join(d, "fun.bas")
     with open(bas, "w") as f:
         f.write("\n".join(lines) + "\n")
-    r = subprocess.run([exe, "--headless", bas], capture_output=True, text=True, timeout=60)
+    r = fresh_run(d, [exe, "--headless", bas], capture_output=True, text=True, timeout=60)
     got = [ln.strip() for ln in r.stdout.splitlines()]
     errs = [ln for ln in got if "not created" in ln]
     fixed = [ln for ln in got if "not created" not in ln]
@@ -324,7 +335,7 @@ def errors(exe, d):
         bas = os.path.join(d, "err%d.bas" % k)
         with open(bas, "w") as f:
             f.write("\n".join(lines) + "\n")
-        r = subprocess.run([exe, "--headless", bas], capture_output=True, text=True,
+        r = fresh_run(d, [exe, "--headless", bas], capture_output=True, text=True,
                            timeout=60)
         if "Error : " + msg not in r.stdout + r.stderr:
             print("error case %d %r: want %r, got %r %r" % (k, lines, msg, r.stdout, r.stderr))
@@ -334,7 +345,7 @@ def errors(exe, d):
     with open(bas, "w") as f:
         f.write('MODE 2\nFLASH LOAD IMAGE 1, "tiles"\nFLASH LOAD IMAGE 1, "tiles", O\n'
                 'FLASH LOAD IMAGE 1, "tiles", OVERWRITE\nPRINT "ok"\n')
-    r = subprocess.run([exe, "--headless", bas], capture_output=True, text=True, timeout=60)
+    r = fresh_run(d, [exe, "--headless", bas], capture_output=True, text=True, timeout=60)
     if r.stdout.strip() != "ok":
         print("overwrite:", r.stdout, r.stderr)
         bad += 1

@@ -55,6 +55,7 @@ void bind_free(bind_ctx *b)
     gfx_sprites_reset(&b->sprites);
     tilemap_reset(b);
     gfx_3d_close_all(&b->d3);
+    gfx_blits_reset(&b->blits);
     gfx_free(&b->gfx);
     au_free(b->audio);
     b->audio = NULL;
@@ -92,7 +93,8 @@ int bind_register(bind_ctx *b, bas_vm *vm)
     b->vm = vm;
     if (bind_graphics_register(b, vm) || bind_framebuffer_register(b, vm) ||
         bind_shapes_register(b, vm) ||
-        bind_sprite_register(b, vm) || bind_input_register(b, vm) ||
+        bind_sprite_register(b, vm) || bind_blit_register(b, vm) ||
+        bind_input_register(b, vm) ||
         bind_ray_register(b, vm) || bind_ray_fun_register(b, vm) ||
         bind_play_register(b, vm) || bind_files_register(b, vm) ||
         bind_image_register(b, vm) ||
@@ -124,6 +126,7 @@ void bind_program_start(bind_ctx *b)
     gfx_sprites_reset(&b->sprites);
     tilemap_reset(b);
     gfx_3d_close_all(&b->d3); /* objects and cameras go at every RUN */
+    gfx_blits_reset(&b->blits);
     b->spr_irq = b->spr_st_irq = 0;
     ray_shutdown(&b->ray);
 }
@@ -136,6 +139,7 @@ void bind_program_end(bind_ctx *b)
     gfx_sprites_reset(&b->sprites);
     tilemap_reset(b);
     gfx_3d_close_all(&b->d3); /* the firmware's CloseAllFiles closes them */
+    gfx_blits_reset(&b->blits);
     ray_shutdown(&b->ray);
 }
 

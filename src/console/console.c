@@ -316,6 +316,61 @@ static int is_continue(const char *s)
     return *s == 0;
 }
 
+/* Does the program in memory define SUB name (MM.PROMPT, MM.STARTUP)? */
+static int has_sub(const console *c, const char *name)
+{
+    size_t nl = strlen(name);
+    for (size_t i = 0; i < c->prog_len;) {
+        const char *p = c->prog + i, *e = memchr(p, '\n', c->prog_len - i);
+        size_t n = e ? (size_t)(e - p) : c->prog_len - i;
+        i += n + 1;
+        while (n && *p == ' ')
+            p++, n--;
+        if (n < 4 || strncasecmp(p, "SUB", 3) != 0 || p[3] != ' ')
+            continue;
+        p += 3, n -= 3;
+        while (n && *p == ' ')
+            p++, n--;
+        if (n >= nl && strncasecmp(p, name, nl) == 0 &&
+            (n == nl || p[nl] == ' ' || p[nl] == '(' || p[nl] == '\''))
+            return 1;
+    }
+    return 0;
+}
+
+/* The prompt: "> ", or what SUB MM.PROMPT prints (manual, "MM.PROMPT");
+ * "> " after it when it fails, so that the prompt stays usable. Returns
+ * the column the typed line starts at. */
+static int show_prompt(console *c)
+{
+    if (c->cfg.host->col)
+        con_print(c, "\n");
+    if (has_sub(c, "MM.PROMPT")) {
+        bas_status st = bas_exec_line(c->cfg.vm, "MM.PROMPT", 9);
+        con_term_raw(c, 1);
+        if (st == BAS_OK)
+            return c->cfg.host->col;
+        if (c->cfg.host->col)
+            con_print(c, "\n");
+    }
+    con_print(c, "> ");
+    return 2;
+}
+
+/* F5: the screen cleared, on the terminal and the window. */
+static void clear_screen(console *c)
+{
+    if (c->tty) {
+        fputs("\033[2J\033[H", stdout);
+        fflush(stdout);
+    }
+    if (plat_kind_of(c->cfg.plat) == PLAT_WINDOW) {
+        gfx_state *gs = &c->cfg.bind->gfx;
+        gfx_cls(gs, gs->bg);
+    }
+    c->cfg.host->col = 0;
+}
+
 static char *read_host_file(const char *path, size_t *len)
 {
     FILE *f = fopen(path, "rb");
@@ -347,6 +402,8 @@ int console_run(const console_cfg *cfg)
     if (!(c->opt.autorun && c->prog_len))
         con_print(c, banner);
     fresh(c);
+    if (has_sub(c, "MM.STARTUP")) /* run once at power-up (manual, "MM.STARTUP") */
+        after(c, bas_exec_line(c->cfg.vm, "MM.STARTUP", 10));
     if (c->opt.autorun && !cfg->prog_path && c->prog_len)
         after(c, run_program(c)); /* OPTION AUTORUN ON */
     if (cfg->prog_path) {
@@ -366,11 +423,9 @@ int console_run(const console_cfg *cfg)
     char line[CON_LINE_MAX + 2], cmd[CON_LINE_MAX + 64];
     for (;;) {
         con_term_raw(c, 1); /* before the prompt shows: keys typed now are the line's */
-        if (c->cfg.host->col)
-            con_print(c, "\n");
-        con_print(c, "> ");
+        int plen = show_prompt(c);
         fflush(stdout);
-        int n = con_readline(c, line, 2);
+        int n = con_readline(c, line, plen);
         /* the typed line is on the terminal; the column is back at 0 */
         c->cfg.host->col = 0;
         int window = plat_kind_of(c->cfg.plat) == PLAT_WINDOW;
@@ -384,6 +439,10 @@ int console_run(const console_cfg *cfg)
             if (!c->tty)
                 con_print(c, "\n");
             break;
+        }
+        if (n == CON_CLEAR) {
+            clear_screen(c);
+            continue;
         }
         if (n == CON_INTR || n == 0)
             continue;

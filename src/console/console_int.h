@@ -25,14 +25,15 @@ typedef enum con_action {
 } con_action;
 
 /* Result of reading a key or a line. */
-enum { CON_EOF = -1, CON_INTR = -2 };
+enum { CON_EOF = -1, CON_INTR = -2, CON_CLEAR = -4 /* F5: clear the screen */ };
 
 /* Special keys, as the firmware's console codes them (manual Appendix H). */
 enum {
     KEY_UP = 128, KEY_DOWN = 129, KEY_LEFT = 130, KEY_RIGHT = 131,
     KEY_INSERT = 132, KEY_DEL = 127, KEY_HOME = 134, KEY_END = 135,
     KEY_PGUP = 136, KEY_PGDN = 137, KEY_F1 = 145, KEY_F2 = 146,
-    KEY_F3 = 147, KEY_F4 = 148, KEY_F5 = 149, KEY_F10 = 154, KEY_SF3 = 179
+    KEY_F3 = 147, KEY_F4 = 148, KEY_F5 = 149, KEY_F6 = 150, KEY_F7 = 151, KEY_F8 = 152,
+    KEY_F9 = 153, KEY_F10 = 154, KEY_F11 = 155, KEY_F12 = 156, KEY_SF3 = 179
 };
 
 /* The saved options (options.c). */
@@ -41,6 +42,7 @@ typedef struct con_options {
     int tab;        /* 2, 3, 4 or 8: the editor's Tab */
     int colourcode; /* OPTION COLOURCODE: the editor colours the syntax */
     int autorun;    /* run the program in memory when the prompt starts */
+    char fkey[10][64]; /* OPTION F1, F5..F9: the text the key types ("" none) */
 } con_options;
 
 typedef struct console {
@@ -67,6 +69,8 @@ typedef struct console {
     int win_key;             /* the last rd() result was a window key code */
     int line_x, line_y;      /* where the edited line starts on the screen */
     int line_shown;          /* its length drawn there last */
+    char inject[256];        /* keys a function key typed, still to come */
+    int inj_pos, inj_len;
     size_t edit_line, edit_col; /* where EDIT opens next (0-based) */
     char edit_path[CON_PATH_MAX]; /* EDIT FILE's host file */
 } console;
@@ -188,8 +192,10 @@ void con_term_restore(console *c);
 int con_key(console *c);
 /* One command line into buf (NUL-terminated, at most CON_LINE_MAX bytes)
  * after the prompt has been printed: edited with the keys of "Editing the
- * Command Line" in a terminal, read plainly otherwise. Returns the length,
- * CON_EOF at the end of input, CON_INTR for Ctrl-C in a terminal. */
+ * Command Line" in a terminal, read plainly otherwise. The function keys
+ * type their text (F2 "RUN" Enter, ..., F1 and F5-F9 OPTION F1 ...).
+ * Returns the length, CON_EOF at the end of input, CON_INTR for Ctrl-C in
+ * a terminal, CON_CLEAR for F5 without text (the caller clears). */
 int con_readline(console *c, char *buf, int promptlen);
 
 #endif

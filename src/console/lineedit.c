@@ -154,8 +154,14 @@ static int csi(console *c)
         case 13: return KEY_F3;
         case 14: return KEY_F4;
         case 15: return KEY_F5;
+        case 17: return KEY_F6;
+        case 18: return KEY_F7;
+        case 19: return KEY_F8;
+        case 20: return KEY_F9;
         case 25: return KEY_SF3; /* the Linux console's Shift-F3 */
         case 21: return KEY_F10;
+        case 23: return KEY_F11;
+        case 24: return KEY_F12;
         default: return 0; /* a key the console does not use */
         }
     default:
@@ -278,6 +284,35 @@ static void line_done(console *c, const char *buf, int len)
         bind_print(c->cfg.bind, "\n", 1);
 }
 
+/* The text function key k types: the firmware's fixed commands, or the
+ * OPTION F1 / F5-F9 text ("" when there is none). */
+static const char *function_key(const console *c, int k)
+{
+    switch (k) {
+    case KEY_F2: return "RUN\r";
+    case KEY_F3: return "LIST\r";
+    case KEY_F4: return "EDIT\r";
+    case KEY_F10: return "AUTOSAVE\r";
+    case KEY_F11: return "XMODEM RECEIVE\r"; /* which says it needs the device */
+    case KEY_F12: return "XMODEM SEND\r";
+    default: return c->opt.fkey[k - KEY_F1 + 1];
+    }
+}
+
+/* Queues s as typed keys ("\r\n" one Enter). */
+static void inject(console *c, const char *s)
+{
+    int n = 0;
+    char prev = 0;
+    for (const char *p = s; *p && n < (int)sizeof c->inject; p++) {
+        if (!(*p == '\n' && prev == '\r'))
+            c->inject[n++] = *p == '\n' ? '\r' : *p;
+        prev = *p;
+    }
+    c->inj_pos = 0;
+    c->inj_len = n;
+}
+
 int con_readline(console *c, char *buf, int promptlen)
 {
     if (!c->tty && !window_of(c)) {
@@ -298,7 +333,8 @@ int con_readline(console *c, char *buf, int promptlen)
     char saved[CON_LINE_MAX + 1] = "";
     buf[0] = 0;
     for (;;) {
-        int k = con_key(c);
+        int injected = c->inj_pos < c->inj_len; /* a function key's text: no keys in it */
+        int k = injected ? (unsigned char)c->inject[c->inj_pos++] : con_key(c);
         if (k == CON_EOF || (k == 4 && len == 0)) {
             line_done(c, buf, 0);
             con_term_raw(c, 0);
@@ -311,18 +347,15 @@ int con_readline(console *c, char *buf, int promptlen)
         }
         if (k == '\r' || k == '\n')
             break;
-        /* the function keys' default commands (manual, Appendix H) */
-        const char *fk = k == KEY_F2 ? "RUN" : k == KEY_F3 ? "LIST" : k == KEY_F4 ? "EDIT"
-                       : k == KEY_F10 ? "AUTOSAVE" : NULL;
-        if (fk) {
-            len = pos = (int)strlen(fk);
-            memcpy(buf, fk, (size_t)len + 1);
-            redraw(c, buf, len, pos, promptlen);
-            break;
-        }
-        if (k == KEY_F5) { /* clear the screen, the prompt at the top */
-            fputs("\033[2J\033[H> ", stdout);
-            redraw(c, buf, len, pos, promptlen);
+        /* the function keys type their text (manual, Appendix H) */
+        if (!injected && k >= KEY_F1 && k <= KEY_F12) {
+            const char *fk = function_key(c, k);
+            if (k == KEY_F5 && !*fk) { /* clear the screen; the caller shows the prompt */
+                line_done(c, buf, 0);
+                con_term_raw(c, 0);
+                return CON_CLEAR;
+            }
+            inject(c, fk);
             continue;
         }
         switch (k) {

@@ -1,6 +1,6 @@
 /* options.c - the OPTIONs the firmware keeps in flash and the prompt
  * uses: CASE (LIST's keyword case), TAB (the editor's tab stops),
- * COLOURCODE, AUTORUN; OPTION LIST prints the non-default ones as the
+ * COLOURCODE, AUTORUN, F1 and F5-F9 (the function keys' text); OPTION LIST prints the non-default ones as the
  * firmware does, OPTION RESET restores the defaults. Kept across restarts
  * in $XDG_CONFIG_HOME/raymite/options (default ~/.config/raymite), one
  * "NAME VALUE" line each. Options that select the device's hardware raise
@@ -25,6 +25,16 @@ static void defaults(con_options *o)
     o->tab = 2;
     o->colourcode = 0;
     o->autorun = 0;
+    memset(o->fkey, 0, sizeof o->fkey);
+}
+
+/* The function keys OPTION Fn programs. */
+static int fkey_no(const char *name)
+{
+    if ((name[0] == 'F' || name[0] == 'f') && name[2] == 0 &&
+        (name[1] == '1' || (name[1] >= '5' && name[1] <= '9')))
+        return name[1] - '0';
+    return 0;
 }
 
 static int options_path(char *path, size_t cap, int make)
@@ -64,16 +74,37 @@ static size_t option_lines(const con_options *o, char *buf, size_t cap)
         n += (size_t)snprintf(buf + n, cap - n, "CASE %s\n", case_names[o->listcase]);
     if (o->tab != 2)
         n += (size_t)snprintf(buf + n, cap - n, "TAB %d\n", o->tab);
+    for (int k = 1; k <= 9; k++)
+        if (o->fkey[k][0])
+            n += (size_t)snprintf(buf + n, cap - n, "F%d %s\n", k, o->fkey[k]);
+    return n;
+}
+
+/* The settings file: option_lines without the function keys, then each
+ * key's text in hex ("F8 HEX 52554E0D"), which keeps any byte. */
+static size_t file_lines(const con_options *o, char *buf, size_t cap)
+{
+    con_options plain = *o;
+    memset(plain.fkey, 0, sizeof plain.fkey);
+    size_t n = option_lines(&plain, buf, cap);
+    for (int k = 1; k <= 9; k++) {
+        if (!o->fkey[k][0])
+            continue;
+        n += (size_t)snprintf(buf + n, cap - n, "F%d HEX ", k);
+        for (const char *p = o->fkey[k]; *p; p++)
+            n += (size_t)snprintf(buf + n, cap - n, "%02X", (unsigned char)*p);
+        n += (size_t)snprintf(buf + n, cap - n, "\n");
+    }
     return n;
 }
 
 static void save(console *c)
 {
-    char path[4200], tmp[4300], buf[256];
+    char path[4200], tmp[4300], buf[1024];
     if (options_path(path, sizeof path, 1))
         return;
     snprintf(tmp, sizeof tmp, "%s.%ld.tmp", path, (long)getpid());
-    size_t n = option_lines(&c->opt, buf, sizeof buf);
+    size_t n = file_lines(&c->opt, buf, sizeof buf);
     if (con_write_file(tmp, buf, n) || rename(tmp, path) != 0)
         unlink(tmp);
 }
@@ -98,6 +129,20 @@ static int apply(con_options *o, const char *name, const char *value)
             o->colourcode = strcasecmp(value, "ON") == 0;
             return 0;
         }
+    } else if (fkey_no(name)) { /* the file's "F8 HEX 52554E0D" */
+        char *d = o->fkey[fkey_no(name)];
+        size_t n = strlen(value);
+        if (n % 2 || n / 2 >= sizeof o->fkey[0])
+            return -1;
+        for (size_t i = 0; i < n; i += 2) {
+            unsigned v;
+            if (!isxdigit((unsigned char)value[i]) || !isxdigit((unsigned char)value[i + 1]) ||
+                sscanf(value + i, "%2x", &v) != 1 || v == 0)
+                return -1;
+            d[i / 2] = (char)v;
+        }
+        d[n / 2] = 0;
+        return 0;
     } else if (strcasecmp(name, "AUTORUN") == 0) {
         if (strcasecmp(value, "ON") == 0 || strcasecmp(value, "OFF") == 0) {
             o->autorun = strcasecmp(value, "ON") == 0;
@@ -110,15 +155,17 @@ static int apply(con_options *o, const char *name, const char *value)
 void con_options_load(console *c)
 {
     defaults(&c->opt);
-    char path[4200], line[128];
+    char path[4200], line[256];
     if (options_path(path, sizeof path, 0))
         return;
     FILE *f = fopen(path, "r");
     if (!f)
         return;
     while (fgets(line, sizeof line, f)) {
-        char name[32], value[32];
-        if (sscanf(line, "%31s %31s", name, value) == 2)
+        char name[32], value[160];
+        if (sscanf(line, "%31s HEX %159s", name, value) == 2 && fkey_no(name))
+            apply(&c->opt, name, value);
+        else if (sscanf(line, "%31s %31s", name, value) == 2 && !fkey_no(name))
             apply(&c->opt, name, value); /* a line it does not know is skipped */
     }
     fclose(f);
@@ -147,7 +194,7 @@ static void cmd_option(bas_vm *vm, bas_args *a, void *ud)
     if (bas_arg_word(a, "LIST")) {
         if (!bas_arg_empty(a))
             bas_error(vm, "Invalid Option");
-        char buf[256];
+        char buf[1024];
         con_print(c, con_banner_line());
         option_lines(&c->opt, buf, sizeof buf);
         for (char *p = buf; *p;) {
@@ -162,6 +209,23 @@ static void cmd_option(bas_vm *vm, bas_args *a, void *ud)
         if (!bas_arg_empty(a))
             bas_error(vm, "Invalid Option");
         defaults(&c->opt);
+        save(c);
+        return;
+    }
+    static const char *const keys[] = {"F1", "F5", "F6", "F7", "F8", "F9"};
+    for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++) {
+        if (!bas_arg_word(a, keys[i]))
+            continue;
+        bas_arg_check(a, 1, 1);
+        size_t l;
+        const char *t = bas_arg_str(a, 0, &l);
+        if (l >= sizeof c->opt.fkey[0])
+            bas_error(vm, "Maximum %d characters", (int)sizeof c->opt.fkey[0] - 1);
+        if (memchr(t, 0, l))
+            bas_error(vm, "Invalid Option"); /* kept as a C string, as the firmware keeps it */
+        char *d = c->opt.fkey[fkey_no(keys[i])];
+        memcpy(d, t, l);
+        d[l] = 0;
         save(c);
         return;
     }

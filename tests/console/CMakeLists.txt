@@ -29,3 +29,7 @@ set_tests_properties(console.colour PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77)
 add_test(NAME console.listnames COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/listnames.sh
                                         $<TARGET_FILE:raymite> ${CMAKE_CURRENT_BINARY_DIR}/out)
 set_tests_properties(console.listnames PROPERTIES TIMEOUT 60)
+
+add_test(NAME console.fkeys COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/fkeys.sh
+                                    $<TARGET_FILE:raymite> ${CMAKE_CURRENT_BINARY_DIR}/out)
+set_tests_properties(console.fkeys PROPERTIES TIMEOUT 90 SKIP_RETURN_CODE 77)

@@ -57,6 +57,7 @@ void bas_free(bas_vm *vm)
     for (int i = 0; i < vm->nsubs; i++)
         free(vm->subs[i].params);
     free(vm->subs);
+    bas_types_free(vm);
     free(vm->toks);
     free(vm->lines);
     free(vm->text);
@@ -471,6 +472,7 @@ static void reset_state(bas_vm *vm, int keep)
     bas_lib_pins_reset(vm);
     bas_srand(vm, vm->host.seed ? vm->host.seed(vm->host.ctx) : bas_default_seed());
     vm->lib_mt_seeded = 0; /* MATH(RAND) reseeds from the run's seed too */
+    vm->lib_flags = 0;     /* FLAGS: the firmware's ClearRuntime clears them */
 }
 
 static void reset_run(bas_vm *vm)

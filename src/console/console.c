@@ -63,8 +63,10 @@ static bas_status run_program(console *c)
     bas_vm *vm = c->cfg.vm;
     bind_program_start(c->cfg.bind);
     bas_status st = bas_load(vm, c->prog ? c->prog : "", c->prog_len, NULL);
+    c->running = 1;
     if (st == BAS_OK)
         st = bas_run(vm);
+    c->running = 0;
     bind_program_end(c->cfg.bind);
     return st;
 }
@@ -447,7 +449,9 @@ int console_run(const console_cfg *cfg)
         if (n == CON_INTR || n == 0)
             continue;
         if (is_continue(line)) {
+            c->running = 1;
             bas_status st = bas_continue(c->cfg.vm);
+            c->running = 0;
             bind_program_end(c->cfg.bind);
             after(c, st);
             continue;

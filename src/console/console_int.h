@@ -54,6 +54,7 @@ typedef struct console {
     con_action action;
     con_options opt;
     int dirty;               /* the program changed since it was kept */
+    int running;             /* the program runs (not a line typed at the prompt) */
     int autosave_append;     /* AUTOSAVE APPEND: add to the program */
     /* input */
     int tty;                 /* stdin and stdout are a terminal */

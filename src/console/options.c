@@ -8,6 +8,8 @@
 #define _POSIX_C_SOURCE 200809L
 #include "console_int.h"
 
+#include "bind_files.h"
+
 #include <ctype.h>
 #include <errno.h>
 #include <stdio.h>
@@ -188,9 +190,162 @@ static void word_arg(bas_vm *vm, bas_args *a, int i, char *out, size_t cap)
     out[l] = 0;
 }
 
+/* ---- OPTION DISK SAVE / LOAD f$ ------------------------------------------
+ * The firmware's portable option file (".opt" added when the name has no
+ * extension): two "#" comment lines, then NAME=VALUE for each option that
+ * differs from the defaults, by the firmware's option names and values
+ * (Autorun 4 = ON, Listcase 0 Title / 1 lower / 2 UPPER, a string quoted
+ * with \" \\ \r \n \t \xHH escapes), lines ending CR LF. LOAD starts from
+ * the defaults and applies the names it knows; others are reported. */
+
+static void escape(char *d, const char *s)
+{
+    for (; *s; s++) {
+        unsigned char ch = (unsigned char)*s;
+        const char *e = ch == '"' ? "\\\"" : ch == '\\' ? "\\\\" : ch == '\r' ? "\\r"
+                        : ch == '\n' ? "\\n" : ch == '\t' ? "\\t" : NULL;
+        if (e)
+            d += sprintf(d, "%s", e);
+        else if (ch < 0x20 || ch >= 0x7f)
+            d += sprintf(d, "\\x%02X", ch);
+        else
+            *d++ = (char)ch;
+    }
+    *d = 0;
+}
+
+static void disk_save(console *c, const char *name, size_t nlen)
+{
+    const con_options *o = &c->opt;
+    char buf[2048], esc[4 * 64 + 1];
+    size_t n = 0;
+    n += (size_t)snprintf(buf + n, sizeof buf - n,
+                          "# PicoMite option configuration\r\n"
+                          "# Restored by name onto factory defaults; safe across firmware "
+                          "versions.\r\n");
+    if (o->autorun)
+        n += (size_t)snprintf(buf + n, sizeof buf - n, "Autorun=4\r\n");
+    if (o->tab != 2)
+        n += (size_t)snprintf(buf + n, sizeof buf - n, "Tab=%d\r\n", o->tab);
+    if (o->listcase)
+        n += (size_t)snprintf(buf + n, sizeof buf - n, "Listcase=%d\r\n", o->listcase);
+    if (o->colourcode)
+        n += (size_t)snprintf(buf + n, sizeof buf - n, "ColourCode=1\r\n");
+    for (int k = 1; k <= 9; k++)
+        if (o->fkey[k][0]) {
+            escape(esc, o->fkey[k]);
+            n += (size_t)snprintf(buf + n, sizeof buf - n, "F%dkey=\"%s\"\r\n", k, esc);
+        }
+    FILE *f = bind_file_open(c->cfg.bind, name, nlen, "w", ".opt");
+    size_t w = fwrite(buf, 1, n, f);
+    if (fclose(f) != 0 || w != n)
+        bas_error(c->cfg.vm, "A hard error occurred in the low level disk I/O layer");
+}
+
+static int hexval(int ch)
+{
+    return isdigit(ch) ? ch - '0' : isxdigit(ch) ? toupper(ch) - 'A' + 10 : -1;
+}
+
+/* One NAME=VALUE line onto *o: 0 applied (or a comment), 1 a name this
+ * build does not keep. */
+static int disk_line(con_options *o, char *line)
+{
+    while (*line == ' ' || *line == '\t')
+        line++;
+    char *eq = strchr(line, '=');
+    if (*line == '#' || !eq)
+        return 0;
+    char *e = eq;
+    while (e > line && (e[-1] == ' ' || e[-1] == '\t'))
+        e--;
+    *e = 0;
+    char *v = eq + 1;
+    while (*v == ' ' || *v == '\t')
+        v++;
+    long iv = strtol(v, NULL, 0);
+    if (strcmp(line, "Autorun") == 0)
+        o->autorun = iv != 0;
+    else if (strcmp(line, "Tab") == 0)
+        o->tab = iv == 3 || iv == 4 || iv == 8 ? (int)iv : 2;
+    else if (strcmp(line, "Listcase") == 0)
+        o->listcase = iv >= 0 && iv <= 2 ? (int)iv : 0;
+    else if (strcmp(line, "ColourCode") == 0)
+        o->colourcode = iv != 0;
+    else if (line[0] == 'F' && fkey_no((char[]){'F', line[1], 0}) && strcmp(line + 2, "key") == 0) {
+        char *d = o->fkey[line[1] - '0'];
+        size_t n = 0;
+        if (*v == '"')
+            v++;
+        char *q = strrchr(v, '"');
+        if (q)
+            *q = 0;
+        for (char *p = v; *p && n + 1 < sizeof o->fkey[0]; p++) {
+            int ch = (unsigned char)*p;
+            if (ch == '\\' && p[1]) {
+                p++;
+                ch = *p == 'r' ? '\r' : *p == 'n' ? '\n' : *p == 't' ? '\t' : (unsigned char)*p;
+                if (*p == 'x' && hexval((unsigned char)p[1]) >= 0 && hexval((unsigned char)p[2]) >= 0) {
+                    ch = hexval((unsigned char)p[1]) * 16 + hexval((unsigned char)p[2]);
+                    p += 2;
+                }
+            }
+            if (ch)
+                d[n++] = (char)ch;
+        }
+        d[n] = 0;
+    } else
+        return 1;
+    return 0;
+}
+
+static void disk_load(console *c, const char *name, size_t nlen)
+{
+    size_t len;
+    char *text = bind_file_read_all(c->cfg.bind, name, nlen, ".opt", &len);
+    con_options o;
+    defaults(&o);
+    int unknown = 0;
+    for (size_t i = 0; i < len;) {
+        size_t j = i;
+        while (j < len && text[j] != '\n')
+            j++;
+        char line[512];
+        size_t n = j - i < sizeof line - 1 ? j - i : sizeof line - 1;
+        memcpy(line, text + i, n);
+        while (n && (line[n - 1] == '\r'))
+            n--;
+        line[n] = 0;
+        unknown += disk_line(&o, line);
+        i = j + 1;
+    }
+    free(text);
+    c->opt = o;
+    save(c);
+    if (unknown)
+        con_print(c, "Warning: some saved options are not used by this firmware and were "
+                     "ignored\n");
+}
+
 static void cmd_option(bas_vm *vm, bas_args *a, void *ud)
 {
     console *c = ud;
+    if (bas_arg_word(a, "DISK")) {
+        int sv = bas_arg_word(a, "SAVE"), ld = !sv && bas_arg_word(a, "LOAD");
+        if (!sv && !ld)
+            bas_error(vm, "Syntax");
+        if (bas_arg_count(a) != 1)
+            bas_error(vm, "Syntax");
+        if (c->running)
+            bas_error(vm, "Invalid in a program");
+        size_t nlen;
+        const char *name = bas_arg_str(a, 0, &nlen);
+        if (sv)
+            disk_save(c, name, nlen);
+        else
+            disk_load(c, name, nlen);
+        return;
+    }
     if (bas_arg_word(a, "LIST")) {
         if (!bas_arg_empty(a))
             bas_error(vm, "Invalid Option");

@@ -279,6 +279,32 @@ def test_pixels(d, site, raymite, tmp):
             if srows[y][x] != rrows[y // 2][x // 2]:
                 bad += 1
     check(bad == 0, "screenshot shows the native frame in 2x2 blocks (%d pixels differ)" % bad)
+    # Later frames of the walk (past the door, turned, among the sprites)
+    # are the native frames too. Their numbers may be one apart: the demo
+    # draws on N directly once (its CLS), and a drawing on N counts as a
+    # frame when a 1/60 s tick passes before the next COPY to N, which
+    # depends on how long the program's setup takes in the browser's real
+    # time (on the headless virtual clock it is under a tick). So page
+    # frame N must equal native frame N or N - 1, the same one for both.
+    offsets = []
+    for later in (120, 240):
+        st = run_page(d, site, "prog=examples/demo.bas&frames=%d" % later, timeout=120)
+        _, _, rows = canvas_rgb(d)
+        found = []
+        for k in (0, 1):
+            ref = os.path.join(tmp, "demo%d.png" % (later - k))
+            subprocess.run([raymite, "run", "--headless", "--frames", str(later - k),
+                            "--screenshot", ref, os.path.join(ROOT, "examples", "demo.bas")],
+                           check=True, stdout=subprocess.DEVNULL)
+            _, _, rrows = png_decode(open(ref, "rb").read())
+            if diff_count(rows, rrows) == 0:
+                found.append(k)
+        offsets.append(found)
+        check(st == "ended" and len(found) == 1,
+              "page frame %d equals native frame %s (%s)" %
+              (later, [later - k for k in found], st))
+    check(len(offsets) == 2 and offsets[0] == offsets[1],
+          "the same numbering offset at both frames (%s)" % offsets)
 
 
 def test_keys(d, site):

@@ -125,10 +125,68 @@ static void volume_curve_is_logarithmic_0_to_2000(void **state)
         assert_true(au_volume_curve(v) > au_volume_curve(v - 1));
 }
 
+/* A stream of n frames that says how many are left (as decode.c's do). */
+typedef struct fake_src {
+    size_t n, pos;
+} fake_src;
+
+static size_t fake_read(void *ctx, int16_t *lr, size_t frames)
+{
+    fake_src *f = ctx;
+    size_t k = f->n - f->pos < frames ? f->n - f->pos : frames;
+    for (size_t i = 0; i < k; i++)
+        lr[2 * i] = lr[2 * i + 1] = 1000;
+    f->pos += k;
+    return k;
+}
+
+static int64_t fake_left(void *ctx)
+{
+    fake_src *f = ctx;
+    return (int64_t)(f->n - f->pos);
+}
+
+static void fake_close(void *ctx)
+{
+    (void)ctx;
+}
+
+/* au_frames_left of a file's stream is the frame the play really ends
+ * on, at every rate the sample-and-hold meets, from the start and part
+ * way through (the interrupt is posted from it). */
+static void stream_frames_left_is_the_end(void **state)
+{
+    (void)state;
+    static const double rates[] = {44100, 22050, 11025, 32000, 48000, 8000, 88200};
+    static const size_t sizes[] = {1, 100, 1000, 4097};
+    for (size_t r = 0; r < sizeof rates / sizeof rates[0]; r++)
+        for (size_t z = 0; z < sizeof sizes / sizeof sizes[0]; z++)
+            for (int skip = 0; skip < 2; skip++) {
+                au_mixer *m = au_new();
+                assert_non_null(m);
+                fake_src f = {sizes[z], 0};
+                au_stream s = {fake_read, fake_close, &f, rates[r], NULL, fake_left};
+                au_play_stream(m, AU_WAV, &s);
+                if (skip) {
+                    int16_t lr[2 * 7];
+                    au_render(m, lr, 7);
+                }
+                int64_t left = au_frames_left(m);
+                if (au_mode_of(m) != AU_WAV) { /* ended within the 7 */
+                    au_free(m);
+                    continue;
+                }
+                assert_true(left >= 0);
+                assert_int_equal((uint64_t)left, frames_to_end(m, 1000000));
+                au_free(m);
+            }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(tone_of_250_ms_at_1_khz_lasts_11025_frames),
+        cmocka_unit_test(stream_frames_left_is_the_end),
         cmocka_unit_test(skip_ends_a_tone_on_the_same_frame_as_render),
         cmocka_unit_test(skip_keeps_a_paused_tone),
         cmocka_unit_test(idle_mixer_renders_silence),

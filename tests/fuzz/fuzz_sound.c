@@ -50,6 +50,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         au_mixer *m = au_new();
         CHECK(m != NULL);
         au_play_stream(m, kind, &s);
+        /* the frames left (an MP3's scan of its frame headers): -1 or a
+         * count, the same when asked twice */
+        int64_t left = au_frames_left(m);
+        CHECK(left >= -1 && left == au_frames_left(m));
         static int16_t buf[2 * 4096];
         for (int i = 0; i < 22 && au_mode_of(m) == kind; i++)
             au_render(m, buf, 4096);

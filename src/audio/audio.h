@@ -181,10 +181,14 @@ au_wave au_sound_wave(const au_mixer *m, int n, int lr);
 bool au_user_loaded(const au_mixer *m);
 
 /* Advances the state by `frames` as au_render would, without making the
- * samples, in time independent of `frames` (the headless clock uses it
- * when nothing records, so an hour's PAUSE stays instant). Durations and
- * ends are exact; phases and volume ramps land where they would within
- * float rounding; noise levels are not the ones au_render would draw. */
+ * samples (the headless clock uses it when nothing records). A tone or
+ * SOUND is skipped in time independent of `frames`, so an hour's PAUSE
+ * stays instant; a file or array whose end falls inside the skip just
+ * ends, one that ends later is decoded through the skip (so its posted
+ * end stays true), a looping MOD or a held SAMPLE at most a minute of
+ * it (the rest unplayed). Durations and ends are exact; phases and volume
+ * ramps land where they would within float rounding; noise levels are
+ * not the ones au_render would draw. */
 void au_skip(au_mixer *m, uint64_t frames);
 
 /* PLAY VOLUME's curve: level 0-100 -> 0-2000 (logarithmic, so 50 sounds

@@ -841,11 +841,22 @@ void au_skip(au_mixer *m, uint64_t frames)
                 m->tone_phase[s] = advance_phase(m->tone_phase[s], m->tone_inc[s], frames);
         }
     } else if (m->mode != AU_SOUND && m->mode != AU_NOTHING) {
+        /* a play whose end is known and falls inside the skip just ends
+         * (nothing of it needs making: the interrupt posted for that end
+         * finds the output free however long the file) */
+        int64_t to_end = au_frames_left(m);
+        if (to_end >= 0 && (uint64_t)to_end < frames) {
+            finish(m);
+            return;
+        }
         /* files, arrays and samples are made and dropped, so their ends
-         * come on time; a skip beyond a minute of audio leaves the rest
-         * unplayed (bounded work for an hour's PAUSE over a looping MOD) */
+         * come on time. A play that will end (a file, an array) is made
+         * all through the skip, so its posted end stays true; one that
+         * may never end (a looping MOD, a held SAMPLE) at most a minute a
+         * skip, the rest unplayed (bounded work for an hour's PAUSE) */
         int16_t scratch[2 * 1024];
-        uint64_t left = frames < (uint64_t)AU_RATE * 60 ? frames : (uint64_t)AU_RATE * 60;
+        uint64_t cap = (uint64_t)AU_RATE * 60;
+        uint64_t left = to_end >= 0 || frames < cap ? frames : cap;
         while (left > 0 && m->mode != AU_NOTHING) {
             size_t k = left > 1024 ? 1024 : (size_t)left;
             au_render(m, scratch, k);

@@ -158,4 +158,23 @@ check(end is not None and 0 <= t1 - end * 1000.0 / RATE <= 5.1,
       f"mod_poll: interrupt at {t1} ms, sound ends at {None if end is None else end * 1000.0 / RATE} ms")
 print(f"mod: one pass ends at frame {end} ({mod_end} by hand), interrupt at {t1:.3f} ms when polled every 5 ms")
 
+# Without --record-audio a long PAUSE skips the mixer ahead (at most a
+# minute of a file is decoded per clock step): a 90 s file's interrupt
+# must still find the output free (8 kHz, 8-bit mono: 720,000 frames).
+path = os.path.join(OUT, "long8k.wav")
+w = wave.open(path, "wb")
+w.setnchannels(1)
+w.setsampwidth(1)
+w.setframerate(8000)
+w.writeframes(bytes(128 + (40 if (i // 10) % 2 else -40) for i in range(720000)))
+w.close()
+bas = os.path.join(OUT, "long_skip.bas")
+with open(bas, "w") as f:
+    f.write('t0 = TIMER\nPLAY WAV "long8k", done\nPAUSE 200000\n'
+            'PRINT STR$(t1, 0, 1); " "; m$; " "; n\nEND\n' + ROUTINE)
+r = subprocess.run([RAYMITE, "--headless", bas], capture_output=True, text=True, timeout=60)
+parts = r.stdout.split()
+check(r.returncode == 0 and len(parts) == 3 and abs(float(parts[0]) - 90000) <= 0.1
+      and parts[1:] == ["OFF", "1"], f"long_skip: {r.stdout!r} {r.stderr!r} (expected 90000.0 OFF 1)")
+
 sys.exit(1 if failures else 0)

@@ -507,10 +507,11 @@ def test_sound_files(d, site, site_dir):
     check(first is not None and got == want[2:4002],
           "the WAV's samples reach Web Audio unchanged, each held twice (first at %s)" % first)
     for name, data, want_text in (("noise.wav", None, "Load failed"),
-                                  ("song.mod", None, "MOD files cannot be played in the browser")):
+                                  ("song.mod", None, "MOD files cannot be played in the browser"),
+                                  ("fast.wav", None, "Max 88200KHz sample rate")):
         d.js("document.body.dataset.state = 'test'")
-        d.upload("#file", os.path.join(t, "bad_" + name.split(".")[1] + ".bas") + "\n" +
-                 os.path.join(t, name))
+        prog = "bad_fast.bas" if name == "fast.wav" else "bad_" + name.split(".")[1] + ".bas"
+        d.upload("#file", os.path.join(t, prog) + "\n" + os.path.join(t, name))
         st = wait_state(d, ("error", "ended"), 60)
         out = console_text(d)
         check(st == "error" and want_text in out, "PLAY of %s: %s, %r" % (name, st, out[-100:]))
@@ -591,6 +592,14 @@ def write_test_programs(site_dir):
         f.write(bytes((i * 48271 + 7) % 251 for i in range(20000)))
     with open(os.path.join(t, "bad_wav.bas"), "w") as f:
         f.write('PLAY WAV "noise"\nPAUSE 100\n')
+    w = wave.open(os.path.join(t, "fast.wav"), "wb")  # 96 kHz: over the device's limit
+    w.setnchannels(1)
+    w.setsampwidth(2)
+    w.setframerate(96000)
+    w.writeframes(b"\0\1" * 960)
+    w.close()
+    with open(os.path.join(t, "bad_fast.bas"), "w") as f:
+        f.write('PLAY WAV "fast"\nPAUSE 100\n')
     with open(os.path.join(t, "song.mod"), "wb") as f:
         f.write(b"\0" * 1080 + b"M.K." + b"\0" * 1024)
     with open(os.path.join(t, "bad_mod.bas"), "w") as f:

@@ -51,6 +51,9 @@ typedef struct bas_datetime {
 /* Everything the interpreter needs from the outside world. Every member is
  * optional: a NULL callback gets the default named beside it. ctx is passed
  * back unchanged. The struct is copied by bas_new. */
+/* PRINT @(x): print_at's y when the row is kept. */
+#define BAS_AT_KEEP_Y INT32_MIN
+
 typedef struct bas_host {
     void *ctx;
     /* PRINT output, bytes as produced (lines end in "\n"). Default: dropped. */
@@ -60,6 +63,11 @@ typedef struct bas_host {
     /* PRINT @(x, y): move the screen text cursor to pixel x, y before the
      * following text. Default: ignored (the text still goes to out). */
     void (*print_at)(void *ctx, int x_px, int y_px);
+    /* PRINT @(x [, y] [, m]): the pixel mode m (0..7; 0 when m is not
+     * given) for the text that follows in this PRINT; -1 when a PRINT
+     * that used @ ends (back to normal text and line wrap). Default:
+     * ignored. */
+    void (*print_mode)(void *ctx, int mode);
     /* 0-based column where the next output byte lands, for TAB(); return
      * a negative number to let the core track columns itself (default). */
     int (*column)(void *ctx);

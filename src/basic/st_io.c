@@ -32,6 +32,45 @@ static void print_value(bas_vm *vm, const val *v)
         bas_output(vm, buf, (size_t)n + 1);
 }
 
+/* @(x [, [y] [, m]]) at p (on TK_AT): moves the screen cursor and sets
+ * the pixel mode; y omitted keeps the cursor's row (BAS_AT_KEEP_Y). */
+static int print_at_item(bas_vm *vm, int p)
+{
+    p++;
+    if (vm->toks[p].k != TK_LP)
+        bas_raise(vm, "Invalid syntax");
+    p++;
+    int64_t x = bas_eval_int(vm, &p), y = BAS_AT_KEEP_Y, m = 0;
+    if (vm->toks[p].k == TK_COMMA) {
+        p++;
+        if (vm->toks[p].k != TK_COMMA && vm->toks[p].k != TK_RP)
+            y = bas_eval_int(vm, &p);
+        if (vm->toks[p].k == TK_COMMA) {
+            p++;
+            m = bas_eval_int(vm, &p);
+            if (m < 0 || m > 7)
+                bas_raise(vm, "Number out of bounds");
+        }
+    }
+    if (vm->toks[p].k != TK_RP)
+        bas_raise(vm, "No closing bracket");
+    p++;
+    if (x < INT32_MIN + 1)
+        x = INT32_MIN + 1;
+    if (x > INT32_MAX)
+        x = INT32_MAX;
+    if (y != BAS_AT_KEEP_Y && y < INT32_MIN + 1)
+        y = INT32_MIN + 1;
+    if (y > INT32_MAX)
+        y = INT32_MAX;
+    bas_flush(vm);
+    if (vm->host.print_at)
+        vm->host.print_at(vm->host.ctx, (int)x, (int)y);
+    if (vm->host.print_mode)
+        vm->host.print_mode(vm->host.ctx, (int)m);
+    return p;
+}
+
 static int st_print(bas_vm *vm, int pc)
 {
     int p = pc + 1;
@@ -42,28 +81,22 @@ static int st_print(bas_vm *vm, int pc)
         vm->col = 0;
         vm->out_ch = ch;
     }
+    int at_used = 0;
     if (!ch && vm->toks[p].k == TK_AT) {
-        p++;
-        if (vm->toks[p].k != TK_LP)
-            bas_raise(vm, "Invalid syntax");
-        p++;
-        int64_t x = bas_eval_int(vm, &p);
-        if (vm->toks[p].k != TK_COMMA)
-            bas_raise(vm, "Invalid syntax");
-        p++;
-        int64_t y = bas_eval_int(vm, &p);
-        if (vm->toks[p].k != TK_RP)
-            bas_raise(vm, "No closing bracket");
-        p++;
-        bas_flush(vm);
-        if (vm->host.print_at)
-            vm->host.print_at(vm->host.ctx, (int)x, (int)y);
+        p = print_at_item(vm, p);
+        at_used = 1;
         if (vm->toks[p].k == TK_COMMA || vm->toks[p].k == TK_SEMI)
             p++;
     }
     int newline = 1;
     while (!bas_stmt_end(&vm->toks[p])) {
         const tok *t = &vm->toks[p];
+        if (!ch && t->k == TK_AT) { /* @() anywhere in the PRINT */
+            p = print_at_item(vm, p);
+            at_used = 1;
+            newline = 1;
+            continue;
+        }
         if (t->k == TK_SEMI) {
             p++;
             newline = 0;
@@ -91,6 +124,8 @@ static int st_print(bas_vm *vm, int pc)
         vm->out_ch = 0;
         vm->col = vm->out_col_save;
     }
+    if (at_used && vm->host.print_mode)
+        vm->host.print_mode(vm->host.ctx, -1);
     return p;
 }
 

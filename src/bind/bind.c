@@ -160,8 +160,15 @@ void bind_print(bind_ctx *b, const char *text, size_t len)
         gfx_print(&b->gfx, text + start, len - start);
 }
 
+void bind_print_mode(bind_ctx *b, int mode)
+{
+    gfx_print_mode(&b->gfx, mode);
+}
+
 void bind_print_at(bind_ctx *b, int x_px, int y_px)
 {
+    if (y_px == BAS_AT_KEEP_Y)
+        y_px = b->gfx.cursor_y;
     gfx_print_at(&b->gfx, x_px, y_px);
 }
 

@@ -98,7 +98,11 @@ void bind_program_end(bind_ctx *b);
  * of the current write target ("\n" starts a new line at column 0). */
 void bind_print(bind_ctx *b, const char *text, size_t len);
 
-/* PRINT @(x, y): the screen console's cursor moves to pixel (x, y). */
+/* PRINT @(x, y, m)'s pixel mode (bas_host.print_mode; gfx_print_mode). */
+void bind_print_mode(bind_ctx *b, int mode);
+
+/* PRINT @(x, y): the screen console's cursor moves to pixel (x, y)
+ * (y = BAS_AT_KEEP_Y: the row stays). */
 void bind_print_at(bind_ctx *b, int x_px, int y_px);
 
 /* Console input from the platform's keys, for bas_host.in: the next

@@ -9,6 +9,10 @@
 #include <stdlib.h>
 
 #include "gfx_bmp.h"
+#ifndef __EMSCRIPTEN__
+#include "png_in.h"
+#endif
+#include <stdbool.h>
 
 int bind_save_image(bind_ctx *b, bas_vm *vm, bas_args *a)
 {
@@ -70,8 +74,74 @@ static uint8_t *read_all(FILE *f, size_t cap, size_t *n)
     return buf;
 }
 
+/* LOAD PNG f$ [, x] [, y] [, transparent] [, alphacut] (the firmware's
+ * LoadPNG in misc/FileIO.c): the file must fit on the screen from (x, y)
+ * (`Image too large`) and be 8-bit RGBA or indexed (`Invalid format, must
+ * be RGBA8888 or indexed PNG`, also for a file that is no PNG); a pixel
+ * whose alpha is above alphacut (1..254, default 20) is drawn in its
+ * colour, the others in colour code `transparent` (0..15, default 0) or,
+ * with -1, not at all. [compat] as the firmware, the transparent code's
+ * colour goes out with red and blue swapped (its bytes are written in the
+ * wrong order: code 1, blue, draws red). */
+static void load_png(bind_ctx *b, bas_vm *vm, bas_args *a)
+{
+    if (bas_arg_check(a, 1, 5) < 1)
+        bas_error(vm, "Argument count");
+    size_t len = 0;
+    const char *name = bas_arg_str(a, 0, &len);
+    int x = (int)bind_arg_int_or(a, 1, -1000000000, 1000000000, 0);
+    int y = (int)bind_arg_int_or(a, 2, -1000000000, 1000000000, 0);
+    int tr = (int)bind_arg_int_or(a, 3, -1, 15, 0);
+    int cut = (int)bind_arg_int_or(a, 4, 1, 254, 20);
+#ifdef __EMSCRIPTEN__
+    (void)b, (void)name, (void)x, (void)y, (void)tr, (void)cut;
+    bas_error(vm, "LOAD PNG is not in the browser build (no libpng)");
+#else
+    FILE *f = bind_file_open(b, name, len, "r", ".png");
+    size_t n = 0;
+    uint8_t *d = read_all(f, (size_t)64 << 20, &n);
+    fclose(f);
+    if (!d)
+        bas_error(vm, "Not enough memory");
+    int w = 0, h = 0;
+    bool ok = false;
+    if (plat_png_read_header(d, n, &w, &h, &ok) != 0)
+        w = h = 0, ok = false;
+    if ((long long)w + x > b->gfx.hres || (long long)h + y > b->gfx.vres) {
+        free(d);
+        bas_error(vm, "Image too large");
+    }
+    uint8_t *px = ok && w > 0 && h > 0 ? plat_png_read_rgba(d, n, w, h) : NULL;
+    free(d);
+    if (!px)
+        bas_error(vm, "Invalid format, must be RGBA8888 or indexed PNG");
+    uint32_t *rgb = malloc((size_t)w * (size_t)h * sizeof *rgb);
+    if (!rgb) {
+        free(px);
+        bas_error(vm, "Not enough memory");
+    }
+    uint32_t trc = 0;
+    if (tr >= 0) { /* the nominal colour with red and blue exchanged */
+        uint32_t c = gfx_palette_nominal[tr];
+        trc = (c & 0xFF) << 16 | (c & 0xFF00) | (c >> 16 & 0xFF);
+    }
+    for (size_t i = 0; i < (size_t)w * (size_t)h; i++) {
+        const uint8_t *p = px + 4 * i;
+        rgb[i] = p[3] > cut ? (uint32_t)p[0] << 16 | (uint32_t)p[1] << 8 | p[2]
+                 : tr < 0 ? GFX_IMG_SKIP : trc;
+    }
+    free(px);
+    gfx_image_draw(&b->gfx, x, y, w, h, rgb);
+    free(rgb);
+#endif
+}
+
 int bind_load_image(bind_ctx *b, bas_vm *vm, bas_args *a)
 {
+    if (bas_arg_word(a, "PNG")) {
+        load_png(b, vm, a);
+        return 1;
+    }
     if (!bas_arg_word(a, "BMP") && !bas_arg_word(a, "IMAGE"))
         return 0;
     bas_arg_check(a, 1, 6);

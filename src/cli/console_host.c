@@ -47,6 +47,13 @@ static void console_where(void *ctx, int where)
     ch->console_off = 3 & ~where;
 }
 
+static void print_mode(void *ctx, int mode)
+{
+    console_host *ch = ctx;
+    if (ch->bind)
+        bind_print_mode(ch->bind, mode);
+}
+
 static void print_at(void *ctx, int x_px, int y_px)
 {
     console_host *ch = ctx;
@@ -217,6 +224,7 @@ void console_host_init(console_host *ch, bas_host *h)
     h->out = out;
     h->err = err;
     h->print_at = print_at;
+    h->print_mode = print_mode;
     h->column = NULL; /* the core counts columns as stdout shows them */
     h->now_ms = now_ms;
     h->pause_ms = pause_ms;

@@ -166,3 +166,19 @@ const char *gfx_bmp_rgb121(const uint8_t *d, size_t n, uint8_t *out, size_t cap)
     }
     return NULL;
 }
+
+void gfx_image_draw(gfx_state *gs, int x, int y, int w, int h, const uint32_t *px)
+{
+    gfx_surf s = gfx_surf_target(gs);
+    for (int r = 0; r < h; r++) {
+        long long sy = (long long)y + r;
+        if (sy < 0 || sy >= s.h)
+            continue;
+        for (int c = 0; c < w; c++) {
+            long long sx = (long long)x + c;
+            uint32_t v = px[(size_t)r * (size_t)w + (size_t)c];
+            if (sx >= 0 && sx < s.w && !(v & GFX_IMG_SKIP))
+                gfx_surf_put(&s, (int)sx, (int)sy, ink(&s, v));
+        }
+    }
+}

@@ -11,6 +11,12 @@ void gfx_print_at(gfx_state *gs, int x, int y)
     gs->cursor_y = y;
 }
 
+void gfx_print_mode(gfx_state *gs, int m)
+{
+    gs->print_mode = m < 0 ? 0 : m;
+    gs->at_nowrap = m >= 0;
+}
+
 int gfx_console_column(const gfx_state *gs)
 {
     int w = gfx_font_width(gs);
@@ -36,11 +42,21 @@ static void newline(gfx_state *gs, const gfx_surf *s, int ch, gfx_ink bg)
 static void put_cell(gfx_state *gs, const gfx_surf *s, const gfx_font_info *f,
                      int c, int cw, int ch, gfx_ink fg, gfx_ink bg)
 {
-    if ((long long)gs->cursor_x + cw > s->w && gs->cursor_x > 0)
+    if ((long long)gs->cursor_x + cw > s->w && gs->cursor_x > 0 && !gs->at_nowrap)
         newline(gs, s, ch, bg);
     (void)fg;
+    int32_t fc = gs->fg, bc = gs->bg; /* the firmware's GUIPrintChar modes */
+    if (gs->print_mode == 1) {
+        bc = -1;
+    } else if (gs->print_mode == 2) {
+        fc = gs->bg;
+        bc = gs->fg;
+    } else if (gs->print_mode == 5) {
+        fc = gs->bg;
+        bc = -1;
+    }
     gfx_draw_glyph(s, f, c, gs->cursor_x, gs->cursor_y, gs->font_scale, 'N',
-                   gs->fg, gs->bg); /* a code not in the font: a blank */
+                   fc, bc); /* a code not in the font: a blank */
     gs->cursor_x += cw;
 }
 

@@ -145,6 +145,10 @@ typedef struct gfx_state {
     int32_t fg, bg;              /* COLOUR, RGB888 (0..&HFFFFFFF accepted) */
     int font, font_scale;        /* FONT n, scale */
     int cursor_x, cursor_y;      /* console/text cursor, pixels (MM.INFO(HPOS)) */
+    int print_mode;              /* PRINT @(x, y, m)'s m for the rest of that
+                                    PRINT: 0 normal, 1 transparent, 2 inverse,
+                                    5 background colour, transparent */
+    bool at_nowrap;              /* in a PRINT that used @(): no line wrap */
     int last_x, last_y;          /* graphics position (PIXEL, LINE end) */
     bool n_drawn;                /* N (or a layer over it) changed since
                                     gfx_take_n_drawn */
@@ -430,6 +434,11 @@ void gfx_print(gfx_state *gs, const char *s, size_t len);
 /* PRINT @(x, y): moves the cursor to pixel (x, y) (any ints; later output
  * clips). */
 void gfx_print_at(gfx_state *gs, int x, int y);
+
+/* PRINT @(...)'s pixel mode m 0..7 (3, 4, 6, 7 draw as 0, as the
+ * firmware) for the text that follows, with the line wrap off; m = -1
+ * when that PRINT ends: mode 0, wrap on. */
+void gfx_print_mode(gfx_state *gs, int m);
 
 /* The 0-based character column of the cursor (cursor_x / cell width), for
  * TAB(). */

@@ -42,4 +42,11 @@ const char *gfx_bmp_size(const uint8_t *d, size_t n, int *w, int *h);
  * are 0. NULL, or the text of gfx_bmp_size. */
 const char *gfx_bmp_rgb121(const uint8_t *d, size_t n, uint8_t *out, size_t cap);
 
+/* LOAD PNG / JPG's drawing: w x h pixels px (0x00RRGGBB, rows w apart;
+ * GFX_IMG_SKIP leaves the pixel as it is) with the top-left at (x, y) in
+ * the write target, each colour as LOAD BMP converts it; pixels off the
+ * target are skipped. Any ints are safe. */
+#define GFX_IMG_SKIP 0x80000000u
+void gfx_image_draw(gfx_state *gs, int x, int y, int w, int h, const uint32_t *px);
+
 #endif

@@ -13,7 +13,7 @@ if(EMSCRIPTEN)
   return()
 endif()
 find_package(PNG REQUIRED)
-add_library(raymite_png STATIC png_out.c out_file.c palette.c)
+add_library(raymite_png STATIC png_out.c png_in.c out_file.c palette.c)
 target_include_directories(raymite_png PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(raymite_png PUBLIC PNG::PNG PRIVATE raymite_warnings)
 

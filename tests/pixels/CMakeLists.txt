@@ -46,3 +46,10 @@ if(Python3_Interpreter_FOUND)
                    $<TARGET_FILE:raymite>)
   set_tests_properties(pixels.draw3d PROPERTIES TIMEOUT 120)
 endif()
+# LOAD PNG pixel for pixel against load_png.py's files and model
+if(Python3_Interpreter_FOUND)
+  add_test(NAME pixels.load_png
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/load_png.py
+                   $<TARGET_FILE:raymite>)
+  set_tests_properties(pixels.load_png PROPERTIES TIMEOUT 120)
+endif()

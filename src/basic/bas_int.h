@@ -391,6 +391,14 @@ struct bas_vm {
     } *mem;
     int32_t nmem, capmem;
 
+    /* EVAL / EXECUTE (eval.c): their text is tokenised after the program
+     * into room kept free (frozen: the token, text, string and line
+     * buffers must not move while an expression holds pointers into them) */
+    int frozen;
+    int tmp_depth;       /* EVAL / EXECUTE lines alive */
+    int32_t tmp_ntoks, tmp_nlines;
+    size_t tmp_ntext, tmp_nstrpool;
+
     /* MM.INFO properties (info.c) */
     struct info_prop *infos;
     int32_t ninfos, capinfos;
@@ -540,6 +548,14 @@ _Noreturn void bas_mem_bad(bas_vm *vm, uint32_t a);
 /* Storage [p, p + n) is freed: its blocks lose their addresses. */
 void bas_mem_forget(bas_vm *vm, const void *p, size_t n);
 void bas_mem_free(bas_vm *vm);
+
+/* ---- eval.c: EVAL and EXECUTE ------------------------------------------ */
+/* Keep room after the program for EVAL / EXECUTE lines (after a load and
+ * after a prompt line is tokenised); 0 or -1 when out of memory. */
+int bas_eval_reserve(bas_vm *vm);
+/* At the end of a run: drop EVAL / EXECUTE lines an error left behind. */
+void bas_eval_cleanup(bas_vm *vm);
+int bas_eval_register(bas_vm *vm);
 
 /* ---- format.c ---------------------------------------------------------- */
 int bas_fmt_float(double f, char *out);  /* PRINT / STR$(x); returns length */

@@ -53,6 +53,7 @@ bas_status bas_exec_line(bas_vm *vm, const char *text, size_t len)
         if (st != BAS_OK)
             return st;
     }
+    bas_eval_cleanup(vm);
     char buf[MAXLINE + 2];
     int n = bas_clean_line(text, len, buf, MAXLINE + 1);
     if (n > MAXLINE)
@@ -66,6 +67,8 @@ bas_status bas_exec_line(bas_vm *vm, const char *text, size_t len)
         if (vm->ntoks < vm->captoks || grow_toks(vm) == 0) {
             memset(&vm->toks[vm->ntoks], 0, sizeof(tok));
             vm->toks[vm->ntoks++].k = TK_END;
+            if (bas_eval_reserve(vm))
+                goto out;
             vm->imm_first = first;
             vm->stmt_pc = first;
             vm->brk = 0;
@@ -80,6 +83,7 @@ bas_status bas_exec_line(bas_vm *vm, const char *text, size_t len)
             vm->imm_first = INT32_MAX;
         }
     }
+out:
     vm->ntoks = ntoks;
     vm->nlines = nlines;
     vm->ntext = ntext;
@@ -89,6 +93,7 @@ bas_status bas_exec_line(bas_vm *vm, const char *text, size_t len)
 
 bas_status bas_continue(bas_vm *vm)
 {
+    bas_eval_cleanup(vm);
     if (!vm->loaded || vm->cont_pc < 0 || vm->cont_pc >= vm->ntoks)
         return prompt_error(vm, "Cannot continue");
     vm->stmt_pc = vm->cont_pc;

@@ -145,6 +145,8 @@ static int name_char(int c)
 static tok *push(bas_vm *vm, int k, int col, int len)
 {
     if (vm->ntoks == vm->captoks) {
+        if (vm->frozen)
+            return NULL;
         int cap = vm->captoks ? vm->captoks * 2 : 4096;
         tok *n = realloc(vm->toks, (size_t)cap * sizeof *n);
         if (!n)
@@ -165,6 +167,8 @@ static int add_string(bas_vm *vm, const char *s, int n)
     if (n == 0)
         return (int)vm->nstrpool;
     if (vm->nstrpool + (size_t)n > vm->capstrpool) {
+        if (vm->frozen)
+            return -1;
         size_t cap = vm->capstrpool ? vm->capstrpool * 2 : 4096;
         while (cap < vm->nstrpool + (size_t)n)
             cap *= 2;

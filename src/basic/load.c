@@ -27,10 +27,13 @@ static void reset_program(bas_vm *vm)
     vm->lasterr_line = 0;
 }
 
-static int grow(void **p, int32_t *cap, int32_t need, size_t elem)
+/* growth is refused while an EVAL line is tokenised (bas_vm.frozen) */
+static int grow(const bas_vm *vm, void **p, int32_t *cap, int32_t need, size_t elem)
 {
     if (need <= *cap)
         return 0;
+    if (vm->frozen)
+        return -1;
     int32_t c = *cap ? *cap : 256;
     while (c < need)
         c *= 2;
@@ -94,9 +97,11 @@ static int comment_marker(const char *s, int n, const char *m)
 /* Append a line record and its text (n bytes); -1 when out of memory. */
 int bas_add_line(bas_vm *vm, int src_no, const char *s, int n)
 {
-    if (grow((void **)&vm->lines, &vm->caplines, vm->nlines + 1, sizeof(line)))
+    if (grow(vm, (void **)&vm->lines, &vm->caplines, vm->nlines + 1, sizeof(line)))
         return -1;
     if (vm->ntext + (size_t)n + 1 > vm->captext) {
+        if (vm->frozen)
+            return -1;
         size_t c = vm->captext ? vm->captext * 2 : 8192;
         while (c < vm->ntext + (size_t)n + 1)
             c *= 2;
@@ -182,7 +187,7 @@ static int register_subs(bas_vm *vm)
         sym *sy = &vm->syms[nm->x];
         if (sy->sub >= 0)
             return prerun_error(vm, li, "Duplicate name");
-        if (grow((void **)&vm->subs, &vm->capsubs, vm->nsubs + 1, sizeof(sub)))
+        if (grow(vm, (void **)&vm->subs, &vm->capsubs, vm->nsubs + 1, sizeof(sub)))
             return BAS_NOMEM;
         if (vm->nsubs >= 512)
             return prerun_error(vm, li, "Too many subroutines and functions");
@@ -243,7 +248,7 @@ static int collect_data(bas_vm *vm)
         int k = pc ? vm->toks[pc - 1].k : TK_EOL;
         if (k != TK_EOL && k != TK_COLON)
             continue;
-        if (grow((void **)&vm->datas, &vm->capdatas, vm->ndatas + 1, sizeof(int32_t)))
+        if (grow(vm, (void **)&vm->datas, &vm->capdatas, vm->ndatas + 1, sizeof(int32_t)))
             return -1;
         vm->datas[vm->ndatas++] = pc;
     }
@@ -394,7 +399,7 @@ bas_status bas_load(bas_vm *vm, const char *src, size_t len, const char *name)
         if (bad) {
             /* the statement fails when it runs, like other lexical errors */
             tok *t = NULL;
-            if (vm->ntoks < vm->captoks || !grow((void **)&vm->toks, &vm->captoks, vm->ntoks + 1, sizeof(tok)))
+            if (vm->ntoks < vm->captoks || !grow(vm, (void **)&vm->toks, &vm->captoks, vm->ntoks + 1, sizeof(tok)))
                 t = &vm->toks[vm->ntoks++];
             if (!t) {
                 st = BAS_NOMEM;
@@ -416,7 +421,7 @@ bas_status bas_load(bas_vm *vm, const char *src, size_t len, const char *name)
     free(joined);
     if (st != BAS_OK)
         return st;
-    if (grow((void **)&vm->toks, &vm->captoks, vm->ntoks + 1, sizeof(tok)))
+    if (grow(vm, (void **)&vm->toks, &vm->captoks, vm->ntoks + 1, sizeof(tok)))
         return BAS_NOMEM;
     memset(&vm->toks[vm->ntoks], 0, sizeof(tok));
     vm->toks[vm->ntoks].k = TK_END;
@@ -426,5 +431,6 @@ bas_status bas_load(bas_vm *vm, const char *src, size_t len, const char *name)
     if (collect_data(vm))
         return BAS_NOMEM;
     vm->loaded = 1;
-    return BAS_OK;
+    vm->tmp_depth = 0;
+    return bas_eval_reserve(vm) ? BAS_NOMEM : BAS_OK;
 }

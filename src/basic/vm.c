@@ -487,6 +487,7 @@ bas_status bas_run(bas_vm *vm)
         return BAS_ERROR;
     }
     reset_run(vm);
+    bas_eval_cleanup(vm);
     return bas_run_at(vm, 0);
 }
 

@@ -1,0 +1,3 @@
+' an error inside EVAL's expression is reported at the program line
+x = 1
+PRINT EVAL("x +")

@@ -382,6 +382,14 @@ struct bas_vm {
     } irqs[8];
     int nirqs;
     int in_int;          /* an interrupt routine runs (never nested) */
+    /* ON KEY target (any key waiting) and ON KEY ascii, target (that key,
+     * taken out of the input stream, st_input.c) */
+    struct onkey {
+        int32_t sub, target_pc;
+        uint8_t on;
+    } onkey_any, onkey_one;
+    int key_select;      /* ON KEY ascii's code, 1..255 */
+    int key_hit;         /* that key arrived and its routine has not run */
 
     /* the simulated address space of PEEK / POKE / MEMORY (memmap.c):
      * blocks sorted by base, placed when a program first takes an address */
@@ -529,6 +537,9 @@ int bas_input_register(bas_vm *vm);             /* INKEY$, INPUT$, EOF */
 /* ---- st_event.c: SETTICK, IRETURN, running interrupt routines ----------- */
 int bas_st_event(bas_vm *vm, int kw, int pc);
 void bas_check_ticks(bas_vm *vm);         /* before a statement */
+int bas_st_onkey(bas_vm *vm, int pc);     /* ON KEY ...; pc at KEY */
+void bas_key_count(bas_vm *vm);           /* ticks_on after a change */
+int bas_con_pending(bas_vm *vm);          /* st_input.c: a key waits */
 double bas_next_tick_ms(const bas_vm *vm); /* earliest due time, or -1 */
 int bas_irq_register(bas_vm *vm, int start, int end); /* bas_arg_interrupt */
 

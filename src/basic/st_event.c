@@ -17,7 +17,13 @@ static void count_on(bas_vm *vm)
         n += vm->ticks[i].on && !vm->ticks[i].paused;
     for (int i = 0; i < vm->nirqs; i++)
         n += vm->irqs[i].posted;
+    n += vm->onkey_any.on + vm->onkey_one.on;
     vm->ticks_on = n;
+}
+
+void bas_key_count(bas_vm *vm)
+{
+    count_on(vm);
 }
 
 /* The target of an interrupt, tokens [start, end): a SUB without
@@ -184,6 +190,18 @@ static void run_routine(bas_vm *vm, int32_t si, int32_t target_pc)
  * SETTICK). */
 void bas_check_ticks(bas_vm *vm)
 {
+    /* the firmware's CheckInterrupts tests the keys first: ON KEY ascii,
+     * then ON KEY (a key waiting; the routine should read it, or it runs
+     * again straight after) */
+    if (vm->onkey_one.on && (vm->key_hit || (bas_con_pending(vm), vm->key_hit))) {
+        vm->key_hit = 0;
+        run_routine(vm, vm->onkey_one.sub, vm->onkey_one.target_pc);
+        return;
+    }
+    if (vm->onkey_any.on && bas_con_pending(vm)) {
+        run_routine(vm, vm->onkey_any.sub, vm->onkey_any.target_pc);
+        return;
+    }
     double now = bas_now_ms(vm);
     for (int i = 0; i < vm->nirqs; i++) {
         struct irq *q = &vm->irqs[i];
@@ -202,6 +220,66 @@ void bas_check_ticks(bas_vm *vm)
         run_routine(vm, tk->sub, tk->target_pc);
         return;
     }
+}
+
+/* 1 if tokens [s, e) are the number 0 (which turns the interrupt off) */
+static int is_zero(const bas_vm *vm, int s, int e)
+{
+    return e == s + 1 && vm->toks[s].k == TK_INT && vm->toks[s].v.i == 0;
+}
+
+/* ON KEY target | ON KEY 0 | ON KEY ascii, target | ON KEY ascii, 0;
+ * pc is at KEY. A target is a SUB without parameters or a label / line
+ * number whose routine ends in IRETURN, as SETTICK's. */
+int bas_st_onkey(bas_vm *vm, int pc)
+{
+    int p = pc + 1;
+    int starts[2] = {p, p}, ends[2] = {p, p}, n = 0, depth = 0;
+    for (int q = p;; q++) {
+        const tok *t = &vm->toks[q];
+        if (bas_stmt_end(t) || (depth == 0 && t->k == TK_COMMA)) {
+            if (n >= 2) /* a third argument */
+                bas_raise(vm, "Invalid syntax");
+            ends[n++] = q;
+            if (bas_stmt_end(t))
+                break;
+            starts[n] = q + 1;
+            continue;
+        }
+        depth += TOK_OPENS(t) ? 1 : t->k == TK_RP ? -1 : 0;
+    }
+    if (starts[0] == ends[0])
+        bas_raise(vm, "Invalid syntax");
+    if (n == 1) {
+        struct onkey *k = &vm->onkey_any;
+        if (is_zero(vm, starts[0], ends[0])) {
+            k->on = 0;
+        } else {
+            parse_target(vm, starts[0], ends[0], &k->sub, &k->target_pc);
+            k->on = 1;
+        }
+        count_on(vm);
+        return ends[0];
+    }
+    int q = starts[0];
+    int64_t code = bas_eval_int(vm, &q);
+    if (q != ends[0])
+        bas_raise(vm, "Expression syntax");
+    if (code < 0 || code > 255)
+        bas_range(vm, code, 0, 255);
+    struct onkey *k = &vm->onkey_one;
+    if (code == 0 || is_zero(vm, starts[1], ends[1])) {
+        k->on = 0;
+    } else {
+        if (starts[1] == ends[1])
+            bas_raise(vm, "Invalid syntax");
+        parse_target(vm, starts[1], ends[1], &k->sub, &k->target_pc);
+        k->on = 1;
+        vm->key_select = (int)code;
+    }
+    vm->key_hit = 0;
+    count_on(vm);
+    return ends[1];
 }
 
 int bas_st_event(bas_vm *vm, int kw, int pc)

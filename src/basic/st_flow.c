@@ -3,6 +3,8 @@
  * Jump targets are found by static nesting once and cached in the token. */
 #include "bas_int.h"
 
+#include <string.h>
+
 
 static int goto_cached(bas_vm *vm, int kwpc, int tpc)
 {
@@ -473,6 +475,9 @@ static int st_on(bas_vm *vm, int pc)
     int p = pc + 1;
     if (bas_is_kw(&vm->toks[p], KW_ERROR))
         return bas_st_io(vm, KW_ON, pc);
+    if (vm->toks[p].k == TK_NAME && vm->toks[p].sub == 0 &&
+        !strcmp(vm->syms[vm->toks[p].x].name, "KEY") && !(vm->toks[p].flags & TF_PAREN))
+        return bas_st_onkey(vm, p);
     int64_t n = bas_eval_int(vm, &p);
     if (n < 0 || n > 255)
         bas_range(vm, n, 0, 255);

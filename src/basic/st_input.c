@@ -53,6 +53,31 @@ void bas_channel_write(bas_vm *vm, int ch, const char *s, size_t n)
 /* The next console byte; wait = 0 gives BAS_IN_NONE when none is pending.
  * Waiting ends the run (THROW_NOINPUT) when the host says no byte can come,
  * or breaks. Interrupts do not run meanwhile, as on the firmware. */
+/* host->in with ON KEY ascii's key taken out of the stream (it only
+ * flags its interrupt, as the firmware's console receiver does) */
+static int host_in(bas_vm *vm, int wait)
+{
+    for (;;) {
+        int c = vm->host.in ? vm->host.in(vm->host.ctx, wait) : wait ? BAS_IN_EOF : BAS_IN_NONE;
+        if (c >= 0 && vm->onkey_one.on && (c & 255) == vm->key_select) {
+            vm->key_hit = 1;
+            continue;
+        }
+        return c;
+    }
+}
+
+int bas_con_pending(bas_vm *vm)
+{
+    if (vm->in_peek >= 0)
+        return 1;
+    int c = host_in(vm, 0);
+    if (c < 0)
+        return 0;
+    vm->in_peek = c & 255;
+    return 1;
+}
+
 static int con_getc(bas_vm *vm, int wait)
 {
     if (vm->in_peek >= 0) {
@@ -61,10 +86,10 @@ static int con_getc(bas_vm *vm, int wait)
         return c;
     }
     if (!wait)
-        return vm->host.in ? vm->host.in(vm->host.ctx, 0) : BAS_IN_NONE;
+        return host_in(vm, 0);
     bas_flush(vm); /* the prompt is shown before the wait */
     for (;;) {
-        int c = vm->host.in ? vm->host.in(vm->host.ctx, 1) : BAS_IN_EOF;
+        int c = host_in(vm, 1);
         if (c >= 0)
             return c & 255;
         if (vm->brk)

@@ -448,6 +448,9 @@ static void reset_state(bas_vm *vm, int keep)
     memset(vm->ticks, 0, sizeof vm->ticks);
     memset(vm->irqs, 0, sizeof vm->irqs);
     vm->nirqs = 0;
+    memset(&vm->onkey_any, 0, sizeof vm->onkey_any);
+    memset(&vm->onkey_one, 0, sizeof vm->onkey_one);
+    vm->key_hit = 0;
     vm->ticks_on = 0;
     vm->in_int = 0;
     if (vm->host.console)

@@ -238,11 +238,11 @@ int bas_st_onkey(bas_vm *vm, int pc)
     for (int q = p;; q++) {
         const tok *t = &vm->toks[q];
         if (bas_stmt_end(t) || (depth == 0 && t->k == TK_COMMA)) {
-            if (n >= 2) /* a third argument */
-                bas_raise(vm, "Invalid syntax");
             ends[n++] = q;
             if (bas_stmt_end(t))
                 break;
+            if (n >= 2) /* a third argument follows */
+                bas_raise(vm, "Invalid syntax");
             starts[n] = q + 1;
             continue;
         }

@@ -19,6 +19,8 @@ static void count_on(bas_vm *vm)
         n += vm->irqs[i].posted;
     n += vm->onkey_any.on + vm->onkey_one.on;
     vm->ticks_on = n;
+    if (n)
+        bas_attend(vm);
 }
 
 void bas_key_count(bas_vm *vm)
@@ -178,6 +180,7 @@ static void run_routine(bas_vm *vm, int32_t si, int32_t target_pc)
         bas_gosub(vm, target_pc);
     vm->stmt_pc = at;
     vm->in_int = 0;
+    bas_attend(vm); /* another may be due already */
     vm->on_error = on_error;
     vm->skip = skip;
     vm->errno_ = err;

@@ -645,6 +645,16 @@ int bas_eval_reserve(bas_vm *vm);
 void bas_eval_cleanup(bas_vm *vm);
 int bas_eval_register(bas_vm *vm);
 
+/* ---- regular expressions (regex_posix.c) -------------------------------------- */
+/* The first match of the POSIX basic regular expression pat (pn bytes; a
+ * NUL ends it) in s (n bytes): its 0-based index, *mlen its length; -1 and
+ * *mlen = 0 when none. A bad pattern raises "Regular expression: why". */
+int64_t bas_regex_find(bas_vm *vm, const uint8_t *s, size_t n, const uint8_t *pat,
+                       size_t pn, int64_t *mlen);
+/* Store size in the numeric variable named by tokens [pc, end), creating
+ * it if it does not exist ("Invalid variable" for a string or no name). */
+void bas_regex_size(bas_vm *vm, int pc, int end, int64_t size);
+
 /* ---- format.c ---------------------------------------------------------- */
 int bas_fmt_float(double f, char *out);  /* PRINT / STR$(x); returns length */
 int bas_fmt_int(int64_t i, char *out);

@@ -158,6 +158,61 @@ static void fn_instr(bas_vm *vm, const val *a, int n, val *out)
         }
 }
 
+/* The token after argument [p, ...): the ',' or ')' that ends it. */
+static int arg_end(bas_vm *vm, int p)
+{
+    int depth = 0;
+    for (;; p++) {
+        const tok *t = &vm->toks[p];
+        if (t->k <= TK_COLON)
+            bas_raise(vm, "No closing bracket");
+        if (depth == 0 && (t->k == TK_COMMA || t->k == TK_RP))
+            return p;
+        depth += TOK_OPENS(t) ? 1 : t->k == TK_RP ? -1 : 0;
+    }
+}
+
+/* INSTR([start,] text$, search$ [, size]): with the size variable the
+ * search string is a regular expression and size gets the match's
+ * length. Whether the first argument is start decides what the third is,
+ * as the firmware tells them apart by its type. */
+static void instr_call(bas_vm *vm, int *pc, val *a, val *out)
+{
+    int n = 0;
+    for (;;) {
+        if (vm->toks[*pc].k == TK_RP)
+            break;
+        int regex = n == 3 || (n == 2 && a[0].t == T_STR);
+        if (regex) {
+            int e = arg_end(vm, *pc);
+            const val *s = sarg(vm, &a[n - 2]);
+            const val *f = sarg(vm, &a[n - 1]);
+            int64_t start = n == 3 ? iarg(vm, &a[0], 0, 255) : 1;
+            if (start < 1)
+                start = 1;
+            int64_t len = 0, at = -1;
+            if (start <= s->n)
+                at = bas_regex_find(vm, s->s + start - 1, (size_t)(s->n - start + 1),
+                                    f->s, (size_t)f->n, &len);
+            bas_regex_size(vm, *pc, e, len);
+            *pc = e;
+            if (vm->toks[*pc].k != TK_RP)
+                bas_raise(vm, "Argument count");
+            bas_expect_rp(vm, pc);
+            ires(out, at < 0 ? 0 : at + start);
+            return;
+        }
+        bas_eval(vm, pc, &a[n++]);
+        if (vm->toks[*pc].k != TK_COMMA)
+            break;
+        (*pc)++;
+    }
+    bas_expect_rp(vm, pc);
+    if (n < 2)
+        bas_raise(vm, "Argument count");
+    fn_instr(vm, a, n, out);
+}
+
 static void fn_tab(bas_vm *vm, const val *a, val *out)
 {
     int64_t col = iarg(vm, &a[0], 1, 255) - 1;
@@ -218,8 +273,7 @@ void bas_fn_str(bas_vm *vm, int fn, int *pc, val *out)
         return;
     }
     case FN_INSTR:
-        bas_fn_args(vm, pc, a, 2, 3, &n);
-        fn_instr(vm, a, n, out);
+        instr_call(vm, pc, a, out);
         return;
     case FN_UCASE:
     case FN_LCASE: {

@@ -131,6 +131,52 @@ static void b64(bas_vm *vm, bas_args *a)
     set_len(&d, o);
 }
 
+/* LONGSTRING AES128 ENCRYPT|DECRYPT CBC|ECB|CTR key, in%(), out%() [, iv] */
+static void aes(bas_vm *vm, bas_args *a)
+{
+    int encrypt;
+    int mode = bas_aes_mode(vm, a, &encrypt);
+    if (mode < 0)
+        bas_lib_syntax(vm);
+    int ivmode = mode != AES_ECB;
+    int n = bas_arg_count(a);
+    if (n < 3 || n > (ivmode && encrypt ? 4 : 3))
+        bas_lib_syntax(vm);
+    uint8_t key[16], iv[16];
+    bas_aes_block16(vm, a, 0, key, "Key");
+    if (ivmode && encrypt && n == 4)
+        bas_aes_block16(vm, a, 3, iv, "Initialisation vector");
+    lstr s, d;
+    lget(vm, a, 1, 2, &s);
+    if (s.len % 16)
+        bas_raise(vm, "input must be multiple of 16 elements long");
+    if (ivmode && !encrypt && s.len < 16)
+        bas_raise(vm, "input must be multiple of 16 elements long");
+    lget(vm, a, 2, 3, &d);
+    int64_t res = s.len + (ivmode ? (encrypt ? 16 : -16) : 0);
+    if (d.cap < res)
+        bas_raise(vm, "Output array too small");
+    if (ivmode && encrypt && n == 3)
+        bas_aes_random_iv(vm, iv);
+    /* in and out may be the same array: work on a copy */
+    uint8_t *buf = bas_alloc(vm, (size_t)s.len + 16);
+    memcpy(buf + 16, s.bytes, (size_t)s.len);
+    uint8_t *data = buf + 16;
+    size_t dn = (size_t)s.len;
+    if (ivmode && !encrypt) {
+        memcpy(iv, data, 16);
+        data += 16;
+        dn -= 16;
+    }
+    bas_aes_crypt(vm, mode, encrypt, key, ivmode ? iv : NULL, data, dn);
+    if (ivmode && encrypt) {
+        memcpy(buf, iv, 16);
+        data = buf;
+    }
+    memmove(d.bytes, data, (size_t)res);
+    set_len(&d, res);
+}
+
 static void cmd_longstring(bas_vm *vm, bas_args *a, void *ud)
 {
     (void)ud;
@@ -233,7 +279,7 @@ static void cmd_longstring(bas_vm *vm, bas_args *a, void *ud)
     } else if (bas_arg_word(a, "BASE64")) {
         b64(vm, a);
     } else if (bas_arg_word(a, "AES128")) {
-        bas_raise(vm, "LONGSTRING AES128 is not supported by raymite");
+        aes(vm, a);
     } else {
         bas_raise(vm, "Invalid option");
     }
@@ -324,13 +370,24 @@ static bas_value fn_linstr(bas_vm *vm, bas_args *a, void *ud)
     int n = bas_arg_count(a);
     if (n < 2 || n > 4)
         bas_raise(vm, "Argument count");
-    if (n == 4)
-        bas_raise(vm, "LINSTR regular expressions are not supported by raymite");
     int64_t start = n >= 3 && bas_arg_present(a, 2) ? bas_arg_int(a, 2, INT64_MIN, INT64_MAX) - 1 : 0;
     lstr s;
     lget(vm, a, 0, 1, &s);
     size_t fl;
     const char *f = bas_arg_str(a, 1, &fl);
+    if (n == 4) {
+        /* the 4th argument: the regular expression's match length */
+        int64_t len = 0, at = -1;
+        if (start < 0)
+            start = 0;
+        if (start <= s.len)
+            at = bas_regex_find(vm, s.bytes + start, (size_t)(s.len - start),
+                                (const uint8_t *)f, fl, &len);
+        int p, e;
+        bas_arg_span(a, 3, &p, &e);
+        bas_regex_size(vm, p, e, len);
+        return bas_int(at < 0 ? 0 : at + 1 + start);
+    }
     if (start > s.len || start < 0 || fl == 0 || s.len == 0 || (int64_t)fl > s.len - start)
         return bas_int(0);
     for (int64_t i = start; i + (int64_t)fl <= s.len; i++)

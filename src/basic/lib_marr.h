@@ -43,6 +43,18 @@ void bas_array_insert(bas_vm *vm, bas_args *a);
 /* Determinant of the n x n matrix m (destroyed), by elimination. */
 double bas_math_det(double *m, int n);
 
+/* AES-128 (lib_aes.c), shared by MATH AES128 and LONGSTRING AES128. */
+enum { AES_ECB, AES_CBC, AES_CTR };
+/* ENCRYPT|DECRYPT then CBC|ECB|CTR: the mode, or -1 */
+int bas_aes_mode(bas_vm *vm, bas_args *a, int *encrypt);
+/* argument i: 16 bytes (string, integer or float array); what names it */
+void bas_aes_block16(bas_vm *vm, bas_args *a, int i, uint8_t out[16], const char *what);
+void bas_aes_random_iv(bas_vm *vm, uint8_t iv[16]);
+/* n bytes (a multiple of 16) in place; iv NULL for ECB */
+void bas_aes_crypt(bas_vm *vm, int mode, int encrypt, const uint8_t key[16], const uint8_t iv[16],
+                   uint8_t *data, size_t n);
+void bas_math_aes(bas_vm *vm, bas_args *a);
+
 int bas_lib_math_register(bas_vm *vm);
 int bas_lib_array_register(bas_vm *vm);
 int bas_lib_long_register(bas_vm *vm);

@@ -776,8 +776,12 @@ static void cmd_math(bas_vm *vm, bas_args *a, void *ud)
         bas_mt_seed(vm, (uint32_t)s);
         return;
     }
-    static const char *const absent[] = {"SENSORFUSION", "PID", "AES128", "SINC"};
-    for (int i = 0; i < 4; i++)
+    if (bas_arg_word(a, "AES128")) {
+        bas_math_aes(vm, a);
+        return;
+    }
+    static const char *const absent[] = {"SENSORFUSION", "PID", "SINC"};
+    for (int i = 0; i < 3; i++)
         if (bas_arg_word(a, absent[i]))
             bas_raisef(vm, "MATH %s is not supported by raymite", absent[i]);
     bas_raise(vm, "Invalid command");

@@ -4,6 +4,7 @@
  * written; the firmware's checks and texts where it has them. */
 #include "lib_marr.h"
 
+#include <stdint.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -27,8 +28,19 @@ static uint8_t *var_place(bas_vm *vm, int pc, int end, var **vout)
     const tok *t = &vm->toks[pc];
     if (pc >= end || t->k != TK_NAME)
         bas_raise(vm, "Invalid variable");
+    int p = pc;
+    lval lv;
+    /* a structure or a member (p, p.x, ps(2).name$): the struct layer's
+     * place, inside the structure's one block */
+    if (!(vm->toks[pc + 1].k == TK_LP && vm->toks[pc + 2].k == TK_RP) &&
+        bas_struct_place(vm, &p, &lv)) {
+        if (p != end)
+            bas_lib_syntax(vm);
+        *vout = lv.v;
+        return lv.p;
+    }
     var *v = bas_lookup(vm, t, 0);
-    int p = pc + 1;
+    p = pc + 1;
     uint8_t *host;
     if (p < end && vm->toks[p].k == TK_LP) {
         if (vm->toks[p + 1].k == TK_RP) {
@@ -235,6 +247,9 @@ static void cmd_poke(bas_vm *vm, bas_args *a, void *ud)
  * the whole span must lie in one variable. */
 static uint8_t *span(bas_vm *vm, uint32_t at, int64_t n, int64_t step, int es)
 {
+    /* n is at most 2^32 here, step 2^16, es 8: the product cannot wrap */
+    if ((uint64_t)n > 0xFFFFFFFFu)
+        bas_mem_host(vm, at, SIZE_MAX); /* raises: names the block's end */
     uint64_t bytes = (uint64_t)(n - 1) * (uint64_t)step * (uint64_t)es + (uint64_t)es;
     if (bytes > 0xFFFFFFFFu)
         bas_mem_bad(vm, at);
@@ -440,15 +455,17 @@ static size_t page_up(size_t n)
     return (n + FW_PAGE - 1) & ~(size_t)(FW_PAGE - 1);
 }
 
-static void count_var(const var *v, int *cnt, size_t *heap)
+static void count_var(const bas_vm *vm, const var *v, int *cnt, size_t *heap)
 {
     ++*cnt;
     if (v->flags & V_REF)
         return;
     if (v->flags & V_ARRAY)
-        *heap += page_up((size_t)v->count * (v->type == T_STR ? (size_t)v->cap + 1 : 8));
+        *heap += page_up((size_t)v->count * bas_var_esize(vm, v));
     else if (v->type == T_STR)
         *heap += 256;
+    else if (v->type == T_STRUCT)
+        *heap += page_up(v->bytes);
 }
 
 static void line_out(bas_vm *vm, int k, int pct, const char *what)
@@ -489,11 +506,11 @@ static void mem_report(bas_vm *vm)
     int cnt = 0;
     size_t heap = 0;
     for (var *v = vm->globals; v; v = v->gnext)
-        count_var(v, &cnt, &heap);
+        count_var(vm, v, &cnt, &heap);
     for (var *v = vm->statics; v; v = v->gnext)
-        count_var(v, &cnt, &heap);
+        count_var(vm, v, &cnt, &heap);
     for (int i = 0; i < vm->nlocals; i++)
-        count_var(&vm->locals[i], &cnt, &heap);
+        count_var(vm, &vm->locals[i], &cnt, &heap);
     size_t ram = FW_HEAP + (size_t)FW_VARS * FW_VARSIZE;
     size_t used = (size_t)cnt * FW_VARSIZE + heap;
     int vsize = (int)((used + 512) / 1024);

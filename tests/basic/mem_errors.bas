@@ -55,3 +55,9 @@ s
 ON ERROR SKIP : PRINT PEEK(INTEGER addr%) : t "freed local"
 ERASE a%
 ON ERROR SKIP : PRINT PEEK(BYTE p%) : t "erased"
+' a huge count cannot wrap the span check
+DIM h%(1)
+ph% = PEEK(VARADDR h%())
+ON ERROR SKIP : MEMORY SET INTEGER ph%, 1, &H4000000000000000, &HFFFF : t "huge count"
+ON ERROR SKIP : MEMORY COPY ph%, ph%, &H7FFFFFFFFFFFFFFF : t "huge copy"
+PRINT h%(0); h%(1)

@@ -11,7 +11,10 @@
 #include "bas.h"
 #include "fs.h"
 #include "gfx.h"
+#include "gfx_blit.h"
 #include "gfx_sprite.h"
+#include "gfx_draw3d.h"
+#include "gfx_tilemap.h"
 #include "plat.h"
 #include "raymite/ray.h"
 
@@ -19,6 +22,7 @@ typedef struct bind_ctx {
     ray_state ray;       /* the engine (malloc hooks) */
     gfx_state gfx;       /* display: MODE, N/F/L/T/2, drawing state */
     gfx_sprites sprites; /* sprite buffers 1-64, shared with RAY SPRITE */
+    gfx_blits blits;     /* BLIT READ / LOAD buffers 1-64 (cmd_blit.c) */
     plat *plat;          /* clock, keys, frames; NULL: INKEY$ is always
                             empty, KEYDOWN 0, waits return at once */
     au_mixer *audio;     /* PLAY's state; the platform pulls its samples */
@@ -39,9 +43,14 @@ typedef struct bind_ctx {
                             the current folder); owned */
     fs_ctx fs;           /* drives A: and B:, cwd, sandbox (bind_files.h) */
     struct bind_files *files; /* open files #1-#10, DIR$ state; owned */
+    struct bind_flash *flash; /* flash slots, the prompt's program memory
+                                 (bind_flash.h); owned */
     char *prog_text;     /* the program running now, as loaded (RUN alone); owned */
     size_t prog_len;
     char cmdline[256];   /* MM.CMDLINE$ (cmd_chain.c) */
+    gfx_tilemaps tilemaps; /* TILEMAP maps and tile sprites (cmd_tilemap.c) */
+    int64_t *tm_data;    /* TILEMAP's DATA being read (freed at program end) */
+    gfx_3d d3;           /* DRAW3D objects and cameras (cmd_draw3d.c) */
 } bind_ctx;
 
 /* Prepares b in the boot mode (MODE 1) with empty sprites and a closed

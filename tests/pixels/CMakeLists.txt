@@ -24,3 +24,18 @@ if(Python3_Interpreter_FOUND)
                    $<TARGET_FILE:raymite>)
   set_tests_properties(pixels.load_bmp PROPERTIES TIMEOUT 120)
 endif()
+# TILEMAP (and FLASH LOAD IMAGE's slots) against tilemap.py's per-pixel model,
+# its functions against hand-worked values, its error texts
+if(Python3_Interpreter_FOUND)
+  add_test(NAME pixels.tilemap
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tilemap.py
+                   $<TARGET_FILE:raymite>)
+  set_tests_properties(pixels.tilemap PROPERTIES TIMEOUT 120)
+endif()
+# DRAW3D against draw3d.py's model of the manual's camera and painter's order
+if(Python3_Interpreter_FOUND)
+  add_test(NAME pixels.draw3d
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/draw3d.py
+                   $<TARGET_FILE:raymite>)
+  set_tests_properties(pixels.draw3d PROPERTIES TIMEOUT 120)
+endif()

@@ -162,6 +162,9 @@ void con_state_load(console *c); /* at the start */
 /* $XDG_STATE_HOME/raymite into dir (made when make); -1 when there is none. */
 int con_state_dir(char *dir, size_t cap, int make);
 
+/* ---- HELP (help.c) ------------------------------------------------------ */
+int con_help_register(console *c);
+
 /* ---- VAR SAVE / RESTORE / CLEAR (vars.c) -------------------------------- */
 int con_vars_register(console *c);
 /* Erases the saved variables (VAR CLEAR, NEW, a program loaded). */

@@ -328,5 +328,5 @@ int con_register(console *c)
            bas_add_command(vm, "AUTOSAVE", cmd_autosave, c) ||
            bas_add_command(vm, "EDIT", cmd_edit, c) ||
            bas_add_function(vm, "MM.CMDLINE$", fun_cmdline, c, BAS_FN_BARE) ||
-           con_vars_register(c) || con_options_register(c);
+           con_vars_register(c) || con_help_register(c) || con_options_register(c);
 }

@@ -36,6 +36,10 @@ typedef struct bind_ctx {
     /* SPRITE INTERRUPT / STINTERRUPT routines: handle + 1 (0 = none),
      * posted when the engine reports a collision (cmd_sprite.c) */
     int spr_irq, spr_st_irq;
+    /* GAMEPAD INTERRUPT ENABLE n (cmd_gamepad.c): handle + 1, the mask,
+     * the buttons last seen */
+    int pad_irq[PLAT_PADS + 1];
+    unsigned pad_mask[PLAT_PADS + 1], pad_last[PLAT_PADS + 1];
     bas_vm *vm;          /* set by bind_register */
     char *base_dir;      /* folder relative file names start from ("" =
                             the current folder); owned */

@@ -22,6 +22,10 @@ bool bind_line_arrays(bas_vm *vm, bas_args *a, void *ud);
 bool bind_box_arrays(bas_vm *vm, bas_args *a, void *ud);
 int bind_sprite_register(bind_ctx *b, bas_vm *vm);
 int bind_blit_register(bind_ctx *b, bas_vm *vm); /* cmd_blit.c */
+/* GAMEPAD and DEVICE() (cmd_gamepad.c); bind_pad_poll posts GAMEPAD
+ * INTERRUPT routines whose buttons changed (from bind_check_stop). */
+int bind_gamepad_register(bind_ctx *b, bas_vm *vm);
+void bind_pad_poll(bind_ctx *b);
 int bind_input_register(bind_ctx *b, bas_vm *vm);
 int bind_ray_register(bind_ctx *b, bas_vm *vm);
 int bind_ray_fun_register(bind_ctx *b, bas_vm *vm);

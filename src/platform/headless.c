@@ -37,6 +37,9 @@ typedef struct headless {
     size_t next_event;
     held_key holds[PLAT_HELD_MAX];
     int nholds;
+    /* gamepad buttons of the script still held: pad, bit, release tick */
+    struct { int pad, bit; long release; } pad_holds[64];
+    int npad_holds;
     long max_frames;
     int64_t max_t;      /* --seconds as clock units, 0 = no limit */
     char *shot;
@@ -132,6 +135,56 @@ static void audio_to(plat *p, int64_t t)
         p->audio_fn(p->audio_ctx, NULL, (size_t)(n - rec));
 }
 
+static void pad_plug(plat_pad *pd, bool on)
+{
+    memset(pd, 0, sizeof *pd);
+    if (on) {
+        pd->connected = true;
+        pd->type = PLAT_PAD_TYPE;
+        pd->lx = pd->ly = pd->rx = pd->ry = 128;
+    }
+}
+
+/* A gamepad item of the key script takes effect. */
+static void pad_event(plat *p, const plat_key_event *ev)
+{
+    headless *h = H(p);
+    plat_pad *pd = &p->pads[ev->pad];
+    switch (ev->pad_kind) {
+    case PLAT_PAD_ON:
+    case PLAT_PAD_OFF:
+        pad_plug(pd, ev->pad_kind == PLAT_PAD_ON);
+        for (int i = 0; i < h->npad_holds;)
+            if (h->pad_holds[i].pad == ev->pad)
+                h->pad_holds[i] = h->pad_holds[--h->npad_holds];
+            else
+                i++;
+        break;
+    case PLAT_PAD_AXIS: {
+        int *ax[6] = {&pd->lx, &pd->ly, &pd->rx, &pd->ry, &pd->l, &pd->r};
+        if (pd->connected)
+            *ax[ev->pad_what] = ev->pad_value;
+        break;
+    }
+    default:
+        if (!pd->connected)
+            break;
+        pd->buttons |= 1u << ev->pad_what;
+        for (int i = 0; i < h->npad_holds; i++)
+            if (h->pad_holds[i].pad == ev->pad && h->pad_holds[i].bit == ev->pad_what) {
+                if (h->pad_holds[i].release < ev->tick + ev->hold)
+                    h->pad_holds[i].release = ev->tick + ev->hold;
+                return;
+            }
+        if (h->npad_holds < 64) {
+            h->pad_holds[h->npad_holds].pad = ev->pad;
+            h->pad_holds[h->npad_holds].bit = ev->pad_what;
+            h->pad_holds[h->npad_holds].release = ev->tick + ev->hold;
+            h->npad_holds++;
+        }
+    }
+}
+
 /* Brings frames, audio and keys up to the clock. */
 static void sync(plat *p)
 {
@@ -150,12 +203,24 @@ static void sync(plat *p)
            h->script.events[h->next_event].tick <= tick_now) {
         const plat_key_event *ev = &h->script.events[h->next_event];
         int id = (int)h->next_event++;
+        if (ev->pad) {
+            pad_event(p, ev);
+            continue;
+        }
         plat_keys_push(&p->keys, ev->code);
         if (ev->hold > 0 && h->nholds < PLAT_HELD_MAX) {
             plat_keys_press(&p->keys, id, ev->code);
             h->holds[h->nholds].id = id;
             h->holds[h->nholds].release = ev->tick + ev->hold;
             h->nholds++;
+        }
+    }
+    for (int i = 0; i < h->npad_holds;) {
+        if (h->pad_holds[i].release <= tick_now) {
+            p->pads[h->pad_holds[i].pad].buttons &= ~(1u << h->pad_holds[i].bit);
+            h->pad_holds[i] = h->pad_holds[--h->npad_holds];
+        } else {
+            i++;
         }
     }
     for (int i = 0; i < h->nholds;) {
@@ -296,6 +361,10 @@ int plat_headless_open(plat *p, const plat_config *cfg, char *err,
         free(h);
         return -1;
     }
+    /* a pad the script names is plugged in from the start */
+    for (size_t i = 0; i < h->script.count; i++)
+        if (h->script.events[i].pad)
+            pad_plug(&p->pads[h->script.events[i].pad], true);
     h->stmts = cfg->statements;
     h->stmts_ctx = cfg->statements_ctx;
     h->stmt0 = h->stmts ? h->stmts(h->stmts_ctx) : 0;

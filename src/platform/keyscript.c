@@ -24,6 +24,16 @@ static const key_name names[] = {
     {"F10", 154},     {"F11", 155},    {"F12", 156},
 };
 
+/* Gamepad buttons: the bit of the firmware's bitmap each name sets. */
+static const key_name pad_buttons[] = {
+    {"R1", 0},  {"RB", 0},       {"START", 1},   {"HOME", 2},   {"SELECT", 3},
+    {"BACK", 3}, {"L1", 4},      {"LB", 4},      {"DOWN", 5},   {"RIGHT", 6},
+    {"UP", 7},  {"LEFT", 8},     {"R2", 9},      {"RT", 9},     {"Y", 10},
+    {"TRIANGLE", 10}, {"B", 11}, {"CIRCLE", 11}, {"X", 12},     {"SQUARE", 12},
+    {"A", 13},  {"CROSS", 13},   {"L2", 14},     {"LT", 14},    {"TOUCH", 15},
+};
+static const char *const pad_axes[] = {"LX", "LY", "RX", "RY", "L", "R"};
+
 static void bad(char *err, size_t err_len, const char *item, size_t len,
                 const char *why)
 {
@@ -89,9 +99,54 @@ static int text_codes(const char *k, size_t klen, int *codes, size_t *n)
     return 0;
 }
 
+static bool word_is(const char *k, size_t n, const char *w)
+{
+    return strlen(w) == n && strncasecmp(k, w, n) == 0;
+}
+
+/* `PADn.` already seen at k - 5: the rest of a gamepad item. */
+static int pad_item(const char *s, size_t len, const char *k, size_t klen,
+                    plat_key_event *ev, char *err, size_t err_len)
+{
+    const char *eq = memchr(k, '=', klen);
+    if (eq) {
+        size_t n = (size_t)(eq - k);
+        long v;
+        for (int i = 0; i < 6; i++)
+            if (word_is(k, n, pad_axes[i])) {
+                if (!number(eq + 1, klen - n - 1, 255, &v))
+                    return bad(err, err_len, s, len, "an axis value is 0..255"), -1;
+                ev->pad_kind = PLAT_PAD_AXIS;
+                ev->pad_what = i;
+                ev->pad_value = (int)v;
+                ev->hold = 0;
+                return 0;
+            }
+        return bad(err, err_len, s, len, "unknown gamepad axis (LX LY RX RY L R)"), -1;
+    }
+    if (word_is(k, klen, "ON") || word_is(k, klen, "OFF")) {
+        ev->pad_kind = word_is(k, klen, "ON") ? PLAT_PAD_ON : PLAT_PAD_OFF;
+        ev->hold = 0;
+        return 0;
+    }
+    const char *star = memchr(k, '*', klen);
+    size_t n = star ? (size_t)(star - k) : klen;
+    ev->hold = 1;
+    if (star && (!number(star + 1, klen - n - 1, 1000000L, &ev->hold) || ev->hold < 1))
+        return bad(err, err_len, s, len, "*N must be a number of ticks, at least 1"), -1;
+    for (size_t i = 0; i < sizeof pad_buttons / sizeof pad_buttons[0]; i++)
+        if (word_is(k, n, pad_buttons[i].name)) {
+            ev->pad_kind = PLAT_PAD_BUTTON;
+            ev->pad_what = pad_buttons[i].code;
+            return 0;
+        }
+    return bad(err, err_len, s, len, "unknown gamepad button"), -1;
+}
+
 static int item(const char *s, size_t len, plat_key_event *ev, char *err,
                 size_t err_len)
 {
+    ev->pad = ev->pad_kind = ev->pad_what = ev->pad_value = 0;
     const char *colon = memchr(s, ':', len);
     if (!colon)
         return bad(err, err_len, s, len, "expected T:KEY"), -1;
@@ -102,6 +157,13 @@ static int item(const char *s, size_t len, plat_key_event *ev, char *err,
     size_t klen = len - tlen - 1;
     if (klen == 0)
         return bad(err, err_len, s, len, "missing key"), -1;
+    if (klen >= 5 && strncasecmp(k, "PAD", 3) == 0 && k[4] == '.') {
+        if (k[3] < '1' || k[3] > '4')
+            return bad(err, err_len, s, len, "gamepad channels are PAD1..PAD4"), -1;
+        ev->pad = k[3] - '0';
+        ev->code = 0;
+        return pad_item(s, len, k + 5, klen - 5, ev, err, err_len);
+    }
     /* The key is one character (which may itself be '*') or a name; an
      * optional *N follows. */
     size_t key_len;
@@ -130,9 +192,11 @@ static int item(const char *s, size_t len, plat_key_event *ev, char *err,
 
 /* Appends one event; its script index rides in code's high bits for the
  * stable sort. */
-static int add_event(plat_key_script *out, size_t *cap, long tick, int code,
-                     long hold, char *err, size_t err_len)
+static int add_event(plat_key_script *out, size_t *cap, const plat_key_event *src,
+                     char *err, size_t err_len)
 {
+    long tick = src->tick, hold = src->hold;
+    int code = src->code;
     if (out->count >= 32768) {
         if (err && err_len)
             snprintf(err, err_len, "key script: more than 32768 items");
@@ -153,6 +217,10 @@ static int add_event(plat_key_script *out, size_t *cap, long tick, int code,
     ev->tick = tick;
     ev->code = code | (int)out->count << 16;
     ev->hold = hold;
+    ev->pad = src->pad;
+    ev->pad_what = src->pad_what;
+    ev->pad_kind = src->pad_kind;
+    ev->pad_value = src->pad_value;
     out->count++;
     return 0;
 }
@@ -203,7 +271,8 @@ int plat_key_script_parse(const char *text, plat_key_script *out, char *err,
                 return -1;
             }
             for (size_t i = 0; i < nc; i++) {
-                if (add_event(out, &cap, tick, codes[i], 0, err, err_len) != 0) {
+                plat_key_event te = {tick, codes[i], 0, 0, 0, 0, 0};
+                if (add_event(out, &cap, &te, err, err_len) != 0) {
                     plat_key_script_free(out);
                     return -1;
                 }
@@ -212,7 +281,7 @@ int plat_key_script_parse(const char *text, plat_key_script *out, char *err,
         }
         plat_key_event ev;
         if (item(start, ilen, &ev, err, err_len) != 0 ||
-            add_event(out, &cap, ev.tick, ev.code, ev.hold, err, err_len) != 0) {
+            add_event(out, &cap, &ev, err, err_len) != 0) {
             plat_key_script_free(out);
             return -1;
         }

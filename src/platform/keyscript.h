@@ -2,7 +2,13 @@
  * in ticks of 1/60 s, KEY a single character or a key name, N the ticks
  * the key stays held for KEYDOWN (default 1); and text items `T:"text"`
  * (blanks allowed inside the quotes), each character queued at tick T for
- * INKEY$ and INPUT, not held. */
+ * INKEY$ and INPUT, not held. Gamepad items (the channels 1..4 of
+ * DEVICE(GAMEPAD n, ...)): `T:PADn.BUTTON[*N]` presses a button for N
+ * ticks (R1 START HOME SELECT L1 DOWN RIGHT UP LEFT R2 Y B X A L2 TOUCH,
+ * also RB BACK LB RT TRIANGLE CIRCLE SQUARE CROSS LT), `T:PADn.AXIS=V`
+ * sets LX LY RX RY (sticks) or L R (triggers) to V (0..255) from tick T
+ * on, `T:PADn.OFF` unplugs and `T:PADn.ON` plugs the pad back in. A pad
+ * the script names is plugged in from the start, sticks centred (128). */
 #ifndef RAYMITE_KEYSCRIPT_H
 #define RAYMITE_KEYSCRIPT_H
 
@@ -12,7 +18,13 @@ typedef struct plat_key_event {
     long tick;  /* when the press happens: the clock reaches tick / 60 s */
     int code;   /* INKEY$ / KEYDOWN code (spec 11.1) */
     long hold;  /* ticks held, >= 1; 0: queued only (a text item) */
+    int pad;    /* 0: a key; 1..4: a gamepad item on that channel */
+    int pad_what; /* PLAT_PAD_BUTTON: bit 0..15; _AXIS: 0..5 = LX LY RX
+                     RY L R; _ON / _OFF */
+    int pad_kind, pad_value;
 } plat_key_event;
+
+enum { PLAT_PAD_BUTTON = 1, PLAT_PAD_AXIS, PLAT_PAD_ON, PLAT_PAD_OFF };
 
 typedef struct plat_key_script {
     plat_key_event *events; /* sorted by tick (stable) */

@@ -195,3 +195,13 @@ void plat_audio_unlock(plat *p)
     if (p->ops->audio_unlock)
         p->ops->audio_unlock(p);
 }
+
+void plat_pad_get(plat *p, int n, plat_pad *out)
+{
+    memset(out, 0, sizeof *out);
+    if (!p || n < 1 || n > PLAT_PADS)
+        return;
+    if (p->ops->sync_keys)
+        p->ops->sync_keys(p);
+    *out = p->pads[n];
+}

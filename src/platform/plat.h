@@ -119,6 +119,23 @@ bool plat_keys_to_come(plat *p);
 /* Empties the INKEY$ queue (every KEYDOWN call does this). */
 void plat_key_flush(plat *p);
 
+/* Game controllers on the USB HID channels 1..4 (Game_Input_Devices_Manual
+ * "USB Gamepads"): the window maps SDL game controllers to channels 3, 4,
+ * 1, 2 in the order they are plugged in; headless runs take them from the
+ * key script (`T:PADn.BUTTON[*N]`, `T:PADn.LX=V`, `T:PADn.OFF`). A channel
+ * with nothing on it reads all zero, as the firmware's table does. */
+#define PLAT_PADS 4
+#define PLAT_PAD_TYPE 131 /* "Xbox-style": SDL's controller layout */
+typedef struct plat_pad {
+    bool connected;
+    int type;          /* DEVICE(GAMEPAD n, "T"); 0 when not connected */
+    unsigned buttons;  /* the firmware's 16-bit button bitmap */
+    int lx, ly, rx, ry; /* sticks 0..255, 128 = centre */
+    int l, r;          /* analog triggers 0..255 */
+} plat_pad;
+/* Channel n (1..4; else all zero) as it is now. */
+void plat_pad_get(plat *p, int n, plat_pad *out);
+
 /* KEYDOWN(n), n 0..8 (else 0): 0 = number of held keys (up to six), 1..6 =
  * the n-th held key's code in press order (0 if none), 7 = modifier bits
  * (1 left Alt, 2 left Ctrl, 4 left GUI, 8 left Shift, 16/32/64/128 the

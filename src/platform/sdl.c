@@ -33,6 +33,8 @@ typedef struct window {
     int shots;         /* last screenshot number tried */
     SDL_AudioDeviceID audio; /* 0: no device (silent) */
     bool audio_tried;
+    bool pads_on;            /* SDL's game controller subsystem started */
+    SDL_GameController *pad[PLAT_PADS + 1]; /* by HID channel */
 } window;
 
 static window *W(plat *p)
@@ -302,6 +304,89 @@ static void key_event(plat *p, const SDL_KeyboardEvent *e)
         plat_keys_press(&p->keys, (int)e->keysym.scancode, held);
 }
 
+/* Game controllers: the channel a new one takes (3, 4, then 1, 2, as the
+ * firmware prefers 3-4 for gamepads), its state read into p->pads. */
+static const int pad_channels[PLAT_PADS] = {3, 4, 1, 2};
+
+static void pad_added(plat *p, int device)
+{
+    window *w = W(p);
+    if (!SDL_IsGameController(device))
+        return;
+    for (int i = 0; i < PLAT_PADS; i++) {
+        int ch = pad_channels[i];
+        if (!w->pad[ch]) {
+            w->pad[ch] = SDL_GameControllerOpen(device);
+            return;
+        }
+    }
+}
+
+static void pad_removed(plat *p, SDL_JoystickID id)
+{
+    window *w = W(p);
+    for (int ch = 1; ch <= PLAT_PADS; ch++) {
+        SDL_GameController *c = w->pad[ch];
+        if (c && SDL_JoystickInstanceID(SDL_GameControllerGetJoystick(c)) == id) {
+            SDL_GameControllerClose(c);
+            w->pad[ch] = NULL;
+            memset(&p->pads[ch], 0, sizeof p->pads[ch]); /* unplugged: zeros */
+        }
+    }
+}
+
+static int stick(SDL_GameController *c, SDL_GameControllerAxis a)
+{
+    return (SDL_GameControllerGetAxis(c, a) + 32768) >> 8; /* 0..255 */
+}
+
+static int trigger(SDL_GameController *c, SDL_GameControllerAxis a)
+{
+    int v = SDL_GameControllerGetAxis(c, a);
+    return v <= 0 ? 0 : v * 255 / 32767;
+}
+
+static void pads_read(plat *p)
+{
+    static const struct { int sdl, bit; } map[] = {
+        {SDL_CONTROLLER_BUTTON_RIGHTSHOULDER, 0}, {SDL_CONTROLLER_BUTTON_START, 1},
+        {SDL_CONTROLLER_BUTTON_GUIDE, 2},         {SDL_CONTROLLER_BUTTON_BACK, 3},
+        {SDL_CONTROLLER_BUTTON_LEFTSHOULDER, 4},  {SDL_CONTROLLER_BUTTON_DPAD_DOWN, 5},
+        {SDL_CONTROLLER_BUTTON_DPAD_RIGHT, 6},    {SDL_CONTROLLER_BUTTON_DPAD_UP, 7},
+        {SDL_CONTROLLER_BUTTON_DPAD_LEFT, 8},     {SDL_CONTROLLER_BUTTON_Y, 10},
+        {SDL_CONTROLLER_BUTTON_B, 11},            {SDL_CONTROLLER_BUTTON_X, 12},
+        {SDL_CONTROLLER_BUTTON_A, 13},
+#if SDL_VERSION_ATLEAST(2, 0, 14)
+        {SDL_CONTROLLER_BUTTON_TOUCHPAD, 15},
+#endif
+    };
+    window *w = W(p);
+    for (int ch = 1; ch <= PLAT_PADS; ch++) {
+        SDL_GameController *c = w->pad[ch];
+        if (!c)
+            continue;
+        plat_pad *pd = &p->pads[ch];
+        pd->connected = true;
+        pd->type = PLAT_PAD_TYPE;
+        unsigned b = 0;
+        for (size_t i = 0; i < sizeof map / sizeof map[0]; i++)
+            if (SDL_GameControllerGetButton(c, (SDL_GameControllerButton)map[i].sdl))
+                b |= 1u << map[i].bit;
+        pd->lx = stick(c, SDL_CONTROLLER_AXIS_LEFTX);
+        pd->ly = stick(c, SDL_CONTROLLER_AXIS_LEFTY);
+        pd->rx = stick(c, SDL_CONTROLLER_AXIS_RIGHTX);
+        pd->ry = stick(c, SDL_CONTROLLER_AXIS_RIGHTY);
+        pd->l = trigger(c, SDL_CONTROLLER_AXIS_TRIGGERLEFT);
+        pd->r = trigger(c, SDL_CONTROLLER_AXIS_TRIGGERRIGHT);
+        /* the digital L2 / R2 bits of an analog trigger: past a quarter */
+        if (pd->r > 64)
+            b |= 1u << 9;
+        if (pd->l > 64)
+            b |= 1u << 14;
+        pd->buttons = b;
+    }
+}
+
 static void pump(plat *p)
 {
     window *w = W(p);
@@ -326,6 +411,12 @@ static void pump(plat *p)
         case SDL_KEYUP:
             key_event(p, &e.key);
             break;
+        case SDL_CONTROLLERDEVICEADDED:
+            pad_added(p, e.cdevice.which);
+            break;
+        case SDL_CONTROLLERDEVICEREMOVED:
+            pad_removed(p, e.cdevice.which);
+            break;
         case SDL_TEXTINPUT:
             if (!(SDL_GetModState() & KMOD_CTRL))
                 for (const char *c = e.text.text; *c; c++)
@@ -336,6 +427,7 @@ static void pump(plat *p)
             break;
         }
     }
+    pads_read(p);
     if (plat_sigint_seen() && p->stop == PLAT_RUNNING)
         p->stop = PLAT_STOP_BREAK;
     if (p->stop == PLAT_STOP_BREAK)
@@ -472,6 +564,11 @@ static void sdl_destroy(plat *p)
         SDL_CloseAudioDevice(w->audio);
         SDL_QuitSubSystem(SDL_INIT_AUDIO);
     }
+    for (int ch = 1; ch <= PLAT_PADS; ch++)
+        if (w->pad[ch])
+            SDL_GameControllerClose(w->pad[ch]);
+    if (w->pads_on)
+        SDL_QuitSubSystem(SDL_INIT_GAMECONTROLLER);
     if (w->tex)
         SDL_DestroyTexture(w->tex);
     if (w->ren)
@@ -524,6 +621,9 @@ int plat_sdl_open(plat *p, const plat_config *cfg, char *err, size_t err_len)
         return -1;
     }
     SDL_StartTextInput();
+    /* gamepads are optional: without the subsystem every channel reads 0;
+     * controllers already plugged in arrive as DEVICEADDED events */
+    w->pads_on = SDL_InitSubSystem(SDL_INIT_GAMECONTROLLER) == 0;
     clock_gettime(CLOCK_MONOTONIC, &w->t0);
     p->impl = w;
     p->ops = &sdl_ops;

@@ -1,0 +1,37 @@
+' DEVICE(GAMEPAD n, p) and GAMEPAD INTERRUPT driven by the key script's
+' PADn items (gamepad.keys): channel 3 is plugged in (type 131, sticks at
+' 128), channel 4 is empty (all 0); a press holds its bit (the firmware's
+' bitmap, Game_Input_Devices_Manual.md) for its ticks; the interrupt runs
+' when (new XOR old) AND mask <> 0; OFF unplugs (all 0 again).
+PRINT "ch3 T"; DEVICE(GAMEPAD 3, "T"); " LX"; DEVICE(GAMEPAD 3, "LX"); " RY"; DEVICE(GAMEPAD 3, RY); " B"; DEVICE(GAMEPAD 3, "B")
+PRINT "ch4 T"; DEVICE(GAMEPAD 4, "T"); " LX"; DEVICE(GAMEPAD 4, "LX"); " unknown"; DEVICE(GAMEPAD 3, "GX"); DEVICE(GAMEPAD 3, "Q"); " raw["; DEVICE(GAMEPAD 3, "RAW"); "]"
+GAMEPAD INTERRUPT ENABLE 3, dpad, 480
+DO : PAUSE 10 : LOOP UNTIL TIMER > 1000
+PRINT "at 1 s: B"; DEVICE(GAMEPAD 3, "B"); " LX"; DEVICE(GAMEPAD 3, "LX"); " L"; DEVICE(GAMEPAD 3, "L"); " R"; DEVICE(GAMEPAD 3, "R")
+GAMEPAD INTERRUPT DISABLE 3
+DO : PAUSE 10 : LOOP UNTIL TIMER > 2000
+PRINT "at 2 s: T"; DEVICE(GAMEPAD 3, "T"); " B"; DEVICE(GAMEPAD 3, "B"); " LX"; DEVICE(GAMEPAD 3, "LX")
+ON ERROR SKIP 1
+PRINT DEVICE(GAMEPAD 5, "B")
+PRINT MM.ERRMSG$
+ON ERROR SKIP 1
+PRINT DEVICE(NUNCHUCK JX)
+PRINT MM.ERRMSG$
+ON ERROR SKIP 1
+PRINT DEVICE(FOO 1)
+PRINT MM.ERRMSG$
+ON ERROR SKIP 1
+GAMEPAD HAPTIC 3, 200, 100
+PRINT MM.ERRMSG$
+ON ERROR SKIP 1
+GAMEPAD INTERRUPT ENABLE 3
+PRINT MM.ERRMSG$
+ON ERROR SKIP 1
+GAMEPAD INTERRUPT ENABLE 3, dpad, 65536
+PRINT MM.ERRMSG$
+PRINT DEVICE(MOUSE 2, X)
+END
+SUB dpad
+  ' ticks are 1/60 s: a press at tick 12 is seen at 200 ms
+  PRINT "dpad at"; INT(TIMER / 10) * 10; " B"; DEVICE(GAMEPAD 3, "B")
+END SUB

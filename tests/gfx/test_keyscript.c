@@ -126,6 +126,42 @@ static void bad_text_items_are_named(void **state)
     assert_non_null(strstr(err, "text must be"));
 }
 
+static void gamepad_items(void **state)
+{
+    (void)state;
+    plat_key_script s;
+    char err[128] = "";
+    assert_int_equal(plat_key_script_parse("5:pad3.a*4 6:PAD1.LX=255 7:PAD4.off 8:w "
+                                           "9:PAD2.Cross 9:PAD2.r=0 10:PAD2.ON",
+                                           &s, err, sizeof err), 0);
+    assert_int_equal(s.count, 7);
+    assert_int_equal(s.events[0].pad, 3);
+    assert_int_equal(s.events[0].pad_kind, PLAT_PAD_BUTTON);
+    assert_int_equal(s.events[0].pad_what, 13); /* A: bit 13 */
+    assert_int_equal(s.events[0].hold, 4);
+    assert_int_equal(s.events[1].pad, 1);
+    assert_int_equal(s.events[1].pad_kind, PLAT_PAD_AXIS);
+    assert_int_equal(s.events[1].pad_what, 0);
+    assert_int_equal(s.events[1].pad_value, 255);
+    assert_int_equal(s.events[2].pad_kind, PLAT_PAD_OFF);
+    assert_int_equal(s.events[3].pad, 0); /* a key again */
+    assert_int_equal(s.events[3].code, 'w');
+    assert_int_equal(s.events[4].pad_what, 13); /* CROSS = A */
+    assert_int_equal(s.events[5].pad_what, 5);  /* R: the sixth axis */
+    assert_int_equal(s.events[5].pad_value, 0);
+    assert_int_equal(s.events[6].pad_kind, PLAT_PAD_ON);
+    plat_key_script_free(&s);
+    const char *bad[] = {"1:PAD0.A", "1:PAD5.A", "1:PAD3.Q", "1:PAD3.LX=256",
+                         "1:PAD3.LX=", "1:PAD3.ZZ=4", "1:PAD3.A*0", "1:PAD3.A*x",
+                         "1:PAD3."};
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        err[0] = 0;
+        assert_int_equal(plat_key_script_parse(bad[i], &s, err, sizeof err), -1);
+        assert_non_null(strstr(err, bad[i]));
+        assert_null(s.events);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -135,6 +171,7 @@ int main(void)
         cmocka_unit_test(bad_items_are_named_in_one_line),
         cmocka_unit_test(text_items_queue_each_character_unheld),
         cmocka_unit_test(bad_text_items_are_named),
+        cmocka_unit_test(gamepad_items),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

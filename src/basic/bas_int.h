@@ -418,6 +418,14 @@ struct bas_vm {
     } irqs[8];
     int nirqs;
     int in_int;          /* an interrupt routine runs (never nested) */
+    /* ON KEY target (any key waiting) and ON KEY ascii, target (that key,
+     * taken out of the input stream, st_input.c) */
+    struct onkey {
+        int32_t sub, target_pc;
+        uint8_t on;
+    } onkey_any, onkey_one;
+    int key_select;      /* ON KEY ascii's code, 1..255 */
+    int key_hit;         /* that key arrived and its routine has not run */
 
     /* the simulated address space of PEEK / POKE / MEMORY (memmap.c):
      * blocks sorted by base, placed when a program first takes an address */
@@ -426,6 +434,14 @@ struct bas_vm {
         uint8_t *host;
     } *mem;
     int32_t nmem, capmem;
+
+    /* EVAL / EXECUTE (eval.c): their text is tokenised after the program
+     * into room kept free (frozen: the token, text, string and line
+     * buffers must not move while an expression holds pointers into them) */
+    int frozen;
+    int tmp_depth;       /* EVAL / EXECUTE lines alive */
+    int32_t tmp_ntoks, tmp_nlines;
+    size_t tmp_ntext, tmp_nstrpool;
 
     /* MM.INFO properties (info.c) */
     struct info_prop *infos;
@@ -576,6 +592,7 @@ void bas_parse_params(bas_vm *vm, sub *s);
 int bas_st_next(bas_vm *vm, int pc);
 void bas_unwind_frames(bas_vm *vm, int nframes);
 void bas_restore_data(bas_vm *vm, int pc);
+size_t bas_data_ints(bas_vm *vm, int target, int64_t *out, size_t n);
 
 /* ---- functions ----------------------------------------------------------- */
 void bas_fn_math(bas_vm *vm, int fn, int *pc, val *out);   /* fn_math.c */
@@ -597,6 +614,9 @@ int bas_input_register(bas_vm *vm);             /* INKEY$, INPUT$, EOF */
 /* ---- st_event.c: SETTICK, IRETURN, running interrupt routines ----------- */
 int bas_st_event(bas_vm *vm, int kw, int pc);
 void bas_check_ticks(bas_vm *vm);         /* before a statement */
+int bas_st_onkey(bas_vm *vm, int pc);     /* ON KEY ...; pc at KEY */
+void bas_key_count(bas_vm *vm);           /* ticks_on after a change */
+int bas_con_pending(bas_vm *vm);          /* st_input.c: a key waits */
 void bas_attend(bas_vm *vm);              /* slow_check at the next statement */
 double bas_next_tick_ms(const bas_vm *vm); /* earliest due time, or -1 */
 int bas_irq_register(bas_vm *vm, int start, int end); /* bas_arg_interrupt */
@@ -617,6 +637,24 @@ _Noreturn void bas_mem_bad(bas_vm *vm, uint32_t a);
 /* Storage [p, p + n) is freed: its blocks lose their addresses. */
 void bas_mem_forget(bas_vm *vm, const void *p, size_t n);
 void bas_mem_free(bas_vm *vm);
+
+/* ---- eval.c: EVAL and EXECUTE ------------------------------------------ */
+/* Keep room after the program for EVAL / EXECUTE lines (after a load and
+ * after a prompt line is tokenised); 0 or -1 when out of memory. */
+int bas_eval_reserve(bas_vm *vm);
+/* At the end of a run: drop EVAL / EXECUTE lines an error left behind. */
+void bas_eval_cleanup(bas_vm *vm);
+int bas_eval_register(bas_vm *vm);
+
+/* ---- regular expressions (regex_posix.c) -------------------------------------- */
+/* The first match of the POSIX basic regular expression pat (pn bytes; a
+ * NUL ends it) in s (n bytes): its 0-based index, *mlen its length; -1 and
+ * *mlen = 0 when none. A bad pattern raises "Regular expression: why". */
+int64_t bas_regex_find(bas_vm *vm, const uint8_t *s, size_t n, const uint8_t *pat,
+                       size_t pn, int64_t *mlen);
+/* Store size in the numeric variable named by tokens [pc, end), creating
+ * it if it does not exist ("Invalid variable" for a string or no name). */
+void bas_regex_size(bas_vm *vm, int pc, int end, int64_t size);
 
 /* ---- format.c ---------------------------------------------------------- */
 int bas_fmt_float(double f, char *out);  /* PRINT / STR$(x); returns length */

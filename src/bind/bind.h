@@ -13,6 +13,8 @@
 #include "gfx.h"
 #include "gfx_blit.h"
 #include "gfx_sprite.h"
+#include "gfx_draw3d.h"
+#include "gfx_tilemap.h"
 #include "plat.h"
 #include "raymite/ray.h"
 
@@ -45,9 +47,14 @@ typedef struct bind_ctx {
                             the current folder); owned */
     fs_ctx fs;           /* drives A: and B:, cwd, sandbox (bind_files.h) */
     struct bind_files *files; /* open files #1-#10, DIR$ state; owned */
+    struct bind_flash *flash; /* flash slots, the prompt's program memory
+                                 (bind_flash.h); owned */
     char *prog_text;     /* the program running now, as loaded (RUN alone); owned */
     size_t prog_len;
     char cmdline[256];   /* MM.CMDLINE$ (cmd_chain.c) */
+    gfx_tilemaps tilemaps; /* TILEMAP maps and tile sprites (cmd_tilemap.c) */
+    int64_t *tm_data;    /* TILEMAP's DATA being read (freed at program end) */
+    gfx_3d d3;           /* DRAW3D objects and cameras (cmd_draw3d.c) */
 } bind_ctx;
 
 /* Prepares b in the boot mode (MODE 1) with empty sprites and a closed

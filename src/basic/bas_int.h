@@ -427,6 +427,16 @@ struct bas_vm {
     } *mem;
     int32_t nmem, capmem;
 
+    /* NAME().member arguments of the running command (struct.c): contiguous
+     * copies in the statement's memory, written back when it returns */
+    struct mview {
+        var *v;
+        size_t off, stride, es;
+        int32_t count;
+        uint8_t *tmp;
+    } mviews[16];
+    int nmviews;
+
     /* MM.INFO properties (info.c) */
     struct info_prop *infos;
     int32_t ninfos, capinfos;
@@ -552,6 +562,13 @@ typedef struct sref {
 /* At *pc: 1 and *out filled, *pc moved past, or 0 when no structure is
  * written there (nothing consumed). */
 int bas_struct_ref(bas_vm *vm, int *pc, sref *out);
+/* An argument [pc, end) written NAME().member (a member across a whole
+ * array of structures) as a plain 1-D array for commands that take arrays:
+ * a contiguous copy of the member values, which bas_struct_views_done
+ * writes back into the structures when the command returns. 1 and *out
+ * filled, or 0 when the argument has another form. */
+int bas_struct_view(bas_vm *vm, int pc, int end, bas_array *out);
+void bas_struct_views_done(bas_vm *vm, int base);
 /* Whole-structure assignment dst = <expression at *pc> (a structure or a
  * FUNCTION returning one). */
 void bas_struct_assign(bas_vm *vm, const lval *dst, int *pc);

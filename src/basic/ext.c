@@ -120,7 +120,10 @@ void bas_ext_command(bas_vm *vm, int exti, int pc, int end)
     bas_args a;
     args_init(vm, &a, pc, end);
     const ext *e = &vm->exts[exti];
+    const int views = vm->nmviews;
     e->cmd(vm, &a, e->cmd_ud);
+    if (vm->nmviews > views)
+        bas_struct_views_done(vm, views);
     /* a handler may wait on the host (a frame, a refresh) and learn of a
      * break there: stop now, as PAUSE does, not up to BAS_POLL_INTERVAL
      * statements later */
@@ -142,7 +145,10 @@ void bas_ext_function(bas_vm *vm, int exti, int *pc, int bracket, val *out)
         next = *pc + 1;
     }
     const ext *e = &vm->exts[exti];
+    const int views = vm->nmviews;
     bas_value r = e->fun(vm, &a, e->fun_ud);
+    if (vm->nmviews > views)
+        bas_struct_views_done(vm, views);
     if (vm->brk)
         bas_throw(vm, THROW_BREAK);
     switch (r.type) {
@@ -403,11 +409,15 @@ int bas_arg_array(bas_args *a, int i, bas_array *out)
     bas_vm *vm = a->vm;
     int p = a->as[i];
     const tok *t = &vm->toks[p];
+    if (vm->ntypes && bas_struct_view(vm, p, a->ae[i], out))
+        return 1;
     if (!(t->k == TK_NAME && a->ae[i] == p + 3 && t[1].k == TK_LP && t[2].k == TK_RP))
         return 0;
     var *v = bas_lookup(vm, t, 0);
     if (!(v->flags & V_ARRAY))
         bas_raise(vm, "Array dimensions");
+    if (v->type == T_STRUCT)
+        return 0; /* a whole array of structures is no array of numbers or strings */
     memset(out, 0, sizeof *out);
     out->type = v->type == T_INT ? BAS_INTEGER : v->type == T_FLT ? BAS_FLOAT : BAS_STRING;
     out->name = vm->syms[v->sym].name;

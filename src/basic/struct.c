@@ -444,3 +444,66 @@ int bas_struct_skip_type(bas_vm *vm, int pc)
     }
     bas_raise(vm, "No matching END TYPE");
 }
+
+/* ---- NAME().member as an array argument -------------------------------------- */
+
+int bas_struct_view(bas_vm *vm, int pc, int end, bas_array *out)
+{
+    if (!vm->ntypes || end < pc + 5 || !dot_next(vm, pc + 3))
+        return 0;
+    int p = pc;
+    sref r;
+    if (!bas_struct_ref(vm, &p, &r) || !r.whole || !r.member || p != end)
+        return 0;
+    if (r.lv.type == T_STRUCT || r.lv.type == T_STR)
+        /* the firmware's array parsers take numeric members only (its
+         * parsestringarray has no stride): its StandardError 47 */
+        bas_raise(vm, "Struct member arrays not supported for this command");
+    size_t es = r.lv.type == T_STR ? (size_t)r.lv.cap + 1 : 8;
+    struct mview *mv = NULL;
+    for (int i = 0; i < vm->nmviews; i++)
+        if (vm->mviews[i].v == r.v && vm->mviews[i].off == r.off && vm->mviews[i].es == es)
+            mv = &vm->mviews[i]; /* the same member twice: one copy, as in place */
+    if (!mv) {
+        if (vm->nmviews >= (int)(sizeof vm->mviews / sizeof vm->mviews[0]))
+            bas_raise(vm, "Too many structure member arrays");
+        mv = &vm->mviews[vm->nmviews];
+        mv->v = r.v;
+        mv->off = r.off;
+        mv->stride = r.stride;
+        mv->es = es;
+        mv->count = r.count;
+        mv->tmp = bas_alloc(vm, es * (size_t)r.count);
+        const uint8_t *src = (const uint8_t *)r.v->data + r.off;
+        for (int i = 0; i < r.count; i++)
+            memcpy(mv->tmp + (size_t)i * es, src + (size_t)i * r.stride, es);
+        vm->nmviews++;
+    }
+    memset(out, 0, sizeof *out);
+    out->type = r.lv.type == T_INT ? BAS_INTEGER : r.lv.type == T_FLT ? BAS_FLOAT : BAS_STRING;
+    out->name = vm->syms[r.v->sym].name;
+    out->ndim = 1;
+    out->dim[0] = r.count;
+    out->base = vm->opt_base;
+    out->count = (size_t)r.count;
+    if (r.lv.type == T_INT)
+        out->ints = (int64_t *)(void *)mv->tmp;
+    else if (r.lv.type == T_FLT)
+        out->floats = (double *)(void *)mv->tmp;
+    else {
+        out->strings = mv->tmp;
+        out->stride = es;
+    }
+    return 1;
+}
+
+void bas_struct_views_done(bas_vm *vm, int base)
+{
+    for (int k = base; k < vm->nmviews; k++) {
+        const struct mview *mv = &vm->mviews[k];
+        uint8_t *dst = (uint8_t *)mv->v->data + mv->off;
+        for (int i = 0; i < mv->count; i++)
+            memcpy(dst + (size_t)i * mv->stride, mv->tmp + (size_t)i * mv->es, mv->es);
+    }
+    vm->nmviews = base;
+}

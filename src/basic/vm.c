@@ -362,11 +362,12 @@ void bas_exec_block(bas_vm *vm, int pc)
     catcher c;
     c.outer = vm->catch;
     const amark m = vm->amk;
-    const int nframes = vm->nframes, depth = vm->depth;
+    const int nframes = vm->nframes, depth = vm->depth, nmviews = vm->nmviews;
     volatile int resume = pc;
     vm->catch = &c;
     if (setjmp(c.jb)) {
         vm->catch = &c;
+        vm->nmviews = nmviews; /* a failed command's member copies are dropped */
         bas_unwind_frames(vm, nframes);
         vm->amk = m;
         vm->depth = depth;
@@ -538,6 +539,7 @@ again:
         code = THROW_END;
     }
     vm->catch = &top;
+    vm->nmviews = 0;
     if (code == THROW_REPLACE) {
         /* RUN "file" / CHAIN: the old program is gone, the new one starts
          * at its first line; a problem found while loading it ends the run

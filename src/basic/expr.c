@@ -321,6 +321,8 @@ static void name_operand(bas_vm *vm, int *pc, const tok *t, val *v)
         }
     }
     var *x = bas_lookup(vm, t, !(t->flags & TF_PAREN));
+    if (x->type == T_STRUCT) /* its TYPE is gone (a CHAINed program without it) */
+        bas_raise(vm, "Invalid structure type");
     (*pc)++;
     const void *p = x->data;
     if (x->flags & V_ARRAY) {

@@ -79,6 +79,8 @@ int bas_st_assign(bas_vm *vm, int pc)
     if (n->k == TK_OP && n->x == OP_EQ) {
         /* the common case, kept short: scalar = expression */
         var *v = bas_lookup(vm, t, 1);
+        if (v->type == T_STRUCT)
+            bas_raise(vm, "Invalid structure type");
         if (v->flags & (V_CONST | V_ARRAY))
             bas_raise(vm, v->flags & V_CONST ? "Cannot change a constant" : "Array dimensions");
         p = pc + 2;

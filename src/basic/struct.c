@@ -40,7 +40,7 @@ size_t bas_var_esize(const bas_vm *vm, const var *v)
     if (v->type == T_STR)
         return (size_t)v->cap + 1;
     if (v->type == T_STRUCT) /* a CHAINed program may not have the TYPE any more */
-        return v->stype < vm->ntypes ? (size_t)vm->types[v->stype].size : 0;
+        return v->stype >= 0 && v->stype < vm->ntypes ? (size_t)vm->types[v->stype].size : 0;
     return 8;
 }
 
@@ -208,6 +208,14 @@ int bas_types_scan(bas_vm *vm)
         vm->ntypes++;
         li = lj - 1;
     }
+    /* CHAIN keeps the variables: a structure whose TYPE the new program
+     * does not define the same size any more can no longer be used */
+    for (int pass = 0; pass < 2; pass++)
+        for (var *v = pass ? vm->statics : vm->globals; v; v = v->gnext)
+            if (v->type == T_STRUCT && v->stype >= 0 &&
+                (v->stype >= vm->ntypes ||
+                 (size_t)vm->types[v->stype].size * (size_t)((v->flags & V_ARRAY) ? v->count : 1) != v->bytes))
+                v->stype = -1;
     return BAS_OK;
 }
 
@@ -316,6 +324,8 @@ static void walk(bas_vm *vm, int st, uint8_t *ptr, const char *path, int *pc, va
 
 void bas_struct_resolve(bas_vm *vm, var *v, const char *path, int *pc, lval *out)
 {
+    if (v->stype < 0 || v->stype >= vm->ntypes)
+        bas_raise(vm, "Invalid structure type");
     uint8_t *ptr = v->data;
     if (v->flags & V_ARRAY) {
         if (path || vm->toks[*pc].k != TK_LP)
@@ -341,6 +351,8 @@ int bas_struct_ref(bas_vm *vm, int *pc, sref *out)
                 bas_raise_name(vm, t->x, " is not declared");
             return 0;
         }
+        if (v->stype < 0 || v->stype >= vm->ntypes)
+            bas_raise(vm, "Invalid structure type");
         out->v = v;
         out->whole = 1;
         out->count = v->count;

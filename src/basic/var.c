@@ -226,6 +226,8 @@ void bas_lvalue(bas_vm *vm, int *pc, lval *out)
         return;
     int paren = vm->toks[*pc + 1].k == TK_LP;
     var *v = bas_lookup(vm, t, !paren);
+    if (v->type == T_STRUCT)
+        bas_raise(vm, "Invalid structure type");
     if (v->flags & V_CONST)
         bas_raise(vm, "Cannot change a constant");
     (*pc)++;

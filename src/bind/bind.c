@@ -2,6 +2,7 @@
  * start and end, the screen side of PRINT, and the argument helpers every
  * command family shares. The only place gfx statuses become messages. */
 #include "bind_int.h"
+#include "bind_flash.h"
 #include "files_int.h"
 
 #include <stdarg.h>
@@ -23,12 +24,22 @@ static void heap_release(void *ctx, void *block)
     free(block);
 }
 
+/* TILEMAP CLOSE, and its DATA scratch freed. */
+static void tilemap_reset(bind_ctx *b)
+{
+    gfx_tilemaps_close(&b->tilemaps);
+    free(b->tm_data);
+    b->tm_data = NULL;
+}
+
 int bind_init(bind_ctx *b)
 {
     memset(b, 0, sizeof *b);
     ray_alloc heap = {heap_alloc, heap_release, NULL};
     ray_init(&b->ray, &heap);
     gfx_sprites_init(&b->sprites, &heap);
+    gfx_tilemaps_init(&b->tilemaps, &heap);
+    gfx_3d_init(&b->d3, &heap);
     fs_init(&b->fs);
     if (gfx_init(&b->gfx, &heap) != GFX_OK)
         return -1;
@@ -42,6 +53,9 @@ void bind_free(bind_ctx *b)
 {
     ray_shutdown(&b->ray);
     gfx_sprites_reset(&b->sprites);
+    tilemap_reset(b);
+    gfx_3d_close_all(&b->d3);
+    gfx_blits_reset(&b->blits);
     gfx_free(&b->gfx);
     au_free(b->audio);
     b->audio = NULL;
@@ -50,6 +64,7 @@ void bind_free(bind_ctx *b)
     free(b->prog_text);
     b->prog_text = NULL;
     bind_files_free(b);
+    bind_flash_free(b);
     fs_free(&b->fs);
 }
 
@@ -78,11 +93,13 @@ int bind_register(bind_ctx *b, bas_vm *vm)
     b->vm = vm;
     if (bind_graphics_register(b, vm) || bind_framebuffer_register(b, vm) ||
         bind_shapes_register(b, vm) ||
-        bind_sprite_register(b, vm) || bind_input_register(b, vm) ||
+        bind_sprite_register(b, vm) || bind_blit_register(b, vm) ||
+        bind_input_register(b, vm) ||
         bind_ray_register(b, vm) || bind_ray_fun_register(b, vm) ||
         bind_play_register(b, vm) || bind_files_register(b, vm) ||
         bind_image_register(b, vm) ||
-        bind_chain_register(b, vm))
+        bind_chain_register(b, vm) || bind_flash_register(b, vm) ||
+        bind_tilemap_register(b, vm) || bind_draw3d_register(b, vm))
         return -1;
     return 0;
 }
@@ -107,6 +124,9 @@ void bind_program_start(bind_ctx *b)
 {
     audio_reset(b, true);
     gfx_sprites_reset(&b->sprites);
+    tilemap_reset(b);
+    gfx_3d_close_all(&b->d3); /* objects and cameras go at every RUN */
+    gfx_blits_reset(&b->blits);
     b->spr_irq = b->spr_st_irq = 0;
     ray_shutdown(&b->ray);
 }
@@ -117,6 +137,9 @@ void bind_program_end(bind_ctx *b)
     audio_reset(b, false); /* the sound stops with the program */
     gfx_fb_close_all(&b->gfx);
     gfx_sprites_reset(&b->sprites);
+    tilemap_reset(b);
+    gfx_3d_close_all(&b->d3); /* the firmware's CloseAllFiles closes them */
+    gfx_blits_reset(&b->blits);
     ray_shutdown(&b->ray);
 }
 

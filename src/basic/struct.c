@@ -40,7 +40,7 @@ size_t bas_var_esize(const bas_vm *vm, const var *v)
     if (v->type == T_STR)
         return (size_t)v->cap + 1;
     if (v->type == T_STRUCT) /* a CHAINed program may not have the TYPE any more */
-        return v->stype < vm->ntypes ? (size_t)vm->types[v->stype].size : 0;
+        return v->stype >= 0 && v->stype < vm->ntypes ? (size_t)vm->types[v->stype].size : 0;
     return 8;
 }
 
@@ -208,6 +208,14 @@ int bas_types_scan(bas_vm *vm)
         vm->ntypes++;
         li = lj - 1;
     }
+    /* CHAIN keeps the variables: a structure whose TYPE the new program
+     * does not define the same size any more can no longer be used */
+    for (int pass = 0; pass < 2; pass++)
+        for (var *v = pass ? vm->statics : vm->globals; v; v = v->gnext)
+            if (v->type == T_STRUCT && v->stype >= 0 &&
+                (v->stype >= vm->ntypes ||
+                 (size_t)vm->types[v->stype].size * (size_t)((v->flags & V_ARRAY) ? v->count : 1) != v->bytes))
+                v->stype = -1;
     return BAS_OK;
 }
 
@@ -316,6 +324,8 @@ static void walk(bas_vm *vm, int st, uint8_t *ptr, const char *path, int *pc, va
 
 void bas_struct_resolve(bas_vm *vm, var *v, const char *path, int *pc, lval *out)
 {
+    if (v->stype < 0 || v->stype >= vm->ntypes)
+        bas_raise(vm, "Invalid structure type");
     uint8_t *ptr = v->data;
     if (v->flags & V_ARRAY) {
         if (path || vm->toks[*pc].k != TK_LP)
@@ -341,6 +351,8 @@ int bas_struct_ref(bas_vm *vm, int *pc, sref *out)
                 bas_raise_name(vm, t->x, " is not declared");
             return 0;
         }
+        if (v->stype < 0 || v->stype >= vm->ntypes)
+            bas_raise(vm, "Invalid structure type");
         out->v = v;
         out->whole = 1;
         out->count = v->count;
@@ -443,4 +455,67 @@ int bas_struct_skip_type(bas_vm *vm, int pc)
             bas_raise(vm, "Nested TYPE not allowed");
     }
     bas_raise(vm, "No matching END TYPE");
+}
+
+/* ---- NAME().member as an array argument -------------------------------------- */
+
+int bas_struct_view(bas_vm *vm, int pc, int end, bas_array *out)
+{
+    if (!vm->ntypes || end < pc + 5 || !dot_next(vm, pc + 3))
+        return 0;
+    int p = pc;
+    sref r;
+    if (!bas_struct_ref(vm, &p, &r) || !r.whole || !r.member || p != end)
+        return 0;
+    if (r.lv.type == T_STRUCT || r.lv.type == T_STR)
+        /* the firmware's array parsers take numeric members only (its
+         * parsestringarray has no stride): its StandardError 47 */
+        bas_raise(vm, "Struct member arrays not supported for this command");
+    size_t es = r.lv.type == T_STR ? (size_t)r.lv.cap + 1 : 8;
+    struct mview *mv = NULL;
+    for (int i = 0; i < vm->nmviews; i++)
+        if (vm->mviews[i].v == r.v && vm->mviews[i].off == r.off && vm->mviews[i].es == es)
+            mv = &vm->mviews[i]; /* the same member twice: one copy, as in place */
+    if (!mv) {
+        if (vm->nmviews >= (int)(sizeof vm->mviews / sizeof vm->mviews[0]))
+            bas_raise(vm, "Too many structure member arrays");
+        mv = &vm->mviews[vm->nmviews];
+        mv->v = r.v;
+        mv->off = r.off;
+        mv->stride = r.stride;
+        mv->es = es;
+        mv->count = r.count;
+        mv->tmp = bas_alloc(vm, es * (size_t)r.count);
+        const uint8_t *src = (const uint8_t *)r.v->data + r.off;
+        for (int i = 0; i < r.count; i++)
+            memcpy(mv->tmp + (size_t)i * es, src + (size_t)i * r.stride, es);
+        vm->nmviews++;
+    }
+    memset(out, 0, sizeof *out);
+    out->type = r.lv.type == T_INT ? BAS_INTEGER : r.lv.type == T_FLT ? BAS_FLOAT : BAS_STRING;
+    out->name = vm->syms[r.v->sym].name;
+    out->ndim = 1;
+    out->dim[0] = r.count;
+    out->base = vm->opt_base;
+    out->count = (size_t)r.count;
+    if (r.lv.type == T_INT)
+        out->ints = (int64_t *)(void *)mv->tmp;
+    else if (r.lv.type == T_FLT)
+        out->floats = (double *)(void *)mv->tmp;
+    else {
+        out->strings = mv->tmp;
+        out->stride = es;
+    }
+    return 1;
+}
+
+void bas_struct_views_done(bas_vm *vm, int base)
+{
+    for (int k = base; k < vm->nmviews; k++) {
+        const struct mview *mv = &vm->mviews[k];
+        uint8_t *dst = (uint8_t *)mv->v->data + mv->off;
+        for (int i = 0; i < mv->count; i++)
+            memcpy(dst + (size_t)i * mv->stride, mv->tmp + (size_t)i * mv->es, mv->es);
+    }
+    vm->nmviews = base;
 }

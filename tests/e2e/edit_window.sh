@@ -46,11 +46,11 @@ line 'edit'
 sleep 0.3
 xdotool key --delay 80 End BackSpace
 xdotool type --delay 80 '2'
-sleep 0.5
+sleep 1
 xdotool key F12
 sleep 0.5
 xdotool key --delay 80 Up Up Home F4 Right Right Right
-sleep 0.5
+sleep 1
 xdotool key F12
 sleep 0.5
 xdotool key --delay 80 Escape F1

@@ -126,7 +126,7 @@ enum {
     FN_LEN, FN_LEFT, FN_RIGHT, FN_MID, FN_INSTR, FN_UCASE, FN_LCASE, FN_VAL,
     FN_STR, FN_CHR, FN_ASC, FN_HEX, FN_OCT, FN_BIN, FN_SPACE, FN_STRING,
     FN_FORMAT, FN_TAB,
-    FN_TIMER, FN_DATE, FN_TIME, FN_ERRNO, FN_ERRMSG,
+    FN_TIMER, FN_DATE, FN_TIME, FN_POS, FN_ERRNO, FN_ERRMSG,
     FN_COUNT
 };
 
@@ -391,7 +391,7 @@ struct bas_vm {
     int nobuf;
 
     /* the library's state (lib_*.c) */
-    uint64_t lib_flags;  /* FLAG() / FLAGS / MM.FLAGS, kept across RUN */
+    uint64_t lib_flags;  /* FLAG() / FLAGS / MM.FLAGS, cleared by RUN/CHAIN */
     uint32_t lib_mt[624]; /* MATH RAND's Mersenne Twister (lib_marr.c) */
     int lib_mt_index, lib_mt_seeded;
     uint8_t lib_pin_mode[30], lib_pin_level[30], lib_pin_pull[30]; /* GP0-29 */
@@ -570,6 +570,9 @@ int bas_st_assign(bas_vm *vm, int pc);
 int bas_st_name(bas_vm *vm, int pc);
 void bas_call_sub(bas_vm *vm, int subi, int pc, int end);
 void bas_call_fn(bas_vm *vm, int subi, int *pc, val *out);
+/* CALL(name$ [, args]) at *pc (the CALL keyword): the FUNCTION named by
+ * the string; *pc moves past the closing bracket */
+void bas_call_fn_named(bas_vm *vm, int *pc, val *out);
 int bas_match_rp(bas_vm *vm, int lp);
 void bas_gosub(bas_vm *vm, int target);
 void bas_parse_params(bas_vm *vm, sub *s);

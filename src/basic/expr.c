@@ -415,6 +415,17 @@ static void operand(bas_vm *vm, int *pc, val *v)
             return;
         }
         break;
+    case TK_KW:
+        if (t->x == KW_CALL && vm->toks[*pc + 1].k == TK_LP) {
+            if (++vm->depth > MAXDEPTH)
+                bas_raise(vm, "Expression too complex");
+            bas_call_fn_named(vm, pc, v);
+            vm->depth--;
+            if (v->t == T_STRUCT)
+                bas_raise(vm, "Expected a number");
+            return;
+        }
+        break;
     case TK_BAD:
         bas_raise(vm, t->x == BADTOK_NAME_LONG ? "Variable name too long"
                       : t->x == BADTOK_TYPE_PREFIX ? "Type prefix" : "Line number");

@@ -172,6 +172,10 @@ void bas_fn_misc(bas_vm *vm, int fn, int *pc, val *out)
         bas_date_text(vm, buf, fn == FN_DATE);
         *out = bas_mkstr(vm, (const uint8_t *)buf, (int)strlen(buf));
         return;
+    case FN_POS: /* the console's column, 1 at the start of a line */
+        out->t = T_INT;
+        out->i = vm->col + 1;
+        return;
     case FN_ERRNO:
         out->t = T_INT;
         out->i = vm->errno_;

@@ -48,7 +48,7 @@ const char *const bas_fn_names[FN_COUNT] = {
     [FN_HEX] = "HEX$(", [FN_OCT] = "OCT$(", [FN_BIN] = "BIN$(",
     [FN_SPACE] = "SPACE$(", [FN_STRING] = "STRING$(",
     [FN_FORMAT] = "FORMAT$(", [FN_TAB] = "TAB(", [FN_TIMER] = "TIMER",
-    [FN_DATE] = "DATE$", [FN_TIME] = "TIME$", [FN_ERRNO] = "MM.ERRNO",
+    [FN_DATE] = "DATE$", [FN_TIME] = "TIME$", [FN_POS] = "POS", [FN_ERRNO] = "MM.ERRNO",
     [FN_ERRMSG] = "MM.ERRMSG$",
 };
 

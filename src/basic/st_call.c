@@ -479,25 +479,49 @@ int bas_st_name(bas_vm *vm, int pc)
     return bas_st_assign(vm, pc);
 }
 
+/* The SUB (want_fn 0) or FUNCTION (1) whose name the string expression at
+ * *p gives, for CALL and CALL(); *p moves past the expression. */
+static int named_routine(bas_vm *vm, int *p, int want_fn)
+{
+    const char *unknown = want_fn ? "Unknown user function" : "Unknown user subroutine";
+    val v;
+    bas_eval_str(vm, p, &v);
+    char up[MAXNAME + 1];
+    if (v.n < 1 || v.n > MAXNAME)
+        bas_raise(vm, unknown);
+    int n = v.n;
+    if (n > 1 && (v.s[n - 1] == '$' || v.s[n - 1] == '%' || v.s[n - 1] == '!'))
+        n--; /* "f$" names FUNCTION f$: the suffix is not in the symbol */
+    for (int i = 0; i < n; i++)
+        up[i] = (char)(v.s[i] >= 'a' && v.s[i] <= 'z' ? v.s[i] - 32 : v.s[i]);
+    int s = bas_find_sym(vm, up, n);
+    if (s < 0 || vm->syms[s].sub < 0 || vm->subs[vm->syms[s].sub].is_fn != want_fn)
+        bas_raise(vm, unknown);
+    return vm->syms[s].sub;
+}
+
+void bas_call_fn_named(bas_vm *vm, int *pc, val *out)
+{
+    int lp = *pc + 1, rp = bas_match_rp(vm, lp), p = lp + 1;
+    int subi = named_routine(vm, &p, 1);
+    if (vm->toks[p].k == TK_COMMA)
+        p++;
+    else if (p != rp)
+        bas_raise(vm, "Invalid syntax");
+    invoke(vm, subi, p, rp, out);
+    *pc = rp + 1;
+}
+
 /* CALL name$ [, args]: the SUB named by a string. */
 int bas_st_call(bas_vm *vm, int pc)
 {
     int p = pc + 1;
-    val v;
-    bas_eval_str(vm, &p, &v);
-    char up[MAXNAME + 1];
-    if (v.n < 1 || v.n > MAXNAME)
-        bas_raise(vm, "Unknown user subroutine");
-    for (int i = 0; i < v.n; i++)
-        up[i] = (char)(v.s[i] >= 'a' && v.s[i] <= 'z' ? v.s[i] - 32 : v.s[i]);
-    int s = bas_find_sym(vm, up, v.n);
-    if (s < 0 || vm->syms[s].sub < 0 || vm->subs[vm->syms[s].sub].is_fn)
-        bas_raise(vm, "Unknown user subroutine");
+    int subi = named_routine(vm, &p, 0);
     int end = stmt_end_pc(vm, p);
     if (vm->toks[p].k == TK_COMMA)
         p++;
     else if (p != end)
         bas_raise(vm, "Invalid syntax");
-    bas_call_sub(vm, vm->syms[s].sub, p, end);
+    bas_call_sub(vm, subi, p, end);
     return end;
 }

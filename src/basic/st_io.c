@@ -75,7 +75,7 @@ static int st_print(bas_vm *vm, int pc)
             newline = 0;
             continue;
         }
-        if (t->k == TK_KW)
+        if (t->k == TK_KW && !(t->x == KW_CALL && vm->toks[p + 1].k == TK_LP))
             bas_raise(vm, "Attempt to print reserved word");
         val v;
         bas_eval(vm, &p, &v);

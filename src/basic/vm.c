@@ -193,12 +193,13 @@ void bas_output(bas_vm *vm, const char *s, size_t n)
         if (vm->nobuf == (int)sizeof vm->obuf)
             bas_flush(vm);
         vm->obuf[vm->nobuf++] = c;
-        /* [compat] a TAB is counted to the next 8-column stop, where a
-         * terminal puts it; the firmware's tracker differs (spec 15.2 #24) */
+        /* a TAB counts to the next 14-column zone, as the firmware's
+         * PRINT tracker does (POS and TAB() see that column; a terminal
+         * shows the TAB at its own stops, on the device too) */
         if (c == '\n' || c == '\r')
             vm->col = 0;
         else if (c == '\t')
-            vm->col = (vm->col / 8 + 1) * 8;
+            vm->col = (vm->col / 14 + 1) * 14;
         else
             vm->col++;
     }

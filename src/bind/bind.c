@@ -98,7 +98,7 @@ int bind_register(bind_ctx *b, bas_vm *vm)
         bind_input_register(b, vm) ||
         bind_ray_register(b, vm) || bind_ray_fun_register(b, vm) ||
         bind_play_register(b, vm) || bind_files_register(b, vm) ||
-        bind_image_register(b, vm) ||
+        bind_image_register(b, vm) || bind_display_register(b, vm) ||
         bind_chain_register(b, vm) || bind_flash_register(b, vm) ||
         bind_tilemap_register(b, vm) || bind_draw3d_register(b, vm))
         return -1;
@@ -162,8 +162,15 @@ void bind_print(bind_ctx *b, const char *text, size_t len)
         gfx_print(&b->gfx, text + start, len - start);
 }
 
+void bind_print_mode(bind_ctx *b, int mode)
+{
+    gfx_print_mode(&b->gfx, mode);
+}
+
 void bind_print_at(bind_ctx *b, int x_px, int y_px)
 {
+    if (y_px == BAS_AT_KEEP_Y)
+        y_px = b->gfx.cursor_y;
     gfx_print_at(&b->gfx, x_px, y_px);
 }
 

@@ -38,6 +38,10 @@ typedef struct bind_ctx {
     /* SPRITE INTERRUPT / STINTERRUPT routines: handle + 1 (0 = none),
      * posted when the engine reports a collision (cmd_sprite.c) */
     int spr_irq, spr_st_irq;
+    /* GAMEPAD INTERRUPT ENABLE n (cmd_gamepad.c): handle + 1, the mask,
+     * the buttons last seen */
+    int pad_irq[PLAT_PADS + 1];
+    unsigned pad_mask[PLAT_PADS + 1], pad_last[PLAT_PADS + 1];
     bas_vm *vm;          /* set by bind_register */
     char *base_dir;      /* folder relative file names start from ("" =
                             the current folder); owned */
@@ -56,6 +60,13 @@ typedef struct bind_ctx {
 /* Prepares b in the boot mode (MODE 1) with empty sprites and a closed
  * engine. Returns 0, or -1 when out of memory (bind_free is still safe). */
 int bind_init(bind_ctx *b);
+
+/* The device raymite is (--edition, --resolution): gfx_configure, and
+ * MM.DEVICE$ / MM.INFO(DEVICE) follow ("PicoMiteVGA", "PicoMiteHDMI",
+ * "PicoMite" for an LCD panel). Call before bind_register and the
+ * platform. Returns 0, or -1 for a resolution the edition has not (or no
+ * memory); b is unchanged then. */
+int bind_configure_display(bind_ctx *b, gfx_edition ed, int res_w, int res_h);
 
 /* Frees everything bind_init and the program allocated. Safe twice. */
 void bind_free(bind_ctx *b);
@@ -91,7 +102,11 @@ void bind_program_end(bind_ctx *b);
  * of the current write target ("\n" starts a new line at column 0). */
 void bind_print(bind_ctx *b, const char *text, size_t len);
 
-/* PRINT @(x, y): the screen console's cursor moves to pixel (x, y). */
+/* PRINT @(x, y, m)'s pixel mode (bas_host.print_mode; gfx_print_mode). */
+void bind_print_mode(bind_ctx *b, int mode);
+
+/* PRINT @(x, y): the screen console's cursor moves to pixel (x, y)
+ * (y = BAS_AT_KEEP_Y: the row stays). */
 void bind_print_at(bind_ctx *b, int x_px, int y_px);
 
 /* Console input from the platform's keys, for bas_host.in: the next

@@ -37,13 +37,18 @@ typedef struct headless {
     size_t next_event;
     held_key holds[PLAT_HELD_MAX];
     int nholds;
+    /* gamepad buttons of the script still held: pad, bit, release tick */
+    struct { int pad, bit; long release; } pad_holds[64];
+    int npad_holds;
     long max_frames;
     int64_t max_t;      /* --seconds as clock units, 0 = no limit */
     char *shot;
     int shot_scale;
     plat_gif *gif;
-    uint8_t *frame;     /* last presented frame (4 bpp) */
+    uint8_t *frame;     /* last presented frame (4 bpp, or 0xRRGGBB words
+                           when frame_deep: the 8- and 16-bit modes) */
     size_t frame_cap;
+    bool frame_deep;
     int fw, fh;
     bool has_frame;
     int64_t last_frame_t;
@@ -72,26 +77,44 @@ static int64_t cs_of(int64_t t)
     return (t + T_PER_CS / 2) / T_PER_CS;
 }
 
+/* Copies what the screen shows into h->frame; false when out of memory
+ * (the previous frame is kept). */
+static bool grab(plat *p)
+{
+    headless *h = H(p);
+    bool deep = gfx_deep(p->gfx);
+    size_t need = deep ? (size_t)p->gfx->hres * (size_t)p->gfx->vres * 4
+                       : gfx_composite_bytes(p->gfx);
+    if (need > h->frame_cap) {
+        uint8_t *f = realloc(h->frame, need);
+        if (!f)
+            return false;
+        h->frame = f;
+        h->frame_cap = need;
+    }
+    if (deep)
+        gfx_composite_rgb(p->gfx, plat_palette_display, (uint32_t *)(void *)h->frame);
+    else
+        gfx_composite(p->gfx, h->frame);
+    h->frame_deep = deep;
+    h->fw = p->gfx->hres;
+    h->fh = p->gfx->vres;
+    return true;
+}
+
 /* Takes the current display as a presented frame at time t. */
 static void present(plat *p, int64_t t)
 {
     headless *h = H(p);
     if (p->stop == PLAT_STOP_FRAMES)
         return; /* the requested frames are complete */
-    size_t need = gfx_composite_bytes(p->gfx);
-    if (need > h->frame_cap) {
-        uint8_t *f = realloc(h->frame, need);
-        if (!f)
-            return; /* keeps the previous frame; nothing else to do */
-        h->frame = f;
-        h->frame_cap = need;
-    }
-    gfx_composite(p->gfx, h->frame);
-    h->fw = p->gfx->hres;
-    h->fh = p->gfx->vres;
+    if (!grab(p))
+        return; /* keeps the previous frame; nothing else to do */
     h->has_frame = true;
     h->last_frame_t = t;
-    if (h->gif)
+    if (h->gif && h->frame_deep)
+        plat_gif_frame_rgb(h->gif, (const uint32_t *)(void *)h->frame, h->fw, h->fh, cs_of(t));
+    else if (h->gif)
         plat_gif_frame(h->gif, h->frame, h->fw, h->fh, h->fw / 2, cs_of(t));
     p->frames++;
     if (h->max_frames > 0 && p->frames >= h->max_frames)
@@ -132,6 +155,56 @@ static void audio_to(plat *p, int64_t t)
         p->audio_fn(p->audio_ctx, NULL, (size_t)(n - rec));
 }
 
+static void pad_plug(plat_pad *pd, bool on)
+{
+    memset(pd, 0, sizeof *pd);
+    if (on) {
+        pd->connected = true;
+        pd->type = PLAT_PAD_TYPE;
+        pd->lx = pd->ly = pd->rx = pd->ry = 128;
+    }
+}
+
+/* A gamepad item of the key script takes effect. */
+static void pad_event(plat *p, const plat_key_event *ev)
+{
+    headless *h = H(p);
+    plat_pad *pd = &p->pads[ev->pad];
+    switch (ev->pad_kind) {
+    case PLAT_PAD_ON:
+    case PLAT_PAD_OFF:
+        pad_plug(pd, ev->pad_kind == PLAT_PAD_ON);
+        for (int i = 0; i < h->npad_holds;)
+            if (h->pad_holds[i].pad == ev->pad)
+                h->pad_holds[i] = h->pad_holds[--h->npad_holds];
+            else
+                i++;
+        break;
+    case PLAT_PAD_AXIS: {
+        int *ax[6] = {&pd->lx, &pd->ly, &pd->rx, &pd->ry, &pd->l, &pd->r};
+        if (pd->connected)
+            *ax[ev->pad_what] = ev->pad_value;
+        break;
+    }
+    default:
+        if (!pd->connected)
+            break;
+        pd->buttons |= 1u << ev->pad_what;
+        for (int i = 0; i < h->npad_holds; i++)
+            if (h->pad_holds[i].pad == ev->pad && h->pad_holds[i].bit == ev->pad_what) {
+                if (h->pad_holds[i].release < ev->tick + ev->hold)
+                    h->pad_holds[i].release = ev->tick + ev->hold;
+                return;
+            }
+        if (h->npad_holds < 64) {
+            h->pad_holds[h->npad_holds].pad = ev->pad;
+            h->pad_holds[h->npad_holds].bit = ev->pad_what;
+            h->pad_holds[h->npad_holds].release = ev->tick + ev->hold;
+            h->npad_holds++;
+        }
+    }
+}
+
 /* Brings frames, audio and keys up to the clock. */
 static void sync(plat *p)
 {
@@ -150,12 +223,24 @@ static void sync(plat *p)
            h->script.events[h->next_event].tick <= tick_now) {
         const plat_key_event *ev = &h->script.events[h->next_event];
         int id = (int)h->next_event++;
+        if (ev->pad) {
+            pad_event(p, ev);
+            continue;
+        }
         plat_keys_push(&p->keys, ev->code);
         if (ev->hold > 0 && h->nholds < PLAT_HELD_MAX) {
             plat_keys_press(&p->keys, id, ev->code);
             h->holds[h->nholds].id = id;
             h->holds[h->nholds].release = ev->tick + ev->hold;
             h->nholds++;
+        }
+    }
+    for (int i = 0; i < h->npad_holds;) {
+        if (h->pad_holds[i].release <= tick_now) {
+            p->pads[h->pad_holds[i].pad].buttons &= ~(1u << h->pad_holds[i].bit);
+            h->pad_holds[i] = h->pad_holds[--h->npad_holds];
+        } else {
+            i++;
         }
     }
     for (int i = 0; i < h->nholds;) {
@@ -230,22 +315,17 @@ static int hl_finish(plat *p, char *err, size_t err_len)
             rc = wrc;
     }
     if (h->shot && rc == 0) {
-        if (!h->has_frame) { /* nothing presented: what the screen shows */
-            size_t need = gfx_composite_bytes(p->gfx);
-            uint8_t *f = realloc(h->frame, need);
-            if (!f) {
-                plat_say(err, err_len, "cannot write %s: out of memory", h->shot);
-                return -1;
-            }
-            h->frame = f;
-            h->frame_cap = need;
-            gfx_composite(p->gfx, h->frame);
-            h->fw = p->gfx->hres;
-            h->fh = p->gfx->vres;
+        if (!h->has_frame && !grab(p)) { /* nothing presented: what the screen shows */
+            plat_say(err, err_len, "cannot write %s: out of memory", h->shot);
+            return -1;
         }
-        rc = plat_png_write_4bpp(h->shot, h->frame, h->fw, h->fh, h->fw / 2,
-                                 plat_palette_display, h->shot_scale, err,
-                                 err_len);
+        if (h->frame_deep)
+            rc = plat_png_write_rgb(h->shot, (const uint32_t *)(void *)h->frame,
+                                    h->fw, h->fh, h->shot_scale, err, err_len);
+        else
+            rc = plat_png_write_4bpp(h->shot, h->frame, h->fw, h->fh, h->fw / 2,
+                                     plat_palette_display, h->shot_scale, err,
+                                     err_len);
     }
     return rc;
 }
@@ -296,6 +376,10 @@ int plat_headless_open(plat *p, const plat_config *cfg, char *err,
         free(h);
         return -1;
     }
+    /* a pad the script names is plugged in from the start */
+    for (size_t i = 0; i < h->script.count; i++)
+        if (h->script.events[i].pad)
+            pad_plug(&p->pads[h->script.events[i].pad], true);
     h->stmts = cfg->statements;
     h->stmts_ctx = cfg->statements_ctx;
     h->stmt0 = h->stmts ? h->stmts(h->stmts_ctx) : 0;

@@ -38,11 +38,14 @@ int bind_save_image(bind_ctx *b, bas_vm *vm, bas_args *a)
         w = (int)bas_arg_int(a, 3, 1, gs->hres - x);
         h = (int)bas_arg_int(a, 4, 1, gs->vres - y);
     }
-    uint8_t *bytes = malloc(gfx_bmp_save_bytes(w, h));
-    if (!bytes)
-        bas_error(vm, "Not enough memory");
-    size_t nb = gfx_bmp_save(gs, x, y, w, h, bytes);
+    /* opened first: a bad name raises before anything is allocated */
     FILE *f = bind_file_open(b, name, len, "w", ".bmp");
+    uint8_t *bytes = malloc(gfx_bmp_save_bytes(w, h));
+    if (!bytes) {
+        fclose(f);
+        bas_error(vm, "Not enough memory");
+    }
+    size_t nb = gfx_bmp_save(gs, x, y, w, h, bytes);
     size_t put = fwrite(bytes, 1, nb, f);
     free(bytes);
     int bad = fclose(f) != 0 || put != nb;

@@ -645,7 +645,7 @@ static gfx_status scroll_target(gfx_state *gs, int dx, int dy, int32_t fill)
 {
     gfx_surf s = gfx_surf_target(gs);
     int W = s.w, H = s.h;
-    uint8_t *row = malloc((size_t)(W > H ? W : H));
+    gfx_ink *row = malloc(sizeof *row * (size_t)(W > H ? W : H)); /* any depth */
     if (!row)
         return GFX_ERR_NO_MEMORY;
     if (dx) {
@@ -663,7 +663,7 @@ static gfx_status scroll_target(gfx_state *gs, int dx, int dy, int32_t fill)
             }
         }
         if (fill >= 0) {
-            uint8_t v = gfx_surf_colour(&s, fill);
+            gfx_ink v = gfx_surf_colour(&s, fill);
             if (dx > 0)
                 gfx_surf_rect(&s, 0, 0, ax - 1, H - 1, v);
             else
@@ -685,7 +685,7 @@ static gfx_status scroll_target(gfx_state *gs, int dx, int dy, int32_t fill)
             }
         }
         if (fill >= 0) {
-            uint8_t v = gfx_surf_colour(&s, fill);
+            gfx_ink v = gfx_surf_colour(&s, fill);
             if (dy > 0)
                 gfx_surf_rect(&s, 0, H - ay, W - 1, H - 1, v);
             else

@@ -279,6 +279,32 @@ def test_pixels(d, site, raymite, tmp):
             if srows[y][x] != rrows[y // 2][x // 2]:
                 bad += 1
     check(bad == 0, "screenshot shows the native frame in 2x2 blocks (%d pixels differ)" % bad)
+    # Later frames of the walk (past the door, turned, among the sprites)
+    # are the native frames too. Their numbers may be one apart: the demo
+    # draws on N directly once (its CLS), and a drawing on N counts as a
+    # frame when a 1/60 s tick passes before the next COPY to N, which
+    # depends on how long the program's setup takes in the browser's real
+    # time (on the headless virtual clock it is under a tick). So page
+    # frame N must equal native frame N or N - 1, the same one for both.
+    offsets = []
+    for later in (120, 240):
+        st = run_page(d, site, "prog=examples/demo.bas&frames=%d" % later, timeout=120)
+        _, _, rows = canvas_rgb(d)
+        found = []
+        for k in (0, 1):
+            ref = os.path.join(tmp, "demo%d.png" % (later - k))
+            subprocess.run([raymite, "run", "--headless", "--frames", str(later - k),
+                            "--screenshot", ref, os.path.join(ROOT, "examples", "demo.bas")],
+                           check=True, stdout=subprocess.DEVNULL)
+            _, _, rrows = png_decode(open(ref, "rb").read())
+            if diff_count(rows, rrows) == 0:
+                found.append(k)
+        offsets.append(found)
+        check(st == "ended" and len(found) == 1,
+              "page frame %d equals native frame %s (%s)" %
+              (later, [later - k for k in found], st))
+    check(len(offsets) == 2 and offsets[0] == offsets[1],
+          "the same numbering offset at both frames (%s)" % offsets)
 
 
 def test_keys(d, site):
@@ -481,10 +507,11 @@ def test_sound_files(d, site, site_dir):
     check(first is not None and got == want[2:4002],
           "the WAV's samples reach Web Audio unchanged, each held twice (first at %s)" % first)
     for name, data, want_text in (("noise.wav", None, "Load failed"),
-                                  ("song.mod", None, "MOD files cannot be played in the browser")):
+                                  ("song.mod", None, "MOD files cannot be played in the browser"),
+                                  ("fast.wav", None, "Max 88200KHz sample rate")):
         d.js("document.body.dataset.state = 'test'")
-        d.upload("#file", os.path.join(t, "bad_" + name.split(".")[1] + ".bas") + "\n" +
-                 os.path.join(t, name))
+        prog = "bad_fast.bas" if name == "fast.wav" else "bad_" + name.split(".")[1] + ".bas"
+        d.upload("#file", os.path.join(t, prog) + "\n" + os.path.join(t, name))
         st = wait_state(d, ("error", "ended"), 60)
         out = console_text(d)
         check(st == "error" and want_text in out, "PLAY of %s: %s, %r" % (name, st, out[-100:]))
@@ -565,6 +592,14 @@ def write_test_programs(site_dir):
         f.write(bytes((i * 48271 + 7) % 251 for i in range(20000)))
     with open(os.path.join(t, "bad_wav.bas"), "w") as f:
         f.write('PLAY WAV "noise"\nPAUSE 100\n')
+    w = wave.open(os.path.join(t, "fast.wav"), "wb")  # 96 kHz: over the device's limit
+    w.setnchannels(1)
+    w.setsampwidth(2)
+    w.setframerate(96000)
+    w.writeframes(b"\0\1" * 960)
+    w.close()
+    with open(os.path.join(t, "bad_fast.bas"), "w") as f:
+        f.write('PLAY WAV "fast"\nPAUSE 100\n')
     with open(os.path.join(t, "song.mod"), "wb") as f:
         f.write(b"\0" * 1080 + b"M.K." + b"\0" * 1024)
     with open(os.path.join(t, "bad_mod.bas"), "w") as f:

@@ -430,6 +430,27 @@ int bas_global_var(bas_vm *vm, const char *name, size_t len, bas_var *out);
 int bas_new_global_var(bas_vm *vm, const char *name, size_t len, char type, int suffix,
                        bas_var *out);
 
+/* ---- the variable space and memory for the files layer -----------------
+ * SAVE CONTEXT: the global variables and constants (names, types,
+ * dimensions, values) and OPTION BASE as one buffer (malloc'd, *len
+ * bytes), NULL when out of memory. LOAD CONTEXT: every global variable is
+ * replaced by those of such a buffer; -1, with nothing changed, when the
+ * buffer is not one bas_context_save made (checked whole first); raises
+ * "Not enough memory". Call both outside SUBs (bas_in_sub): a by-reference
+ * parameter would point at a freed variable. */
+char *bas_context_save(bas_vm *vm, size_t *len);
+int bas_context_load(bas_vm *vm, const char *buf, size_t len);
+/* SAVE CONTEXT CLEAR: every global variable and constant removed (FOR
+ * loops over them dropped, their addresses forgotten). */
+void bas_clear_vars(bas_vm *vm);
+/* 1 while a SUB or FUNCTION runs. */
+int bas_in_sub(const bas_vm *vm);
+/* The host bytes [addr, addr + n) of the memory model (PEEK / POKE
+ * addresses): all of them inside one variable's storage, else raises the
+ * model's error for the first address outside ("Address &H... is not in a
+ * variable"). */
+uint8_t *bas_mem_span(bas_vm *vm, int64_t addr, size_t n);
+
 /* Raise a BASIC error with a printf-style message (cut to 63 characters). It
  * is trapped by ON ERROR like any other error and otherwise reported as
  * "[N] line" / "Error : message". Never returns. */

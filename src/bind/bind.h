@@ -48,6 +48,9 @@ typedef struct bind_ctx {
     char *prog_text;     /* the program running now, as loaded (RUN alone); owned */
     size_t prog_len;
     char cmdline[256];   /* MM.CMDLINE$ (cmd_chain.c) */
+    int64_t persistent;  /* SAVE PERSISTENT's value: kept while raymite
+                            runs, as the device keeps it across a reset
+                            but not a power cycle (cmd_context.c) */
     gfx_tilemaps tilemaps; /* TILEMAP maps and tile sprites (cmd_tilemap.c) */
     int64_t *tm_data;    /* TILEMAP's DATA being read (freed at program end) */
     gfx_3d d3;           /* DRAW3D objects and cameras (cmd_draw3d.c) */
@@ -120,5 +123,11 @@ void bind_check_break(bind_ctx *b);
 int bind_save_image(bind_ctx *b, bas_vm *vm, bas_args *a);
 /* The same for LOAD BMP / LOAD IMAGE f$ [, x, y, dither, xr, yr]. */
 int bind_load_image(bind_ctx *b, bas_vm *vm, bas_args *a);
+/* The SAVE / LOAD forms of files and memory (cmd_context.c): SAVE DATA /
+ * CONTEXT / PERSISTENT and LOAD DATA / CONTEXT; 1 when a's first word was
+ * one (done, or its error raised), else 0 with a untouched.
+ * bind_save_image / bind_load_image try these first. */
+int bind_save_forms(bind_ctx *b, bas_vm *vm, bas_args *a);
+int bind_load_forms(bind_ctx *b, bas_vm *vm, bas_args *a);
 
 #endif

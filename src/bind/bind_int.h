@@ -72,4 +72,7 @@ gfx_buf bind_arg_buffer(bas_vm *vm, bas_args *a, int i, bool *from_string);
  * that completed the headless frame budget. */
 void bind_presented(bind_ctx *b);
 
+/* SAVE / LOAD DATA, CONTEXT, PERSISTENT; MM.PERSISTENT (cmd_context.c). */
+int bind_context_register(bind_ctx *b, bas_vm *vm);
+
 #endif

@@ -12,6 +12,8 @@
 
 int bind_save_image(bind_ctx *b, bas_vm *vm, bas_args *a)
 {
+    if (bind_save_forms(b, vm, a)) /* DATA, CONTEXT, PERSISTENT */
+        return 1;
     if (bas_arg_word(a, "COMPRESSED")) {
         if (!bas_arg_word(a, "IMAGE"))
             bas_error(vm, "Invalid syntax");
@@ -72,6 +74,8 @@ static uint8_t *read_all(FILE *f, size_t cap, size_t *n)
 
 int bind_load_image(bind_ctx *b, bas_vm *vm, bas_args *a)
 {
+    if (bind_load_forms(b, vm, a)) /* DATA, CONTEXT */
+        return 1;
     if (!bas_arg_word(a, "BMP") && !bas_arg_word(a, "IMAGE"))
         return 0;
     bas_arg_check(a, 1, 6);

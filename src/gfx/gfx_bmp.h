@@ -12,7 +12,9 @@
 /* Bytes gfx_bmp_save writes for a w x h area. */
 size_t gfx_bmp_save_bytes(int w, int h);
 
-/* SAVE IMAGE: the 4-bit BMP the VGA firmware writes, in every mode, of
+/* SAVE IMAGE: the 4-bit BMP the VGA firmware writes in MODE 1-3 (the
+ * 8- and 16-bit modes: the firmware's 24-bit BMP of the read-back
+ * colours, 54-byte header), of
  * the area x, y, w, h (w, h >= 1, inside the display) of the write target
  * (with layer L over N as the firmware reads back; MODE 1 pixels in their
  * tiles' colours) into out (gfx_bmp_save_bytes(w, h)). Returns the bytes
@@ -39,5 +41,12 @@ const char *gfx_bmp_size(const uint8_t *d, size_t n, int *w, int *h);
  * firmware packs it), at most cap bytes written. Rows a short file lacks
  * are 0. NULL, or the text of gfx_bmp_size. */
 const char *gfx_bmp_rgb121(const uint8_t *d, size_t n, uint8_t *out, size_t cap);
+
+/* LOAD PNG / JPG's drawing: w x h pixels px (0x00RRGGBB, rows w apart;
+ * GFX_IMG_SKIP leaves the pixel as it is) with the top-left at (x, y) in
+ * the write target, each colour as LOAD BMP converts it; pixels off the
+ * target are skipped. Any ints are safe. */
+#define GFX_IMG_SKIP 0x80000000u
+void gfx_image_draw(gfx_state *gs, int x, int y, int w, int h, const uint32_t *px);
 
 #endif

@@ -24,6 +24,13 @@ if(Python3_Interpreter_FOUND)
                    $<TARGET_FILE:raymite>)
   set_tests_properties(pixels.load_bmp PROPERTIES TIMEOUT 120)
 endif()
+# the editions' display modes, sizes, colour formats and errors (editions.py)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME pixels.editions
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/editions.py
+                   $<TARGET_FILE:raymite>)
+  set_tests_properties(pixels.editions PROPERTIES TIMEOUT 300)
+endif()
 # TILEMAP (and FLASH LOAD IMAGE's slots) against tilemap.py's per-pixel model,
 # its functions against hand-worked values, its error texts
 if(Python3_Interpreter_FOUND)
@@ -38,4 +45,11 @@ if(Python3_Interpreter_FOUND)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/draw3d.py
                    $<TARGET_FILE:raymite>)
   set_tests_properties(pixels.draw3d PROPERTIES TIMEOUT 120)
+endif()
+# LOAD PNG pixel for pixel against load_png.py's files and model
+if(Python3_Interpreter_FOUND)
+  add_test(NAME pixels.load_png
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/load_png.py
+                   $<TARGET_FILE:raymite>)
+  set_tests_properties(pixels.load_png PROPERTIES TIMEOUT 120)
 endif()

@@ -16,6 +16,8 @@
 
 int bind_save_image(bind_ctx *b, bas_vm *vm, bas_args *a)
 {
+    if (bind_save_forms(b, vm, a)) /* DATA, CONTEXT, PERSISTENT */
+        return 1;
     if (bas_arg_word(a, "COMPRESSED")) {
         if (!bas_arg_word(a, "IMAGE"))
             bas_error(vm, "Invalid syntax");
@@ -141,6 +143,8 @@ static void load_png(bind_ctx *b, bas_vm *vm, bas_args *a)
 
 int bind_load_image(bind_ctx *b, bas_vm *vm, bas_args *a)
 {
+    if (bind_load_forms(b, vm, a)) /* DATA, CONTEXT */
+        return 1;
     if (bas_arg_word(a, "PNG")) {
         load_png(b, vm, a);
         return 1;

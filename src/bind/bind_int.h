@@ -20,6 +20,9 @@ void bind_cmd_pixel(bas_vm *vm, bas_args *a, void *ud);
  * nothing, when the first argument is not a whole array NAME(). */
 bool bind_circle_arrays(bas_vm *vm, bas_args *a, void *ud);
 bool bind_line_arrays(bas_vm *vm, bas_args *a, void *ud);
+/* LINE PLOT ydata() [, nbr [, xstart [, xinc [, ystart [, yinc [, c]]]]]];
+ * false when the command is not LINE PLOT */
+bool bind_line_plot(bas_vm *vm, bas_args *a, void *ud);
 bool bind_box_arrays(bas_vm *vm, bas_args *a, void *ud);
 int bind_sprite_register(bind_ctx *b, bas_vm *vm);
 int bind_blit_register(bind_ctx *b, bas_vm *vm); /* cmd_blit.c */

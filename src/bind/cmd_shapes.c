@@ -484,3 +484,54 @@ int bind_shapes_register(bind_ctx *b, bas_vm *vm)
         return -1;
     return 0;
 }
+
+/* A plotted y: integers as they are, floats truncated as the firmware's
+ * (int) cast, then held on the screen's rows. */
+static int plot_y(const bas_array *ya, size_t k, int vres)
+{
+    double v = ya->type == BAS_INTEGER ? (double)ya->ints[k] : ya->floats[k];
+    if (!(v == v) || v < 0)
+        return 0;
+    return v >= vres ? vres - 1 : (int)v;
+}
+
+bool bind_line_plot(bas_vm *vm, bas_args *a, void *ud)
+{
+    if (!bas_arg_word(a, "PLOT"))
+        return false;
+    gfx_state *gs = &((bind_ctx *)ud)->gfx;
+    bas_arg_check(a, 1, 7);
+    bas_array ya;
+    if (!bas_arg_array(a, 0, &ya) || ya.count < 2)
+        bas_error(vm, "Argument 1 is not an array");
+    if (ya.type == BAS_STRING)
+        bas_error(vm, "Expected a number");
+    int64_t n = (int64_t)ya.count, hres = gs->hres;
+    int64_t segs = bas_arg_present(a, 1) ? bas_arg_int(a, 1, 1, hres - 1) : n;
+    if (segs > n)
+        segs = n;
+    int64_t xs = bind_arg_int_or(a, 2, 0, hres - 1, 0);
+    int64_t xinc = bind_arg_int_or(a, 3, 1, hres - 1, 1);
+    int64_t ys = bind_arg_int_or(a, 4, ya.base, n - 2 + ya.base, ya.base);
+    int64_t yinc = bind_arg_int_or(a, 5, 1, n - 1, 1);
+    int32_t c = bind_arg_colour(a, 6, 0, RGB_MAX, gs->fg);
+    /* the firmware's loop: its index bound is the segment count, not the
+     * array's size, and points past the right edge end the plot */
+    int lx = gs->last_x, ly = gs->last_y;
+    int64_t y = ys - ya.base;
+    for (int64_t i = 0; i < segs - 1; i++) {
+        if (y >= segs || y + yinc >= segs)
+            break;
+        int64_t x1 = xs + i * xinc, x2 = xs + (i + 1) * xinc;
+        if (x1 >= hres)
+            break;
+        if (x2 >= hres)
+            x2 = hres - 1;
+        bind_gfx_check(vm, gfx_line(gs, (int)x1, plot_y(&ya, (size_t)y, gs->vres), (int)x2,
+                                    plot_y(&ya, (size_t)(y + yinc), gs->vres), 1, c));
+        y += yinc;
+    }
+    gs->last_x = lx;
+    gs->last_y = ly;
+    return true;
+}

@@ -139,6 +139,12 @@ bas_status bas_run(bas_vm *vm);
  * ran into the program. */
 bas_status bas_exec_line(bas_vm *vm, const char *line, size_t len);
 
+/* The command of the END cmd$ that ended the last run (NUL-terminated,
+ * the caller frees it), or NULL; taking it clears it. The embedder runs it
+ * as though typed at the prompt. A run that ends in a SUB MM.END, an error
+ * or a break leaves none. */
+char *bas_take_end_command(bas_vm *vm);
+
 /* CONTINUE: resume the program at the statement after the one where it
  * last stopped (END, an untrapped error, or before the statement a break
  * interrupted). Reports "Error : Cannot continue" (BAS_ERROR) when there

@@ -354,6 +354,7 @@ struct bas_vm {
     int32_t err_pc;      /* >= 0: report errors at this line instead */
     int32_t then_else;   /* set by a true single-line IF that has an ELSE */
     int noend;           /* END NOEND: do not run MM.END */
+    char *end_cmd;       /* END cmd$: run at the prompt afterwards (malloc'd) */
     /* the statement loop calls slow_check when nstmt reaches check_at:
      * at poll_at (break key, budget, host poll: every BAS_POLL_INTERVAL
      * statements), or at every statement while interrupts may be due */

@@ -3,6 +3,7 @@
  * Jump targets are found by static nesting once and cached in the token. */
 #include "bas_int.h"
 
+#include <stdlib.h>
 #include <string.h>
 
 
@@ -568,10 +569,20 @@ int bas_st_flow(bas_vm *vm, int kw, int pc)
     case KW_END:
         if (bas_is_word(&vm->toks[pc + 1], W_TYPE))
             bas_raise(vm, "END TYPE without TYPE");
-        if (bas_is_word(&vm->toks[pc + 1], W_NOEND))
+        if (bas_is_word(&vm->toks[pc + 1], W_NOEND)) {
             vm->noend = 1;
-        else
-            bas_expect_end(vm, pc + 1);
+        } else if (!bas_stmt_end(&vm->toks[pc + 1])) {
+            /* END cmd$: kept for the embedder to run at the prompt */
+            int p = pc + 1;
+            val v;
+            bas_eval_str(vm, &p, &v);
+            bas_expect_end(vm, p);
+            char *c = bas_xmalloc(vm, (size_t)v.n + 1);
+            memcpy(c, v.s, (size_t)v.n);
+            c[v.n] = 0;
+            free(vm->end_cmd);
+            vm->end_cmd = c;
+        }
         bas_flush(vm);
         bas_throw(vm, THROW_END);
     case KW_SUB:

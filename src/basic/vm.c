@@ -52,6 +52,7 @@ void bas_free(bas_vm *vm)
 {
     if (!vm)
         return;
+    free(vm->end_cmd);
     bas_pop_locals(vm, 0);
     bas_free_globals(vm);
     for (int i = 0; i < vm->nsubs; i++)
@@ -478,6 +479,8 @@ static void reset_state(bas_vm *vm, int keep)
     bas_srand(vm, vm->host.seed ? vm->host.seed(vm->host.ctx) : bas_default_seed());
     vm->lib_mt_seeded = 0; /* MATH(RAND) reseeds from the run's seed too */
     vm->lib_flags = 0;     /* FLAGS: the firmware's ClearRuntime clears them */
+    free(vm->end_cmd);
+    vm->end_cmd = NULL;
 }
 
 static void reset_run(bas_vm *vm)
@@ -578,7 +581,10 @@ again:
         ran_end = 1;
         code = setjmp(top.jb);
         if (code == 0) {
-            bas_call_mm_end(vm);
+            if (bas_call_mm_end(vm)) { /* MM.END wins over END cmd$ */
+                free(vm->end_cmd);
+                vm->end_cmd = NULL;
+            }
             code = THROW_END;
         }
         vm->catch = &top;
@@ -654,4 +660,11 @@ int bas_exec_stmt(bas_vm *vm, int pc)
     default:
         bas_raise(vm, "Unknown command");
     }
+}
+
+char *bas_take_end_command(bas_vm *vm)
+{
+    char *c = vm->end_cmd;
+    vm->end_cmd = NULL;
+    return c;
 }

@@ -183,6 +183,10 @@ static int run_cli(int argc, char **argv, cli_opts *o)
     if (st == BAS_OK) {
         bind_program_start(&b);
         st = bas_run(vm);
+        char *end_cmd = st == BAS_OK ? bas_take_end_command(vm) : NULL;
+        if (end_cmd) /* END cmd$: as though typed at the prompt */
+            st = bas_exec_line(vm, end_cmd, strlen(end_cmd));
+        free(end_cmd);
         bind_program_end(&b);
     }
     plat_stop stop = plat_stop_reason(p);

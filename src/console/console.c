@@ -239,33 +239,46 @@ static bas_status edit_file(console *c)
 
 /* After the interpreter stopped: do what a command asked for, as often as
  * the program asks again (RUN inside a program). */
+static void shortcut(const char *in, char *out, size_t cap);
+
 static void after(console *c, bas_status st)
 {
-    while (st == BAS_BREAK && c->action != ACT_NONE) {
-        con_action act = c->action;
-        c->action = ACT_NONE;
-        plat_clear_break(c->cfg.plat);
-        switch (act) {
-        case ACT_RUN:
-            st = run_program(c);
-            break;
-        case ACT_CLEARED:
-            fresh(c);
-            st = BAS_OK;
-            break;
-        case ACT_AUTOSAVE:
-            st = autosave(c);
-            break;
-        case ACT_EDIT:
-            st = edit_program(c);
-            break;
-        case ACT_EDIT_FILE:
-            st = edit_file(c);
-            break;
-        default:
-            st = BAS_OK;
-            break;
+    for (;;) {
+        while (st == BAS_BREAK && c->action != ACT_NONE) {
+            con_action act = c->action;
+            c->action = ACT_NONE;
+            plat_clear_break(c->cfg.plat);
+            switch (act) {
+            case ACT_RUN:
+                st = run_program(c);
+                break;
+            case ACT_CLEARED:
+                fresh(c);
+                st = BAS_OK;
+                break;
+            case ACT_AUTOSAVE:
+                st = autosave(c);
+                break;
+            case ACT_EDIT:
+                st = edit_program(c);
+                break;
+            case ACT_EDIT_FILE:
+                st = edit_file(c);
+                break;
+            default:
+                st = BAS_OK;
+                break;
+            }
         }
+        char *end_cmd = st == BAS_OK ? bas_take_end_command(c->cfg.vm) : NULL;
+        if (!end_cmd)
+            break;
+        /* END cmd$: the command runs as though typed at the prompt (and
+         * may itself ask for an action, RUN say) */
+        char cmd[CON_LINE_MAX + 64];
+        shortcut(end_cmd, cmd, sizeof cmd);
+        free(end_cmd);
+        st = bas_exec_line(c->cfg.vm, cmd, strlen(cmd));
     }
     if (st == BAS_NOMEM)
         con_error(c, "Not enough memory");

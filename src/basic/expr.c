@@ -321,8 +321,6 @@ static void name_operand(bas_vm *vm, int *pc, const tok *t, val *v)
         }
     }
     var *x = bas_lookup(vm, t, !(t->flags & TF_PAREN));
-    if (x->type == T_STRUCT) /* its TYPE is gone (a CHAINed program without it) */
-        bas_raise(vm, "Invalid structure type");
     (*pc)++;
     const void *p = x->data;
     if (x->flags & V_ARRAY) {
@@ -337,6 +335,8 @@ static void name_operand(bas_vm *vm, int *pc, const tok *t, val *v)
         v->i = *(const int64_t *)p;
     else if (x->type == T_FLT)
         v->f = *(const double *)p;
+    else if (x->type == T_STRUCT) /* its TYPE is gone (a CHAINed program without it) */
+        bas_raise(vm, "Invalid structure type");
     else {
         const uint8_t *q = p;
         /* copy: a function called later in the expression may change it */

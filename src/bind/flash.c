@@ -5,6 +5,7 @@
  * it was. */
 #define _POSIX_C_SOURCE 200809L
 #include "flash_int.h"
+#include "fs_user.h"
 
 #include <errno.h>
 #include <fcntl.h>
@@ -19,31 +20,7 @@
 /* The folder into dir; -1 when there is no home to keep it in. */
 static int flash_dir(char *dir, size_t cap)
 {
-    const char *x = getenv("XDG_STATE_HOME");
-    const char *h = getenv("HOME");
-    int n;
-    if (x && x[0] == '/')
-        n = snprintf(dir, cap, "%s/raymite/flash", x);
-    else if (h && h[0] == '/')
-        n = snprintf(dir, cap, "%s/.local/state/raymite/flash", h);
-    else
-        return -1;
-    return n > 0 && (size_t)n < cap ? 0 : -1;
-}
-
-/* mkdir -p, private */
-static int make_dirs(char *dir)
-{
-    for (char *p = dir + 1; *p; p++) {
-        if (*p != '/')
-            continue;
-        *p = 0;
-        int bad = mkdir(dir, 0700) != 0 && errno != EEXIST;
-        *p = '/';
-        if (bad)
-            return -1;
-    }
-    return mkdir(dir, 0700) != 0 && errno != EEXIST ? -1 : 0;
+    return fs_user_dir(FS_USER_STATE, "/flash", dir, cap);
 }
 
 static int slot_path(int n, int kind, char *out, size_t cap)
@@ -125,7 +102,7 @@ const char *flash_write(bind_ctx *b, int n, int kind, const void *data, size_t l
     char dir[DIR_MAX], path[DIR_MAX + 32], other[DIR_MAX + 32], tmp[DIR_MAX + 64];
     if (flash_dir(dir, sizeof dir))
         return "Flash slots need a home folder ($XDG_STATE_HOME or $HOME)";
-    if (make_dirs(dir) || slot_path(n, kind, path, sizeof path) ||
+    if (fs_make_dirs(dir, 0700) || slot_path(n, kind, path, sizeof path) ||
         slot_path(n, kind == SLOT_PROGRAM ? SLOT_BINARY : SLOT_PROGRAM, other, sizeof other))
         return "Flash slots cannot be kept: their folder cannot be made";
     snprintf(tmp, sizeof tmp, "%s/slot%d.%ld.tmp", dir, n, (long)getpid());

@@ -5,6 +5,7 @@
  * a drive: LOAD and SAVE never see it. */
 #define _POSIX_C_SOURCE 200809L
 #include "console_int.h"
+#include "fs_user.h"
 
 #include <errno.h>
 #include <stdio.h>
@@ -14,8 +15,16 @@
 #include <unistd.h>
 
 /* The folder into dir (cap bytes); -1 when there is no home to keep it in. */
-static int state_dir(char *dir, size_t cap);
-static int make_dirs(char *dir);
+
+static int state_dir(char *dir, size_t cap)
+{
+    return fs_user_dir(FS_USER_STATE, "", dir, cap);
+}
+
+static int make_dirs(const char *dir)
+{
+    return fs_make_dirs(dir, 0700);
+}
 
 int con_state_dir(char *dir, size_t cap, int make)
 {
@@ -24,34 +33,6 @@ int con_state_dir(char *dir, size_t cap, int make)
     return make ? make_dirs(dir) : 0;
 }
 
-static int state_dir(char *dir, size_t cap)
-{
-    const char *x = getenv("XDG_STATE_HOME");
-    const char *h = getenv("HOME");
-    int n;
-    if (x && x[0] == '/')
-        n = snprintf(dir, cap, "%s/raymite", x);
-    else if (h && h[0] == '/')
-        n = snprintf(dir, cap, "%s/.local/state/raymite", h);
-    else
-        return -1;
-    return n > 0 && (size_t)n < cap ? 0 : -1;
-}
-
-/* mkdir -p */
-static int make_dirs(char *dir)
-{
-    for (char *p = dir + 1; *p; p++) {
-        if (*p != '/')
-            continue;
-        *p = 0;
-        int bad = mkdir(dir, 0700) != 0 && errno != EEXIST;
-        *p = '/';
-        if (bad)
-            return -1;
-    }
-    return mkdir(dir, 0700) != 0 && errno != EEXIST ? -1 : 0;
-}
 
 void con_state_save(console *c)
 {

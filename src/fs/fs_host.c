@@ -6,6 +6,7 @@
 #define _POSIX_C_SOURCE 200809L
 #define _DEFAULT_SOURCE
 #include "fs.h"
+#include "fs_user.h"
 
 #include <dirent.h>
 #include <errno.h>
@@ -76,27 +77,6 @@ int fs_set_root(fs_ctx *fs, int d, const char *dir, int create)
     return 0;
 }
 
-/* mkdir -p */
-static int make_dirs(const char *path)
-{
-    char *p = strdup(path);
-    if (!p)
-        return -1;
-    for (char *s = p + 1; *s; s++) {
-        if (*s != '/')
-            continue;
-        *s = 0;
-        if (mkdir(p, 0777) != 0 && errno != EEXIST) {
-            free(p);
-            return -1;
-        }
-        *s = '/';
-    }
-    int r = mkdir(p, 0777) != 0 && errno != EEXIST ? -1 : 0;
-    free(p);
-    return r;
-}
-
 /* The drive's real folder, made when it is to be made on first use. */
 static fs_err root_of(fs_ctx *fs, int d, const char **real)
 {
@@ -108,7 +88,7 @@ static fs_err root_of(fs_ctx *fs, int d, const char **real)
         *real = dr->real;
         return FS_OK;
     }
-    if (dr->create && make_dirs(dr->root) != 0)
+    if (dr->create && fs_make_dirs(dr->root, 0777) != 0)
         return FS_ERR_NO_DRIVE;
     char *r = realpath(dr->root, NULL);
     if (!r || stat(r, &st) != 0 || !S_ISDIR(st.st_mode)) {

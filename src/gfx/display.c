@@ -82,15 +82,18 @@ static uint8_t *fresh(gfx_state *gs, size_t bytes)
     return p;
 }
 
+ray_alloc gfx_mem_hooks(const ray_alloc *mem)
+{
+    if (mem && mem->alloc && mem->release)
+        return *mem;
+    ray_alloc std = {.alloc = std_alloc, .release = std_release};
+    return std;
+}
+
 gfx_status gfx_init(gfx_state *gs, const ray_alloc *mem)
 {
     memset(gs, 0, sizeof *gs);
-    if (mem && mem->alloc && mem->release) {
-        gs->mem = *mem;
-    } else {
-        gs->mem.alloc = std_alloc;
-        gs->mem.release = std_release;
-    }
+    gs->mem = gfx_mem_hooks(mem);
     gs->edition = GFX_ED_VGA;
     gs->res_w = 640;
     gs->res_h = 480;

@@ -10,27 +10,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-static void *std_alloc(void *ctx, size_t n)
-{
-    (void)ctx;
-    return malloc(n);
-}
-
-static void std_release(void *ctx, void *p)
-{
-    (void)ctx;
-    free(p);
-}
-
 void gfx_3d_init(gfx_3d *t, const ray_alloc *mem)
 {
     memset(t, 0, sizeof *t);
-    if (mem && mem->alloc && mem->release) {
-        t->mem = *mem;
-    } else {
-        t->mem.alloc = std_alloc;
-        t->mem.release = std_release;
-    }
+    t->mem = gfx_mem_hooks(mem);
 }
 
 void gfx_3d_free(gfx_3d *t, int n)

@@ -116,4 +116,8 @@ bool gfx_font_info_get(int n, gfx_font_info *out);
 bool gfx_draw_glyph(const gfx_surf *s, const gfx_font_info *f, int ch, int x,
                     int y, int scale, char o, int32_t fc, int32_t bc);
 
+/* The caller's allocation hooks when it gave both, else malloc/free (display.c):
+ * what every gfx store keeps in its mem field. */
+ray_alloc gfx_mem_hooks(const ray_alloc *mem);
+
 #endif

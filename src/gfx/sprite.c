@@ -7,27 +7,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-static void *std_alloc(void *ctx, size_t bytes)
-{
-    (void)ctx;
-    return malloc(bytes);
-}
-
-static void std_release(void *ctx, void *block)
-{
-    (void)ctx;
-    free(block);
-}
-
 void gfx_sprites_init(gfx_sprites *sp, const ray_alloc *mem)
 {
     memset(sp, 0, sizeof *sp);
-    if (mem && mem->alloc && mem->release) {
-        sp->mem = *mem;
-    } else {
-        sp->mem.alloc = std_alloc;
-        sp->mem.release = std_release;
-    }
+    sp->mem = gfx_mem_hooks(mem);
     sp->which_collided = -1;
     gfx_spr_static_clear(sp);
 }

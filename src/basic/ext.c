@@ -516,6 +516,7 @@ void bas_list_names(bas_vm *vm, void (*fn)(void *ctx, const char *name, char kin
     for (int k = 1; k < KW_COUNT; k++)
         if (bas_kw_names[k])
             fn(ctx, bas_kw_names[k], 'k');
+    fn(ctx, "CAT", 'k'); /* INC's other name (lex.c find_kw) */
     for (int f = 0; f < FN_COUNT; f++)
         fn(ctx, bas_fn_names[f], 'f');
     for (int i = 0; i < vm->nsyms; i++) {

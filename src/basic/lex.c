@@ -125,6 +125,9 @@ static int find_kw(const char *w, int n)
         if ((int)strlen(bas_kw_names[k]) == n &&
             memcmp(bas_kw_names[k], w, n) == 0)
             return k;
+    /* CAT s$, n$ is the firmware's other name for INC (the same cmd_inc) */
+    if (n == 3 && memcmp(w, "CAT", 3) == 0)
+        return KW_INC;
     return 0;
 }
 

@@ -27,6 +27,14 @@ void bind_file_parse(bind_ctx *b, const char *name, size_t len, const char *ext,
 FILE *bind_file_open(bind_ctx *b, const char *name, size_t len, const char *mode,
                      const char *ext);
 
+/* Opens name for writing a whole file of size bytes ("w", truncated), as
+ * bind_file_open, after checking that size bytes fit on its drive (a
+ * full A: raises the firmware's "Error during device operation" before
+ * the old file is touched: fs_room). *drive (may be NULL) gets the drive,
+ * for the caller's own write error. */
+FILE *bind_file_create(bind_ctx *b, const char *name, size_t len, const char *ext,
+                       int64_t size, int *drive);
+
 /* The whole of file name (ext appended as bind_file_open does), malloc'd,
  * *out_len bytes, no terminator. Raises the file's error, "Not enough
  * memory", or the disk I/O error on a failed read. */

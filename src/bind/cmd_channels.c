@@ -44,6 +44,32 @@ static void turn(bind_file *f, char op)
     f->last = op;
 }
 
+void bind_files_flush_a(bind_ctx *b)
+{
+    bind_files *t = b->files;
+    for (int i = 1; t && i <= BIND_MAX_FILES; i++)
+        if (t->ch[i].f && t->ch[i].drive == 0 && t->ch[i].last == 'w' &&
+            fflush(t->ch[i].f) != 0)
+            io_fail(b, &t->ch[i], errno);
+}
+
+/* A full A:: a write to f that would end at byte end needs blocks the
+ * flash file system does not have. As the firmware's ErrorCheck, the file
+ * is closed first (what was written before stays in it) and the write's
+ * error raised; nothing of this write reaches the file. */
+static void a_room(bind_ctx *b, bind_file *f, int64_t end)
+{
+    bind_files_flush_a(b); /* the tree's sizes as written so far */
+    fs_err e = fs_room(&b->fs, &f->path, end);
+    if (e) {
+        FILE *fp = f->f;
+        f->f = NULL;
+        fclose(fp);
+        bind_fs_fail(b, e, 0);
+    }
+    f->room = (end + FS_A_BLOCK - 1) / FS_A_BLOCK * FS_A_BLOCK;
+}
+
 static void ch_write(void *c, bas_vm *vm, int ch, const char *s, size_t n)
 {
     (void)vm;
@@ -52,6 +78,11 @@ static void ch_write(void *c, bas_vm *vm, int ch, const char *s, size_t n)
     if (f->mode == 'I') /* FA_READ: FatFS FR_DENIED; littlefs LFS_ERR_IO */
         bind_fs_fail(b, f->drive ? FS_ERR_DENIED : FS_ERR_IO, f->drive);
     turn(f, 'w');
+    if (f->drive == 0) {
+        long pos = ftell(f->f);
+        if (pos >= 0 && (int64_t)pos + (int64_t)n > f->room)
+            a_room(b, f, (int64_t)pos + (int64_t)n);
+    }
     errno = 0;
     if (fwrite(s, 1, n, f->f) != n || ferror(f->f)) {
         int e = errno ? errno : EIO;
@@ -152,6 +183,8 @@ static void cmd_open(bas_vm *vm, bas_args *a, void *ud)
     t->ch[fn].mode = mode;
     t->ch[fn].drive = p.drive;
     t->ch[fn].last = 0;
+    t->ch[fn].path = p;
+    t->ch[fn].room = 0; /* the first write checks A:'s room */
 }
 
 /* Closes #n, raising a failed final write. */

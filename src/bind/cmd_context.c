@@ -18,16 +18,12 @@
 static void write_all(bind_ctx *b, const char *name, size_t nlen, const void *d, size_t n,
                       const char *ext)
 {
-    fs_path p;
-    bind_file_parse(b, name, nlen, ext, &p);
-    fs_err e;
-    FILE *f = fs_open(&b->fs, &p, "w", &e);
-    if (!f)
-        bind_fs_fail(b, e, p.drive);
+    int drive;
+    FILE *f = bind_file_create(b, name, nlen, ext, (int64_t)n, &drive);
     size_t w = n ? fwrite(d, 1, n, f) : 0;
     int bad = fclose(f) != 0 || w != n;
     if (bad) /* a full disk, ulimit -f: the drive's write error */
-        bind_fs_fail(b, FS_ERR_IO, p.drive);
+        bind_fs_fail(b, FS_ERR_IO, drive);
 }
 
 /* SAVE CONTEXT [CLEAR]: the variables into A:/.vars, the old one replaced;

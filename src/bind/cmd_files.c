@@ -290,6 +290,7 @@ static void cmd_files(bas_vm *vm, bas_args *a, void *ud)
     say(b, line);
     if (drive == 0) {
         int64_t total, free_b;
+        bind_files_flush_a(b);
         if (fs_space(&b->fs, 0, &total, &free_b) == FS_OK) {
             snprintf(line, sizeof line, ", %lld bytes free", (long long)free_b);
             say(b, line);
@@ -574,6 +575,8 @@ static bas_value info_filesize(bas_vm *vm, bas_args *a, void *ud)
 static bas_value space(bind_ctx *b, int want_free)
 {
     int64_t total, free_b;
+    if (b->fs.cur == 0) /* littlefs counts the blocks open files hold */
+        bind_files_flush_a(b);
     check(b, fs_space(&b->fs, b->fs.cur, &total, &free_b), b->fs.cur);
     return bas_int(want_free ? free_b : total);
 }

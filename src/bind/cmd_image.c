@@ -40,19 +40,24 @@ int bind_save_image(bind_ctx *b, bas_vm *vm, bas_args *a)
         w = (int)bas_arg_int(a, 3, 1, gs->hres - x);
         h = (int)bas_arg_int(a, 4, 1, gs->vres - y);
     }
-    /* opened first: a bad name raises before anything is allocated */
-    FILE *f = bind_file_open(b, name, len, "w", ".bmp");
+    /* the name is checked before anything is allocated */
+    fs_path p;
+    bind_file_parse(b, name, len, ".bmp", &p);
     uint8_t *bytes = malloc(gfx_bmp_save_bytes(w, h));
-    if (!bytes) {
-        fclose(f);
+    if (!bytes)
         bas_error(vm, "Not enough memory");
-    }
     size_t nb = gfx_bmp_save(gs, x, y, w, h, bytes);
+    fs_err e = fs_room(&b->fs, &p, (int64_t)nb);
+    FILE *f = e ? NULL : fs_open(&b->fs, &p, "w", &e);
+    if (!f) {
+        free(bytes);
+        bind_fs_fail(b, e, p.drive);
+    }
     size_t put = fwrite(bytes, 1, nb, f);
     free(bytes);
     int bad = fclose(f) != 0 || put != nb;
     if (bad)
-        bind_fs_fail(b, FS_ERR_IO, b->fs.cur);
+        bind_fs_fail(b, FS_ERR_IO, p.drive);
     return 1;
 }
 

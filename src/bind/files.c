@@ -46,6 +46,20 @@ FILE *bind_file_open(bind_ctx *b, const char *name, size_t len, const char *mode
     return f;
 }
 
+FILE *bind_file_create(bind_ctx *b, const char *name, size_t len, const char *ext,
+                       int64_t size, int *drive)
+{
+    fs_path p;
+    bind_file_parse(b, name, len, ext, &p);
+    fs_err e = fs_room(&b->fs, &p, size);
+    FILE *f = e ? NULL : fs_open(&b->fs, &p, "w", &e);
+    if (!f)
+        bind_fs_fail(b, e, p.drive);
+    if (drive)
+        *drive = p.drive;
+    return f;
+}
+
 char *bind_file_read_all(bind_ctx *b, const char *name, size_t len, const char *ext,
                          size_t *out_len)
 {

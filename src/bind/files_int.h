@@ -12,6 +12,9 @@ typedef struct bind_file {
     char mode; /* 'I' INPUT, 'O' OUTPUT, 'A' APPEND, 'R' RANDOM */
     char last; /* 'r' / 'w': the last transfer (stdio turns need a seek) */
     int drive; /* 0 A:, 1 B: (the error texts) */
+    fs_path path;  /* the name it was opened as (A:'s room check) */
+    int64_t room;  /* A:: writes ending at or before this byte are known
+                      to fit (whole littlefs blocks, checked with fs_room) */
 } bind_file;
 
 typedef struct bind_files {
@@ -25,6 +28,10 @@ typedef struct bind_files {
 bind_files *bind_files_of(bind_ctx *b);
 /* OPEN, CLOSE, FLUSH, SEEK, LOC(), LOF() and the core's channel hook. */
 int bind_channels_register(bind_ctx *b, bas_vm *vm);
+/* Writes what the files open on A: hold in their buffers, so the A:
+ * folder's tree shows what littlefs would count (FREE SPACE, room checks);
+ * a failed write raises the drive's error. */
+void bind_files_flush_a(bind_ctx *b);
 /* bind_free's part. */
 void bind_files_free(bind_ctx *b);
 

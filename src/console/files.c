@@ -18,17 +18,23 @@ char *con_read_program(console *c, const char *name, size_t nlen, size_t *len)
 void con_write_program(console *c, const char *name, size_t nlen)
 {
     bas_vm *vm = c->cfg.vm;
-    FILE *f = bind_file_open(c->cfg.bind, name, nlen, "w", ".bas");
+    fs_path p; /* a bad name raises before the text is made */
+    bind_file_parse(c->cfg.bind, name, nlen, ".bas", &p);
     size_t len;
     /* saved as LIST shows it: keywords in the firmware's spelling */
     char *text = con_list_text(c, &len);
-    size_t w = text ? fwrite(text, 1, len, f) : 0;
-    free(text);
-    int bad = fclose(f) != 0 || w != len;
     if (!text)
         bas_error(vm, "Not enough memory");
-    if (bad)
-        bas_error(vm, "A hard error occurred in the low level disk I/O layer");
+    fs_err e = fs_room(&c->cfg.bind->fs, &p, (int64_t)len);
+    FILE *f = e ? NULL : fs_open(&c->cfg.bind->fs, &p, "w", &e);
+    if (!f) {
+        free(text);
+        bind_fs_fail(c->cfg.bind, e, p.drive);
+    }
+    size_t w = fwrite(text, 1, len, f);
+    free(text);
+    if (fclose(f) != 0 || w != len)
+        bind_fs_fail(c->cfg.bind, FS_ERR_IO, p.drive);
 }
 
 void con_file_name(console *c, const char *name, size_t nlen, char *out, size_t cap)

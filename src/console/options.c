@@ -236,10 +236,11 @@ static void disk_save(console *c, const char *name, size_t nlen)
             escape(esc, o->fkey[k]);
             n += (size_t)snprintf(buf + n, sizeof buf - n, "F%dkey=\"%s\"\r\n", k, esc);
         }
-    FILE *f = bind_file_open(c->cfg.bind, name, nlen, "w", ".opt");
+    int drive;
+    FILE *f = bind_file_create(c->cfg.bind, name, nlen, ".opt", (int64_t)n, &drive);
     size_t w = fwrite(buf, 1, n, f);
     if (fclose(f) != 0 || w != n)
-        bas_error(c->cfg.vm, "A hard error occurred in the low level disk I/O layer");
+        bind_fs_fail(c->cfg.bind, FS_ERR_IO, drive);
 }
 
 static int hexval(int ch)

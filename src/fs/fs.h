@@ -154,6 +154,16 @@ fs_err fs_format(fs_ctx *fs, int d);
  * more free than the host has. */
 fs_err fs_space(fs_ctx *fs, int d, int64_t *total, int64_t *free_bytes);
 
+/* Room for a write on A: (littlefs full): FS_ERR_IO, the firmware's
+ * "Error during device operation" (FilePutData makes a short littlefs
+ * write LFS_ERR_IO), when the file p, grown to new_size bytes, needs more
+ * blocks than fs_space's count leaves; FS_OK otherwise and always on B:
+ * (the host's disk, whose own limits apply). Checked before anything is
+ * written, so a refused write changes nothing. MKDIR and fs_copy onto a
+ * full A: give FS_ERR_NO_SPACE instead (LFS_ERR_NOSPC, as the firmware's
+ * lfs_mkdir and A2A / B2A pass it on). */
+fs_err fs_room(fs_ctx *fs, const fs_path *p, int64_t new_size);
+
 /* A directory listing: entries matching pat, "." and ".." left out, in
  * name order (byte order on A:, case-insensitive on B:). */
 typedef struct fs_entry {

@@ -332,6 +332,8 @@ FILE *fs_open(fs_ctx *fs, const fs_path *p, const char *mode, fs_err *err)
     return f;
 }
 
+static int a_full(fs_ctx *fs, int64_t add);
+
 fs_err fs_mkdir(fs_ctx *fs, const fs_path *p)
 {
     char *h;
@@ -343,6 +345,8 @@ fs_err fs_mkdir(fs_ctx *fs, const fs_path *p)
         e = FS_ERR_EXISTS;
     else if (fs->drive[p->drive].nocase && fs_has_wild(p->rel, strlen(p->rel)))
         e = FS_ERR_BAD_NAME;
+    else if (p->drive == 0 && a_full(fs, 2))
+        e = FS_ERR_NO_SPACE; /* littlefs's LFS_ERR_NOSPC */
     else if (mkdir(h, 0777) != 0)
         e = fs_from_errno(errno);
     free(h);
@@ -446,6 +450,12 @@ fs_err fs_copy(fs_ctx *fs, const fs_path *from, const fs_path *to)
             free(b);
             free(hf);
         }
+    }
+    if (!e) { /* a full A: refuses the copy before the old target is touched */
+        struct stat ss;
+        e = fstat(fileno(in), &ss) != 0 ? FS_ERR_IO : fs_room(fs, to, (int64_t)ss.st_size);
+        if (e == FS_ERR_IO && ss.st_size > 0)
+            e = FS_ERR_NO_SPACE; /* A2A / B2A pass lfs_file_write's LFS_ERR_NOSPC on */
     }
     if (e) {
         fclose(in);
@@ -623,6 +633,33 @@ fs_err fs_space(fs_ctx *fs, int d, int64_t *total, int64_t *free_bytes)
             *free_bytes = left;
     }
     return FS_OK;
+}
+
+/* 1 when add more littlefs blocks do not fit in A: beside what its
+ * folder's tree takes now. */
+static int a_full(fs_ctx *fs, int64_t add)
+{
+    const char *root;
+    if (root_of(fs, 0, &root))
+        return 0; /* the use that follows reports the missing folder */
+    long budget = FS_A_WALK_MAX;
+    return a_blocks(root, 0, &budget) + add > FS_A_SIZE / FS_A_BLOCK;
+}
+
+fs_err fs_room(fs_ctx *fs, const fs_path *p, int64_t new_size)
+{
+    if (p->drive != 0)
+        return FS_OK; /* B: is the host's disk: its own limits apply */
+    const char *root;
+    fs_err e = root_of(fs, 0, &root);
+    if (e)
+        return e;
+    fs_info st;
+    int64_t old = fs_stat(fs, p, &st) == FS_OK && !st.is_dir ? st.size : 0;
+    int64_t add = (new_size + FS_A_BLOCK - 1) / FS_A_BLOCK - (old + FS_A_BLOCK - 1) / FS_A_BLOCK;
+    if (add <= 0)
+        return FS_OK;
+    return a_full(fs, add) ? FS_ERR_IO : FS_OK;
 }
 
 static int cmp_exact(const void *a, const void *b)

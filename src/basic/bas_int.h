@@ -70,7 +70,10 @@ enum {
     TK_BAD   /* a lexical error: x = BADTOK_* raised when evaluated */
 };
 
-enum { BADTOK_NAME_LONG = 1, BADTOK_TYPE_PREFIX, BADTOK_LINENO };
+/* BADTOK_NO_END: a multi-line comment opened and never closed (raised when it runs) */
+enum { BADTOK_NAME_LONG = 1, BADTOK_TYPE_PREFIX, BADTOK_LINENO, BADTOK_NO_END };
+/* the error message of a TK_BAD token's x */
+const char *bas_badtok_text(int x);
 
 typedef struct tok {
     uint8_t k;

@@ -429,8 +429,7 @@ static void operand(bas_vm *vm, int *pc, val *v)
         }
         break;
     case TK_BAD:
-        bas_raise(vm, t->x == BADTOK_NAME_LONG ? "Variable name too long"
-                      : t->x == BADTOK_TYPE_PREFIX ? "Type prefix" : "Line number");
+        bas_raise(vm, bas_badtok_text(t->x));
     default:
         break;
     }

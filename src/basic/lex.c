@@ -281,6 +281,20 @@ static int lex_number(bas_vm *vm, const char *s, int n, int i)
     return j;
 }
 
+const char *bas_badtok_text(int x)
+{
+    switch (x) {
+    case BADTOK_NAME_LONG:
+        return "Variable name too long";
+    case BADTOK_TYPE_PREFIX:
+        return "Type prefix";
+    case BADTOK_NO_END:
+        return "No matching END declaration";
+    default:
+        return "Line number";
+    }
+}
+
 static int lex_radix(bas_vm *vm, const char *s, int n, int i)
 {
     int c = i + 1 < n ? toupper((unsigned char)s[i + 1]) : 0;

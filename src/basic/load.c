@@ -86,13 +86,24 @@ int bas_clean_line(const char *s, size_t n, char *buf, int cap)
     return o;
 }
 
+/* 1 + the column of the two-character marker m when it opens line s as a
+   command (alone or followed by a space), else 0 */
 static int comment_marker(const char *s, int n, const char *m)
 {
     int i = 0;
     while (i < n && s[i] == ' ')
         i++;
-    return i + 1 < n && s[i] == m[0] && s[i + 1] == m[1] &&
-           (i + 2 == n || s[i + 2] == ' ');
+    int d = i; /* an old-style line number may come first, as the firmware tokenises it */
+    while (d < n && s[d] >= '0' && s[d] <= '9')
+        d++;
+    if (d > i && d < n && s[d] == ' ') {
+        i = d;
+        while (i < n && s[i] == ' ')
+            i++;
+    }
+    if (i + 1 < n && s[i] == m[0] && s[i + 1] == m[1] && (i + 2 == n || s[i + 2] == ' '))
+        return i + 1;
+    return 0;
 }
 
 /* Append a line record and its text (n bytes); -1 when out of memory. */
@@ -316,6 +327,7 @@ bas_status bas_load(bas_vm *vm, const char *src, size_t len, const char *name)
     char *joined = NULL;
     size_t jlen = 0, jcap = 0;
     int src_no = 0, in_comment = 0;
+    int comment_tok = -1; /* the TK_BAD of an open multi-line comment until it closes */
     size_t i = 0;
     bas_status st = BAS_OK;
     while (i < len) {
@@ -383,15 +395,19 @@ bas_status bas_load(bas_vm *vm, const char *src, size_t len, const char *name)
             st = bas_prerun_error(vm, li, "Line is too long");
             break;
         }
+        int bad = 0, at;
         if (in_comment) {
-            if (comment_marker(buf, n, "*/"))
+            if (comment_marker(buf, n, "*/")) {
                 in_comment = 0;
+                vm->toks[comment_tok].k = TK_COLON; /* closed: the opening line is empty */
+            }
             n = 0;
-        } else if (comment_marker(buf, n, "/*")) {
+        } else if ((at = comment_marker(buf, n, "/*")) > 0) {
             in_comment = 1;
-            n = 0;
+            n = at - 1; /* keep a line number before the marker */
+            bad = BADTOK_NO_END;
+            comment_tok = vm->ntoks;
         }
-        int bad = 0;
         int h = n ? line_head(vm, li, buf, n, &bad) : 0;
         if (h < 0) {
             st = BAS_NOMEM;
@@ -408,7 +424,7 @@ bas_status bas_load(bas_vm *vm, const char *src, size_t len, const char *name)
             }
             memset(t, 0, sizeof *t);
             t->k = TK_BAD;
-            t->x = BADTOK_LINENO;
+            t->x = bad == BADTOK_NO_END ? BADTOK_NO_END : BADTOK_LINENO;
         }
         /* tokens refer to columns of the whole line */
         int t0 = vm->ntoks;

@@ -219,7 +219,7 @@ void bas_lvalue(bas_vm *vm, int *pc, lval *out)
     const tok *t = &vm->toks[*pc];
     if (t->k != TK_NAME) {
         if (t->k == TK_BAD)
-            bas_raise(vm, t->x == BADTOK_NAME_LONG ? "Variable name too long" : "Type prefix");
+            bas_raise(vm, bas_badtok_text(t->x));
         bas_raise(vm, "Invalid variable");
     }
     if (vm->ntypes && bas_struct_place(vm, pc, out))

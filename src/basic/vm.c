@@ -653,8 +653,7 @@ int bas_exec_stmt(bas_vm *vm, int pc)
     case TK_FN:
         return bas_st_io(vm, KW_NONE, pc);
     case TK_BAD:
-        bas_raise(vm, t->x == BADTOK_NAME_LONG ? "Variable name too long"
-                      : t->x == BADTOK_TYPE_PREFIX ? "Type prefix" : "Line number");
+        bas_raise(vm, bas_badtok_text(t->x));
     case TK_CHAR:
         bas_raisef(vm, "Invalid character: %c", (char)t->x);
     default:

@@ -108,7 +108,9 @@ static void present(plat *p, int64_t t)
     headless *h = H(p);
     if (p->stop == PLAT_STOP_FRAMES)
         return; /* the requested frames are complete */
-    if (!grab(p))
+    /* with nothing recording frames, a present only counts (a copy of the
+     * whole screen costs ~10 M instructions at 640 x 480) */
+    if ((h->gif || h->shot) && !grab(p))
         return; /* keeps the previous frame; nothing else to do */
     h->has_frame = true;
     h->last_frame_t = t;

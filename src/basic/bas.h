@@ -149,9 +149,32 @@ char *bas_take_end_command(bas_vm *vm);
  * last stopped (END, an untrapped error, or before the statement a break
  * interrupted). Reports "Error : Cannot continue" (BAS_ERROR) when there
  * is no such point: never run, loaded anew, ran off its last line, or
- * [compat] stopped inside a SUB, FUNCTION or GOSUB, whose frames are gone
- * after the stop (the firmware resumes there without them). */
+ * stopped inside a SUB, FUNCTION or GOSUB without a suspend hook (below),
+ * whose frames are gone after the stop. */
 bas_status bas_continue(bas_vm *vm);
+
+/* Stops inside a SUB, FUNCTION or GOSUB (a break, an untrapped error,
+ * END) kept resumable. With a hook set, such a stop does not unwind the
+ * run: the stopped statement is abandoned, the error (if any) reported,
+ * SUB MM.END run (END), and fn(ctx, why) is called right there, on top of
+ * the routine's frames, with why BAS_BREAK, BAS_ERROR or BAS_OK (END; the
+ * END cmd$ is waiting in bas_take_end_command). fn is the embedder's
+ * prompt: it may run bas_exec_line (the lines see the routine's LOCAL
+ * variables) but not bas_run, bas_load or bas_continue. It returns 1 for
+ * CONTINUE: the run goes on at the statement after the stopping one
+ * (before the one a break interrupted); 0 to give the stop up: the run
+ * ends there with BAS_BREAK and cannot be continued. A stop inside a line
+ * run by fn is kept again inside it (up to 8 deep; deeper ones unwind as
+ * without a hook). A program loaded by such a line (RUN f$, CHAIN) ends
+ * every kept stop and then runs. fn NULL: no hook (the default). */
+void bas_set_suspend(bas_vm *vm, int (*fn)(void *ctx, bas_status why), void *ctx);
+/* How many kept stops the current code runs inside (0: none). */
+int bas_suspended(const bas_vm *vm);
+/* Counts bas_load calls (a program replaced); with it, is the kept stop
+ * taken when the count was gen still resumable (no program loaded or
+ * pending since)? The hook stops reading lines when it is not. */
+uint32_t bas_load_generation(const bas_vm *vm);
+int bas_suspend_alive(const bas_vm *vm, uint32_t gen);
 
 /* RUN "file" and CHAIN: called from a command handler during a run, it
  * replaces the loaded program with src (len bytes, copied) and the run goes

@@ -294,7 +294,9 @@ typedef struct catcher {
 } catcher;
 
 enum { THROW_ERROR = 1, THROW_END, THROW_BREAK, THROW_BUDGET, THROW_TRAP,
-       THROW_NOINPUT, THROW_REPLACE };
+       THROW_NOINPUT, THROW_REPLACE,
+       THROW_SUSPEND, /* to the innermost block: a stop kept resumable (susp.c) */
+       THROW_ABANDON  /* to the top: a kept stop was given up at its prompt */ };
 
 struct bas_vm {
     bas_host host;
@@ -466,6 +468,15 @@ struct bas_vm {
                             (INT32_MAX when none is being run) */
     int32_t cont_pc;     /* where CONTINUE resumes, -1 when it cannot */
     int32_t brk_pc;      /* the statement a break stopped before, or -1 */
+
+    /* stops kept resumable inside a routine (susp.c) */
+    catcher *blk_catch;  /* the innermost bas_exec_block's catcher, or NULL */
+    int (*suspend)(void *ctx, bas_status why);
+    void *suspend_ctx;
+    int susp_depth;      /* kept stops the embedder's prompt is inside */
+    int susp_code;       /* the THROW_ code being kept */
+    int frame_floor;     /* frames below belong to a kept stop: not unwound */
+    uint32_t load_gen;   /* bumped by every bas_load */
 };
 
 /* ---- vm.c ---------------------------------------------------------------- */
@@ -477,6 +488,13 @@ uint8_t *bas_alloc(bas_vm *vm, size_t n); /* statement arena */
 void *bas_xmalloc(bas_vm *vm, size_t n);  /* raises Not enough memory */
 void *bas_xcalloc(bas_vm *vm, size_t n);
 void bas_exec_block(bas_vm *vm, int pc); /* run until the frame returns */
+/* susp.c: may the stop code (THROW_*) be kept resumable where it is? */
+int bas_can_suspend(bas_vm *vm, int code);
+/* susp.c: in the innermost block's handler: keep the stop, run the
+ * embedder's prompt; returns where the block resumes (CONTINUE), or does
+ * not return (the stop was given up). */
+int bas_suspend_here(bas_vm *vm);
+void bas_report(bas_vm *vm); /* the error report of the last error */
 bas_status bas_run_at(bas_vm *vm, int pc); /* the protected top level */
 int bas_stmt_end(const tok *t);          /* COLON, EOL, END or ELSE */
 void bas_expect_end(bas_vm *vm, int pc);

@@ -42,6 +42,14 @@ int bas_eval_reserve(bas_vm *vm)
                 sizeof(line), &c))
         return -1;
     vm->caplines = (int32_t)c;
+    /* and names: a line typed at a kept stop may add some (susp.c) */
+    if (vm->nsyms + 256 > vm->capsyms && !vm->susp_depth) {
+        c = (size_t)vm->capsyms;
+        if (reserve((void **)&vm->syms, (size_t)vm->nsyms, c, (size_t)vm->nsyms + 256,
+                    sizeof(sym), &c))
+            return -1;
+        vm->capsyms = (int)c;
+    }
     if (reserve((void **)&vm->text, vm->ntext, vm->captext, vm->ntext + TEXT_ROOM, 1,
                 &vm->captext))
         return -1;

@@ -53,21 +53,30 @@ bas_status bas_exec_line(bas_vm *vm, const char *text, size_t len)
         if (st != BAS_OK)
             return st;
     }
-    bas_eval_cleanup(vm);
+    /* at a kept stop (susp.c) the stopped run's C frames point into the
+     * buffers and may be inside an EVAL line: the typed line goes after
+     * them into the room kept free, nothing moves */
+    const int kept = vm->susp_depth > 0;
+    if (!kept)
+        bas_eval_cleanup(vm);
     char buf[MAXLINE + 2];
     int n = bas_clean_line(text, len, buf, MAXLINE + 1);
     if (n > MAXLINE)
         return prompt_error(vm, "Line is too long");
     const int32_t ntoks = vm->ntoks, nlines = vm->nlines;
     const size_t ntext = vm->ntext, nstrpool = vm->nstrpool;
+    const uint32_t gen = vm->load_gen;
     const int first = vm->ntoks;
     bas_status st = BAS_NOMEM;
-    if (bas_add_line(vm, 0, buf, n) == 0 && bas_lex_line(vm, buf, n, 1) == 0) {
+    vm->frozen = kept;
+    int lexed = bas_add_line(vm, 0, buf, n) == 0 && bas_lex_line(vm, buf, n, 1) == 0;
+    vm->frozen = 0;
+    if (lexed) {
         /* the typed line ends like a program: in a TK_END of its own */
-        if (vm->ntoks < vm->captoks || grow_toks(vm) == 0) {
+        if (vm->ntoks < vm->captoks || (!kept && grow_toks(vm) == 0)) {
             memset(&vm->toks[vm->ntoks], 0, sizeof(tok));
             vm->toks[vm->ntoks++].k = TK_END;
-            if (bas_eval_reserve(vm))
+            if (!kept && bas_eval_reserve(vm))
                 goto out;
             vm->imm_first = first;
             vm->stmt_pc = first;
@@ -84,15 +93,19 @@ bas_status bas_exec_line(bas_vm *vm, const char *text, size_t len)
         }
     }
 out:
-    vm->ntoks = ntoks;
-    vm->nlines = nlines;
-    vm->ntext = ntext;
-    vm->nstrpool = nstrpool;
+    if (vm->load_gen == gen) { /* else the line loaded a program (CHAIN) */
+        vm->ntoks = ntoks;
+        vm->nlines = nlines;
+        vm->ntext = ntext;
+        vm->nstrpool = nstrpool;
+    }
     return st;
 }
 
 bas_status bas_continue(bas_vm *vm)
 {
+    if (vm->susp_depth) /* the embedder resumes a kept stop itself */
+        return prompt_error(vm, "Cannot continue");
     bas_eval_cleanup(vm);
     if (!vm->loaded || vm->cont_pc < 0 || vm->cont_pc >= vm->ntoks)
         return prompt_error(vm, "Cannot continue");

@@ -90,6 +90,8 @@ int bas_intern(bas_vm *vm, const char *name, int len)
     if (d && d > name && (base = bas_intern(vm, name, (int)(d - name))) < 0)
         return -1;
     if (vm->nsyms == vm->capsyms) {
+        if (vm->frozen || vm->susp_depth)
+            return -1; /* kept C frames may point into the table */
         int cap = vm->capsyms ? vm->capsyms * 2 : 256;
         sym *n = realloc(vm->syms, (size_t)cap * sizeof *n);
         if (!n)

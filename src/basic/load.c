@@ -309,6 +309,7 @@ static int program_continuation(const char *src, size_t len)
 bas_status bas_load(bas_vm *vm, const char *src, size_t len, const char *name)
 {
     (void)name;
+    vm->load_gen++;
     reset_program(vm);
     int in_prog = program_continuation(src, len);
     const int cont = in_prog >= 0 ? in_prog : vm->opt_continuation;

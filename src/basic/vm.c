@@ -248,6 +248,10 @@ _Noreturn void bas_throw(bas_vm *vm, int code)
     drop_channel_output(vm);
     if (!vm->top_catch)
         abort(); /* a handler API was used outside bas_run */
+    if (bas_can_suspend(vm, code)) {
+        vm->susp_code = code;
+        longjmp(vm->blk_catch->jb, THROW_SUSPEND);
+    }
     longjmp(vm->top_catch->jb, code);
 }
 
@@ -261,6 +265,10 @@ _Noreturn void bas_raise(bas_vm *vm, const char *msg)
         vm->errno_ = 16;
         memcpy(vm->errmsg, vm->lasterr, sizeof vm->errmsg);
         longjmp(vm->catch->jb, THROW_TRAP);
+    }
+    if (bas_can_suspend(vm, THROW_ERROR)) {
+        vm->susp_code = THROW_ERROR;
+        longjmp(vm->blk_catch->jb, THROW_SUSPEND);
     }
     longjmp(vm->top_catch->jb, THROW_ERROR);
 }
@@ -291,7 +299,7 @@ _Noreturn void bas_range(bas_vm *vm, int64_t v, int64_t lo, int64_t hi)
                (long long)lo, (long long)hi);
 }
 
-static void report(bas_vm *vm)
+void bas_report(bas_vm *vm)
 {
     bas_flush(vm);
     int pc = vm->err_pc >= 0 ? vm->err_pc : vm->stmt_pc;
@@ -365,18 +373,26 @@ void bas_exec_block(bas_vm *vm, int pc)
     c.outer = vm->catch;
     const amark m = vm->amk;
     const int nframes = vm->nframes, depth = vm->depth, nmviews = vm->nmviews;
+    catcher *const outer_blk = vm->blk_catch;
     volatile int resume = pc;
-    vm->catch = &c;
-    if (setjmp(c.jb)) {
-        vm->catch = &c;
+    vm->catch = vm->blk_catch = &c;
+    int code = setjmp(c.jb);
+    if (code) {
+        vm->catch = vm->blk_catch = &c;
         vm->nmviews = nmviews; /* a failed command's member copies are dropped */
         bas_unwind_frames(vm, nframes);
         vm->amk = m;
         vm->depth = depth;
         vm->err_pc = -1;
-        if (vm->skip)
-            vm->skip--;
-        resume = bas_next_stmt(vm, vm->stmt_pc);
+        if (code == THROW_SUSPEND) {
+            /* a stop inside a routine, kept: the prompt runs here, on top
+             * of this routine's frames, until CONTINUE comes back */
+            resume = bas_suspend_here(vm);
+        } else {
+            if (vm->skip)
+                vm->skip--;
+            resume = bas_next_stmt(vm, vm->stmt_pc);
+        }
     }
     pc = resume;
     int else_ok = 0;
@@ -412,6 +428,7 @@ void bas_exec_block(bas_vm *vm, int pc)
         }
     }
     vm->catch = c.outer;
+    vm->blk_catch = outer_blk;
 }
 
 /* RUN's fresh state; keep (CHAIN) keeps the global variables, constants
@@ -519,7 +536,7 @@ bas_status bas_run(bas_vm *vm)
  * still there (a SUB's frames live on the C stack and are gone now). */
 static int32_t continue_point(bas_vm *vm, int code)
 {
-    if (vm->nframes != 0)
+    if (vm->nframes != 0 || code == THROW_ABANDON)
         return -1;
     int pc = vm->stmt_pc;
     if (code == THROW_BREAK && vm->brk_pc >= 0)
@@ -537,7 +554,11 @@ bas_status bas_run_at(bas_vm *vm, int pc)
     catcher top;
     top.outer = NULL;
     vm->top_catch = vm->catch = &top;
+    vm->blk_catch = NULL;
     vm->brk_pc = -1;
+    /* a run started at the prompt of a kept stop: a program replaced there
+     * (RUN f$, CHAIN) is carried out by the kept run's own bas_run_at */
+    const int nested = vm->susp_depth > 0;
     volatile int ran_end = 0;
     volatile int start = pc;
     int code;
@@ -548,7 +569,13 @@ again:
         code = THROW_END;
     }
     vm->catch = &top;
+    vm->blk_catch = NULL;
     vm->nmviews = 0;
+    if (code == THROW_REPLACE && nested) {
+        bas_unwind_frames(vm, vm->frame_floor);
+        vm->top_catch = vm->catch = NULL;
+        return BAS_BREAK; /* vm->repl stays for the kept run */
+    }
     if (code == THROW_REPLACE) {
         /* RUN "file" / CHAIN: the old program is gone, the new one starts
          * at its first line; a problem found while loading it ends the run
@@ -573,9 +600,9 @@ again:
         start = 0;
         goto again;
     }
-    if (vm->stmt_pc < vm->imm_first)
+    if (vm->stmt_pc < vm->imm_first && !nested)
         vm->cont_pc = continue_point(vm, code);
-    bas_unwind_frames(vm, 0);
+    bas_unwind_frames(vm, vm->frame_floor);
     if (code == THROW_END && !vm->noend && !ran_end) {
         /* a SUB named MM.END runs at END (not after an error or break) */
         ran_end = 1;
@@ -588,13 +615,14 @@ again:
             code = THROW_END;
         }
         vm->catch = &top;
-        bas_unwind_frames(vm, 0);
+        vm->blk_catch = NULL;
+        bas_unwind_frames(vm, vm->frame_floor);
     }
     bas_status st = BAS_OK;
     if (code == THROW_ERROR) {
-        report(vm);
+        bas_report(vm);
         st = BAS_ERROR;
-    } else if (code == THROW_BREAK) {
+    } else if (code == THROW_BREAK || code == THROW_ABANDON) {
         st = BAS_BREAK;
     } else if (code == THROW_BUDGET) {
         st = BAS_BUDGET;

@@ -243,8 +243,11 @@ static void shortcut(const char *in, char *out, size_t cap);
 
 static void after(console *c, bas_status st)
 {
+    /* at a kept stop (kept_stop) the actions wait: the stop is given up
+     * first and the prompt outside carries them out */
+    const int kept = bas_suspended(c->cfg.vm) > 0;
     for (;;) {
-        while (st == BAS_BREAK && c->action != ACT_NONE) {
+        while (st == BAS_BREAK && c->action != ACT_NONE && !kept) {
             con_action act = c->action;
             c->action = ACT_NONE;
             plat_clear_break(c->cfg.plat);
@@ -270,6 +273,8 @@ static void after(console *c, bas_status st)
                 break;
             }
         }
+        if (kept && c->action != ACT_NONE)
+            break;
         char *end_cmd = st == BAS_OK ? bas_take_end_command(c->cfg.vm) : NULL;
         if (!end_cmd)
             break;
@@ -396,6 +401,75 @@ static char *read_host_file(const char *path, size_t *len)
     return buf;
 }
 
+/* One line read at the prompt and run: 0 when done, 1 when it is CONTINUE
+ * (the caller resumes), -1 at the end of input. */
+static int prompt_line(console *c)
+{
+    char line[CON_LINE_MAX + 2], cmd[CON_LINE_MAX + 64];
+    if (c->ended) /* the end of input came at a kept stop's prompt */
+        return -1;
+    con_term_raw(c, 1); /* before the prompt shows: keys typed now are the line's */
+    int plen = show_prompt(c);
+    fflush(stdout);
+    int n = con_readline(c, line, plen);
+    /* the typed line is on the terminal; the column is back at 0 */
+    c->cfg.host->col = 0;
+    int window = plat_kind_of(c->cfg.plat) == PLAT_WINDOW;
+    if (!c->tty && !window && n >= 0) { /* echoed, as the firmware echoes what it is sent */
+        for (int i = 0; i < n; i++)
+            if (line[i] >= 32 && line[i] < 127)
+                con_write(c, &line[i], 1);
+        con_print(c, "\n");
+    }
+    if (n == CON_EOF) {
+        if (!c->tty)
+            con_print(c, "\n");
+        c->ended = 1;
+        return -1;
+    }
+    if (n == CON_CLEAR) {
+        clear_screen(c);
+        return 0;
+    }
+    if (n == CON_INTR || n == 0)
+        return 0;
+    if (is_continue(line))
+        return 1;
+    shortcut(line, cmd, sizeof cmd);
+    after(c, bas_exec_line(c->cfg.vm, cmd, strlen(cmd)));
+    return 0;
+}
+
+/* A stop inside a SUB, FUNCTION or GOSUB, kept by the interpreter with
+ * the routine's frames (bas_set_suspend): the prompt runs right here until
+ * CONTINUE (1: the run resumes) or something that ends the stopped run:
+ * RUN, NEW, LOAD, EDIT, AUTOSAVE (their action is carried out by the
+ * prompt outside once the run has ended), a program loaded, the end of
+ * input (0). */
+static int kept_stop(void *ctx, bas_status why)
+{
+    console *c = ctx;
+    bas_vm *vm = c->cfg.vm;
+    const uint32_t gen = bas_load_generation(vm);
+    const int was_running = c->running;
+    c->running = 0;
+    if (was_running)
+        bind_program_end(c->cfg.bind); /* as when a run stops at its top level */
+    plat_clear_break(c->cfg.plat);
+    after(c, why); /* END cmd$ */
+    for (;;) {
+        if (c->action != ACT_NONE || !bas_suspend_alive(vm, gen))
+            return 0;
+        int r = prompt_line(c);
+        if (r < 0)
+            return 0;
+        if (r == 1) {
+            c->running = was_running;
+            return 1;
+        }
+    }
+}
+
 int console_run(const console_cfg *cfg)
 {
     console con;
@@ -435,43 +509,20 @@ int console_run(const console_cfg *cfg)
         }
         free(text);
     }
-    char line[CON_LINE_MAX + 2], cmd[CON_LINE_MAX + 64];
+    bas_set_suspend(c->cfg.vm, kept_stop, c);
     for (;;) {
-        con_term_raw(c, 1); /* before the prompt shows: keys typed now are the line's */
-        int plen = show_prompt(c);
-        fflush(stdout);
-        int n = con_readline(c, line, plen);
-        /* the typed line is on the terminal; the column is back at 0 */
-        c->cfg.host->col = 0;
-        int window = plat_kind_of(c->cfg.plat) == PLAT_WINDOW;
-        if (!c->tty && !window && n >= 0) { /* echoed, as the firmware echoes what it is sent */
-            for (int i = 0; i < n; i++)
-                if (line[i] >= 32 && line[i] < 127)
-                    con_write(c, &line[i], 1);
-            con_print(c, "\n");
-        }
-        if (n == CON_EOF) {
-            if (!c->tty)
-                con_print(c, "\n");
+        int r = prompt_line(c);
+        if (r < 0)
             break;
-        }
-        if (n == CON_CLEAR) {
-            clear_screen(c);
-            continue;
-        }
-        if (n == CON_INTR || n == 0)
-            continue;
-        if (is_continue(line)) {
+        if (r == 1) {
             c->running = 1;
             bas_status st = bas_continue(c->cfg.vm);
             c->running = 0;
             bind_program_end(c->cfg.bind);
             after(c, st);
-            continue;
         }
-        shortcut(line, cmd, sizeof cmd);
-        after(c, bas_exec_line(c->cfg.vm, cmd, strlen(cmd)));
     }
+    bas_set_suspend(c->cfg.vm, NULL, NULL);
     for (int i = 0; i < c->nhist; i++)
         free(c->hist[i]);
     free(c->prog);

@@ -63,6 +63,7 @@ typedef struct console {
     unsigned char ibuf[4096];
     size_t ipos, ilen;
     int eof;
+    int ended;               /* the prompt saw the end of input */
     char *hist[CON_HISTORY];
     int nhist;
     int insert;              /* insert (1) or overtype (0) at the prompt */

@@ -464,6 +464,22 @@ int bas_in_sub(const bas_vm *vm);
  * model's error for the first address outside ("Address &H... is not in a
  * variable"). */
 uint8_t *bas_mem_span(bas_vm *vm, int64_t addr, size_t n);
+/* The host byte at addr and in *avail how many bytes its block holds from
+ * there on (at least 1), for readers that learn their length as they go
+ * (BLIT COMPRESSED); raises the model's error when addr is in no block. */
+uint8_t *bas_mem_block(bas_vm *vm, int64_t addr, size_t *avail);
+
+/* The embedder's own memory in the address model (SPRITE(A): the sprite
+ * buffers). Addresses from BAS_MEM_EXT_BASE to BAS_MEM_EXT_END, where the
+ * VM never places variables, are handed to this hook at every access, so
+ * a block the embedder frees between two accesses is never reached: it
+ * returns the host byte at addr and in *avail the bytes of its block from
+ * there on (>= 1), or NULL (the model's "not in a variable" error). */
+#define BAS_MEM_EXT_BASE 0x30000000u
+#define BAS_MEM_EXT_END 0x40000000u
+typedef uint8_t *(*bas_mem_ext_fn)(void *ctx, uint32_t addr, size_t *avail);
+/* Install (fn, ctx) or remove (NULL) the hook; any time. */
+void bas_set_mem_ext(bas_vm *vm, bas_mem_ext_fn fn, void *ctx);
 
 /* Raise a BASIC error with a printf-style message (cut to 63 characters). It
  * is trapped by ON ERROR like any other error and otherwise reported as

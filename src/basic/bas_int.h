@@ -435,6 +435,8 @@ struct bas_vm {
         uint8_t *host;
     } *mem;
     int32_t nmem, capmem;
+    bas_mem_ext_fn mem_ext; /* the embedder's blocks (bas_set_mem_ext) */
+    void *mem_ext_ctx;
 
     /* NAME().member arguments of the running command (struct.c): contiguous
      * copies in the statement's memory, written back when it returns */

@@ -114,8 +114,22 @@ _Noreturn void bas_mem_bad(bas_vm *vm, uint32_t a)
     bas_raisef(vm, "Address &H%08X is not in a variable", a);
 }
 
-uint8_t *bas_mem_host(bas_vm *vm, uint32_t a, size_t n)
+/* The variables' blocks never reach the embedder's range */
+_Static_assert(MEM_LIMIT <= BAS_MEM_EXT_BASE, "variables overlap the embedder's range");
+
+void bas_set_mem_ext(bas_vm *vm, bas_mem_ext_fn fn, void *ctx)
 {
+    vm->mem_ext = fn;
+    vm->mem_ext_ctx = fn ? ctx : NULL;
+}
+
+/* The block holding a: its host byte and the bytes left in it, or NULL. */
+static uint8_t *lookup(bas_vm *vm, uint32_t a, size_t *avail)
+{
+    if (a >= BAS_MEM_EXT_BASE && a < BAS_MEM_EXT_END) {
+        uint8_t *p = vm->mem_ext ? vm->mem_ext(vm->mem_ext_ctx, a, avail) : NULL;
+        return p && *avail ? p : NULL;
+    }
     int lo = 0, hi = vm->nmem - 1;
     while (lo <= hi) {
         int mid = (lo + hi) / 2;
@@ -126,12 +140,31 @@ uint8_t *bas_mem_host(bas_vm *vm, uint32_t a, size_t n)
             lo = mid + 1;
         } else {
             uint32_t off = a - b->base;
-            if (n > b->size - off)
-                bas_mem_bad(vm, (uint32_t)(b->base + b->size));
+            *avail = b->size - off;
             return b->host + off;
         }
     }
-    bas_mem_bad(vm, a);
+    return NULL;
+}
+
+uint8_t *bas_mem_host(bas_vm *vm, uint32_t a, size_t n)
+{
+    size_t avail = 0;
+    uint8_t *p = lookup(vm, a, &avail);
+    if (!p)
+        bas_mem_bad(vm, a);
+    if (n > avail)
+        bas_mem_bad(vm, (uint32_t)(a + avail));
+    return p;
+}
+
+uint8_t *bas_mem_block(bas_vm *vm, int64_t addr, size_t *avail)
+{
+    /* 32-bit addresses, as PEEK takes them */
+    uint8_t *p = lookup(vm, (uint32_t)addr, avail);
+    if (!p)
+        bas_mem_bad(vm, (uint32_t)addr);
+    return p;
 }
 
 void bas_mem_forget(bas_vm *vm, const void *host, size_t n)

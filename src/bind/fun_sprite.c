@@ -12,6 +12,20 @@ static bind_ctx *ctx(void *ud)
     return ud;
 }
 
+/* SPRITE(A): buffer n's pixels sit in the memory model at a window of
+ * their own (BAS_MEM_EXT_BASE + (n - 1) * 4 MB), so PEEK and POKE reach
+ * them; a copy answers with its master's window, since it shares those
+ * pixels as on the device. 4 MB holds the largest screen's image. */
+#define SPR_ADDR_STRIDE (4u << 20)
+_Static_assert((uint64_t)GFX_SPRITES * SPR_ADDR_STRIDE <= BAS_MEM_EXT_END - BAS_MEM_EXT_BASE,
+               "sprite windows");
+
+static int64_t spr_addr(const gfx_sprites *sp, int n)
+{
+    int root = sp->buf[n].master > 0 ? sp->buf[n].master : n;
+    return (int64_t)BAS_MEM_EXT_BASE + (int64_t)(root - 1) * SPR_ADDR_STRIDE;
+}
+
 /* Whether argument i is the bare word w (any case). */
 static bool word_is(bas_args *a, int i, const char *w)
 {
@@ -157,12 +171,32 @@ static bas_value fun_sprite(bas_vm *vm, bas_args *a, void *ud)
     case 'V':
     case 'D':
         return fun_vector(vm, a, sp, n, na, k == 'V');
-    default: /* 'A' */
-        bas_error(vm, "SPRITE(A) needs the device's memory map: not available here");
+    default: /* 'A': 0 when empty, as the firmware */
+        return bas_int(n && p->pixels ? spr_addr(sp, n) : 0);
     }
+}
+
+/* The memory model's hook: an address in a buffer's window is a byte of
+ * its pixels while it is loaded, looked up at every PEEK / POKE. */
+static uint8_t *sprite_mem(void *ud, uint32_t addr, size_t *avail)
+{
+    gfx_sprites *sp = &ctx(ud)->sprites;
+    if (addr < BAS_MEM_EXT_BASE)
+        return NULL;
+    uint32_t k = (addr - BAS_MEM_EXT_BASE) / SPR_ADDR_STRIDE;
+    uint32_t off = (addr - BAS_MEM_EXT_BASE) % SPR_ADDR_STRIDE;
+    if (k >= GFX_SPRITES)
+        return NULL;
+    const gfx_sprite_buf *p = &sp->buf[k + 1];
+    size_t bytes = p->pixels ? ((size_t)p->w * (size_t)p->h + 1) / 2 : 0;
+    if (off >= bytes)
+        return NULL;
+    *avail = bytes - off;
+    return p->pixels + off;
 }
 
 int bind_sprite_fun_register(bind_ctx *b, bas_vm *vm)
 {
+    bas_set_mem_ext(vm, sprite_mem, b);
     return bas_add_function(vm, "SPRITE", fun_sprite, b, BAS_FN_BRACKETS);
 }

@@ -53,3 +53,11 @@ if(Python3_Interpreter_FOUND)
                    $<TARGET_FILE:raymite>)
   set_tests_properties(pixels.load_png PROPERTIES TIMEOUT 120)
 endif()
+# SPRITE LOADPNG: the buffer's bytes (through SPRITE(A)) and the shown
+# pixels against sprite_loadpng.py's model of the firmware's loader
+if(Python3_Interpreter_FOUND)
+  add_test(NAME pixels.sprite_loadpng
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sprite_loadpng.py
+                   $<TARGET_FILE:raymite>)
+  set_tests_properties(pixels.sprite_loadpng PROPERTIES TIMEOUT 120)
+endif()

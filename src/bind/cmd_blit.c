@@ -1,8 +1,10 @@
 /* cmd_blit.c - the BLIT command in the forms BLIT_User_Manual.md lists for
  * a VGA edition: BLIT x1, y1, x2, y2, w, h (within the write target),
  * READ / WRITE / CLOSE / LOAD (LOADBMP) of the blit buffers 1-64, RESIZE,
- * FRAMEBUFFER; MERGE and MEMORY332 are not in this edition and FLASH needs
- * the flash image slots (docs/sprites.md). Checks in the firmware's order. */
+ * FRAMEBUFFER, FLASH (the FLASH LOAD IMAGE slots), COMPRESSED and MEMORY
+ * (images at an address of the memory model); MERGE and MEMORY332 are not
+ * in this edition (docs/sprites.md). Checks in the firmware's order. */
+#include "bind_flash.h"
 #include "bind_sprite.h"
 
 #include <stdlib.h>
@@ -143,12 +145,95 @@ static void blit_self(bas_vm *vm, bas_args *a, bind_ctx *b)
                                 v[4], v[5], -1));
 }
 
-/* BLIT MEMORY address, x, y [, skip] (its own token on the firmware) */
+/* The 4-byte header of an image in the memory model: two little-endian
+ * 16-bit words, width then height. */
+static void header(bas_vm *vm, int64_t addr, unsigned *w, unsigned *h)
+{
+    const uint8_t *p = bas_mem_span(vm, addr, 4);
+    *w = (unsigned)p[0] | (unsigned)p[1] << 8;
+    *h = (unsigned)p[2] | (unsigned)p[3] << 8;
+}
+
+/* Run-length pixels from addr + 4: every byte the w x h image needs must
+ * be memory (else the model's error for the first one that is not),
+ * checked before anything is drawn. */
+static void draw_rle(bas_vm *vm, bind_ctx *b, int64_t addr, int x, int y, unsigned w,
+                     unsigned h, int skip)
+{
+    if (w == 0 || h == 0)
+        return;
+    size_t avail = 0;
+    const uint8_t *p = bas_mem_block(vm, addr + 4, &avail);
+    if (gfx_rle_bytes(p, avail, (long long)w * h) < 0)
+        bas_mem_span(vm, addr + 4, avail + 1); /* raises, naming its end */
+    gfx_blit_rle(&b->gfx, p, avail, x, y, (int)w, (int)h, skip);
+}
+
+/* BLIT MEMORY address, x, y [, skip] (its own token on the firmware): a
+ * header, then packed nibbles, or run-length data when bit 15 of either
+ * size is set (the low 15 bits are the size). No size limit, as on the
+ * device; only the part on the screen is drawn. */
 static void cmd_blit_memory(bas_vm *vm, bas_args *a, void *ud)
 {
-    (void)ud;
-    counts(vm, a, 4, 1u << 3 | 1u << 4);
-    bas_error(vm, "BLIT MEMORY is not available yet");
+    bind_ctx *b = ctx(ud);
+    int na = counts(vm, a, 4, 1u << 3 | 1u << 4);
+    int64_t addr = bas_arg_int(a, 0, INT64_MIN, INT64_MAX);
+    int x = bind_arg_coord(a, 1), y = bind_arg_coord(a, 2);
+    unsigned w, h;
+    header(vm, addr, &w, &h);
+    int skip = na == 4 ? (int)bas_arg_int(a, 3, -1, 15) : -1;
+    bool rle = (w | h) & 0x8000;
+    w &= 0x7FFF;
+    h &= 0x7FFF;
+    if (rle) {
+        draw_rle(vm, b, addr, x, y, w, h, skip);
+        return;
+    }
+    size_t bytes = ((size_t)w * h + 1) / 2;
+    const uint8_t *p = bytes ? bas_mem_span(vm, addr + 4, bytes) : NULL;
+    gfx_blit_packed(&b->gfx, p, x, y, (int)w, (int)h, skip);
+}
+
+/* BLIT COMPRESSED address, x, y [, skip]: always run-length data, its
+ * size (all 16 bits) at most the screen's. */
+static void blit_compressed(bas_vm *vm, bas_args *a, bind_ctx *b)
+{
+    int na = counts(vm, a, 4, 1u << 3 | 1u << 4);
+    int64_t addr = bas_arg_int(a, 0, INT64_MIN, INT64_MAX);
+    int x = bind_arg_coord(a, 1), y = bind_arg_coord(a, 2);
+    unsigned w, h;
+    header(vm, addr, &w, &h);
+    if ((int)w > b->gfx.hres || (int)h > b->gfx.vres)
+        bind_fail(vm, "Invalid dimensions, w=%, h=%", (int)w, (int)h);
+    int skip = na == 4 ? (int)bas_arg_int(a, 3, -1, 15) : -1;
+    draw_rle(vm, b, addr, x, y, w, h, skip);
+}
+
+/* BLIT FLASH slot, to, x1, y1, x2, y2, w, h [, skip]: an area of the
+ * FLASH LOAD IMAGE image in a slot onto buffer L, F, N or T. */
+static void blit_flash(bas_vm *vm, bas_args *a, bind_ctx *b)
+{
+    int na = counts(vm, a, 9, 1u << 8 | 1u << 9);
+    int slot = (int)bas_arg_int(a, 0, 1, BIND_FLASH_SLOTS);
+    const uint8_t *d = bind_flash_slot(b, slot);
+    if (!d)
+        bas_error(vm, "Not enough memory");
+    /* the header read as the firmware's signed ints: erased is -1 */
+    int32_t iw = (int32_t)((uint32_t)d[0] | (uint32_t)d[1] << 8 | (uint32_t)d[2] << 16 |
+                           (uint32_t)d[3] << 24);
+    int32_t ih = (int32_t)((uint32_t)d[4] | (uint32_t)d[5] << 8 | (uint32_t)d[6] << 16 |
+                           (uint32_t)d[7] << 24);
+    if (iw < 0 || iw > 3840 || ih < 0 || ih > 2160)
+        bas_error(vm, "Invalid Image");
+    gfx_buf to = letter(vm, a, 1, false);
+    int v[6];
+    for (int i = 0; i < 6; i++)
+        v[i] = bind_arg_coord(a, 2 + i);
+    if (v[0] < 0 || v[1] < 0 || (long long)v[0] + v[4] > iw || (long long)v[1] + v[5] > ih)
+        bas_error(vm, "Number out of bounds");
+    int skip = na == 9 ? (int)bas_arg_int(a, 8, -1, 15) : -1;
+    gfx_blit_image(&b->gfx, to, d + 8, BIND_FLASH_SLOT_BYTES - 8, iw, v[0], v[1], v[4],
+                   v[5], v[2], v[3], skip);
 }
 
 static void cmd_blit(bas_vm *vm, bas_args *a, void *ud)
@@ -171,9 +256,9 @@ static void cmd_blit(bas_vm *vm, bas_args *a, void *ud)
     else if (bas_arg_word(a, "MEMORY332"))
         bas_error(vm, "Only available with an RGB332 display");
     else if (bas_arg_word(a, "FLASH"))
-        bas_error(vm, "BLIT FLASH needs the flash image slots of FLASH LOAD IMAGE: not available yet");
+        blit_flash(vm, a, b);
     else if (bas_arg_word(a, "COMPRESSED"))
-        bas_error(vm, "BLIT COMPRESSED is not available yet");
+        blit_compressed(vm, a, b);
     else
         /* MERGE is an LCD-only form: on a VGA edition it is read as the
          * bare BLIT, whose six numbers it does not have */

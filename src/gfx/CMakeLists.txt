@@ -7,7 +7,7 @@ add_library(raymite_gfx STATIC
 # issue 13's shapes and MODE 1 tiles, off the shared list
 target_sources(raymite_gfx PRIVATE arc.c tiles.c bmp_save.c bmp_load.c)
 # issue 14's TILEMAP and DRAW3D engines
-target_sources(raymite_gfx PRIVATE tilemap.c draw3d.c)
+target_sources(raymite_gfx PRIVATE tilemap.c draw3d.c blit_mem.c)
 target_include_directories(raymite_gfx PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                               ${CMAKE_CURRENT_SOURCE_DIR}/../../include)
 target_link_libraries(raymite_gfx PUBLIC m PRIVATE raymite_warnings)

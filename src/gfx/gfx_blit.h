@@ -52,4 +52,30 @@ void gfx_blit_install(gfx_blits *bl, int n, int w, int h, uint8_t *p);
 gfx_status gfx_blit_resize(gfx_state *gs, gfx_buf from, gfx_buf to, int sx, int sy,
                            int sw, int sh, int dx, int dy, int dw, int dh, int skip);
 
+/* ---- images from memory and flash (blit_mem.c) -------------------------
+ * Drawn on the write target (BLIT MEMORY, COMPRESSED) or on buffer `to`
+ * (BLIT FLASH; one not created stands for the display, gfx_fb_resolve),
+ * clipped to it; a pixel whose index is skip (0..15; -1 none) is not
+ * drawn; w or h < 1 draws nothing. Any int coordinates are safe. */
+
+/* w x h nibbles at src, pixel i = nibble i (even i low), rows not padded;
+ * the caller checked that src holds (w * h + 1) / 2 bytes. */
+void gfx_blit_packed(gfx_state *gs, const uint8_t *src, int x, int y, int w, int h,
+                     int skip);
+/* Run-length data: a byte per run, the colour index in its high nibble
+ * and the count in the low one, runs crossing row ends; a count of 0 is
+ * 256 pixels, except in the first byte, which is then skipped (the
+ * firmware's decoder). gfx_rle_bytes: how many of the avail bytes at src
+ * the first `pixels` pixels take, or -1 when they run out first;
+ * gfx_blit_rle draws a w x h image from at most avail bytes. */
+long long gfx_rle_bytes(const uint8_t *src, size_t avail, long long pixels);
+void gfx_blit_rle(gfx_state *gs, const uint8_t *src, size_t avail, int x, int y, int w,
+                  int h, int skip);
+/* The area (sx, sy, w, h) of an RGB121 image iw pixels wide, (iw + 1) / 2
+ * bytes a row, at (dx, dy) on `to`. The caller checked that the area lies
+ * in the image (sx, sy >= 0); bytes past `bytes` read as 0xFF (erased
+ * flash). */
+void gfx_blit_image(gfx_state *gs, gfx_buf to, const uint8_t *img, size_t bytes, int iw,
+                    int sx, int sy, int w, int h, int dx, int dy, int skip);
+
 #endif

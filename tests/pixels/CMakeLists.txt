@@ -61,3 +61,11 @@ if(Python3_Interpreter_FOUND)
                    $<TARGET_FILE:raymite>)
   set_tests_properties(pixels.sprite_loadpng PROPERTIES TIMEOUT 120)
 endif()
+# BLIT MEMORY / COMPRESSED / FLASH against blit_mem.py's per-pixel model of
+# the manual's formats, and their error texts
+if(Python3_Interpreter_FOUND)
+  add_test(NAME pixels.blit_mem
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/blit_mem.py
+                   $<TARGET_FILE:raymite>)
+  set_tests_properties(pixels.blit_mem PROPERTIES TIMEOUT 120)
+endif()

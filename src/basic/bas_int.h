@@ -70,7 +70,10 @@ enum {
     TK_BAD   /* a lexical error: x = BADTOK_* raised when evaluated */
 };
 
-enum { BADTOK_NAME_LONG = 1, BADTOK_TYPE_PREFIX, BADTOK_LINENO };
+/* BADTOK_NO_END: a multi-line comment opened and never closed (raised when it runs) */
+enum { BADTOK_NAME_LONG = 1, BADTOK_TYPE_PREFIX, BADTOK_LINENO, BADTOK_NO_END };
+/* the error message of a TK_BAD token's x */
+const char *bas_badtok_text(int x);
 
 typedef struct tok {
     uint8_t k;
@@ -437,6 +440,8 @@ struct bas_vm {
         uint8_t *host;
     } *mem;
     int32_t nmem, capmem;
+    bas_mem_ext_fn mem_ext; /* the embedder's blocks (bas_set_mem_ext) */
+    void *mem_ext_ctx;
 
     /* NAME().member arguments of the running command (struct.c): contiguous
      * copies in the statement's memory, written back when it returns */

@@ -116,6 +116,19 @@ void bas_free(bas_vm *vm);
  * BAS_ERROR. Loading replaces any earlier program. */
 bas_status bas_load(bas_vm *vm, const char *src, size_t len, const char *name);
 
+/* The library (LIBRARY SAVE): program text (len bytes, copied; NULL or
+ * len 0 removes it) loaded before the program by every later bas_load,
+ * bas_replace_program and bas_exec_line's empty program. Its SUBs,
+ * FUNCTIONs, labels and CONSTs are the program's; its code outside SUBs
+ * runs first at every run; READ starts at the program's own DATA unless
+ * a RESTORE in library code points it at the library's. Errors on its
+ * lines are reported as "[LIBRARY] line", MM.INFO$(LINE) says LIBRARY
+ * there. 0, or -1 when out of memory (the old library stays). */
+int bas_set_library(bas_vm *vm, const char *src, size_t len);
+/* on = 0: later loads leave the library out until it is 1 again (the
+ * prompt's empty run that clears the variables must not run it). */
+void bas_use_library(bas_vm *vm, int on);
+
 /* Run the loaded program from its first line, with RUN's fresh state
  * (variables, options, DATA pointer, error trapping). Returns BAS_OK on END
  * or the last line, BAS_ERROR after an untrapped error (already reported

@@ -242,7 +242,8 @@ typedef struct ext {
 } ext;
 
 typedef struct line {
-    int32_t src_no;   /* 1-based line number in the file */
+    int32_t src_no;   /* 1-based line number in the file; -1 in the
+                         library, 0 on a prompt / EVAL line */
     int32_t first;    /* first token */
     int32_t text;     /* offset of the processed text in vm->text */
     int32_t text_len;
@@ -316,6 +317,12 @@ struct bas_vm {
     size_t nstrpool, capstrpool;
     int32_t *datas;      /* pc of each DATA keyword, program order */
     int32_t ndatas, capdatas;
+    char *lib;           /* bas_set_library's text (owned), NULL: none */
+    size_t lib_len;
+    int lib_off;         /* bas_use_library(vm, 0) */
+    int32_t lib_end;     /* the library's lines come first: the pc after
+                            them (0 without a library) */
+    int32_t lib_datas;   /* DATA statements among them: READ starts after */
     int loaded;
     char *repl;          /* bas_replace_program: the next program's text */
     size_t repl_len;

@@ -163,6 +163,8 @@ static bas_value info_line(bas_vm *vm, bas_args *a, void *ud)
     char *buf = (char *)bas_alloc(vm, 16);
     if (li < 0)
         return bas_string("UNKNOWN", 7);
+    if (vm->lines[li].src_no < 0)
+        return bas_string("LIBRARY", 7);
     int n = snprintf(buf, 16, "%d", (int)vm->lines[li].src_no);
     return bas_string(buf, (size_t)n);
 }

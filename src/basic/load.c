@@ -14,6 +14,7 @@ static void reset_program(bas_vm *vm)
     vm->ntoks = vm->nlines = 0;
     vm->ntext = vm->nstrpool = 0;
     vm->ndatas = 0;
+    vm->lib_end = vm->lib_datas = 0;
     for (int i = 0; i < vm->nsubs; i++)
         free(vm->subs[i].params);
     vm->nsubs = 0;
@@ -53,12 +54,17 @@ bas_status bas_prerun_error(bas_vm *vm, int li, const char *msg)
 {
     char buf[400];
     const line *L = &vm->lines[li];
-    int n = snprintf(buf, sizeof buf, "[%d] %.*s\nError: %s\n", (int)L->src_no,
+    char no[16];
+    if (L->src_no >= 0)
+        snprintf(no, sizeof no, "%d", (int)L->src_no);
+    else
+        strcpy(no, "LIBRARY");
+    int n = snprintf(buf, sizeof buf, "[%s] %.*s\nError: %s\n", no,
                      (int)L->text_len, vm->text + L->text, msg);
     if (vm->host.err)
         vm->host.err(vm->host.ctx, buf, (size_t)(n < (int)sizeof buf ? n : (int)sizeof buf - 1));
     snprintf(vm->lasterr, sizeof vm->lasterr, "%s", msg);
-    vm->lasterr_line = L->src_no;
+    vm->lasterr_line = L->src_no > 0 ? L->src_no : 0;
     return BAS_ERROR;
 }
 
@@ -317,13 +323,10 @@ static int program_continuation(const char *src, size_t len)
     return found;
 }
 
-bas_status bas_load(bas_vm *vm, const char *src, size_t len, const char *name)
+/* The lines of src (len bytes) appended to the program; lib: they are the
+ * library's (src_no -1, reported as [LIBRARY]). */
+static bas_status load_lines(bas_vm *vm, const char *src, size_t len, int cont, int lib)
 {
-    (void)name;
-    vm->load_gen++;
-    reset_program(vm);
-    int in_prog = program_continuation(src, len);
-    const int cont = in_prog >= 0 ? in_prog : vm->opt_continuation;
     char buf[MAXLINE + 2];
     char *joined = NULL;
     size_t jlen = 0, jcap = 0;
@@ -339,7 +342,7 @@ bas_status bas_load(bas_vm *vm, const char *src, size_t len, const char *name)
         if (e > i && src[e - 1] == '\r')
             e--;
         src_no++;
-        int first_no = src_no;
+        int first_no = lib ? -1 : src_no;
         const char *ls = src + i;
         size_t ln = e - i;
         i = j < len ? j + 1 : len;
@@ -437,7 +440,23 @@ bas_status bas_load(bas_vm *vm, const char *src, size_t len, const char *name)
             vm->toks[k].col = (uint16_t)(vm->toks[k].col + h);
     }
     free(joined);
-    if (st != BAS_OK)
+    return st;
+}
+
+bas_status bas_load(bas_vm *vm, const char *src, size_t len, const char *name)
+{
+    (void)name;
+    vm->load_gen++;
+    reset_program(vm);
+    bas_status st = BAS_OK;
+    /* the library's lines first: its code outside SUBs runs before the
+     * program's, and its SUBs, FUNCTIONs and labels are the program's */
+    if (vm->lib && !vm->lib_off && (st = load_lines(vm, vm->lib, vm->lib_len, 0, 1)) != BAS_OK)
+        return st;
+    vm->lib_end = vm->ntoks;
+    int in_prog = program_continuation(src, len);
+    const int cont = in_prog >= 0 ? in_prog : vm->opt_continuation;
+    if ((st = load_lines(vm, src, len, cont, 0)) != BAS_OK)
         return st;
     if (grow(vm, (void **)&vm->toks, &vm->captoks, vm->ntoks + 1, sizeof(tok)))
         return BAS_NOMEM;
@@ -450,7 +469,31 @@ bas_status bas_load(bas_vm *vm, const char *src, size_t len, const char *name)
         return st;
     if (collect_data(vm))
         return BAS_NOMEM;
+    vm->lib_datas = 0;
+    while (vm->lib_datas < vm->ndatas && vm->datas[vm->lib_datas] < vm->lib_end)
+        vm->lib_datas++;
+    vm->data_idx = vm->lib_datas;
     vm->loaded = 1;
     vm->tmp_depth = 0;
     return bas_eval_reserve(vm) ? BAS_NOMEM : BAS_OK;
+}
+
+int bas_set_library(bas_vm *vm, const char *src, size_t len)
+{
+    char *copy = NULL;
+    if (src && len) {
+        copy = malloc(len);
+        if (!copy)
+            return -1;
+        memcpy(copy, src, len);
+    }
+    free(vm->lib);
+    vm->lib = copy;
+    vm->lib_len = copy ? len : 0;
+    return 0;
+}
+
+void bas_use_library(bas_vm *vm, int on)
+{
+    vm->lib_off = !on;
 }

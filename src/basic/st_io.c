@@ -306,7 +306,8 @@ static int st_restore(bas_vm *vm, int pc)
     int p = pc + 1;
     const tok *t = &vm->toks[p];
     if (bas_stmt_end(t)) {
-        vm->data_idx = 0;
+        /* in library code RESTORE points at the library's DATA (the manual) */
+        vm->data_idx = pc < vm->lib_end ? 0 : vm->lib_datas;
         vm->data_pc = -1;
         return p;
     }

@@ -64,6 +64,7 @@ void bas_free(bas_vm *vm)
     free(vm->text);
     free(vm->strpool);
     free(vm->datas);
+    free(vm->lib);
     free(vm->syms);
     free(vm->repl);
     free(vm->hash);
@@ -305,7 +306,7 @@ void bas_report(bas_vm *vm)
     int pc = vm->err_pc >= 0 ? vm->err_pc : vm->stmt_pc;
     int li = bas_line_of(vm, pc);
     const line *L = li >= 0 ? &vm->lines[li] : NULL;
-    vm->lasterr_line = L ? L->src_no : 0;
+    vm->lasterr_line = L && L->src_no > 0 ? L->src_no : 0;
     char buf[400];
     int n;
     if (pc >= vm->imm_first) {
@@ -313,7 +314,11 @@ void bas_report(bas_vm *vm)
         vm->lasterr_line = 0;
         n = snprintf(buf, sizeof buf, vm->lasterr[0] ? "Error : %s\n" : "Error\n",
                      vm->lasterr);
-    } else if (vm->lasterr[0])
+    } else if (L && L->src_no < 0) /* a library line: the firmware's [LIBRARY] */
+        n = snprintf(buf, sizeof buf, vm->lasterr[0] ? "[LIBRARY] %.*s\nError : %s\n"
+                                                     : "[LIBRARY] %.*s\nError\n",
+                     (int)L->text_len, vm->text + L->text, vm->lasterr);
+    else if (vm->lasterr[0])
         n = snprintf(buf, sizeof buf, "[%d] %.*s\nError : %s\n",
                      (int)vm->lasterr_line, L ? (int)L->text_len : 0,
                      L ? vm->text + L->text : "", vm->lasterr);
@@ -472,7 +477,7 @@ static void reset_state(bas_vm *vm, int keep)
     vm->errmsg[0] = 0;
     vm->lasterr[0] = 0;
     vm->lasterr_line = 0;
-    vm->data_idx = 0;
+    vm->data_idx = vm->lib_datas; /* the program's DATA, not the library's */
     vm->data_pc = -1;
     vm->nsave = 0;
     vm->col = 0;

@@ -39,6 +39,10 @@ void bind_set_progmem(bind_ctx *b, const bind_progmem *pm);
 /* Registers FLASH; 0 or -1 (out of memory). */
 int bind_flash_register(bind_ctx *b, bas_vm *vm);
 
+/* Registers LIBRARY (cmd_library.c) and hands the interpreter the library
+ * kept in slot 3, if any (bas_set_library); 0 or -1 (out of memory). */
+int bind_library_register(bind_ctx *b, bas_vm *vm);
+
 /* Slot n (1-3) as the flash holds it: BIND_FLASH_SLOT_BYTES bytes, 0xFF
  * where erased (a FLASH LOAD IMAGE image: its width and height as two
  * little-endian 32-bit words, then w / 2 bytes a row of RGB121 pixel

@@ -24,10 +24,10 @@ static void say(bind_ctx *b, const char *s)
     bas_channel_write(b->vm, 0, s, strlen(s));
 }
 
-/* LIBRARY keeps its code in slot 3 (not built yet: never in use). */
+/* LIBRARY keeps its code in slot 3 (cmd_library.c). */
 static int library_slot(void)
 {
-    return 0;
+    return flash_kind(BIND_FLASH_SLOTS) == SLOT_LIBRARY;
 }
 
 static void not_library(bind_ctx *b, int n)

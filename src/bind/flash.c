@@ -28,7 +28,8 @@ static int slot_path(int n, int kind, char *out, size_t cap)
     char dir[DIR_MAX];
     if (flash_dir(dir, sizeof dir))
         return -1;
-    int k = snprintf(out, cap, "%s/slot%d.%s", dir, n, kind == SLOT_PROGRAM ? "bas" : "bin");
+    const char *ext = kind == SLOT_PROGRAM ? "bas" : kind == SLOT_LIBRARY ? "lib" : "bin";
+    int k = snprintf(out, cap, "%s/slot%d.%s", dir, n, ext);
     return k > 0 && (size_t)k < cap ? 0 : -1;
 }
 
@@ -57,6 +58,8 @@ int flash_kind(int n)
         return SLOT_PROGRAM;
     if (slot_path(n, SLOT_BINARY, p, sizeof p) == 0 && is_file(p))
         return SLOT_BINARY;
+    if (slot_path(n, SLOT_LIBRARY, p, sizeof p) == 0 && is_file(p))
+        return SLOT_LIBRARY;
     return SLOT_EMPTY;
 }
 
@@ -99,11 +102,10 @@ static void forget(bind_ctx *b, int n)
 
 const char *flash_write(bind_ctx *b, int n, int kind, const void *data, size_t len)
 {
-    char dir[DIR_MAX], path[DIR_MAX + 32], other[DIR_MAX + 32], tmp[DIR_MAX + 64];
+    char dir[DIR_MAX], path[DIR_MAX + 32], tmp[DIR_MAX + 64];
     if (flash_dir(dir, sizeof dir))
         return "Flash slots need a home folder ($XDG_STATE_HOME or $HOME)";
-    if (fs_make_dirs(dir, 0700) || slot_path(n, kind, path, sizeof path) ||
-        slot_path(n, kind == SLOT_PROGRAM ? SLOT_BINARY : SLOT_PROGRAM, other, sizeof other))
+    if (fs_make_dirs(dir, 0700) || slot_path(n, kind, path, sizeof path))
         return "Flash slots cannot be kept: their folder cannot be made";
     snprintf(tmp, sizeof tmp, "%s/slot%d.%ld.tmp", dir, n, (long)getpid());
     unlink(tmp);
@@ -126,7 +128,11 @@ const char *flash_write(bind_ctx *b, int n, int kind, const void *data, size_t l
         unlink(tmp);
         return "Flash write error";
     }
-    unlink(other);
+    for (int k = SLOT_PROGRAM; k <= SLOT_LIBRARY; k++) { /* one file a slot */
+        char other[DIR_MAX + 32];
+        if (k != kind && slot_path(n, k, other, sizeof other) == 0)
+            unlink(other);
+    }
     forget(b, n);
     return NULL;
 }
@@ -135,7 +141,7 @@ const char *flash_erase(bind_ctx *b, int n)
 {
     char p[DIR_MAX + 32];
     forget(b, n);
-    for (int k = SLOT_PROGRAM; k <= SLOT_BINARY; k++)
+    for (int k = SLOT_PROGRAM; k <= SLOT_LIBRARY; k++)
         if (slot_path(n, k, p, sizeof p) == 0 && unlink(p) != 0 && errno != ENOENT)
             return "Flash erase problem";
     return NULL;

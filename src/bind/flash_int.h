@@ -6,7 +6,8 @@
 #include "bind_flash.h"
 
 /* What a slot holds. */
-enum { SLOT_EMPTY = 0, SLOT_PROGRAM, SLOT_BINARY };
+enum { SLOT_EMPTY = 0, SLOT_PROGRAM, SLOT_BINARY,
+       SLOT_LIBRARY /* slot 3 only: LIBRARY's code, as text (cmd_library.c) */ };
 
 typedef struct bind_flash {
     bind_progmem pm;

@@ -51,8 +51,10 @@ static void fresh(console *c)
 {
     bas_vm *vm = c->cfg.vm;
     c->cfg.host->mute_errors = 1;
+    bas_use_library(vm, 0); /* the library's code runs at RUN only */
     bas_load(vm, "", 0, NULL);
     bas_run(vm); /* an empty run frees every variable */
+    bas_use_library(vm, 1);
     if (bas_load(vm, c->prog ? c->prog : "", c->prog_len, NULL) != BAS_OK)
         bas_load(vm, "", 0, NULL);
     c->cfg.host->mute_errors = 0;

@@ -539,6 +539,10 @@ int bas_number_pc(bas_vm *vm, int64_t n);
 /* ---- expr.c -------------------------------------------------------------- */
 void bas_eval(bas_vm *vm, int *pc, val *out);
 int64_t bas_eval_int(bas_vm *vm, int *pc);
+/* An integer expression that ends before a top-level `=` (and the looser
+ * AND / OR / XOR): DIM's `LENGTH n = value`, where the firmware cuts the
+ * variable's text at the `=` before it reads LENGTH. */
+int64_t bas_eval_int_before_eq(bas_vm *vm, int *pc);
 double bas_eval_num(bas_vm *vm, int *pc);
 void bas_eval_str(bas_vm *vm, int *pc, val *out);
 int bas_eval_cond(bas_vm *vm, int *pc);

@@ -452,6 +452,17 @@ int64_t bas_eval_int(bas_vm *vm, int *pc)
     bas_raise(vm, "Expected a number");
 }
 
+int64_t bas_eval_int_before_eq(bas_vm *vm, int *pc)
+{
+    val v;
+    binary(vm, pc, &v, bpow[OP_EQ] + 1);
+    if (v.t == T_INT)
+        return v.i;
+    if (v.t == T_FLT)
+        return bas_f2i(vm, v.f);
+    bas_raise(vm, "Expected a number");
+}
+
 double bas_eval_num(bas_vm *vm, int *pc)
 {
     val v;

@@ -154,7 +154,8 @@ static int stmt_only(int kw)
     switch (kw) {
     case KW_DATA: case KW_READ: case KW_RANDOMIZE:
     case KW_DIM: case KW_LOCAL: case KW_STATIC: case KW_CONST: case KW_LET:
-    case KW_INC: case KW_PAUSE:
+    case KW_INC: case KW_PAUSE: case KW_RETURN: case KW_IRETURN: case KW_ERASE:
+    case KW_REDIM: case KW_SETTICK: case KW_LOOP: case KW_NEXT:
         return 1;
     default:
         return 0;

@@ -236,7 +236,7 @@ static int st_dim(bas_vm *vm, int pc, int kind)
         int cap = MAXSTR;
         if (bas_is_word(&vm->toks[p], W_LENGTH)) {
             p++;
-            int64_t l = bas_eval_int(vm, &p);
+            int64_t l = bas_eval_int_before_eq(vm, &p);
             if (l < 1 || l > MAXSTR)
                 bas_range(vm, l, 1, MAXSTR);
             cap = (int)l;
@@ -377,6 +377,10 @@ static int st_dim(bas_vm *vm, int pc, int kind)
                 bas_eval(vm, &p, &x);
                 lval lv = {v->type, v->cap, v->data, v, -1};
                 bas_store(vm, &lv, &x);
+                /* the firmware reads one value and ignores the rest of the
+                 * variable's text: `DIM STRING s$ = "L" LENGTH 1` is a
+                 * 255-byte s$ (programs have it) */
+                p = skip_expr(vm, p);
             }
         }
         if (vm->toks[p].k == TK_COMMA) {

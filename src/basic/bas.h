@@ -235,6 +235,12 @@ int bas_at_prompt(const bas_vm *vm);
  * program as it stops INPUT. */
 int bas_console_key(bas_vm *vm);
 
+/* INKEY$'s read for commands that poll the console themselves (FRAME(INKEY),
+ * FRAME INPUT): wait = 0 gives the next byte 0..255 or BAS_IN_NONE at once;
+ * wait = 1 waits as INPUT does (the run ends when no byte can come any
+ * more, a break stops the program). */
+int bas_console_getc(bas_vm *vm, int wait);
+
 /* ---- values ------------------------------------------------------------ */
 
 typedef enum bas_type {
@@ -349,6 +355,15 @@ const char *bas_arg_text(bas_args *a, int i, size_t *len);
 /* 1 if argument i is exactly one bare word (a name without brackets), as in
  * TEXT x, y, s$, CM or FRAMEBUFFER WRITE F or RGB(RED). */
 int bas_arg_is_word(bas_args *a, int i);
+
+/* Argument i as a variable to assign (a scalar, an array element or a
+ * structure member, as INPUT takes it): its type, BAS_INTEGER, BAS_FLOAT or
+ * BAS_STRING, raising what INPUT raises for anything else ("Invalid
+ * variable", "Cannot change a constant", "... is not declared").
+ * bas_arg_store assigns v to it as LET does (a number to a string or the
+ * reverse: "Expected a ..."; a string past its LENGTH: "String too long"). */
+int bas_arg_var_type(bas_args *a, int i);
+void bas_arg_store(bas_args *a, int i, bas_value v);
 
 /* Argument i names a label (a bare word: else "Expected label"; unknown:
  * "Cannot find label"): reads up to n integer DATA items from the first

@@ -470,6 +470,45 @@ void bas_arg_span(bas_args *a, int i, int *pc, int *end)
     *end = a->ae[i];
 }
 
+/* The lvalue argument i names, all of it (nothing after the variable). */
+static void arg_lvalue(bas_args *a, int i, lval *lv)
+{
+    int pc, end;
+    bas_arg_span(a, i, &pc, &end);
+    bas_lvalue(a->vm, &pc, lv);
+    if (pc != end)
+        bas_raise(a->vm, "Invalid syntax");
+    if (lv->type == T_STRUCT)
+        bas_raise(a->vm, "Invalid variable");
+}
+
+int bas_arg_var_type(bas_args *a, int i)
+{
+    lval lv;
+    arg_lvalue(a, i, &lv);
+    return lv.type == T_INT ? BAS_INTEGER : lv.type == T_FLT ? BAS_FLOAT : BAS_STRING;
+}
+
+void bas_arg_store(bas_args *a, int i, bas_value v)
+{
+    lval lv;
+    arg_lvalue(a, i, &lv);
+    val x;
+    memset(&x, 0, sizeof x);
+    if (v.type == BAS_INTEGER) {
+        x.t = T_INT;
+        x.i = v.i;
+    } else if (v.type == BAS_FLOAT) {
+        x.t = T_FLT;
+        x.f = v.f;
+    } else {
+        x.t = T_STR;
+        x.s = (const uint8_t *)v.s;
+        x.n = (int)v.len;
+    }
+    bas_store(a->vm, &lv, &x);
+}
+
 _Noreturn void bas_lib_syntax(bas_vm *vm)
 {
     bas_raise(vm, "Invalid syntax");

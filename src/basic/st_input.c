@@ -99,6 +99,12 @@ static int con_getc(bas_vm *vm, int wait)
     }
 }
 
+int bas_console_getc(bas_vm *vm, int wait)
+{
+    int c = con_getc(vm, wait);
+    return c >= 0 ? c & 255 : BAS_IN_NONE;
+}
+
 int bas_console_key(bas_vm *vm)
 {
     if (vm->in_peek >= 0) {

@@ -56,6 +56,7 @@ void bind_free(bind_ctx *b)
     tilemap_reset(b);
     gfx_3d_close_all(&b->d3);
     gfx_blits_reset(&b->blits);
+    gfx_frame_close(&b->frame);
     gfx_free(&b->gfx);
     au_free(b->audio);
     b->audio = NULL;
@@ -101,7 +102,7 @@ int bind_register(bind_ctx *b, bas_vm *vm)
         bind_image_register(b, vm) || bind_display_register(b, vm) ||
         bind_chain_register(b, vm) || bind_flash_register(b, vm) ||
         bind_tilemap_register(b, vm) || bind_draw3d_register(b, vm) ||
-        bind_context_register(b, vm))
+        bind_context_register(b, vm) || bind_frame_register(b, vm))
         return -1;
     return 0;
 }
@@ -129,6 +130,7 @@ void bind_program_start(bind_ctx *b)
     tilemap_reset(b);
     gfx_3d_close_all(&b->d3); /* objects and cameras go at every RUN */
     gfx_blits_reset(&b->blits);
+    gfx_frame_close(&b->frame);
     b->spr_irq = b->spr_st_irq = 0;
     memset(b->pad_irq, 0, sizeof b->pad_irq);
     ray_shutdown(&b->ray);
@@ -142,6 +144,7 @@ void bind_program_end(bind_ctx *b)
     gfx_sprites_reset(&b->sprites);
     tilemap_reset(b);
     gfx_3d_close_all(&b->d3); /* the firmware's CloseAllFiles closes them */
+    gfx_frame_close(&b->frame); /* CloseAllFiles closes the frame too */
     gfx_blits_reset(&b->blits);
     ray_shutdown(&b->ray);
 }

@@ -14,6 +14,7 @@
 #include "gfx_blit.h"
 #include "gfx_sprite.h"
 #include "gfx_draw3d.h"
+#include "gfx_frame.h"
 #include "gfx_tilemap.h"
 #include "plat.h"
 #include "raymite/ray.h"
@@ -58,6 +59,12 @@ typedef struct bind_ctx {
     gfx_tilemaps tilemaps; /* TILEMAP maps and tile sprites (cmd_tilemap.c) */
     int64_t *tm_data;    /* TILEMAP's DATA being read (freed at program end) */
     gfx_3d d3;           /* DRAW3D objects and cameras (cmd_draw3d.c) */
+    gfx_frame frame;     /* FRAME's cells and panels (cmd_frame.c) */
+    /* The serial console: bytes the firmware sends to the serial port
+     * only, whatever OPTION CONSOLE says (FRAME's VT100 rendering). The
+     * embedder sets it (the CLI: stdout); NULL drops them. */
+    void (*serial)(void *ctx, const char *s, size_t n);
+    void *serial_ctx;
 } bind_ctx;
 
 /* Prepares b in the boot mode (MODE 1) with empty sprites and a closed

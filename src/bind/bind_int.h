@@ -42,6 +42,14 @@ int bind_chain_register(bind_ctx *b, bas_vm *vm);
 int bind_image_register(bind_ctx *b, bas_vm *vm); /* cmd_image.c: SAVE */
 int bind_tilemap_register(bind_ctx *b, bas_vm *vm); /* cmd_tilemap.c: TILEMAP, TILEMAP() */
 int bind_draw3d_register(bind_ctx *b, bas_vm *vm);  /* cmd_draw3d.c: DRAW3D, DRAW3D() */
+int bind_frame_register(bind_ctx *b, bas_vm *vm);   /* cmd_frame.c: FRAME, FRAME() */
+int bind_frame_fun_register(bind_ctx *b, bas_vm *vm); /* fun_frame.c: FRAME() */
+/* FRAME(INKEY)'s cursor blink at screen cell (x, y) (cmd_frame.c). */
+void bind_frame_blink(bind_ctx *b, int x, int y);
+
+/* Bytes to the serial console only (bind_ctx.serial), after the
+ * interpreter's pending PRINT output so the order is kept. */
+void bind_serial(bind_ctx *b, const char *s, size_t n);
 
 /* Makes b's platform pull b's mixer (cmd_play.c). */
 void bind_audio_attach(bind_ctx *b);

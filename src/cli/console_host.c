@@ -25,6 +25,12 @@ void console_host_print(console_host *ch, const char *text, size_t len)
         ch->col = text[i] == '\n' || text[i] == '\r' ? 0 : ch->col + 1;
 }
 
+void console_host_serial(void *ctx, const char *s, size_t n)
+{
+    (void)ctx;
+    fwrite(s, 1, n, stdout);
+}
+
 static void out(void *ctx, const char *text, size_t len)
 {
     console_host *ch = ctx;

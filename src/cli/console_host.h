@@ -35,6 +35,10 @@ typedef struct console_host {
  * the screen console, with the column tracked. */
 void console_host_print(console_host *ch, const char *text, size_t len);
 
+/* The serial console (bind_ctx.serial): stdout, whatever OPTION CONSOLE
+ * says, as the firmware's serial port gets FRAME's bytes. */
+void console_host_serial(void *ctx, const char *s, size_t n);
+
 /* Fill *h for ch (ctx = ch); ch must outlive the VM. */
 void console_host_init(console_host *ch, bas_host *h);
 

@@ -102,6 +102,8 @@ static int run_cli(int argc, char **argv, cli_opts *o)
     ch.have_seed = o->have_seed;
     ch.seed = o->seed;
     ch.bind = &b;
+    b.serial = console_host_serial;
+    b.serial_ctx = &ch;
     if (!o->prog)
         b.fs.cur = 0; /* the prompt starts on A:, as the device does */
     bas_vm *vm = bas_new(&host);

@@ -8,6 +8,8 @@ add_library(raymite_gfx STATIC
 target_sources(raymite_gfx PRIVATE arc.c tiles.c bmp_save.c bmp_load.c)
 # issue 14's TILEMAP and DRAW3D engines
 target_sources(raymite_gfx PRIVATE tilemap.c draw3d.c)
+# issue 13: FRAME's character cells
+target_sources(raymite_gfx PRIVATE frame.c)
 target_include_directories(raymite_gfx PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                               ${CMAKE_CURRENT_SOURCE_DIR}/../../include)
 target_link_libraries(raymite_gfx PUBLIC m PRIVATE raymite_warnings)

@@ -53,3 +53,11 @@ if(Python3_Interpreter_FOUND)
                    $<TARGET_FILE:raymite>)
   set_tests_properties(pixels.load_png PROPERTIES TIMEOUT 120)
 endif()
+# FRAME's cells, serial stream, FRAME() values and screen against frame.py's
+# model of FRAME_User_Manual.md
+if(Python3_Interpreter_FOUND)
+  add_test(NAME pixels.frame
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/frame.py
+                   $<TARGET_FILE:raymite>)
+  set_tests_properties(pixels.frame PROPERTIES TIMEOUT 120)
+endif()

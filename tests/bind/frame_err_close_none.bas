@@ -1,0 +1,2 @@
+' FRAME misuse: Frame does not exist
+FRAME CLOSE

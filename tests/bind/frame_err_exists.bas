@@ -1,0 +1,3 @@
+' FRAME misuse: Frame already exists
+FRAME CREATE
+FRAME CREATE

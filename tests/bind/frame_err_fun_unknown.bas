@@ -1,0 +1,3 @@
+' FRAME misuse: Unknown FRAME function
+FRAME CREATE
+PRINT FRAME(BOGUS)

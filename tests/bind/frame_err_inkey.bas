@@ -1,0 +1,2 @@
+' FRAME misuse: Frame not created
+PRINT FRAME(INKEY)

@@ -1,0 +1,4 @@
+' FRAME misuse: Invalid syntax
+FRAME CREATE
+FRAME BOX 0, 0, 10, 10
+FRAME TITLE 1

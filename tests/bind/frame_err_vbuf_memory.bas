@@ -1,0 +1,4 @@
+' FRAME misuse: Not enough memory
+FRAME CREATE
+FRAME BOX 0, 0, 9, 9
+FRAME VBUF 1, 10000, 10000

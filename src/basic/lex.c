@@ -90,6 +90,8 @@ int bas_intern(bas_vm *vm, const char *name, int len)
     if (d && d > name && (base = bas_intern(vm, name, (int)(d - name))) < 0)
         return -1;
     if (vm->nsyms == vm->capsyms) {
+        if (vm->frozen || vm->susp_depth)
+            return -1; /* kept C frames may point into the table */
         int cap = vm->capsyms ? vm->capsyms * 2 : 256;
         sym *n = realloc(vm->syms, (size_t)cap * sizeof *n);
         if (!n)
@@ -125,6 +127,9 @@ static int find_kw(const char *w, int n)
         if ((int)strlen(bas_kw_names[k]) == n &&
             memcmp(bas_kw_names[k], w, n) == 0)
             return k;
+    /* CAT s$, n$ is the firmware's other name for INC (the same cmd_inc) */
+    if (n == 3 && memcmp(w, "CAT", 3) == 0)
+        return KW_INC;
     return 0;
 }
 
@@ -279,6 +284,20 @@ static int lex_number(bas_vm *vm, const char *s, int n, int i)
         t->v.i = (int64_t)u;
     }
     return j;
+}
+
+const char *bas_badtok_text(int x)
+{
+    switch (x) {
+    case BADTOK_NAME_LONG:
+        return "Variable name too long";
+    case BADTOK_TYPE_PREFIX:
+        return "Type prefix";
+    case BADTOK_NO_END:
+        return "No matching END declaration";
+    default:
+        return "Line number";
+    }
 }
 
 static int lex_radix(bas_vm *vm, const char *s, int n, int i)

@@ -350,8 +350,16 @@ static void cmd_pulse(bas_vm *vm, bas_args *a, void *ud)
 
 static void cmd_hw(bas_vm *vm, bas_args *a, void *ud)
 {
-    (void)a;
-    needs_hw(vm, (const char *)ud);
+    const char *what = ud;
+    /* the firmware's two-word tokens WII CLASSIC and WII NUNCHUCK: the
+     * Wii controllers on I2C */
+    if (strcmp(what, "WII") == 0) {
+        if (bas_arg_word(a, "CLASSIC"))
+            what = "WII CLASSIC";
+        else if (bas_arg_word(a, "NUNCHUCK"))
+            what = "WII NUNCHUCK";
+    }
+    needs_hw(vm, what);
 }
 
 static bas_value fn_hw(bas_vm *vm, bas_args *a, void *ud)

@@ -100,10 +100,21 @@ static bas_value fun_device(bas_vm *vm, bas_args *a, void *ud)
     return bas_string(s, strlen(s));
 }
 
+/* CAMERA (the HDMI build's OV7670 camera module on GPIO pins): a word of
+ * the HDMI edition only, as RESOLUTION; there, it needs the module. */
+static void cmd_camera(bas_vm *vm, bas_args *a, void *ud)
+{
+    (void)a;
+    if (ctx(ud)->gfx.edition != GFX_ED_HDMI)
+        bas_error(vm, "Unknown command");
+    bas_error(vm, "CAMERA needs PicoMite hardware (an OV7670 camera module)");
+}
+
 int bind_display_register(bind_ctx *b, bas_vm *vm)
 {
     if (bas_add_command(vm, "MODE", cmd_mode, b) ||
         bas_add_command(vm, "RESOLUTION", cmd_resolution, b) ||
+        bas_add_command(vm, "CAMERA", cmd_camera, b) ||
         bas_add_function(vm, "MM.DEVICE$", fun_device, b, BAS_FN_BARE) ||
         bas_add_info(vm, "DEVICE", fun_device, b))
         return -1;

@@ -5,7 +5,7 @@ add_library(raymite_bind STATIC
   ray_common.c cmd_ray.c fun_ray.c cmd_play.c files.c cmd_files.c cmd_channels.c include.c
   cmd_chain.c flash.c cmd_flash.c cmd_context.c)
 # issue 14: the sprite engine's commands and SPRITE()
-target_sources(raymite_bind PRIVATE fun_sprite.c sprite_image.c cmd_blit.c cmd_gamepad.c)
+target_sources(raymite_bind PRIVATE fun_sprite.c sprite_image.c cmd_blit.c cmd_gamepad.c cmd_mouse.c)
 # the drawing commands of issue 13 beyond cmd_graphics.c
 target_sources(raymite_bind PRIVATE cmd_shapes.c cmd_image.c cmd_display.c)
 # issue 14's TILEMAP (tile sets from the flash slots of flash.c) and DRAW3D

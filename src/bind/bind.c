@@ -94,7 +94,7 @@ int bind_register(bind_ctx *b, bas_vm *vm)
     if (bind_graphics_register(b, vm) || bind_framebuffer_register(b, vm) ||
         bind_shapes_register(b, vm) ||
         bind_sprite_register(b, vm) || bind_blit_register(b, vm) ||
-        bind_gamepad_register(b, vm) ||
+        bind_gamepad_register(b, vm) || bind_mouse_register(b, vm) ||
         bind_input_register(b, vm) ||
         bind_ray_register(b, vm) || bind_ray_fun_register(b, vm) ||
         bind_play_register(b, vm) || bind_files_register(b, vm) ||
@@ -131,6 +131,7 @@ void bind_program_start(bind_ctx *b)
     gfx_blits_reset(&b->blits);
     b->spr_irq = b->spr_st_irq = 0;
     memset(b->pad_irq, 0, sizeof b->pad_irq);
+    bind_mouse_reset(b);
     ray_shutdown(&b->ray);
 }
 
@@ -181,6 +182,7 @@ plat_stop bind_check_stop(bind_ctx *b)
         return PLAT_RUNNING;
     bind_play_poll(b);
     bind_pad_poll(b);
+    bind_mouse_poll(b);
     plat_stop s = plat_stop_reason(b->plat);
     if (s != PLAT_RUNNING && b->vm)
         bas_break(b->vm);

@@ -42,6 +42,18 @@ typedef struct bind_ctx {
      * the buttons last seen */
     int pad_irq[PLAT_PADS + 1];
     unsigned pad_mask[PLAT_PADS + 1], pad_last[PLAT_PADS + 1];
+    /* the mouse of HID channel 2 (cmd_mouse.c): what DEVICE(MOUSE 2, ...)
+     * reads, the platform's state when last seen, the double-click walk */
+    struct bind_mouse {
+        int x, y, wheel;
+        int px, py, pwheel;
+        unsigned buttons;
+        int click;          /* 0 idle, 1 pressed, 2 released, 3 second press */
+        double click_ms;    /* when the walk last moved */
+        bool dbl;           /* DEVICE(MOUSE n, D): a double click, till read */
+        int irq[PLAT_PADS + 1]; /* MOUSE INTERRUPT ENABLE n: handle + 1 */
+        bool open;          /* MOUSE OPEN (the PS2 build's form) */
+    } mouse;
     bas_vm *vm;          /* set by bind_register */
     char *base_dir;      /* folder relative file names start from ("" =
                             the current folder); owned */

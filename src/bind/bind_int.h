@@ -30,6 +30,12 @@ int bind_blit_register(bind_ctx *b, bas_vm *vm); /* cmd_blit.c */
  * INTERRUPT routines whose buttons changed (from bind_check_stop). */
 int bind_gamepad_register(bind_ctx *b, bas_vm *vm);
 void bind_pad_poll(bind_ctx *b);
+/* MOUSE and DEVICE(MOUSE n, ...) (cmd_mouse.c); bind_mouse_poll follows
+ * the platform's mouse and posts MOUSE INTERRUPT (from bind_check_stop). */
+int bind_mouse_register(bind_ctx *b, bas_vm *vm);
+bas_value bind_dev_mouse(bas_vm *vm, bas_args *a, bind_ctx *b);
+void bind_mouse_poll(bind_ctx *b);
+void bind_mouse_reset(bind_ctx *b);
 int bind_input_register(bind_ctx *b, bas_vm *vm);
 int bind_ray_register(bind_ctx *b, bas_vm *vm);
 int bind_ray_fun_register(bind_ctx *b, bas_vm *vm);

@@ -1,6 +1,6 @@
 /* cmd_gamepad.c - game controllers (Game_Input_Devices_Manual.md): the
- * DEVICE() function (GAMEPAD from the platform's pads, MOUSE, the Wii
- * controllers) and the USB editions' GAMEPAD command. The window maps SDL
+ * DEVICE() function (GAMEPAD from the platform's pads, MOUSE through
+ * cmd_mouse.c, the Wii controllers) and the USB editions' GAMEPAD command. The window maps SDL
  * game controllers to the HID channels, a headless run the key script's
  * PADn items (plat.h). */
 #include "bind_int.h"
@@ -49,29 +49,13 @@ static bas_value dev_gamepad(bas_vm *vm, bas_args *a, bind_ctx *b)
     return bas_int(0);
 }
 
-/* DEVICE(MOUSE n, p): [compat] no mouse is connected here, so every
- * value is what the firmware's table holds then (0); unknown letters are
- * `Invalid syntax`, as on the device. */
-static bas_value dev_mouse(bas_vm *vm, bas_args *a)
-{
-    bas_arg_check(a, 2, 2);
-    bas_arg_int(a, 0, 1, 4);
-    size_t len = 0;
-    const char *t = param(a, 1, &len);
-    static const char *const names[] = {"X", "Y", "L", "R", "M", "W", "B", "D", "T"};
-    for (int i = 0; i < 9; i++)
-        if (is(t, len, names[i]))
-            return bas_int(0);
-    bas_error(vm, "Invalid syntax");
-}
-
 static bas_value fun_device(bas_vm *vm, bas_args *a, void *ud)
 {
     bind_ctx *b = ctx(ud);
     if (bas_arg_word(a, "GAMEPAD"))
         return dev_gamepad(vm, a, b);
     if (bas_arg_word(a, "MOUSE"))
-        return dev_mouse(vm, a);
+        return bind_dev_mouse(vm, a, b);
     /* the Wii controllers are opened with WII / NUNCHUCK OPEN on I2C
      * pins, which a desktop has not: never open */
     if (bas_arg_word(a, "WII") || bas_arg_word(a, "CLASSIC") || bas_arg_word(a, "NUNCHUCK"))

@@ -205,6 +205,36 @@ static void pad_event(plat *p, const plat_key_event *ev)
     }
 }
 
+/* A mouse item of the key script takes effect (buttons held as a pad's,
+ * in pad_holds with pad PLAT_EV_MOUSE). */
+static void mouse_event(plat *p, const plat_key_event *ev)
+{
+    headless *h = H(p);
+    plat_mouse *m = &p->mouse;
+    if (ev->pad_kind == PLAT_PAD_AXIS) {
+        if (ev->pad_what == 0)
+            m->x = ev->pad_value;
+        else if (ev->pad_what == 1)
+            m->y = ev->pad_value;
+        else
+            m->wheel += ev->pad_value;
+        return;
+    }
+    m->buttons |= 1u << ev->pad_what;
+    for (int i = 0; i < h->npad_holds; i++)
+        if (h->pad_holds[i].pad == ev->pad && h->pad_holds[i].bit == ev->pad_what) {
+            if (h->pad_holds[i].release < ev->tick + ev->hold)
+                h->pad_holds[i].release = ev->tick + ev->hold;
+            return;
+        }
+    if (h->npad_holds < 64) {
+        h->pad_holds[h->npad_holds].pad = ev->pad;
+        h->pad_holds[h->npad_holds].bit = ev->pad_what;
+        h->pad_holds[h->npad_holds].release = ev->tick + ev->hold;
+        h->npad_holds++;
+    }
+}
+
 /* Brings frames, audio and keys up to the clock. */
 static void sync(plat *p)
 {
@@ -223,6 +253,10 @@ static void sync(plat *p)
            h->script.events[h->next_event].tick <= tick_now) {
         const plat_key_event *ev = &h->script.events[h->next_event];
         int id = (int)h->next_event++;
+        if (ev->pad == PLAT_EV_MOUSE) {
+            mouse_event(p, ev);
+            continue;
+        }
         if (ev->pad) {
             pad_event(p, ev);
             continue;
@@ -237,7 +271,10 @@ static void sync(plat *p)
     }
     for (int i = 0; i < h->npad_holds;) {
         if (h->pad_holds[i].release <= tick_now) {
-            p->pads[h->pad_holds[i].pad].buttons &= ~(1u << h->pad_holds[i].bit);
+            unsigned *bits = h->pad_holds[i].pad == PLAT_EV_MOUSE
+                                 ? &p->mouse.buttons
+                                 : &p->pads[h->pad_holds[i].pad].buttons;
+            *bits &= ~(1u << h->pad_holds[i].bit);
             h->pad_holds[i] = h->pad_holds[--h->npad_holds];
         } else {
             i++;
@@ -378,7 +415,9 @@ int plat_headless_open(plat *p, const plat_config *cfg, char *err,
     }
     /* a pad the script names is plugged in from the start */
     for (size_t i = 0; i < h->script.count; i++)
-        if (h->script.events[i].pad)
+        if (h->script.events[i].pad == PLAT_EV_MOUSE)
+            p->mouse.connected = true; /* so is a mouse */
+        else if (h->script.events[i].pad)
             pad_plug(&p->pads[h->script.events[i].pad], true);
     h->stmts = cfg->statements;
     h->stmts_ctx = cfg->statements_ctx;

@@ -143,6 +143,50 @@ static int pad_item(const char *s, size_t len, const char *k, size_t klen,
     return bad(err, err_len, s, len, "unknown gamepad button"), -1;
 }
 
+/* `MOUSE.` already seen: the rest of a mouse item. */
+static int mouse_item(const char *s, size_t len, const char *k, size_t klen,
+                      plat_key_event *ev, char *err, size_t err_len)
+{
+    static const char *const axes[] = {"X", "Y", "W"};
+    static const char *const buttons[] = {"L", "R", "M"};
+    const char *eq = memchr(k, '=', klen);
+    if (eq) {
+        size_t n = (size_t)(eq - k);
+        const char *v = eq + 1;
+        size_t vl = klen - n - 1;
+        bool neg = vl > 0 && *v == '-';
+        if (vl > 0 && (*v == '-' || *v == '+'))
+            v++, vl--;
+        long val;
+        for (int i = 0; i < 3; i++)
+            if (word_is(k, n, axes[i])) {
+                long max = i == 2 ? 1000 : 4095;
+                if (!number(v, vl, max, &val) || (neg && i < 2))
+                    return bad(err, err_len, s, len,
+                               i == 2 ? "a wheel turn is -1000..1000"
+                                      : "a mouse position is 0..4095"), -1;
+                ev->pad_kind = PLAT_PAD_AXIS;
+                ev->pad_what = i;
+                ev->pad_value = (int)(neg ? -val : val);
+                ev->hold = 0;
+                return 0;
+            }
+        return bad(err, err_len, s, len, "unknown mouse axis (X Y W)"), -1;
+    }
+    const char *star = memchr(k, '*', klen);
+    size_t n = star ? (size_t)(star - k) : klen;
+    ev->hold = 1;
+    if (star && (!number(star + 1, klen - n - 1, 1000000L, &ev->hold) || ev->hold < 1))
+        return bad(err, err_len, s, len, "*N must be a number of ticks, at least 1"), -1;
+    for (int i = 0; i < 3; i++)
+        if (word_is(k, n, buttons[i])) {
+            ev->pad_kind = PLAT_PAD_BUTTON;
+            ev->pad_what = i;
+            return 0;
+        }
+    return bad(err, err_len, s, len, "unknown mouse button (L R M)"), -1;
+}
+
 static int item(const char *s, size_t len, plat_key_event *ev, char *err,
                 size_t err_len)
 {
@@ -163,6 +207,11 @@ static int item(const char *s, size_t len, plat_key_event *ev, char *err,
         ev->pad = k[3] - '0';
         ev->code = 0;
         return pad_item(s, len, k + 5, klen - 5, ev, err, err_len);
+    }
+    if (klen >= 6 && strncasecmp(k, "MOUSE.", 6) == 0) {
+        ev->pad = PLAT_EV_MOUSE;
+        ev->code = 0;
+        return mouse_item(s, len, k + 6, klen - 6, ev, err, err_len);
     }
     /* The key is one character (which may itself be '*') or a name; an
      * optional *N follows. */

@@ -8,7 +8,10 @@
  * also RB BACK LB RT TRIANGLE CIRCLE SQUARE CROSS LT), `T:PADn.AXIS=V`
  * sets LX LY RX RY (sticks) or L R (triggers) to V (0..255) from tick T
  * on, `T:PADn.OFF` unplugs and `T:PADn.ON` plugs the pad back in. A pad
- * the script names is plugged in from the start, sticks centred (128). */
+ * the script names is plugged in from the start, sticks centred (128).
+ * Mouse items (pad = PLAT_EV_MOUSE): `T:MOUSE.X=V` / `T:MOUSE.Y=V` put
+ * the pointer at V (0..4095), `T:MOUSE.W=V` turns the wheel by V notches
+ * (-1000..1000), `T:MOUSE.L[*N]` / R / M hold a button N ticks. */
 #ifndef RAYMITE_KEYSCRIPT_H
 #define RAYMITE_KEYSCRIPT_H
 
@@ -25,6 +28,9 @@ typedef struct plat_key_event {
 } plat_key_event;
 
 enum { PLAT_PAD_BUTTON = 1, PLAT_PAD_AXIS, PLAT_PAD_ON, PLAT_PAD_OFF };
+/* ev->pad of a mouse item; pad_what: buttons 0 L, 1 R, 2 M; axes 0 X,
+ * 1 Y, 2 W (the wheel, a relative turn) */
+#define PLAT_EV_MOUSE 5
 
 typedef struct plat_key_script {
     plat_key_event *events; /* sorted by tick (stable) */

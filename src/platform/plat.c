@@ -196,6 +196,16 @@ void plat_audio_unlock(plat *p)
         p->ops->audio_unlock(p);
 }
 
+void plat_mouse_get(plat *p, plat_mouse *out)
+{
+    memset(out, 0, sizeof *out);
+    if (!p)
+        return;
+    if (p->ops->sync_keys)
+        p->ops->sync_keys(p);
+    *out = p->mouse;
+}
+
 void plat_pad_get(plat *p, int n, plat_pad *out)
 {
     memset(out, 0, sizeof *out);

@@ -136,6 +136,18 @@ typedef struct plat_pad {
 /* Channel n (1..4; else all zero) as it is now. */
 void plat_pad_get(plat *p, int n, plat_pad *out);
 
+/* The mouse (DEVICE(MOUSE 2, ...), MOUSE): the window's pointer over the
+ * picture, in display pixels; headless, the key script's MOUSE items
+ * (`T:MOUSE.X=V`, `T:MOUSE.Y=V`, `T:MOUSE.W=V`, `T:MOUSE.L[*N]`, R, M). */
+typedef struct plat_mouse {
+    bool connected;   /* the window: always; headless: the script names MOUSE */
+    int x, y;         /* display pixels (the window: clamped to the picture) */
+    unsigned buttons; /* bit 0 left, 1 right, 2 middle */
+    int wheel;        /* notches turned since the start, away from the user + */
+} plat_mouse;
+/* The mouse as it is now (all zero without one). */
+void plat_mouse_get(plat *p, plat_mouse *out);
+
 /* KEYDOWN(n), n 0..8 (else 0): 0 = number of held keys (up to six), 1..6 =
  * the n-th held key's code in press order (0 if none), 7 = modifier bits
  * (1 left Alt, 2 left Ctrl, 4 left GUI, 8 left Shift, 16/32/64/128 the

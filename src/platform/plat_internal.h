@@ -48,6 +48,7 @@ struct plat {
     gfx_state *gfx;
     plat_keys keys;
     plat_pad pads[PLAT_PADS + 1]; /* [1..4]: the HID channels */
+    plat_mouse mouse;
     plat_stop stop;
     bool closed;    /* the window was closed: a break the prompt cannot clear */
     long frames;

@@ -35,6 +35,7 @@ typedef struct window {
     bool audio_tried;
     bool pads_on;            /* SDL's game controller subsystem started */
     SDL_GameController *pad[PLAT_PADS + 1]; /* by HID channel */
+    SDL_Rect pic;            /* where present() put the picture (output pixels) */
 } window;
 
 static window *W(plat *p)
@@ -198,6 +199,7 @@ static void present(plat *p)
     }
     dst.x = (ww - dst.w) / 2;
     dst.y = (wh - dst.h) / 2;
+    w->pic = dst;
     SDL_SetRenderDrawColor(w->ren, 0, 0, 0, 255);
     SDL_RenderClear(w->ren);
     SDL_RenderCopy(w->ren, w->tex, NULL, &dst);
@@ -397,6 +399,34 @@ static void pads_read(plat *p)
     }
 }
 
+/* The pointer at window point (wx, wy) as a display pixel, clamped to the
+ * picture (HiDPI: window points and output pixels may differ). */
+static void mouse_at(plat *p, int wx, int wy)
+{
+    window *w = W(p);
+    int ww = 1, wh = 1, ow = 1, oh = 1;
+    SDL_GetWindowSize(w->win, &ww, &wh);
+    SDL_GetRendererOutputSize(w->ren, &ow, &oh);
+    if (w->pic.w < 1 || w->pic.h < 1 || ww < 1 || wh < 1)
+        return;
+    long ox = (long)wx * ow / ww - w->pic.x, oy = (long)wy * oh / wh - w->pic.y;
+    long x = ox * p->gfx->hres / w->pic.w, y = oy * p->gfx->vres / w->pic.h;
+    p->mouse.x = (int)(x < 0 ? 0 : x >= p->gfx->hres ? p->gfx->hres - 1 : x);
+    p->mouse.y = (int)(y < 0 ? 0 : y >= p->gfx->vres ? p->gfx->vres - 1 : y);
+}
+
+static void mouse_button(plat *p, const SDL_MouseButtonEvent *e)
+{
+    unsigned bit = e->button == SDL_BUTTON_LEFT     ? 1u
+                   : e->button == SDL_BUTTON_RIGHT  ? 2u
+                   : e->button == SDL_BUTTON_MIDDLE ? 4u : 0u;
+    if (e->state == SDL_PRESSED)
+        p->mouse.buttons |= bit;
+    else
+        p->mouse.buttons &= ~bit;
+    mouse_at(p, e->x, e->y);
+}
+
 static void pump(plat *p)
 {
     window *w = W(p);
@@ -426,6 +456,17 @@ static void pump(plat *p)
             break;
         case SDL_CONTROLLERDEVICEREMOVED:
             pad_removed(p, e.cdevice.which);
+            break;
+        case SDL_MOUSEMOTION:
+            mouse_at(p, e.motion.x, e.motion.y);
+            break;
+        case SDL_MOUSEBUTTONDOWN:
+        case SDL_MOUSEBUTTONUP:
+            mouse_button(p, &e.button);
+            break;
+        case SDL_MOUSEWHEEL:
+            p->mouse.wheel += e.wheel.direction == SDL_MOUSEWHEEL_FLIPPED ? -e.wheel.y
+                                                                           : e.wheel.y;
             break;
         case SDL_TEXTINPUT:
             if (!(SDL_GetModState() & KMOD_CTRL))
@@ -634,6 +675,7 @@ int plat_sdl_open(plat *p, const plat_config *cfg, char *err, size_t err_len)
     /* gamepads are optional: without the subsystem every channel reads 0;
      * controllers already plugged in arrive as DEVICEADDED events */
     w->pads_on = SDL_InitSubSystem(SDL_INIT_GAMECONTROLLER) == 0;
+    p->mouse.connected = true; /* the pointer is the mouse of channel 2 */
     clock_gettime(CLOCK_MONOTONIC, &w->t0);
     p->impl = w;
     p->ops = &sdl_ops;

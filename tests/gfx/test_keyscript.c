@@ -162,6 +162,39 @@ static void gamepad_items(void **state)
     }
 }
 
+static void mouse_items(void **state)
+{
+    (void)state;
+    plat_key_script s;
+    char err[128] = "";
+    assert_int_equal(plat_key_script_parse("1:MOUSE.X=4095 2:mouse.y=0 3:MOUSE.W=-1000 "
+                                           "3:MOUSE.W=+7 4:MOUSE.L*9 5:MOUSE.m",
+                                           &s, err, sizeof err), 0);
+    assert_int_equal(s.count, 6);
+    for (int i = 0; i < 6; i++)
+        assert_int_equal(s.events[i].pad, PLAT_EV_MOUSE);
+    assert_int_equal(s.events[0].pad_kind, PLAT_PAD_AXIS);
+    assert_int_equal(s.events[0].pad_what, 0);
+    assert_int_equal(s.events[0].pad_value, 4095);
+    assert_int_equal(s.events[1].pad_what, 1);
+    assert_int_equal(s.events[2].pad_what, 2);
+    assert_int_equal(s.events[2].pad_value, -1000);
+    assert_int_equal(s.events[3].pad_value, 7);
+    assert_int_equal(s.events[4].pad_kind, PLAT_PAD_BUTTON);
+    assert_int_equal(s.events[4].pad_what, 0);
+    assert_int_equal(s.events[4].hold, 9);
+    assert_int_equal(s.events[5].pad_what, 2);
+    plat_key_script_free(&s);
+    const char *bad[] = {"1:MOUSE.X=4096", "1:MOUSE.X=-1", "1:MOUSE.W=1001", "1:MOUSE.W=",
+                         "1:MOUSE.Z=1", "1:MOUSE.Q", "1:MOUSE.L*0", "1:MOUSE."};
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        err[0] = 0;
+        assert_int_equal(plat_key_script_parse(bad[i], &s, err, sizeof err), -1);
+        assert_non_null(strstr(err, bad[i]));
+        assert_null(s.events);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -172,6 +205,7 @@ int main(void)
         cmocka_unit_test(text_items_queue_each_character_unheld),
         cmocka_unit_test(bad_text_items_are_named),
         cmocka_unit_test(gamepad_items),
+        cmocka_unit_test(mouse_items),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -3,7 +3,7 @@
 add_library(raymite_bind STATIC
   bind.c fwfmt.c cmd_graphics.c cmd_framebuffer.c cmd_sprite.c cmd_input.c
   ray_common.c cmd_ray.c fun_ray.c cmd_play.c files.c cmd_files.c cmd_channels.c include.c
-  cmd_chain.c flash.c cmd_flash.c cmd_library.c cmd_context.c)
+  cmd_chain.c flash.c cmd_flash.c cmd_library.c cmd_cmm2.c cmd_context.c)
 # issue 14: the sprite engine's commands and SPRITE()
 target_sources(raymite_bind PRIVATE fun_sprite.c sprite_image.c cmd_blit.c cmd_gamepad.c cmd_mouse.c)
 # the drawing commands of issue 13 beyond cmd_graphics.c

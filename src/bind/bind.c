@@ -101,7 +101,7 @@ int bind_register(bind_ctx *b, bas_vm *vm)
         bind_play_register(b, vm) || bind_files_register(b, vm) ||
         bind_image_register(b, vm) || bind_display_register(b, vm) ||
         bind_chain_register(b, vm) || bind_flash_register(b, vm) ||
-        bind_library_register(b, vm) ||
+        bind_library_register(b, vm) || bind_cmm2_register(b, vm) ||
         bind_tilemap_register(b, vm) || bind_draw3d_register(b, vm) ||
         bind_context_register(b, vm) || bind_frame_register(b, vm))
         return -1;

@@ -75,4 +75,23 @@ int bind_files_set_drives(bind_ctx *b, const char *prog_path, const char *dir_a,
 char *bind_files_load_text(bind_ctx *b, const char *src, size_t len, size_t *out_len,
                            char *err, size_t errlen);
 
+/* As bind_files_load_text, but the loader always runs, directives or not
+ * (CMM2 LOAD / CMM2 RUN: comment-only lines dropped, comments cut), and
+ * message = 1 prints "Importing NAME" for each #INCLUDE as CMM2 LOAD does
+ * (NAME: the drive, the program's folder, "/", the name as written; the
+ * root's folder is "/", so the device says "A://x.inc" there). */
+char *bind_files_cmm2_text(bind_ctx *b, const char *src, size_t len, int message,
+                           size_t *out_len, char *err, size_t errlen);
+
+/* ---- CMM2 LOAD / CMM2 RUN (cmd_cmm2.c) --------------------------------- */
+
+/* File name (".bas" added) read and prepared by the CMM2 loader
+ * (malloc'd, *len bytes); its folder becomes its drive's current folder
+ * (the firmware's FileLoadCMM2Program). message as above. Raises the
+ * file's or the loader's error. */
+char *bind_cmm2_read(bind_ctx *b, const char *name, size_t nlen, int message, size_t *len);
+
+/* Registers CMM2 LOAD / CMM2 RUN for programs; 0 or -1. */
+int bind_cmm2_register(bind_ctx *b, bas_vm *vm);
+
 #endif

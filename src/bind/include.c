@@ -27,6 +27,7 @@ typedef struct loader {
     char from[MAX_DEFINES][32], to[MAX_DEFINES][32];
     int ndef;
     int debug_on; /* #MMDEBUG ON: MMDEBUG lines are kept */
+    int message;  /* CMM2 LOAD: "Importing NAME" for each #INCLUDE */
     char *err;
     size_t errlen;
 } loader;
@@ -154,6 +155,13 @@ static int include(loader *L, const char *arg, const fs_path *dir)
     fs_err e = fs_parse(&view, name, nl, &p);
     if (e)
         return fail(L, "%s", fs_message(&L->b->fs, e, view.cur));
+    if (L->message) { /* the firmware's text: drive, folder, "/", the name as written */
+        char line[2 * FS_NAME_MAX + 32];
+        int drive_given = nl >= 2 && name[1] == ':';
+        snprintf(line, sizeof line, "Importing %s%s%s%s\n", drive_given ? "" : (dir->drive ? "B:" : "A:"),
+                 drive_given ? "" : dir->rel, drive_given ? "" : "/", name);
+        bas_channel_write(L->b->vm, 0, line, strlen(line));
+    }
     FILE *f = fs_open(&L->b->fs, &p, "r", &e);
     if (!f)
         return fail(L, "%s", fs_message(&L->b->fs, e, p.drive));
@@ -253,6 +261,10 @@ static int has_directives(const char *src, size_t len)
     return 0;
 }
 
+/* The loader over src; message: CMM2 LOAD's "Importing" lines. */
+static char *prepare(bind_ctx *b, const char *src, size_t len, int message, size_t *out_len,
+                     char *err, size_t errlen);
+
 char *bind_files_load_text(bind_ctx *b, const char *src, size_t len, size_t *out_len,
                            char *err, size_t errlen)
 {
@@ -269,12 +281,27 @@ char *bind_files_load_text(bind_ctx *b, const char *src, size_t len, size_t *out
         *out_len = len;
         return copy;
     }
+    return prepare(b, src, len, 0, out_len, err, errlen);
+}
+
+char *bind_files_cmm2_text(bind_ctx *b, const char *src, size_t len, int message,
+                           size_t *out_len, char *err, size_t errlen)
+{
+    err[0] = 0;
+    return prepare(b, src, len, message, out_len, err, errlen);
+}
+
+static char *prepare(bind_ctx *b, const char *src, size_t len, int message, size_t *out_len,
+                     char *err, size_t errlen)
+{
+    char *copy;
     loader *L = calloc(1, sizeof *L);
     if (!L) {
         snprintf(err, errlen, "Not enough memory");
         return NULL;
     }
     L->b = b;
+    L->message = message;
     L->err = err;
     L->errlen = errlen;
     fs_path dir = {b->fs.cur, ""};

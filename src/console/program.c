@@ -5,6 +5,8 @@
  * bas_break; the prompt carries the action out (con_do_action). */
 #include "console_int.h"
 
+#include "bind_files.h"
+
 #include <ctype.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -310,6 +312,55 @@ static void cmd_edit(bas_vm *vm, bas_args *a, void *ud)
     stop_for(c, vm, ACT_EDIT);
 }
 
+/* CMM2 LOAD f$ [, R] and CMM2 RUN [f$] [, cmdline$]: the file prepared by
+ * the CMM2 loader (bind_cmm2_read) becomes the program in memory; LOAD
+ * says "Importing NAME" for each #INCLUDE; R and RUN run it. */
+static void cmd_cmm2(bas_vm *vm, bas_args *a, void *ud)
+{
+    console *c = ud;
+    char cmd[CON_LINE_MAX + 1] = "";
+    int load = bas_arg_word(a, "LOAD");
+    if (!load && !bas_arg_word(a, "RUN"))
+        bas_error(vm, "Unknown command");
+    int run = !load, file = 0;
+    if (load) {
+        int n = bas_arg_check(a, 1, 2);
+        if (n == 2) {
+            size_t l;
+            const char *t = bas_arg_text(a, 1, &l);
+            if (!t || toupper((unsigned char)t[0]) != 'R')
+                bas_error(vm, "Invalid syntax");
+            run = 1;
+        } else if (!bas_at_prompt(vm)) {
+            bas_error(vm, "Invalid in a program");
+        }
+        file = 1;
+    } else if (!bas_arg_empty(a)) {
+        int n = bas_arg_check(a, 1, 2);
+        size_t l0 = 0, l1 = 0;
+        if (bas_arg_present(a, 0))
+            bas_arg_str(a, 0, &l0), file = 1;
+        if (n == 2 && bas_arg_present(a, 1)) {
+            const char *s = bas_arg_str(a, 1, &l1);
+            snprintf(cmd, sizeof cmd, "%.*s", (int)l1, s);
+        }
+        if (l0 + l1 + 3 > 255) /* "\"name\",cmdline" in one string */
+            bas_error(vm, "RUN command line too long");
+    }
+    if (file) {
+        size_t nlen, len;
+        const char *name = bas_arg_str(a, 0, &nlen);
+        char *text = bind_cmm2_read(c->cfg.bind, name, nlen, load, &len);
+        int bad = con_set_program(c, text, len);
+        free(text);
+        if (bad)
+            bas_error(vm, "Not enough memory");
+        con_saved_vars_clear(); /* a new program: the saved variables go */
+    }
+    memcpy(c->cmdline, cmd, sizeof cmd);
+    stop_for(c, vm, run ? ACT_RUN : ACT_CLEARED);
+}
+
 static bas_value fun_cmdline(bas_vm *vm, bas_args *a, void *ud)
 {
     (void)vm, (void)a;
@@ -325,6 +376,7 @@ int con_register(console *c)
            bas_add_command(vm, "NEW", cmd_new, c) ||
            bas_add_command(vm, "LIST", cmd_list, c) ||
            bas_add_command(vm, "LOAD", cmd_load, c) ||
+           bas_add_command(vm, "CMM2", cmd_cmm2, c) ||
            bas_add_command(vm, "SAVE", cmd_save, c) ||
            bas_add_command(vm, "AUTOSAVE", cmd_autosave, c) ||
            bas_add_command(vm, "EDIT", cmd_edit, c) ||

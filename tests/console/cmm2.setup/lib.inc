@@ -1,0 +1,3 @@
+Sub Hello
+  Print "hello from lib"
+End Sub

@@ -1,0 +1,4 @@
+' main program
+#INCLUDE "lib.inc"
+Print "main"; MM.CMDLINE$   ' a comment
+Hello

@@ -635,6 +635,7 @@ int bas_input_register(bas_vm *vm);             /* INKEY$, INPUT$, EOF */
 int bas_st_event(bas_vm *vm, int kw, int pc);
 void bas_check_ticks(bas_vm *vm);         /* before a statement */
 int bas_st_onkey(bas_vm *vm, int pc);     /* ON KEY ...; pc at KEY */
+int bas_st_onps2(bas_vm *vm, int pc);     /* ON PS2 ...; pc at PS2 */
 void bas_key_count(bas_vm *vm);           /* ticks_on after a change */
 int bas_con_pending(bas_vm *vm);          /* st_input.c: a key waits */
 void bas_attend(bas_vm *vm);              /* slow_check at the next statement */

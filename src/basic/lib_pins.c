@@ -366,6 +366,39 @@ static const char *const hw_commands[] = {
     "WEB", "CONFIGURE", "RAM", "YMODEM", "STEPPER", "XMODEM", "I2CLCD", "BITSTREAM",
     "ONESHOT", "SLEW", "TMC22XX", "CSUB", "TEMPR",
 };
+/* The PIO assembler words of the firmware's command table. On the device
+ * they assemble one line of the program a _PROGRAM opened (outside one the
+ * firmware says "Missing Program statement"); either way they load PIO
+ * state machines, so here each stops with the hardware error, naming the
+ * word as the firmware's table spells its two-word forms. As on the
+ * firmware they are commands at the start of a statement (SET = 1 is not
+ * an assignment there either). */
+static const char *const pio_words[] = {"_WRAP", "_LINE", "_PROGRAM", "_END", "_SIDE", "_LABEL",
+                                        "JMP",   "WAIT",  "IN",       "OUT",  "PUSH",  "PULL",
+                                        "MOV",   "NOP",   "IRQ",      "SET"};
+
+static void cmd_pio_word(bas_vm *vm, bas_args *a, void *ud)
+{
+    const char *w = ud;
+    static const char *const irq_forms[] = {"SET", "WAIT", "CLEAR", "NOWAIT", "PREV", "NEXT"};
+    const char *second = NULL;
+    if (!strcmp(w, "_WRAP") && bas_arg_word(a, "TARGET"))
+        second = "TARGET";
+    else if (!strcmp(w, "_END") || !strcmp(w, "_SIDE")) {
+        /* only "_END PROGRAM" and "_SIDE SET" are in the table: a bare
+         * _END or _SIDE is an unknown name, as on the firmware */
+        second = w[1] == 'E' ? "PROGRAM" : "SET";
+        if (!bas_arg_word(a, second))
+            bas_raise(vm, "Unknown command");
+    } else if (!strcmp(w, "IRQ"))
+        for (size_t i = 0; i < sizeof irq_forms / sizeof irq_forms[0] && !second; i++)
+            if (bas_arg_word(a, irq_forms[i]))
+                second = irq_forms[i];
+    if (second)
+        bas_raisef(vm, "%s %s needs PicoMite hardware", w, second);
+    needs_hw(vm, w);
+}
+
 static const char *const hw_functions[] = {"TEMPR", "SPI", "PIO", "SPI2", "DISTANCE",
                                            "PULSIN", "GPS", "JSON$"};
 
@@ -381,6 +414,8 @@ int bas_lib_pins_register(bas_vm *vm)
             bas_add_command(vm, "PULSE", cmd_pulse, NULL);
     for (size_t i = 0; i < sizeof hw_commands / sizeof hw_commands[0]; i++)
         r |= bas_add_command(vm, hw_commands[i], cmd_hw, (void *)hw_commands[i]);
+    for (size_t i = 0; i < sizeof pio_words / sizeof pio_words[0]; i++)
+        r |= bas_add_command(vm, pio_words[i], cmd_pio_word, (void *)pio_words[i]);
     for (size_t i = 0; i < sizeof hw_functions / sizeof hw_functions[0]; i++)
         r |= bas_add_function(vm, hw_functions[i], fn_hw, (void *)hw_functions[i],
                               BAS_FN_BRACKETS);

@@ -285,6 +285,28 @@ int bas_st_onkey(bas_vm *vm, int pc)
     return ends[1];
 }
 
+/* ON PS2 target | ON PS2 0; pc is at PS2. The routine would run on every
+ * raw scan code of a PS/2 keyboard wired to the device's pins, which a
+ * desktop has not: turning it off is accepted, a target (checked as ON
+ * KEY's) is the hardware error. */
+int bas_st_onps2(bas_vm *vm, int pc)
+{
+    int s = pc + 1, e = s, depth = 0;
+    for (; !bas_stmt_end(&vm->toks[e]); e++) {
+        const tok *t = &vm->toks[e];
+        if (depth == 0 && t->k == TK_COMMA)
+            bas_raise(vm, "Argument count");
+        depth += TOK_OPENS(t) ? 1 : t->k == TK_RP ? -1 : 0;
+    }
+    if (s == e)
+        bas_raise(vm, "Argument count");
+    if (is_zero(vm, s, e))
+        return e;
+    int32_t si, tpc;
+    parse_target(vm, s, e, &si, &tpc);
+    bas_raise(vm, "ON PS2 needs PicoMite hardware");
+}
+
 int bas_st_event(bas_vm *vm, int kw, int pc)
 {
     if (kw == KW_SETTICK)

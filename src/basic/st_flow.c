@@ -479,6 +479,9 @@ static int st_on(bas_vm *vm, int pc)
     if (vm->toks[p].k == TK_NAME && vm->toks[p].sub == 0 &&
         !strcmp(vm->syms[vm->toks[p].x].name, "KEY") && !(vm->toks[p].flags & TF_PAREN))
         return bas_st_onkey(vm, p);
+    if (vm->toks[p].k == TK_NAME && vm->toks[p].sub == 0 &&
+        !strcmp(vm->syms[vm->toks[p].x].name, "PS2") && !(vm->toks[p].flags & TF_PAREN))
+        return bas_st_onps2(vm, p);
     int64_t n = bas_eval_int(vm, &p);
     if (n < 0 || n > 255)
         bas_range(vm, n, 0, 255);

@@ -31,13 +31,13 @@ DIM ctr(15), fo(47)
 FOR i = 0 TO 15 : ctr(i) = 240 + i : NEXT
 MATH AES128 ENCRYPT CTR k2%(), p2%(), fo(), ctr()
 FOR i = 16 TO 47 : PRINT LCASE$(HEX$(fo(i), 2)); : NEXT : PRINT
-' strings: key$, in$ and out$
+' strings: key$, plain$ and cipher$ (IN and OUT are PIO commands at a statement start, as on the firmware)
 key$ = "" : FOR i = 0 TO 15 : key$ = key$ + CHR$(i) : NEXT
-in$ = "" : FOR i = 0 TO 15 : in$ = in$ + CHR$(i * 17) : NEXT
-out$ = ""
-MATH AES128 ENCRYPT ECB key$, in$, out$
-PRINT LEN(out$); " ";
-FOR i = 1 TO 16 : PRINT LCASE$(HEX$(ASC(MID$(out$, i, 1)), 2)); : NEXT : PRINT
+plain$ = "" : FOR i = 0 TO 15 : plain$ = plain$ + CHR$(i * 17) : NEXT
+cipher$ = ""
+MATH AES128 ENCRYPT ECB key$, plain$, cipher$
+PRINT LEN(cipher$); " ";
+FOR i = 1 TO 16 : PRINT LCASE$(HEX$(ASC(MID$(cipher$, i, 1)), 2)); : NEXT : PRINT
 ' random IV (CTR): decrypting gives the text back
 msg$ = "sixteen byte msg"
 enc$ = "" : dec$ = ""

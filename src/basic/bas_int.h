@@ -86,10 +86,14 @@ typedef struct tok {
     } v;
 } tok;
 
+/* TRACE LIST remembers this many lines (the firmware's TRACE_BUFF_SIZE) */
+#define BAS_TRACE_LINES 128
+
 /* tok.flags */
 #define TF_PAREN 1 /* TK_NAME directly followed by '(' (spaces allowed) */
 #define TF_DONE 2  /* v.j[0] cache filled */
 #define TF_DONE2 4 /* v.j[1] cache filled */
+#define TF_LSTART 8 /* the first token of a program line (TRACE, lib_trace.c) */
 
 /* Whether a token opens a bracket: '(' itself, or a built-in function
  * token that swallowed its '(' (TK_FN with TF_PAREN, "ABS("), whose ')'
@@ -466,7 +470,34 @@ struct bas_vm {
                             (INT32_MAX when none is being run) */
     int32_t cont_pc;     /* where CONTINUE resumes, -1 when it cannot */
     int32_t brk_pc;      /* the statement a break stopped before, or -1 */
+
+    /* TRACE (lib_trace.c): the last program lines entered, as pc + 1 of
+     * their first token (0: none yet), logged always as the firmware does */
+    int32_t trace_ring[BAS_TRACE_LINES];
+    int trace_at;
+    int trace_on;
+    int trace_prompt; /* a prompt line has run on this VM (lib_trace.c) */
+    /* INTERRUPT (lib_trace.c): the routine's bas_arg_interrupt handle or -1 */
+    int soft_int;
 };
+
+/* ---- lib_trace.c ----------------------------------------------------------- */
+/* Execution entered a program line at pc (its first token, TF_LSTART):
+ * logs it for TRACE LIST and, with TRACE ON, prints "[N]". Inline so the
+ * statement loop pays one store a line while tracing is off. */
+void bas_trace_print(bas_vm *vm, int pc);
+static inline void bas_trace_line(bas_vm *vm, int pc)
+{
+    vm->trace_ring[vm->trace_at] = pc + 1;
+    vm->trace_at = (vm->trace_at + 1) & (BAS_TRACE_LINES - 1);
+    if (vm->trace_on)
+        bas_trace_print(vm, pc);
+}
+/* A new program: the logged lines belong to the old one. Returns whether
+ * the new one's lines are to be logged (bas_load marks them TF_LSTART): when
+ * its text mentions TRACE or it runs under the prompt, where TRACE LIST can
+ * be typed after it stops; other runs skip the log's cost. */
+int bas_trace_forget(bas_vm *vm, const char *src, size_t len);
 
 /* ---- vm.c ---------------------------------------------------------------- */
 _Noreturn void bas_raise(bas_vm *vm, const char *msg);

@@ -48,6 +48,7 @@ static int grow_toks(bas_vm *vm)
 
 bas_status bas_exec_line(bas_vm *vm, const char *text, size_t len)
 {
+    vm->trace_prompt = 1; /* TRACE LIST may be typed after a RUN from here */
     if (!vm->loaded) {
         bas_status st = bas_load(vm, "", 0, NULL);
         if (st != BAS_OK)

@@ -17,6 +17,7 @@ int bas_lib_time_register(bas_vm *vm);
 int bas_lib_pins_register(bas_vm *vm);
 int bas_lib_mem_register(bas_vm *vm);   /* PEEK, POKE, MEMORY (lib_mem.c) */
 int bas_lib_struct_register(bas_vm *vm); /* STRUCT, STRUCT( (lib_struct.c) */
+int bas_lib_trace_register(bas_vm *vm);  /* TRACE (lib_trace.c) */
 /* RUN's fresh state for the library (the simulated pins). */
 void bas_lib_pins_reset(bas_vm *vm);
 

@@ -310,6 +310,7 @@ bas_status bas_load(bas_vm *vm, const char *src, size_t len, const char *name)
 {
     (void)name;
     reset_program(vm);
+    const int trace_log = bas_trace_forget(vm, src, len);
     int in_prog = program_continuation(src, len);
     const int cont = in_prog >= 0 ? in_prog : vm->opt_continuation;
     char buf[MAXLINE + 2];
@@ -418,6 +419,8 @@ bas_status bas_load(bas_vm *vm, const char *src, size_t len, const char *name)
         }
         for (int k = t0; k < vm->ntoks; k++)
             vm->toks[k].col = (uint16_t)(vm->toks[k].col + h);
+        if (trace_log)
+            vm->toks[vm->lines[li].first].flags |= TF_LSTART;
     }
     free(joined);
     if (st != BAS_OK)

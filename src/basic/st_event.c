@@ -294,8 +294,8 @@ int bas_st_onps2(bas_vm *vm, int pc)
     int s = pc + 1, e = s, depth = 0;
     for (; !bas_stmt_end(&vm->toks[e]); e++) {
         const tok *t = &vm->toks[e];
-        if (depth == 0 && t->k == TK_COMMA)
-            bas_raise(vm, "Argument count");
+        if (depth == 0 && t->k == TK_COMMA) /* getcsargs(&p, 1) */
+            bas_raise(vm, "Invalid syntax");
         depth += TOK_OPENS(t) ? 1 : t->k == TK_RP ? -1 : 0;
     }
     if (s == e)

@@ -393,8 +393,8 @@ static int st_randomize(bas_vm *vm, int pc)
     }
     int64_t n = bas_eval_int(vm, &p);
     bas_expect_end(vm, p);
-    if (n < 0)
-        bas_raise(vm, "Number out of bounds");
+    /* the RP2350 build has no check either (its RANDOMIZE is cmd_null); the
+     * RP2040's "Number out of bounds" for n < 0 does not apply */
     bas_srand(vm, (uint64_t)n);
     return p;
 }

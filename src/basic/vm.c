@@ -385,6 +385,8 @@ void bas_exec_block(bas_vm *vm, int pc)
         if (t->k <= TK_COLON) {
             if (t->k == TK_END)
                 bas_throw(vm, THROW_END);
+            if (t->flags & TF_LSTART) /* a blank or comment-only line */
+                bas_trace_line(vm, pc);
             pc++;
             else_ok = 0;
             continue;
@@ -395,6 +397,8 @@ void bas_exec_block(bas_vm *vm, int pc)
             else_ok = 0;
             continue;
         }
+        if (t->flags & TF_LSTART)
+            bas_trace_line(vm, pc);
         if (++vm->nstmt >= vm->check_at)
             slow_check(vm, pc);
         vm->stmt_pc = pc;
@@ -479,6 +483,7 @@ static void reset_state(bas_vm *vm, int keep)
     bas_srand(vm, vm->host.seed ? vm->host.seed(vm->host.ctx) : bas_default_seed());
     vm->lib_mt_seeded = 0; /* MATH(RAND) reseeds from the run's seed too */
     vm->lib_flags = 0;     /* FLAGS: the firmware's ClearRuntime clears them */
+    vm->soft_int = -1;     /* INTERRUPT's routine (lib_trace.c) */
     free(vm->end_cmd);
     vm->end_cmd = NULL;
 }

@@ -1,0 +1,22 @@
+' TRACE ON prints [line] as each line is entered (not again for a jump into
+' the middle of a line), waiting 1 ms a line; TRACE LIST n the last n lines
+PRINT "start"
+TRACE ON
+PRINT "a"
+' comment
+FOR i = 1 TO 2
+  PRINT i
+NEXT
+FOR j = 1 TO 2 : PRINT j; : NEXT
+PRINT
+t = TIMER
+x = 1
+PRINT TIMER - t
+TRACE OFF
+PRINT "off"
+TRACE LIST 6
+PRINT
+TRACE LIST 0
+PRINT "x"
+ON ERROR SKIP : TRACE LIST 128 : PRINT MM.ERRMSG$
+ON ERROR SKIP : TRACE FOO : PRINT MM.ERRMSG$

@@ -70,7 +70,10 @@ enum {
     TK_BAD   /* a lexical error: x = BADTOK_* raised when evaluated */
 };
 
-enum { BADTOK_NAME_LONG = 1, BADTOK_TYPE_PREFIX, BADTOK_LINENO };
+/* BADTOK_NO_END: a multi-line comment opened and never closed (raised when it runs) */
+enum { BADTOK_NAME_LONG = 1, BADTOK_TYPE_PREFIX, BADTOK_LINENO, BADTOK_NO_END };
+/* the error message of a TK_BAD token's x */
+const char *bas_badtok_text(int x);
 
 typedef struct tok {
     uint8_t k;
@@ -298,7 +301,9 @@ typedef struct catcher {
 } catcher;
 
 enum { THROW_ERROR = 1, THROW_END, THROW_BREAK, THROW_BUDGET, THROW_TRAP,
-       THROW_NOINPUT, THROW_REPLACE };
+       THROW_NOINPUT, THROW_REPLACE,
+       THROW_SUSPEND, /* to the innermost block: a stop kept resumable (susp.c) */
+       THROW_ABANDON  /* to the top: a kept stop was given up at its prompt */ };
 
 struct bas_vm {
     bas_host host;
@@ -439,6 +444,8 @@ struct bas_vm {
         uint8_t *host;
     } *mem;
     int32_t nmem, capmem;
+    bas_mem_ext_fn mem_ext; /* the embedder's blocks (bas_set_mem_ext) */
+    void *mem_ext_ctx;
 
     /* NAME().member arguments of the running command (struct.c): contiguous
      * copies in the statement's memory, written back when it returns */
@@ -472,13 +479,21 @@ struct bas_vm {
     int32_t brk_pc;      /* the statement a break stopped before, or -1 */
 
     /* TRACE (lib_trace.c): the last program lines entered, as pc + 1 of
-     * their first token (0: none yet), logged always as the firmware does */
+     * their first token (0: none yet), as the firmware logs them */
     int32_t trace_ring[BAS_TRACE_LINES];
     int trace_at;
     int trace_on;
     int trace_prompt; /* a prompt line has run on this VM (lib_trace.c) */
     /* INTERRUPT (lib_trace.c): the routine's bas_arg_interrupt handle or -1 */
     int soft_int;
+    /* stops kept resumable inside a routine (susp.c) */
+    catcher *blk_catch;  /* the innermost bas_exec_block's catcher, or NULL */
+    int (*suspend)(void *ctx, bas_status why);
+    void *suspend_ctx;
+    int susp_depth;      /* kept stops the embedder's prompt is inside */
+    int susp_code;       /* the THROW_ code being kept */
+    int frame_floor;     /* frames below belong to a kept stop: not unwound */
+    uint32_t load_gen;   /* bumped by every bas_load */
 };
 
 /* ---- lib_trace.c ----------------------------------------------------------- */
@@ -508,6 +523,13 @@ uint8_t *bas_alloc(bas_vm *vm, size_t n); /* statement arena */
 void *bas_xmalloc(bas_vm *vm, size_t n);  /* raises Not enough memory */
 void *bas_xcalloc(bas_vm *vm, size_t n);
 void bas_exec_block(bas_vm *vm, int pc); /* run until the frame returns */
+/* susp.c: may the stop code (THROW_*) be kept resumable where it is? */
+int bas_can_suspend(bas_vm *vm, int code);
+/* susp.c: in the innermost block's handler: keep the stop, run the
+ * embedder's prompt; returns where the block resumes (CONTINUE), or does
+ * not return (the stop was given up). */
+int bas_suspend_here(bas_vm *vm);
+void bas_report(bas_vm *vm); /* the error report of the last error */
 bas_status bas_run_at(bas_vm *vm, int pc); /* the protected top level */
 int bas_stmt_end(const tok *t);          /* COLON, EOL, END or ELSE */
 void bas_expect_end(bas_vm *vm, int pc);

@@ -14,6 +14,7 @@
 #include "gfx_blit.h"
 #include "gfx_sprite.h"
 #include "gfx_draw3d.h"
+#include "gfx_frame.h"
 #include "gfx_tilemap.h"
 #include "plat.h"
 #include "raymite/ray.h"
@@ -42,6 +43,18 @@ typedef struct bind_ctx {
      * the buttons last seen */
     int pad_irq[PLAT_PADS + 1];
     unsigned pad_mask[PLAT_PADS + 1], pad_last[PLAT_PADS + 1];
+    /* the mouse of HID channel 2 (cmd_mouse.c): what DEVICE(MOUSE 2, ...)
+     * reads, the platform's state when last seen, the double-click walk */
+    struct bind_mouse {
+        int x, y, wheel;
+        int px, py, pwheel;
+        unsigned buttons;
+        int click;          /* 0 idle, 1 pressed, 2 released, 3 second press */
+        double click_ms;    /* when the walk last moved */
+        bool dbl;           /* DEVICE(MOUSE n, D): a double click, till read */
+        int irq[PLAT_PADS + 1]; /* MOUSE INTERRUPT ENABLE n: handle + 1 */
+        bool open;          /* MOUSE OPEN (the PS2 build's form) */
+    } mouse;
     bas_vm *vm;          /* set by bind_register */
     char *base_dir;      /* folder relative file names start from ("" =
                             the current folder); owned */
@@ -58,6 +71,12 @@ typedef struct bind_ctx {
     gfx_tilemaps tilemaps; /* TILEMAP maps and tile sprites (cmd_tilemap.c) */
     int64_t *tm_data;    /* TILEMAP's DATA being read (freed at program end) */
     gfx_3d d3;           /* DRAW3D objects and cameras (cmd_draw3d.c) */
+    gfx_frame frame;     /* FRAME's cells and panels (cmd_frame.c) */
+    /* The serial console: bytes the firmware sends to the serial port
+     * only, whatever OPTION CONSOLE says (FRAME's VT100 rendering). The
+     * embedder sets it (the CLI: stdout); NULL drops them. */
+    void (*serial)(void *ctx, const char *s, size_t n);
+    void *serial_ctx;
 } bind_ctx;
 
 /* Prepares b in the boot mode (MODE 1) with empty sprites and a closed

@@ -52,3 +52,13 @@ target_include_directories(bench_scene_test PRIVATE ${CMOCKA_INCLUDE_DIR})
 target_link_libraries(bench_scene_test PRIVATE raymite_scene_parse
                       ${CMOCKA_LIBRARY} raymite_warnings)
 add_test(NAME bench_scene_parse COMMAND bench_scene_test)
+
+# the sprite workload's output against its generator's model
+# (sprite_scene.py); its instruction count is scripts/bench-basic's (make
+# bench), not part of the suite
+foreach(prog sprite_scene)
+  add_test(NAME bench_basic_${prog}
+           COMMAND sh ${CMAKE_SOURCE_DIR}/tests/basic/run_bas_test.sh
+                   $<TARGET_FILE:raymite> ${CMAKE_CURRENT_SOURCE_DIR}/basic/${prog}.bas
+                   ${CMAKE_CURRENT_BINARY_DIR}/basic-out)
+endforeach()

@@ -27,12 +27,57 @@ static uint8_t nib(const uint8_t *p, long i)
 
 /* ---- pixels ------------------------------------------------------------- */
 
+/* Whether a w x h area at (x, y) lies wholly on a 4-bit surface: the
+ * common case, done a row at a time on the nibbles without a call per
+ * pixel (the same pixels as the general loops). */
+static bool inside4(const gfx_surf *s, int x, int y, int w, int h)
+{
+    return s->bpp == 4 && x >= 0 && y >= 0 && (long)x + w <= s->w && (long)y + h <= s->h;
+}
+
+static uint8_t *row4(const gfx_surf *s, int y)
+{
+    return s->p + (size_t)y * (size_t)s->stride;
+}
+
+static void put_nib(uint8_t *p, long i, uint8_t v)
+{
+    uint8_t *q = p + (i >> 1);
+    *q = (i & 1) ? (uint8_t)((*q & 0x0F) | v << 4) : (uint8_t)((*q & 0xF0) | v);
+}
+
 /* The w x h area at (x, y) of the target into `out` (packed like a
  * sprite); pixels off the target read as 0. */
 static void read_area(gfx_state *gs, int x, int y, int w, int h, uint8_t *out)
 {
     gfx_surf s = gfx_surf_of(gs, gs->target);
     long i = 0;
+    if (inside4(&s, x, y, w, h) && !(x & 1) && !(w & 1)) {
+        /* rows start on whole bytes on both sides: copy bytes */
+        for (int r = 0; r < h; r++)
+            memcpy(out + (size_t)r * (size_t)(w / 2), row4(&s, y + r) + x / 2, (size_t)w / 2);
+        return;
+    }
+    if (inside4(&s, x, y, w, h) && !(w & 1)) {
+        /* odd x: each stored byte is the high half of one screen byte and
+         * the low half of the next */
+        for (int r = 0; r < h; r++) {
+            const uint8_t *row = row4(&s, y + r) + x / 2;
+            uint8_t *o = out + (size_t)r * (size_t)(w / 2);
+            for (int k = 0; k < w / 2; k++)
+                o[k] = (uint8_t)(row[k] >> 4 | (row[k + 1] & 15) << 4);
+        }
+        return;
+    }
+    if (inside4(&s, x, y, w, h)) {
+        for (int r = 0; r < h; r++) {
+            const uint8_t *row = row4(&s, y + r);
+            for (int px = x; px < x + w; px++, i++)
+                put_nib(out, i, (px & 1) ? (uint8_t)(row[px >> 1] >> 4)
+                                         : (uint8_t)(row[px >> 1] & 15));
+        }
+        return;
+    }
     for (int r = 0; r < h; r++)
         for (int c = 0; c < w; c++, i++) {
             int px = x + c, py = y + r;
@@ -48,6 +93,30 @@ static void put_area(gfx_state *gs, int x, int y, int w, int h, const uint8_t *i
 {
     gfx_surf s = gfx_surf_target(gs);
     long i = 0;
+    if (inside4(&s, x, y, w, h) && !(x & 1) && !(w & 1)) {
+        for (int r = 0; r < h; r++)
+            memcpy(row4(&s, y + r) + x / 2, in + (size_t)r * (size_t)(w / 2), (size_t)w / 2);
+        return;
+    }
+    if (inside4(&s, x, y, w, h) && !(w & 1)) {
+        for (int r = 0; r < h; r++) {
+            uint8_t *row = row4(&s, y + r) + x / 2;
+            const uint8_t *src = in + (size_t)r * (size_t)(w / 2);
+            for (int k = 0; k < w / 2; k++) {
+                row[k] = (uint8_t)((row[k] & 0x0F) | src[k] << 4);
+                row[k + 1] = (uint8_t)((row[k + 1] & 0xF0) | src[k] >> 4);
+            }
+        }
+        return;
+    }
+    if (inside4(&s, x, y, w, h)) {
+        for (int r = 0; r < h; r++) {
+            uint8_t *row = row4(&s, y + r);
+            for (int px = x; px < x + w; px++, i++)
+                put_nib(row, px, nib(in, i));
+        }
+        return;
+    }
     for (int r = 0; r < h; r++)
         for (int c = 0; c < w; c++, i++)
             gfx_surf_put(&s, x + c, y + r, nib(in, i));
@@ -59,12 +128,64 @@ static void draw_image(gfx_sprites *sp, gfx_state *gs, const gfx_sprite_buf *b,
                        int x, int y, int rot, bool opaque)
 {
     gfx_surf s = gfx_surf_target(gs);
+    int skip = opaque ? -1 : sp->transparent;
+    if (inside4(&s, x, y, b->w, b->h) && !(x & 1) && !(b->w & 1) && !(rot & 1)) {
+        /* whole bytes: a byte with no transparent half goes as it is */
+        size_t bw = (size_t)b->w / 2;
+        for (int r = 0; r < b->h; r++) {
+            int sy = (rot & 2) ? b->h - 1 - r : r;
+            const uint8_t *src = b->pixels + (size_t)sy * bw;
+            uint8_t *dst = row4(&s, y + r) + x / 2;
+            for (size_t k = 0; k < bw; k++) {
+                uint8_t v = src[k], lo = v & 15, hi = v >> 4;
+                if (lo != skip && hi != skip)
+                    dst[k] = v;
+                else if (lo != skip)
+                    dst[k] = (uint8_t)((dst[k] & 0xF0) | lo);
+                else if (hi != skip)
+                    dst[k] = (uint8_t)((dst[k] & 0x0F) | hi << 4);
+            }
+        }
+        return;
+    }
+    if (inside4(&s, x, y, b->w, b->h) && !(b->w & 1) && !(rot & 1)) {
+        /* odd x: the low half of a stored byte goes to a screen byte's
+         * high half, its high half to the next byte's low half */
+        size_t bw = (size_t)b->w / 2;
+        for (int r = 0; r < b->h; r++) {
+            int sy = (rot & 2) ? b->h - 1 - r : r;
+            const uint8_t *src = b->pixels + (size_t)sy * bw;
+            uint8_t *dst = row4(&s, y + r) + x / 2;
+            for (size_t k = 0; k < bw; k++) {
+                uint8_t v = src[k], lo = v & 15, hi = v >> 4;
+                if (lo != skip)
+                    dst[k] = (uint8_t)((dst[k] & 0x0F) | lo << 4);
+                if (hi != skip)
+                    dst[k + 1] = (uint8_t)((dst[k + 1] & 0xF0) | hi);
+            }
+        }
+        return;
+    }
+    if (inside4(&s, x, y, b->w, b->h)) {
+        for (int r = 0; r < b->h; r++) {
+            int sy = (rot & 2) ? b->h - 1 - r : r;
+            long base = (long)sy * b->w;
+            uint8_t *row = row4(&s, y + r);
+            for (int c = 0; c < b->w; c++) {
+                int sx = (rot & 1) ? b->w - 1 - c : c;
+                uint8_t v = nib(b->pixels, base + sx);
+                if (v != skip)
+                    put_nib(row, x + c, v);
+            }
+        }
+        return;
+    }
     for (int r = 0; r < b->h; r++) {
         int sy = (rot & 2) ? b->h - 1 - r : r;
         for (int c = 0; c < b->w; c++) {
             int sx = (rot & 1) ? b->w - 1 - c : c;
             uint8_t v = nib(b->pixels, (long)sy * b->w + sx);
-            if (!opaque && v == sp->transparent)
+            if (v == skip)
                 continue;
             gfx_surf_put(&s, x + c, y + r, gfx_surf_ink(&s, v));
         }

@@ -69,3 +69,11 @@ if(Python3_Interpreter_FOUND)
                    $<TARGET_FILE:raymite>)
   set_tests_properties(pixels.blit_mem PROPERTIES TIMEOUT 120)
 endif()
+# SPRITE SHOW / MOVE / HIDE at even and odd x, all flips, edges, against
+# sprite_paths.py's model (the engine's byte-wide paths and the general one)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME pixels.sprite_paths
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sprite_paths.py
+                   $<TARGET_FILE:raymite>)
+  set_tests_properties(pixels.sprite_paths PROPERTIES TIMEOUT 120)
+endif()

@@ -47,7 +47,7 @@ static void con_error(console *c, const char *msg)
 /* Fresh state for a new or replaced program: variables gone, the program
  * loaded (without running it, its errors unreported until RUN) so that
  * typed lines can call its SUBs. */
-static void fresh(console *c)
+void con_fresh(console *c)
 {
     bas_vm *vm = c->cfg.vm;
     c->cfg.host->mute_errors = 1;
@@ -58,7 +58,7 @@ static void fresh(console *c)
     c->cfg.host->mute_errors = 0;
 }
 
-static bas_status run_program(console *c)
+bas_status con_run_program(console *c)
 {
     bas_vm *vm = c->cfg.vm;
     bind_program_start(c->cfg.bind);
@@ -150,10 +150,10 @@ static bas_status autosave(console *c)
     if (!keep)
         return BAS_OK;
     con_saved_vars_clear(); /* a new program: the saved variables go */
-    fresh(c);
+    con_fresh(c);
     if (run) {
         c->cmdline[0] = 0;
-        return run_program(c);
+        return con_run_program(c);
     }
     return BAS_OK;
 }
@@ -184,10 +184,10 @@ static bas_status edit_program(console *c)
         con_error(c, "Not enough memory");
         return BAS_ERROR;
     }
-    fresh(c);
+    con_fresh(c);
     if (r == 2) {
         c->cmdline[0] = 0;
-        return run_program(c);
+        return con_run_program(c);
     }
     return BAS_OK;
 }
@@ -253,10 +253,10 @@ static void after(console *c, bas_status st)
             plat_clear_break(c->cfg.plat);
             switch (act) {
             case ACT_RUN:
-                st = run_program(c);
+                st = con_run_program(c);
                 break;
             case ACT_CLEARED:
-                fresh(c);
+                con_fresh(c);
                 st = BAS_OK;
                 break;
             case ACT_AUTOSAVE:
@@ -267,6 +267,9 @@ static void after(console *c, bas_status st)
                 break;
             case ACT_EDIT_FILE:
                 st = edit_file(c);
+                break;
+            case ACT_FM:
+                st = con_fm(c);
                 break;
             default:
                 st = BAS_OK;
@@ -490,11 +493,11 @@ int console_run(const console_cfg *cfg)
     /* with OPTION AUTORUN and a program the firmware starts without it */
     if (!(c->opt.autorun && c->prog_len))
         con_print(c, banner);
-    fresh(c);
+    con_fresh(c);
     if (has_sub(c, "MM.STARTUP")) /* run once at power-up (manual, "MM.STARTUP") */
         after(c, bas_exec_line(c->cfg.vm, "MM.STARTUP", 10));
     if (c->opt.autorun && !cfg->prog_path && c->prog_len)
-        after(c, run_program(c)); /* OPTION AUTORUN ON */
+        after(c, con_run_program(c)); /* OPTION AUTORUN ON */
     if (cfg->prog_path) {
         size_t len;
         char *text = read_host_file(cfg->prog_path, &len);
@@ -505,7 +508,7 @@ int console_run(const console_cfg *cfg)
             for (int i = 0; i < cfg->nargs && o + 1 < sizeof c->cmdline; i++)
                 o += (size_t)snprintf(c->cmdline + o, sizeof c->cmdline - o, "%s%s",
                                       i ? " " : "", cfg->args[i]);
-            after(c, run_program(c));
+            after(c, con_run_program(c));
         }
         free(text);
     }
@@ -526,6 +529,7 @@ int console_run(const console_cfg *cfg)
     for (int i = 0; i < c->nhist; i++)
         free(c->hist[i]);
     free(c->prog);
+    con_fm_free(c);
     con_term_restore(c);
     return code;
 }

@@ -21,7 +21,8 @@ typedef enum con_action {
     ACT_CLEARED,  /* the program was replaced (NEW, LOAD): fresh state */
     ACT_AUTOSAVE, /* read a program from the console */
     ACT_EDIT,     /* the full-screen editor on the program */
-    ACT_EDIT_FILE /* the editor on the file edit_path */
+    ACT_EDIT_FILE, /* the editor on the file edit_path */
+    ACT_FM        /* the file manager (fm.c) */
 } con_action;
 
 /* Result of reading a key or a line. */
@@ -75,6 +76,7 @@ typedef struct console {
     int inj_pos, inj_len;
     size_t edit_line, edit_col; /* where EDIT opens next (0-based) */
     char edit_path[CON_PATH_MAX]; /* EDIT FILE's host file */
+    struct con_fm *fm;       /* FM's panels, kept for the next FM (fm.c) */
 } console;
 
 /* ---- output (console.c) ---------------------------------------------- */
@@ -115,7 +117,9 @@ int con_edit(console *c, const char *text, size_t len, size_t start_line, size_t
 
 /* ---- colour coding (colour.c) and the editor's screen (edscreen.c) ---- */
 /* Colour classes: the editor's colours (OPTION COLOURCODE). */
-enum { CC_NORMAL, CC_COMMENT, CC_KEYWORD, CC_QUOTE, CC_NUMBER, CC_STATUS, CC_ERROR, CC_LINE };
+enum { CC_NORMAL, CC_COMMENT, CC_KEYWORD, CC_QUOTE, CC_NUMBER, CC_STATUS, CC_ERROR, CC_LINE,
+       /* FM's: always in colour, each with its own background */
+       CC_FM_TITLE, CC_FM_ACTIVE, CC_FM_INACTIVE, CC_FM_STATUS };
 /* The colour class of each of the n characters of line s into cls[n];
  * *block: inside a block comment (carried from line to line, 0 at the
  * program's start). */
@@ -131,6 +135,7 @@ typedef struct ed_screen {
     int rows, cols;         /* cells; the window's: the screen in the current font */
     int term, win;          /* drawn on the terminal (VT100), on the window */
     int colour;             /* OPTION COLOURCODE */
+    int fm;                 /* FM's screen: white on black, its own classes */
     ed_cell *cell, *shown;  /* what to show, what is shown */
     int drawn;              /* shown is on the screen */
     int cx, cy;             /* the cursor's cell */
@@ -153,6 +158,14 @@ void ed_screen_attr(ed_screen *s, int row, int col, int n, int cls, int attr);
 void ed_screen_show(ed_screen *s);
 /* Clears the screen(s) (the window's colours as they were) and frees. */
 void ed_screen_close(ed_screen *s);
+
+/* ---- FM, the file manager (fm.c) --------------------------------------- */
+/* Runs FM until ESC; BAS_OK, or BAS_ERROR when it cannot start. */
+bas_status con_fm(console *c);
+void con_fm_free(console *c);
+/* The program in memory loaded afresh (no run), and run (console.c). */
+void con_fresh(console *c);
+bas_status con_run_program(console *c);
 
 /* ---- saved options (options.c) ------------------------------------------ */
 void con_options_load(console *c);

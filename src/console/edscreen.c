@@ -19,10 +19,22 @@ static const int32_t rgb_of[] = {
     [CC_NORMAL] = 0xFFFFFF, [CC_COMMENT] = 0xFFFF00, [CC_KEYWORD] = 0x00FFFF,
     [CC_QUOTE] = 0xFF00FF, [CC_NUMBER] = 0x00FF00, [CC_STATUS] = 0xFFFFFF,
     [CC_ERROR] = 0xFF0000, [CC_LINE] = 0xFF00FF,
+    [CC_FM_TITLE] = 0x00FFFF, [CC_FM_ACTIVE] = 0x000000, [CC_FM_INACTIVE] = 0x000000,
+    [CC_FM_STATUS] = 0xFFFF00,
+};
+/* FM's backgrounds: the selection and the active header on cyan, the
+ * inactive ones on white (the firmware's fm_draw_ui) */
+static const int32_t fm_bg_of[] = {
+    [CC_FM_ACTIVE] = 0x00FFFF, [CC_FM_INACTIVE] = 0xFFFFFF,
+};
+static const char *const fm_sgr_of[] = {
+    [CC_NORMAL] = "37;40", [CC_FM_TITLE] = "36;40", [CC_FM_ACTIVE] = "30;46",
+    [CC_FM_INACTIVE] = "30;47", [CC_FM_STATUS] = "33;40",
 };
 static const int sgr_of[] = {
     [CC_NORMAL] = 37, [CC_COMMENT] = 33, [CC_KEYWORD] = 36, [CC_QUOTE] = 35,
     [CC_NUMBER] = 32, [CC_STATUS] = 37, [CC_ERROR] = 31, [CC_LINE] = 35,
+    [CC_FM_TITLE] = 36, [CC_FM_ACTIVE] = 30, [CC_FM_INACTIVE] = 30, [CC_FM_STATUS] = 33,
 };
 #define RGB_BLACK 0x000000
 #define RGB_WHITE 0xFFFFFF
@@ -127,6 +139,11 @@ void ed_screen_attr(ed_screen *s, int row, int col, int n, int cls, int attr)
 static void sgr(const ed_screen *s, const ed_cell *e)
 {
     fputs("\033[0m", stdout);
+    if (s->fm) {
+        const char *q = e->cls < sizeof fm_sgr_of / sizeof fm_sgr_of[0] ? fm_sgr_of[e->cls] : NULL;
+        printf("\033[%sm", q ? q : "37;40");
+        return;
+    }
     if (e->attr & ED_RULE) {
         if (s->colour)
             printf("\033[%dm", sgr_of[CC_LINE]);
@@ -181,7 +198,16 @@ static void win_cell(ed_screen *s, int r, int col)
     const ed_cell *e = &s->cell[r * s->cols + col];
     gfx_text_style st;
     gfx_text_style_default(gs, &st);
-    int32_t fc = s->colour ? rgb_of[e->cls] : s->fg, bc = s->bg;
+    int32_t fc = s->colour || s->fm ? rgb_of[e->cls] : s->fg, bc = s->bg;
+    if (s->fm) {
+        bc = RGB_BLACK;
+        if (e->cls < sizeof fm_bg_of / sizeof fm_bg_of[0] && fm_bg_of[e->cls])
+            bc = fm_bg_of[e->cls];
+        st.fc = fc;
+        st.bc = bc;
+        gfx_text(gs, col * s->fw, r * s->fh, &e->ch, 1, &st);
+        return;
+    }
     if (e->attr & ED_RULE)
         fc = s->colour ? rgb_of[CC_LINE] : s->fg;
     if (e->attr & ED_MSG) { /* messages: black on red, as the firmware shows them */

@@ -310,6 +310,17 @@ static void cmd_edit(bas_vm *vm, bas_args *a, void *ud)
     stop_for(c, vm, ACT_EDIT);
 }
 
+/* FM: the file manager, at the prompt only. */
+static void cmd_fm(bas_vm *vm, bas_args *a, void *ud)
+{
+    console *c = ud;
+    if (c->running)
+        bas_error(vm, "Invalid in a program");
+    if (!bas_arg_empty(a))
+        bas_error(vm, "Syntax");
+    stop_for(c, vm, ACT_FM);
+}
+
 static bas_value fun_cmdline(bas_vm *vm, bas_args *a, void *ud)
 {
     (void)vm, (void)a;
@@ -328,6 +339,7 @@ int con_register(console *c)
            bas_add_command(vm, "SAVE", cmd_save, c) ||
            bas_add_command(vm, "AUTOSAVE", cmd_autosave, c) ||
            bas_add_command(vm, "EDIT", cmd_edit, c) ||
+           bas_add_command(vm, "FM", cmd_fm, c) ||
            bas_add_function(vm, "MM.CMDLINE$", fun_cmdline, c, BAS_FN_BARE) ||
            con_vars_register(c) || con_help_register(c) || con_options_register(c);
 }

@@ -37,3 +37,7 @@ set_tests_properties(console.fkeys PROPERTIES TIMEOUT 90 SKIP_RETURN_CODE 77)
 add_test(NAME console.continue_tty COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/continue_tty.sh
                                            $<TARGET_FILE:raymite> ${CMAKE_CURRENT_BINARY_DIR}/out)
 set_tests_properties(console.continue_tty PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77)
+
+add_test(NAME console.fm COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/fm.sh
+                                 $<TARGET_FILE:raymite> ${CMAKE_CURRENT_BINARY_DIR}/out)
+set_tests_properties(console.fm PROPERTIES TIMEOUT 90 SKIP_RETURN_CODE 77)

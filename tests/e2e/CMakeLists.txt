@@ -40,3 +40,7 @@ add_test(NAME e2e.prompt_window COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/prompt_wi
 set_tests_properties(e2e.prompt_window PROPERTIES ENVIRONMENT "${E2E_ENV}" TIMEOUT 120
                      LABELS no-sanitize SKIP_RETURN_CODE 77
                      RESOURCE_LOCK xvfb)
+add_test(NAME e2e.fm_window COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/fm_window.sh)
+set_tests_properties(e2e.fm_window PROPERTIES ENVIRONMENT "${E2E_ENV}" TIMEOUT 120
+                     LABELS no-sanitize SKIP_RETURN_CODE 77
+                     RESOURCE_LOCK xvfb)

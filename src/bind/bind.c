@@ -56,6 +56,7 @@ void bind_free(bind_ctx *b)
     tilemap_reset(b);
     gfx_3d_close_all(&b->d3);
     gfx_blits_reset(&b->blits);
+    gfx_frame_close(&b->frame);
     gfx_free(&b->gfx);
     au_free(b->audio);
     b->audio = NULL;
@@ -94,14 +95,14 @@ int bind_register(bind_ctx *b, bas_vm *vm)
     if (bind_graphics_register(b, vm) || bind_framebuffer_register(b, vm) ||
         bind_shapes_register(b, vm) ||
         bind_sprite_register(b, vm) || bind_blit_register(b, vm) ||
-        bind_gamepad_register(b, vm) ||
+        bind_gamepad_register(b, vm) || bind_mouse_register(b, vm) ||
         bind_input_register(b, vm) ||
         bind_ray_register(b, vm) || bind_ray_fun_register(b, vm) ||
         bind_play_register(b, vm) || bind_files_register(b, vm) ||
         bind_image_register(b, vm) || bind_display_register(b, vm) ||
         bind_chain_register(b, vm) || bind_flash_register(b, vm) ||
         bind_tilemap_register(b, vm) || bind_draw3d_register(b, vm) ||
-        bind_context_register(b, vm))
+        bind_context_register(b, vm) || bind_frame_register(b, vm))
         return -1;
     return 0;
 }
@@ -129,8 +130,10 @@ void bind_program_start(bind_ctx *b)
     tilemap_reset(b);
     gfx_3d_close_all(&b->d3); /* objects and cameras go at every RUN */
     gfx_blits_reset(&b->blits);
+    gfx_frame_close(&b->frame);
     b->spr_irq = b->spr_st_irq = 0;
     memset(b->pad_irq, 0, sizeof b->pad_irq);
+    bind_mouse_reset(b);
     ray_shutdown(&b->ray);
 }
 
@@ -142,6 +145,7 @@ void bind_program_end(bind_ctx *b)
     gfx_sprites_reset(&b->sprites);
     tilemap_reset(b);
     gfx_3d_close_all(&b->d3); /* the firmware's CloseAllFiles closes them */
+    gfx_frame_close(&b->frame); /* CloseAllFiles closes the frame too */
     gfx_blits_reset(&b->blits);
     ray_shutdown(&b->ray);
 }
@@ -181,6 +185,7 @@ plat_stop bind_check_stop(bind_ctx *b)
         return PLAT_RUNNING;
     bind_play_poll(b);
     bind_pad_poll(b);
+    bind_mouse_poll(b);
     plat_stop s = plat_stop_reason(b->plat);
     if (s != PLAT_RUNNING && b->vm)
         bas_break(b->vm);

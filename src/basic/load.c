@@ -325,7 +325,8 @@ static int program_continuation(const char *src, size_t len)
 
 /* The lines of src (len bytes) appended to the program; lib: they are the
  * library's (src_no -1, reported as [LIBRARY]). */
-static bas_status load_lines(bas_vm *vm, const char *src, size_t len, int cont, int lib)
+static bas_status load_lines(bas_vm *vm, const char *src, size_t len, int cont, int lib,
+                             int trace_log)
 {
     char buf[MAXLINE + 2];
     char *joined = NULL;
@@ -438,6 +439,8 @@ static bas_status load_lines(bas_vm *vm, const char *src, size_t len, int cont, 
         }
         for (int k = t0; k < vm->ntoks; k++)
             vm->toks[k].col = (uint16_t)(vm->toks[k].col + h);
+        if (trace_log)
+            vm->toks[vm->lines[li].first].flags |= TF_LSTART;
     }
     free(joined);
     return st;
@@ -448,15 +451,16 @@ bas_status bas_load(bas_vm *vm, const char *src, size_t len, const char *name)
     (void)name;
     vm->load_gen++;
     reset_program(vm);
+    const int trace_log = bas_trace_forget(vm, src, len);
     bas_status st = BAS_OK;
     /* the library's lines first: its code outside SUBs runs before the
      * program's, and its SUBs, FUNCTIONs and labels are the program's */
-    if (vm->lib && !vm->lib_off && (st = load_lines(vm, vm->lib, vm->lib_len, 0, 1)) != BAS_OK)
+    if (vm->lib && !vm->lib_off && (st = load_lines(vm, vm->lib, vm->lib_len, 0, 1, trace_log)) != BAS_OK)
         return st;
     vm->lib_end = vm->ntoks;
     int in_prog = program_continuation(src, len);
     const int cont = in_prog >= 0 ? in_prog : vm->opt_continuation;
-    if ((st = load_lines(vm, src, len, cont, 0)) != BAS_OK)
+    if ((st = load_lines(vm, src, len, cont, 0, trace_log)) != BAS_OK)
         return st;
     if (grow(vm, (void **)&vm->toks, &vm->captoks, vm->ntoks + 1, sizeof(tok)))
         return BAS_NOMEM;

@@ -287,6 +287,23 @@ static void disk_load(bind_ctx *b, bas_vm *vm, bas_args *a)
     raise_if(b, msg);
 }
 
+/* FLASH MODBUFF LOAD f$: the file into the MOD buffer, which OPTION
+ * MODBUFF sizes. That option needs the device (docs/drives.md), so the
+ * buffer is the firmware's default with MODBUFF disabled, 0 KB: a file
+ * with any bytes is too large, an empty one changes nothing. */
+static void modbuff_load(bind_ctx *b, bas_vm *vm, bas_args *a)
+{
+    if (bas_arg_count(a) != 1)
+        bas_error(vm, "Invalid syntax");
+    size_t nlen, len;
+    const char *name = bas_arg_str(a, 0, &nlen);
+    char *d = bind_file_read_all(b, name, nlen, NULL, &len);
+    free(d);
+    const size_t modbuff_bytes = 0; /* 1024 * Option.modbuffsize */
+    if ((len + 4095) / 4096 * 4096 > modbuff_bytes)
+        bas_error(vm, "File too large for modbuffer");
+}
+
 /* FLASH RUN n / FLASH CHAIN n: the program in slot n (0: in memory) runs
  * in place of this one, the program in memory unchanged. */
 static void run_slot(bind_ctx *b, bas_vm *vm, bas_args *a, int keep)
@@ -307,6 +324,7 @@ static void run_slot(bind_ctx *b, bas_vm *vm, bas_args *a, int keep)
     free(b->prog_text);
     b->prog_text = prog;
     b->prog_len = tlen;
+    flash_of(b)->loaded_from = n; /* MM.INFO(FLASH) */
     if (!keep) { /* ClearRuntime: files closed, a fresh start */
         b->cmdline[0] = 0;
         bind_files_close_all(b);
@@ -357,6 +375,8 @@ static void cmd_flash(bas_vm *vm, bas_args *a, void *ud)
             bas_error(vm, "Invalid syntax");
         }
         list_slot(b, n);
+    } else if (bas_arg_words(a, "MODBUFF LOAD")) {
+        modbuff_load(b, vm, a);
     } else if (bas_arg_words(a, "DISK LOAD")) {
         disk_load(b, vm, a);
     } else if (bas_arg_word(a, "SAVE")) {
@@ -384,6 +404,7 @@ static void cmd_flash(bas_vm *vm, bas_args *a, void *ud)
         }
         int bad = fl->pm.set(fl->pm.ctx, vm, text, len); /* copied */
         free(text);
+        fl->loaded_from = 0;
         if (bad)
             bas_error(vm, "Not enough memory");
     } else if (bas_arg_word(a, "CHAIN")) {
@@ -395,7 +416,32 @@ static void cmd_flash(bas_vm *vm, bas_args *a, void *ud)
     }
 }
 
+/* The RP2350 VGA build's flash slots: XIP_BASE + FLASH_TARGET_OFFSET
+ * (1008K) + FLASH_ERASE_SIZE (4K) + SAVEDVARS_FLASH_SIZE (16K), then
+ * MAX_PROG_SIZE a slot */
+#define SLOT1_ADDRESS (0x10000000 + 1008 * 1024 + 4096 + 16384)
+
+/* MM.INFO(FLASH ADDRESS n): where slot n is in the device's memory map.
+ * [compat] PEEK there is "is flash: not simulated" (the memory model). */
+static bas_value info_flash_address(bas_vm *vm, bas_args *a, void *ud)
+{
+    (void)vm, (void)ud;
+    int n = (int)bas_arg_int(a, 0, 1, BIND_FLASH_SLOTS);
+    return bas_int((int64_t)SLOT1_ADDRESS + (int64_t)(n - 1) * BIND_FLASH_SLOT_BYTES);
+}
+
+/* MM.INFO(FLASH): the slot the running program came from (FLASH RUN or
+ * CHAIN n), 0 after FLASH LOAD or when it came from elsewhere. */
+static bas_value info_flash(bas_vm *vm, bas_args *a, void *ud)
+{
+    (void)vm, (void)a;
+    bind_ctx *b = ctx(ud);
+    return bas_int(b->flash ? b->flash->loaded_from : 0);
+}
+
 int bind_flash_register(bind_ctx *b, bas_vm *vm)
 {
-    return bas_add_command(vm, "FLASH", cmd_flash, b);
+    return bas_add_command(vm, "FLASH", cmd_flash, b) ||
+           bas_add_info(vm, "FLASH ADDRESS", info_flash_address, b) ||
+           bas_add_info(vm, "FLASH", info_flash, b);
 }

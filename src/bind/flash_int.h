@@ -14,6 +14,7 @@ typedef struct bind_flash {
     int has_pm;
     uint8_t *img[BIND_FLASH_SLOTS + 1]; /* bind_flash_slot's copies; [0] unused */
     char text[256];                      /* a message until it is raised */
+    int loaded_from;                     /* MM.INFO(FLASH): FLASH RUN / CHAIN's slot */
 } bind_flash;
 
 /* The store's state (allocated on first use; "Not enough memory"). */

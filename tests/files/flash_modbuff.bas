@@ -1,0 +1,23 @@
+' FLASH MODBUFF LOAD f$: OPTION MODBUFF needs the device, so the MOD buffer
+' is the firmware's default, disabled (0 KB): only an empty file fits.
+' MM.INFO(FLASH ADDRESS n): the RP2350 VGA build's slot addresses;
+' MM.INFO(FLASH): the slot FLASH RUN took the program from
+OPEN "empty.mod" FOR OUTPUT AS #1: CLOSE #1
+FLASH MODBUFF LOAD "empty.mod"
+PRINT "empty ok"
+ON ERROR SKIP
+FLASH MODBUFF LOAD "nothere.mod"
+PRINT MM.ERRMSG$
+OPEN "one.mod" FOR OUTPUT AS #1: PRINT #1, "x";: CLOSE #1
+ON ERROR SKIP
+FLASH MODBUFF LOAD "one.mod"
+PRINT MM.ERRMSG$
+ON ERROR SKIP
+FLASH MODBUFF LOAD "one.mod", 2
+PRINT MM.ERRMSG$
+PRINT HEX$(MM.INFO(FLASH ADDRESS 1)); " "; HEX$(MM.INFO(FLASH ADDRESS 3))
+PRINT MM.INFO(FLASH)
+ON ERROR SKIP
+PRINT MM.INFO(FLASH ADDRESS 4)
+PRINT MM.ERRMSG$
+FLASH RUN 1

@@ -45,6 +45,9 @@ int bind_play_register(bind_ctx *b, bas_vm *vm);
 void bind_play_poll(bind_ctx *b);
 /* RUN f$, CHAIN f$ and MM.CMDLINE$ in a program (cmd_chain.c). */
 int bind_chain_register(bind_ctx *b, bas_vm *vm);
+/* LOAD f$, R in a program: f$ (".bas" added) replaces the program and
+ * runs from a fresh start, as RUN f$ (cmd_chain.c). */
+_Noreturn void bind_run_file(bind_ctx *b, bas_vm *vm, const char *name, size_t nlen);
 int bind_image_register(bind_ctx *b, bas_vm *vm); /* cmd_image.c: SAVE */
 int bind_tilemap_register(bind_ctx *b, bas_vm *vm); /* cmd_tilemap.c: TILEMAP, TILEMAP() */
 int bind_draw3d_register(bind_ctx *b, bas_vm *vm);  /* cmd_draw3d.c: DRAW3D, DRAW3D() */

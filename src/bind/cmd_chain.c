@@ -70,6 +70,19 @@ static void replace(bind_ctx *b, bas_vm *vm, bas_args *a, int keep)
     bas_replace_program(vm, text, len, keep);
 }
 
+void bind_run_file(bind_ctx *b, bas_vm *vm, const char *name, size_t nlen)
+{
+    size_t len;
+    char *text = read_program(b, name, nlen, &len);
+    free(b->prog_text);
+    b->prog_text = text;
+    b->prog_len = len;
+    b->cmdline[0] = 0;
+    bind_files_close_all(b);
+    bind_program_start(b);
+    bas_replace_program(vm, text, len, 0);
+}
+
 static void cmd_run(bas_vm *vm, bas_args *a, void *ud)
 {
     replace(ctx(ud), vm, a, 0);

@@ -5,6 +5,7 @@
 #include "bind_files.h"
 #include "bind_int.h"
 
+#include <ctype.h>
 #include <stdio.h>
 #include <stdlib.h>
 
@@ -181,16 +182,44 @@ int bind_load_image(bind_ctx *b, bas_vm *vm, bas_args *a)
     return 1;
 }
 
+/* LOAD f$ [, R] in a program run without the prompt: only with R (the
+ * firmware's "Invalid in a program" without), which runs f$ as RUN f$. */
 static void cmd_load(bas_vm *vm, bas_args *a, void *ud)
 {
-    if (!bind_load_image(ud, vm, a))
+    bind_ctx *b = ud;
+    if (bind_load_image(b, vm, a))
+        return;
+    int n = bas_arg_check(a, 1, 2);
+    if (n == 2) {
+        size_t l;
+        const char *t = bas_arg_text(a, 1, &l);
+        if (!t || toupper((unsigned char)t[0]) != 'R')
+            bas_error(vm, "Invalid syntax");
+    } else if (!bas_at_prompt(vm)) {
+        bas_error(vm, "Invalid in a program");
+    }
+    size_t nlen;
+    const char *name = bas_arg_str(a, 0, &nlen);
+    if (n == 1) /* at a prompt without the prompt's own LOAD (a test rig) */
         bas_error(vm, "LOAD of a program works at the prompt (raymite --prompt)");
+    bind_run_file(b, vm, name, nlen);
 }
 
+/* SAVE f$ in a program run without the prompt: the program in memory,
+ * the one running, as its text (".bas" added). */
 static void cmd_save(bas_vm *vm, bas_args *a, void *ud)
 {
-    if (!bind_save_image(ud, vm, a))
-        bas_error(vm, "SAVE of the program works at the prompt (raymite --prompt)");
+    bind_ctx *b = ud;
+    if (bind_save_image(b, vm, a))
+        return;
+    bas_arg_check(a, 1, 1);
+    size_t nlen;
+    const char *name = bas_arg_str(a, 0, &nlen);
+    int drive;
+    FILE *f = bind_file_create(b, name, nlen, ".bas", (int64_t)b->prog_len, &drive);
+    size_t w = b->prog_len ? fwrite(b->prog_text, 1, b->prog_len, f) : 0;
+    if (fclose(f) != 0 || w != b->prog_len)
+        bind_fs_fail(b, FS_ERR_IO, drive);
 }
 
 int bind_image_register(bind_ctx *b, bas_vm *vm)

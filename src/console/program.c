@@ -262,8 +262,10 @@ static void cmd_load(bas_vm *vm, bas_args *a, void *ud)
         size_t l;
         const char *t = bas_arg_text(a, 1, &l);
         if (!(l == 1 && toupper((unsigned char)t[0]) == 'R'))
-            bas_error(vm, "Syntax");
+            bas_error(vm, "Invalid syntax"); /* the firmware's SyntaxError() */
         run = 1;
+    } else if (!bas_at_prompt(vm)) {
+        bas_error(vm, "Invalid in a program"); /* only LOAD f$, R runs on */
     }
     load_file(c, vm, a);
     c->cmdline[0] = 0;

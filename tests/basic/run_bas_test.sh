@@ -30,6 +30,10 @@ want_status=0
 # time.
 stdin=/dev/null
 [ -f "$dir/$name.stdin" ] && stdin="$dir/$name.stdin"
+# The flash slots and the LIBRARY live in XDG_STATE_HOME: never the user's,
+# whose library would run before every test program.
+XDG_STATE_HOME="$outdir/state"
+export XDG_STATE_HOME
 if [ -f "$dir/$name.keys" ]; then
     # shellcheck disable=SC2086
     "$raymite" --headless $args --keys "$(cat "$dir/$name.keys")" "$bas" \

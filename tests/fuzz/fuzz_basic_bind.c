@@ -24,6 +24,8 @@ typedef struct fuzz_bind {
     bas_vm *vm;
     bool live; /* b holds a bind_init'ed context */
     char root[200], dir[2][220]; /* the drives' temporary folders */
+    char state[220];             /* XDG_STATE_HOME: the flash slots and the
+                                    library, never the user's */
 } fuzz_bind;
 
 /* A fresh context registered on fb->vm; false when out of memory (the
@@ -66,6 +68,9 @@ static void *bind_setup(bas_vm *vm, int *failed)
         snprintf(fb->dir[d], sizeof fb->dir[d], "%s/%c", fb->root, 'A' + d);
         mkdir(fb->dir[d], 0700);
     }
+    snprintf(fb->state, sizeof fb->state, "%s/S", fb->root);
+    mkdir(fb->state, 0700);
+    setenv("XDG_STATE_HOME", fb->state, 1);
     if (!fresh(fb))
         *failed = 1;
     return fb;
@@ -83,6 +88,18 @@ static void bind_teardown(void *ctx)
     }
     rmdir(fb->dir[0]);
     rmdir(fb->dir[1]);
+    char p[300];
+    for (int n = 1; n <= 3; n++) /* what FLASH DISK LOAD may have left */
+        for (int k = 0; k < 3; k++) {
+            snprintf(p, sizeof p, "%s/raymite/flash/slot%d.%s", fb->state, n,
+                     k == 0 ? "bas" : k == 1 ? "bin" : "lib");
+            unlink(p);
+        }
+    snprintf(p, sizeof p, "%s/raymite/flash", fb->state);
+    rmdir(p);
+    snprintf(p, sizeof p, "%s/raymite", fb->state);
+    rmdir(p);
+    rmdir(fb->state);
     rmdir(fb->root);
     free(fb);
 }

@@ -65,6 +65,8 @@ typedef struct bind_ctx {
     char *prog_text;     /* the program running now, as loaded (RUN alone); owned */
     size_t prog_len;
     char cmdline[256];   /* MM.CMDLINE$ (cmd_chain.c) */
+    char current[FS_NAME_MAX + 4]; /* MM.INFO$(CURRENT): the program's file
+                                      as "B:/dir/f.bas", "" = NONE */
     int64_t persistent;  /* SAVE PERSISTENT's value: kept while raymite
                             runs, as the device keeps it across a reset
                             but not a power cycle (cmd_context.c) */

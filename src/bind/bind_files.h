@@ -48,6 +48,12 @@ char *bind_file_read_all(bind_ctx *b, const char *name, size_t len, const char *
 char *bind_file_path(bind_ctx *b, const char *name, size_t len, int must_exist,
                      const char *ext);
 
+/* MM.INFO$(CURRENT) / MM.INFO$(PATH): the program in memory came from
+ * file name (len bytes, ext appended as bind_file_open does; already
+ * resolved when this is called after reading it); NULL: from no file
+ * (NEW, AUTOSAVE, EDIT, a flash slot), NONE. Never raises. */
+void bind_set_current(bind_ctx *b, const char *name, size_t len, const char *ext);
+
 /* ---- the file table (files.c) ------------------------------------------ */
 
 /* Registers DRIVE, CWD$, CHDIR, MKDIR, RMDIR, DIR$, FILES, KILL, RENAME,

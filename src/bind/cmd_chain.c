@@ -51,6 +51,7 @@ static void replace(bind_ctx *b, bas_vm *vm, bas_args *a, int keep)
     size_t len;
     if (name) {
         text = read_program(b, name, nlen, &len);
+        bind_set_current(b, name, nlen, ".bas");
     } else { /* RUN alone: the program in memory again */
         len = b->prog_len;
         text = malloc(len ? len : 1);
@@ -74,6 +75,7 @@ void bind_run_file(bind_ctx *b, bas_vm *vm, const char *name, size_t nlen)
 {
     size_t len;
     char *text = read_program(b, name, nlen, &len);
+    bind_set_current(b, name, nlen, ".bas");
     free(b->prog_text);
     b->prog_text = text;
     b->prog_len = len;

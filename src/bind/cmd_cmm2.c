@@ -50,6 +50,8 @@ char *bind_cmm2_read(bind_ctx *b, const char *name, size_t nlen, int message, si
     }
     char err[128];
     char *text = bind_files_cmm2_text(b, src, n, message, len, err, sizeof err);
+    if (text) /* named before the chdir: the current folder has moved */
+        snprintf(b->current, sizeof b->current, "%c:%s", 'A' + p.drive, p.rel);
     free(src);
     if (!text)
         bas_error(b->vm, "%s", err);

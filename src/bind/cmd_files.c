@@ -600,6 +600,41 @@ static bas_value info_drive(bas_vm *vm, bas_args *a, void *ud)
     return bas_string(ctx(ud)->fs.cur ? "B:" : "A:", 2);
 }
 
+/* MM.INFO$(CURRENT): the program's file, "NONE" when it came from none */
+static bas_value info_current(bas_vm *vm, bas_args *a, void *ud)
+{
+    (void)vm, (void)a;
+    bind_ctx *b = ctx(ud);
+    if (!b->current[0])
+        return bas_string("NONE", 4);
+    return bas_string(b->current, strlen(b->current));
+}
+
+/* MM.INFO$(PATH): its folder, ending in "/" */
+static bas_value info_path(bas_vm *vm, bas_args *a, void *ud)
+{
+    (void)vm, (void)a;
+    bind_ctx *b = ctx(ud);
+    const char *slash = strrchr(b->current, '/');
+    if (!b->current[0] || !slash)
+        return bas_string("NONE", 4);
+    return bas_string(b->current, (size_t)(slash - b->current) + 1);
+}
+
+/* MM.INFO$(SDCARD): B: is the card; the firmware says "Ready" or, when
+ * it cannot be used, "Not present" (the manual's upper-case list is not
+ * what 6.03 returns) */
+static bas_value info_sdcard(bas_vm *vm, bas_args *a, void *ud)
+{
+    (void)vm, (void)a;
+    bind_ctx *b = ctx(ud);
+    fs_path root = {1, "/"};
+    fs_info st;
+    if (fs_stat(&b->fs, &root, &st) == FS_OK && st.is_dir)
+        return bas_string("Ready", 5);
+    return bas_string("Not present", 11);
+}
+
 int bind_files_register(bind_ctx *b, bas_vm *vm)
 {
     if (bas_add_info(vm, "EXISTS FILE", info_exists_file, b) ||
@@ -607,7 +642,10 @@ int bind_files_register(bind_ctx *b, bas_vm *vm)
         bas_add_info(vm, "FILESIZE", info_filesize, b) ||
         bas_add_info(vm, "FREE SPACE", info_free_space, b) ||
         bas_add_info(vm, "DISK SIZE", info_disk_size, b) ||
-        bas_add_info(vm, "DRIVE", info_drive, b))
+        bas_add_info(vm, "DRIVE", info_drive, b) ||
+        bas_add_info(vm, "CURRENT", info_current, b) ||
+        bas_add_info(vm, "PATH", info_path, b) ||
+        bas_add_info(vm, "SDCARD", info_sdcard, b))
         return -1;
     if (bas_add_command(vm, "DRIVE", cmd_drive, b) ||
         bas_add_function(vm, "CWD$", fun_cwd, b, BAS_FN_BARE) ||

@@ -325,6 +325,8 @@ static void run_slot(bind_ctx *b, bas_vm *vm, bas_args *a, int keep)
     b->prog_text = prog;
     b->prog_len = tlen;
     flash_of(b)->loaded_from = n; /* MM.INFO(FLASH) */
+    if (n)
+        bind_set_current(b, NULL, 0, NULL);
     if (!keep) { /* ClearRuntime: files closed, a fresh start */
         b->cmdline[0] = 0;
         bind_files_close_all(b);

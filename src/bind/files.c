@@ -1,6 +1,7 @@
 /* files.c - the bind side of src/fs: BASIC names to drive paths with the
  * firmware's errors raised (bind_files.h), the drive folders of a run, and
  * the table of open files that program end flushes and closes. */
+#define _DEFAULT_SOURCE /* realpath */
 #define _POSIX_C_SOURCE 200809L
 #include "bind_files.h"
 #include "files_int.h"
@@ -88,6 +89,28 @@ char *bind_file_path(bind_ctx *b, const char *name, size_t len, int must_exist,
     return h;
 }
 
+void bind_set_current(bind_ctx *b, const char *name, size_t len, const char *ext)
+{
+    b->current[0] = 0;
+    if (!name)
+        return;
+    char buf[FS_NAME_MAX + 16];
+    if (ext && len <= FS_NAME_MAX && !memchr(name, 0, len)) {
+        size_t i = len;
+        while (i > 0 && name[i - 1] != '/' && name[i - 1] != '\\' && name[i - 1] != '.')
+            i--;
+        if (i == 0 || name[i - 1] != '.') {
+            memcpy(buf, name, len);
+            strcpy(buf + len, ext);
+            name = buf;
+            len += strlen(ext);
+        }
+    }
+    fs_path p;
+    if (fs_parse(&b->fs, name, len, &p) == FS_OK)
+        snprintf(b->current, sizeof b->current, "%c:%s", 'A' + p.drive, p.rel);
+}
+
 bind_files *bind_files_of(bind_ctx *b)
 {
     if (!b->files) {
@@ -163,5 +186,23 @@ int bind_files_set_drives(bind_ctx *b, const char *prog_path, const char *dir_a,
         } /* else A: has no folder: using it says so */
     }
     b->fs.cur = 1;
+    b->current[0] = 0;
+    if (prog_path && !r) { /* MM.INFO$(CURRENT): the program's name on B: */
+        char *hp = realpath(prog_path, NULL);
+        char *hb = realpath(dir_b ? dir_b : ".", NULL);
+        if (hp && !dir_b) { /* B: is the program's folder */
+            free(hb);
+            hb = strdup(hp);
+            char *s = hb ? strrchr(hb, '/') : NULL;
+            if (s)
+                s == hb ? (void)(s[1] = 0) : (void)(*s = 0);
+        }
+        size_t n = hb ? strlen(hb) : 0;
+        if (hp && hb && strncmp(hp, hb, n) == 0 && (hp[n] == '/' || (n == 1 && hb[0] == '/')))
+            if (strlen(hp + n) <= FS_NAME_MAX)
+                snprintf(b->current, sizeof b->current, "B:%s%s", n == 1 ? "/" : "", hp + n);
+        free(hp);
+        free(hb);
+    }
     return r ? -1 : 0;
 }

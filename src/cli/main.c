@@ -82,7 +82,7 @@ static int run_cli(int argc, char **argv, cli_opts *o)
     }
     bind_ctx b;
     if (bind_init(&b) || bind_set_program_path(&b, o->prog ? o->prog : "./prompt") ||
-        bind_files_set_drives(&b, o->prog ? o->prog : "./prompt", o->drive[0], o->drive[1])) {
+        bind_files_set_drives(&b, o->prog, o->drive[0], o->drive[1])) {
         free(src);
         bind_free(&b);
         fprintf(stderr, "raymite: out of memory\n");

@@ -210,6 +210,7 @@ static void load_file(console *c, bas_vm *vm, bas_args *a)
     free(text);
     if (bad)
         bas_error(vm, "Not enough memory");
+    bind_set_current(c->cfg.bind, name, nlen, ".bas");
     con_saved_vars_clear(); /* a new program: the saved variables go */
 }
 
@@ -247,6 +248,7 @@ static void cmd_new(bas_vm *vm, bas_args *a, void *ud)
     }
     c->prog_len = 0;
     c->dirty = 1;
+    bind_set_current(c->cfg.bind, NULL, 0, NULL);
     con_saved_vars_clear();
     stop_for(c, vm, ACT_CLEARED);
 }
@@ -291,6 +293,7 @@ static void cmd_autosave(bas_vm *vm, bas_args *a, void *ud)
         (void)(bas_arg_word(a, "CRUNCH") || bas_arg_word(a, "C"));
     if (!bas_arg_empty(a))
         bas_error(vm, "Syntax");
+    bind_set_current(c->cfg.bind, NULL, 0, NULL);
     stop_for(c, vm, ACT_AUTOSAVE);
 }
 
@@ -311,6 +314,7 @@ static void cmd_edit(bas_vm *vm, bas_args *a, void *ud)
         const char *t = bas_arg_text(a, 0, &l);
         bas_error(vm, "Unexpected text: %.*s", (int)l, t ? t : "");
     }
+    bind_set_current(c->cfg.bind, NULL, 0, NULL);
     stop_for(c, vm, ACT_EDIT);
 }
 

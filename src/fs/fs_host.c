@@ -429,7 +429,7 @@ fs_err fs_copy(fs_ctx *fs, const fs_path *from, const fs_path *to)
     FILE *in = fs_open(fs, from, "r", &e);
     if (!in)
         return e;
-    char *ht;
+    char *ht = NULL; /* map leaves it unset when it fails */
     int ext;
     e = map(fs, to, &ht, &ext);
     if (!e && to->rel[1] == 0)

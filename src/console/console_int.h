@@ -115,6 +115,15 @@ int con_edit(console *c, const char *text, size_t len, size_t start_line, size_t
              char **out_text,
              size_t *out_len);
 
+/* ---- F12 / Ctrl-A in the editor (beautify.c) ---------------------------- */
+/* The text re-indented by its block structure (malloc'd, *out_len bytes),
+ * NULL when out of memory; keep_blanks: runs of blank lines become one,
+ * else they go. */
+char *con_beautify(const char *t, size_t n, int keep_blanks, size_t *out_len);
+/* Has the text a blank line that is not the one after an END SUB / END
+ * FUNCTION (the editor then asks whether to keep them)? */
+int con_beautify_stray_blanks(const char *t, size_t n);
+
 /* ---- colour coding (colour.c) and the editor's screen (edscreen.c) ---- */
 /* Colour classes: the editor's colours (OPTION COLOURCODE). */
 enum { CC_NORMAL, CC_COMMENT, CC_KEYWORD, CC_QUOTE, CC_NUMBER, CC_STATUS, CC_ERROR, CC_LINE,

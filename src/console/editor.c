@@ -29,6 +29,7 @@ typedef struct ed {
     char find[CON_LINE_MAX + 1];
     char msg[80];       /* shown on the status line until the next key */
     int last_key;
+    int foundit;        /* the last key found the search text: F8 may replace it */
 } ed;
 
 static int grow(ed *e, size_t need)
@@ -254,6 +255,7 @@ static void do_find(ed *e)
                 i++;
             if (i == len) {
                 e->cur = p;
+                e->foundit = 1;
                 return;
             }
         }
@@ -302,6 +304,11 @@ static int ctrl_key(int k)
     case 7: return KEY_SF3;     /* Ctrl-G */
     case 20: return KEY_F4;     /* Ctrl-T */
     case 25: return KEY_F5;     /* Ctrl-Y */
+    case 22: return KEY_F5;     /* Ctrl-V */
+    case 6: return KEY_F7;      /* Ctrl-F */
+    case 15: return KEY_F9;     /* Ctrl-O */
+    case 2: return KEY_F10;     /* Ctrl-B */
+    case 1: return KEY_F12;     /* Ctrl-A */
     default: return k;
     }
 }
@@ -320,6 +327,130 @@ static size_t long_line(const ed *e)
     return 0;
 }
 
+/* ---- import, export, beautify (F9, F10, F12) ---------------------------- */
+
+/* A file name typed on the status line, on the drives (src/fs): 0 and the
+ * path, or -1 (cancelled or a bad name: the message is set). ext: ".bas"
+ * appended when the name has no extension (always, or only when the file
+ * is not there: import). */
+static int ask_file(ed *e, const char *prompt, int only_if_missing, fs_path *out)
+{
+    char buf[CON_LINE_MAX + 8];
+    int r = ask(e, prompt, buf, CON_LINE_MAX + 1);
+    if (r <= 0)
+        return -1;
+    fs_ctx *fs = &e->c->cfg.bind->fs;
+    if (fs_parse(fs, buf, (size_t)r, out) != FS_OK) {
+        snprintf(e->msg, sizeof e->msg, " FILE NOT FOUND ");
+        return -1;
+    }
+    const char *base = fs_basename(out);
+    fs_info inf;
+    if (!strchr(base, '.') && (!only_if_missing || fs_stat(fs, out, &inf) != FS_OK)) {
+        size_t l = strlen(out->rel);
+        if (l + 4 <= FS_NAME_MAX)
+            memcpy(out->rel + l, ".bas", 5);
+    }
+    return 0;
+}
+
+static void import_file(ed *e)
+{
+    fs_path p;
+    if (ask_file(e, "Import file: ", 1, &p))
+        return;
+    fs_ctx *fs = &e->c->cfg.bind->fs;
+    fs_err err;
+    fs_info inf;
+    if (fs_stat(fs, &p, &inf) != FS_OK || inf.is_dir) {
+        snprintf(e->msg, sizeof e->msg, " FILE NOT FOUND ");
+        return;
+    }
+    FILE *f = fs_open(fs, &p, "r", &err);
+    size_t len = 0;
+    char *t = f ? fs_read_stream(f, &len) : NULL;
+    if (f)
+        fclose(f);
+    if (!t) {
+        snprintf(e->msg, sizeof e->msg, " CANNOT OPEN FILE ");
+        return;
+    }
+    size_t k = 0; /* carriage returns are left out */
+    for (size_t i = 0; i < len; i++)
+        if (t[i] != '\r')
+            t[k++] = t[i];
+    if (k && insert_text(e, e->cur, t, k)) {
+        free(t);
+        snprintf(e->msg, sizeof e->msg, " OUT OF MEMORY ");
+        return;
+    }
+    free(t);
+    snprintf(e->msg, sizeof e->msg, " IMPORTED %zu CHARS ", k);
+}
+
+/* n characters of s to a file, lines ending CR LF */
+static void export_text(ed *e, const char *s, size_t n)
+{
+    fs_path p;
+    if (ask_file(e, "Export to file: ", 0, &p))
+        return;
+    fs_err err;
+    FILE *f = fs_open(&e->c->cfg.bind->fs, &p, "w", &err);
+    if (!f) {
+        snprintf(e->msg, sizeof e->msg, " CANNOT CREATE FILE ");
+        return;
+    }
+    int bad = 0;
+    for (size_t i = 0; i < n && !bad; i++)
+        bad = (s[i] == '\n' && fputc('\r', f) == EOF) || fputc(s[i], f) == EOF;
+    if (fclose(f) != 0 || bad) {
+        snprintf(e->msg, sizeof e->msg, " CANNOT CREATE FILE ");
+        return;
+    }
+    snprintf(e->msg, sizeof e->msg, " EXPORTED %zu CHARS ", n);
+}
+
+static void beautify(ed *e)
+{
+    int keep = 0;
+    if (con_beautify_stray_blanks(e->t, e->n)) {
+        snprintf(e->msg, sizeof e->msg, " KEEP BLANK LINES? (Y/N) ");
+        draw(e);
+        for (;;) {
+            int k = con_key(e->c);
+            if (k == 'y' || k == 'Y' || k == '\r' || k == '\n') {
+                keep = 1;
+                break;
+            }
+            if (k == 'n' || k == 'N')
+                break;
+            if (k == 27 || k == CON_EOF) {
+                e->msg[0] = 0;
+                return;
+            }
+        }
+        e->msg[0] = 0;
+    }
+    size_t len;
+    char *t = con_beautify(e->t, e->n, keep, &len);
+    if (!t) {
+        snprintf(e->msg, sizeof e->msg, " OUT OF MEMORY ");
+        return;
+    }
+    if (grow(e, len + 2)) {
+        free(t);
+        snprintf(e->msg, sizeof e->msg, " OUT OF MEMORY ");
+        return;
+    }
+    memcpy(e->t, t, len);
+    e->n = len;
+    free(t);
+    if (e->n == 0 || e->t[e->n - 1] != '\n')
+        e->t[e->n++] = '\n';
+    e->changed = 1;
+    e->cur = e->top = 0; /* the cursor at the start, as on the device */
+}
+
 /* Returns the exit key: KEY_F1 (save), KEY_F2 (save and run), 27 (abandon). */
 static int edit_loop(ed *e)
 {
@@ -330,6 +461,8 @@ static int edit_loop(ed *e)
         if (k == CON_EOF)
             return 27;
         k = ctrl_key(k);
+        if (k != KEY_F7 && k != KEY_F8)
+            e->foundit = 0; /* a replace must follow the find at once */
         int twice = k == e->last_key;
         e->last_key = k;
         size_t ls = line_start(e, e->cur), le = line_end(e, e->cur);
@@ -338,6 +471,13 @@ static int edit_loop(ed *e)
             switch (k) {
             case 27: e->mark = 0; continue;
             case KEY_F4: case KEY_F5: case KEY_DEL: mark_end(e, k); continue;
+            case KEY_F10: { /* the marked text to a file, the clipboard untouched */
+                size_t lo = e->mark_at < e->cur ? e->mark_at : e->cur;
+                size_t hi = e->mark_at < e->cur ? e->cur : e->mark_at;
+                export_text(e, e->t + lo, hi - lo);
+                e->mark = 0;
+                continue;
+            }
             default: break;
             }
         }
@@ -368,9 +508,51 @@ static int edit_loop(ed *e)
             e->mark_at = e->cur;
             break;
         case KEY_F5:
-            if (e->clip && !insert_text(e, e->cur, e->clip, e->nclip))
+            if (!e->clip || !e->nclip)
+                snprintf(e->msg, sizeof e->msg, " CLIPBOARD IS EMPTY ");
+            else if (!insert_text(e, e->cur, e->clip, e->nclip))
                 e->cur += e->nclip;
             break;
+        case KEY_F7: { /* the replacement text becomes the clipboard */
+            char buf[CON_LINE_MAX + 1];
+            int r = ask(e, "Replace: ", buf, sizeof buf);
+            if (r <= 0)
+                break;
+            char *nc = malloc((size_t)r);
+            if (!nc)
+                break;
+            memcpy(nc, buf, (size_t)r);
+            free(e->clip);
+            e->clip = nc;
+            e->nclip = (size_t)r;
+        }
+            /* fall through */
+        case KEY_F8: /* the text found replaced by the clipboard */
+            if (!e->foundit) {
+                snprintf(e->msg, sizeof e->msg, " NOTHING TO REPLACE ");
+                break;
+            }
+            if (!e->clip || !e->nclip) {
+                snprintf(e->msg, sizeof e->msg, " CLIPBOARD IS EMPTY ");
+                break;
+            }
+            {
+                size_t fl = strlen(e->find);
+                if (e->cur + fl > e->n)
+                    fl = e->n - e->cur;
+                delete_text(e, e->cur, fl);
+                if (!insert_text(e, e->cur, e->clip, e->nclip))
+                    e->cur += e->nclip;
+            }
+            break;
+        case KEY_F9: import_file(e); break;
+        case KEY_F10:
+            if (!e->clip || !e->nclip)
+                snprintf(e->msg, sizeof e->msg, " CLIPBOARD IS EMPTY ");
+            else
+                export_text(e, e->clip, e->nclip);
+            break;
+        case KEY_F12: beautify(e); break;
         case KEY_F3: {
             char buf[CON_LINE_MAX + 1];
             int r = ask(e, "Find (Use SHIFT-F3 to repeat): ", buf, sizeof buf);
@@ -381,7 +563,7 @@ static int edit_loop(ed *e)
             do_find(e);
             break;
         }
-        case KEY_SF3: do_find(e); break;
+        case KEY_SF3: case KEY_F6: do_find(e); break;
         case KEY_DEL:
             if (e->mark)
                 break;

@@ -41,3 +41,7 @@ set_tests_properties(console.continue_tty PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE
 add_test(NAME console.fm COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/fm.sh
                                  $<TARGET_FILE:raymite> ${CMAKE_CURRENT_BINARY_DIR}/out)
 set_tests_properties(console.fm PROPERTIES TIMEOUT 90 SKIP_RETURN_CODE 77)
+
+add_test(NAME console.edit_keys COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/edit_keys.sh
+                                        $<TARGET_FILE:raymite> ${CMAKE_CURRENT_BINARY_DIR}/out)
+set_tests_properties(console.edit_keys PROPERTIES TIMEOUT 90 SKIP_RETURN_CODE 77)

@@ -11,7 +11,7 @@ target_sources(raymite_bind PRIVATE cmd_shapes.c cmd_image.c cmd_display.c)
 # issue 14's TILEMAP (tile sets from the flash slots of flash.c) and DRAW3D
 target_sources(raymite_bind PRIVATE cmd_tilemap.c cmd_draw3d.c)
 # issue 13: FRAME and FRAME()
-target_sources(raymite_bind PRIVATE cmd_frame.c fun_frame.c)
+target_sources(raymite_bind PRIVATE cmd_frame.c fun_frame.c cmd_framebuffer_lcd.c)
 target_include_directories(raymite_bind PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(raymite_bind
   PUBLIC raymite_basic raymite_gfx raymite_platform raymite_engine raymite_audio raymite_decode

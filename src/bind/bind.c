@@ -146,6 +146,7 @@ void bind_program_end(bind_ctx *b)
     tilemap_reset(b);
     gfx_3d_close_all(&b->d3); /* the firmware's CloseAllFiles closes them */
     gfx_frame_close(&b->frame); /* CloseAllFiles closes the frame too */
+    b->merge_on = false;        /* END stops a continuous MERGE */
     gfx_blits_reset(&b->blits);
     ray_shutdown(&b->ray);
 }
@@ -185,6 +186,7 @@ plat_stop bind_check_stop(bind_ctx *b)
         return PLAT_RUNNING;
     bind_play_poll(b);
     bind_pad_poll(b);
+    bind_merge_poll(b);
     bind_mouse_poll(b);
     plat_stop s = plat_stop_reason(b->plat);
     if (s != PLAT_RUNNING && b->vm)

@@ -72,6 +72,12 @@ typedef struct bind_ctx {
     int64_t *tm_data;    /* TILEMAP's DATA being read (freed at program end) */
     gfx_3d d3;           /* DRAW3D objects and cameras (cmd_draw3d.c) */
     gfx_frame frame;     /* FRAME's cells and panels (cmd_frame.c) */
+    /* FRAMEBUFFER MERGE col, R on an LCD edition: the device's second CPU
+     * merging F and L onto the panel continuously, here at polls once
+     * due_ms is reached (cmd_framebuffer_lcd.c) */
+    bool merge_on;
+    int merge_colour;
+    double merge_rate_ms, merge_due_ms;
     /* The serial console: bytes the firmware sends to the serial port
      * only, whatever OPTION CONSOLE says (FRAME's VT100 rendering). The
      * embedder sets it (the CLI: stdout); NULL drops them. */

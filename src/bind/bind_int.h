@@ -48,6 +48,11 @@ int bind_chain_register(bind_ctx *b, bas_vm *vm);
 int bind_image_register(bind_ctx *b, bas_vm *vm); /* cmd_image.c: SAVE */
 int bind_tilemap_register(bind_ctx *b, bas_vm *vm); /* cmd_tilemap.c: TILEMAP, TILEMAP() */
 int bind_draw3d_register(bind_ctx *b, bas_vm *vm);  /* cmd_draw3d.c: DRAW3D, DRAW3D() */
+/* FRAMEBUFFER on an LCD edition (cmd_framebuffer_lcd.c: the non-VGA
+ * firmware's forms and messages, MERGE and SYNC) and its continuous
+ * merge, run from bind_check_stop. */
+void bind_framebuffer_lcd(bas_vm *vm, bas_args *a, bind_ctx *b);
+void bind_merge_poll(bind_ctx *b);
 int bind_frame_register(bind_ctx *b, bas_vm *vm);   /* cmd_frame.c: FRAME, FRAME() */
 int bind_frame_fun_register(bind_ctx *b, bas_vm *vm); /* fun_frame.c: FRAME() */
 /* FRAME(INKEY)'s cursor blink at screen cell (x, y) (cmd_frame.c). */

@@ -85,8 +85,10 @@ static void fb_close(bas_vm *vm, bas_args *a, bind_ctx *b)
 static void cmd_framebuffer(bas_vm *vm, bas_args *a, void *ud)
 {
     bind_ctx *b = ctx(ud);
-    if (b->gfx.edition == GFX_ED_LCD) /* 4-bit buffers over an RGB565 panel */
-        bas_error(vm, "FRAMEBUFFER on an LCD panel is not supported yet (raymite)");
+    if (b->gfx.edition == GFX_ED_LCD) { /* 4-bit buffers over an RGB565 panel */
+        bind_framebuffer_lcd(vm, a, b);
+        return;
+    }
     if (bas_arg_word(a, "CREATE"))
         fb_create(vm, a, b);
     else if (bas_arg_word(a, "LAYER"))

@@ -9,7 +9,7 @@ target_sources(raymite_gfx PRIVATE arc.c tiles.c bmp_save.c bmp_load.c)
 # issue 14's TILEMAP and DRAW3D engines
 target_sources(raymite_gfx PRIVATE tilemap.c draw3d.c blit_mem.c)
 # issue 13: FRAME's character cells
-target_sources(raymite_gfx PRIVATE frame.c)
+target_sources(raymite_gfx PRIVATE frame.c fb_lcd.c)
 target_include_directories(raymite_gfx PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                               ${CMAKE_CURRENT_SOURCE_DIR}/../../include)
 target_link_libraries(raymite_gfx PUBLIC m PRIVATE raymite_warnings)

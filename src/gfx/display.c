@@ -210,7 +210,7 @@ gfx_status gfx_fb_create(gfx_state *gs, gfx_buf which)
         return GFX_ERR_BAD_BUFFER;
     if (gs->buf[which])
         return which == GFX_BUF_F ? GFX_ERR_FB_EXISTS : GFX_ERR_FB2_EXISTS;
-    gs->buf[which] = fresh(gs, gs->bytes);
+    gs->buf[which] = fresh(gs, gfx_buf_bytes(gs, which));
     return gs->buf[which] ? GFX_OK : GFX_ERR_NO_MEMORY;
 }
 
@@ -221,7 +221,7 @@ gfx_status gfx_fb_layer(gfx_state *gs, bool top, int transparent)
         return GFX_ERR_RANGE;
     if (gs->buf[which])
         return GFX_ERR_FB_EXISTS;
-    uint8_t *p = fresh(gs, gs->bytes);
+    uint8_t *p = fresh(gs, gfx_buf_bytes(gs, which));
     if (!p)
         return GFX_ERR_NO_MEMORY;
     gs->buf[which] = p;
@@ -258,7 +258,10 @@ gfx_status gfx_fb_copy(gfx_state *gs, gfx_buf from, gfx_buf to, bool *to_n)
         *to_n = false;
     if (src == dst)
         return GFX_ERR_SAME_BUFFER;
-    memcpy(gs->buf[dst], gs->buf[src], gs->bytes);
+    if (gs->edition == GFX_ED_LCD)
+        gfx_lcd_copy(gs, src, dst);
+    else
+        memcpy(gs->buf[dst], gs->buf[src], gs->bytes);
     if (gfx_buf_shown(dst))
         gs->n_drawn = true;
     if (dst == GFX_BUF_N) {
@@ -332,8 +335,11 @@ gfx_status gfx_blit(gfx_state *gs, gfx_buf from, gfx_buf to, int xin, int yin,
         for (long long i = 0; i < cw; i++) {
             long long ii = back_x ? cw - 1 - i : i;
             gfx_ink v = gfx_surf_get(&s, (int)(x0 + ii), (int)(y0 + jj));
-            if ((long)v != skipv)
-                gfx_surf_put(&d, (int)(x1 + ii), (int)(y1 + jj), v);
+            if ((long)v == skipv)
+                continue;
+            if (s.fmt != d.fmt) /* an LCD's 4-bit buffer and its panel */
+                v = gfx_surf_colour(&d, (int32_t)gfx_fmt_read(s.fmt, v));
+            gfx_surf_put(&d, (int)(x1 + ii), (int)(y1 + jj), v);
         }
     }
     return GFX_OK;
@@ -401,8 +407,9 @@ void gfx_composite_rgb(const gfx_state *gs, const uint8_t pal16[16][3],
     }
     gfx_surf n = gfx_surf_of(gs, GFX_BUF_N), none = n;
     none.p = NULL;
-    gfx_surf l = gs->buf[GFX_BUF_L] ? gfx_surf_of(gs, GFX_BUF_L) : none;
-    gfx_surf t = gs->buf[GFX_BUF_T] ? gfx_surf_of(gs, GFX_BUF_T) : none;
+    bool lcd = gs->edition == GFX_ED_LCD; /* its layer is only a buffer */
+    gfx_surf l = gs->buf[GFX_BUF_L] && !lcd ? gfx_surf_of(gs, GFX_BUF_L) : none;
+    gfx_surf t = gs->buf[GFX_BUF_T] && !lcd ? gfx_surf_of(gs, GFX_BUF_T) : none;
     for (int y = 0; y < gs->vres; y++)
         for (int x = 0; x < gs->hres; x++)
             out[(size_t)y * (size_t)gs->hres + (size_t)x] =
@@ -415,8 +422,9 @@ void gfx_composite(const gfx_state *gs, uint8_t *out)
     if (gs->bpp > 4) { /* the nearest of the 16 colours, for 4-bit users */
         gfx_surf n = gfx_surf_of(gs, GFX_BUF_N), none = n;
         none.p = NULL;
-        gfx_surf l = gs->buf[GFX_BUF_L] ? gfx_surf_of(gs, GFX_BUF_L) : none;
-        gfx_surf t = gs->buf[GFX_BUF_T] ? gfx_surf_of(gs, GFX_BUF_T) : none;
+        bool lcd = gs->edition == GFX_ED_LCD;
+        gfx_surf l = gs->buf[GFX_BUF_L] && !lcd ? gfx_surf_of(gs, GFX_BUF_L) : none;
+        gfx_surf t = gs->buf[GFX_BUF_T] && !lcd ? gfx_surf_of(gs, GFX_BUF_T) : none;
         memset(out, 0, row_bytes * (size_t)gs->vres);
         for (int y = 0; y < gs->vres; y++)
             for (int x = 0; x < gs->hres; x++) {

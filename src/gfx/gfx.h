@@ -217,6 +217,16 @@ gfx_buf gfx_fb_resolve(const gfx_state *gs, gfx_buf which);
  * option's wait is the platform's (plat_frame_wait). */
 gfx_status gfx_fb_copy(gfx_state *gs, gfx_buf from, gfx_buf to, bool *to_n);
 
+/* The LCD editions' FRAMEBUFFER (the firmware's non-VGA build): F and L
+ * hold RGB121 nibbles over the RGB565 panel N and are never composited
+ * onto it. gfx_lcd_copy copies a whole existing buffer into another
+ * (from != to), converting as the device does: a nibble to the panel as
+ * its palette colour, a panel pixel to the RGB121 index of the colour it
+ * reads back. gfx_lcd_merge is FRAMEBUFFER MERGE: N becomes F with every
+ * pixel of L that is not `colour` (0..15) on top; F and L must exist. */
+void gfx_lcd_copy(gfx_state *gs, gfx_buf from, gfx_buf to);
+void gfx_lcd_merge(gfx_state *gs, int colour);
+
 /* FRAMEBUFFER CLOSE which (F, L, T or 2; GFX_ERR_BAD_BUFFER for N): frees
  * it if it exists (no error otherwise); a write target that was the freed
  * buffer reverts to N. [compat] the firmware swaps L and T here; we close

@@ -30,6 +30,19 @@ gfx_surf gfx_surf_of(const gfx_state *gs, gfx_buf b);
 /* The write target's surface; marks N drawn when the target is shown. */
 gfx_surf gfx_surf_target(gfx_state *gs);
 
+/* On an LCD edition the framebuffers F and L are RGB121 nibbles over the
+ * RGB565 panel, as on the device; not composited onto the screen. */
+static inline bool gfx_lcd_buffer(const gfx_state *gs, gfx_buf b)
+{
+    return gs->edition == GFX_ED_LCD && b != GFX_BUF_N;
+}
+/* The bytes of buffer b (gs->bytes, or an LCD buffer's nibbles). */
+static inline size_t gfx_buf_bytes(const gfx_state *gs, gfx_buf b)
+{
+    return gfx_lcd_buffer(gs, b) ? (size_t)((gs->hres + 1) / 2) * (size_t)gs->vres
+                                 : gs->bytes;
+}
+
 /* A pixel as stored: 0/1 (MODE 1), a 4-bit RGB121 index, an RGB332 byte
  * or an RGB555 / RGB565 word. */
 typedef uint32_t gfx_ink;

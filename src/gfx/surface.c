@@ -6,6 +6,11 @@
 
 gfx_surf gfx_surf_of(const gfx_state *gs, gfx_buf b)
 {
+    if (gfx_lcd_buffer(gs, b)) { /* the LCD builds' 4-bit F and L */
+        gfx_surf s = {gs->buf[b], gs->hres, gs->vres, (gs->hres + 1) / 2, 4,
+                      GFX_FMT_121, NULL, NULL, 0, 0, 0};
+        return s;
+    }
     gfx_surf s = {gs->buf[b], gs->hres, gs->vres, gs->stride, gs->bpp, gs->fmt,
                   gs->tile_fg, gs->tile_bg, gs->tiles_x, gs->tiles_y, gs->tile_h};
     return s;

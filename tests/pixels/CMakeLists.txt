@@ -77,3 +77,11 @@ if(Python3_Interpreter_FOUND)
                    $<TARGET_FILE:raymite>)
   set_tests_properties(pixels.blit_mem PROPERTIES TIMEOUT 120)
 endif()
+# FRAMEBUFFER on the LCD editions (COPY, MERGE, R, SYNC) against fb_lcd.py's
+# model of the manual's non-VGA entry
+if(Python3_Interpreter_FOUND)
+  add_test(NAME pixels.fb_lcd
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fb_lcd.py
+                   $<TARGET_FILE:raymite>)
+  set_tests_properties(pixels.fb_lcd PROPERTIES TIMEOUT 120)
+endif()

@@ -101,8 +101,8 @@ ERRORS = [
     (["--edition", "hdmi"], "RESOLUTION 999", "Error : Invalid resolution"),
     (["--edition", "hdmi"], "RESOLUTION 800, 315000", "Error : Invalid syntax"),
     (["--edition", "hdmi"], "RESOLUTION 640, 300000", "Error : Invalid speed"),
-    (["--edition", "picocalc"], "FRAMEBUFFER CREATE",
-     "Error : FRAMEBUFFER on an LCD panel is not supported yet (raymite)"),
+    (["--edition", "picocalc"], "FRAMEBUFFER WRITE L",
+     "Error : Layer buffer not created"),
 ]
 
 COLOURS = [0xFFFFFF, 0x000000, 0x123456, 0x89ABCD, 0xFF8000, 0x07E0F8, 0xFEFDFC,

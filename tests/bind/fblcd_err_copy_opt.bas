@@ -1,0 +1,3 @@
+' FRAMEBUFFER on an LCD panel: Invalid syntax
+FRAMEBUFFER CREATE
+FRAMEBUFFER COPY F, N, C

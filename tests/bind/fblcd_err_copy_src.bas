@@ -1,0 +1,2 @@
+' FRAMEBUFFER on an LCD panel: Source buffer not created
+FRAMEBUFFER COPY F, N

@@ -1,0 +1,3 @@
+' FRAMEBUFFER on an LCD panel: Framebuffer already exists
+FRAMEBUFFER CREATE
+FRAMEBUFFER CREATE

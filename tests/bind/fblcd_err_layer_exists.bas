@@ -1,0 +1,3 @@
+' FRAMEBUFFER on an LCD panel: Layer already exists
+FRAMEBUFFER LAYER
+FRAMEBUFFER LAYER

@@ -1,0 +1,3 @@
+' FRAMEBUFFER on an LCD panel: Framebuffer not created
+FRAMEBUFFER LAYER
+FRAMEBUFFER MERGE

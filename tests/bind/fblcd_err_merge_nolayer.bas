@@ -1,0 +1,3 @@
+' FRAMEBUFFER on an LCD panel: Layer not created
+FRAMEBUFFER CREATE
+FRAMEBUFFER MERGE

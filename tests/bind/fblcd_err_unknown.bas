@@ -1,0 +1,2 @@
+' FRAMEBUFFER on an LCD panel: Invalid syntax
+FRAMEBUFFER BOGUS

@@ -1,0 +1,2 @@
+' FRAMEBUFFER on an LCD panel: Frame buffer not created
+FRAMEBUFFER WRITE "f"

@@ -1,0 +1,2 @@
+' FRAMEBUFFER on an LCD panel: Layer buffer not created
+FRAMEBUFFER WRITE L

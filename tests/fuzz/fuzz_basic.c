@@ -212,6 +212,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (!failed) {
         bas_status st = bas_load(vm, (const char *)data, size, "fuzz.bas");
         check_result(&h, vm, st, lines);
+        if (st == BAS_OK)
+            for (int i = 0; i < h.n_ext; i++)
+                if (fuzz_basic_exts[i]->program)
+                    fuzz_basic_exts[i]->program(h.ext_ctx[i], (const char *)data, size);
         if (st == BAS_OK) {
             /* RUN twice: the second starts from RUN's fresh state, so it
              * must print exactly what the first did, unless a run read

@@ -4,7 +4,8 @@
  * file commands run on drives A: and B: in a temporary folder of this
  * process (the sandbox keeps them there), emptied before every RUN so that
  * two RUNs of a program see the same files. SPRITE LOAD's relative names
- * point into a folder that does not exist. Every RUN gets a fresh bind_ctx: the display mode and
+ * point into a folder that does not exist; a bare RUN runs the input again
+ * (the program in memory). Every RUN gets a fresh bind_ctx: the display mode and
  * font outlive a program, as on the device, and the harness wants two
  * RUNs of one program to print the same. */
 #define _POSIX_C_SOURCE 200809L
@@ -24,6 +25,8 @@ typedef struct fuzz_bind {
     bas_vm *vm;
     bool live; /* b holds a bind_init'ed context */
     char root[200], dir[2][220]; /* the drives' temporary folders */
+    const char *prog;            /* the program in memory: a bare RUN runs it */
+    size_t prog_len;
 } fuzz_bind;
 
 /* A fresh context registered on fb->vm; false when out of memory (the
@@ -39,7 +42,8 @@ static bool fresh(fuzz_bind *fb)
     }
     if (bind_set_program_path(&fb->b, "/nonexistent-raymite-fuzz/fuzz.bas") != 0 ||
         bind_files_set_drives(&fb->b, NULL, fb->dir[0], fb->dir[1]) != 0 ||
-        bind_register(&fb->b, fb->vm) != 0)
+        bind_register(&fb->b, fb->vm) != 0 ||
+        (fb->prog && bind_set_program_text(&fb->b, fb->prog, fb->prog_len, "") != 0))
         return false;
     fs_format(&fb->b.fs, 0); /* what the last RUN left */
     fs_format(&fb->b.fs, 1);
@@ -103,6 +107,15 @@ static void bind_after(void *ctx)
         bind_program_end(&fb->b);
 }
 
+static void bind_program(void *ctx, const char *text, size_t len)
+{
+    fuzz_bind *fb = ctx;
+    if (fb) {
+        fb->prog = text;
+        fb->prog_len = len;
+    }
+}
+
 static void bind_out(void *ctx, const char *text, size_t len)
 {
     fuzz_bind *fb = ctx;
@@ -127,5 +140,6 @@ const fuzz_basic_ext fuzz_basic_ext_bind = {
     .after_run = bind_after,
     .out = bind_out,
     .print_at = bind_at,
+    .program = bind_program,
     .budget = 3000,
 };

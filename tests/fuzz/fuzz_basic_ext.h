@@ -27,6 +27,9 @@ typedef struct fuzz_basic_ext {
     void (*after_run)(void *ctx);
     void (*out)(void *ctx, const char *text, size_t len);
     void (*print_at)(void *ctx, int x_px, int y_px);
+    /* Optional: the program's text once it loaded (valid until teardown),
+     * what a host keeps as "the program in memory" for a bare RUN. */
+    void (*program)(void *ctx, const char *text, size_t len);
     /* Statements a RUN may take with this extension (0: the harness's own
      * budget); an extension whose statements are costly (a RAY RENDER is a
      * whole frame) lowers it so one input stays fast. */

@@ -89,10 +89,14 @@ typedef struct tok {
     } v;
 } tok;
 
+/* TRACE LIST remembers this many lines (the firmware's TRACE_BUFF_SIZE) */
+#define BAS_TRACE_LINES 128
+
 /* tok.flags */
 #define TF_PAREN 1 /* TK_NAME directly followed by '(' (spaces allowed) */
 #define TF_DONE 2  /* v.j[0] cache filled */
 #define TF_DONE2 4 /* v.j[1] cache filled */
+#define TF_LSTART 8 /* the first token of a program line (TRACE, lib_trace.c) */
 
 /* Whether a token opens a bracket: '(' itself, or a built-in function
  * token that swallowed its '(' (TK_FN with TF_PAREN, "ABS("), whose ')'
@@ -474,6 +478,14 @@ struct bas_vm {
     int32_t cont_pc;     /* where CONTINUE resumes, -1 when it cannot */
     int32_t brk_pc;      /* the statement a break stopped before, or -1 */
 
+    /* TRACE (lib_trace.c): the last program lines entered, as pc + 1 of
+     * their first token (0: none yet), as the firmware logs them */
+    int32_t trace_ring[BAS_TRACE_LINES];
+    int trace_at;
+    int trace_on;
+    int trace_prompt; /* a prompt line has run on this VM (lib_trace.c) */
+    /* INTERRUPT (lib_trace.c): the routine's bas_arg_interrupt handle or -1 */
+    int soft_int;
     /* stops kept resumable inside a routine (susp.c) */
     catcher *blk_catch;  /* the innermost bas_exec_block's catcher, or NULL */
     int (*suspend)(void *ctx, bas_status why);
@@ -483,6 +495,24 @@ struct bas_vm {
     int frame_floor;     /* frames below belong to a kept stop: not unwound */
     uint32_t load_gen;   /* bumped by every bas_load */
 };
+
+/* ---- lib_trace.c ----------------------------------------------------------- */
+/* Execution entered a program line at pc (its first token, TF_LSTART):
+ * logs it for TRACE LIST and, with TRACE ON, prints "[N]". Inline so the
+ * statement loop pays one store a line while tracing is off. */
+void bas_trace_print(bas_vm *vm, int pc);
+static inline void bas_trace_line(bas_vm *vm, int pc)
+{
+    vm->trace_ring[vm->trace_at] = pc + 1;
+    vm->trace_at = (vm->trace_at + 1) & (BAS_TRACE_LINES - 1);
+    if (vm->trace_on)
+        bas_trace_print(vm, pc);
+}
+/* A new program: the logged lines belong to the old one. Returns whether
+ * the new one's lines are to be logged (bas_load marks them TF_LSTART): when
+ * its text mentions TRACE or it runs under the prompt, where TRACE LIST can
+ * be typed after it stops; other runs skip the log's cost. */
+int bas_trace_forget(bas_vm *vm, const char *src, size_t len);
 
 /* ---- vm.c ---------------------------------------------------------------- */
 _Noreturn void bas_raise(bas_vm *vm, const char *msg);
@@ -662,6 +692,7 @@ int bas_input_register(bas_vm *vm);             /* INKEY$, INPUT$, EOF */
 int bas_st_event(bas_vm *vm, int kw, int pc);
 void bas_check_ticks(bas_vm *vm);         /* before a statement */
 int bas_st_onkey(bas_vm *vm, int pc);     /* ON KEY ...; pc at KEY */
+int bas_st_onps2(bas_vm *vm, int pc);     /* ON PS2 ...; pc at PS2 */
 void bas_key_count(bas_vm *vm);           /* ticks_on after a change */
 int bas_con_pending(bas_vm *vm);          /* st_input.c: a key waits */
 void bas_attend(bas_vm *vm);              /* slow_check at the next statement */

@@ -424,6 +424,7 @@ struct bas_vm {
     struct irq {
         int32_t sub, target_pc;
         double due_ms;   /* when posted: runs once the clock is there */
+        double every_ms; /* > 0: posted again this long after each run */
         uint8_t posted;
     } irqs[8];
     int nirqs;
@@ -486,6 +487,12 @@ struct bas_vm {
     int trace_prompt; /* a prompt line has run on this VM (lib_trace.c) */
     /* INTERRUPT (lib_trace.c): the routine's bas_arg_interrupt handle or -1 */
     int soft_int;
+    /* MATH PID channels 1..8 (lib_mpid.c); cleared by RUN */
+    struct pidchan {
+        char name[40];  /* the global parameter array (names are <= 32) */
+        int handle;               /* the callback's interrupt handle */
+        uint8_t init, active;
+    } pid[9];
     /* stops kept resumable inside a routine (susp.c) */
     catcher *blk_catch;  /* the innermost bas_exec_block's catcher, or NULL */
     int (*suspend)(void *ctx, bas_status why);
@@ -698,6 +705,9 @@ int bas_con_pending(bas_vm *vm);          /* st_input.c: a key waits */
 void bas_attend(bas_vm *vm);              /* slow_check at the next statement */
 double bas_next_tick_ms(const bas_vm *vm); /* earliest due time, or -1 */
 int bas_irq_register(bas_vm *vm, int start, int end); /* bas_arg_interrupt */
+/* bas_post_interrupt, and after each run posted again every_ms later
+ * (measured from the run, as the firmware's PID timer); cancel stops it */
+void bas_post_interrupt_every(bas_vm *vm, int handle, double due_ms, double every_ms);
 
 /* ---- info.c: MM.INFO, MM.DEVICE$, MM.VER ---------------------------------- */
 int bas_info_register(bas_vm *vm);

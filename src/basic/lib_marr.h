@@ -54,6 +54,11 @@ void bas_aes_random_iv(bas_vm *vm, uint8_t iv[16]);
 void bas_aes_crypt(bas_vm *vm, int mode, int encrypt, const uint8_t key[16], const uint8_t iv[16],
                    uint8_t *data, size_t n);
 void bas_math_aes(bas_vm *vm, bas_args *a);
+/* MATH PID ... and MATH(PID ...) (lib_mpid.c) */
+void bas_math_pid(bas_vm *vm, bas_args *a);
+bas_value bas_math_pid_fn(bas_vm *vm, bas_args *a);
+/* MATH SINC (lib_mfilter.c) */
+void bas_math_sinc(bas_vm *vm, bas_args *a);
 
 int bas_lib_math_register(bas_vm *vm);
 int bas_lib_array_register(bas_vm *vm);

@@ -780,10 +780,16 @@ static void cmd_math(bas_vm *vm, bas_args *a, void *ud)
         bas_math_aes(vm, a);
         return;
     }
-    static const char *const absent[] = {"SENSORFUSION", "PID", "SINC"};
-    for (int i = 0; i < 3; i++)
-        if (bas_arg_word(a, absent[i]))
-            bas_raisef(vm, "MATH %s is not supported by raymite", absent[i]);
+    if (bas_arg_word(a, "SINC")) {
+        bas_math_sinc(vm, a);
+        return;
+    }
+    if (bas_arg_word(a, "PID")) {
+        bas_math_pid(vm, a);
+        return;
+    }
+    if (bas_arg_word(a, "SENSORFUSION"))
+        bas_raise(vm, "MATH SENSORFUSION is not supported by raymite");
     bas_raise(vm, "Invalid command");
 }
 

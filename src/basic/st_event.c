@@ -59,13 +59,19 @@ int bas_irq_register(bas_vm *vm, int start, int end)
     return vm->nirqs++;
 }
 
-void bas_post_interrupt(bas_vm *vm, int handle, double due_ms)
+void bas_post_interrupt_every(bas_vm *vm, int handle, double due_ms, double every_ms)
 {
     if (handle < 0 || handle >= vm->nirqs)
         return;
     vm->irqs[handle].posted = 1;
     vm->irqs[handle].due_ms = due_ms;
+    vm->irqs[handle].every_ms = every_ms;
     count_on(vm);
+}
+
+void bas_post_interrupt(bas_vm *vm, int handle, double due_ms)
+{
+    bas_post_interrupt_every(vm, handle, due_ms, 0);
 }
 
 double bas_clock_ms(bas_vm *vm)
@@ -78,6 +84,7 @@ void bas_cancel_interrupt(bas_vm *vm, int handle)
     if (handle < 0 || handle >= vm->nirqs)
         return;
     vm->irqs[handle].posted = 0;
+    vm->irqs[handle].every_ms = 0;
     count_on(vm);
 }
 
@@ -210,7 +217,8 @@ void bas_check_ticks(bas_vm *vm)
         struct irq *q = &vm->irqs[i];
         if (!q->posted || now < q->due_ms)
             continue;
-        q->posted = 0;
+        q->posted = q->every_ms > 0;
+        q->due_ms = now + q->every_ms;
         count_on(vm);
         run_routine(vm, q->sub, q->target_pc);
         return;

@@ -501,6 +501,7 @@ static void reset_state(bas_vm *vm, int keep)
     vm->lib_mt_seeded = 0; /* MATH(RAND) reseeds from the run's seed too */
     vm->lib_flags = 0;     /* FLAGS: the firmware's ClearRuntime clears them */
     vm->soft_int = -1;     /* INTERRUPT's routine (lib_trace.c) */
+    memset(vm->pid, 0, sizeof vm->pid); /* MATH PID channels (lib_mpid.c) */
     free(vm->end_cmd);
     vm->end_cmd = NULL;
 }

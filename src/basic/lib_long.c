@@ -2,7 +2,7 @@
  * length and whose later elements hold the bytes, 8 to an element (the
  * firmware's layout, so programs that PEEK or copy them agree). The
  * LONGSTRING command, LMID( ) = ..., and LLEN, LGETBYTE, LGETSTR$, LINSTR,
- * LCOMPARE. Every access is checked against the array, also when a
+ * LCOMPARE, LINPUT (bytes of a file). Every access is checked against the array, also when a
  * program has stored a nonsense length in element 0. */
 #include "lib_marr.h"
 
@@ -410,6 +410,36 @@ static bas_value fn_lcompare(bas_vm *vm, bas_args *a, void *ud)
     return bas_int(x.len == y.len ? 0 : x.len < y.len ? -1 : 1);
 }
 
+/* LINPUT(a%(), [#]fnbr, nbr): up to nbr bytes of open file fnbr into the
+ * long string a%() (its old contents replaced); returns how many there
+ * were (fewer at the end of the file). The firmware's checks in its order:
+ * the array, nbr within what it holds, then the file number. */
+static bas_value fn_linput(bas_vm *vm, bas_args *a, void *ud)
+{
+    (void)ud;
+    if (bas_arg_count(a) != 3)
+        bas_lib_syntax(vm);
+    bas_array arr;
+    bas_marr(vm, a, 0, 1, MA_INT, 1, &arr);
+    const int64_t cap = ((int64_t)arr.count - 1) * 8;
+    int64_t n = bas_arg_int(a, 2, vm->opt_base, cap - vm->opt_base);
+    int64_t fn = bas_arg_int(a, 1, INT64_MIN, INT64_MAX);
+    if (fn == 0)
+        bas_lib_syntax(vm);
+    if (fn < 1 || fn > BAS_MAX_CHANNEL)
+        bas_raise(vm, "File number");
+    unsigned char *bytes = (unsigned char *)(arr.ints + 1);
+    int64_t got = 0;
+    while (got < n) {
+        int c = bas_channel_getc(vm, (int)fn);
+        if (c == BAS_IN_EOF)
+            break;
+        bytes[got++] = (unsigned char)c;
+    }
+    arr.ints[0] = got;
+    return bas_int(got);
+}
+
 int bas_lib_long_register(bas_vm *vm)
 {
     const unsigned B = BAS_FN_BRACKETS;
@@ -419,5 +449,6 @@ int bas_lib_long_register(bas_vm *vm)
            bas_add_function(vm, "LGETBYTE", fn_lgetbyte, NULL, B) |
            bas_add_function(vm, "LGETSTR$", fn_lgetstr, NULL, B) |
            bas_add_function(vm, "LINSTR", fn_linstr, NULL, B) |
-           bas_add_function(vm, "LCOMPARE", fn_lcompare, NULL, B);
+           bas_add_function(vm, "LCOMPARE", fn_lcompare, NULL, B) |
+           bas_add_function(vm, "LINPUT", fn_linput, NULL, B);
 }

@@ -372,7 +372,7 @@ static const char *const hw_commands[] = {
     "ADC", "IR", "DEVICE", "BITBANG", "I2C", "I2C2", "RTC", "WATCHDOG", "CPU", "ONEWIRE",
     "SPI", "SPI2", "WS2812", "KEYPAD", "HUMID", "LCD", "WII", "SYNC", "PIO", "BACKLIGHT",
     "WEB", "CONFIGURE", "RAM", "YMODEM", "STEPPER", "XMODEM", "I2CLCD", "BITSTREAM",
-    "ONESHOT", "SLEW", "TMC22XX", "CSUB", "TEMPR",
+    "ONESHOT", "SLEW", "TMC22XX", "CSUB", "TEMPR", "STAR",
 };
 /* The PIO assembler words of the firmware's command table. On the device
  * they assemble one line of the program a _PROGRAM opened (outside one the

@@ -8,7 +8,7 @@ add_executable(e2e_probe e2e_probe.c)
 target_link_libraries(e2e_probe PRIVATE PNG::PNG GIF::GIF raymite_warnings)
 
 set(E2E_ENV "RAYMITE=$<TARGET_FILE:raymite>;PROBE=$<TARGET_FILE:e2e_probe>;EXAMPLES=${CMAKE_SOURCE_DIR}/examples;E2E=${CMAKE_CURRENT_SOURCE_DIR};OUT=${CMAKE_CURRENT_BINARY_DIR}/out")
-foreach(t demo_walk demo_frames demo_esc quickstart doors gameloop record layer automap)
+foreach(t demo_walk demo_frames demo_esc quickstart doors gameloop record layer automap gemhunt)
   add_test(NAME e2e.${t} COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/${t}.sh)
   set_tests_properties(e2e.${t} PROPERTIES ENVIRONMENT "${E2E_ENV}" TIMEOUT 120)
 endforeach()

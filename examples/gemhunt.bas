@@ -1,7 +1,7 @@
 ' GEM HUNT - a small RAY game with the engines beside the raycaster:
 '  - the 3D view is RAY RENDER into the framebuffer F,
 '  - the automap in the top right corner is a TILEMAP (4 x 4 pixel tiles
-'    made at start-up, put in flash slot 1 with FLASH LOAD IMAGE) with a
+'    from gemhunt.bmp, put in flash slot 1 with FLASH LOAD IMAGE) with a
 '    TILEMAP SPRITE for the player,
 '  - the HUD (crosshair and one gem icon per gem found) is SPRITE WRITE of
 '    sprite buffers that the RAY sprites share the store with,
@@ -16,14 +16,10 @@ DIM FLOAT dx, dy
 DIM k$
 MODE 2
 
-' ---- the automap's tile set: 1 green wall, 2 red wall, 3 gem, 4 player
-CLS
-BOX 0, 0, 4, 4, 0, , RGB(GREEN)
-BOX 4, 0, 4, 4, 0, , RGB(RED)
-BOX 8, 0, 4, 4, 0, , RGB(BLACK) : BOX 9, 1, 2, 2, 0, , RGB(YELLOW)
-BOX 12, 0, 4, 4, 0, , RGB(BLACK) : BOX 13, 1, 2, 2, 0, , RGB(WHITE)
-SAVE IMAGE "A:/gemhunt_tiles.bmp", 0, 0, 16, 4
-FLASH LOAD IMAGE 1, "A:/gemhunt_tiles.bmp", O
+' ---- the automap's tile set, gemhunt.bmp beside the program (16 x 4: 1
+' green wall, 2 red wall, 3 gem, 4 player), put in flash slot 1 as the
+' tilemap manual does it (on the device once would do: the slot keeps it)
+FLASH LOAD IMAGE 1, "gemhunt.bmp", O
 TILEMAP CREATE level, 1, 1, TILE, TILE, 4, W, H
 TILEMAP SPRITE CREATE 1, 1, 4, 0, 0
 

@@ -9,7 +9,7 @@
 # yellow HUD icons at x = 4, 12, 20 from the bottom. START and ESC quit.
 . "$(dirname "$0")/lib.sh"
 cd "$OUT" || exit 1
-export XDG_STATE_HOME="$OUT/gemhunt-state" XDG_DATA_HOME="$OUT/gemhunt-data"
+export XDG_STATE_HOME="$OUT/gemhunt-state"
 pad="1:PAD3.UP*100 101:PAD3.RIGHT*18 119:PAD3.UP*100 219:PAD3.RIGHT*18 237:PAD3.UP*100"
 "$RAYMITE" run --headless --frames 600 --keys "$pad" --screenshot "$OUT/gemhunt.png" \
     "$EXAMPLES/gemhunt.bas" > "$OUT/gemhunt.out" 2>&1

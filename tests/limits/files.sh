@@ -166,11 +166,15 @@ no_temp . rec.gif
 no_temp . link.gif
 
 # --- nothing written anywhere it was not asked to: every example headless
-# in an empty current directory, HOME and TMPDIR empty folders too
-mkdir cwd home tmp
+# in an empty current directory, HOME and TMPDIR empty folders too. The
+# one thing an example may write is a flash slot (gemhunt.bas puts its
+# tile set in slot 1 with FLASH LOAD IMAGE, as a device's flash keeps
+# it): with XDG_STATE_HOME empty too, that is the only file that appears.
+mkdir cwd home tmp state
 for ex in "$EXAMPLES"/*.bas; do
     b=$(basename "$ex" .bas)
-    (cd cwd && HOME="$w/home" TMPDIR="$w/tmp" "$RAYMITE" --headless --frames 30 \
+    (cd cwd && HOME="$w/home" TMPDIR="$w/tmp" XDG_STATE_HOME="$w/state" XDG_DATA_HOME= \
+        "$RAYMITE" --headless --frames 30 \
         --keys "5:w 10:SPACE 15:ESC" "$ex" >"$w/ex_$b.out" 2>"$w/ex_$b.err" </dev/null)
     s=$?
     [ "$s" = 0 ] || fail "example $b: exit status $s: $(head -3 "$w/ex_$b.err")"
@@ -178,6 +182,9 @@ done
 for d in cwd home tmp; do
     [ -z "$(ls -A "$d")" ] || fail "the examples wrote into $d: $(ls -A "$d")"
 done
-[ -z "$(ls -A "$EXAMPLES" | grep -v -E '\.(bas|spr)$')" ] ||
+got=$(cd state && find . -type f | sort | tr '\n' ' ')
+[ "$got" = "./raymite/flash/slot1.bin " ] ||
+    fail "the examples wrote into their state folder: '$got', expected only the flash slot 1"
+[ -z "$(ls -A "$EXAMPLES" | grep -v -E '\.(bas|spr|bmp)$')" ] ||
     fail "files appeared beside the examples: $(ls -A "$EXAMPLES")"
 finish

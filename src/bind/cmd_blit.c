@@ -209,6 +209,32 @@ static void blit_compressed(bas_vm *vm, bas_args *a, bind_ctx *b)
     draw_rle(vm, b, addr, x, y, w, h, skip);
 }
 
+/* BLIT MEMORY332 address, x, y [, skip]: run-length RGB332 data (a
+ * header as BLIT MEMORY's, sizes' low 15 bits) on an RGB332 display, the
+ * HDMI edition's MODE 5; skip is an RGB332 value 0..255. */
+static void blit_memory332(bas_vm *vm, bas_args *a, bind_ctx *b)
+{
+    int na = counts(vm, a, 4, 1u << 3 | 1u << 4);
+    if (b->gfx.fmt != GFX_FMT_332)
+        bas_error(vm, "Only available with an RGB332 display");
+    int64_t addr = bas_arg_int(a, 0, INT64_MIN, INT64_MAX);
+    int x = bind_arg_coord(a, 1), y = bind_arg_coord(a, 2);
+    unsigned w, h;
+    header(vm, addr, &w, &h);
+    w &= 0x7FFF;
+    h &= 0x7FFF;
+    if ((int)w > b->gfx.hres || (int)h > b->gfx.vres)
+        bind_fail(vm, "Invalid dimensions, w=%, h=%", (int)w, (int)h);
+    int skip = na == 4 ? (int)bas_arg_int(a, 3, 0, 255) : -1;
+    if (w == 0 || h == 0)
+        return;
+    size_t avail = 0;
+    const uint8_t *p = bas_mem_block(vm, addr + 4, &avail);
+    if (gfx_rle332_bytes(p, avail, (long long)w * h) < 0)
+        bas_mem_span(vm, addr + 4, avail + 1); /* raises, naming its end */
+    gfx_blit_rle332(&b->gfx, p, avail, x, y, (int)w, (int)h, skip);
+}
+
 /* BLIT FLASH slot, to, x1, y1, x2, y2, w, h [, skip]: an area of the
  * FLASH LOAD IMAGE image in a slot onto buffer L, F, N or T. */
 static void blit_flash(bas_vm *vm, bas_args *a, bind_ctx *b)
@@ -254,7 +280,7 @@ static void cmd_blit(bas_vm *vm, bas_args *a, void *ud)
     else if (bas_arg_word(a, "MEMORY"))
         cmd_blit_memory(vm, a, b);
     else if (bas_arg_word(a, "MEMORY332"))
-        bas_error(vm, "Only available with an RGB332 display");
+        blit_memory332(vm, a, b);
     else if (bas_arg_word(a, "FLASH"))
         blit_flash(vm, a, b);
     else if (bas_arg_word(a, "COMPRESSED"))

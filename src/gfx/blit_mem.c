@@ -155,3 +155,41 @@ void gfx_blit_image(gfx_state *gs, gfx_buf to, const uint8_t *img, size_t bytes,
         }
     }
 }
+
+/* ---- BLIT MEMORY332: [count][value] byte pairs of RGB332 values, runs
+ * crossing rows; a count of 0 gives no pixel. */
+long long gfx_rle332_bytes(const uint8_t *src, size_t avail, long long pixels)
+{
+    size_t at = 0;
+    long long done = 0;
+    while (done < pixels) {
+        if (avail - at < 2)
+            return -1;
+        done += src[at];
+        at += 2;
+    }
+    return (long long)at;
+}
+
+void gfx_blit_rle332(gfx_state *gs, const uint8_t *src, size_t avail, int x, int y, int w,
+                     int h, int skip)
+{
+    if (w < 1 || h < 1)
+        return;
+    gfx_surf s = gfx_surf_target(gs);
+    long long c0, c1, r0, r1;
+    if (!clip(x, w, s.w, &c0, &c1) || !clip(y, h, s.h, &r0, &r1))
+        return;
+    long long i = 0, total = (long long)w * h, end = r1 * w;
+    for (size_t at = 0; i < total && i < end && avail - at >= 2; at += 2) {
+        long long stop = i + src[at] < total ? i + src[at] : total;
+        unsigned v = src[at + 1];
+        if ((int)v != skip)
+            for (long long k = i < r0 * w ? r0 * w : i; k < stop; k++) {
+                long long col = k % w;
+                if (col >= c0 && col < c1)
+                    gfx_surf_put(&s, (int)(x + col), (int)(y + k / w), v);
+            }
+        i = stop;
+    }
+}

@@ -71,6 +71,12 @@ void gfx_blit_packed(gfx_state *gs, const uint8_t *src, int x, int y, int w, int
 long long gfx_rle_bytes(const uint8_t *src, size_t avail, long long pixels);
 void gfx_blit_rle(gfx_state *gs, const uint8_t *src, size_t avail, int x, int y, int w,
                   int h, int skip);
+/* BLIT MEMORY332 on an 8-bit RGB332 target: byte pairs [count][value]
+ * (value an RGB332 byte, count 0..255 pixels), runs crossing rows; skip
+ * -1 or an RGB332 value not drawn. gfx_rle332_bytes as gfx_rle_bytes. */
+long long gfx_rle332_bytes(const uint8_t *src, size_t avail, long long pixels);
+void gfx_blit_rle332(gfx_state *gs, const uint8_t *src, size_t avail, int x, int y, int w,
+                     int h, int skip);
 /* The area (sx, sy, w, h) of an RGB121 image iw pixels wide, (iw + 1) / 2
  * bytes a row, at (dx, dy) on `to`. The caller checked that the area lies
  * in the image (sx, sy >= 0); bytes past `bytes` read as 0xFF (erased

@@ -10,7 +10,8 @@ one low, rows not padded; run-length bytes with the colour in the high
 nibble and the count in the low one, runs crossing rows, where (the
 firmware's decoder, graphics/Blit.c read for behaviour) a count of 0
 lasts 256 pixels but is skipped when it is the first byte; BLIT MEMORY
-takes run-length data when bit 15 of either size is set. Then the error
+takes run-length data when bit 15 of either size is set; BLIT MEMORY332
+(HDMI MODE 5) reads [count][value] RGB332 byte pairs. Then the error
 texts: sizes too large for COMPRESSED, data that runs past its array,
 flash areas outside the image, an erased slot.
 
@@ -25,7 +26,7 @@ import tempfile
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import fwdraw  # noqa: E402
 from load_bmp import bmp  # noqa: E402
-from run_pixels import decode_png  # noqa: E402
+from run_pixels import decode_png, decode_png_rgb  # noqa: E402
 
 W, H = 320, 240
 BG = 3
@@ -179,6 +180,56 @@ def main():
                 bad += 1
                 print("%d pixels differ; first %s" % (len(diff), ", ".join(
                     "(%d,%d) got %d want %d" % t for t in diff[:8])))
+        # BLIT MEMORY332 on the HDMI edition's MODE 5 (RGB332): [count][value]
+        # byte pairs, runs crossing rows, count 0 no pixel, skip an RGB332 value
+        from editions import FORMATS
+        store, _, show = FORMATS["332"]
+        pairs = [(3, 0xE0), (0, 0x1C), (20, 0x03), (7, 0xFF), (1, 0x92), (255, 0x49)]
+        d332 = bytes(v for p in pairs for v in p)
+        arr = header(11, 5) + d332
+        lines332 = ["MODE 5", "CLS &H00FF00", array_line("m%", arr)]
+        want332 = [[store(0x00FF00)] * W for _ in range(H)]
+        pix332 = []
+        for n, v in pairs:
+            pix332 += [v] * n
+        for x0, y0, skip in [(10, 10, -1), (30, 10, 0x03), (-4, 100, -1), (313, 237, 0xFF)]:
+            lines332.append("BLIT MEMORY332 PEEK(VARADDR m%%()), %d, %d%s" % (
+                x0, y0, ", %d" % skip if skip >= 0 else ""))
+            for i, v in enumerate(pix332[:55]):
+                x, y = x0 + i % 11, y0 + i // 11
+                if v != skip and 0 <= x < W and 0 <= y < H:
+                    want332[y][x] = (v >> 5, (v >> 2) & 7, v & 3)
+        shot = os.path.join(d, "s332.png")
+        bas = os.path.join(d, "t.bas")
+        with open(bas, "w") as f:
+            f.write("\n".join(lines332) + "\n")
+        r = subprocess.run([exe, "--headless", "--edition", "hdmi", "--screenshot", shot, bas],
+                           capture_output=True, text=True, timeout=60, cwd=d)
+        if r.returncode != 0:
+            bad += 1
+            print("MEMORY332 run: exit %d %s" % (r.returncode, r.stdout + r.stderr))
+        else:
+            gw, gh, got = decode_png_rgb(shot)
+            diff = [(x, y) for y in range(H) for x in range(W) if got[y][x] != show(want332[y][x])]
+            if diff:
+                bad += 1
+                print("MEMORY332: %d pixels differ; first %s" % (len(diff), diff[:5]))
+        for args, lines, msg in [
+                (["--edition", "hdmi"], ["MODE 2", "BLIT MEMORY332 0, 0, 0"], "Only available with an RGB332 display"),
+                ([], ["BLIT MEMORY332 0, 0, 0"], "Only available with an RGB332 display"),
+                (["--edition", "hdmi"], ["MODE 5", array_line("m%", header(321, 1) + d332),
+                                         "BLIT MEMORY332 PEEK(VARADDR m%()), 0, 0"], "Invalid dimensions, w=321, h=1"),
+                (["--edition", "hdmi"], ["MODE 5", array_line("m%", header(11, 5) + d332),
+                                         "BLIT MEMORY332 PEEK(VARADDR m%()), 0, 0, -1"], "-1 is invalid (valid is 0 to 255)"),
+                (["--edition", "hdmi"], ["MODE 5", array_line("m%", header(100, 100) + d332),
+                                         "BLIT MEMORY332 PEEK(VARADDR m%()), 0, 0"], "is not in a variable")]:
+            with open(bas, "w") as f:
+                f.write("\n".join(lines) + "\n")
+            r = subprocess.run([exe, "--headless"] + args + [bas], capture_output=True, text=True,
+                               timeout=60, cwd=d)
+            if msg not in r.stdout + r.stderr:
+                bad += 1
+                print("%s: want %r, got %r" % (lines[-1], msg, r.stdout + r.stderr))
         # refusals
         short = header(7, 5) + packed(p1)[:12]  # 16 bytes of the 22 needed
         cut = header(13, 6) + rle([(1, 1)] * 12)  # 16 bytes, 12 pixels of 78

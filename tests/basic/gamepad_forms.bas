@@ -1,0 +1,15 @@
+' The GAMEPAD forms a desktop cannot carry out: COLOUR (and HAPTIC) drive
+' a PS4 pad's light bar and motors, and the firmware refuses them for any
+' other pad ("PS4 only"; SDL's pads here are Xbox-style, type 131);
+' MONITOR and CONFIGURE teach the firmware an unknown USB pad's buttons,
+' which SDL's mapping does already. Unknown forms: Invalid syntax.
+OPTION CONSOLE SERIAL
+ON ERROR SKIP : GAMEPAD COLOUR 3, RGB(RED) : PRINT MM.ERRMSG$
+ON ERROR SKIP : GAMEPAD COLOR 3, 0 : PRINT MM.ERRMSG$
+ON ERROR SKIP : GAMEPAD COLOUR 5, 0 : PRINT MM.ERRMSG$
+ON ERROR SKIP : GAMEPAD HAPTIC 3, 0, 0 : PRINT MM.ERRMSG$
+ON ERROR SKIP : GAMEPAD MONITOR : PRINT MM.ERRMSG$
+ON ERROR SKIP : GAMEPAD MONITOR SILENT : PRINT MM.ERRMSG$
+ON ERROR SKIP : GAMEPAD CONFIGURE 1, 2 : PRINT MM.ERRMSG$
+ON ERROR SKIP : GAMEPAD RUMBLE 3 : PRINT MM.ERRMSG$
+ON ERROR SKIP : GAMEPAD INTERRUPT DISABLE 0 : PRINT MM.ERRMSG$

@@ -82,6 +82,7 @@ class Model:
         # the font the firmware's blank, a rectangle one pixel wider and
         # taller than the cell in the background colour
         self.px = [[0] * (W * FW) for _ in range(H * FH)]
+        self.keys, self.var, self.result = "", None, None
 
     def paint(self, x, y, c, swap=False):
         f, b = c >> 8 & 15, c >> 12 & 15
@@ -341,42 +342,8 @@ class Model:
     def write(self):
         sx, sy = self.con
         self.restore()
-        for p in self.panels.values():
-            if p.vb is not None:
-                g = self.grid(p)
-                for yy in range(p.y2 - p.y1 + 1):
-                    for xx in range(p.x2 - p.x1 + 1):
-                        g[p.y1 + yy][p.x1 + xx] = p.vb[p.sy + yy][p.sx + xx]
-        s, nxt, fcode, bcode, changed = "", None, None, None, False
-        for y in range(H):
-            for x in range(W):
-                c = self.screen_cell(x, y)
-                if c == self.shadow[y][x]:
-                    continue
-                self.shadow[y][x] = c
-                if not changed:
-                    s += "\033[?25l"
-                    changed = True
-                if nxt != (x, y):
-                    s += "\033[%d;%dH" % (y + 1, x + 1)
-                nxt = (x + 1, y)
-                if ANSI[c >> 8 & 15] != fcode or fcode is None:
-                    pass
-                f, b = c >> 8 & 15, c >> 12 & 15
-                if f != fcode:
-                    s += "\033[%dm" % ANSI[f]
-                    fcode = f
-                if b != bcode:
-                    s += "\033[%dm" % (ANSI[b] + 10)
-                    bcode = b
-                s += chr((c & 255) or 32)
-                self.paint(x, y, c)
-                self.con = (x + 1, y)
-        if changed:
-            # the foreground goes back to COLOUR's, the background stays
-            # the last cell's (the firmware's SColour left it there)
-            self.bg = bcode
-            s += "\033[%dm\033[%dm" % (ANSI[self.fg], ANSI[self.bg] + 10)
+        changed = self.render()
+        s = ""
         cur = None
         if self.cursor and self.last in self.panels:
             x, y, o = self.screen_pos(self.last)
@@ -398,11 +365,118 @@ class Model:
             if self.cursor:
                 s += "\033[?25h"
         if cur:
-            self.inv = cur
-            self.paint(cur[0], cur[1], self.shadow[cur[1]][cur[0]] or 32, True)
-            self.con = (cur[0] + 1, cur[1])
+            self.invert(*cur)
         s += "\033[%dm\033[%dm" % (ANSI[self.fg], ANSI[self.bg] + 10)
         self.out += s
+
+    def invert(self, x, y):
+        self.inv = (x, y)
+        self.paint(x, y, self.shadow[y][x] or 32, True)
+        self.con = (x + 1, y)
+
+    # -- FRAME INPUT ---------------------------------------------------------------
+    def input_show(self, p):
+        self.restore()
+        changed = self.render()
+        x, y, _ = self.screen_pos(p)
+        self.out += "\033[%d;%dH" % (y + 1, x + 1)
+        self.con = (x, y)
+        if changed:
+            self.out += "\033[?25h"
+        if self.cursor:
+            self.invert(x, y)
+
+    def input(self, pid, prompt, fc, keys):
+        """the manual's FRAME INPUT: the prompt, then each key echoed
+        (backspace deletes, wraps at the edge, scrolls at the bottom); the
+        frame rendered before every key; the text typed is returned"""
+        p = self.panels[pid]
+        fc = p.fc if fc is None else fc
+        rows, x0, y0, w, h = self.area(p)
+        fill = cell(32, fc, p.bc)
+        for ch in prompt or "":
+            if ch == "\n":
+                p.cx, p.cy = 0, p.cy + 1
+                continue
+            if ch == "\r":
+                p.cx = 0
+                continue
+            if p.cx >= w:
+                p.cx, p.cy = 0, p.cy + 1
+            if p.cy >= h:
+                self.scroll_up(p, rows, x0, y0, w, h, fill)
+                p.cx = 0
+            rows[y0 + p.cy][x0 + p.cx] = cell(ord(ch), fc, p.bc)
+            p.cx += 1
+        typed = ""
+        for k in keys:
+            self.input_show(pid)
+            self.restore()
+            if self.cursor:
+                self.out += "\033[?25l"
+            if k in "\r\n":
+                break
+            if k in "\b\x7f":
+                if typed:
+                    typed = typed[:-1]
+                    if p.cx > 0:
+                        p.cx -= 1
+                    elif p.cy > 0:
+                        p.cy, p.cx = p.cy - 1, w - 1
+                    if p.cy < h:
+                        rows[y0 + p.cy][x0 + p.cx] = cell(32, fc, p.bc)
+                continue
+            if not " " <= k <= "~" or len(typed) >= 255:
+                continue
+            if p.cy >= h:
+                self.scroll_up(p, rows, x0, y0, w, h, fill)
+                p.cx = 0
+            typed += k
+            rows[y0 + p.cy][x0 + p.cx] = cell(ord(k), fc, p.bc)
+            p.cx += 1
+            if p.cx >= w:
+                p.cx, p.cy = 0, p.cy + 1
+        p.cx, p.cy = 0, p.cy + 1
+        self.input_show(pid)
+        return typed
+
+    def render(self):
+        for p in self.panels.values():
+            if p.vb is not None:
+                g = self.grid(p)
+                for yy in range(p.y2 - p.y1 + 1):
+                    for xx in range(p.x2 - p.x1 + 1):
+                        g[p.y1 + yy][p.x1 + xx] = p.vb[p.sy + yy][p.sx + xx]
+        s, nxt, fcode, bcode, changed = "", None, None, None, False
+        for y in range(H):
+            for x in range(W):
+                c = self.screen_cell(x, y)
+                if c == self.shadow[y][x]:
+                    continue
+                self.shadow[y][x] = c
+                if not changed:
+                    s += "\033[?25l"
+                    changed = True
+                if nxt != (x, y):
+                    s += "\033[%d;%dH" % (y + 1, x + 1)
+                nxt = (x + 1, y)
+                f, b = c >> 8 & 15, c >> 12 & 15
+                if f != fcode:
+                    s += "\033[%dm" % ANSI[f]
+                    fcode = f
+                if b != bcode:
+                    s += "\033[%dm" % (ANSI[b] + 10)
+                    bcode = b
+                s += chr((c & 255) or 32)
+                self.paint(x, y, c)
+                self.con = (x + 1, y)
+        if changed:
+            # the foreground goes back to COLOUR's, the background stays
+            # the last cell's (the firmware's SColour left it there)
+            self.bg = bcode
+            s += "\033[%dm\033[%dm" % (ANSI[self.fg], ANSI[self.bg] + 10)
+        self.out += s
+        return changed
 
 
 # ---- BASIC text of an operation -------------------------------------------------
@@ -516,6 +590,19 @@ def run_ops(m, ops, lines):
             else:
                 m.cursor_pos(*a)
                 lines.append("FRAME CURSOR %d, %d, %d" % tuple(a))
+        elif name == "input":
+            pid, var, prompt, fc, keys = a
+            m.keys += keys
+            typed = m.input(pid, prompt, fc, keys)
+            if var.endswith("%"):
+                mt = re.match(r"\s*[-+]?\d+", typed)
+                m.result = str(int(mt.group(0)) if mt else 0)
+            else:
+                m.result = typed
+            lines.append("FRAME INPUT %d, %s%s%s" % (
+                pid, var, ", " + basic_str(prompt) if prompt is not None else "",
+                ", " + col(fc) if fc is not None else ""))
+            m.var = var
         elif name == "vbuf":
             m.vbuf(*a)
             lines.append("FRAME VBUF %d, %d, %d" % tuple(a))
@@ -576,6 +663,18 @@ SCENARIOS = {
         ("cursor", 1, 5, 2), ("print", 1, "HERE"), ("cursor", "ON"), ("write",),
         ("overlay", 30, 19, 5), ("print", 30, "Moving"), ("show", 30, 3, 1),
         ("write",), ("hide", 30), ("write",)],
+    "input_string": [
+        ("box", 0, 0, 40, 10), ("colour", 1, 15, 1), ("cls", 1),
+        ("print", 1, "FRAME INPUT Test", YELLOW), ("print", 1, "\n"), ("write",),
+        ("input", 1, "n$", "Enter your name: ", CYAN, "Bobx\b\bby\x01\r")],
+    "input_number_wrap_scroll": [
+        ("box", 2, 2, 14, 5), ("print", 1, "1\n2\n3"), ("cursor", "ON"),
+        ("write",), ("input", 1, "v%", "Number: ", None, "1234567890123\b\b99\n")],
+    "input_overlay_cursor": [
+        ("box", 0, 0, 60, 20), ("print", 1, "Background content here..."),
+        ("overlay", 15, 40, 6, 15), ("colour", 15, 15, 8), ("cls", 15),
+        ("title", 15, "Dialog", 15), ("show", 15, 10, 5), ("cursor", "ON"),
+        ("write",), ("input", 15, "r$", "Response: ", YELLOW, "yes\r")],
     "vbuf_scroll": [
         ("box", 1, 1, 30, 10), ("vbuf", 1, 60, 30),
         ] + [("print", 1, "Line %d: %s\n" % (i, chr(65 + i % 26) * 40)) for i in range(30)] + [
@@ -621,7 +720,11 @@ def main():
                 q.append(("FC", pid, p.fc))
                 q.append(("BC", pid, p.bc))
                 q.append(("VW", pid, p.vw if p.vb is not None else 0))
-            prog = "\n".join(lines) + "\nOPTION CONSOLE SERIAL\nPRINT \"@@\";FRAME(PANELS);FRAME(OVERLAYS)\n"
+            prog = "\n".join(lines) + "\nOPTION CONSOLE SERIAL\n"
+            if m.var:
+                prog += "PRINT \"[\" + STR$(%s) + \"]\"\n" % m.var if m.var.endswith("%") \
+                    else "PRINT \"[\" + %s + \"]\"\n" % m.var
+            prog += "PRINT \"@@\";FRAME(PANELS);FRAME(OVERLAYS)\n"
             for k, pid, _ in q:
                 prog += "PRINT FRAME(%s %d);\n" % (k, pid)
             prog += "PRINT\n"
@@ -629,10 +732,14 @@ def main():
             png = os.path.join(tmp, name + ".png")
             open(bas, "w", encoding="latin-1").write(prog)
             r = subprocess.run([raymite, "--headless", "--screenshot", png, bas],
+                               input=m.keys.encode("latin-1"),
                                stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                                timeout=60)
             out = r.stdout.decode("latin-1")
-            want = m.out + "@@ %d %d\n" % (len(m.panels), len(m.ovs))
+            want = m.out
+            if m.var:
+                want += "[%s]\n" % m.result
+            want += "@@ %d %d\n" % (len(m.panels), len(m.ovs))
             want += "".join(" %d" % v for _, _, v in q) + "\n"
             if r.returncode != 0 or out != want:
                 failures += 1

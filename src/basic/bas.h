@@ -283,6 +283,10 @@ typedef struct bas_value {
     size_t len;
 } bas_value;
 
+/* A number as PRINT writes it (the firmware's automatic format, no
+ * leading space) into out (at least 48 bytes); returns the length. */
+int bas_format_number(bas_value v, char *out);
+
 bas_value bas_int(int64_t v);
 bas_value bas_float(double v);
 bas_value bas_string(const char *s, size_t len);

@@ -191,3 +191,8 @@ int bas_fmt_format(bas_vm *vm, double x, const uint8_t *fmt, int n, char *out)
     memcpy(out + pct + nl, fmt + i, (size_t)tail);
     return pct + nl + tail;
 }
+
+int bas_format_number(bas_value v, char *out)
+{
+    return v.type == BAS_INTEGER ? bas_fmt_int(v.i, out) : bas_fmt_float(v.f, out);
+}

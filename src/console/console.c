@@ -239,7 +239,7 @@ static bas_status edit_file(console *c)
 
 /* After the interpreter stopped: do what a command asked for, as often as
  * the program asks again (RUN inside a program). */
-static void shortcut(const char *in, char *out, size_t cap);
+static void shortcut(console *c, const char *in, char *out, size_t cap);
 
 static void after(console *c, bas_status st)
 {
@@ -284,7 +284,7 @@ static void after(console *c, bas_status st)
         /* END cmd$: the command runs as though typed at the prompt (and
          * may itself ask for an action, RUN say) */
         char cmd[CON_LINE_MAX + 64];
-        shortcut(end_cmd, cmd, sizeof cmd);
+        shortcut(c, end_cmd, cmd, sizeof cmd);
         free(end_cmd);
         st = bas_exec_line(c->cfg.vm, cmd, strlen(cmd));
     }
@@ -297,9 +297,11 @@ static void after(console *c, bas_status st)
     }
 }
 
-/* The prompt's shortcuts: "*prog args" is RUN "prog", "args"; "A:" and
- * "B:" select the drive. Writes the line to run into out. */
-static void shortcut(const char *in, char *out, size_t cap)
+/* The prompt's shortcuts: "*prog args" is RUN "prog", "args" (when there
+ * is such a program file; else "*2" is MM.ANSWER * 2, calc.c); "A:" and
+ * "B:" select the drive; a statement that can only be an expression is a
+ * CALC. Writes the line to run into out. */
+static void shortcut(console *c, const char *in, char *out, size_t cap)
 {
     while (*in == ' ')
         in++;
@@ -310,10 +312,11 @@ static void shortcut(const char *in, char *out, size_t cap)
         snprintf(out, cap, "DRIVE \"%c:\"", tolower((unsigned char)in[0]));
         return;
     }
-    if (in[0] == '*' && in[1] != '(' && n > 1) {
-        size_t i = 1;
-        while (i < n && in[i] != ' ')
-            i++;
+    size_t fl = 1;
+    while (fl < n && in[fl] != ' ')
+        fl++;
+    if (in[0] == '*' && in[1] != '(' && n > 1 && con_prog_file_exists(c, in + 1, fl - 1)) {
+        size_t i = fl;
         size_t j = i;
         while (j < n && in[j] == ' ')
             j++;
@@ -324,7 +327,10 @@ static void shortcut(const char *in, char *out, size_t cap)
             snprintf(out, cap, "RUN \"%.*s\"", (int)(i - 1), in + 1);
         return;
     }
-    snprintf(out, cap, "%.*s", (int)n, in);
+    char line[CON_LINE_MAX + 2];
+    snprintf(line, sizeof line, "%.*s", (int)n, in);
+    if (!con_calc_implied(c, line, out, cap))
+        snprintf(out, cap, "%s", line);
 }
 
 static int is_continue(const char *s)
@@ -438,7 +444,7 @@ static int prompt_line(console *c)
         return 0;
     if (is_continue(line))
         return 1;
-    shortcut(line, cmd, sizeof cmd);
+    shortcut(c, line, cmd, sizeof cmd);
     after(c, bas_exec_line(c->cfg.vm, cmd, strlen(cmd)));
     return 0;
 }

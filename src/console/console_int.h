@@ -115,6 +115,15 @@ int con_edit(console *c, const char *text, size_t len, size_t start_line, size_t
              char **out_text,
              size_t *out_len);
 
+/* ---- CALC and the calculator prompt (calc.c) ---------------------------- */
+int con_calc_register(console *c);
+/* The typed line with CALC put before each statement that can only be an
+ * expression (into out, cap bytes): 1 when it changed, else 0 (out is then
+ * not to be used). */
+int con_calc_implied(console *c, const char *in, char *out, size_t cap);
+/* Is there a program file of that name (or with .bas) on the drives? */
+int con_prog_file_exists(console *c, const char *name, size_t n);
+
 /* ---- F12 / Ctrl-A in the editor (beautify.c) ---------------------------- */
 /* The text re-indented by its block structure (malloc'd, *out_len bytes),
  * NULL when out of memory; keep_blanks: runs of blank lines become one,

@@ -341,5 +341,6 @@ int con_register(console *c)
            bas_add_command(vm, "EDIT", cmd_edit, c) ||
            bas_add_command(vm, "FM", cmd_fm, c) ||
            bas_add_function(vm, "MM.CMDLINE$", fun_cmdline, c, BAS_FN_BARE) ||
-           con_vars_register(c) || con_help_register(c) || con_options_register(c);
+           con_vars_register(c) || con_help_register(c) || con_options_register(c) ||
+           con_calc_register(c);
 }

@@ -23,7 +23,7 @@ import sys
 names = [l.split(" ", 1) for l in open(sys.argv[1]).read().splitlines()]
 cmds = {n.upper() for k, n in names if k in "ck"}
 # the prompt's own commands (src/console)
-cmds |= {"RUN", "NEW", "LIST", "LOAD", "SAVE", "AUTOSAVE", "EDIT", "FM", "VAR", "HELP"}
+cmds |= {"RUN", "NEW", "LIST", "LOAD", "SAVE", "AUTOSAVE", "EDIT", "FM", "CALC", "VAR", "HELP"}
 funs = {n.upper() for k, n in names if k == "f"}
 funs |= {"^", "*", "/", "\\", "MOD", "+", "-", "<<", ">>", "<>", "<", ">", "<=",
          "=<", ">=", "=>", "=", "AND", "OR", "XOR", "NOT", "INV"}

@@ -19,6 +19,20 @@ static int goto_cached(bas_vm *vm, int kwpc, int tpc)
 
 /* ---- IF -------------------------------------------------------------------- */
 
+/* IF / ELSEIF's condition. The firmware cuts the statement at THEN first
+ * and lets an expression end at a ')' (evaluate accepts one after it), so
+ * `IF LEN(a$)) > n THEN` runs there with everything from the stray ')' to
+ * THEN unread; published libraries (splib) have such lines. */
+static int if_cond(bas_vm *vm, int *p)
+{
+    int c = bas_eval_cond(vm, p);
+    if (vm->toks[*p].k == TK_RP)
+        while (!bas_stmt_end(&vm->toks[*p]) && !bas_is_kw(&vm->toks[*p], KW_THEN) &&
+               !bas_is_kw(&vm->toks[*p], KW_GOTO))
+            (*p)++;
+    return c;
+}
+
 /* Jump target of a false IF/ELSEIF: evaluates ELSEIF conditions in turn. */
 static int block_false(bas_vm *vm, int q)
 {
@@ -36,7 +50,7 @@ static int block_false(bas_vm *vm, int q)
         int p = target + 1;
         if (bas_is_kw(&vm->toks[p], KW_THEN) || vm->toks[p].k == TK_EOL)
             bas_raise(vm, "Invalid syntax");
-        int c = bas_eval_cond(vm, &p);
+        int c = if_cond(vm, &p);
         if (!bas_is_kw(&vm->toks[p], KW_THEN))
             bas_raise(vm, "IF without THEN");
         if (c)
@@ -79,7 +93,7 @@ static int st_if(bas_vm *vm, int pc)
 {
     tok *t = &vm->toks[pc];
     int p = pc + 1;
-    int c = bas_eval_cond(vm, &p);
+    int c = if_cond(vm, &p);
     const tok *n = &vm->toks[p];
     if (bas_is_kw(n, KW_GOTO)) {
         if (!c)

@@ -195,6 +195,11 @@ void bas_set_budget(bas_vm *vm, uint64_t max_statements);
  * host advances its virtual clock 5 us per statement from this. */
 uint64_t bas_statements(const bas_vm *vm);
 
+/* The key code that breaks the running program (OPTION BREAK; 3, Ctrl-C,
+ * at every RUN; 0 or -1: no key does). The host stops the run with
+ * bas_break when that key is typed, instead of queueing it. */
+int bas_break_key(const bas_vm *vm);
+
 /* Ask the running program to stop at the next statement boundary (also
  * during PAUSE). Async-signal-safe: it only stores a flag. */
 void bas_break(bas_vm *vm);

@@ -144,7 +144,7 @@ enum {
     W_NOEND, W_SKIP, W_ABORT, W_IGNORE, W_CLEAR, W_EXPLICIT, W_DEFAULT,
     W_BASE, W_ANGLE, W_DEGREES, W_RADIANS, W_NONE, W_ESCAPE,
     W_CONTINUATION, W_LINES, W_ON, W_OFF, W_ENABLE, W_DISABLE, W_SAVE,
-    W_CONSOLE, W_BOTH, W_SERIAL, W_SCREEN, W_PRESERVE, W_TYPE, W_INT,
+    W_CONSOLE, W_BOTH, W_SERIAL, W_SCREEN, W_PRESERVE, W_TYPE, W_INT, W_BREAK,
     W_COUNT
 };
 
@@ -346,6 +346,7 @@ struct bas_vm {
 
     /* options (reset at RUN) */
     uint8_t opt_explicit, opt_default, opt_base, opt_degrees, opt_escape;
+    int opt_break; /* OPTION BREAK: the key code that stops a run (0 none) */
     uint8_t opt_continuation, opt_strict;
     uint8_t array_made;  /* an array was dimensioned (OPTION BASE check) */
 

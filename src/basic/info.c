@@ -215,7 +215,7 @@ static bas_value info_option(bas_vm *vm, bas_args *a, void *ud)
     if (bas_arg_word(a, "EXPLICIT"))
         return vm->opt_explicit ? bas_string("On", 2) : bas_string("Off", 3);
     if (bas_arg_word(a, "BREAK"))
-        return bas_int(3); /* Ctrl-C */
+        return bas_int(vm->opt_break);
     if (bas_arg_word(a, "AUTORUN"))
         return bas_string("Off", 3);
     if (bas_arg_word(a, "CONSOLE"))

@@ -57,7 +57,7 @@ static const char *const word_names[W_COUNT] = {
     "NOEND", "SKIP", "ABORT", "IGNORE", "CLEAR", "EXPLICIT", "DEFAULT",
     "BASE", "ANGLE", "DEGREES", "RADIANS", "NONE", "ESCAPE",
     "CONTINUATION", "LINES", "ON", "OFF", "ENABLE", "DISABLE", "SAVE",
-    "CONSOLE", "BOTH", "SERIAL", "SCREEN", "PRESERVE", "TYPE", "INT",
+    "CONSOLE", "BOTH", "SERIAL", "SCREEN", "PRESERVE", "TYPE", "INT", "BREAK",
 };
 
 static unsigned hash_name(const char *s, int n)

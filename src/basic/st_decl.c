@@ -627,6 +627,11 @@ static int st_option(bas_vm *vm, int pc)
         else
             bas_raise(vm, "Invalid syntax");
         p += 2;
+    } else if (bas_is_word(t, W_BREAK)) {
+        p++;
+        int64_t k = bas_eval_int(vm, &p);
+        /* the firmware keeps any integer; only 1..255 can match a key */
+        vm->opt_break = k >= INT32_MIN && k <= INT32_MAX ? (int)k : -1;
     } else if (bas_is_word(t, W_ESCAPE)) {
         vm->opt_escape = 1;
         return bas_skip_stmt(vm, p);

@@ -38,6 +38,7 @@ bas_vm *bas_new(const bas_host *host)
     vm->amk.b = vm->arena;
     vm->amk.used = 0;
     vm->in_peek = -1;
+    vm->opt_break = 3; /* Ctrl-C from power-up */
     if (bas_intern_words(vm) || bas_input_register(vm) || bas_lib_register(vm) ||
         bas_info_register(vm)) {
         bas_free(vm);
@@ -81,6 +82,11 @@ void bas_free(bas_vm *vm)
 void bas_set_budget(bas_vm *vm, uint64_t max_statements)
 {
     vm->budget = max_statements;
+}
+
+int bas_break_key(const bas_vm *vm)
+{
+    return vm->opt_break;
 }
 
 uint64_t bas_statements(const bas_vm *vm)
@@ -459,6 +465,7 @@ static void reset_state(bas_vm *vm, int keep)
     vm->opt_default = T_FLT;
     vm->opt_degrees = 0;
     vm->opt_escape = 0;
+    vm->opt_break = 3; /* Ctrl-C at every RUN, as the manual says */
     vm->nfors = vm->ndos = vm->nframes = vm->ncalls = vm->ngosubs = 0;
     vm->for_base = vm->do_base = 0;
     vm->depth = 0;

@@ -186,6 +186,8 @@ plat_stop bind_check_stop(bind_ctx *b)
     bind_play_poll(b);
     bind_pad_poll(b);
     bind_mouse_poll(b);
+    if (b->vm)
+        plat_set_break_key(b->plat, bas_break_key(b->vm)); /* OPTION BREAK */
     plat_stop s = plat_stop_reason(b->plat);
     if (s != PLAT_RUNNING && b->vm)
         bas_break(b->vm);

@@ -263,6 +263,8 @@ static void sync(plat *p)
             pad_event(p, ev);
             continue;
         }
+        if (plat_key_breaks(p, ev->code))
+            continue; /* OPTION BREAK's key (Ctrl-C: the key script's CTRL-C) */
         plat_keys_push(&p->keys, ev->code);
         if (ev->hold > 0 && h->nholds < PLAT_HELD_MAX) {
             plat_keys_press(&p->keys, id, ev->code);

@@ -236,6 +236,10 @@ static int item(const char *s, size_t len, plat_key_event *ev, char *err,
             ev->code = names[i].code;
             return 0;
         }
+    if (key_len == 6 && strncasecmp(k, "CTRL-", 5) == 0 && isalpha((unsigned char)k[5])) {
+        ev->code = toupper((unsigned char)k[5]) - 'A' + 1; /* CTRL-C is 3 */
+        return 0;
+    }
     return bad(err, err_len, s, len, "unknown key"), -1;
 }
 

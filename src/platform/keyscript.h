@@ -38,7 +38,9 @@ typedef struct plat_key_script {
 } plat_key_script;
 
 /* Parses `text`. Names (any case): ESC, ENTER, SPACE, TAB, BACKSPACE, UP,
- * DOWN, LEFT, RIGHT, F1-F12, DELETE, INSERT, HOME, END, PGUP, PGDN; any
+ * DOWN, LEFT, RIGHT, F1-F12, DELETE, INSERT, HOME, END, PGUP, PGDN,
+ * CTRL-A .. CTRL-Z (codes 1..26; CTRL-C breaks unless OPTION BREAK moved
+ * the break key); any
  * other single printable character stands for itself (so `30:*` is the
  * star key and `30:**3` holds it 3 ticks). T and N are decimal, T >= 0,
  * 1 <= N <= 1000000. Text: printable characters and the escapes \n or \r

@@ -44,6 +44,7 @@ plat *plat_create(const plat_config *cfg, gfx_state *gfx, char *err,
         return NULL;
     }
     p->gfx = gfx;
+    p->break_key = 3;
     plat_kind kind = cfg->kind;
     if (kind == PLAT_AUTO)
         kind = plat_display_available() ? PLAT_WINDOW : PLAT_HEADLESS;
@@ -153,6 +154,21 @@ plat_stop plat_stop_reason(plat *p)
         plat_keys_flush(&p->keys);
     }
     return p->stop;
+}
+
+void plat_set_break_key(plat *p, int code)
+{
+    if (p)
+        p->break_key = code;
+}
+
+bool plat_key_breaks(plat *p, int code)
+{
+    if (p->break_key <= 0 || code != p->break_key)
+        return false;
+    p->stop = PLAT_STOP_BREAK;
+    plat_keys_flush(&p->keys);
+    return true;
 }
 
 void plat_clear_break(plat *p)

@@ -157,6 +157,12 @@ int plat_keydown(plat *p, int n);
 /* Whether the program should stop, and why. */
 plat_stop plat_stop_reason(plat *p);
 
+/* OPTION BREAK: the key code that stops the program when typed (3, Ctrl-C,
+ * at start; 0 or less: none). That key is then not queued for INKEY$; any
+ * other code is an ordinary key, Ctrl-C (3) included. A terminal's Ctrl-C
+ * (SIGINT) always breaks. */
+void plat_set_break_key(plat *p, int code);
+
 /* The prompt, after a program stopped: forgets a pending Ctrl-C break
  * (SIGINT or the window's Ctrl-C) so the next command runs. A closed
  * window stays closed (PLAT_STOP_BREAK again at the next check). */

@@ -50,6 +50,7 @@ struct plat {
     plat_pad pads[PLAT_PADS + 1]; /* [1..4]: the HID channels */
     plat_mouse mouse;
     plat_stop stop;
+    int break_key;  /* plat_set_break_key: the code typed to break, 0 none */
     bool closed;    /* the window was closed: a break the prompt cannot clear */
     long frames;
     void *impl; /* the implementation's own state */
@@ -70,5 +71,9 @@ bool plat_sigint_seen(void);
 
 /* Writes "what path: why" into err. */
 void plat_say(char *err, size_t err_len, const char *fmt, ...);
+
+/* A typed key code: true (and the run is stopped, the queue flushed) when
+ * it is the break key of plat_set_break_key; the caller then drops it. */
+bool plat_key_breaks(plat *p, int code);
 
 #endif

@@ -295,14 +295,10 @@ static void key_event(plat *p, const SDL_KeyboardEvent *e)
         return;
     }
     int code = special_code(k, shift);
-    if (ctrl && k >= SDLK_a && k <= SDLK_z) {
-        if (k == SDLK_c) { /* the break key is never queued */
-            p->stop = PLAT_STOP_BREAK;
-            plat_keys_flush(&p->keys);
-            return;
-        }
+    if (ctrl && k >= SDLK_a && k <= SDLK_z)
         code = (int)(k - SDLK_a) + 1;
-    }
+    if (code > 0 && plat_key_breaks(p, code))
+        return; /* the break key is never queued */
     if (code)
         plat_keys_push(&p->keys, code); /* text keys come as TEXTINPUT */
     if (e->repeat)
@@ -471,7 +467,8 @@ static void pump(plat *p)
         case SDL_TEXTINPUT:
             if (!(SDL_GetModState() & KMOD_CTRL))
                 for (const char *c = e.text.text; *c; c++)
-                    if ((unsigned char)*c >= 32 && (unsigned char)*c < 127)
+                    if ((unsigned char)*c >= 32 && (unsigned char)*c < 127 &&
+                        !plat_key_breaks(p, (unsigned char)*c))
                         plat_keys_push(&p->keys, (unsigned char)*c);
             break;
         default:

@@ -278,6 +278,8 @@ static void pump(plat *p)
                 p->stop = PLAT_STOP_BREAK;
                 break;
             }
+            if (ev[1] && plat_key_breaks(p, ev[1]))
+                break;
             if (ev[1])
                 plat_keys_push(&p->keys, ev[1]);
             if (ev[2] && !(ev[4] & 0x10000)) /* not an auto-repeat */

@@ -38,6 +38,7 @@ bas_vm *bas_new(const bas_host *host)
     vm->amk.b = vm->arena;
     vm->amk.used = 0;
     vm->in_peek = -1;
+    vm->opt_break = 3; /* Ctrl-C from power-up */
     if (bas_intern_words(vm) || bas_input_register(vm) || bas_lib_register(vm) ||
         bas_info_register(vm)) {
         bas_free(vm);
@@ -82,6 +83,11 @@ void bas_free(bas_vm *vm)
 void bas_set_budget(bas_vm *vm, uint64_t max_statements)
 {
     vm->budget = max_statements;
+}
+
+int bas_break_key(const bas_vm *vm)
+{
+    return vm->opt_break;
 }
 
 uint64_t bas_statements(const bas_vm *vm)
@@ -464,6 +470,7 @@ static void reset_state(bas_vm *vm, int keep)
     vm->opt_default = T_FLT;
     vm->opt_degrees = 0;
     vm->opt_escape = 0;
+    vm->opt_break = 3; /* Ctrl-C at every RUN, as the manual says */
     vm->nfors = vm->ndos = vm->nframes = vm->ncalls = vm->ngosubs = 0;
     vm->for_base = vm->do_base = 0;
     vm->depth = 0;
@@ -506,6 +513,7 @@ static void reset_state(bas_vm *vm, int keep)
     vm->lib_mt_seeded = 0; /* MATH(RAND) reseeds from the run's seed too */
     vm->lib_flags = 0;     /* FLAGS: the firmware's ClearRuntime clears them */
     vm->soft_int = -1;     /* INTERRUPT's routine (lib_trace.c) */
+    memset(vm->pid, 0, sizeof vm->pid); /* MATH PID channels (lib_mpid.c) */
     free(vm->end_cmd);
     vm->end_cmd = NULL;
 }

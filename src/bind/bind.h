@@ -14,6 +14,7 @@
 #include "gfx_blit.h"
 #include "gfx_sprite.h"
 #include "gfx_draw3d.h"
+#include "gfx_paint.h"
 #include "gfx_tilemap.h"
 #include "plat.h"
 #include "raymite/ray.h"
@@ -58,6 +59,8 @@ typedef struct bind_ctx {
     gfx_tilemaps tilemaps; /* TILEMAP maps and tile sprites (cmd_tilemap.c) */
     int64_t *tm_data;    /* TILEMAP's DATA being read (freed at program end) */
     gfx_3d d3;           /* DRAW3D objects and cameras (cmd_draw3d.c) */
+    gfx_mandel mandel;   /* MANDELBROT's view: kept across RUN, as the
+                            firmware keeps it (cmd_paint.c) */
 } bind_ctx;
 
 /* Prepares b in the boot mode (MODE 1) with empty sprites and a closed

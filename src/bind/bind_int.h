@@ -24,6 +24,13 @@ bool bind_line_arrays(bas_vm *vm, bas_args *a, void *ud);
  * false when the command is not LINE PLOT */
 bool bind_line_plot(bas_vm *vm, bas_args *a, void *ud);
 bool bind_box_arrays(bas_vm *vm, bas_args *a, void *ud);
+/* LINE AA x1, y1, x2, y2 [, lw [, c]] (cmd_paint.c) and LINE GRAPH x(),
+ * y() [, c [, fill]] (cmd_shapes.c): false, touching nothing, when the
+ * command is not that form */
+bool bind_line_aa(bas_vm *vm, bas_args *a, void *ud);
+bool bind_line_graph(bas_vm *vm, bas_args *a, void *ud);
+/* FILL, BEZIER, MANDELBROT (cmd_paint.c) */
+int bind_paint_register(bind_ctx *b, bas_vm *vm);
 int bind_sprite_register(bind_ctx *b, bas_vm *vm);
 int bind_blit_register(bind_ctx *b, bas_vm *vm); /* cmd_blit.c */
 /* GAMEPAD and DEVICE() (cmd_gamepad.c); bind_pad_poll posts GAMEPAD

@@ -77,7 +77,8 @@ static bool clip_far(int64_t *x1, int64_t *y1, int64_t *x2, int64_t *y2)
 static void cmd_line(bas_vm *vm, bas_args *a, void *ud)
 {
     gfx_state *gs = &ctx(ud)->gfx;
-    if (bind_line_plot(vm, a, ud) || bind_line_arrays(vm, a, ud))
+    if (bind_line_plot(vm, a, ud) || bind_line_aa(vm, a, ud) ||
+        bind_line_graph(vm, a, ud) || bind_line_arrays(vm, a, ud))
         return;
     bas_arg_check(a, 2, 6);
     int64_t x1 = bas_arg_int(a, 0, INT64_MIN, INT64_MAX);

@@ -240,7 +240,7 @@ static float vec_float(const vec *v, size_t k)
 /* One polygon of `count` corners starting at element `first`. */
 static void polygon_one(bas_vm *vm, gfx_state *gs, const vec *vx,
                         const vec *vy, size_t first, int count, bool filled,
-                        int32_t c, int32_t f)
+                        bool close, int32_t c, int32_t f)
 {
     if (filled) {
         float *px = malloc(2 * (size_t)count * sizeof(float));
@@ -256,7 +256,7 @@ static void polygon_one(bas_vm *vm, gfx_state *gs, const vec *vx,
         return;
     }
     int lx = gs->last_x, ly = gs->last_y;
-    for (int i = 0; i < count; i++) {
+    for (int i = 0; i < count - (close ? 0 : 1); i++) {
         size_t j = first + (size_t)(i + 1 < count ? i + 1 : 0);
         size_t k = first + (size_t)i;
         bind_gfx_check(vm, gfx_line(gs, (int)vec_at(vx, k), (int)vec_at(vy, k),
@@ -289,7 +289,7 @@ static void cmd_polygon(bas_vm *vm, bas_args *a, void *ud)
             bas_error(vm, "Y Dimensions %d", (int)ny);
         int32_t c = bind_arg_colour(a, 3, 0, RGB_MAX, gs->fg);
         int32_t f = filled ? bind_arg_colour(a, 4, 0, RGB_MAX, 0) : -1;
-        polygon_one(vm, gs, &vx, &vy, 0, (int)count, filled, c, f);
+        polygon_one(vm, gs, &vx, &vy, 0, (int)count, filled, true, c, f);
         return;
     }
     size_t polys = 0, total = 0;
@@ -324,12 +324,35 @@ static void cmd_polygon(bas_vm *vm, bas_args *a, void *ud)
     size_t first = 0;
     for (size_t i = 0; i < polys; i++) {
         int count = (int)vec_at(&vn, i);
-        polygon_one(vm, gs, &vx, &vy, first, count, filled,
+        polygon_one(vm, gs, &vx, &vy, first, count, filled, true,
                     (int32_t)vec_at(&vc, i), (int32_t)vec_at(&vf, i));
         first += (size_t)count;
     }
 }
 
+/* LINE GRAPH x(), y() [, c [, fill]]: the firmware runs it as POLYGON 0,
+ * x(), y(), ... without the closing line (a fill closes it). */
+bool bind_line_graph(bas_vm *vm, bas_args *a, void *ud)
+{
+    if (!bas_arg_word(a, "GRAPH"))
+        return false;
+    gfx_state *gs = &((bind_ctx *)ud)->gfx;
+    bas_arg_check(a, 2, 4);
+    vec vx, vy;
+    size_t nx = vec_arg(vm, a, 0, &vx, true, 0, 0);
+    size_t ny = vec_arg(vm, a, 1, &vy, true, 0, 0);
+    if (ny < nx)
+        bas_error(vm, "Y Dimensions %d", (int)ny);
+    int32_t c = bind_arg_colour(a, 2, 0, RGB_MAX, gs->fg);
+    bool filled = bas_arg_present(a, 3);
+    int32_t f = filled ? bind_arg_colour(a, 3, 0, RGB_MAX, 0) : -1;
+    if (filled && nx < 3) /* [compat] the device reads corners that are not there */
+        bas_error(vm, "Invalid number of vertices");
+    if (nx > INT32_MAX)
+        bas_error(vm, "Not enough memory");
+    polygon_one(vm, gs, &vx, &vy, 0, (int)nx, filled, false, c, f);
+    return true;
+}
 
 /* A width/colour argument of an array form: absent -> dflt; a single
  * value checked lo..hi; an array, every element checked against

@@ -6,6 +6,8 @@ add_library(raymite_gfx STATIC
   sprite.c sprite_engine.c spr_parse.c spr_file.c blit.c)
 # issue 13's shapes and MODE 1 tiles, off the shared list
 target_sources(raymite_gfx PRIVATE arc.c tiles.c bmp_save.c bmp_load.c)
+# FILL, LINE AA, BEZIER, MANDELBROT (gfx_paint.h)
+target_sources(raymite_gfx PRIVATE fill.c curves.c mandel.c)
 # issue 14's TILEMAP and DRAW3D engines
 target_sources(raymite_gfx PRIVATE tilemap.c draw3d.c)
 target_include_directories(raymite_gfx PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}

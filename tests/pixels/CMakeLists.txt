@@ -3,7 +3,7 @@
 # (see README.md here). One test per command family.
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
-  foreach(fam line circle box shapes text)
+  foreach(fam line circle box shapes text paint)
     add_test(NAME pixels.${fam}
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_pixels.py
                      $<TARGET_FILE:raymite> ${fam})

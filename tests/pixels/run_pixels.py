@@ -17,6 +17,7 @@ import zlib
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import fwdraw  # noqa: E402
+import fwpaint  # noqa: E402
 
 RED, GREEN, BLUE, WHITE = 0xFF0000, 0x00FF00, 0x0000FF, 0xFFFFFF
 YELLOW, CYAN = 0xFFFF00, 0x00FFFF
@@ -227,6 +228,92 @@ def cases():
         ["DIM x(1) = (10, 100)", "DIM y(1) = (10, 60)", "DIM w(1) = (50, 30)",
          "DIM h(1) = (20, 40)", "BOX x(), y(), w(), h(), 2, RGB(RED), RGB(BLUE)"],
         lambda s: (s.box(10, 10, 50, 20, 2, RED, BLUE), s.box(100, 60, 30, 40, 2, RED, BLUE)))
+    # FILL (fwpaint: a breadth-first search of the 4-connected region):
+    # inside and outside outlines, the boundary form over other colours,
+    # 45-degree lines that a 4-connected fill must not cross, the screen
+    # edges, and the two do-nothing starts.
+    def then(*fs):
+        return lambda s: [f(s) for f in fs]
+    add("paint", "fill_in_circle", ["CIRCLE 100,100,40,1,1,RGB(RED)", "FILL 100,100,RGB(BLUE)"],
+        then(lambda s: s.circle(100, 100, 40, 1, 1.0, RED), lambda s: fwpaint.fill(s, 100, 100, BLUE)))
+    add("paint", "fill_out_circle", ["CIRCLE 100,100,40,1,1,RGB(RED)", "FILL 0,0,RGB(CYAN)"],
+        then(lambda s: s.circle(100, 100, 40, 1, 1.0, RED), lambda s: fwpaint.fill(s, 0, 0, CYAN)))
+    add("paint", "fill_diagonal", ["LINE 0,0,239,239", "LINE 319,0,80,239", "FILL 160,2,RGB(GREEN)"],
+        then(lambda s: s.line(0, 0, 239, 239, 1, WHITE), lambda s: s.line(319, 0, 80, 239, 1, WHITE),
+             lambda s: fwpaint.fill(s, 160, 2, GREEN)))
+    add("paint", "fill_boundary",
+        ["BOX 20,20,200,150,1,RGB(GREEN)", "CIRCLE 100,90,30,1,1,RGB(RED),RGB(BLUE)",
+         "TRIANGLE 150,30,210,60,170,160,RGB(YELLOW)", "FILL 30,30,RGB(MAGENTA),RGB(GREEN)"],
+        then(lambda s: s.box(20, 20, 200, 150, 1, GREEN), lambda s: s.circle(100, 90, 30, 1, 1.0, RED, BLUE),
+             lambda s: s.triangle(150, 30, 210, 60, 170, 160, YELLOW),
+             lambda s: fwpaint.fill(s, 30, 30, 0xFF00FF, GREEN)))
+    add("paint", "fill_boundary_leak",
+        ["BOX 20,20,100,100,1,RGB(GREEN)", "PIXEL 60,20,RGB(RED)", "FILL 50,50,RGB(YELLOW),RGB(GREEN)"],
+        then(lambda s: s.box(20, 20, 100, 100, 1, GREEN), lambda s: s.pixel(60, 20, RED),
+             lambda s: fwpaint.fill(s, 50, 50, YELLOW, GREEN)))
+    add("paint", "fill_edges",
+        ["TRIANGLE -40,-30,200,250,360,-10,RGB(RED),RGB(BLUE)", "FILL 319,239,RGB(YELLOW)",
+         "FILL 160,0,RGB(GREEN)"],
+        then(lambda s: s.triangle(-40, -30, 200, 250, 360, -10, RED, BLUE),
+             lambda s: fwpaint.fill(s, 319, 239, YELLOW), lambda s: fwpaint.fill(s, 160, 0, GREEN)))
+    add("paint", "fill_same", ["BOX 10,10,50,50,1,RGB(RED),RGB(RED)", "FILL 20,20,RGB(RED)",
+                               "FILL 10,10,RGB(BLUE),RGB(RED)"],
+        lambda s: s.box(10, 10, 50, 50, 1, RED, RED))
+    add("paint", "fill_default_black", ["CLS RGB(BLUE)", "CIRCLE 50,50,20,1,1,RGB(RED),0", "FILL 50,50,RGB(WHITE)"],
+        then(lambda s: s.rect(0, 0, 319, 239, BLUE), lambda s: s.circle(50, 50, 20, 1, 1.0, RED, 0),
+             lambda s: fwpaint.fill(s, 50, 50, WHITE)))
+    # LINE AA: both steepnesses, all directions, widths, fractional ends,
+    # blended over colour, clipped at edges; horizontal / vertical ones
+    # are LINE's rectangles.
+    aa = [(10, 10, 300, 60, 1), (300, 60, 10, 10, 1), (10, 20, 100, 230, 1), (100, 230, 10, 20, 3),
+          (20.6, 30.2, 250.4, 90.9, 1), (50, 200, 250, 20, 2), (160, 10, 140, 230, 5),
+          (-40, 100, 200, -30, 2), (300, 200, 400, 260, 4), (0, 0, 319, 239, 1), (10.5, 50, 10.5, 90, 3),
+          (30, 120.7, 90, 120.7, 2), (100, 100, 101, 140, 1), (5, 5, 6, 6, 1)]
+    for k, (a_, b_, c_, d_, w_) in enumerate(aa):
+        add("paint", "line_aa_%d" % k,
+            ["CLS RGB(BLUE)", "BOX 100,80,120,80,1,RGB(RED),RGB(RED)",
+             "LINE AA %r,%r,%r,%r,%d,RGB(YELLOW)" % (a_, b_, c_, d_, w_)],
+            lambda s, a_=a_, b_=b_, c_=c_, d_=d_, w_=w_: (
+                s.rect(0, 0, 319, 239, BLUE), s.box(100, 80, 120, 80, 1, RED, RED),
+                fwpaint.line_aa(s, a_, b_, c_, d_, w_, YELLOW)))
+    add("paint", "line_aa_white", ["LINE AA 10,10,310,100", "LINE AA 20,230,200,5,2,RGB(CYAN)"],
+        then(lambda s: fwpaint.line_aa(s, 10, 10, 310, 100, 1, WHITE),
+             lambda s: fwpaint.line_aa(s, 20, 230, 200, 5, 2, CYAN)))
+    # BEZIER: 2 to 6 control points, loops, a smaller n, off-screen points
+    # (a horizontal run off the top clamps onto row 0), the WHITE default.
+    bz = [([10, 300], [10, 200]), ([10, 160, 310], [220, 10, 220]),
+          ([10, 60, 120, 300], [200, 120, 230, 150]), ([50, 300, 10, 270], [50, 220, 220, 50]),
+          ([-50, 100, 200, 400, 160], [120, -200, 400, -100, 120]),
+          ([160, 170, 180, 160, 150, 160], [120, 110, 130, 140, 125, 121]),
+          ([0, 100, 200, 319], [-5, -5, -5, -5]), ([5, 5], [5, 5])]
+    for k, (xs, ys) in enumerate(bz):
+        add("paint", "bezier_%d" % k,
+            ["DIM x%%(%d)=(%s), y%%(%d)=(%s)" % (len(xs) - 1, ",".join(map(str, xs)),
+                                               len(ys) - 1, ",".join(map(str, ys))),
+             "BEZIER x%(), y%(), , RGB(GREEN)"],
+            lambda s, xs=xs, ys=ys: fwpaint.bezier(s, xs, ys, None, GREEN))
+    add("paint", "bezier_n", ["DIM x%(4)=(10,100,200,300,20), y%(4)=(10,200,10,200,100)", "BEZIER x%(), y%(), 3"],
+        lambda s: fwpaint.bezier(s, [10, 100, 200, 300, 20], [10, 200, 10, 200, 100], 3, WHITE))
+    # LINE GRAPH: the open polyline of POLYGON 0 (no closing segment)
+    add("paint", "line_graph",
+        ["DIM gx(4)=(150,170,190,210,230), gy(4)=(200,180,220,190,210)", "LINE GRAPH gx(), gy(), RGB(RED)"],
+        lambda s: [s.line(a_, b_, c_, d_, 1, RED) for a_, b_, c_, d_ in
+                   ((150, 200, 170, 180), (170, 180, 190, 220), (190, 220, 210, 190), (210, 190, 230, 210))])
+    # MANDELBROT: the default view, then CENTRE, ZOOM and PAN moving it
+    def mandel(cmds):
+        def draw(s):
+            m = fwpaint.Mandel(320, 240)
+            for c_ in cmds:
+                c_(m)
+            m.draw(s)
+        return draw
+    add("paint", "mandel_default", ["MANDELBROT DRAW 12"],
+        mandel([lambda m: setattr(m, "maxiter", 12)]))
+    add("paint", "mandel_moved",
+        ["MANDELBROT RESET", "MANDELBROT 10", "MANDELBROT CENTRE 80, 100", "MANDELBROT ZOOM 3.5",
+         "MANDELBROT PAN -20, 7"],
+        mandel([lambda m: setattr(m, "maxiter", 10), lambda m: m.centre(80, 100),
+                lambda m: m.zoom(3.5), lambda m: m.pan(-20, 7)]))
     return out
 
 

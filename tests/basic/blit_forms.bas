@@ -9,7 +9,7 @@ DIM col(7) = (0, RGB(BLUE), RGB(GREEN), RGB(CYAN), RGB(RED), RGB(MAGENTA), RGB(Y
 FUNCTION f(x, y)
   f = col((x * 3 + y * 5 + (x \ 7)) MOD 8)
 END FUNCTION
-SUB fill
+SUB fillin
   LOCAL x, y
   FOR y = 0 TO 239 : FOR x = 0 TO 319 : PIXEL x, y, f(x, y) : NEXT : NEXT
 END SUB
@@ -28,24 +28,24 @@ FUNCTION badcopy(x1, y1, x2, y2, w, h)
   NEXT : NEXT
   badcopy = n
 END FUNCTION
-fill
+fillin
 BLIT 10, 10, 13, 12, 20, 15
 PRINT "down-right overlap"; badcopy(10, 10, 13, 12, 20, 15)
-fill
+fillin
 BLIT 13, 12, 10, 10, 20, 15
 PRINT "up-left overlap"; badcopy(13, 12, 10, 10, 20, 15)
-fill
+fillin
 ' clipped: source off the left/top moves both corners, the size shrinks
 BLIT -5, -3, 100, 100, 10, 10
 PRINT "clip source"; badcopy(0, 0, 105, 103, 5, 7)
-fill
+fillin
 BLIT 300, 200, 315, 235, 30, 30
 PRINT "clip right/bottom"; badcopy(300, 200, 315, 235, 5, 5)
 BLIT 0, 0, 10, 10, 0, 5
 BLIT 0, 0, 10, 10, 5, -1
 PRINT "empty"; badcopy(300, 200, 315, 235, 5, 5)
 ' READ / WRITE
-fill
+fillin
 BLIT READ #1, 20, 30, 6, 4
 BLIT WRITE #1, 200, 100
 BLIT WRITE 1, 210, 100, 1
@@ -90,7 +90,7 @@ PRINT "load"; PIXEL(0, 0) = RGB(GREEN); PIXEL(1, 0) = RGB(BLUE); PIXEL(0, 1) = P
 ' RESIZE F -> N, 2x up, 1/2 down, 3/4 and 8/5
 FRAMEBUFFER CREATE
 FRAMEBUFFER WRITE F
-fill
+fillin
 FRAMEBUFFER WRITE N
 CLS
 FUNCTION badsize(sx, sy, sw, sh, dx, dy, dw, dh)

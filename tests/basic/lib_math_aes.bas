@@ -6,22 +6,22 @@ FUNCTION hx$(a%(), n)
   FOR i = 0 TO n - 1 : s$ = s$ + LCASE$(HEX$(a%(i), 2)) : NEXT
   hx$ = s$
 END FUNCTION
-SUB fill(a%(), h$)
+SUB fillin(a%(), h$)
   LOCAL i
   FOR i = 0 TO LEN(h$) / 2 - 1 : a%(i) = VAL("&H" + MID$(h$, 2 * i + 1, 2)) : NEXT
 END SUB
 DIM k%(15), p%(15), c%(15), d%(15)
-fill k%(), "000102030405060708090a0b0c0d0e0f"
-fill p%(), "00112233445566778899aabbccddeeff"
+fillin k%(), "000102030405060708090a0b0c0d0e0f"
+fillin p%(), "00112233445566778899aabbccddeeff"
 MATH AES128 ENCRYPT ECB k%(), p%(), c%()
 PRINT hx$(c%(), 16)
 MATH AES128 DECRYPT ECB k%(), c%(), d%()
 PRINT hx$(d%(), 16)
 ' CBC, two blocks, an explicit IV: the output starts with the IV
 DIM k2%(15), iv%(15), p2%(31), c2%(47), d2%(31)
-fill k2%(), "2b7e151628aed2a6abf7158809cf4f3c"
-fill iv%(), "000102030405060708090a0b0c0d0e0f"
-fill p2%(), "6bc1bee22e409f96e93d7e117393172aae2d8a571e03ac9c9eb76fac45af8e51"
+fillin k2%(), "2b7e151628aed2a6abf7158809cf4f3c"
+fillin iv%(), "000102030405060708090a0b0c0d0e0f"
+fillin p2%(), "6bc1bee22e409f96e93d7e117393172aae2d8a571e03ac9c9eb76fac45af8e51"
 MATH AES128 ENCRYPT CBC k2%(), p2%(), c2%(), iv%()
 PRINT hx$(c2%(), 48)
 MATH AES128 DECRYPT CBC k2%(), c2%(), d2%()

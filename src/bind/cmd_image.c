@@ -10,6 +10,7 @@
 
 #include "gfx_bmp.h"
 #ifndef __EMSCRIPTEN__
+#include "jpg_in.h"
 #include "png_in.h"
 #endif
 #include <stdbool.h>
@@ -146,12 +147,141 @@ static void load_png(bind_ctx *b, bas_vm *vm, bas_args *a)
 #endif
 }
 
+
+#ifndef __EMSCRIPTEN__
+/* One decoded row of LOAD JPG, binned by `scale` (rows r0..r0+scale-1 of
+ * rows[], each w RGB triples) into out[]: each output pixel the rounded
+ * mean of the scale x scale block from column x0 + k * scale, cut at the
+ * image's right and bottom edges. */
+static void jpg_bin(const uint8_t *rows, int nrows, int w, int x0, int scale, int nout,
+                    uint32_t *out)
+{
+    for (int k = 0; k < nout; k++) {
+        unsigned sum[3] = {0, 0, 0}, cnt = 0;
+        int sx = x0 + k * scale;
+        for (int dy = 0; dy < scale && dy < nrows; dy++)
+            for (int dx = 0; dx < scale && sx + dx < w; dx++) {
+                const uint8_t *p = rows + ((size_t)dy * (size_t)w + (size_t)(sx + dx)) * 3;
+                sum[0] += p[0], sum[1] += p[1], sum[2] += p[2];
+                cnt++;
+            }
+        uint32_t c = 0;
+        for (int i = 0; i < 3; i++)
+            c = c << 8 | ((sum[i] + cnt / 2) / cnt & 255);
+        out[k] = c;
+    }
+}
+#endif
+
+/* LOAD JPG f$ [, x [, y [, dither [, xoff [, yoff [, scale]]]]]] (the
+ * firmware's cmd_LoadJPGImage in misc/FileIO.c): the image from its pixel
+ * (xoff, yoff) with the top-left at (x, y), rows cut at the screen's
+ * right edge and bottom; scale 2, 4 or 8 shows each scale x scale block
+ * as its rounded mean. Decoded by libjpeg-turbo (src/platform/jpg_in.c);
+ * what the firmware's picojpeg refuses is refused with its status. */
+static void load_jpg(bind_ctx *b, bas_vm *vm, bas_args *a)
+{
+    gfx_state *gs = &b->gfx;
+    if (bas_arg_check(a, 1, 7) < 1)
+        bas_error(vm, "Argument count");
+    size_t len = 0;
+    const char *name = bas_arg_str(a, 0, &len);
+    int x = (int)bind_arg_int_or(a, 1, 0, gs->hres - 1, 0);
+    int y = (int)bind_arg_int_or(a, 2, 0, gs->vres - 1, 0);
+    int dither = (int)bind_arg_int_or(a, 3, -1, 7, -1);
+    if (dither == 3 || dither == 7)
+        bas_error(vm, "RGB565 dithering not yet supported");
+#ifdef __EMSCRIPTEN__
+    (void)b, (void)name, (void)x, (void)y, (void)dither;
+    bas_error(vm, "LOAD JPG is not in the browser build (no libjpeg)");
+#else
+    /* read as numbers now: nothing is open yet if one is not a number */
+    int64_t v4 = bas_arg_present(a, 4) ? bas_arg_int(a, 4, INT64_MIN, INT64_MAX) : 0;
+    int64_t v5 = bas_arg_present(a, 5) ? bas_arg_int(a, 5, INT64_MIN, INT64_MAX) : 0;
+    int64_t v6 = bas_arg_present(a, 6) ? bas_arg_int(a, 6, INT64_MIN, INT64_MAX) : 1;
+    FILE *f = bind_file_open(b, name, len, "r", ".jpg");
+    size_t n = 0;
+    uint8_t *d = read_all(f, (size_t)64 << 20, &n);
+    fclose(f);
+    if (!d)
+        bas_error(vm, "Not enough memory");
+    plat_jpg *j = NULL;
+    int w = 0, h = 0;
+    int st = plat_jpg_open(d, n, &j, &w, &h);
+    if (st) {
+        free(d);
+        if (st == 37)
+            bas_error(vm, "Progressive JPEG files are not supported");
+        if (st == 34)
+            bas_error(vm, "Not enough memory");
+        bas_error(vm, "pjpeg_decode_init() failed with status %d", st);
+    }
+    /* checked against the image's size once it is known, in the
+     * firmware's order; a range error closes the decoder first */
+    const char *why = NULL;
+    char text[96];
+    if (bas_arg_present(a, 4) && (v4 < 0 || v4 > w - 1))
+        snprintf(text, sizeof text, "%lld is invalid (valid is 0 to %d)", (long long)v4, w - 1),
+            why = text;
+    else if (bas_arg_present(a, 5) && (v5 < 0 || v5 > h - 1))
+        snprintf(text, sizeof text, "%lld is invalid (valid is 0 to %d)", (long long)v5, h - 1),
+            why = text;
+    else if (v6 < 1 || v6 > 8)
+        snprintf(text, sizeof text, "%lld is invalid (valid is 1 to 8)", (long long)v6), why = text;
+    else if (v6 != 1 && v6 != 2 && v6 != 4 && v6 != 8)
+        why = "Scale must be 1, 2, 4 or 8";
+    else if (dither >= 0) /* [compat] the firmware dithers */
+        why = "LOAD JPG dithering is not supported yet";
+    if (why) {
+        plat_jpg_close(j);
+        free(d);
+        bas_error(vm, "%s", why);
+    }
+    int xo = (int)v4, yo = (int)v5, scale = (int)v6;
+    size_t row = (size_t)w * 3;
+    uint8_t *rows = malloc(row * (size_t)scale);
+    uint32_t *line = malloc((size_t)w * sizeof *line);
+    int bad = !rows || !line ? 34 : 0;
+    int nout = (w - xo) / scale;
+    if (nout > gs->hres - x)
+        nout = gs->hres - x;
+    /* image rows in bins of `scale` from 0 (the firmware's bins start at
+     * multiples of scale); rows past the screen's bottom are not decoded */
+    for (int iy = 0; !bad && iy < h; iy += scale) {
+        int nr = 0;
+        for (; nr < scale && iy + nr < h && !bad; nr++)
+            bad = plat_jpg_row(j, rows + row * (size_t)nr);
+        if (bad || iy < yo)
+            continue;
+        int sy = y + (iy - yo) / scale;
+        if (sy >= gs->vres)
+            break;
+        if (nout > 0) {
+            jpg_bin(rows, nr, w, xo, scale, nout, line);
+            gfx_image_draw(gs, x, sy, nout, 1, line);
+        }
+    }
+    free(rows);
+    free(line);
+    plat_jpg_close(j);
+    free(d);
+    if (bad == 34)
+        bas_error(vm, "Not enough memory");
+    if (bad)
+        bas_error(vm, "pjpeg_decode_mcu() failed with status %d", bad);
+#endif
+}
+
 int bind_load_image(bind_ctx *b, bas_vm *vm, bas_args *a)
 {
     if (bind_load_forms(b, vm, a)) /* DATA, CONTEXT */
         return 1;
     if (bas_arg_word(a, "PNG")) {
         load_png(b, vm, a);
+        return 1;
+    }
+    if (bas_arg_word(a, "JPG")) {
+        load_jpg(b, vm, a);
         return 1;
     }
     if (!bas_arg_word(a, "BMP") && !bas_arg_word(a, "IMAGE"))

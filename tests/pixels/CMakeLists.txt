@@ -69,3 +69,10 @@ if(Python3_Interpreter_FOUND)
                    $<TARGET_FILE:raymite>)
   set_tests_properties(pixels.blit_mem PROPERTIES TIMEOUT 120)
 endif()
+# LOAD JPG pixel for pixel against load_jpg.py's encoder and model
+if(Python3_Interpreter_FOUND)
+  add_test(NAME pixels.load_jpg
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/load_jpg.py
+                   $<TARGET_FILE:raymite>)
+  set_tests_properties(pixels.load_jpg PROPERTIES TIMEOUT 120)
+endif()

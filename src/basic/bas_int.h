@@ -573,6 +573,8 @@ int64_t bas_eval_int(bas_vm *vm, int *pc);
  * AND / OR / XOR): DIM's `LENGTH n = value`, where the firmware cuts the
  * variable's text at the `=` before it reads LENGTH. */
 int64_t bas_eval_int_before_eq(bas_vm *vm, int *pc);
+/* An expression that stops before a top-level '=' (any type). */
+void bas_eval_before_eq(bas_vm *vm, int *pc, val *out);
 double bas_eval_num(bas_vm *vm, int *pc);
 void bas_eval_str(bas_vm *vm, int *pc, val *out);
 int bas_eval_cond(bas_vm *vm, int *pc);

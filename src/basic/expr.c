@@ -294,7 +294,11 @@ static void name_operand(bas_vm *vm, int *pc, const tok *t, val *v)
     sym *s = &vm->syms[t->x];
     if (s->ext_fn >= 0) {
         const ext *e = &vm->exts[s->ext_fn];
-        int br = (e->flags & BAS_FN_BRACKETS) && (t->flags & TF_PAREN);
+        /* map%(0) is an array, not MAP(): a numeric suffix on a name
+         * registered without one makes it a variable, as the firmware's
+         * tokenizer has it ($ stays optional: MM.INFO$) */
+        int br = (e->flags & BAS_FN_BRACKETS) && (t->flags & TF_PAREN) &&
+                 !(e->suffix == 0 && t->sub && t->sub != T_STR);
         if (br || ((e->flags & BAS_FN_BARE) && e->suffix == t->sub)) {
             if (++vm->depth > MAXDEPTH)
                 bas_raise(vm, "Expression too complex");
@@ -450,6 +454,11 @@ int64_t bas_eval_int(bas_vm *vm, int *pc)
     if (v.t == T_FLT)
         return bas_f2i(vm, v.f);
     bas_raise(vm, "Expected a number");
+}
+
+void bas_eval_before_eq(bas_vm *vm, int *pc, val *out)
+{
+    binary(vm, pc, out, bpow[OP_EQ] + 1);
 }
 
 int64_t bas_eval_int_before_eq(bas_vm *vm, int *pc)

@@ -325,10 +325,15 @@ static void eval_arg(bas_args *a, int i, val *out)
 {
     if (!bas_arg_present(a, i))
         bas_raise(a->vm, "Argument count");
-    int p = a->as[i];
+    int p = a->as[i], e = a->ae[i];
     if (a->vm->toks[p].k == TK_HASH)
         p++;
-    bas_eval(a->vm, &p, out);
+    /* an argument that ends at an '=' made a separator by bas_arg_split_at
+     * (MAP(n) = rgb) must not read the '=' as a comparison */
+    if (e < a->end && a->vm->toks[e].k == TK_OP && a->vm->toks[e].x == OP_EQ)
+        bas_eval_before_eq(a->vm, &p, out);
+    else
+        bas_eval(a->vm, &p, out);
     if (p != a->ae[i])
         bas_raise(a->vm, "Expression syntax");
 }

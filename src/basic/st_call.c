@@ -449,7 +449,9 @@ int bas_st_name(bas_vm *vm, int pc)
 {
     const tok *t = &vm->toks[pc];
     const sym *s = &vm->syms[t->x];
-    if (s->ext_cmd >= 0) {
+    /* a name with a type suffix (map%() = ...) is a variable, never a
+     * command, as the firmware's tokenizer has it */
+    if (s->ext_cmd >= 0 && !t->sub) {
         int end = stmt_end_pc(vm, pc + 1);
         bas_ext_command(vm, s->ext_cmd, pc + 1, end);
         return end;

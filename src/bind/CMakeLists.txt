@@ -7,7 +7,7 @@ add_library(raymite_bind STATIC
 # issue 14: the sprite engine's commands and SPRITE()
 target_sources(raymite_bind PRIVATE fun_sprite.c sprite_image.c cmd_blit.c cmd_gamepad.c cmd_mouse.c)
 # the drawing commands of issue 13 beyond cmd_graphics.c
-target_sources(raymite_bind PRIVATE cmd_shapes.c cmd_image.c cmd_display.c cmd_paint.c)
+target_sources(raymite_bind PRIVATE cmd_shapes.c cmd_image.c cmd_display.c cmd_paint.c cmd_map.c)
 # issue 14's TILEMAP (tile sets from the flash slots of flash.c) and DRAW3D
 target_sources(raymite_bind PRIVATE cmd_tilemap.c cmd_draw3d.c)
 # issue 13: FRAME and FRAME()

@@ -93,7 +93,7 @@ int bind_register(bind_ctx *b, bas_vm *vm)
 {
     b->vm = vm;
     if (bind_graphics_register(b, vm) || bind_framebuffer_register(b, vm) ||
-        bind_shapes_register(b, vm) || bind_paint_register(b, vm) ||
+        bind_shapes_register(b, vm) || bind_paint_register(b, vm) || bind_map_register(b, vm) ||
         bind_sprite_register(b, vm) || bind_blit_register(b, vm) ||
         bind_gamepad_register(b, vm) || bind_mouse_register(b, vm) ||
         bind_input_register(b, vm) ||

@@ -74,6 +74,7 @@ typedef struct bind_ctx {
     gfx_3d d3;           /* DRAW3D objects and cameras (cmd_draw3d.c) */
     gfx_mandel mandel;   /* MANDELBROT's view: kept across RUN, as the
                             firmware keeps it (cmd_paint.c) */
+    uint32_t map_pending[16]; /* MAP(n) = rgb values until MAP SET (cmd_map.c) */
     gfx_frame frame;     /* FRAME's cells and panels (cmd_frame.c) */
     /* The serial console: bytes the firmware sends to the serial port
      * only, whatever OPTION CONSOLE says (FRAME's VT100 rendering). The

@@ -29,6 +29,10 @@ bool bind_box_arrays(bas_vm *vm, bas_args *a, void *ud);
  * command is not that form */
 bool bind_line_aa(bas_vm *vm, bas_args *a, void *ud);
 bool bind_line_graph(bas_vm *vm, bas_args *a, void *ud);
+/* MAP, MAP(), GETSCANLINE (cmd_map.c); COLOUR MAP's handler, called by
+ * COLOUR after its MAP word */
+int bind_map_register(bind_ctx *b, bas_vm *vm);
+void bind_colour_map(bas_vm *vm, bas_args *a);
 /* FILL, BEZIER, MANDELBROT (cmd_paint.c) */
 int bind_paint_register(bind_ctx *b, bas_vm *vm);
 int bind_sprite_register(bind_ctx *b, bas_vm *vm);

@@ -22,15 +22,19 @@ static void cmd_cls(bas_vm *vm, bas_args *a, void *ud)
     gfx_cls(&ctx(ud)->gfx, bind_arg_colour(a, 0, 0, RGB_MAX, -1));
 }
 
-/* PIXEL(x, y): the nominal 24-bit colour of a pixel of the write target */
+/* PIXEL(x, y): the nominal 24-bit colour of a pixel of the write target.
+ * Off the screen the firmware's ReadBuffer clamps the coordinates onto
+ * it, so PIXEL(-5, 10) reads (0, 10). */
 static bas_value fun_pixel(bas_vm *vm, bas_args *a, void *ud)
 {
     gfx_state *gs = &ctx(ud)->gfx;
     bas_arg_check(a, 2, 2);
-    int x = (int)bas_arg_int(a, 0, 0, gs->hres - 1);
-    int y = (int)bas_arg_int(a, 1, 0, gs->vres - 1);
+    int64_t x = bas_arg_int(a, 0, INT64_MIN, INT64_MAX);
+    int64_t y = bas_arg_int(a, 1, INT64_MIN, INT64_MAX);
+    x = x < 0 ? 0 : x >= gs->hres ? gs->hres - 1 : x;
+    y = y < 0 ? 0 : y >= gs->vres ? gs->vres - 1 : y;
     uint32_t rgb = 0;
-    bind_gfx_check(vm, gfx_pixel_get(gs, x, y, &rgb));
+    bind_gfx_check(vm, gfx_pixel_get(gs, (int)x, (int)y, &rgb));
     return bas_int(rgb);
 }
 
@@ -171,7 +175,10 @@ static void cmd_text(bas_vm *vm, bas_args *a, void *ud)
 /* COLOUR fg [, bg] (also COLOR) */
 static void cmd_colour(bas_vm *vm, bas_args *a, void *ud)
 {
-    (void)vm;
+    if (bas_arg_word(a, "MAP")) {
+        bind_colour_map(vm, a);
+        return;
+    }
     bas_arg_check(a, 1, 2);
     int32_t fg = (int32_t)bas_arg_int(a, 0, 0, COLOUR_MAX);
     bool has_bg = bas_arg_present(a, 1);
@@ -233,7 +240,8 @@ static bas_value fun_rgb(bas_vm *vm, bas_args *a, void *ud)
             bas_error(vm, "Invalid colour: %.*s", (int)len, t ? t : "");
         return bas_int(rgb);
     }
-    bas_arg_check(a, 3, 3);
+    if (n != 3) /* the firmware's argument split: Invalid syntax */
+        bas_error(vm, "Invalid syntax");
     int64_t r = bas_arg_int(a, 0, 0, 255);
     int64_t g = bas_arg_int(a, 1, 0, 255);
     int64_t bl = bas_arg_int(a, 2, 0, 255);

@@ -5,7 +5,7 @@ add_library(raymite_gfx STATIC
   console.c font_data.c
   sprite.c sprite_engine.c spr_parse.c spr_file.c blit.c)
 # issue 13's shapes and MODE 1 tiles, off the shared list
-target_sources(raymite_gfx PRIVATE arc.c tiles.c bmp_save.c bmp_load.c)
+target_sources(raymite_gfx PRIVATE arc.c tiles.c bmp_save.c bmp_load.c bmp_rle.c)
 # FILL, LINE AA, BEZIER, MANDELBROT (gfx_paint.h)
 target_sources(raymite_gfx PRIVATE fill.c curves.c mandel.c)
 # issue 14's TILEMAP and DRAW3D engines

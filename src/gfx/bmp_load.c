@@ -34,8 +34,10 @@ typedef struct bmp_hdr {
     int32_t w, hs;
     long long h;
     unsigned bpp;
+    uint32_t comp; /* 0, or 1 RLE8 / 2 RLE4 (rle holds the indexes) */
     size_t row;
     uint32_t pal[256];
+    const uint8_t *rle; /* RLE: w x h palette indexes, file line order */
 } bmp_hdr;
 
 /* The firmware's checks of the header, in its order; NULL or its text. */
@@ -64,8 +66,8 @@ static const char *bmp_parse(const uint8_t *d, size_t n, bmp_hdr *b)
         return "Unsupported compression format";
     if (bpp != 1 && bpp != 4 && bpp != 8 && bpp != 16 && bpp != 24)
         return "Unsupported bit depth";
-    if (comp != 0 || bpp == 16)
-        return "LOAD BMP of RLE or 16-bit files is not supported yet";
+    if (bpp == 16)
+        return "LOAD BMP of 16-bit files is not supported yet";
     b->d = d;
     b->n = n;
     b->off = off;
@@ -73,6 +75,8 @@ static const char *bmp_parse(const uint8_t *d, size_t n, bmp_hdr *b)
     b->hs = hs;
     b->h = h;
     b->bpp = bpp;
+    b->comp = comp;
+    b->rle = NULL;
     memset(b->pal, 0, sizeof b->pal);
     if (bpp <= 8) {
         uint32_t np = 1u << bpp;
@@ -92,6 +96,8 @@ static const char *bmp_parse(const uint8_t *d, size_t n, bmp_hdr *b)
 static const uint8_t *bmp_row(const bmp_hdr *b, long long iy)
 {
     long long r = b->hs < 0 ? iy : b->h - 1 - iy; /* the file's row */
+    if (b->comp)
+        return b->rle ? b->rle + (size_t)r * (size_t)b->w : NULL;
     size_t at = (size_t)b->off + (size_t)r * b->row;
     if (b->off > b->n || at + b->row > b->n)
         return NULL;
@@ -101,6 +107,8 @@ static const uint8_t *bmp_row(const bmp_hdr *b, long long iy)
 /* The RGB888 colour of pixel ix of a row. */
 static uint32_t bmp_pixel(const bmp_hdr *b, const uint8_t *p, int32_t ix)
 {
+    if (b->comp) /* decoded RLE: one index a byte */
+        return b->pal[p[ix]];
     if (b->bpp == 24)
         return (uint32_t)p[ix * 3 + 2] << 16 | (uint32_t)p[ix * 3 + 1] << 8 | p[ix * 3];
     if (b->bpp == 8)
@@ -117,6 +125,22 @@ const char *gfx_bmp_load(gfx_state *gs, const uint8_t *d, size_t n, int x, int y
     const char *msg = bmp_parse(d, n, &b);
     if (msg)
         return msg;
+    uint8_t *idx = NULL;
+    if (b.comp) { /* decoded whole first: a damaged file draws nothing */
+        size_t px = (size_t)b.w * (size_t)b.h;
+        idx = gs->mem.alloc(gs->mem.ctx, px);
+        size_t *starts = gs->mem.alloc(gs->mem.ctx, (size_t)b.h * sizeof *starts);
+        msg = idx && starts ? gfx_bmp_rle(d, n, b.off, b.w, (int)b.h, b.comp == 2, starts, idx)
+                            : "Not enough memory";
+        if (starts)
+            gs->mem.release(gs->mem.ctx, starts);
+        if (msg) {
+            if (idx)
+                gs->mem.release(gs->mem.ctx, idx);
+            return msg;
+        }
+        b.rle = idx;
+    }
     gfx_surf s = gfx_surf_target(gs);
     for (long long iy = 0; iy < b.h; iy++) {
         const uint8_t *p = bmp_row(&b, iy);
@@ -132,6 +156,8 @@ const char *gfx_bmp_load(gfx_state *gs, const uint8_t *d, size_t n, int x, int y
             gfx_surf_put(&s, (int)sx, (int)sy, ink(&s, bmp_pixel(&b, p, ix)));
         }
     }
+    if (idx)
+        gs->mem.release(gs->mem.ctx, idx);
     return NULL;
 }
 
@@ -139,6 +165,8 @@ const char *gfx_bmp_size(const uint8_t *d, size_t n, int *w, int *h)
 {
     bmp_hdr b;
     const char *msg = bmp_parse(d, n, &b);
+    if (!msg && b.comp)
+        msg = "RLE-compressed BMP files are not supported here yet";
     if (!msg) {
         *w = b.w;
         *h = (int)b.h;
@@ -150,6 +178,8 @@ const char *gfx_bmp_rgb121(const uint8_t *d, size_t n, uint8_t *out, size_t cap)
 {
     bmp_hdr b;
     const char *msg = bmp_parse(d, n, &b);
+    if (!msg && b.comp)
+        msg = "RLE-compressed BMP files are not supported here yet";
     if (msg)
         return msg;
     size_t rowb = (size_t)b.w / 2;

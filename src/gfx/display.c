@@ -409,6 +409,24 @@ void gfx_composite_rgb(const gfx_state *gs, const uint8_t pal16[16][3],
                 gfx_fmt_show(gs->fmt, shown_at(gs, &n, &l, &t, x, y), pal16);
 }
 
+void gfx_map_set(gfx_state *gs, const uint8_t *m)
+{
+    gs->map_on = m != NULL;
+    for (int i = 0; i < 16; i++)
+        gs->map16[i] = m ? (uint8_t)(m[i] & 15) : (uint8_t)i;
+    gs->n_drawn = true;
+}
+
+/* MAP: each code of the 16-colour image shown as its mapped code */
+static void apply_map(const gfx_state *gs, uint8_t *out, size_t bytes)
+{
+    uint8_t lut[256];
+    for (int v = 0; v < 256; v++)
+        lut[v] = (uint8_t)(gs->map16[v & 15] | gs->map16[v >> 4] << 4);
+    for (size_t i = 0; i < bytes; i++)
+        out[i] = lut[out[i]];
+}
+
 void gfx_composite(const gfx_state *gs, uint8_t *out)
 {
     size_t row_bytes = (size_t)(gs->hres / 2);
@@ -457,6 +475,8 @@ void gfx_composite(const gfx_state *gs, uint8_t *out)
             out[i] = o;
         }
     }
+    if (gs->map_on)
+        apply_map(gs, out, gs->bytes);
 }
 
 bool gfx_take_n_drawn(gfx_state *gs)

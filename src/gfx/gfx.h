@@ -159,6 +159,11 @@ typedef struct gfx_state {
     uint8_t *tile_fg, *tile_bg;
     int tiles_x, tiles_y, tile_h;
     size_t tiles_cap;            /* entries of each tile array */
+    /* MAP (VGA edition): code i of the 16-colour modes is shown as code
+     * map16[i] when map_on (gfx_map_set); the stored pixels and PIXEL()
+     * are not changed */
+    bool map_on;
+    uint8_t map16[16];
 } gfx_state;
 
 /* Prepares `gs` in the boot mode (MODE 1, white on black, font 1) with the
@@ -247,6 +252,10 @@ gfx_status gfx_target_view(gfx_state *gs, ray_fb *out);
  * modes). */
 size_t gfx_composite_bytes(const gfx_state *gs);
 void gfx_composite(const gfx_state *gs, uint8_t *out);
+
+/* MAP SET / MAXIMITE / RESET: the code each of the 16 codes is shown as
+ * (m[16], each 0..15), or NULL for each code as itself. Marks N drawn. */
+void gfx_map_set(gfx_state *gs, const uint8_t *m);
 
 /* Whether the display needs more than the 16 colours of gfx_composite
  * (the 8- and 16-bit formats); the platform then takes

@@ -24,12 +24,22 @@ size_t gfx_bmp_save(const gfx_state *gs, int x, int y, int w, int h, uint8_t *ou
 
 /* LOAD BMP: draws the BMP file d (n bytes) into the write target with
  * the image's top-left (xr, yr) at (x, y); off-screen pixels are skipped.
- * 1, 4, 8 and 24-bit uncompressed files; each colour through RGB121 (MODE
- * 1: set when a byte is &H40 or more). Returns NULL, or the firmware's
- * error text for a file it refuses (or a "not supported yet" text for RLE
- * and 16-bit files). [compat] a file cut short draws the rows it has. */
+ * 1, 4, 8 and 24-bit uncompressed files and RLE8 / RLE4 ones (decoded
+ * whole first through gs's allocation hooks: w * h + 8 * h bytes); each
+ * colour through RGB121 (MODE 1: set when a byte is &H40 or more).
+ * Returns NULL, or the firmware's error text for a file it refuses (or a
+ * "not supported yet" text for 16-bit files). [compat] an uncompressed
+ * file cut short draws the rows it has. */
 const char *gfx_bmp_load(gfx_state *gs, const uint8_t *d, size_t n, int x, int y,
                          int xr, int yr);
+
+/* The RLE8 (rle4 false) or RLE4 pixel data of a BMP file d (n bytes, the
+ * data from offset off) as w x h palette indexes into idx, file line 0
+ * (the image's bottom) first, w bytes a line, as the firmware decodes it
+ * (bmp_rle.c); starts is scratch of h entries. NULL, or the firmware's
+ * `Failed to build line start table` / `Failed to decode RLE line`. */
+const char *gfx_bmp_rle(const uint8_t *d, size_t n, size_t off, int w, int h, bool rle4,
+                        size_t *starts, uint8_t *idx);
 
 /* The width and height of BMP file d, or the text LOAD BMP gives for a
  * file it refuses. */

@@ -98,6 +98,12 @@ if(TARGET raymite_gfx)
     COMMAND fuzz_replay_spr ${FUZZ_SRC}/seeds/spr ${FUZZ_SRC}/regress/spr)
 endif()
 
+if(TARGET raymite_gfx AND TARGET raymite_png)
+  raymite_fuzz_harness(image SOURCES ${FUZZ_SRC}/fuzz_image.c LIBS raymite_gfx raymite_png)
+  add_test(NAME fuzz.regress.image
+    COMMAND fuzz_replay_image ${FUZZ_SRC}/seeds/image)
+endif()
+
 if(TARGET raymite_decode)
   raymite_fuzz_harness(sound SOURCES ${FUZZ_SRC}/fuzz_sound.c LIBS raymite_decode)
   add_test(NAME fuzz.regress.sound

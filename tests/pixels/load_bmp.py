@@ -61,6 +61,49 @@ def bmp(pixels, bpp, topdown=False, used=0):
     return hdr + info + palb + data
 
 
+def rle(pixels, bpp, delta_row=None):
+    """An RLE8 (bpp 8) or RLE4 (bpp 4) file of the image: each line as
+    runs of equal pixels (2+) and absolute runs (3+ literals, padded to a
+    word) ending in end-of-line, the last in end-of-bitmap. delta_row:
+    that line (a file line) starts with a delta of 3 pixels right, so its
+    first 3 pixels are palette index 0."""
+    h, w = len(pixels), len(pixels[0])
+    pal = sorted({c for row in pixels for c in row})
+    n = 1 << bpp
+    pal += [0] * (n - len(pal))
+    data = bytearray()
+    for fr, r in enumerate(pixels[::-1]):
+        idx = [pal.index(c) for c in r]
+        x = 0
+        if fr == delta_row:
+            data += bytes([0, 2, 3, 0])
+            x = 3
+        while x < w:
+            k = x
+            while k < w and idx[k] == idx[x] and k - x < 255:
+                k += 1
+            if k - x >= 2 or w - x < 3:
+                cnt = k - x
+                v = idx[x] if bpp == 8 else (idx[x] << 4 | idx[x])
+                data += bytes([cnt, v])
+                x = k
+                continue
+            lit = idx[x:x + 3]  # an absolute run of 3
+            if bpp == 8:
+                data += bytes([0, 3] + lit + [0])
+            else:
+                data += bytes([0, 3, lit[0] << 4 | lit[1], lit[2] << 4, ])
+            x += 3
+        data += bytes([0, 0])
+    data[-1] = 1  # the last end-of-line becomes end-of-bitmap
+    palb = b"".join(bytes([c & 255, c >> 8 & 255, c >> 16, 0]) for c in pal)
+    off = 54 + len(palb)
+    hdr = b"BM" + struct.pack("<IHHI", off + len(data), 0, 0, off)
+    info = struct.pack("<IiiHHIIiiII", 40, w, h, 1, bpp, 1 if bpp == 8 else 2, len(data),
+                       2835, 2835, 0, 0)
+    return hdr + info + palb + bytes(data), pal[0]
+
+
 def two(seed):
     """An image of two colours (for 1-bit files)."""
     return lambda w, h: [[COLOURS[[1, 7][(x // 3 + y // 2 + seed) % 2]] for x in range(w)]
@@ -110,6 +153,25 @@ def main():
                     sx, sy = ix - xr + x, iy - yr + y
                     if 0 <= sx < W and 0 <= sy < H:
                         screen[sy][sx] = fwdraw.rgb121(px[iy][ix])
+        # RLE8 and RLE4: runs, absolute runs, a delta (its pixels keep
+        # palette index 0), clipped at the right edge
+        for name, bpp, w, h, seed, x, y, dr in [("r8", 8, 29, 15, 4, 20, 150, None),
+                                                  ("r4", 4, 23, 17, 6, 250, 40, None),
+                                                  ("r8d", 8, 12, 6, 1, 305, 200, 2),
+                                                  ("r4d", 4, 15, 7, 2, 120, 200, 4)]:
+            px = [[COLOURS[((ix // 3) * 3 + iy * 5 + seed) % 16] if (ix + iy) % 7 else
+                   COLOURS[(ix + seed) % 16] for ix in range(w)] for iy in range(h)]
+            data, p0 = rle(px, bpp, dr)
+            if dr is not None:
+                px[h - 1 - dr][0:3] = [p0] * 3
+            with open(os.path.join(d, name + ".bmp"), "wb") as f:
+                f.write(data)
+            lines.append('LOAD BMP "%s", %d, %d' % (name, x, y))
+            for iy in range(h):
+                for ix in range(w):
+                    sx, sy = ix + x, iy + y
+                    if 0 <= sx < W and 0 <= sy < H:
+                        screen[sy][sx] = fwdraw.rgb121(px[iy][ix])
         bas = os.path.join(d, "prog.bas")
         png = os.path.join(d, "shot.png")
         with open(bas, "w") as f:
@@ -149,7 +211,9 @@ def main():
         if (w, h) != (640, 480) or got != want:
             print("MODE 1: pixels differ (%dx%d)" % (w, h))
             bad += 1
-        for name, data, msg in ERRORS:
+        cut, _ = rle(image(20, 10, 3), 8)
+        errors = ERRORS + [("rlecut", cut[:len(cut) - 30], "Failed to build line start table")]
+        for name, data, msg in errors:
             with open(os.path.join(d, name + ".bmp"), "wb") as f:
                 f.write(data)
             with open(bas, "w") as f:

@@ -299,6 +299,17 @@ def cases():
         ["DIM gx(4)=(150,170,190,210,230), gy(4)=(200,180,220,190,210)", "LINE GRAPH gx(), gy(), RGB(RED)"],
         lambda s: [s.line(a_, b_, c_, d_, 1, RED) for a_, b_, c_, d_ in
                    ((150, 200, 170, 180), (170, 180, 190, 220), (190, 220, 210, 190), (210, 190, 230, 210))])
+    # MAP (VGA): code 8 shown as RGB121(BLUE) after MAP SET, not before;
+    # MAXIMITE shows code 6 (GREEN) as the Maximite's code 6, YELLOW
+    add("paint", "map_set", ["CLS RGB(RED)", "BOX 0,0,10,10,1,RGB(GREEN),RGB(GREEN)",
+                             "MAP(8) = RGB(BLUE)", "MAP SET"],
+        then(lambda s: s.rect(0, 0, 319, 239, BLUE), lambda s: s.rect(0, 0, 9, 9, GREEN)))
+    add("paint", "map_pending", ["CLS RGB(RED)", "MAP(8) = RGB(BLUE)"],
+        lambda s: s.rect(0, 0, 319, 239, RED))
+    add("paint", "map_maximite", ["CLS RGB(GREEN)", "MAP MAXIMITE"],
+        lambda s: s.rect(0, 0, 319, 239, 0xFFFF00))
+    add("paint", "map_reset", ["CLS RGB(GREEN)", "MAP MAXIMITE", "MAP RESET"],
+        lambda s: s.rect(0, 0, 319, 239, GREEN))
     # MANDELBROT: the default view, then CENTRE, ZOOM and PAN moving it
     def mandel(cmds):
         def draw(s):

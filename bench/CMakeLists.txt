@@ -56,9 +56,12 @@ add_test(NAME bench_scene_parse COMMAND bench_scene_test)
 # the sprite workload's output against its generator's model
 # (sprite_scene.py); its instruction count is scripts/bench-basic's (make
 # bench), not part of the suite
+# (not in a narrowed build without the command line, e.g. the fuzzers')
+if(TARGET raymite)
 foreach(prog sprite_scene)
   add_test(NAME bench_basic_${prog}
            COMMAND sh ${CMAKE_SOURCE_DIR}/tests/basic/run_bas_test.sh
                    $<TARGET_FILE:raymite> ${CMAKE_CURRENT_SOURCE_DIR}/basic/${prog}.bas
                    ${CMAKE_CURRENT_BINARY_DIR}/basic-out)
 endforeach()
+endif()

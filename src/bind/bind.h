@@ -65,6 +65,8 @@ typedef struct bind_ctx {
     char *prog_text;     /* the program running now, as loaded (RUN alone); owned */
     size_t prog_len;
     char cmdline[256];   /* MM.CMDLINE$ (cmd_chain.c) */
+    char prog_dir[FS_NAME_MAX + 8]; /* MM.INFO$(PATH): "B:/DIR/", the folder of
+                                       the program's file; "" unknown */
     int64_t persistent;  /* SAVE PERSISTENT's value: kept while raymite
                             runs, as the device keeps it across a reset
                             but not a power cycle (cmd_context.c) */

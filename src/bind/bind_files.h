@@ -18,6 +18,10 @@ _Noreturn void bind_fs_fail(bind_ctx *b, fs_err e, int drive);
 /* name (len bytes, a BASIC string) as a drive path. ext (".bmp", or NULL):
  * appended when the last component has no '.', as the firmware's
  * AppendDefaultExtension does. */
+/* The program now in memory came from file `name` (".bas" added as LOAD
+ * and RUN do): MM.INFO$(PATH) is its folder from then on. */
+void bind_note_program_file(bind_ctx *b, const char *name, size_t len);
+
 void bind_file_parse(bind_ctx *b, const char *name, size_t len, const char *ext,
                      fs_path *out);
 

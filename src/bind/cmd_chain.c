@@ -24,6 +24,7 @@ static char *read_program(bind_ctx *b, const char *name, size_t nlen, size_t *le
 {
     size_t n;
     char *buf = bind_file_read_all(b, name, nlen, ".bas", &n);
+    bind_note_program_file(b, name, nlen);
     char err[128];
     char *text = bind_files_load_text(b, buf, n, len, err, sizeof err);
     free(buf);

@@ -593,6 +593,15 @@ static bas_value info_disk_size(bas_vm *vm, bas_args *a, void *ud)
     return space(ctx(ud), 0);
 }
 
+/* MM.INFO$(PATH): the folder of the program's file ("B:/GAMES/"), NONE
+ * for a program typed at the prompt, as the firmware */
+static bas_value info_path(bas_vm *vm, bas_args *a, void *ud)
+{
+    (void)vm, (void)a;
+    const char *d = ctx(ud)->prog_dir;
+    return *d ? bas_string(d, strlen(d)) : bas_string("NONE", 4);
+}
+
 /* MM.INFO$(DRIVE): "A:" or "B:" */
 static bas_value info_drive(bas_vm *vm, bas_args *a, void *ud)
 {
@@ -607,7 +616,8 @@ int bind_files_register(bind_ctx *b, bas_vm *vm)
         bas_add_info(vm, "FILESIZE", info_filesize, b) ||
         bas_add_info(vm, "FREE SPACE", info_free_space, b) ||
         bas_add_info(vm, "DISK SIZE", info_disk_size, b) ||
-        bas_add_info(vm, "DRIVE", info_drive, b))
+        bas_add_info(vm, "DRIVE", info_drive, b) ||
+        bas_add_info(vm, "PATH", info_path, b))
         return -1;
     if (bas_add_command(vm, "DRIVE", cmd_drive, b) ||
         bas_add_function(vm, "CWD$", fun_cwd, b, BAS_FN_BARE) ||

@@ -1,7 +1,7 @@
 /* files.c - the bind side of src/fs: BASIC names to drive paths with the
  * firmware's errors raised (bind_files.h), the drive folders of a run, and
  * the table of open files that program end flushes and closes. */
-#define _POSIX_C_SOURCE 200809L
+#define _XOPEN_SOURCE 700 /* realpath */
 #include "bind_files.h"
 #include "files_int.h"
 
@@ -76,6 +76,15 @@ char *bind_file_read_all(bind_ctx *b, const char *name, size_t len, const char *
     return buf;
 }
 
+void bind_note_program_file(bind_ctx *b, const char *name, size_t len)
+{
+    fs_path p;
+    bind_file_parse(b, name, len, ".bas", &p);
+    const char *slash = strrchr(p.rel, '/');
+    int n = slash ? (int)(slash - p.rel) : 0;
+    snprintf(b->prog_dir, sizeof b->prog_dir, "%c:%.*s/", p.drive ? 'B' : 'A', n, p.rel);
+}
+
 char *bind_file_path(bind_ctx *b, const char *name, size_t len, int must_exist,
                      const char *ext)
 {
@@ -119,10 +128,34 @@ void bind_files_free(bind_ctx *b)
     b->files = NULL;
 }
 
+/* MM.INFO$(PATH) of the program started from the host: "B:/" + its folder
+ * inside B:'s folder dir_b, "" when it lies outside B: */
+static void start_dir(bind_ctx *b, const char *prog_path, const char *dir_b)
+{
+    b->prog_dir[0] = 0;
+    if (!prog_path)
+        return;
+    if (!dir_b) {
+        snprintf(b->prog_dir, sizeof b->prog_dir, "B:/");
+        return;
+    }
+    char *full = realpath(prog_path, NULL), *root = realpath(dir_b, NULL);
+    size_t n = root ? strlen(root) : 0;
+    if (full && root && strncmp(full, root, n) == 0 && full[n] == '/') {
+        const char *rel = full + n, *slash = strrchr(rel, '/');
+        int k = (int)(slash - rel);
+        if (k + 4 < (int)sizeof b->prog_dir)
+            snprintf(b->prog_dir, sizeof b->prog_dir, "B:%.*s/", k, rel);
+    }
+    free(full);
+    free(root);
+}
+
 int bind_files_set_drives(bind_ctx *b, const char *prog_path, const char *dir_a,
                           const char *dir_b)
 {
     int r = 0;
+    start_dir(b, prog_path, dir_b);
     if (dir_b)
         r |= fs_set_root(&b->fs, 1, dir_b, 0);
     else {

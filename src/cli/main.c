@@ -88,6 +88,8 @@ static int run_cli(int argc, char **argv, cli_opts *o)
         fprintf(stderr, "raymite: out of memory\n");
         return 1;
     }
+    if (!o->prog)
+        b.prog_dir[0] = 0; /* the prompt: MM.INFO$(PATH) is NONE until a LOAD */
     if (bind_configure_display(&b, (gfx_edition)o->edition, o->res_w, o->res_h)) {
         free(src);
         bind_free(&b);

@@ -12,7 +12,9 @@
 
 char *con_read_program(console *c, const char *name, size_t nlen, size_t *len)
 {
-    return bind_file_read_all(c->cfg.bind, name, nlen, ".bas", len);
+    char *text = bind_file_read_all(c->cfg.bind, name, nlen, ".bas", len);
+    bind_note_program_file(c->cfg.bind, name, nlen);
+    return text;
 }
 
 void con_write_program(console *c, const char *name, size_t nlen)

@@ -288,6 +288,13 @@ typedef struct bas_value {
     size_t len;
 } bas_value;
 
+/* LIST TYPE [name] (name n bytes, n = 0 for all): the program's TYPE
+ * definitions as the firmware lists them ("TYPE P", "    X AS INTEGER  '
+ * offset=0", "END TYPE  ' size=8 bytes", an empty line) through the
+ * output; "No structure types defined" without any; raises "TYPE not
+ * found" for an unknown name. From a command handler. */
+void bas_list_types(bas_vm *vm, const char *name, size_t n);
+
 /* A number as PRINT writes it (the firmware's automatic format, no
  * leading space) into out (at least 48 bytes); returns the length. */
 int bas_format_number(bas_value v, char *out);

@@ -576,3 +576,58 @@ int bas_lib_struct_register(bas_vm *vm)
         return -1;
     return 0;
 }
+
+/* LIST TYPE [name]: the TYPE definitions as the firmware lists them, each
+ * member with its dimensions, type and offset, then the size. */
+void bas_list_types(bas_vm *vm, const char *name, size_t n)
+{
+    int want = -1;
+    if (n) {
+        char up[MAXNAME + 1];
+        size_t k = 0;
+        while (k < n && k < MAXNAME && (isalnum((unsigned char)name[k]) || name[k] == '_' ||
+                                        name[k] == '.'))
+            up[k] = (char)toupper((unsigned char)name[k]), k++;
+        up[k] = 0;
+        for (int i = 0; i < vm->ntypes; i++)
+            if (!strcmp(vm->types[i].name, up))
+                want = i;
+        if (want < 0)
+            bas_raise(vm, "TYPE not found");
+    }
+    if (vm->ntypes == 0) {
+        bas_output(vm, "No structure types defined\n", 27);
+        return;
+    }
+    char buf[160];
+    for (int i = 0; i < vm->ntypes; i++) {
+        if (want >= 0 && i != want)
+            continue;
+        const stype *t = &vm->types[i];
+        int len = snprintf(buf, sizeof buf, "TYPE %s\n", t->name);
+        bas_output(vm, buf, (size_t)len);
+        for (int j = 0; j < t->nmem; j++) {
+            const smember *m = &t->m[j];
+            char dims[80] = "", ty[MAXNAME + 24];
+            size_t dl = 0;
+            for (int d = 0; d < m->ndim && dl + 14 < sizeof dims; d++)
+                dl += (size_t)snprintf(dims + dl, sizeof dims - dl, "%s%d", d ? "," : "(",
+                                       (int)m->ub[d]);
+            if (m->ndim)
+                snprintf(dims + dl, sizeof dims - dl, ")");
+            if (m->type == T_INT)
+                snprintf(ty, sizeof ty, "INTEGER");
+            else if (m->type == T_FLT)
+                snprintf(ty, sizeof ty, "FLOAT");
+            else if (m->type == T_STR)
+                snprintf(ty, sizeof ty, "STRING LENGTH %d", (int)m->cap);
+            else
+                snprintf(ty, sizeof ty, "%s", vm->types[m->stype].name);
+            len = snprintf(buf, sizeof buf, "    %s%s AS %s  ' offset=%d\n", m->name, dims, ty,
+                           (int)m->off);
+            bas_output(vm, buf, (size_t)(len < (int)sizeof buf ? len : (int)sizeof buf - 1));
+        }
+        len = snprintf(buf, sizeof buf, "END TYPE  ' size=%d bytes\n\n", (int)t->size);
+        bas_output(vm, buf, (size_t)len);
+    }
+}

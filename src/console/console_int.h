@@ -188,6 +188,9 @@ bas_status con_run_program(console *c);
 /* ---- saved options (options.c) ------------------------------------------ */
 void con_options_load(console *c);
 int con_options_register(console *c);
+/* OPTION LIST / LIST OPTIONS: the banner line and the options that differ
+ * from the defaults. */
+void con_option_list(console *c);
 /* The first banner line ("PicoMiteVGA MMBasic ... V6.03.00\n"). */
 const char *con_banner_line(void);
 

@@ -328,6 +328,21 @@ static void disk_load(console *c, const char *name, size_t nlen)
                      "ignored\n");
 }
 
+/* OPTION LIST and LIST OPTIONS: the banner line, then the options that
+ * differ from the defaults. */
+void con_option_list(console *c)
+{
+    char buf[1024];
+    con_print(c, con_banner_line());
+    option_lines(&c->opt, buf, sizeof buf);
+    for (char *p = buf; *p;) {
+        char *e = strchr(p, '\n');
+        con_print(c, "OPTION ");
+        con_write(c, p, (size_t)(e - p) + 1);
+        p = e + 1;
+    }
+}
+
 static void cmd_option(bas_vm *vm, bas_args *a, void *ud)
 {
     console *c = ud;
@@ -350,15 +365,7 @@ static void cmd_option(bas_vm *vm, bas_args *a, void *ud)
     if (bas_arg_word(a, "LIST")) {
         if (!bas_arg_empty(a))
             bas_error(vm, "Invalid Option");
-        char buf[1024];
-        con_print(c, con_banner_line());
-        option_lines(&c->opt, buf, sizeof buf);
-        for (char *p = buf; *p;) {
-            char *e = strchr(p, '\n');
-            con_print(c, "OPTION ");
-            con_write(c, p, (size_t)(e - p) + 1);
-            p = e + 1;
-        }
+        con_option_list(c);
         return;
     }
     if (bas_arg_word(a, "RESET")) {

@@ -182,6 +182,18 @@ static void cmd_list(bas_vm *vm, bas_args *a, void *ud)
             con_list_vars(c, a);
             return;
         }
+        if (bas_arg_word(a, "OPTIONS")) {
+            con_option_list(c);
+            return;
+        }
+        if (bas_arg_word(a, "TYPE")) {
+            size_t l = 0;
+            const char *t = bas_arg_empty(a) ? NULL : bas_arg_text(a, 0, &l);
+            bas_list_types(vm, t ? t : "", t ? l : 0);
+            return;
+        }
+        if (bas_arg_word(a, "COLLISIONS"))
+            bas_error(vm, "LIST COLLISIONS: not simulated (no variable hash table)");
         if (bas_arg_word(a, "PINS") || bas_arg_word(a, "SYSTEM"))
             bas_error(vm, "LIST PINS and LIST SYSTEM need PicoMite hardware");
     }

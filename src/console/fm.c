@@ -279,7 +279,7 @@ static void draw(fm *f)
     for (int k = 0; k < 2; k++) {
         fm_panel *p = &f->st->p[k];
         clamp(p, rows);
-        char line[CON_LINE_MAX + 1];
+        char line[2 * FS_NAME_MAX + 16];
         snprintf(line, sizeof line, "%c:%s [%s]", drive_letter(p->drive), p->path, p->filter);
         int x = k ? rx : 0, pw = k ? w - rx : lw;
         int act = f->st->active == k;

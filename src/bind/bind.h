@@ -15,6 +15,7 @@
 #include "gfx_sprite.h"
 #include "gfx_draw3d.h"
 #include "gfx_frame.h"
+#include "gfx_paint.h"
 #include "gfx_tilemap.h"
 #include "plat.h"
 #include "raymite/ray.h"
@@ -71,6 +72,9 @@ typedef struct bind_ctx {
     gfx_tilemaps tilemaps; /* TILEMAP maps and tile sprites (cmd_tilemap.c) */
     int64_t *tm_data;    /* TILEMAP's DATA being read (freed at program end) */
     gfx_3d d3;           /* DRAW3D objects and cameras (cmd_draw3d.c) */
+    gfx_mandel mandel;   /* MANDELBROT's view: kept across RUN, as the
+                            firmware keeps it (cmd_paint.c) */
+    uint32_t map_pending[16]; /* MAP(n) = rgb values until MAP SET (cmd_map.c) */
     gfx_frame frame;     /* FRAME's cells and panels (cmd_frame.c) */
     /* FRAMEBUFFER MERGE col, R on an LCD edition: the device's second CPU
      * merging F and L onto the panel continuously, here at polls once

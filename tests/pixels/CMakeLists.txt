@@ -3,7 +3,7 @@
 # (see README.md here). One test per command family.
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
-  foreach(fam line circle box shapes text)
+  foreach(fam line circle box shapes text paint)
     add_test(NAME pixels.${fam}
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_pixels.py
                      $<TARGET_FILE:raymite> ${fam})
@@ -76,6 +76,13 @@ if(Python3_Interpreter_FOUND)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/blit_mem.py
                    $<TARGET_FILE:raymite>)
   set_tests_properties(pixels.blit_mem PROPERTIES TIMEOUT 120)
+endif()
+# LOAD JPG pixel for pixel against load_jpg.py's encoder and model
+if(Python3_Interpreter_FOUND)
+  add_test(NAME pixels.load_jpg
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/load_jpg.py
+                   $<TARGET_FILE:raymite>)
+  set_tests_properties(pixels.load_jpg PROPERTIES TIMEOUT 120)
 endif()
 # FRAMEBUFFER on the LCD editions (COPY, MERGE, R, SYNC) against fb_lcd.py's
 # model of the manual's non-VGA entry

@@ -593,6 +593,15 @@ static bas_value info_disk_size(bas_vm *vm, bas_args *a, void *ud)
     return space(ctx(ud), 0);
 }
 
+/* MM.INFO$(PATH): the folder of the program's file ("B:/GAMES/"), NONE
+ * for a program typed at the prompt, as the firmware */
+static bas_value info_path(bas_vm *vm, bas_args *a, void *ud)
+{
+    (void)vm, (void)a;
+    const char *d = ctx(ud)->prog_dir;
+    return *d ? bas_string(d, strlen(d)) : bas_string("NONE", 4);
+}
+
 /* MM.INFO$(DRIVE): "A:" or "B:" */
 static bas_value info_drive(bas_vm *vm, bas_args *a, void *ud)
 {
@@ -608,17 +617,6 @@ static bas_value info_current(bas_vm *vm, bas_args *a, void *ud)
     if (!b->current[0])
         return bas_string("NONE", 4);
     return bas_string(b->current, strlen(b->current));
-}
-
-/* MM.INFO$(PATH): its folder, ending in "/" */
-static bas_value info_path(bas_vm *vm, bas_args *a, void *ud)
-{
-    (void)vm, (void)a;
-    bind_ctx *b = ctx(ud);
-    const char *slash = strrchr(b->current, '/');
-    if (!b->current[0] || !slash)
-        return bas_string("NONE", 4);
-    return bas_string(b->current, (size_t)(slash - b->current) + 1);
 }
 
 /* MM.INFO$(SDCARD): B: is the card; the firmware says "Ready" or, when

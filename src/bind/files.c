@@ -13,22 +13,30 @@ _Noreturn void bind_fs_fail(bind_ctx *b, fs_err e, int drive)
     bas_error(b->vm, "%s", fs_message(&b->fs, e, drive));
 }
 
+/* The firmware's AppendDefaultExtension: ext added to name when there is
+ * no '.' after its last separator; *name and *len then point at buf
+ * (FS_NAME_MAX + 16 bytes). */
+static void default_ext(const char **name, size_t *len, const char *ext, char *buf)
+{
+    if (!ext || *len > FS_NAME_MAX || memchr(*name, 0, *len))
+        return;
+    size_t i = *len;
+    const char *n = *name;
+    while (i > 0 && n[i - 1] != '/' && n[i - 1] != '\\' && n[i - 1] != '.')
+        i--;
+    if (i == 0 || n[i - 1] != '.') {
+        memcpy(buf, n, *len);
+        strcpy(buf + *len, ext);
+        *name = buf;
+        *len += strlen(ext);
+    }
+}
+
 void bind_file_parse(bind_ctx *b, const char *name, size_t len, const char *ext,
                      fs_path *out)
 {
     char buf[FS_NAME_MAX + 16];
-    if (ext && len <= FS_NAME_MAX && !memchr(name, 0, len)) {
-        /* AppendDefaultExtension: no '.' after the last separator */
-        size_t i = len;
-        while (i > 0 && name[i - 1] != '/' && name[i - 1] != '\\' && name[i - 1] != '.')
-            i--;
-        if (i == 0 || name[i - 1] != '.') {
-            memcpy(buf, name, len);
-            strcpy(buf + len, ext);
-            name = buf;
-            len += strlen(ext);
-        }
-    }
+    default_ext(&name, &len, ext, buf);
     fs_err e = fs_parse(&b->fs, name, len, out);
     if (e)
         bind_fs_fail(b, e, b->fs.cur);
@@ -103,17 +111,7 @@ void bind_set_current(bind_ctx *b, const char *name, size_t len, const char *ext
     if (!name)
         return;
     char buf[FS_NAME_MAX + 16];
-    if (ext && len <= FS_NAME_MAX && !memchr(name, 0, len)) {
-        size_t i = len;
-        while (i > 0 && name[i - 1] != '/' && name[i - 1] != '\\' && name[i - 1] != '.')
-            i--;
-        if (i == 0 || name[i - 1] != '.') {
-            memcpy(buf, name, len);
-            strcpy(buf + len, ext);
-            name = buf;
-            len += strlen(ext);
-        }
-    }
+    default_ext(&name, &len, ext, buf);
     fs_path p;
     if (fs_parse(&b->fs, name, len, &p) == FS_OK)
         snprintf(b->current, sizeof b->current, "%c:%s", 'A' + p.drive, p.rel);

@@ -167,6 +167,24 @@ static void pad_plug(plat_pad *pd, bool on)
     }
 }
 
+/* A pad or mouse button of the key script held until ev's tick + hold (a
+ * press while it is held extends the hold); at most 64 holds at once. */
+static void hold_button(headless *h, const plat_key_event *ev)
+{
+    for (int i = 0; i < h->npad_holds; i++)
+        if (h->pad_holds[i].pad == ev->pad && h->pad_holds[i].bit == ev->pad_what) {
+            if (h->pad_holds[i].release < ev->tick + ev->hold)
+                h->pad_holds[i].release = ev->tick + ev->hold;
+            return;
+        }
+    if (h->npad_holds < 64) {
+        h->pad_holds[h->npad_holds].pad = ev->pad;
+        h->pad_holds[h->npad_holds].bit = ev->pad_what;
+        h->pad_holds[h->npad_holds].release = ev->tick + ev->hold;
+        h->npad_holds++;
+    }
+}
+
 /* A gamepad item of the key script takes effect. */
 static void pad_event(plat *p, const plat_key_event *ev)
 {
@@ -192,18 +210,7 @@ static void pad_event(plat *p, const plat_key_event *ev)
         if (!pd->connected)
             break;
         pd->buttons |= 1u << ev->pad_what;
-        for (int i = 0; i < h->npad_holds; i++)
-            if (h->pad_holds[i].pad == ev->pad && h->pad_holds[i].bit == ev->pad_what) {
-                if (h->pad_holds[i].release < ev->tick + ev->hold)
-                    h->pad_holds[i].release = ev->tick + ev->hold;
-                return;
-            }
-        if (h->npad_holds < 64) {
-            h->pad_holds[h->npad_holds].pad = ev->pad;
-            h->pad_holds[h->npad_holds].bit = ev->pad_what;
-            h->pad_holds[h->npad_holds].release = ev->tick + ev->hold;
-            h->npad_holds++;
-        }
+        hold_button(h, ev);
     }
 }
 
@@ -223,18 +230,7 @@ static void mouse_event(plat *p, const plat_key_event *ev)
         return;
     }
     m->buttons |= 1u << ev->pad_what;
-    for (int i = 0; i < h->npad_holds; i++)
-        if (h->pad_holds[i].pad == ev->pad && h->pad_holds[i].bit == ev->pad_what) {
-            if (h->pad_holds[i].release < ev->tick + ev->hold)
-                h->pad_holds[i].release = ev->tick + ev->hold;
-            return;
-        }
-    if (h->npad_holds < 64) {
-        h->pad_holds[h->npad_holds].pad = ev->pad;
-        h->pad_holds[h->npad_holds].bit = ev->pad_what;
-        h->pad_holds[h->npad_holds].release = ev->tick + ev->hold;
-        h->npad_holds++;
-    }
+    hold_button(h, ev);
 }
 
 /* Brings frames, audio and keys up to the clock. */

@@ -513,6 +513,12 @@ static void reset_state(bas_vm *vm, int keep)
     vm->lib_mt_seeded = 0; /* MATH(RAND) reseeds from the run's seed too */
     vm->lib_flags = 0;     /* FLAGS: the firmware's ClearRuntime clears them */
     vm->soft_int = -1;     /* INTERRUPT's routine (lib_trace.c) */
+    /* [compat] TRACE ON and TRACE LIST's log start afresh at every RUN, so
+     * two RUNs of a program print the same; the firmware keeps both until
+     * a program is loaded (ClearProgram) */
+    vm->trace_on = 0;
+    memset(vm->trace_ring, 0, sizeof vm->trace_ring);
+    vm->trace_at = 0;
     memset(vm->pid, 0, sizeof vm->pid); /* MATH PID channels (lib_mpid.c) */
     free(vm->end_cmd);
     vm->end_cmd = NULL;

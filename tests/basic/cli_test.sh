@@ -35,8 +35,14 @@ grep -q "^PicoMiteVGA MMBasic" "$out/cli.stdout" || { echo "FAIL no program: no 
 printf 'DO\n  x = x + 1\nLOOP\n' >"$out/cli_loop.bas"
 "$r" "$out/cli_loop.bas" >"$out/cli.stdout" 2>"$out/cli.stderr" &
 pid=$!
-sleep 0.3
-kill -INT "$pid"
+# again until it ends: a signal that lands while the program is still
+# starting (slow under ASan) can be taken before the run begins
+for _ in 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20; do
+    sleep 0.3
+    kill -INT "$pid" 2>/dev/null || break
+    sleep 0.2
+    case $(ps -o stat= -p "$pid" 2>/dev/null) in "" | Z*) break ;; esac
+done
 wait "$pid"
 st=$?
 [ "$st" = 130 ] || { echo "FAIL SIGINT: status $st, expected 130"; fail=1; }

@@ -71,7 +71,10 @@ static bool follow(bind_ctx *b)
 
 void bind_mouse_poll(bind_ctx *b)
 {
-    if (!b->plat || !b->vm)
+    /* only with MOUSE INTERRUPT set: following the pointer reads the
+     * platform's input, which the browser takes as the program reading the
+     * keyboard (Esc then no longer stops a program that never reads it) */
+    if (!b->plat || !b->vm || !b->mouse.irq[MOUSE_CH])
         return;
     /* the manual: the routine runs when the left button is pressed */
     if (follow(b) && b->mouse.irq[MOUSE_CH])

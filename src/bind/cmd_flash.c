@@ -142,17 +142,8 @@ static void first_line(bind_ctx *b, const char *t, size_t len, char *out, size_t
     }
 }
 
-/* FLASH LIST n [, ALL]: the program in slot n, as LIST shows it.
- * [compat] without page breaks. */
-static void list_slot(bind_ctx *b, int n)
+void flash_list_text(bind_ctx *b, char *t, size_t len)
 {
-    int kind;
-    size_t len;
-    char *t = flash_read(n, &kind, &len);
-    if (!t || kind != SLOT_PROGRAM) {
-        free(t);
-        return; /* the firmware lists nothing */
-    }
     bind_flash *fl = flash_of(b);
     char *out = malloc(2 * len + 2);
     if (!out) {
@@ -178,6 +169,20 @@ static void list_slot(bind_ctx *b, int n)
     }
     free(out);
     free(t);
+}
+
+/* FLASH LIST n [, ALL]: the program in slot n, as LIST shows it.
+ * [compat] without page breaks. */
+static void list_slot(bind_ctx *b, int n)
+{
+    int kind;
+    size_t len;
+    char *t = flash_read(n, &kind, &len);
+    if (!t || kind != SLOT_PROGRAM) {
+        free(t);
+        return; /* the firmware lists nothing */
+    }
+    flash_list_text(b, t, len);
 }
 
 /* FLASH LIST: what every slot holds. */

@@ -186,27 +186,7 @@ static void lib_list(bind_ctx *b)
     char *t = library_text(&len);
     if (!t)
         return;
-    bind_flash *fl = flash_of(b);
-    char *out = malloc(2 * len + 2);
-    if (!out) {
-        free(t);
-        bas_error(b->vm, "Not enough memory");
-    }
-    for (size_t i = 0; i < len;) {
-        size_t j = i;
-        while (j < len && t[j] != '\n')
-            j++;
-        size_t k = j - i, o = k;
-        if (fl->has_pm && fl->pm.list_line)
-            o = fl->pm.list_line(fl->pm.ctx, t + i, k, out);
-        else
-            memcpy(out, t + i, k);
-        out[o++] = '\n';
-        bas_channel_write(b->vm, 0, out, o);
-        i = j + 1;
-    }
-    free(out);
-    free(t);
+    flash_list_text(b, t, len);
 }
 
 /* LIBRARY DISK SAVE f$: the library into a file (".lib" added). */

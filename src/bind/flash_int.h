@@ -19,6 +19,10 @@ typedef struct bind_flash {
 
 /* The store's state (allocated on first use; "Not enough memory"). */
 bind_flash *flash_of(bind_ctx *b);
+/* Lists program text t (len bytes, malloc'ed; freed here, also when an
+ * error is raised) on the console as LIST shows it, without page breaks:
+ * FLASH LIST n and LIBRARY LIST. */
+void flash_list_text(bind_ctx *b, char *t, size_t len);
 
 /* What slot n holds. */
 int flash_kind(int n);

@@ -155,22 +155,35 @@ static bas_value fn_eval(bas_vm *vm, bas_args *a, void *ud)
     return r;
 }
 
-/* Statements that would leave a loop, a routine or a jump pointing into
- * the line that is about to be cut off. */
-static int forbidden(const tok *t)
+/* How the firmware's EXECUTE meets a loop or block statement: it runs the
+ * text as a line of its own, so a search for the block's other end runs
+ * off that line ("No matching NEXT"), a NEXT or LOOP matches no loop (they
+ * match by position), and a return continues the program outside the line
+ * until the watchdog fires (we raise that at once, leaving the loop or
+ * routine as it was). Returns the error to raise before running the
+ * statement, or NULL to run it. */
+static const char *block_error(const bas_vm *vm, const tok *t)
 {
     if (t->k != TK_KW)
-        return 0;
+        return NULL;
     switch (t->x) {
-    case KW_FOR: case KW_NEXT: case KW_DO: case KW_LOOP: case KW_WHILE:
-    case KW_SELECT: case KW_CASE: case KW_CASEELSE: case KW_ENDSELECT:
-    case KW_SUB: case KW_ENDSUB: case KW_FUNCTION: case KW_ENDFUNCTION:
-    case KW_RETURN: case KW_IRETURN: case KW_EXITDO: case KW_EXITFOR:
-    case KW_EXITSUB: case KW_EXITFUNCTION: case KW_EXIT: case KW_CONTINUEDO:
-    case KW_CONTINUEFOR: case KW_ELSE: case KW_ELSEIF: case KW_ENDIF:
-        return 1;
+    case KW_NEXT:
+        return "Cannot find a matching FOR";
+    case KW_LOOP:
+        return "LOOP without a matching DO";
+    case KW_SUB: case KW_FUNCTION:
+        return "No matching END declaration";
+    case KW_RETURN: case KW_ENDSUB: case KW_ENDFUNCTION: case KW_EXITSUB:
+    case KW_EXITFUNCTION:
+        /* [compat] inside a routine the firmware leaves the line here and
+         * runs on until its watchdog stops it; we stop at once */
+        return vm->nframes ? "Command timeout" : NULL;
+    case KW_EXITDO: case KW_CONTINUEDO:
+        return vm->ndos > vm->do_base ? "Command timeout" : NULL;
+    case KW_EXITFOR: case KW_CONTINUEFOR:
+        return vm->nfors > vm->for_base ? "Command timeout" : NULL;
     default:
-        return 0;
+        return NULL;
     }
 }
 
@@ -206,10 +219,8 @@ static void cmd_execute(bas_vm *vm, bas_args *a, void *ud)
         restore(vm, &sv);
         longjmp(vm->catch->jb, THROW_TRAP);
     }
-    if (forbidden(&vm->toks[first]))
-        bas_raisef(vm, "%s is not allowed in EXECUTE", bas_kw_names[vm->toks[first].x]);
     /* the statement and, after a single-line IF, its branch; a jump out of
-     * the line (GOTO) is what the firmware's watchdog stops */
+     * the line (GOTO, EXIT FOR, ...) is what the firmware's watchdog stops */
     int pc = first, else_ok = 0;
     for (;;) {
         if (pc < first || pc >= vm->ntoks)
@@ -227,11 +238,22 @@ static void cmd_execute(bas_vm *vm, bas_args *a, void *ud)
             else_ok = 0;
             continue;
         }
-        if (forbidden(t))
-            bas_raisef(vm, "%s is not allowed in EXECUTE", bas_kw_names[t->x]);
+        const char *e = block_error(vm, t);
+        if (e)
+            bas_raise(vm, e);
+        int is_for = bas_is_kw(t, KW_FOR), ret = bas_is_kw(t, KW_IRETURN);
         pc = bas_exec_stmt(vm, pc);
-        if (pc < 0)
+        /* a loop that starts runs its search for NEXT now, as the
+         * firmware's FOR always does: none is left on this line */
+        if (is_for && vm->nfors > vm->for_base && vm->fors[vm->nfors - 1].body_pc >= first) {
+            vm->nfors--;
+            bas_raise(vm, "No matching NEXT");
+        }
+        if (pc < 0) {
+            if (ret) /* IRETURN from an interrupt: the program goes on elsewhere */
+                bas_raise(vm, "Command timeout");
             break;
+        }
         if (else_ok)
             else_ok--;
         if (vm->then_else) {

@@ -61,7 +61,9 @@ static int block_false(bas_vm *vm, int q)
 
 static int at_stmt_start(const bas_vm *vm, int pc)
 {
-    return pc == 0 || vm->toks[pc - 1].k == TK_EOL || vm->toks[pc - 1].k == TK_COLON;
+    /* TK_END: the start of an EVAL / EXECUTE line after the program */
+    return pc == 0 || vm->toks[pc - 1].k == TK_EOL || vm->toks[pc - 1].k == TK_COLON ||
+           vm->toks[pc - 1].k == TK_END;
 }
 
 static int to_endif(bas_vm *vm, int pc)

@@ -1,6 +1,6 @@
 ' EVAL(s$) evaluates an expression of any type in the program's state;
 ' EXECUTE cmd$ runs one statement (a SUB call, GOSUB, a single-line IF);
-' ':' is refused as on the firmware, jumps and loops are errors
+' ':' is refused as on the firmware, jumps and loops are errors (eval_execute_blocks)
 x = 3
 q$ = CHR$(34)
 PRINT EVAL("x * 2 + 1")

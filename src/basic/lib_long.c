@@ -247,18 +247,28 @@ static void cmd_longstring(bas_vm *vm, bas_args *a, void *ud)
         bas_args_range(a, &pc, &end);
         int semi = end > pc && vm->toks[end - 1].k == TK_SEMI;
         bas_args *pa = semi ? bas_args_sub(a, pc, end - 1) : a;
-        int n = bas_arg_count(pa), li = 0;
+        int n = bas_arg_count(pa), li = 0, ch = 0;
         if (n == 2) {
-            if (bas_arg_int(pa, 0, 0, 10) != 0)
-                bas_raise(vm, "LONGSTRING PRINT to a file is not supported yet");
+            /* the number's checks are the channel's, made at the first
+             * byte written as the firmware's MMfputc does */
+            int64_t fn = bas_arg_int(pa, 0, INT64_MIN, INT64_MAX);
+            ch = fn < 0 || fn > BAS_MAX_CHANNEL ? -1 : (int)fn;
             li = 1;
         } else if (n != 1) {
             bas_lib_syntax(vm);
         }
         lget(vm, pa, li, li + 1, &s);
-        bas_output(vm, (const char *)s.bytes, (size_t)s.len);
-        if (!semi)
-            bas_output(vm, "\n", 1);
+        if (ch == 0) {
+            bas_output(vm, (const char *)s.bytes, (size_t)s.len);
+            if (!semi)
+                bas_output(vm, "\n", 1);
+        } else {
+            /* a file gets the firmware's CR LF line end */
+            if (s.len)
+                bas_channel_write(vm, ch, (const char *)s.bytes, (size_t)s.len);
+            if (!semi)
+                bas_channel_write(vm, ch, "\r\n", 2);
+        }
     } else if (bas_arg_word(a, "COPY")) {
         argc_is(vm, a, 2);
         lget(vm, a, 0, 1, &d);

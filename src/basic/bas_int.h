@@ -501,6 +501,11 @@ struct bas_vm {
         int handle;               /* the callback's interrupt handle */
         uint8_t init, active;
     } pid[9];
+    /* MATH SENSORFUSION's orientation (lib_mfusion.c); reset by RUN */
+    struct {
+        double q[4], eint[3];
+        int64_t last_ms; /* the clock's whole ms at the previous call */
+    } ahrs;
     /* stops kept resumable inside a routine (susp.c) */
     catcher *blk_catch;  /* the innermost bas_exec_block's catcher, or NULL */
     int (*suspend)(void *ctx, bas_status why);
@@ -707,7 +712,7 @@ int bas_input_register(bas_vm *vm);             /* INKEY$, INPUT$, EOF */
 
 /* ---- st_event.c: SETTICK, IRETURN, running interrupt routines ----------- */
 int bas_st_event(bas_vm *vm, int kw, int pc);
-void bas_check_ticks(bas_vm *vm);         /* before a statement */
+int bas_check_ticks(bas_vm *vm);          /* before a statement: 1 if one ran */
 int bas_st_onkey(bas_vm *vm, int pc);     /* ON KEY ...; pc at KEY */
 int bas_st_onps2(bas_vm *vm, int pc);     /* ON PS2 ...; pc at PS2 */
 void bas_key_count(bas_vm *vm);           /* ticks_on after a change */

@@ -59,6 +59,8 @@ void bas_math_pid(bas_vm *vm, bas_args *a);
 bas_value bas_math_pid_fn(bas_vm *vm, bas_args *a);
 /* MATH SINC (lib_mfilter.c) */
 void bas_math_sinc(bas_vm *vm, bas_args *a);
+/* MATH SENSORFUSION MADGWICK | MAHONY ... (lib_mfusion.c) */
+void bas_math_fusion(bas_vm *vm, bas_args *a);
 
 int bas_lib_math_register(bas_vm *vm);
 int bas_lib_array_register(bas_vm *vm);

@@ -788,8 +788,10 @@ static void cmd_math(bas_vm *vm, bas_args *a, void *ud)
         bas_math_pid(vm, a);
         return;
     }
-    if (bas_arg_word(a, "SENSORFUSION"))
-        bas_raise(vm, "MATH SENSORFUSION is not supported by raymite");
+    if (bas_arg_word(a, "SENSORFUSION")) {
+        bas_math_fusion(vm, a);
+        return;
+    }
     bas_raise(vm, "Invalid command");
 }
 

@@ -194,11 +194,11 @@ static void run_routine(bas_vm *vm, int32_t si, int32_t target_pc)
     memcpy(vm->errmsg, msg, sizeof msg);
 }
 
-/* Runs the first routine that is due (one per statement boundary): the
+/* Runs the first routine that is due and returns 1, or returns 0: the
  * embedder's posted interrupts first, then the timers, in the order the
  * firmware's CheckInterrupts tests them (its PLAY interrupt comes before
  * SETTICK). */
-void bas_check_ticks(bas_vm *vm)
+int bas_check_ticks(bas_vm *vm)
 {
     /* the firmware's CheckInterrupts tests the keys first: ON KEY ascii,
      * then ON KEY (a key waiting; the routine should read it, or it runs
@@ -206,11 +206,11 @@ void bas_check_ticks(bas_vm *vm)
     if (vm->onkey_one.on && (vm->key_hit || (bas_con_pending(vm), vm->key_hit))) {
         vm->key_hit = 0;
         run_routine(vm, vm->onkey_one.sub, vm->onkey_one.target_pc);
-        return;
+        return 1;
     }
     if (vm->onkey_any.on && bas_con_pending(vm)) {
         run_routine(vm, vm->onkey_any.sub, vm->onkey_any.target_pc);
-        return;
+        return 1;
     }
     double now = bas_now_ms(vm);
     for (int i = 0; i < vm->nirqs; i++) {
@@ -221,7 +221,7 @@ void bas_check_ticks(bas_vm *vm)
         q->due_ms = now + q->every_ms;
         count_on(vm);
         run_routine(vm, q->sub, q->target_pc);
-        return;
+        return 1;
     }
     for (int i = 0; i < NTICKS; i++) {
         struct tick *tk = &vm->ticks[i];
@@ -229,8 +229,9 @@ void bas_check_ticks(bas_vm *vm)
             continue;
         tk->next_ms = now + tk->period_ms;
         run_routine(vm, tk->sub, tk->target_pc);
-        return;
+        return 1;
     }
+    return 0;
 }
 
 /* 1 if tokens [s, e) are the number 0 (which turns the interrupt off) */

@@ -370,7 +370,10 @@ static void slow_check(bas_vm *vm, int pc)
     vm->check_at = vm->poll_at;
     if (vm->ticks_on && !vm->in_int) {
         vm->stmt_pc = pc;
-        bas_check_ticks(vm);
+        /* the firmware checks again after the IRETURN statement, so a
+         * second routine that is due runs before the program goes on */
+        while (bas_check_ticks(vm))
+            ;
         bas_attend(vm);
     }
 }
@@ -520,6 +523,8 @@ static void reset_state(bas_vm *vm, int keep)
     memset(vm->trace_ring, 0, sizeof vm->trace_ring);
     vm->trace_at = 0;
     memset(vm->pid, 0, sizeof vm->pid); /* MATH PID channels (lib_mpid.c) */
+    memset(&vm->ahrs, 0, sizeof vm->ahrs); /* MATH SENSORFUSION (lib_mfusion.c) */
+    vm->ahrs.q[0] = 1.0;
     free(vm->end_cmd);
     vm->end_cmd = NULL;
 }

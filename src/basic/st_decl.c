@@ -585,6 +585,13 @@ int bas_st_clear(bas_vm *vm, int pc)
     return pc + 1;
 }
 
+/* OPTION DEFAULT MODE n is the prompt's saved option (the embedder's
+ * OPTION command), not OPTION DEFAULT type */
+static int default_mode(bas_vm *vm, const tok *u)
+{
+    return u->k == TK_NAME && u->sub == 0 && u->x == bas_find_sym(vm, "MODE", 4);
+}
+
 static int st_option(bas_vm *vm, int pc)
 {
     int p = pc + 1;
@@ -603,7 +610,7 @@ static int st_option(bas_vm *vm, int pc)
         if (vm->host.console)
             vm->host.console(vm->host.ctx, where);
         return bas_skip_stmt(vm, p + 1);
-    } else if (bas_is_word(t, W_DEFAULT)) {
+    } else if (bas_is_word(t, W_DEFAULT) && !default_mode(vm, t + 1)) {
         const tok *u = &vm->toks[p + 1];
         int ty = type_word(u);
         if (!ty && !bas_is_word(u, W_NONE))

@@ -51,6 +51,10 @@ int bind_library_register(bind_ctx *b, bas_vm *vm);
  * of memory; never raises. Valid until the slot is written or erased. */
 const uint8_t *bind_flash_slot(bind_ctx *b, int n);
 
+/* Does slot n (1-3) hold a program (FLASH SAVE's text)? OPTION AUTORUN n
+ * runs it at the start. */
+int bind_flash_has_program(int n);
+
 /* bind_free's part. */
 void bind_flash_free(bind_ctx *b);
 

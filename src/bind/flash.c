@@ -63,6 +63,11 @@ int flash_kind(int n)
     return SLOT_EMPTY;
 }
 
+int bind_flash_has_program(int n)
+{
+    return n >= 1 && n <= BIND_FLASH_SLOTS && flash_kind(n) == SLOT_PROGRAM;
+}
+
 char *flash_read(int n, int *kind, size_t *len)
 {
     *kind = flash_kind(n);

@@ -4,24 +4,30 @@
  * stopped. */
 #include "console_int.h"
 
+#include "bind_flash.h"
+
 #include <ctype.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
 
-/* The sign-on of the firmware this desktop stands in for: the RP2350 VGA
- * build (PicoMite.c's MES_SIGNON with the chip letter of an RP2350A, and
- * COPYRIGHT, Version.h 6.03.00), then an empty line. */
-static const char banner[] =
-    "PicoMiteVGA MMBasic RP2350A Edition V6.03.00\n"
-    "Copyright 2011-2026 Geoff Graham\n"
-    "Copyright 2016-2026 Peter Mather\n"
-    "\n";
+/* The sign-on of the firmware this desktop stands in for (PicoMite.c's
+ * MES_SIGNON with the chip letter of an RP2350A in place of the space
+ * after "RP2350", Version.h 6.03.00): the VGA or HDMI build by --edition,
+ * the LCD editions the plain PicoMite build, which has no "Edition"; then
+ * COPYRIGHT and an empty line. */
+static const char copyright[] = "Copyright 2011-2026 Geoff Graham\n"
+                                "Copyright 2016-2026 Peter Mather\n"
+                                "\n";
 
-const char *con_banner_line(void)
+const char *con_banner_line(const console *c)
 {
-    return "PicoMiteVGA MMBasic RP2350A Edition V6.03.00\n";
+    switch (c->cfg.bind->gfx.edition) {
+    case GFX_ED_HDMI: return "PicoMiteHDMI MMBasic RP2350A Edition V6.03.00\n";
+    case GFX_ED_LCD: return "PicoMite MMBasic RP2350A V6.03.00\n";
+    default: return "PicoMiteVGA MMBasic RP2350A Edition V6.03.00\n";
+    }
 }
 
 void con_write(console *c, const char *s, size_t n)
@@ -68,6 +74,26 @@ bas_status con_run_program(console *c)
     c->running = 1;
     if (st == BAS_OK)
         st = bas_run(vm);
+    c->running = 0;
+    bind_program_end(c->cfg.bind);
+    return st;
+}
+
+/* OPTION AUTORUN ON: the program in memory runs; one that cannot be
+ * prepared (loaded) prints its error and cancels the option, as the
+ * firmware's PrepareProgram failure does. */
+static bas_status autorun_program(console *c)
+{
+    bas_vm *vm = c->cfg.vm;
+    bind_program_start(c->cfg.bind);
+    bas_status st = bas_load(vm, c->prog ? c->prog : "", c->prog_len, NULL);
+    if (st != BAS_OK) {
+        con_autorun_off(c);
+        bind_program_end(c->cfg.bind);
+        return st;
+    }
+    c->running = 1;
+    st = bas_run(vm);
     c->running = 0;
     bind_program_end(c->cfg.bind);
     return st;
@@ -496,16 +522,33 @@ int console_run(const console_cfg *cfg)
         return 1;
     }
     con_options_load(c);
+    if (c->opt.defmode != 1)
+        con_apply_default_mode(c); /* the device boots in it (MODE 1 when it has not it) */
     con_state_load(c);
     c->dirty = 0;
-    /* with OPTION AUTORUN and a program the firmware starts without it */
-    if (!(c->opt.autorun && c->prog_len))
-        con_print(c, banner);
+    /* OPTION AUTORUN: the program in memory (ON) or flash slot n; with a
+     * program to run the firmware starts without the banner */
+    const int ar = c->opt.autorun;
+    const int slot = ar >= 1 && ar <= BIND_FLASH_SLOTS ? ar : 0;
+    const int ar_has = slot ? bind_flash_has_program(slot) : c->prog_len > 0;
+    if (!(ar && ar_has)) {
+        con_print(c, con_banner_line(c));
+        con_print(c, copyright);
+    }
     con_fresh(c);
     if (has_sub(c, "MM.STARTUP")) /* run once at power-up (manual, "MM.STARTUP") */
         after(c, bas_exec_line(c->cfg.vm, "MM.STARTUP", 10));
-    if (c->opt.autorun && !cfg->prog_path && c->prog_len)
-        after(c, con_run_program(c)); /* OPTION AUTORUN ON */
+    if (ar && !cfg->prog_path) {
+        if (!ar_has) {
+            con_autorun_off(c); /* nothing to run: the firmware cancels the option */
+        } else if (slot) {
+            char line[16]; /* as though typed: the program in memory stays */
+            snprintf(line, sizeof line, "FLASH RUN %d", slot);
+            after(c, bas_exec_line(c->cfg.vm, line, strlen(line)));
+        } else {
+            after(c, autorun_program(c));
+        }
+    }
     if (cfg->prog_path) {
         size_t len;
         char *text = read_host_file(cfg->prog_path, &len);

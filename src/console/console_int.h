@@ -42,7 +42,10 @@ typedef struct con_options {
     int listcase;   /* 0 Title, 1 lower, 2 UPPER: LIST's keywords */
     int tab;        /* 2, 3, 4 or 8: the editor's Tab */
     int colourcode; /* OPTION COLOURCODE: the editor colours the syntax */
-    int autorun;    /* run the program in memory when the prompt starts */
+    int autorun;    /* OPTION AUTORUN: 0 off, 1..3 flash slot n, 4 ON (the program
+                       in memory): the firmware's values (MAXFLASHSLOTS + 1 = ON) */
+    int noreset;    /* OPTION AUTORUN ..., NORESET */
+    int defmode;    /* OPTION DEFAULT MODE: the screen mode the prompt starts in */
     char fkey[10][64]; /* OPTION F1, F5..F9: the text the key types ("" none) */
 } con_options;
 
@@ -161,6 +164,8 @@ typedef struct ed_screen {
     int fw, fh;             /* the window's cell in pixels */
     int32_t fg, bg;         /* the window's colours while editing */
     int32_t save_fg, save_bg;
+    int save_mode, save_font, save_scale; /* restored on close when switched */
+    int switched;           /* the window's mode or font changed for the editor */
 } ed_screen;
 /* Sizes the grid (the window's screen, else the terminal), clears the
  * screen(s). -1 when out of memory. */
@@ -191,8 +196,14 @@ int con_options_register(console *c);
 /* OPTION LIST / LIST OPTIONS: the banner line and the options that differ
  * from the defaults. */
 void con_option_list(console *c);
-/* The first banner line ("PicoMiteVGA MMBasic ... V6.03.00\n"). */
-const char *con_banner_line(void);
+/* OPTION DEFAULT MODE's mode on the screen (at the start); 0, or -1 when
+ * the edition or resolution has not that mode (MODE 1 stays). */
+int con_apply_default_mode(console *c);
+/* OPTION AUTORUN cancelled (the firmware does so when the program to run
+ * is empty or cannot be prepared), and saved. */
+void con_autorun_off(console *c);
+/* The first banner line of the edition ("PicoMiteVGA MMBasic ... V6.03.00\n"). */
+const char *con_banner_line(const console *c);
 
 /* ---- kept across restarts (state.c) ----------------------------------- */
 void con_state_save(console *c); /* after every change of the program */

@@ -57,6 +57,19 @@ int ed_screen_open(ed_screen *s, console *c)
     s->cols = 80;
     if (s->win) {
         gfx_state *gs = &c->cfg.bind->gfx;
+        /* the firmware's editor needs 64 columns: fewer (MODE 2, a big
+         * font) and it edits in MODE 1 with the mode's font; in MODE 1
+         * with colour coding a font not 8 pixels wide becomes font 1 (the
+         * colour tiles are 8 wide); both are undone on leaving */
+        s->save_mode = gs->mode;
+        s->save_font = gs->font;
+        s->save_scale = gs->font_scale;
+        if (gs->edition != GFX_ED_LCD && gs->hres / gfx_font_width(gs) < 64 &&
+            gfx_mode(gs, 1) == GFX_OK)
+            s->switched = 1;
+        else if (s->colour && gs->edition != GFX_ED_LCD && gs->mode == 1 &&
+                 gfx_font_width(gs) % 8 != 0 && gfx_font(gs, 1, 1) == GFX_OK)
+            s->switched = 1;
         s->fw = gfx_font_width(gs);
         s->fh = gfx_font_height(gs);
         s->rows = gs->vres / s->fh;
@@ -275,6 +288,10 @@ void ed_screen_close(ed_screen *s)
     }
     if (s->win) { /* the prompt comes back at the top of a clear screen */
         gfx_state *gs = &s->c->cfg.bind->gfx;
+        if (s->switched && gs->mode != s->save_mode)
+            gfx_mode(gs, s->save_mode);
+        if (s->switched)
+            gfx_font(gs, s->save_font, s->save_scale);
         gs->fg = s->save_fg;
         gs->bg = s->save_bg;
         gfx_cls(gs, gs->bg);

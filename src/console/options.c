@@ -1,7 +1,9 @@
 /* options.c - the OPTIONs the firmware keeps in flash and the prompt
  * uses: CASE (LIST's keyword case), TAB (the editor's tab stops),
- * COLOURCODE, AUTORUN, F1 and F5-F9 (the function keys' text); OPTION LIST prints the non-default ones as the
- * firmware does, OPTION RESET restores the defaults. Kept across restarts
+ * COLOURCODE, AUTORUN (ON, a flash slot, NORESET), DEFAULT MODE (the
+ * screen mode at the start), F1 and F5-F9 (the function keys' text);
+ * OPTION LIST prints the non-default ones as the firmware does, OPTION
+ * RESET restores the defaults. Kept across restarts
  * in $XDG_CONFIG_HOME/raymite/options (default ~/.config/raymite), one
  * "NAME VALUE" line each. Options that select the device's hardware raise
  * "OPTION X needs PicoMite hardware". */
@@ -9,6 +11,7 @@
 #include "console_int.h"
 
 #include "bind_files.h"
+#include "bind_flash.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -27,6 +30,8 @@ static void defaults(con_options *o)
     o->tab = 2;
     o->colourcode = 0;
     o->autorun = 0;
+    o->noreset = 0;
+    o->defmode = 1;
     memset(o->fkey, 0, sizeof o->fkey);
 }
 
@@ -68,27 +73,47 @@ static size_t option_lines(const con_options *o, char *buf, size_t cap)
 {
     size_t n = 0;
     buf[0] = 0;
-    if (o->autorun)
-        n += (size_t)snprintf(buf + n, cap - n, "AUTORUN ON\n");
+    if (o->autorun) { /* the slot, or ON for the program in memory */
+        if (o->autorun >= 1 && o->autorun <= BIND_FLASH_SLOTS)
+            n += (size_t)snprintf(buf + n, cap - n, "AUTORUN %d", o->autorun);
+        else
+            n += (size_t)snprintf(buf + n, cap - n, "AUTORUN ON");
+        n += (size_t)snprintf(buf + n, cap - n, "%s\n", o->noreset ? ",NORESET" : "");
+    }
     if (o->colourcode)
         n += (size_t)snprintf(buf + n, cap - n, "COLOURCODE ON\n");
     if (o->listcase)
         n += (size_t)snprintf(buf + n, cap - n, "CASE %s\n", case_names[o->listcase]);
     if (o->tab != 2)
         n += (size_t)snprintf(buf + n, cap - n, "TAB %d\n", o->tab);
+    if (o->defmode != 1)
+        n += (size_t)snprintf(buf + n, cap - n, "DEFAULT MODE %d\n", o->defmode);
     for (int k = 1; k <= 9; k++)
         if (o->fkey[k][0])
             n += (size_t)snprintf(buf + n, cap - n, "F%d %s\n", k, o->fkey[k]);
     return n;
 }
 
-/* The settings file: option_lines without the function keys, then each
- * key's text in hex ("F8 HEX 52554E0D"), which keeps any byte. */
+/* The settings file: one "NAME VALUE" line for each option that differs
+ * from the defaults (AUTORUN 0..4 as the firmware numbers it, NORESET ON,
+ * DEFAULTMODE n, COLOURCODE ON, CASE, TAB), then each key's text in hex
+ * ("F8 HEX 52554E0D"), which keeps any byte. */
 static size_t file_lines(const con_options *o, char *buf, size_t cap)
 {
-    con_options plain = *o;
-    memset(plain.fkey, 0, sizeof plain.fkey);
-    size_t n = option_lines(&plain, buf, cap);
+    size_t n = 0;
+    buf[0] = 0;
+    if (o->autorun)
+        n += (size_t)snprintf(buf + n, cap - n, "AUTORUN %d\n", o->autorun);
+    if (o->noreset)
+        n += (size_t)snprintf(buf + n, cap - n, "NORESET ON\n");
+    if (o->defmode != 1)
+        n += (size_t)snprintf(buf + n, cap - n, "DEFAULTMODE %d\n", o->defmode);
+    if (o->colourcode)
+        n += (size_t)snprintf(buf + n, cap - n, "COLOURCODE ON\n");
+    if (o->listcase)
+        n += (size_t)snprintf(buf + n, cap - n, "CASE %s\n", case_names[o->listcase]);
+    if (o->tab != 2)
+        n += (size_t)snprintf(buf + n, cap - n, "TAB %d\n", o->tab);
     for (int k = 1; k <= 9; k++) {
         if (!o->fkey[k][0])
             continue;
@@ -145,9 +170,21 @@ static int apply(con_options *o, const char *name, const char *value)
         }
         d[n / 2] = 0;
         return 0;
-    } else if (strcasecmp(name, "AUTORUN") == 0) {
+    } else if (strcasecmp(name, "AUTORUN") == 0) { /* "ON" / "OFF": older files */
         if (strcasecmp(value, "ON") == 0 || strcasecmp(value, "OFF") == 0) {
-            o->autorun = strcasecmp(value, "ON") == 0;
+            o->autorun = strcasecmp(value, "ON") == 0 ? BIND_FLASH_SLOTS + 1 : 0;
+            return 0;
+        }
+        if (value[0] >= '0' && value[0] <= '0' + BIND_FLASH_SLOTS + 1 && value[1] == 0) {
+            o->autorun = value[0] - '0';
+            return 0;
+        }
+    } else if (strcasecmp(name, "NORESET") == 0) {
+        o->noreset = strcasecmp(value, "ON") == 0;
+        return 0;
+    } else if (strcasecmp(name, "DEFAULTMODE") == 0) {
+        if (value[0] >= '1' && value[0] <= '5' && value[1] == 0) {
+            o->defmode = value[0] - '0';
             return 0;
         }
     }
@@ -214,6 +251,13 @@ static void escape(char *d, const char *s)
     *d = 0;
 }
 
+/* The firmware's Option.DefaultFont for a default mode: font 7 scale 1,
+ * (6 << 4) | 1, in the half-size modes 2, 4 and 5, else font 1. */
+static int default_font(int mode)
+{
+    return mode == 2 || mode == 4 || mode == 5 ? (6 << 4) | 1 : 1;
+}
+
 static void disk_save(console *c, const char *name, size_t nlen)
 {
     const con_options *o = &c->opt;
@@ -223,14 +267,22 @@ static void disk_save(console *c, const char *name, size_t nlen)
                           "# PicoMite option configuration\r\n"
                           "# Restored by name onto factory defaults; safe across firmware "
                           "versions.\r\n");
+    /* in the order of the firmware's option table */
     if (o->autorun)
-        n += (size_t)snprintf(buf + n, sizeof buf - n, "Autorun=4\r\n");
+        n += (size_t)snprintf(buf + n, sizeof buf - n, "Autorun=%d\r\n", o->autorun);
     if (o->tab != 2)
         n += (size_t)snprintf(buf + n, sizeof buf - n, "Tab=%d\r\n", o->tab);
     if (o->listcase)
         n += (size_t)snprintf(buf + n, sizeof buf - n, "Listcase=%d\r\n", o->listcase);
+    if (o->defmode != 1) /* SCREENMODE1 is 30 */
+        n += (size_t)snprintf(buf + n, sizeof buf - n, "DISPLAY_TYPE=%d\r\n", 29 + o->defmode);
     if (o->colourcode)
         n += (size_t)snprintf(buf + n, sizeof buf - n, "ColourCode=1\r\n");
+    if (default_font(o->defmode) != 1)
+        n += (size_t)snprintf(buf + n, sizeof buf - n, "DefaultFont=%d\r\n",
+                              default_font(o->defmode));
+    if (o->noreset)
+        n += (size_t)snprintf(buf + n, sizeof buf - n, "NoReset=1\r\n");
     for (int k = 1; k <= 9; k++)
         if (o->fkey[k][0]) {
             escape(esc, o->fkey[k]);
@@ -266,7 +318,13 @@ static int disk_line(con_options *o, char *line)
         v++;
     long iv = strtol(v, NULL, 0);
     if (strcmp(line, "Autorun") == 0)
-        o->autorun = iv != 0;
+        o->autorun = iv >= 0 && iv <= BIND_FLASH_SLOTS + 1 ? (int)iv : 0;
+    else if (strcmp(line, "NoReset") == 0)
+        o->noreset = iv != 0;
+    else if (strcmp(line, "DISPLAY_TYPE") == 0 && iv >= 30 && iv <= 34)
+        o->defmode = (int)iv - 29; /* SCREENMODE1..5; other values are LCD panels */
+    else if (strcmp(line, "DefaultFont") == 0)
+        ; /* follows from DISPLAY_TYPE here */
     else if (strcmp(line, "Tab") == 0)
         o->tab = iv == 3 || iv == 4 || iv == 8 ? (int)iv : 2;
     else if (strcmp(line, "Listcase") == 0)
@@ -333,7 +391,7 @@ static void disk_load(console *c, const char *name, size_t nlen)
 void con_option_list(console *c)
 {
     char buf[1024];
-    con_print(c, con_banner_line());
+    con_print(c, con_banner_line(c));
     option_lines(&c->opt, buf, sizeof buf);
     for (char *p = buf; *p;) {
         char *e = strchr(p, '\n');
@@ -341,6 +399,95 @@ void con_option_list(console *c)
         con_write(c, p, (size_t)(e - p) + 1);
         p = e + 1;
     }
+}
+
+static int is_text(bas_args *a, int i, const char *w)
+{
+    size_t l;
+    const char *t = bas_arg_text(a, i, &l);
+    return t && l == strlen(w) && strncasecmp(t, w, l) == 0;
+}
+
+/* OPTION AUTORUN ON | OFF | n [, NORESET]: n 0 (off) to 3, a flash slot;
+ * NORESET is cleared unless given again, as the firmware does. */
+static void autorun_cmd(console *c, bas_vm *vm, bas_args *a)
+{
+    int n = bas_arg_check(a, 1, 2);
+    int noreset = 0;
+    if (n == 2) {
+        if (!is_text(a, 1, "NORESET"))
+            bas_error(vm, "Invalid syntax");
+        noreset = 1;
+    }
+    int v;
+    if (is_text(a, 0, "OFF"))
+        v = 0;
+    else if (is_text(a, 0, "ON"))
+        v = BIND_FLASH_SLOTS + 1;
+    else
+        v = (int)bas_arg_int(a, 0, 0, BIND_FLASH_SLOTS);
+    c->opt.autorun = v;
+    c->opt.noreset = noreset;
+    save(c);
+}
+
+int con_apply_default_mode(console *c)
+{
+    gfx_state *gs = &c->cfg.bind->gfx;
+    if (gs->edition == GFX_ED_LCD || c->opt.defmode < 1 || gfx_mode(gs, c->opt.defmode) != GFX_OK)
+        return -1;
+    c->cfg.host->col = 0;
+    return 0;
+}
+
+/* OPTION DEFAULT MODE n (VGA 1-3, HDMI 1-5 as MODE allows them at the
+ * resolution): saved, and the screen changes to it at once (cleared, the
+ * cursor at the top, the mode's font), as the firmware does. The manual
+ * says it must be run at the prompt. An LCD edition has no modes: its
+ * firmware reads OPTION DEFAULT as the type option. */
+static void default_mode_cmd(console *c, bas_vm *vm, bas_args *a)
+{
+    gfx_state *gs = &c->cfg.bind->gfx;
+    if (gs->edition == GFX_ED_LCD)
+        bas_error(vm, "Invalid syntax");
+    bas_arg_check(a, 1, 1);
+    if (c->running)
+        bas_error(vm, "Invalid in a program");
+    int n = (int)bas_arg_int(a, 0, 1, gfx_mode_max(gs->edition));
+    int w, h;
+    gfx_fmt fmt;
+    if (gfx_mode_geometry(gs->edition, gs->res_w, gs->res_h, n, &w, &h, &fmt) != GFX_OK)
+        bas_error(vm, "Mode not available in this resolution");
+    c->opt.defmode = n;
+    save(c);
+    if (con_apply_default_mode(c))
+        bas_error(vm, "Not enough memory");
+}
+
+void con_autorun_off(console *c)
+{
+    c->opt.autorun = 0;
+    save(c);
+}
+
+/* MM.INFO(OPTION AUTORUN): Off, On or the slot; MM.INFO$(AUTORUN): Off or
+ * On (the firmware's two answers). */
+static bas_value info_option_autorun(bas_vm *vm, bas_args *a, void *ud)
+{
+    (void)vm;
+    (void)a;
+    const console *c = ud;
+    static const char *const v[] = {"Off", "1", "2", "3", "On"};
+    int k = c->opt.autorun >= 0 && c->opt.autorun <= BIND_FLASH_SLOTS + 1 ? c->opt.autorun : 0;
+    return bas_string(v[k], strlen(v[k]));
+}
+
+static bas_value info_autorun(bas_vm *vm, bas_args *a, void *ud)
+{
+    (void)vm;
+    (void)a;
+    const console *c = ud;
+    return c->opt.autorun ? bas_string("On", 2) : bas_string("Off", 3);
 }
 
 static void cmd_option(bas_vm *vm, bas_args *a, void *ud)
@@ -392,7 +539,15 @@ static void cmd_option(bas_vm *vm, bas_args *a, void *ud)
         save(c);
         return;
     }
-    static const char *const mine[] = {"CASE", "TAB", "COLOURCODE", "COLORCODE", "AUTORUN"};
+    if (bas_arg_word(a, "AUTORUN")) {
+        autorun_cmd(c, vm, a);
+        return;
+    }
+    if (bas_arg_words(a, "DEFAULT MODE")) {
+        default_mode_cmd(c, vm, a);
+        return;
+    }
+    static const char *const mine[] = {"CASE", "TAB", "COLOURCODE", "COLORCODE"};
     for (size_t i = 0; i < sizeof mine / sizeof mine[0]; i++) {
         if (!bas_arg_word(a, mine[i]))
             continue;
@@ -414,5 +569,7 @@ static void cmd_option(bas_vm *vm, bas_args *a, void *ud)
 
 int con_options_register(console *c)
 {
-    return bas_add_command(c->cfg.vm, "OPTION", cmd_option, c);
+    return bas_add_command(c->cfg.vm, "OPTION", cmd_option, c) ||
+           bas_add_info(c->cfg.vm, "OPTION AUTORUN", info_option_autorun, c) ||
+           bas_add_info(c->cfg.vm, "AUTORUN", info_autorun, c);
 }

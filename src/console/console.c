@@ -99,9 +99,50 @@ static bas_status autorun_program(console *c)
     return st;
 }
 
+/* AUTOSAVE CRUNCH's filter, the firmware's rule one character at a time:
+ * empty lines and the spaces that start a line go, so does everything
+ * from a ' outside quotes to the end of the line (a line of only a
+ * comment goes whole), a space after a space or a comma; text in quotes
+ * stays as it is. REM is kept. */
+typedef struct crunch {
+    int inq, incomment;
+    int last; /* the last character kept outside quotes ('\n' at the start) */
+} crunch;
+
+/* 1 when ch is kept, else 0. */
+static int crunch_keep(crunch *s, int ch)
+{
+    if (ch == '\n') {
+        s->inq = s->incomment = 0;
+        if (s->last == '\n')
+            return 0;
+        s->last = '\n';
+        return 1;
+    }
+    if (s->incomment || (ch == ' ' && s->last == '\n'))
+        return 0;
+    if (ch == '"')
+        s->inq = !s->inq;
+    if (s->inq)
+        return 1;
+    if (ch == '\'') {
+        s->incomment = 1;
+        return 0;
+    }
+    if (ch == ' ' && (s->last == ' ' || s->last == ',')) {
+        s->last = ' ';
+        return 0;
+    }
+    s->last = ch;
+    return 1;
+}
+
 /* AUTOSAVE: program text from the console until Ctrl-Z or F1 (saved), F2
  * (saved and run), Ctrl-C (dropped, the program untouched) or the end of
- * input (saved). */
+ * input (saved). A Tab is a space, as the firmware stores it. CRUNCH
+ * filters the text (crunch_keep; what is typed is echoed as typed);
+ * NOECHO echoes nothing until input pauses for 100 ms, then says how to
+ * end and echoes from then on (the firmware's rule). */
 static bas_status autosave(console *c)
 {
     size_t cap = 65536, n = 0;
@@ -124,9 +165,17 @@ static bas_status autosave(console *c)
         n = c->prog_len;
     }
     con_term_raw(c, 1);
-    int k, run = 0, keep = 1, prev = 0;
+    int k, run = 0, keep = 1, prev = 0, first = 1;
+    int cr = !c->autosave_append && c->autosave_crunch, echo = !c->autosave_noecho;
+    crunch cs = {0, 0, '\n'};
     for (;;) {
-        k = con_key(c);
+        k = con_key_timeout(c, echo || first ? -1 : 100);
+        if (k == CON_TIMEOUT) {
+            con_print(c, "Enter ctrl-Z, F1, or F2 to exit\n");
+            echo = 1;
+            continue;
+        }
+        first = 0;
         if (k == CON_EOF || k == 26 || k == KEY_F1)
             break;
         if (k == KEY_F2) {
@@ -144,7 +193,7 @@ static bas_status autosave(console *c)
         prev = k;
         if (k == '\r')
             k = '\n';
-        if (k == 8 && c->tty) { /* Backspace while typing */
+        if (k == 8 && c->tty && !cr) { /* Backspace while typing */
             if (n && buf[n - 1] != '\n') {
                 n--;
                 fputs("\b \b", stdout);
@@ -153,6 +202,8 @@ static bas_status autosave(console *c)
         }
         if (k != '\n' && k != '\t' && (k < 32 || k > 126))
             continue; /* other keys and control bytes are not program text */
+        if (k == '\t')
+            k = ' ';
         if (n + 1 >= cap) {
             char *nb = cap < ((size_t)64 << 20) ? realloc(buf, cap * 2) : NULL;
             if (!nb) {
@@ -164,8 +215,12 @@ static bas_status autosave(console *c)
             buf = nb;
             cap *= 2;
         }
-        buf[n++] = (char)k;
-        con_write(c, &buf[n - 1], 1); /* echoed, as the firmware does */
+        if (!cr || crunch_keep(&cs, k))
+            buf[n++] = (char)k;
+        if (echo) {
+            char ch = (char)k;
+            con_write(c, &ch, 1); /* echoed, as the firmware does */
+        }
     }
     con_term_raw(c, 0);
     if (c->cfg.host->col)

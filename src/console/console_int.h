@@ -26,7 +26,8 @@ typedef enum con_action {
 } con_action;
 
 /* Result of reading a key or a line. */
-enum { CON_EOF = -1, CON_INTR = -2, CON_CLEAR = -4 /* F5: clear the screen */ };
+enum { CON_EOF = -1, CON_INTR = -2, CON_CLEAR = -4 /* F5: clear the screen */,
+       CON_TIMEOUT = -5 };
 
 /* Special keys, as the firmware's console codes them (manual Appendix H). */
 enum {
@@ -60,6 +61,8 @@ typedef struct console {
     int dirty;               /* the program changed since it was kept */
     int running;             /* the program runs (not a line typed at the prompt) */
     int autosave_append;     /* AUTOSAVE APPEND: add to the program */
+    int autosave_crunch;     /* AUTOSAVE CRUNCH: comments, indents, blank lines go */
+    int autosave_noecho;     /* AUTOSAVE NOECHO: nothing echoed (until a pause) */
     /* input */
     int tty;                 /* stdin and stdout are a terminal */
     int raw;                 /* 0 untouched, 1 running, 2 editing */
@@ -243,6 +246,8 @@ void con_term_raw(console *c, int on);
 void con_term_restore(console *c);
 /* One key: a byte, a KEY_* code, CON_EOF. Waits, pumping the window. */
 int con_key(console *c);
+/* The same, or CON_TIMEOUT when no key came in timeout_ms (< 0: wait). */
+int con_key_timeout(console *c, int timeout_ms);
 /* One command line into buf (NUL-terminated, at most CON_LINE_MAX bytes)
  * after the prompt has been printed: edited with the keys of "Editing the
  * Command Line" in a terminal, read plainly otherwise. The function keys

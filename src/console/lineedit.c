@@ -171,7 +171,14 @@ static int csi(console *c)
 
 int con_key(console *c)
 {
-    int b = rd(c, -1);
+    return con_key_timeout(c, -1);
+}
+
+int con_key_timeout(console *c, int timeout_ms)
+{
+    int b = rd(c, timeout_ms);
+    if (b == TIMEOUT)
+        return CON_TIMEOUT;
     if (c->win_key) { /* the window's keys come as the firmware's codes */
         c->win_key = 0;
         return b == 145 + 2 + 64 ? KEY_SF3 : b == 13 ? '\r' : b;

@@ -85,6 +85,8 @@ size_t con_list_line(const char *s, size_t n, char *out, int listcase)
         out[o++] = ch;
         i++;
     }
+    while (o > 0 && (out[o - 1] == ' ' || out[o - 1] == '\t'))
+        o--; /* the firmware's tokeniser trims a line's trailing blanks */
     out[o] = 0;
     return o;
 }
@@ -301,10 +303,19 @@ static void cmd_autosave(bas_vm *vm, bas_args *a, void *ud)
 {
     console *c = ud;
     c->autosave_append = bas_arg_word(a, "APPEND");
-    if (!c->autosave_append)
-        (void)(bas_arg_word(a, "CRUNCH") || bas_arg_word(a, "C"));
-    if (!bas_arg_empty(a))
-        bas_error(vm, "Syntax");
+    c->autosave_crunch = c->autosave_noecho = 0;
+    if (!c->autosave_append && !bas_arg_empty(a)) {
+        /* the firmware looks at the first letter only: C[RUNCH], N[OECHO] */
+        size_t l;
+        const char *t = bas_arg_text(a, 0, &l);
+        int k = t && l ? toupper((unsigned char)t[0]) : 0;
+        if (k == 'C')
+            c->autosave_crunch = 1;
+        else if (k == 'N')
+            c->autosave_noecho = 1;
+        else
+            bas_error(vm, "Invalid syntax");
+    } /* after APPEND the firmware reads nothing more of the line */
     bind_set_current(c->cfg.bind, NULL, 0, NULL);
     stop_for(c, vm, ACT_AUTOSAVE);
 }

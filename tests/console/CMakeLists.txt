@@ -49,3 +49,7 @@ set_tests_properties(console.edit_keys PROPERTIES TIMEOUT 90 SKIP_RETURN_CODE 77
 add_test(NAME console.autorun COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/autorun.sh
                                       $<TARGET_FILE:raymite> ${CMAKE_CURRENT_BINARY_DIR}/out)
 set_tests_properties(console.autorun PROPERTIES TIMEOUT 60)
+
+add_test(NAME console.noecho COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/noecho.sh
+                                     $<TARGET_FILE:raymite> ${CMAKE_CURRENT_BINARY_DIR}/out)
+set_tests_properties(console.noecho PROPERTIES TIMEOUT 60)

@@ -29,7 +29,7 @@ set(RAYMITE_DATA_DIR ${CMAKE_SOURCE_DIR}/data)
 
 # Each folder owns its own CMakeLists.txt. RAYMITE_DIRS can narrow the set
 # (e.g. -DRAYMITE_DIRS="src/engine;tests/engine") for focused work.
-set(RAYMITE_ALL_DIRS src/engine src/basic src/gfx src/platform src/audio src/fs src/bind
+set(RAYMITE_ALL_DIRS src/engine src/basic src/gfx src/gui src/platform src/audio src/fs src/bind
     src/console src/cli bench tests/engine tests/basic tests/gfx tests/fs tests/files tests/bind
     tests/audio tests/e2e tests/console
     tests/fuzz tests/matrix tests/limits tests/pixels tests/commands port/picomite)

@@ -328,6 +328,15 @@ static void eval_arg(bas_args *a, int i, val *out)
     int p = a->as[i], e = a->ae[i];
     if (a->vm->toks[p].k == TK_HASH)
         p++;
+    /* CTRLVAL(#ref) = v: the command's first argument is "(#ref)" */
+    if (a->vm->toks[p].k == TK_LP && p + 1 < e && a->vm->toks[p + 1].k == TK_HASH &&
+        a->vm->toks[e - 1].k == TK_RP) {
+        p += 2;
+        bas_eval(a->vm, &p, out);
+        if (p != e - 1)
+            bas_raise(a->vm, "Expression syntax");
+        return;
+    }
     /* an argument that ends at an '=' made a separator by bas_arg_split_at
      * (MAP(n) = rgb) must not read the '=' as a comparison */
     if (e < a->end && a->vm->toks[e].k == TK_OP && a->vm->toks[e].x == OP_EQ)

@@ -14,6 +14,8 @@ target_sources(raymite_bind PRIVATE cmd_tilemap.c cmd_draw3d.c)
 target_sources(raymite_bind PRIVATE cmd_frame.c fun_frame.c cmd_framebuffer_lcd.c)
 target_include_directories(raymite_bind PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(raymite_bind
-  PUBLIC raymite_basic raymite_gfx raymite_platform raymite_engine raymite_audio raymite_decode
+  PUBLIC raymite_basic raymite_gfx raymite_gui raymite_platform raymite_engine raymite_audio raymite_decode
          raymite_fs
   PRIVATE m raymite_warnings)
+# issue 13: the GUI controls (src/gui), CTRLVAL(, TOUCH(, CLICK(, MSGBOX(
+target_sources(raymite_bind PRIVATE cmd_gui.c fun_gui.c)

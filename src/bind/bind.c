@@ -57,6 +57,7 @@ void bind_free(bind_ctx *b)
     gfx_3d_close_all(&b->d3);
     gfx_blits_reset(&b->blits);
     gfx_frame_close(&b->frame);
+    bind_gui_free(b);
     gfx_free(&b->gfx);
     au_free(b->audio);
     b->audio = NULL;
@@ -103,7 +104,8 @@ int bind_register(bind_ctx *b, bas_vm *vm)
         bind_chain_register(b, vm) || bind_flash_register(b, vm) ||
         bind_library_register(b, vm) || bind_cmm2_register(b, vm) ||
         bind_tilemap_register(b, vm) || bind_draw3d_register(b, vm) ||
-        bind_context_register(b, vm) || bind_frame_register(b, vm))
+        bind_context_register(b, vm) || bind_frame_register(b, vm) ||
+        bind_gui_register(b, vm) || bind_gui_fun_register(b, vm))
         return -1;
     return 0;
 }
@@ -135,6 +137,7 @@ void bind_program_start(bind_ctx *b)
     b->spr_irq = b->spr_st_irq = 0;
     memset(b->pad_irq, 0, sizeof b->pad_irq);
     bind_mouse_reset(b);
+    bind_gui_start(b);
     ray_shutdown(&b->ray);
 }
 
@@ -189,6 +192,7 @@ plat_stop bind_check_stop(bind_ctx *b)
     bind_pad_poll(b);
     bind_merge_poll(b);
     bind_mouse_poll(b);
+    bind_gui_poll(b);
     if (b->vm)
         plat_set_break_key(b->plat, bas_break_key(b->vm)); /* OPTION BREAK */
     plat_stop s = plat_stop_reason(b->plat);

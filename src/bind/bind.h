@@ -80,6 +80,13 @@ typedef struct bind_ctx {
                             firmware keeps it (cmd_paint.c) */
     uint32_t map_pending[16]; /* MAP(n) = rgb values until MAP SET (cmd_map.c) */
     gfx_frame frame;     /* FRAME's cells and panels (cmd_frame.c) */
+    /* the GUI controls (src/gui, cmd_gui.c): the table (made at the first
+     * RUN), GUI INTERRUPT's routines (handle + 1, 0 = none), whether the
+     * program uses them (only then is the pointer followed) */
+    struct gui_state *gui;
+    int gui_irq_down, gui_irq_up;
+    bool gui_used;
+    bool gui_modal;      /* a MSGBOX is waiting: the poll leaves the pointer alone */
     /* FRAMEBUFFER MERGE col, R on an LCD edition: the device's second CPU
      * merging F and L onto the panel continuously, here at polls once
      * due_ms is reached (cmd_framebuffer_lcd.c) */

@@ -72,6 +72,17 @@ int bind_frame_fun_register(bind_ctx *b, bas_vm *vm); /* fun_frame.c: FRAME() */
 /* FRAME(INKEY)'s cursor blink at screen cell (x, y) (cmd_frame.c). */
 void bind_frame_blink(bind_ctx *b, int x, int y);
 
+/* GUI, CTRLVAL, TOUCH(, CLICK(, MSGBOX(, TOPBOTTOM( (cmd_gui.c, fun_gui.c):
+ * bind_gui_start resets the controls at RUN, bind_gui_poll follows the
+ * pointer for them and posts GUI INTERRUPT (from bind_check_stop),
+ * bind_gui_cls hides them (CLS). */
+int bind_gui_register(bind_ctx *b, bas_vm *vm);
+int bind_gui_fun_register(bind_ctx *b, bas_vm *vm);
+void bind_gui_start(bind_ctx *b);
+void bind_gui_poll(bind_ctx *b);
+void bind_gui_cls(bind_ctx *b);
+void bind_gui_free(bind_ctx *b);
+
 /* Bytes to the serial console only (bind_ctx.serial), after the
  * interpreter's pending PRINT output so the order is kept. */
 void bind_serial(bind_ctx *b, const char *s, size_t n);

@@ -19,7 +19,9 @@ static void cmd_cls(bas_vm *vm, bas_args *a, void *ud)
 {
     (void)vm;
     bas_arg_check(a, 0, 1);
-    gfx_cls(&ctx(ud)->gfx, bind_arg_colour(a, 0, 0, RGB_MAX, -1));
+    int32_t c = bind_arg_colour(a, 0, 0, RGB_MAX, -1);
+    bind_gui_cls(ctx(ud)); /* the firmware's CLS hides every GUI control first */
+    gfx_cls(&ctx(ud)->gfx, c);
 }
 
 /* PIXEL(x, y): the nominal 24-bit colour of a pixel of the write target.

@@ -1,0 +1,508 @@
+/* cmd_gui.c - the GUI command of the VGA GUICONTROLS firmware (Advanced
+ * Graphics Functions.pdf, GUI_LISTBOX_SLIDER_User_Manual.md): the controls'
+ * argument forms, defaults ("the value of the previous command") and error
+ * texts as the firmware's GetCtrlParams and cmd_gui check them, in its
+ * order; the controls themselves are src/gui. The touch panel is the
+ * mouse's left button (the window's pointer, headless the key script's
+ * MOUSE items), as the VGA builds take a USB mouse.
+ *
+ * [compat] the device needs OPTION GUI CONTROLS n first ("No memory
+ * allocated for GUI controls" until then); raymite always has the
+ * firmware's maximum, refs 1 to 200. */
+#include "bind_int.h"
+
+#include "gui.h"
+
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+static bind_ctx *ctx(void *ud)
+{
+    return ud;
+}
+
+void bind_gui_start(bind_ctx *b)
+{
+    if (!b->gui) {
+        b->gui = malloc(sizeof *b->gui);
+        if (!b->gui)
+            return; /* GUI commands then say "Not enough memory" */
+    }
+    gui_reset(b->gui, &b->gfx);
+    b->gui_irq_down = b->gui_irq_up = 0;
+    b->gui_used = false;
+    b->gui_modal = false;
+}
+
+void bind_gui_free(bind_ctx *b)
+{
+    free(b->gui);
+    b->gui = NULL;
+}
+
+void bind_gui_cls(bind_ctx *b)
+{
+    if (b->gui && b->gui_used)
+        gui_hide_all(b->gui, &b->gfx);
+}
+
+static gui_state *gui_of(bas_vm *vm, bind_ctx *b)
+{
+    if (!b->gui)
+        bind_gui_start(b);
+    if (!b->gui)
+        bas_error(vm, "Not enough memory");
+    b->gui_used = true;
+    return b->gui;
+}
+
+void bind_gui_poll(bind_ctx *b)
+{
+    if (!b->gui || !b->gui_used || !b->plat || !b->vm || b->gui_modal)
+        return;
+    gui_state *g = b->gui;
+    gfx_state *gs = &b->gfx;
+    double now = plat_now_ms(b->plat);
+    gui_tick(g, gs, now);
+    plat_mouse pm;
+    plat_mouse_get(b->plat, &pm);
+    bool btn = pm.connected && (pm.buttons & 1);
+    int x = pm.x < 0 ? 0 : pm.x >= gs->hres ? gs->hres - 1 : pm.x;
+    int y = pm.y < 0 ? 0 : pm.y >= gs->vres ? gs->vres - 1 : pm.y;
+    bool posted_down = false;
+    if (btn && !g->down) {
+        g->down = true;
+        gui_touch_down(g, gs, x, y, now);
+    } else if (!btn && g->down) {
+        g->down = false;
+        gui_touch_up(g, gs);
+    } else if (btn) {
+        gui_touch_held(g, gs, x, y, now);
+    }
+    if (g->int_down && b->gui_irq_down) {
+        g->int_down = false;
+        bas_post_interrupt(b->vm, b->gui_irq_down - 1, 0.0);
+        posted_down = true;
+    }
+    /* the up routine after the down one has had its turn (the same routine
+     * posted twice before it runs would run once) */
+    if (g->int_up && b->gui_irq_up && !posted_down) {
+        g->int_up = false;
+        bas_post_interrupt(b->vm, b->gui_irq_up - 1, 0.0);
+    }
+}
+
+/* ---- creating controls ----------------------------------------------------- */
+
+static int ref_arg(bas_args *a, int i, int hi)
+{
+    return (int)bas_arg_int(a, i, 1, hi);
+}
+
+static bool more(bas_args *a, int i)
+{
+    return i < bas_arg_count(a);
+}
+
+static bool given(bas_args *a, int i)
+{
+    return bas_arg_present(a, i);
+}
+
+static void copy_str(bas_args *a, int i, char *out)
+{
+    size_t n = 0;
+    const char *s = bas_arg_str(a, i, &n);
+    if (n > GUI_STR - 1)
+        n = GUI_STR - 1;
+    memcpy(out, s, n);
+    out[n] = 0; /* a zero byte inside ends it, as the firmware's C string */
+}
+
+/* CAPTION's alignment: a bare word (LT, CMN) or a string expression */
+static int justify(bas_vm *vm, bas_args *a, int i)
+{
+    gfx_text_style st = {'L', 'T', 'N', 1, 1, 0, 0};
+    size_t n = 0;
+    const char *t = bas_arg_is_word(a, i) ? bas_arg_text(a, i, &n) : NULL;
+    if (!t || gfx_text_justify(&st, t, n) != GFX_OK) {
+        st.h = 'L', st.v = 'T', st.o = 'N';
+        t = bas_arg_str(a, i, &n);
+        if (gfx_text_justify(&st, t, n) != GFX_OK)
+            bas_error(vm, "Justification");
+    }
+    int h = st.h == 'C' ? 1 : st.h == 'R' ? 2 : 0;
+    int v = st.v == 'M' ? 1 : st.v == 'B' ? 2 : 0;
+    int o = (int)(strchr("NVIUD", st.o) - "NVIUD");
+    return h | v << 2 | o << 4;
+}
+
+/* The firmware's GetCtrlParams: the arguments every control shares, in its
+ * order and with its defaults. Returns the new control's ref. */
+static int ctrl_params(bas_vm *vm, bas_args *a, bind_ctx *b, gui_type type)
+{
+    gui_state *g = gui_of(vm, b);
+    gfx_state *gs = &b->gfx;
+    int n = bas_arg_count(a);
+    if (n > 20)
+        bas_error(vm, "Argument count");
+    int r = ref_arg(a, 0, GUI_MAX_CTRLS);
+    gui_ctrl *c = &g->ctrl[r];
+    if (c->type)
+        bind_fail(vm, "GUI reference number #% is in use", r);
+    if (n < 3)
+        bas_error(vm, "Argument count");
+    gui_ctrl t;
+    memset(&t, 0, sizeof t);
+    t.x2 = g->last.x2;
+    t.y2 = g->last.y2;
+    if (type == GUI_CAPTION) {
+        t.fc = gs->fg;
+        t.bc = gs->bg;
+    } else {
+        t.fc = g->last.fc;
+        t.bc = g->last.bc;
+    }
+    t.inc = g->last.inc;
+    t.min = g->last.min;
+    t.max = g->last.max;
+    t.font = gs->font;
+    t.scale = gs->font_scale;
+    int fw = gfx_font_width(gs);
+    int i = 0;
+    switch (type) {
+    case GUI_CAPTION:
+    case GUI_BUTTON:
+    case GUI_LED:
+    case GUI_SWITCH:
+    case GUI_FRAME:
+    case GUI_RADIO:
+    case GUI_CHECKBOX:
+        copy_str(a, ++i, t.s);
+        break;
+    default:
+        break;
+    }
+    t.x1 = (int)bas_arg_int(a, ++i, 0, gs->hres);
+    t.y1 = (int)bas_arg_int(a, ++i, 0, gs->vres);
+    gui_last *L = &g->last;
+    if (type == GUI_CAPTION) {
+        i++;
+        t.x2 = given(a, i) ? justify(vm, a, i) : 0;
+    } else {
+        if (more(a, i + 1) && given(a, ++i))
+            L->x2 = t.x2 = (int)bas_arg_int(a, i, GUI_SIDE_WIDTH, gs->hres);
+        switch (type) {
+        case GUI_NUMBERBOX:
+        case GUI_BUTTON:
+        case GUI_SWITCH:
+        case GUI_FRAME:
+        case GUI_TEXTBOX:
+        case GUI_FORMATBOX:
+        case GUI_DISPLAYBOX:
+        case GUI_SPINBOX:
+        case GUI_AREA:
+        case GUI_LISTBOX:
+        case GUI_SLIDER:
+        case GUI_BARGAUGE:
+            if (more(a, i + 1) && given(a, ++i))
+                L->y2 = t.y2 = (int)bas_arg_int(a, i, GUI_SIDE_WIDTH, gs->vres);
+            if (type != GUI_BARGAUGE) {
+                t.x2 += t.x1;
+                t.y2 += t.y1;
+            }
+            break;
+        case GUI_CHECKBOX: /* the touch area takes in the caption */
+            t.inc = (float)t.x2;
+            t.y2 = t.y1 + t.x2;
+            t.x2 = t.x1 + t.x2 + fw * ((int)strlen(t.s) + 1);
+            break;
+        case GUI_LED:
+        case GUI_RADIO: /* given the centre; the radius is kept in max */
+            t.max = (float)t.x2;
+            t.x2 = t.x1 + t.x2 + fw * ((int)strlen(t.s) + 1);
+            t.x1 -= (int)t.max;
+            t.y2 = t.y1 + (int)t.max;
+            t.y1 -= (int)t.max;
+            break;
+        default:
+            break;
+        }
+    }
+    if (type != GUI_AREA && more(a, i + 1) && given(a, ++i))
+        L->fc = t.fc = (int32_t)bas_arg_int(a, i, 0, 0xFFFFFF);
+    switch (type) {
+    case GUI_SPINBOX:
+    case GUI_BUTTON:
+    case GUI_SWITCH:
+    case GUI_TEXTBOX:
+    case GUI_FORMATBOX:
+    case GUI_NUMBERBOX:
+    case GUI_DISPLAYBOX:
+    case GUI_LISTBOX:
+    case GUI_SLIDER:
+        if (more(a, i + 1) && given(a, ++i))
+            L->bc = t.bc = (int32_t)bas_arg_int(a, i, 0, 0xFFFFFF);
+        break;
+    case GUI_CAPTION:
+    case GUI_GAUGE:
+    case GUI_BARGAUGE:
+        if (more(a, i + 1) && given(a, ++i))
+            L->bc = t.bc = (int32_t)bas_arg_int(a, i, -1, 0xFFFFFF);
+        break;
+    default:
+        break;
+    }
+    if (type == GUI_SPINBOX) {
+        if (more(a, i + 1) && given(a, ++i))
+            L->inc = t.inc = (float)bas_arg_float(a, i);
+        if (more(a, i + 1) && given(a, ++i))
+            L->min = t.min = (float)bas_arg_float(a, i);
+        if (more(a, i + 1))
+            L->max = t.max = (float)bas_arg_float(a, ++i);
+    }
+    if (type == GUI_SLIDER) {
+        t.min = 0;
+        t.max = 100;
+        t.inc = 0;
+        if (more(a, i + 1) && given(a, ++i))
+            t.min = (float)bas_arg_float(a, i);
+        if (more(a, i + 1) && given(a, ++i))
+            t.max = (float)bas_arg_float(a, i);
+        if (more(a, i + 1) && given(a, ++i))
+            t.inc = (float)bas_arg_float(a, i);
+    }
+    if (more(a, i + 1))
+        bas_error(vm, "Argument count");
+    t.type = type;
+    t.value = type == GUI_SLIDER ? t.min : 0;
+    t.page = g->setup_page;
+    t.fcc = gs->fg;
+    *c = t;
+    gui_update(g, gs, r);
+    return r;
+}
+
+/* ---- the lists of refs (DELETE, HIDE, ...) ------------------------------------ */
+
+typedef enum { L_DELETE, L_DISABLE, L_HIDE, L_ENABLE, L_SHOW, L_RESTORE, L_REDRAW } list_op;
+
+static void ref_list(bas_vm *vm, bas_args *a, bind_ctx *b, list_op op)
+{
+    gui_state *g = gui_of(vm, b);
+    gfx_state *gs = &b->gfx;
+    int n = bas_arg_count(a);
+    if (n == 0)
+        bas_error(vm, "Argument count");
+    if (bas_arg_is_word(a, 0)) {
+        size_t len = 0;
+        const char *w = bas_arg_text(a, 0, &len);
+        if (len == 3 && strncasecmp(w, "ALL", 3) == 0) {
+            if (op == L_REDRAW)
+                gfx_cls(gs, -1); /* REDRAW ALL clears the screen first */
+            for (int r = 1; r <= GUI_MAX_CTRLS; r++) {
+                gui_ctrl *c = &g->ctrl[r];
+                if (!c->type)
+                    continue;
+                if (op == L_DELETE) {
+                    gui_delete(g, gs, r);
+                    continue;
+                }
+                if (!(g->pages & 1u << c->page))
+                    continue; /* ALL is the pages shown */
+                switch (op) {
+                case L_DISABLE:
+                    gui_set_state(g, gs, r, GUI_DISABLED);
+                    break;
+                case L_HIDE:
+                    gui_set_state(g, gs, r, GUI_HIDDEN);
+                    break;
+                case L_ENABLE:
+                    c->state &= ~(GUI_DISABLED | GUI_DISABLED2);
+                    gui_set_state(g, gs, r, 0);
+                    break;
+                case L_SHOW:
+                    c->state &= ~GUI_HIDDEN;
+                    gui_set_state(g, gs, r, 0);
+                    break;
+                case L_RESTORE:
+                    c->state &= ~(GUI_DISABLED | GUI_DISABLED2 | GUI_HIDDEN);
+                    gui_set_state(g, gs, r, 0);
+                    break;
+                default:
+                    gui_update(g, gs, r);
+                    break;
+                }
+            }
+            return;
+        }
+    }
+    for (int i = 0; i < n; i++) {
+        int r = ref_arg(a, i, GUI_MAX_CTRLS);
+        gui_ctrl *c = &g->ctrl[r];
+        if (op == L_REDRAW) {
+            gui_update(g, gs, r);
+            continue;
+        }
+        if (!c->type)
+            bind_fail(vm, "Control #% does not exist", r);
+        switch (op) {
+        case L_DELETE:
+            gui_delete(g, gs, r);
+            break;
+        case L_DISABLE:
+            gui_set_state(g, gs, r, GUI_DISABLED);
+            break;
+        case L_HIDE:
+            gui_set_state(g, gs, r, GUI_HIDDEN);
+            break;
+        case L_ENABLE:
+            c->state &= ~(GUI_DISABLED | GUI_DISABLED2);
+            gui_set_state(g, gs, r, 0);
+            break;
+        case L_SHOW:
+            c->state &= ~GUI_HIDDEN;
+            gui_set_state(g, gs, r, 0);
+            break;
+        default: /* L_RESTORE */
+            c->state &= ~(GUI_DISABLED | GUI_DISABLED2 | GUI_HIDDEN);
+            gui_set_state(g, gs, r, 0);
+            break;
+        }
+    }
+}
+
+static void colours(bas_vm *vm, bas_args *a, bind_ctx *b, bool fore)
+{
+    gui_state *g = gui_of(vm, b);
+    int n = bas_arg_count(a);
+    if (n < 2)
+        bas_error(vm, "Argument count");
+    int32_t col = (int32_t)bas_arg_int(a, 0, 0, 0xFFFFFF);
+    for (int i = 1; i < n; i++) {
+        int r = ref_arg(a, i, GUI_MAX_CTRLS);
+        if (!g->ctrl[r].type)
+            bind_fail(vm, "Control #% does not exist", r);
+        if (fore)
+            g->ctrl[r].fc = col;
+        else
+            g->ctrl[r].bc = col;
+        gui_update(g, &b->gfx, r);
+    }
+}
+
+static void page(bas_vm *vm, bas_args *a, bind_ctx *b)
+{
+    gui_state *g = gui_of(vm, b);
+    int n = bas_arg_count(a);
+    if (n == 0)
+        bas_error(vm, "Argument count");
+    uint32_t pages = 0;
+    for (int i = 0; i < n; i++)
+        pages |= 1u << (bas_arg_int(a, i, 1, GUI_MAX_PAGES) - 1);
+    gui_page(g, &b->gfx, pages);
+}
+
+static void interrupt(bas_vm *vm, bas_args *a, bind_ctx *b)
+{
+    gui_state *g = gui_of(vm, b);
+    int n = bas_arg_count(a);
+    if (n < 1 || n > 2)
+        bas_error(vm, "Argument count");
+    size_t len = 0;
+    const char *t = bas_arg_text(a, 0, &len);
+    if (len == 1 && t[0] == '0') {
+        b->gui_irq_down = b->gui_irq_up = 0;
+    } else {
+        b->gui_irq_down = bas_arg_interrupt(a, 0) + 1;
+        b->gui_irq_up = n == 2 ? bas_arg_interrupt(a, 1) + 1 : 0;
+    }
+    g->int_down = g->int_up = false;
+}
+
+/* What the VGA firmware's GUI has that raymite has not built: a clear
+ * error instead of accepting it (the messages are kept under the
+ * firmware's 64-character limit). */
+static const char *const not_built[] = {
+    "NUMBERBOX", "TEXTBOX", "FORMATBOX", /* their pop-up keypads */
+    "GAUGE", "BARGAUGE", "LISTBOX",
+    "CURSOR", "CLICK", "BITMAP",
+    "TEST", /* the device's interactive panel tests */
+};
+
+static void cmd_gui(bas_vm *vm, bas_args *a, void *ud)
+{
+    bind_ctx *b = ctx(ud);
+    static const struct {
+        const char *word;
+        gui_type type;
+    } made[] = {
+        {"BUTTON", GUI_BUTTON},     {"SWITCH", GUI_SWITCH},   {"CHECKBOX", GUI_CHECKBOX},
+        {"RADIO", GUI_RADIO},       {"LED", GUI_LED},         {"FRAME", GUI_FRAME},
+        {"SPINBOX", GUI_SPINBOX},   {"DISPLAYBOX", GUI_DISPLAYBOX},
+        {"CAPTION", GUI_CAPTION},   {"AREA", GUI_AREA},       {"SLIDER", GUI_SLIDER},
+    };
+    if (bas_arg_word(a, "PAGE")) {
+        page(vm, a, b);
+        return;
+    }
+    for (size_t k = 0; k < sizeof made / sizeof made[0]; k++) {
+        if (!bas_arg_word(a, made[k].word))
+            continue;
+        int r = ctrl_params(vm, a, b, made[k].type);
+        gui_ctrl *c = &b->gui->ctrl[r];
+        if (c->type == GUI_LED)
+            c->inc = 0;
+        if (c->type == GUI_SPINBOX) {
+            c->value = 0;
+            if (c->value < c->min)
+                c->value = c->min;
+            if (c->value > c->max)
+                c->value = c->max;
+            gui_update(b->gui, &b->gfx, r);
+        }
+        return;
+    }
+    static const struct {
+        const char *word;
+        list_op op;
+    } lists[] = {
+        {"DELETE", L_DELETE}, {"DISABLE", L_DISABLE}, {"HIDE", L_HIDE},
+        {"ENABLE", L_ENABLE}, {"SHOW", L_SHOW},       {"RESTORE", L_RESTORE},
+        {"REDRAW", L_REDRAW},
+    };
+    for (size_t k = 0; k < sizeof lists / sizeof lists[0]; k++)
+        if (bas_arg_word(a, lists[k].word)) {
+            ref_list(vm, a, b, lists[k].op);
+            return;
+        }
+    if (bas_arg_word(a, "FCOLOUR") || bas_arg_word(a, "FCOLOR")) {
+        colours(vm, a, b, true);
+        return;
+    }
+    if (bas_arg_word(a, "BCOLOUR") || bas_arg_word(a, "BCOLOR")) {
+        colours(vm, a, b, false);
+        return;
+    }
+    if (bas_arg_word(a, "INTERRUPT")) {
+        interrupt(vm, a, b);
+        return;
+    }
+    if (bas_arg_word(a, "SETUP")) {
+        gui_state *g = gui_of(vm, b);
+        bas_arg_check(a, 1, 1);
+        g->setup_page = (int)bas_arg_int(a, 0, 1, GUI_MAX_PAGES) - 1;
+        return;
+    }
+    for (size_t k = 0; k < sizeof not_built / sizeof not_built[0]; k++)
+        if (bas_arg_word(a, not_built[k]))
+            bas_error(vm, "GUI %s is not supported yet", not_built[k]);
+    /* BEEP, CALIBRATE and RESET LCDPANEL are not in the VGA build */
+    bas_error(vm, "Unknown command");
+}
+
+int bind_gui_register(bind_ctx *b, bas_vm *vm)
+{
+    return bas_add_command(vm, "GUI", cmd_gui, b) ? -1 : 0;
+}

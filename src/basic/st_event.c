@@ -35,7 +35,11 @@ static void parse_target(bas_vm *vm, int start, int end, int32_t *subp, int32_t 
     const tok *t = &vm->toks[start];
     *subp = -1;
     *pcp = -1;
-    if (t->k == TK_NAME && end == start + 1 && vm->syms[t->x].sub >= 0 &&
+    /* `name()` names the SUB as `name` does: the firmware looks the name
+     * up and ignores what follows it (splib writes ON KEY 3, cb$ + "()") */
+    int empty_call = end == start + 3 && vm->toks[start + 1].k == TK_LP &&
+                      vm->toks[start + 2].k == TK_RP;
+    if (t->k == TK_NAME && (end == start + 1 || empty_call) && vm->syms[t->x].sub >= 0 &&
         !vm->subs[vm->syms[t->x].sub].is_fn)
         *subp = vm->syms[t->x].sub;
     else

@@ -407,6 +407,39 @@ static void cmd_pio_word(bas_vm *vm, bas_args *a, void *ud)
     needs_hw(vm, w);
 }
 
+/* "GPn" / "GPnn" at t[0..n): n (any two digits), else -1 */
+static int gp_name(const char *t, size_t n)
+{
+    if (!t || n < 3 || n > 4 || toupper((unsigned char)t[0]) != 'G' ||
+        toupper((unsigned char)t[1]) != 'P' || !isdigit((unsigned char)t[2]) ||
+        (n == 4 && !isdigit((unsigned char)t[3])))
+        return -1;
+    return atoi_n(t + 2, n - 2);
+}
+
+/* MM.INFO(PINNO GPn) / MM.INFO(PINNO "GPn"): the physical pin of GPn. A
+ * name that is not GPn is a syntax error, a GP with no pin on the module
+ * (the wireless chip's GP23-25, 29) "Invalid pin", as the firmware. */
+static bas_value info_pinno(bas_vm *vm, bas_args *a, void *ud)
+{
+    (void)ud;
+    size_t n;
+    const char *t = bas_arg_text(a, 0, &n);
+    int gp = gp_name(t, n);
+    if (gp < 0) {
+        bas_value v = bas_arg_value(a, 0);
+        if (v.type != BAS_STRING)
+            bas_raise(vm, "Syntax error");
+        gp = gp_name(v.s, v.len);
+        if (gp < 0 && !(v.len >= 2 && toupper((unsigned char)v.s[0]) == 'G' &&
+                        toupper((unsigned char)v.s[1]) == 'P'))
+            bas_raise(vm, "Syntax error");
+    }
+    if (gp < 0 || gp > 29 || gp_pin[gp] > 40)
+        bas_raise(vm, "Invalid pin");
+    return bas_int(gp_pin[gp]);
+}
+
 static const char *const hw_functions[] = {"TEMPR", "SPI", "PIO", "SPI2", "DISTANCE",
                                            "PULSIN", "GPS", "JSON$"};
 
@@ -419,7 +452,8 @@ int bas_lib_pins_register(bas_vm *vm)
             bas_add_command(vm, "PORT", cmd_port, NULL) |
             bas_add_command(vm, "PWM", cmd_pwm, NULL) |
             bas_add_command(vm, "SERVO", cmd_servo, NULL) |
-            bas_add_command(vm, "PULSE", cmd_pulse, NULL);
+            bas_add_command(vm, "PULSE", cmd_pulse, NULL) |
+            bas_add_info(vm, "PINNO", info_pinno, NULL);
     for (size_t i = 0; i < sizeof hw_commands / sizeof hw_commands[0]; i++)
         r |= bas_add_command(vm, hw_commands[i], cmd_hw, (void *)hw_commands[i]);
     for (size_t i = 0; i < sizeof pio_words / sizeof pio_words[0]; i++)

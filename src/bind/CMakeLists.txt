@@ -1,7 +1,7 @@
 # src/bind: the BASIC commands and functions of the display, sprites, keys
 # and the RAY engine, registered into an interpreter VM (bind.h).
 add_library(raymite_bind STATIC
-  bind.c fwfmt.c cmd_graphics.c cmd_framebuffer.c cmd_sprite.c cmd_input.c
+  bind.c fwfmt.c cmd_graphics.c cmd_framebuffer.c cmd_sprite.c cmd_input.c cmd_ps2.c
   ray_common.c cmd_ray.c fun_ray.c cmd_play.c files.c cmd_files.c cmd_channels.c include.c
   cmd_chain.c flash.c cmd_flash.c cmd_library.c cmd_cmm2.c cmd_context.c)
 # issue 14: the sprite engine's commands and SPRITE()

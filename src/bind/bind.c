@@ -97,6 +97,7 @@ int bind_register(bind_ctx *b, bas_vm *vm)
         bind_sprite_register(b, vm) || bind_blit_register(b, vm) ||
         bind_gamepad_register(b, vm) || bind_mouse_register(b, vm) ||
         bind_input_register(b, vm) ||
+        bind_ps2_register(b, vm) ||
         bind_ray_register(b, vm) || bind_ray_fun_register(b, vm) ||
         bind_play_register(b, vm) || bind_files_register(b, vm) ||
         bind_image_register(b, vm) || bind_display_register(b, vm) ||

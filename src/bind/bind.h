@@ -56,6 +56,12 @@ typedef struct bind_ctx {
         int irq[PLAT_PADS + 1]; /* MOUSE INTERRUPT ENABLE n: handle + 1 */
         bool open;          /* MOUSE OPEN (the PS2 build's form) */
     } mouse;
+    /* MM.INFO(PS2) (cmd_ps2.c): the last event's value, the held keys
+     * (KEYDOWN 1..6) and modifiers (KEYDOWN 7) at the last read */
+    struct bind_ps2 {
+        int64_t last;
+        int held[6], nheld, mods;
+    } ps2;
     bas_vm *vm;          /* set by bind_register */
     char *base_dir;      /* folder relative file names start from ("" =
                             the current folder); owned */

@@ -48,6 +48,7 @@ bas_value bind_dev_mouse(bas_vm *vm, bas_args *a, bind_ctx *b);
 void bind_mouse_poll(bind_ctx *b);
 void bind_mouse_reset(bind_ctx *b);
 int bind_input_register(bind_ctx *b, bas_vm *vm);
+int bind_ps2_register(bind_ctx *b, bas_vm *vm);
 int bind_ray_register(bind_ctx *b, bas_vm *vm);
 int bind_ray_fun_register(bind_ctx *b, bas_vm *vm);
 int bind_play_register(bind_ctx *b, bas_vm *vm);

@@ -548,6 +548,19 @@ typedef uint8_t *(*bas_mem_ext_fn)(void *ctx, uint32_t addr, size_t *avail);
 /* Install (fn, ctx) or remove (NULL) the hook; any time. */
 void bas_set_mem_ext(bas_vm *vm, bas_mem_ext_fn fn, void *ctx);
 
+/* The flash in the address model, read-only (the embedder's flash slots:
+ * FLASH DISK LOAD data that a program PEEKs or BLITs from). Addresses
+ * from BAS_MEM_FLASH_BASE to BAS_MEM_FLASH_END are handed to this hook by
+ * the readers (bas_mem_read, bas_mem_block_read); a write there stays the
+ * model's "is flash" error. Same contract as bas_mem_ext_fn. */
+#define BAS_MEM_FLASH_BASE 0x10000000u
+#define BAS_MEM_FLASH_END 0x20000000u
+typedef const uint8_t *(*bas_mem_flash_fn)(void *ctx, uint32_t addr, size_t *avail);
+void bas_set_mem_flash(bas_vm *vm, bas_mem_flash_fn fn, void *ctx);
+/* bas_mem_host / bas_mem_block for reading: the flash hook's range too. */
+const uint8_t *bas_mem_read(bas_vm *vm, uint32_t addr, size_t n);
+const uint8_t *bas_mem_block_read(bas_vm *vm, int64_t addr, size_t *avail);
+
 /* Raise a BASIC error with a printf-style message (cut to 63 characters). It
  * is trapped by ON ERROR like any other error and otherwise reported as
  * "[N] line" / "Error : message". Never returns. */

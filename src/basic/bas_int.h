@@ -454,6 +454,8 @@ struct bas_vm {
     } *mem;
     int32_t nmem, capmem;
     bas_mem_ext_fn mem_ext; /* the embedder's blocks (bas_set_mem_ext) */
+    bas_mem_flash_fn mem_flash; /* the flash, read-only (bas_set_mem_flash) */
+    void *mem_flash_ctx;
     void *mem_ext_ctx;
 
     /* NAME().member arguments of the running command (struct.c): contiguous

@@ -116,7 +116,7 @@ static bas_value peek_step(bas_vm *vm, bas_args *a, int size)
         bas_raise(vm, "Not on word boundary");
     if (size == 2 && (at & 1))
         bas_raise(vm, "Not on short boundary");
-    uint64_t r = rd(bas_mem_host(vm, at, (size_t)size), size);
+    uint64_t r = rd(bas_mem_read(vm, at, (size_t)size), size);
     *np += size;
     return bas_int((int64_t)r);
 }
@@ -137,7 +137,7 @@ static bas_value fn_peek(bas_vm *vm, bas_args *a, void *ud)
         int n = fixed[k].size < 0 ? 8 : fixed[k].size;
         /* the firmware rounds the address down to the size */
         uint32_t at = addr_arg(a, 0) & ~(uint32_t)(n - 1);
-        const uint8_t *p = bas_mem_host(vm, at, (size_t)n);
+        const uint8_t *p = bas_mem_read(vm, at, (size_t)n);
         if (fixed[k].size < 0)
             return bas_float(rd_f(p));
         return bas_int((int64_t)rd(p, n));
@@ -181,7 +181,7 @@ static bas_value fn_peek(bas_vm *vm, bas_args *a, void *ud)
     /* the old form PEEK(hiword, loword) */
     uint32_t at = ((uint32_t)bas_arg_int(a, 0, INT64_MIN, INT64_MAX) << 16) +
                   (uint32_t)bas_arg_int(a, 1, INT64_MIN, INT64_MAX);
-    return bas_int(*bas_mem_host(vm, at, 1));
+    return bas_int(*bas_mem_read(vm, at, 1));
 }
 
 /* ---- POKE --------------------------------------------------------------- */

@@ -147,10 +147,14 @@ static uint8_t *lookup(bas_vm *vm, uint32_t a, size_t *avail)
     return NULL;
 }
 
+static const uint8_t *lookup_flash(bas_vm *vm, uint32_t a, size_t *avail);
+
 uint8_t *bas_mem_host(bas_vm *vm, uint32_t a, size_t n)
 {
     size_t avail = 0;
     uint8_t *p = lookup(vm, a, &avail);
+    if (!p && lookup_flash(vm, a, &avail))
+        bas_raisef(vm, "Address &H%08X is flash: read-only", a);
     if (!p)
         bas_mem_bad(vm, a);
     if (n > avail)
@@ -165,6 +169,38 @@ uint8_t *bas_mem_block(bas_vm *vm, int64_t addr, size_t *avail)
     if (!p)
         bas_mem_bad(vm, (uint32_t)addr);
     return p;
+}
+
+void bas_set_mem_flash(bas_vm *vm, bas_mem_flash_fn fn, void *ctx)
+{
+    vm->mem_flash = fn;
+    vm->mem_flash_ctx = fn ? ctx : NULL;
+}
+
+/* The flash byte at a (the hook's), or NULL. */
+static const uint8_t *lookup_flash(bas_vm *vm, uint32_t a, size_t *avail)
+{
+    if (a < BAS_MEM_FLASH_BASE || a >= BAS_MEM_FLASH_END || !vm->mem_flash)
+        return NULL;
+    const uint8_t *p = vm->mem_flash(vm->mem_flash_ctx, a, avail);
+    return p && *avail ? p : NULL;
+}
+
+const uint8_t *bas_mem_read(bas_vm *vm, uint32_t a, size_t n)
+{
+    size_t avail = 0;
+    const uint8_t *p = lookup_flash(vm, a, &avail);
+    if (!p)
+        return bas_mem_host(vm, a, n);
+    if (n > avail)
+        bas_mem_bad(vm, (uint32_t)(a + avail));
+    return p;
+}
+
+const uint8_t *bas_mem_block_read(bas_vm *vm, int64_t addr, size_t *avail)
+{
+    const uint8_t *p = lookup_flash(vm, (uint32_t)addr, avail);
+    return p ? p : bas_mem_block(vm, addr, avail);
 }
 
 void bas_mem_forget(bas_vm *vm, const void *host, size_t n)

@@ -149,7 +149,7 @@ static void blit_self(bas_vm *vm, bas_args *a, bind_ctx *b)
  * 16-bit words, width then height. */
 static void header(bas_vm *vm, int64_t addr, unsigned *w, unsigned *h)
 {
-    const uint8_t *p = bas_mem_span(vm, addr, 4);
+    const uint8_t *p = bas_mem_read(vm, (uint32_t)addr, 4);
     *w = (unsigned)p[0] | (unsigned)p[1] << 8;
     *h = (unsigned)p[2] | (unsigned)p[3] << 8;
 }
@@ -163,9 +163,9 @@ static void draw_rle(bas_vm *vm, bind_ctx *b, int64_t addr, int x, int y, unsign
     if (w == 0 || h == 0)
         return;
     size_t avail = 0;
-    const uint8_t *p = bas_mem_block(vm, addr + 4, &avail);
+    const uint8_t *p = bas_mem_block_read(vm, addr + 4, &avail);
     if (gfx_rle_bytes(p, avail, (long long)w * h) < 0)
-        bas_mem_span(vm, addr + 4, avail + 1); /* raises, naming its end */
+        bas_mem_read(vm, (uint32_t)(addr + 4), avail + 1); /* raises, naming its end */
     gfx_blit_rle(&b->gfx, p, avail, x, y, (int)w, (int)h, skip);
 }
 
@@ -190,7 +190,7 @@ static void cmd_blit_memory(bas_vm *vm, bas_args *a, void *ud)
         return;
     }
     size_t bytes = ((size_t)w * h + 1) / 2;
-    const uint8_t *p = bytes ? bas_mem_span(vm, addr + 4, bytes) : NULL;
+    const uint8_t *p = bytes ? bas_mem_read(vm, (uint32_t)(addr + 4), bytes) : NULL;
     gfx_blit_packed(&b->gfx, p, x, y, (int)w, (int)h, skip);
 }
 
@@ -229,9 +229,9 @@ static void blit_memory332(bas_vm *vm, bas_args *a, bind_ctx *b)
     if (w == 0 || h == 0)
         return;
     size_t avail = 0;
-    const uint8_t *p = bas_mem_block(vm, addr + 4, &avail);
+    const uint8_t *p = bas_mem_block_read(vm, addr + 4, &avail);
     if (gfx_rle332_bytes(p, avail, (long long)w * h) < 0)
-        bas_mem_span(vm, addr + 4, avail + 1); /* raises, naming its end */
+        bas_mem_read(vm, (uint32_t)(addr + 4), avail + 1); /* raises, naming its end */
     gfx_blit_rle332(&b->gfx, p, avail, x, y, (int)w, (int)h, skip);
 }
 

@@ -429,7 +429,7 @@ static void cmd_flash(bas_vm *vm, bas_args *a, void *ud)
 #define SLOT1_ADDRESS (0x10000000 + 1008 * 1024 + 4096 + 16384)
 
 /* MM.INFO(FLASH ADDRESS n): where slot n is in the device's memory map.
- * [compat] PEEK there is "is flash: not simulated" (the memory model). */
+ * PEEK and BLIT MEMORY read the slots there (flash_mem). */
 static bas_value info_flash_address(bas_vm *vm, bas_args *a, void *ud)
 {
     (void)vm, (void)ud;
@@ -446,8 +446,28 @@ static bas_value info_flash(bas_vm *vm, bas_args *a, void *ud)
     return bas_int(b->flash ? b->flash->loaded_from : 0);
 }
 
+/* The flash slots in the address model, read-only: PEEK and BLIT MEMORY
+ * of MM.INFO(FLASH ADDRESS n) + offset read what FLASH DISK LOAD put in
+ * slot n (0xFF where erased), as on the device. */
+static const uint8_t *flash_mem(void *ud, uint32_t addr, size_t *avail)
+{
+    if (addr < SLOT1_ADDRESS)
+        return NULL;
+    uint32_t off = addr - SLOT1_ADDRESS;
+    int n = (int)(off / BIND_FLASH_SLOT_BYTES) + 1;
+    if (n > BIND_FLASH_SLOTS)
+        return NULL;
+    const uint8_t *slot = bind_flash_slot(ctx(ud), n);
+    if (!slot)
+        return NULL;
+    off %= BIND_FLASH_SLOT_BYTES;
+    *avail = BIND_FLASH_SLOT_BYTES - off;
+    return slot + off;
+}
+
 int bind_flash_register(bind_ctx *b, bas_vm *vm)
 {
+    bas_set_mem_flash(vm, flash_mem, b);
     return bas_add_command(vm, "FLASH", cmd_flash, b) ||
            bas_add_info(vm, "FLASH ADDRESS", info_flash_address, b) ||
            bas_add_info(vm, "FLASH", info_flash, b);

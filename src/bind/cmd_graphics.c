@@ -163,7 +163,7 @@ static void cmd_text(bas_vm *vm, bas_args *a, void *ud)
     if (bas_arg_present(a, 4)) {
         st.font = (int)bas_arg_int(a, 4, 1, GFX_FONT_SLOTS);
         int cw, ch;
-        if (!gfx_font_cell(st.font, &cw, &ch))
+        if (!gfx_font_cell(gs, st.font, &cw, &ch))
             bas_error(vm, "Invalid font #%d", st.font);
     }
     st.scale = (int)bind_arg_int_or(a, 5, 1, GFX_SCALE_MAX, st.scale);

@@ -55,15 +55,21 @@ static void put_cell(gfx_state *gs, const gfx_surf *s, const gfx_font_info *f,
         fc = gs->bg;
         bc = -1;
     }
-    gfx_draw_glyph(s, f, c, gs->cursor_x, gs->cursor_y, gs->font_scale, 'N',
-                   fc, bc); /* a code not in the font: a blank */
+    gfx_font_info gf;
+    int gscale;
+    if (!gfx_glyph_font(gs, gs->font, c, gs->font_scale, &gf, &gscale)) {
+        gf = *f;
+        gscale = gs->font_scale;
+    }
+    gfx_draw_glyph(s, &gf, c, gs->cursor_x, gs->cursor_y, gscale, 'N', fc,
+                   bc); /* a code not in the font: a blank */
     gs->cursor_x += cw;
 }
 
 void gfx_print(gfx_state *gs, const char *str, size_t len)
 {
     gfx_font_info f;
-    if (!gfx_font_info_get(gs->font, &f) || len == 0)
+    if (!gfx_font_info_get(gs, gs->font, &f) || len == 0)
         return;
     gfx_surf s = gfx_surf_target(gs);
     int cw = f.w * gs->font_scale, ch = f.h * gs->font_scale;

@@ -97,6 +97,7 @@ gfx_status gfx_init(gfx_state *gs, const ray_alloc *mem)
     gs->edition = GFX_ED_VGA;
     gs->res_w = 640;
     gs->res_h = 480;
+    gfx_fonts_builtin(gs);
     return gfx_mode(gs, GFX_MODE_BOOT);
 }
 
@@ -125,11 +126,13 @@ gfx_status gfx_configure(gfx_state *gs, gfx_edition edition, int res_w,
     gs->edition = edition;
     gs->res_w = res_w;
     gs->res_h = res_h;
+    gfx_fonts_builtin(gs);
     gfx_status st = gfx_mode(gs, GFX_MODE_BOOT);
     if (st != GFX_OK) {
         gs->edition = e0;
         gs->res_w = w0;
         gs->res_h = h0;
+        gfx_fonts_builtin(gs);
     }
     return st;
 }
@@ -178,7 +181,7 @@ gfx_status gfx_mode(gfx_state *gs, int n)
     gs->tiles_x = tiles ? tiles_x : 0;
     gs->font = boot_font(gs, n);
     int fw = 8, fh = 12;
-    gfx_font_cell(gs->font, &fw, &fh);
+    gfx_font_cell(gs, gs->font, &fw, &fh);
     gs->tile_h = fh < 8 ? 8 : fh; /* the boot font's height */
     gs->tiles_y = tiles ? (h + gs->tile_h - 1) / gs->tile_h : 0;
     if (tiles) /* white on black, the firmware's default colours */

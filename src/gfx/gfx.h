@@ -73,6 +73,7 @@ const char *gfx_status_text(gfx_status status);
 
 /* ---- display geometry ------------------------------------------------------ */
 #define GFX_MODE_MIN 1
+#define GFX_FONT_SLOTS 16   /* FONT 1..16 */
 #define GFX_MODE_MAX 3      /* the VGA edition's; gfx_mode_max() per edition */
 #define GFX_MODE_BOOT 1     /* the start-up mode (spec 8.1) */
 #define GFX_MAX_W 1280      /* widest display of any edition */
@@ -144,6 +145,9 @@ typedef struct gfx_state {
     uint8_t transparent[GFX_BUF_COUNT]; /* L and T: layer transparent index */
     int32_t fg, bg;              /* COLOUR, RGB888 (0..&HFFFFFFF accepted) */
     int font, font_scale;        /* FONT n, scale */
+    /* FONT n's data in the firmware's font layout (font_data.h), NULL =
+     * empty slot: the edition's built-in fonts (gfx_fonts_builtin). */
+    const uint8_t *fonts[GFX_FONT_SLOTS + 1];
     int cursor_x, cursor_y;      /* console/text cursor, pixels (MM.INFO(HPOS)) */
     int print_mode;              /* PRINT @(x, y, m)'s m for the rest of that
                                     PRINT: 0 normal, 1 transparent, 2 inverse,
@@ -398,11 +402,14 @@ gfx_status gfx_tile_reset(gfx_state *gs);
 gfx_status gfx_tile_height(gfx_state *gs, int h);
 
 /* ---- fonts and TEXT (spec 8.10, 8.12) ------------------------------------------ */
-#define GFX_FONT_SLOTS 16
 #define GFX_SCALE_MAX 15
 
 /* Cell size of font n (1..16) at scale 1; false when the slot is empty. */
-bool gfx_font_cell(int n, int *w, int *h);
+bool gfx_font_cell(const gfx_state *gs, int n, int *w, int *h);
+
+/* Fills gs->fonts with the edition's built-in fonts (FONT 1-9; 10-16
+ * empty). gfx_init and gfx_configure call it. */
+void gfx_fonts_builtin(gfx_state *gs);
 
 /* FONT n [, scale]: n 1..16 with data (else GFX_ERR_NO_FONT), scale 1..15
  * (else GFX_ERR_RANGE). */

@@ -120,7 +120,12 @@ typedef struct gfx_font_info {
     int w, h, first, count;
     const uint8_t *bits; /* glyph k at bit k * w * h, MSB first */
 } gfx_font_info;
-bool gfx_font_info_get(int n, gfx_font_info *out);
+bool gfx_font_info_get(const gfx_state *gs, int n, gfx_font_info *out);
+/* The font and scale glyph ch of FONT n is drawn with: n's own, except
+ * that FONT 6 (digits and ':') draws '+', '-' and '=' with font 1 at four
+ * times the scale, as the firmware does. False when n has no data. */
+bool gfx_glyph_font(const gfx_state *gs, int n, int ch, int scale,
+                    gfx_font_info *out, int *out_scale);
 /* Draws glyph code `ch` of font f scaled by `scale` with its top-left at
  * (x, y), rotated by orientation o ('N', 'I', 'U', 'D'), in RGB888
  * colours fc and bc (bc < 0: transparent). A code not in the font fills

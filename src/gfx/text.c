@@ -4,11 +4,19 @@
 
 #include "font_data.h"
 
-bool gfx_font_info_get(int n, gfx_font_info *out)
+void gfx_fonts_builtin(gfx_state *gs)
 {
-    if (n < 1 || n > GFX_FONT_SLOTS || !gfx_font_data[n])
+    for (int n = 0; n <= GFX_FONT_SLOTS; n++)
+        gs->fonts[n] = gfx_font_data[n];
+    if (gs->edition != GFX_ED_VGA) /* the firmware's initFonts() */
+        gs->fonts[3] = gfx_font3_hdmi;
+}
+
+bool gfx_font_info_get(const gfx_state *gs, int n, gfx_font_info *out)
+{
+    if (n < 1 || n > GFX_FONT_SLOTS || !gs->fonts[n])
         return false;
-    const uint8_t *d = gfx_font_data[n];
+    const uint8_t *d = gs->fonts[n];
     out->w = d[0];
     out->h = d[1];
     out->first = d[2];
@@ -17,10 +25,22 @@ bool gfx_font_info_get(int n, gfx_font_info *out)
     return true;
 }
 
-bool gfx_font_cell(int n, int *w, int *h)
+bool gfx_glyph_font(const gfx_state *gs, int n, int ch, int scale,
+                    gfx_font_info *out, int *out_scale)
+{
+    *out_scale = scale;
+    if (n == 6 && (ch == '+' || ch == '-' || ch == '=') &&
+        gfx_font_info_get(gs, 1, out)) {
+        *out_scale = scale * 4;
+        return true;
+    }
+    return gfx_font_info_get(gs, n, out);
+}
+
+bool gfx_font_cell(const gfx_state *gs, int n, int *w, int *h)
 {
     gfx_font_info f;
-    if (!gfx_font_info_get(n, &f))
+    if (!gfx_font_info_get(gs, n, &f))
         return false;
     *w = f.w;
     *h = f.h;
@@ -30,7 +50,7 @@ bool gfx_font_cell(int n, int *w, int *h)
 gfx_status gfx_font(gfx_state *gs, int n, int scale)
 {
     gfx_font_info f;
-    if (!gfx_font_info_get(n, &f))
+    if (!gfx_font_info_get(gs, n, &f))
         return GFX_ERR_NO_FONT;
     if (scale < 1 || scale > GFX_SCALE_MAX)
         return GFX_ERR_RANGE;
@@ -42,13 +62,13 @@ gfx_status gfx_font(gfx_state *gs, int n, int scale)
 int gfx_font_width(const gfx_state *gs)
 {
     gfx_font_info f;
-    return gfx_font_info_get(gs->font, &f) ? f.w * gs->font_scale : 0;
+    return gfx_font_info_get(gs, gs->font, &f) ? f.w * gs->font_scale : 0;
 }
 
 int gfx_font_height(const gfx_state *gs)
 {
     gfx_font_info f;
-    return gfx_font_info_get(gs->font, &f) ? f.h * gs->font_scale : 0;
+    return gfx_font_info_get(gs, gs->font, &f) ? f.h * gs->font_scale : 0;
 }
 
 static bool glyph_bit(const gfx_font_info *f, int k, int gx, int gy)
@@ -193,7 +213,7 @@ gfx_status gfx_text(gfx_state *gs, int x, int y, const char *s, size_t len,
                     const gfx_text_style *st)
 {
     gfx_font_info f;
-    if (!gfx_font_info_get(st->font, &f))
+    if (!gfx_font_info_get(gs, st->font, &f))
         return GFX_ERR_NO_FONT;
     if (st->scale < 1 || st->scale > GFX_SCALE_MAX)
         return GFX_ERR_RANGE;
@@ -225,8 +245,11 @@ gfx_status gfx_text(gfx_state *gs, int x, int y, const char *s, size_t len,
             continue;
         if (px < -(long long)GFX_MAX_W * 16 || py < -(long long)GFX_MAX_H * 16)
             continue; /* far off: cannot reach the surface */
-        gfx_draw_glyph(&sf, &f, (unsigned char)s[i], (int)px, (int)py,
-                       st->scale, glyph_o, st->fc, st->bc);
+        gfx_font_info gf;
+        int gscale;
+        gfx_glyph_font(gs, st->font, (unsigned char)s[i], st->scale, &gf, &gscale);
+        gfx_draw_glyph(&sf, &gf, (unsigned char)s[i], (int)px, (int)py,
+                       gscale, glyph_o, st->fc, st->bc);
     }
     return GFX_OK;
 }

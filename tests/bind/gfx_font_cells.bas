@@ -2,13 +2,12 @@
 ' current font's cell times its scale. Cell sizes from the firmware's own
 ' font headers (fonts/*.h, first two bytes; VGA edition): 1 font1 8x12,
 ' 2 Misc_12x20 12x20, 3 arial_bold 16x16, 4 Fnt_10x16 10x16, 5 Inconsola
-' 24x32, 7 F_6x8 6x8, 8 TinyFont 4x6, 9 font8x10 8x10; 10-16 are empty
-' until DEFINEFONT fills them. (Font 6, the 32x50 numerals, is not built
-' in here: docs/gfx.md.)
+' 24x32, 6 ArialNumFontPlus 32x50, 7 F_6x8 6x8, 8 TinyFont 4x6, 9 font8x10
+' 8x10; 10-16 are empty until DEFINEFONT fills them.
 MODE 2
 PRINT MM.FONTWIDTH; MM.FONTHEIGHT
 FOR i = 1 TO 9
-  IF i <> 6 THEN FONT i : PRINT i; MM.FONTWIDTH; MM.FONTHEIGHT; MM.INFO(FONTWIDTH); MM.INFO(FONTHEIGHT)
+  FONT i : PRINT i; MM.FONTWIDTH; MM.FONTHEIGHT; MM.INFO(FONTWIDTH); MM.INFO(FONTHEIGHT)
 NEXT
 FONT 2, 3
 PRINT MM.FONTWIDTH; MM.FONTHEIGHT

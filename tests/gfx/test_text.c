@@ -4,10 +4,11 @@
 
 #include <string.h>
 
-/* Font 7's 'A' as generated from Schumacher Clean 6x8 (tools/fonts). */
+/* Font 7's 'A', decoded by hand from the firmware's fonts/Font_8x6.h
+ * (Chr$(65): 72 28 A2 FA 28 80, 48 bits as 8 rows of 6). */
 static const char *const A7[8] = {
-    "...#..", "..#.#.", ".#...#", ".#...#",
-    ".#####", ".#...#", ".#...#", "......",
+    ".###..", "#...#.", "#...#.", "#...#.",
+    "#####.", "#...#.", "#...#.", "......",
 };
 
 static int setup(void **state)
@@ -37,31 +38,27 @@ static void text(gfx_state *gs, int x, int y, const char *s, const char *just)
 
 static void every_builtin_font_has_the_firmware_cell_size(void **state)
 {
-    (void)state;
+    gfx_state *gs = *state;
     const int cells[10][2] = {{0, 0},   {8, 12}, {12, 20}, {16, 16}, {10, 16},
-                              {24, 32}, {0, 0},  {6, 8},   {4, 6},   {8, 10}};
+                              {24, 32}, {32, 50}, {6, 8},  {4, 6},   {8, 10}};
     for (int n = 1; n <= 9; n++) {
         int w = 0, h = 0;
-        if (n == 6) {
-            assert_false(gfx_font_cell(n, &w, &h));
-            continue;
-        }
-        assert_true(gfx_font_cell(n, &w, &h));
+        assert_true(gfx_font_cell(gs, n, &w, &h));
         assert_int_equal(w, cells[n][0]);
         assert_int_equal(h, cells[n][1]);
     }
     for (int n = 10; n <= 17; n++) {
         int w, h;
-        assert_false(gfx_font_cell(n, &w, &h));
+        assert_false(gfx_font_cell(gs, n, &w, &h));
     }
     int w, h;
-    assert_false(gfx_font_cell(0, &w, &h));
+    assert_false(gfx_font_cell(gs, 0, &w, &h));
 }
 
 static void font_command_checks_the_slot_and_scale(void **state)
 {
     gfx_state *gs = *state;
-    assert_int_equal(gfx_font(gs, 6, 1), GFX_ERR_NO_FONT);
+    assert_int_equal(gfx_font(gs, 10, 1), GFX_ERR_NO_FONT);
     assert_int_equal(gfx_font(gs, 16, 1), GFX_ERR_NO_FONT);
     assert_int_equal(gfx_font(gs, 0, 1), GFX_ERR_NO_FONT);
     assert_int_equal(gfx_font(gs, 1, 16), GFX_ERR_RANGE);
@@ -82,7 +79,7 @@ static void text_draws_glyph_bits_at_a_known_position(void **state)
             assert_int_equal(px(gs, 10 + x, 20 + y), A7[y][x] == '#' ? 15 : 0);
     assert_int_equal(px(gs, 9, 20), 8);
     assert_int_equal(px(gs, 16, 20), 8);
-    assert_int_equal(count_px(gs, 15), 16);
+    assert_int_equal(count_px(gs, 15), 18);
     assert_int_equal(gs->cursor_x, 0); /* TEXT leaves the console alone */
 }
 
@@ -99,11 +96,11 @@ static void text_scale_and_transparent_background(void **state)
     for (int y = 0; y < 24; y++)
         for (int x = 0; x < 18; x++)
             assert_int_equal(px(gs, x, y), A7[y / 3][x / 3] == '#' ? 6 : 8);
-    assert_int_equal(count_px(gs, 6), 16 * 9);
+    assert_int_equal(count_px(gs, 6), 18 * 9);
     st.scale = 16;
     assert_int_equal(gfx_text(gs, 0, 0, "A", 1, &st), GFX_ERR_RANGE);
     st.scale = 1;
-    st.font = 6;
+    st.font = 10;
     assert_int_equal(gfx_text(gs, 0, 0, "A", 1, &st), GFX_ERR_NO_FONT);
 }
 
@@ -229,16 +226,19 @@ static void text_clips_at_every_edge_and_far_away(void **state)
     assert_int_equal(gfx_text(gs, -2147483647, 0, "WWWW", 4, &st), GFX_OK);
 }
 
-static void backquote_is_a_degree_sign(void **state)
+static void backquote_is_the_firmware_glyph(void **state)
 {
     gfx_state *gs = *state;
     text(gs, 0, 0, "`", "");
-    const char *ring[8] = {"......", ".###..", ".#.#..", ".###..",
+    /* Font_8x6.h Chr$(96): 00 C4 8C 00 00 00, decoded by hand */
+    const char *ring[8] = {"......", "..##..", ".#..#.", "..##..",
                            "......", "......", "......", "......"};
     for (int y = 0; y < 8; y++)
         for (int x = 0; x < 6; x++)
             assert_int_equal(px(gs, x, y), ring[y][x] == '#' ? 15 : 0);
     for (int n = 1; n <= 9; n++) {
+        if (n == 6)
+            continue; /* digits and ':' only */
         gfx_text_style st;
         gfx_text_style_default(gs, &st);
         if (gfx_font(gs, n, 1) != GFX_OK)
@@ -247,7 +247,15 @@ static void backquote_is_a_degree_sign(void **state)
         gfx_cls(gs, 0);
         assert_int_equal(gfx_text(gs, 0, 0, "`", 1, &st), GFX_OK);
         long on = count_px(gs, 15);
-        assert_true(on >= 4); /* a ring, not a tick (4x6 has 4) */
+        /* a ring in each font but font 8, whose smallfont.h Chr$(96) is
+         * a tick (bytes 84 00 00: rows "#...", ".#..") */
+        if (n == 8) {
+            assert_int_equal(on, 2);
+            assert_int_equal(px(gs, 0, 0), 15);
+            assert_int_equal(px(gs, 1, 1), 15);
+        } else {
+            assert_true(on >= 4);
+        }
     }
 }
 
@@ -329,14 +337,14 @@ static void console_scrolls_the_target_at_the_bottom(void **state)
     assert_int_equal(gfx_fb_write(gs, GFX_BUF_F), GFX_OK);
     gfx_cls(gs, 0);
     gfx_print(gs, "A", 1);
-    assert_int_equal(count_px(gs, 15), 16);
+    assert_int_equal(count_px(gs, 15), 18);
 }
 
 int main(void)
 {
 #define T(f) cmocka_unit_test_setup_teardown(f, setup, teardown)
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(every_builtin_font_has_the_firmware_cell_size),
+        T(every_builtin_font_has_the_firmware_cell_size),
         T(font_command_checks_the_slot_and_scale),
         T(text_draws_glyph_bits_at_a_known_position),
         T(text_scale_and_transparent_background),
@@ -345,7 +353,7 @@ int main(void)
         T(orientations_rotate_the_glyph),
         cmocka_unit_test(multi_character_orientations_order_the_cells),
         T(text_clips_at_every_edge_and_far_away),
-        T(backquote_is_a_degree_sign),
+        T(backquote_is_the_firmware_glyph),
         T(console_wraps_at_the_right_edge),
         T(console_draws_in_the_current_colours),
         T(console_tab_stops_every_two_columns),

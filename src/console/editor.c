@@ -19,6 +19,9 @@ typedef struct ed {
     size_t n, cap;
     size_t cur;         /* cursor offset */
     size_t top;         /* first line shown */
+    size_t hx;          /* the cursor's line is shown from this column (the
+                           firmware's edx: only that line scrolls sideways) */
+    size_t want;        /* the screen column Up / Down aim for (tempx) */
     ed_screen scr;      /* the terminal and/or the window; rows - 2 lines of text */
     int insert;
     int changed;
@@ -158,9 +161,21 @@ static int block_at(const ed *e, size_t l, unsigned char *cls)
     return block;
 }
 
+enum { ED_SCROLLCHARS = 3 }; /* the firmware's SCROLLCHARS (below) */
+
+/* Whatever moved the cursor (a find, a paste, Tab, a page, a cut), its
+ * column stays on the screen: End's rule when it is off it. */
+static void hx_keep(ed *e)
+{
+    size_t col = e->cur - line_start(e, e->cur), w = (size_t)e->scr.cols;
+    if (col < e->hx || col - e->hx > w - 1)
+        e->hx = col > w - 1 ? col - (w - 1 - ED_SCROLLCHARS) : 0;
+}
+
 static void draw(ed *e)
 {
     ed_screen *s = &e->scr;
+    hx_keep(e);
     int text_rows = s->rows - 2;
     size_t cl = line_no(e, e->cur);
     if (cl < e->top)
@@ -175,20 +190,26 @@ static void draw(ed *e)
     size_t p = pos_of(e, e->top, 0);
     for (int r = 0; r < text_rows && p < e->n; r++) {
         size_t end = line_end(e, p);
-        size_t w = end - p > (size_t)s->cols ? (size_t)s->cols : end - p;
+        size_t len = end - p;
         if (s->colour) /* classes of the whole line, so the shown part is right */
-            con_colour_line(e->t + p, end - p > CON_LINE_MAX ? CON_LINE_MAX : end - p, cls,
-                            &block);
-        ed_screen_put(s, r, 0, e->t + p, w, s->colour ? cls : NULL, CC_NORMAL, 0);
+            con_colour_line(e->t + p, len > CON_LINE_MAX ? CON_LINE_MAX : len, cls, &block);
+        size_t off = (size_t)r == cl - e->top ? e->hx : 0; /* the cursor's line scrolls */
+        if (off > len)
+            off = len;
+        size_t w = len - off > (size_t)s->cols ? (size_t)s->cols : len - off;
+        /* classes exist for the first CON_LINE_MAX characters only */
+        const unsigned char *c0 = s->colour && off + w <= CON_LINE_MAX ? cls + off : NULL;
+        ed_screen_put(s, r, 0, e->t + p + off, w, c0, CC_NORMAL, 0);
         if (e->mark && lo < hi) {
-            size_t a = lo > p ? lo : p, b = hi < p + w ? hi : p + w;
+            size_t a = lo > p + off ? lo : p + off, b = hi < p + off + w ? hi : p + off + w;
             for (size_t i = a; i < b; i++)
-                ed_screen_attr(s, r, (int)(i - p), 1, -1, ED_MARK);
+                ed_screen_attr(s, r, (int)(i - p - off), 1, -1, ED_MARK);
         }
         p = end < e->n ? end + 1 : end;
     }
     status_line(e);
     size_t col = e->cur - line_start(e, e->cur);
+    col = col >= e->hx ? col - e->hx : 0;
     s->cx = col >= (size_t)s->cols ? s->cols - 1 : (int)col;
     s->cy = (int)(cl - e->top);
     ed_screen_show(s);
@@ -227,9 +248,10 @@ static int ask(ed *e, const char *prompt, char *buf, int cap)
 
 /* ---- keys ---------------------------------------------------------------- */
 
-static void move_vert(ed *e, long d)
+/* d lines up (< 0) or down, at column col of the new line (clamped). */
+static void move_vert(ed *e, long d, size_t col)
 {
-    size_t l = line_no(e, e->cur), col = e->cur - line_start(e, e->cur);
+    size_t l = line_no(e, e->cur);
     long nl = (long)l + d;
     long last = (long)lines(e) - 1;
     if (last < 0)
@@ -451,6 +473,33 @@ static void beautify(ed *e)
     e->cur = e->top = 0; /* the cursor at the start, as on the device */
 }
 
+/* ---- the sideways scroll of the cursor's line (the firmware's edx) ------
+ * A line longer than the screen scrolls one column at a time: moving right
+ * or typing with the cursor at the fourth column from the right edge
+ * (SCROLLCHARS 3), moving left or deleting back at the fourth from the
+ * left; End (and a join) puts the end of the line there at once; Home,
+ * Enter, Up and Down show the line from its start again. */
+static size_t edge(const ed *e)
+{
+    return (size_t)e->scr.cols - 1 - ED_SCROLLCHARS;
+}
+
+/* End's rule: the column at the edge when it is off the screen, else 0. */
+static void hx_end(ed *e)
+{
+    size_t col = e->cur - line_start(e, e->cur);
+    e->hx = col > (size_t)e->scr.cols - 1 ? col - edge(e) : 0;
+}
+
+/* Leading blanks of the line at p (Enter's indent). */
+static size_t indent_of(const ed *e, size_t p)
+{
+    size_t ls = line_start(e, p), i = ls;
+    while (i < e->n && e->t[i] == ' ')
+        i++;
+    return i - ls;
+}
+
 /* Returns the exit key: KEY_F1 (save), KEY_F2 (save and run), 27 (abandon). */
 static int edit_loop(ed *e)
 {
@@ -467,6 +516,8 @@ static int edit_loop(ed *e)
         e->last_key = k;
         size_t ls = line_start(e, e->cur), le = line_end(e, e->cur);
         int page = e->scr.rows - 2;
+        /* the cursor's screen column before the key (the firmware's curx) */
+        const size_t oldx = e->cur - ls >= e->hx ? e->cur - ls - e->hx : 0;
         if (e->mark) {
             switch (k) {
             case 27: e->mark = 0; continue;
@@ -483,24 +534,48 @@ static int edit_loop(ed *e)
         }
         switch (k) {
         case KEY_LEFT:
-            if (e->cur > 0)
+            if (e->cur > 0 && e->cur == ls) { /* to the end of the line above */
                 e->cur--;
+                hx_end(e);
+            } else if (e->cur > 0) {
+                e->cur--;
+                if (e->hx > 0 && oldx <= ED_SCROLLCHARS)
+                    e->hx--;
+            }
             break;
         case KEY_RIGHT:
-            if (e->cur < e->n)
+            if (e->cur < e->n && e->cur == le) { /* to the start of the next */
                 e->cur++;
+                e->hx = 0;
+            } else if (e->cur < e->n) {
+                e->cur++;
+                if (oldx >= edge(e))
+                    e->hx++;
+            }
             break;
-        case KEY_UP: move_vert(e, -1); break;
-        case KEY_DOWN: move_vert(e, 1); break;
-        case KEY_PGUP: move_vert(e, -page); break;
-        case KEY_PGDN: move_vert(e, page); break;
+        case KEY_UP: /* to the screen column of the last sideways move */
+            if (line_no(e, e->cur) > 0) {
+                e->hx = 0;
+                move_vert(e, -1, e->want);
+            }
+            break;
+        case KEY_DOWN:
+            if (line_no(e, e->cur) + 1 < lines(e)) {
+                e->hx = 0;
+                move_vert(e, 1, e->want);
+            }
+            break;
+        case KEY_PGUP: move_vert(e, -page, e->cur - ls); break;
+        case KEY_PGDN: move_vert(e, page, e->cur - ls); break;
         case KEY_HOME: /* twice: the start of the program */
             e->cur = twice ? 0 : ls;
+            e->hx = 0;
             break;
         case KEY_END: /* twice: the end of the program */
             e->cur = twice ? line_start(e, e->n ? e->n - 1 : 0) : le;
             if (twice)
                 e->cur = line_end(e, e->cur);
+            hx_end(e);
             break;
         case KEY_INSERT: e->insert = !e->insert; break;
         case KEY_F4:
@@ -567,19 +642,48 @@ static int edit_loop(ed *e)
         case KEY_DEL:
             if (e->mark)
                 break;
-            if (e->cur < e->n && !(e->t[e->cur] == '\n' && e->cur + 1 >= e->n))
+            if (e->cur < e->n && !(e->t[e->cur] == '\n' && e->cur + 1 >= e->n)) {
+                int join = e->t[e->cur] == '\n';
                 delete_text(e, e->cur, 1);
-            break;
-        case 8: /* Backspace */
-            if (e->cur > 0) {
-                e->cur--;
-                delete_text(e, e->cur, 1);
+                if (join)
+                    hx_end(e);
             }
             break;
-        case '\r': case '\n':
-            if (!insert_text(e, e->cur, "\n", 1))
-                e->cur++;
+        case 8: { /* Backspace */
+            size_t sp = 0; /* only blanks before the cursor: back to a tab stop */
+            while (ls + sp < e->cur && e->t[ls + sp] == ' ')
+                sp++;
+            if (sp && ls + sp == e->cur) {
+                size_t tab = (size_t)e->c->opt.tab, back = sp % tab ? sp % tab : tab;
+                e->cur -= back;
+                delete_text(e, e->cur, back);
+            } else if (e->cur > 0 && e->cur == ls) { /* joins the line above */
+                e->cur--;
+                delete_text(e, e->cur, 1);
+                hx_end(e);
+            } else if (e->cur > 0) {
+                e->cur--;
+                delete_text(e, e->cur, 1);
+                if (e->hx > 0 && oldx <= ED_SCROLLCHARS)
+                    e->hx--;
+            }
             break;
+        }
+        case '\r': case '\n': {
+            /* at the end of a line the new one is indented as this one,
+             * unless more keys are already waiting (a paste) */
+            size_t ind = e->cur == le && e->cur > 0 && e->c->ipos >= e->c->ilen
+                             ? indent_of(e, e->cur) : 0;
+            char nl[1 + CON_LINE_MAX];
+            nl[0] = '\n';
+            if (ind > CON_LINE_MAX)
+                ind = CON_LINE_MAX;
+            memset(nl + 1, ' ', ind);
+            if (!insert_text(e, e->cur, nl, 1 + ind))
+                e->cur += 1 + ind;
+            e->hx = 0;
+            break;
+        }
         case '\t': { /* spaces to the next tab stop (OPTION TAB) */
             size_t tab = (size_t)e->c->opt.tab, col = e->cur - ls;
             size_t nsp = tab - col % tab;
@@ -615,9 +719,15 @@ static int edit_loop(ed *e)
                 } else if (!insert_text(e, e->cur, &ch, 1)) {
                     e->cur++;
                 }
+                if (oldx >= edge(e))
+                    e->hx++;
             }
             break;
         }
+        size_t col = e->cur - line_start(e, e->cur);
+        hx_keep(e);
+        if (k != KEY_UP && k != KEY_DOWN)
+            e->want = col - e->hx;
     }
 }
 

@@ -548,6 +548,18 @@ typedef uint8_t *(*bas_mem_ext_fn)(void *ctx, uint32_t addr, size_t *avail);
 /* Install (fn, ctx) or remove (NULL) the hook; any time. */
 void bas_set_mem_ext(bas_vm *vm, bas_mem_ext_fn fn, void *ctx);
 
+/* ---- DEFINEFONT ----------------------------------------------------------
+ * The loader reads DEFINEFONT #n ... END DEFINEFONT blocks (n 2..5, 8..16)
+ * as data. At every bas_load the hook hears fn(ctx, 0, NULL, 0) first (the
+ * old program's fonts are gone), then after a successful load fn(ctx, n,
+ * data, len) for each font the program defines: the hex words as bytes,
+ * each word little-endian (the firmware's font layout: width, height,
+ * first code, count, glyph bits). data lives until the next bas_load or
+ * bas_free. Setting the hook while a program is loaded reports its fonts. */
+#define BAS_FONT_SLOTS 16
+typedef void (*bas_font_fn)(void *ctx, int n, const uint8_t *data, size_t len);
+void bas_set_font_hook(bas_vm *vm, bas_font_fn fn, void *ctx);
+
 /* Raise a BASIC error with a printf-style message (cut to 63 characters). It
  * is trapped by ON ERROR like any other error and otherwise reported as
  * "[N] line" / "Error : message". Never returns. */

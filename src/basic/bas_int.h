@@ -509,6 +509,11 @@ struct bas_vm {
     int susp_code;       /* the THROW_ code being kept */
     int frame_floor;     /* frames below belong to a kept stop: not unwound */
     uint32_t load_gen;   /* bumped by every bas_load */
+    /* DEFINEFONT (defont.c): the program's fonts by number, NULL = none */
+    uint8_t *fonts[BAS_FONT_SLOTS + 1];
+    size_t font_len[BAS_FONT_SLOTS + 1];
+    bas_font_fn font_hook;
+    void *font_ctx;
 };
 
 /* ---- lib_trace.c ----------------------------------------------------------- */
@@ -560,6 +565,27 @@ int bas_clean_line(const char *s, size_t n, char *buf, int cap);
 int bas_add_line(bas_vm *vm, int src_no, const char *s, int n);
 /* A program error found before it runs, reported at line index li. */
 bas_status bas_prerun_error(bas_vm *vm, int li, const char *msg);
+
+/* ---- defont.c: DEFINEFONT blocks while the loader reads the lines ---- */
+#define BAS_FONT_MAX_BYTES (1u << 20) /* far above any font a program holds */
+typedef struct bas_font_block {
+    int active, slot, line; /* inside DEFINEFONT #slot, opened at line */
+    uint8_t *data;
+    size_t len, cap;
+} bas_font_block;
+/* Line li's statement text s (n bytes) opens a block: 1 (the line has no
+ * statements), 0 not DEFINEFONT, -1 after a pre-run error (reported). */
+int bas_font_start(bas_vm *vm, int li, const char *s, int n, bas_font_block *fb);
+/* A line inside the block (whole text): its hex words, or END DEFINEFONT
+ * which stores the font; 0, or -1 after a pre-run error. */
+int bas_font_data(bas_vm *vm, int li, const char *s, int n, bas_font_block *fb);
+/* After the last line: -1 ("Missing END declaration") if a block is open;
+ * frees the block's buffer either way. */
+int bas_font_end_of_program(bas_vm *vm, bas_font_block *fb);
+/* bas_load's start: the hook hears n = 0, the fonts are freed. */
+void bas_fonts_clear(bas_vm *vm);
+/* bas_load's success: the hook hears each font. */
+void bas_fonts_publish(bas_vm *vm);
 
 /* ---- lex.c ------------------------------------------------------------- */
 int bas_lex_line(bas_vm *vm, const char *s, int n, int first_stmt);

@@ -333,6 +333,7 @@ static bas_status load_lines(bas_vm *vm, const char *src, size_t len, int cont, 
     size_t jlen = 0, jcap = 0;
     int src_no = 0, in_comment = 0;
     int comment_tok = -1; /* the TK_BAD of an open multi-line comment until it closes */
+    bas_font_block fb = {0}; /* an open DEFINEFONT block */
     size_t i = 0;
     bas_status st = BAS_OK;
     while (i < len) {
@@ -401,7 +402,13 @@ static bas_status load_lines(bas_vm *vm, const char *src, size_t len, int cont, 
             break;
         }
         int bad = 0, at;
-        if (in_comment) {
+        if (fb.active) { /* a DEFINEFONT block's data: never run */
+            if (bas_font_data(vm, li, buf, n, &fb)) {
+                st = BAS_ERROR;
+                break;
+            }
+            n = 0;
+        } else if (in_comment) {
             if (comment_marker(buf, n, "*/")) {
                 in_comment = 0;
                 vm->toks[comment_tok].k = TK_COLON; /* closed: the opening line is empty */
@@ -417,6 +424,15 @@ static bas_status load_lines(bas_vm *vm, const char *src, size_t len, int cont, 
         if (h < 0) {
             st = BAS_NOMEM;
             break;
+        }
+        if (n && !bad) {
+            int fr = bas_font_start(vm, li, buf + h, n - h, &fb);
+            if (fr < 0) {
+                st = BAS_ERROR;
+                break;
+            }
+            if (fr > 0)
+                n = h; /* skipped when the program runs */
         }
         if (bad) {
             /* the statement fails when it runs, like other lexical errors */
@@ -443,6 +459,10 @@ static bas_status load_lines(bas_vm *vm, const char *src, size_t len, int cont, 
             vm->toks[vm->lines[li].first].flags |= TF_LSTART;
     }
     free(joined);
+    if (st != BAS_OK)
+        free(fb.data);
+    else if (bas_font_end_of_program(vm, &fb))
+        st = BAS_ERROR;
     return st;
 }
 
@@ -450,6 +470,7 @@ bas_status bas_load(bas_vm *vm, const char *src, size_t len, const char *name)
 {
     (void)name;
     vm->load_gen++;
+    bas_fonts_clear(vm);
     reset_program(vm);
     const int trace_log = bas_trace_forget(vm, src, len);
     bas_status st = BAS_OK;
@@ -479,6 +500,7 @@ bas_status bas_load(bas_vm *vm, const char *src, size_t len, const char *name)
     vm->data_idx = vm->lib_datas;
     vm->loaded = 1;
     vm->tmp_depth = 0;
+    bas_fonts_publish(vm);
     return bas_eval_reserve(vm) ? BAS_NOMEM : BAS_OK;
 }
 

@@ -54,6 +54,8 @@ void bas_free(bas_vm *vm)
     if (!vm)
         return;
     free(vm->end_cmd);
+    vm->font_hook = NULL;
+    bas_fonts_clear(vm);
     bas_pop_locals(vm, 0);
     bas_free_globals(vm);
     for (int i = 0; i < vm->nsubs; i++)

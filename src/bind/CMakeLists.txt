@@ -12,6 +12,8 @@ target_sources(raymite_bind PRIVATE cmd_shapes.c cmd_image.c cmd_display.c cmd_p
 target_sources(raymite_bind PRIVATE cmd_tilemap.c cmd_draw3d.c)
 # issue 13: FRAME and FRAME()
 target_sources(raymite_bind PRIVATE cmd_frame.c fun_frame.c cmd_framebuffer_lcd.c)
+# issue 13: DEFINEFONT's fonts
+target_sources(raymite_bind PRIVATE fonts.c)
 target_include_directories(raymite_bind PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(raymite_bind
   PUBLIC raymite_basic raymite_gfx raymite_platform raymite_engine raymite_audio raymite_decode

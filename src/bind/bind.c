@@ -57,6 +57,7 @@ void bind_free(bind_ctx *b)
     gfx_3d_close_all(&b->d3);
     gfx_blits_reset(&b->blits);
     gfx_frame_close(&b->frame);
+    bind_fonts_free(b); /* (bas_free never calls the font hook) */
     gfx_free(&b->gfx);
     au_free(b->audio);
     b->audio = NULL;
@@ -103,7 +104,8 @@ int bind_register(bind_ctx *b, bas_vm *vm)
         bind_chain_register(b, vm) || bind_flash_register(b, vm) ||
         bind_library_register(b, vm) || bind_cmm2_register(b, vm) ||
         bind_tilemap_register(b, vm) || bind_draw3d_register(b, vm) ||
-        bind_context_register(b, vm) || bind_frame_register(b, vm))
+        bind_context_register(b, vm) || bind_frame_register(b, vm) ||
+        bind_fonts_register(b, vm))
         return -1;
     return 0;
 }

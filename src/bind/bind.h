@@ -23,6 +23,8 @@
 typedef struct bind_ctx {
     ray_state ray;       /* the engine (malloc hooks) */
     gfx_state gfx;       /* display: MODE, N/F/L/T/2, drawing state */
+    uint8_t *fonts[GFX_FONT_SLOTS + 1]; /* the program's DEFINEFONT data
+                                           gfx.fonts points at (fonts.c) */
     gfx_sprites sprites; /* sprite buffers 1-64, shared with RAY SPRITE */
     gfx_blits blits;     /* BLIT READ / LOAD buffers 1-64 (cmd_blit.c) */
     plat *plat;          /* clock, keys, frames; NULL: INKEY$ is always

@@ -32,6 +32,9 @@ bool bind_line_graph(bas_vm *vm, bas_args *a, void *ud);
 /* MAP, MAP(), GETSCANLINE (cmd_map.c); COLOUR MAP's handler, called by
  * COLOUR after its MAP word */
 int bind_map_register(bind_ctx *b, bas_vm *vm);
+/* fonts.c: the program's DEFINEFONT fonts into gfx's font table */
+int bind_fonts_register(bind_ctx *b, bas_vm *vm);
+void bind_fonts_free(bind_ctx *b);
 void bind_colour_map(bas_vm *vm, bas_args *a);
 /* FILL, BEZIER, MANDELBROT (cmd_paint.c) */
 int bind_paint_register(bind_ctx *b, bas_vm *vm);

@@ -126,13 +126,13 @@ gfx_status gfx_configure(gfx_state *gs, gfx_edition edition, int res_w,
     gs->edition = edition;
     gs->res_w = res_w;
     gs->res_h = res_h;
-    gfx_fonts_builtin(gs);
+    gfx_fonts_edition(gs);
     gfx_status st = gfx_mode(gs, GFX_MODE_BOOT);
     if (st != GFX_OK) {
         gs->edition = e0;
         gs->res_w = w0;
         gs->res_h = h0;
-        gfx_fonts_builtin(gs);
+        gfx_fonts_edition(gs);
     }
     return st;
 }

@@ -148,6 +148,7 @@ typedef struct gfx_state {
     /* FONT n's data in the firmware's font layout (font_data.h), NULL =
      * empty slot: the edition's built-in fonts (gfx_fonts_builtin). */
     const uint8_t *fonts[GFX_FONT_SLOTS + 1];
+    size_t font_bytes[GFX_FONT_SLOTS + 1]; /* bytes of each, header incl. */
     int cursor_x, cursor_y;      /* console/text cursor, pixels (MM.INFO(HPOS)) */
     int print_mode;              /* PRINT @(x, y, m)'s m for the rest of that
                                     PRINT: 0 normal, 1 transparent, 2 inverse,
@@ -408,8 +409,16 @@ gfx_status gfx_tile_height(gfx_state *gs, int h);
 bool gfx_font_cell(const gfx_state *gs, int n, int *w, int *h);
 
 /* Fills gs->fonts with the edition's built-in fonts (FONT 1-9; 10-16
- * empty). gfx_init and gfx_configure call it. */
+ * empty). gfx_init calls it; gfx_configure swaps font 3 for the new
+ * edition's unless a program redefined it. */
 void gfx_fonts_builtin(gfx_state *gs);
+
+/* DEFINEFONT: slot n (1..16) uses `data` (len bytes in the firmware's
+ * font layout, kept by the caller until replaced); data NULL restores
+ * the built-in font (or the empty slot). Glyph bits past len read as
+ * clear, a header with a zero width, height or count makes the slot
+ * empty. GFX_ERR_RANGE for n outside 1..16. */
+gfx_status gfx_font_define(gfx_state *gs, int n, const uint8_t *data, size_t len);
 
 /* FONT n [, scale]: n 1..16 with data (else GFX_ERR_NO_FONT), scale 1..15
  * (else GFX_ERR_RANGE). */

@@ -118,9 +118,12 @@ uint32_t gfx_fmt_show(gfx_fmt fmt, gfx_ink v, const uint8_t pal16[16][3]);
 /* Font access (text.c). */
 typedef struct gfx_font_info {
     int w, h, first, count;
-    const uint8_t *bits; /* glyph k at bit k * w * h, MSB first */
+    const uint8_t *bits; /* glyph k from byte k * w * h / 8, MSB first */
+    size_t nbytes;       /* bytes at bits (reads past them are clear) */
 } gfx_font_info;
 bool gfx_font_info_get(const gfx_state *gs, int n, gfx_font_info *out);
+/* gfx_configure: font 3 follows the edition unless a program redefined it */
+void gfx_fonts_edition(gfx_state *gs);
 /* The font and scale glyph ch of FONT n is drawn with: n's own, except
  * that FONT 6 (digits and ':') draws '+', '-' and '=' with font 1 at four
  * times the scale, as the firmware does. False when n has no data. */

@@ -4,17 +4,51 @@
 
 #include "font_data.h"
 
+/* the bytes a built-in table holds: its header and every glyph */
+static size_t builtin_bytes(const uint8_t *d)
+{
+    return d ? 4 + ((size_t)d[3] * d[0] * d[1] + 7) / 8 : 0;
+}
+
+static const uint8_t *builtin(const gfx_state *gs, int n)
+{
+    if (n == 3 && gs->edition != GFX_ED_VGA) /* the firmware's initFonts() */
+        return gfx_font3_hdmi;
+    return gfx_font_data[n];
+}
+
 void gfx_fonts_builtin(gfx_state *gs)
 {
-    for (int n = 0; n <= GFX_FONT_SLOTS; n++)
-        gs->fonts[n] = gfx_font_data[n];
-    if (gs->edition != GFX_ED_VGA) /* the firmware's initFonts() */
-        gs->fonts[3] = gfx_font3_hdmi;
+    for (int n = 0; n <= GFX_FONT_SLOTS; n++) {
+        gs->fonts[n] = builtin(gs, n);
+        gs->font_bytes[n] = builtin_bytes(gs->fonts[n]);
+    }
+}
+
+void gfx_fonts_edition(gfx_state *gs)
+{
+    if (gs->fonts[3] == gfx_font_data[3] || gs->fonts[3] == gfx_font3_hdmi) {
+        gs->fonts[3] = builtin(gs, 3);
+        gs->font_bytes[3] = builtin_bytes(gs->fonts[3]);
+    }
+}
+
+gfx_status gfx_font_define(gfx_state *gs, int n, const uint8_t *data, size_t len)
+{
+    if (n < 1 || n > GFX_FONT_SLOTS)
+        return GFX_ERR_RANGE;
+    if (!data) {
+        data = builtin(gs, n);
+        len = builtin_bytes(data);
+    }
+    gs->fonts[n] = data;
+    gs->font_bytes[n] = len;
+    return GFX_OK;
 }
 
 bool gfx_font_info_get(const gfx_state *gs, int n, gfx_font_info *out)
 {
-    if (n < 1 || n > GFX_FONT_SLOTS || !gs->fonts[n])
+    if (n < 1 || n > GFX_FONT_SLOTS || !gs->fonts[n] || gs->font_bytes[n] < 4)
         return false;
     const uint8_t *d = gs->fonts[n];
     out->w = d[0];
@@ -22,7 +56,8 @@ bool gfx_font_info_get(const gfx_state *gs, int n, gfx_font_info *out)
     out->first = d[2];
     out->count = d[3];
     out->bits = d + 4;
-    return true;
+    out->nbytes = gs->font_bytes[n] - 4;
+    return out->w > 0 && out->h > 0 && out->count > 0;
 }
 
 bool gfx_glyph_font(const gfx_state *gs, int n, int ch, int scale,
@@ -71,10 +106,17 @@ int gfx_font_height(const gfx_state *gs)
     return gfx_font_info_get(gs, gs->font, &f) ? f.h * gs->font_scale : 0;
 }
 
+/* The firmware's addressing: glyph k starts at byte k * w * h / 8
+ * (rounded down) and pixel i = y * w + x is bit (w * h - i - 1) % 8 of
+ * byte i / 8 from there, which is the most significant bit first when
+ * w * h is a multiple of 8 (every built-in font). */
 static bool glyph_bit(const gfx_font_info *f, int k, int gx, int gy)
 {
-    long bit = (long)k * f->w * f->h + (long)gy * f->w + gx;
-    return (f->bits[bit >> 3] >> (7 - (bit & 7))) & 1;
+    long wh = (long)f->w * f->h, i = (long)gy * f->w + gx;
+    size_t at = (size_t)(k * wh / 8 + i / 8);
+    if (at >= f->nbytes)
+        return false;
+    return (f->bits[at] >> ((wh - i - 1) % 8)) & 1;
 }
 
 /* What a glyph's set ("on") and clear ("off") pixels store; -1 = leave.

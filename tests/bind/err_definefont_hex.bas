@@ -1,0 +1,5 @@
+' DEFINEFONT data must be 8-digit hex words
+DEFINEFONT #10
+  02410404 F99F966
+END DEFINEFONT
+PRINT "never"

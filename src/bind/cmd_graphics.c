@@ -173,17 +173,26 @@ static void cmd_text(bas_vm *vm, bas_args *a, void *ud)
 }
 
 /* COLOUR fg [, bg] (also COLOR) */
+/* COLOR fg [, bg]: only the COLOUR spelling has the MAP form (the
+ * firmware's token is "Colour Map"), so `Color Map(1), 0` sets the colour
+ * to the value of the MAP() function (Testfiles/demo.bas does this). */
+static void cmd_color(bas_vm *vm, bas_args *a, void *ud)
+{
+    (void)vm;
+    bas_arg_check(a, 1, 2);
+    int32_t fg = (int32_t)bas_arg_int(a, 0, 0, COLOUR_MAX);
+    bool has_bg = bas_arg_present(a, 1);
+    int32_t bg = has_bg ? (int32_t)bas_arg_int(a, 1, 0, COLOUR_MAX) : 0;
+    gfx_colour(&ctx(ud)->gfx, fg, has_bg, bg);
+}
+
 static void cmd_colour(bas_vm *vm, bas_args *a, void *ud)
 {
     if (bas_arg_word(a, "MAP")) {
         bind_colour_map(vm, a);
         return;
     }
-    bas_arg_check(a, 1, 2);
-    int32_t fg = (int32_t)bas_arg_int(a, 0, 0, COLOUR_MAX);
-    bool has_bg = bas_arg_present(a, 1);
-    int32_t bg = has_bg ? (int32_t)bas_arg_int(a, 1, 0, COLOUR_MAX) : 0;
-    gfx_colour(&ctx(ud)->gfx, fg, has_bg, bg);
+    cmd_color(vm, a, ud);
 }
 
 /* FONT [#]n [, scale] */
@@ -306,7 +315,7 @@ int bind_graphics_register(bind_ctx *b, bas_vm *vm)
     } cmds[] = {
         {"CLS", cmd_cls},       {"PIXEL", bind_cmd_pixel},
         {"LINE", cmd_line},     {"BOX", cmd_box},       {"CIRCLE", cmd_circle},
-        {"TEXT", cmd_text},     {"COLOUR", cmd_colour}, {"COLOR", cmd_colour},
+        {"TEXT", cmd_text},     {"COLOUR", cmd_colour}, {"COLOR", cmd_color},
         {"FONT", cmd_font},     {"TILE", cmd_tile},
     };
     for (size_t i = 0; i < sizeof cmds / sizeof cmds[0]; i++)

@@ -26,6 +26,22 @@ static uint64_t count_statements(void *ctx)
     return bas_statements(ctx);
 }
 
+/* --report: one line on stderr saying how much ran and why it ended, so a
+ * test can tell a run that reached --frames from a program that ended by
+ * itself (both exit 0). */
+static void report(plat *p, bas_vm *vm, bas_status st, plat_stop stop)
+{
+    const char *why = st == BAS_OK        ? "the program ended"
+                      : st == BAS_NOINPUT ? "console input used up"
+                      : st != BAS_BREAK   ? "an error"
+                      : stop == PLAT_STOP_FRAMES ? "--frames reached"
+                      : stop == PLAT_STOP_TIME   ? "--seconds reached"
+                                                 : "a break";
+    fprintf(stderr, "raymite: report: %ld frames, %llu statements, %.3f s clock, %s\n",
+            plat_frames(p), (unsigned long long)bas_statements(vm),
+            plat_now_ms(p) / 1000.0, why);
+}
+
 /* The window when asked for, headless when asked for or when a headless
  * option was given, otherwise whichever the machine allows. */
 static plat_kind kind_of(const cli_opts *o)
@@ -223,6 +239,8 @@ static int run_cli(int argc, char **argv, cli_opts *o)
         code = 1;
         break;
     }
+    if (o->report)
+        report(p, vm, st, stop);
     if (plat_finish(p, msg, sizeof msg) != 0) {
         fprintf(stderr, "raymite: %s\n", msg);
         if (code == 0)

@@ -171,6 +171,13 @@ static int set_seed(cli_opts *o, const char *arg, char *err, size_t errlen)
     return 0;
 }
 
+static int set_report(cli_opts *o, const char *arg, char *err, size_t errlen)
+{
+    (void)arg, (void)err, (void)errlen;
+    o->report = 1;
+    return 0;
+}
+
 static int set_continuation(cli_opts *o, const char *arg, char *err, size_t errlen)
 {
     (void)arg, (void)err, (void)errlen;
@@ -246,6 +253,7 @@ static const opt_def options[] = {
     {"--record-audio", "FILE", set_record_audio, "headless: write the sound output as a 44.1 kHz WAV"},
     {"--timeout", "S", set_timeout, "stop after S seconds of wall time (exit 124)"},
     {"--seed", "N", set_seed, "seed RND with N for a repeatable run"},
+    {"--report", NULL, set_report, "at the end: frames, statements, clock, why it ended (stderr)"},
     {"--continuation", NULL, set_continuation, "join lines ending in \" _\" (OPTION CONTINUATION LINES)"},
     {"--strict", NULL, set_strict, "reject raymite extensions to the firmware's language"},
     {"--drive", "A=DIR", set_drive, "the folder of drive A: or B: (repeatable; docs/drives.md)"},
@@ -258,7 +266,7 @@ static const opt_def options[] = {
 
 const char *cli_usage(void)
 {
-    static char text[2048];
+    static char text[4096];
     if (text[0])
         return text;
     size_t n = (size_t)snprintf(text, sizeof text,

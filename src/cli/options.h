@@ -25,6 +25,8 @@ typedef struct cli_opts {
     double seconds;       /* --seconds S: virtual-clock limit, 0 = none */
     int have_seed;        /* --seed N: deterministic RND */
     uint64_t seed;
+    int report;           /* --report: one line on stderr at the end (frames
+                             presented, statements run, clock, how it ended) */
     int continuation;     /* --continuation: OPTION CONTINUATION LINES ON */
     int strict;           /* --strict: reject raymite language extensions */
     int edition;          /* --edition: 0 vga (default), 1 hdmi, 2 lcd

@@ -29,6 +29,15 @@ printf 'PRINT "ok"\n' >"$out/cli_ok.bas"
 check "run form" 0 "$r" run --headless "$out/cli_ok.bas" extra args
 [ "$(cat "$out/cli.stdout")" = "ok" ] || { echo "FAIL run form output"; fail=1; }
 check "bare form" 0 "$r" "$out/cli_ok.bas"
+# --report: FRAMEBUFFER WAIT moves the clock to the next 1/60 s and each
+# CLS in between draws on N, so 5 rounds present 5 frames, end at 5/60 s
+printf 'FOR i = 1 TO 5\n  CLS\n  FRAMEBUFFER WAIT\nNEXT\nPAUSE 1\n' >"$out/cli_rep.bas"
+check "--report" 0 "$r" --headless --report "$out/cli_rep.bas"
+grep -q '^raymite: report: 5 frames, [0-9]* statements, 0.08[34] s clock, the program ended$' "$out/cli.stderr" ||
+    { echo "FAIL --report line"; cat "$out/cli.stderr"; fail=1; }
+check "--report at --frames" 0 "$r" --headless --report --frames 3 "$out/cli_rep.bas"
+grep -q '^raymite: report: 3 frames, .* --frames reached$' "$out/cli.stderr" ||
+    { echo "FAIL --report --frames line"; cat "$out/cli.stderr"; fail=1; }
 check "no program: the prompt, ended by the end of input" 0 "$r"
 grep -q "^PicoMiteVGA MMBasic" "$out/cli.stdout" || { echo "FAIL no program: no banner"; fail=1; }
 # Ctrl-C: SIGINT stops a looping program with status 130, nothing printed

@@ -7,7 +7,7 @@ DIM in%(3) = (0, 8, 15, 6), out%(3), o(3), m%(15)
 COLOUR MAP in%(), out%()
 PRINT HEX$(out%(0)); " "; HEX$(out%(1)); " "; HEX$(out%(2)); " "; HEX$(out%(3))
 FOR i = 0 TO 15 : m%(i) = i * 65536 + 1 : NEXT
-COLOR MAP in%(), o(), m%()
+COLOUR MAP in%(), o(), m%()
 PRINT o(0); o(1); o(2); o(3)
 PRINT HEX$(MAP(8)); " "; HEX$(MAP(15)); " "; HEX$(MAP(6)); " "; MAP(0)
 ' the screen's code n is what MAP(n) draws
@@ -58,3 +58,9 @@ PRINT MM.ERRMSG$
 ON ERROR SKIP
 MAP SET
 PRINT MM.ERRMSG$
+' COLOR has no MAP form (the firmware's token is "Colour Map"): this is
+' COLOR with the value of the MAP() function, code 15 (white) on code 0
+MODE 2
+COLOR Map(15), (0)
+PIXEL 5, 5
+PRINT HEX$(PIXEL(5, 5))

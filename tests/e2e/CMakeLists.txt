@@ -44,3 +44,20 @@ add_test(NAME e2e.fm_window COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/fm_window.sh)
 set_tests_properties(e2e.fm_window PROPERTIES ENVIRONMENT "${E2E_ENV}" TIMEOUT 120
                      LABELS no-sanitize SKIP_RETURN_CODE 77
                      RESOURCE_LOCK xvfb)
+
+# The games and demos of the firmware's own Testfiles/ (testfiles.py,
+# docs/games.md), read from a clone of the firmware, never copied here:
+# skipped (77) when RAYMITE_FIRMWARE_GIT does not name one.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(RAYMITE_FIRMWARE_GIT "/work/.mirror/UKTailwind+PicoMite/repo" CACHE STRING
+    "A (bare) git clone of the PicoMite firmware, for the Testfiles tests")
+foreach(t Breakout Platform example bginterrupt_demo brownian_bg_demo
+          raycaster_demo demo MandelbrotTest play_sample_demo TilemapTest)
+  add_test(NAME e2e.testfiles.${t}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/testfiles.py ${t}
+                   $<TARGET_FILE:raymite> ${CMAKE_CURRENT_BINARY_DIR}/testfiles
+                   $<TARGET_FILE:audio_make_fixtures>)
+  set_tests_properties(e2e.testfiles.${t} PROPERTIES
+                       ENVIRONMENT "FIRMWARE_GIT=${RAYMITE_FIRMWARE_GIT}"
+                       TIMEOUT 300 SKIP_RETURN_CODE 77 LABELS games)
+endforeach()

@@ -330,6 +330,17 @@ gfx_status gfx_blit(gfx_state *gs, gfx_buf from, gfx_buf to, int xin, int yin,
      * overwritten before it is read. */
     bool back_y = sb == db && y1 > y0;
     bool back_x = sb == db && y1 == y0 && x1 > x0;
+    /* Every pixel copied as it is: row by row, bytes at once where they
+     * line up (BLIT FRAMEBUFFER F, N of a whole view, every frame). */
+    if (skipv < 0 && s.fmt == d.fmt && s.bpp == d.bpp && s.bpp != 1 &&
+        !(sb == db && y1 == y0)) {
+        for (long long j = 0; j < ch; j++) {
+            long long jj = back_y ? ch - 1 - j : j;
+            gfx_surf_copy_row(&d, (int)x1, (int)(y1 + jj), &s, (int)x0,
+                              (int)(y0 + jj), (int)cw);
+        }
+        return GFX_OK;
+    }
     for (long long j = 0; j < ch; j++) {
         long long jj = back_y ? ch - 1 - j : j;
         for (long long i = 0; i < cw; i++) {

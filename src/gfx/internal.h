@@ -60,6 +60,12 @@ static inline gfx_ink gfx_surf_ink(const gfx_surf *s, uint32_t idx)
 gfx_ink gfx_surf_get(const gfx_surf *s, int x, int y);
 /* Sets (x, y) to stored value v when it is on the surface. */
 void gfx_surf_put(const gfx_surf *s, int x, int y, gfx_ink v);
+/* Copies n pixels from row ys of s at xs to row yd of d at xd, both on
+ * their surfaces, of one format and not 1-bit: whole bytes at once where
+ * the pixels line up (4 bits: xs and xd of one parity), else pixel by
+ * pixel. The two rows must not be the same row of the same buffer. */
+void gfx_surf_copy_row(const gfx_surf *d, int xd, int yd, const gfx_surf *s,
+                       int xs, int ys, int n);
 /* Fills the inclusive rectangle (x0..x1, y0..y1), corners in any order,
  * clipped, with stored value v. */
 void gfx_surf_rect(const gfx_surf *s, int x0, int y0, int x1, int y1,

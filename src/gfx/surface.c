@@ -56,6 +56,31 @@ void gfx_surf_put(const gfx_surf *s, int x, int y, gfx_ink v)
     }
 }
 
+void gfx_surf_copy_row(const gfx_surf *d, int xd, int yd, const gfx_surf *s,
+                       int xs, int ys, int n)
+{
+    uint8_t *dr = d->p + (size_t)yd * (size_t)d->stride;
+    const uint8_t *sr = s->p + (size_t)ys * (size_t)s->stride;
+    if (s->bpp == 8 || s->bpp == 16) {
+        size_t b = (size_t)s->bpp / 8;
+        memmove(dr + (size_t)xd * b, sr + (size_t)xs * b, (size_t)n * b);
+        return;
+    }
+    if (s->bpp == 4 && ((xs ^ xd) & 1) == 0) {
+        if (xs & 1) { /* a leading odd pixel: its byte is shared */
+            gfx_surf_put(d, xd++, yd, gfx_surf_get(s, xs++, ys));
+            n--;
+        }
+        if (n >= 2)
+            memmove(dr + xd / 2, sr + xs / 2, (size_t)(n / 2));
+        if (n & 1) /* a trailing even pixel */
+            gfx_surf_put(d, xd + n - 1, yd, gfx_surf_get(s, xs + n - 1, ys));
+        return;
+    }
+    for (int i = 0; i < n; i++)
+        gfx_surf_put(d, xd + i, yd, gfx_surf_get(s, xs + i, ys));
+}
+
 /* One clipped row x0..x1 (x0 <= x1, both on the surface): whole bytes in
  * the middle with memset, the partial ends pixel by pixel. */
 static void span(const gfx_surf *s, int x0, int x1, int y, gfx_ink v)

@@ -319,6 +319,61 @@ static void blit_within_one_buffer_handles_overlap(void **state)
     gfx_free(&gs);
 }
 
+/* Writes index v at (x, y) of buffer b directly (the test's own packing). */
+static void buf_set(gfx_state *gs, gfx_buf b, int x, int y, int v)
+{
+    uint8_t *c = gs->buf[b] + (size_t)y * (size_t)gs->stride + (x >> 1);
+    *c = (x & 1) ? (uint8_t)((*c & 0x0F) | (v << 4)) : (uint8_t)((*c & 0xF0) | v);
+}
+
+/* The whole-row copy (no skip colour) against a pixel-by-pixel model:
+ * both parities of source and destination x, odd and even widths, clipped
+ * at every edge, and within one buffer up and down. */
+static void blit_rows_match_a_pixel_by_pixel_copy(void **state)
+{
+    (void)state;
+    gfx_state gs;
+    mode2(&gs);
+    assert_int_equal(gfx_fb_create(&gs, GFX_BUF_F), GFX_OK);
+    static uint8_t want[240][320], src[240][320];
+    const int cases[][6] = {
+        {0, 0, 0, 0, 320, 240}, {1, 3, 1, 5, 17, 9},  {2, 3, 1, 5, 16, 9},
+        {1, 2, 4, 7, 1, 4},     {3, 0, 6, 1, 2, 3},   {0, 0, 300, 230, 40, 40},
+        {-5, -3, 7, 9, 20, 11}, {10, 10, -3, -4, 9, 7}, {5, 6, 5, 9, 30, 50},
+        {5, 9, 6, 6, 31, 50},
+    };
+    for (int c = 0; c < (int)(sizeof cases / sizeof cases[0]); c++) {
+        for (int same = 0; same < 2; same++) {
+            gfx_buf from = same ? GFX_BUF_N : GFX_BUF_F;
+            for (int y = 0; y < 240; y++)
+                for (int x = 0; x < 320; x++) {
+                    src[y][x] = (uint8_t)((x * 7 + y * 3 + c) & 15);
+                    buf_set(&gs, GFX_BUF_F, x, y, src[y][x]);
+                    int n = same ? src[y][x] : (x + 2 * y) & 15;
+                    buf_set(&gs, GFX_BUF_N, x, y, n);
+                    want[y][x] = (uint8_t)n;
+                }
+            const int *k = cases[c];
+            for (int j = 0; j < k[5]; j++)
+                for (int i = 0; i < k[4]; i++) {
+                    int sx = k[0] + i, sy = k[1] + j, dx = k[2] + i, dy = k[3] + j;
+                    if (sx >= 0 && sy >= 0 && sx < 320 && sy < 240 && dx >= 0 &&
+                        dy >= 0 && dx < 320 && dy < 240)
+                        want[dy][dx] = src[sy][sx];
+                }
+            assert_int_equal(gfx_blit(&gs, from, GFX_BUF_N, k[0], k[1], k[2], k[3],
+                                      k[4], k[5], -1), GFX_OK);
+            for (int y = 0; y < 240; y++)
+                for (int x = 0; x < 320; x++)
+                    if (buf_px(&gs, GFX_BUF_N, x, y) != want[y][x])
+                        fail_msg("case %d%s: (%d, %d) is %d, expected %d", c,
+                                 same ? " within N" : "", x, y,
+                                 buf_px(&gs, GFX_BUF_N, x, y), want[y][x]);
+        }
+    }
+    gfx_free(&gs);
+}
+
 static void target_view_and_drawn_flag_follow_the_shown_buffers(void **state)
 {
     (void)state;
@@ -365,6 +420,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(boot_mode_is_1_bit_640_by_480_with_font_1),
+        cmocka_unit_test(blit_rows_match_a_pixel_by_pixel_copy),
         cmocka_unit_test(mode_resets_buffers_colours_cursor_and_font),
         cmocka_unit_test(mode_outside_1_to_3_is_refused_and_changes_nothing),
         cmocka_unit_test(mode_without_memory_keeps_the_old_display),

@@ -51,12 +51,18 @@ set_tests_properties(e2e.fm_window PROPERTIES ENVIRONMENT "${E2E_ENV}" TIMEOUT 1
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(RAYMITE_FIRMWARE_GIT "/work/.mirror/UKTailwind+PicoMite/repo" CACHE STRING
     "A (bare) git clone of the PicoMite firmware, for the Testfiles tests")
+# demo.bas plays a MOD Testfiles/ lacks: tests/audio's fixture tool makes one
+if(TARGET audio_make_fixtures)
+  set(testfiles_fixtures $<TARGET_FILE:audio_make_fixtures>)
+else()
+  set(testfiles_fixtures none)
+endif()
 foreach(t Breakout Platform example bginterrupt_demo brownian_bg_demo
           raycaster_demo demo MandelbrotTest play_sample_demo TilemapTest)
   add_test(NAME e2e.testfiles.${t}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/testfiles.py ${t}
                    $<TARGET_FILE:raymite> ${CMAKE_CURRENT_BINARY_DIR}/testfiles
-                   $<TARGET_FILE:audio_make_fixtures>)
+                   ${testfiles_fixtures})
   set_tests_properties(e2e.testfiles.${t} PROPERTIES
                        ENVIRONMENT "FIRMWARE_GIT=${RAYMITE_FIRMWARE_GIT}"
                        TIMEOUT 300 SKIP_RETURN_CODE 77 LABELS games)

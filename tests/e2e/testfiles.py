@@ -254,6 +254,9 @@ def demo(d):
     # demo.bas starts with PLAY MODFILE "b:mario.mod", which Testfiles/
     # does not have: our own small MOD (tests/audio/make_fixtures.c) is
     # put there in its place.
+    if FIXTURES == "none":
+        print("SKIP: no MOD fixture tool (tests/audio not built)")
+        sys.exit(77)
     fx = os.path.join(d, "fx")
     os.makedirs(fx)
     r = subprocess.run([FIXTURES, fx], capture_output=True, text=True)

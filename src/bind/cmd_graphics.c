@@ -19,7 +19,9 @@ static void cmd_cls(bas_vm *vm, bas_args *a, void *ud)
 {
     (void)vm;
     bas_arg_check(a, 0, 1);
-    gfx_cls(&ctx(ud)->gfx, bind_arg_colour(a, 0, 0, RGB_MAX, -1));
+    int32_t c = bind_arg_colour(a, 0, 0, RGB_MAX, -1);
+    bind_gui_cls(ctx(ud)); /* the firmware's CLS hides every GUI control first */
+    gfx_cls(&ctx(ud)->gfx, c);
 }
 
 /* PIXEL(x, y): the nominal 24-bit colour of a pixel of the write target.
@@ -163,7 +165,7 @@ static void cmd_text(bas_vm *vm, bas_args *a, void *ud)
     if (bas_arg_present(a, 4)) {
         st.font = (int)bas_arg_int(a, 4, 1, GFX_FONT_SLOTS);
         int cw, ch;
-        if (!gfx_font_cell(st.font, &cw, &ch))
+        if (!gfx_font_cell(gs, st.font, &cw, &ch))
             bas_error(vm, "Invalid font #%d", st.font);
     }
     st.scale = (int)bind_arg_int_or(a, 5, 1, GFX_SCALE_MAX, st.scale);

@@ -4,24 +4,30 @@
  * stopped. */
 #include "console_int.h"
 
+#include "bind_flash.h"
+
 #include <ctype.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
 
-/* The sign-on of the firmware this desktop stands in for: the RP2350 VGA
- * build (PicoMite.c's MES_SIGNON with the chip letter of an RP2350A, and
- * COPYRIGHT, Version.h 6.03.00), then an empty line. */
-static const char banner[] =
-    "PicoMiteVGA MMBasic RP2350A Edition V6.03.00\n"
-    "Copyright 2011-2026 Geoff Graham\n"
-    "Copyright 2016-2026 Peter Mather\n"
-    "\n";
+/* The sign-on of the firmware this desktop stands in for (PicoMite.c's
+ * MES_SIGNON with the chip letter of an RP2350A in place of the space
+ * after "RP2350", Version.h 6.03.00): the VGA or HDMI build by --edition,
+ * the LCD editions the plain PicoMite build, which has no "Edition"; then
+ * COPYRIGHT and an empty line. */
+static const char copyright[] = "Copyright 2011-2026 Geoff Graham\n"
+                                "Copyright 2016-2026 Peter Mather\n"
+                                "\n";
 
-const char *con_banner_line(void)
+const char *con_banner_line(const console *c)
 {
-    return "PicoMiteVGA MMBasic RP2350A Edition V6.03.00\n";
+    switch (c->cfg.bind->gfx.edition) {
+    case GFX_ED_HDMI: return "PicoMiteHDMI MMBasic RP2350A Edition V6.03.00\n";
+    case GFX_ED_LCD: return "PicoMite MMBasic RP2350A V6.03.00\n";
+    default: return "PicoMiteVGA MMBasic RP2350A Edition V6.03.00\n";
+    }
 }
 
 void con_write(console *c, const char *s, size_t n)
@@ -73,9 +79,70 @@ bas_status con_run_program(console *c)
     return st;
 }
 
+/* OPTION AUTORUN ON: the program in memory runs; one that cannot be
+ * prepared (loaded) prints its error and cancels the option, as the
+ * firmware's PrepareProgram failure does. */
+static bas_status autorun_program(console *c)
+{
+    bas_vm *vm = c->cfg.vm;
+    bind_program_start(c->cfg.bind);
+    bas_status st = bas_load(vm, c->prog ? c->prog : "", c->prog_len, NULL);
+    if (st != BAS_OK) {
+        con_autorun_off(c);
+        bind_program_end(c->cfg.bind);
+        return st;
+    }
+    c->running = 1;
+    st = bas_run(vm);
+    c->running = 0;
+    bind_program_end(c->cfg.bind);
+    return st;
+}
+
+/* AUTOSAVE CRUNCH's filter, the firmware's rule one character at a time:
+ * empty lines and the spaces that start a line go, so does everything
+ * from a ' outside quotes to the end of the line (a line of only a
+ * comment goes whole), a space after a space or a comma; text in quotes
+ * stays as it is. REM is kept. */
+typedef struct crunch {
+    int inq, incomment;
+    int last; /* the last character kept outside quotes ('\n' at the start) */
+} crunch;
+
+/* 1 when ch is kept, else 0. */
+static int crunch_keep(crunch *s, int ch)
+{
+    if (ch == '\n') {
+        s->inq = s->incomment = 0;
+        if (s->last == '\n')
+            return 0;
+        s->last = '\n';
+        return 1;
+    }
+    if (s->incomment || (ch == ' ' && s->last == '\n'))
+        return 0;
+    if (ch == '"')
+        s->inq = !s->inq;
+    if (s->inq)
+        return 1;
+    if (ch == '\'') {
+        s->incomment = 1;
+        return 0;
+    }
+    if (ch == ' ' && (s->last == ' ' || s->last == ',')) {
+        s->last = ' ';
+        return 0;
+    }
+    s->last = ch;
+    return 1;
+}
+
 /* AUTOSAVE: program text from the console until Ctrl-Z or F1 (saved), F2
  * (saved and run), Ctrl-C (dropped, the program untouched) or the end of
- * input (saved). */
+ * input (saved). A Tab is a space, as the firmware stores it. CRUNCH
+ * filters the text (crunch_keep; what is typed is echoed as typed);
+ * NOECHO echoes nothing until input pauses for 100 ms, then says how to
+ * end and echoes from then on (the firmware's rule). */
 static bas_status autosave(console *c)
 {
     size_t cap = 65536, n = 0;
@@ -98,9 +165,17 @@ static bas_status autosave(console *c)
         n = c->prog_len;
     }
     con_term_raw(c, 1);
-    int k, run = 0, keep = 1, prev = 0;
+    int k, run = 0, keep = 1, prev = 0, first = 1;
+    int cr = !c->autosave_append && c->autosave_crunch, echo = !c->autosave_noecho;
+    crunch cs = {0, 0, '\n'};
     for (;;) {
-        k = con_key(c);
+        k = con_key_timeout(c, echo || first ? -1 : 100);
+        if (k == CON_TIMEOUT) {
+            con_print(c, "Enter ctrl-Z, F1, or F2 to exit\n");
+            echo = 1;
+            continue;
+        }
+        first = 0;
         if (k == CON_EOF || k == 26 || k == KEY_F1)
             break;
         if (k == KEY_F2) {
@@ -118,7 +193,7 @@ static bas_status autosave(console *c)
         prev = k;
         if (k == '\r')
             k = '\n';
-        if (k == 8 && c->tty) { /* Backspace while typing */
+        if (k == 8 && c->tty && !cr) { /* Backspace while typing */
             if (n && buf[n - 1] != '\n') {
                 n--;
                 fputs("\b \b", stdout);
@@ -127,6 +202,8 @@ static bas_status autosave(console *c)
         }
         if (k != '\n' && k != '\t' && (k < 32 || k > 126))
             continue; /* other keys and control bytes are not program text */
+        if (k == '\t')
+            k = ' ';
         if (n + 1 >= cap) {
             char *nb = cap < ((size_t)64 << 20) ? realloc(buf, cap * 2) : NULL;
             if (!nb) {
@@ -138,8 +215,12 @@ static bas_status autosave(console *c)
             buf = nb;
             cap *= 2;
         }
-        buf[n++] = (char)k;
-        con_write(c, &buf[n - 1], 1); /* echoed, as the firmware does */
+        if (!cr || crunch_keep(&cs, k))
+            buf[n++] = (char)k;
+        if (echo) {
+            char ch = (char)k;
+            con_write(c, &ch, 1); /* echoed, as the firmware does */
+        }
     }
     con_term_raw(c, 0);
     if (c->cfg.host->col)
@@ -496,16 +577,33 @@ int console_run(const console_cfg *cfg)
         return 1;
     }
     con_options_load(c);
+    if (c->opt.defmode != 1)
+        con_apply_default_mode(c); /* the device boots in it (MODE 1 when it has not it) */
     con_state_load(c);
     c->dirty = 0;
-    /* with OPTION AUTORUN and a program the firmware starts without it */
-    if (!(c->opt.autorun && c->prog_len))
-        con_print(c, banner);
+    /* OPTION AUTORUN: the program in memory (ON) or flash slot n; with a
+     * program to run the firmware starts without the banner */
+    const int ar = c->opt.autorun;
+    const int slot = ar >= 1 && ar <= BIND_FLASH_SLOTS ? ar : 0;
+    const int ar_has = slot ? bind_flash_has_program(slot) : c->prog_len > 0;
+    if (!(ar && ar_has)) {
+        con_print(c, con_banner_line(c));
+        con_print(c, copyright);
+    }
     con_fresh(c);
     if (has_sub(c, "MM.STARTUP")) /* run once at power-up (manual, "MM.STARTUP") */
         after(c, bas_exec_line(c->cfg.vm, "MM.STARTUP", 10));
-    if (c->opt.autorun && !cfg->prog_path && c->prog_len)
-        after(c, con_run_program(c)); /* OPTION AUTORUN ON */
+    if (ar && !cfg->prog_path) {
+        if (!ar_has) {
+            con_autorun_off(c); /* nothing to run: the firmware cancels the option */
+        } else if (slot) {
+            char line[16]; /* as though typed: the program in memory stays */
+            snprintf(line, sizeof line, "FLASH RUN %d", slot);
+            after(c, bas_exec_line(c->cfg.vm, line, strlen(line)));
+        } else {
+            after(c, autorun_program(c));
+        }
+    }
     if (cfg->prog_path) {
         size_t len;
         char *text = read_host_file(cfg->prog_path, &len);

@@ -353,6 +353,7 @@ struct bas_vm {
 
     /* options (reset at RUN) */
     uint8_t opt_explicit, opt_default, opt_base, opt_degrees, opt_escape;
+    uint8_t opt_nocheck; /* OPTION NOCHECK ON: no interrupt checks (kept over RUN, as there) */
     int opt_break; /* OPTION BREAK: the key code that stops a run (0 none) */
     uint8_t opt_continuation, opt_strict;
     uint8_t array_made;  /* an array was dimensioned (OPTION BASE check) */
@@ -740,6 +741,11 @@ int bas_input_register(bas_vm *vm);             /* INKEY$, INPUT$, EOF */
 
 /* ---- st_event.c: SETTICK, IRETURN, running interrupt routines ----------- */
 int bas_st_event(bas_vm *vm, int kw, int pc);
+/* Do tokens [pc, end) start with the blank-separated words (ext.c)? */
+int bas_words_at(bas_vm *vm, int pc, int end, const char *words);
+/* OPTION names the core does not keep (option_fw.c): raises the firmware's
+ * answer, or returns 0 to leave the name to the embedder's OPTION. */
+int bas_option_fw(bas_vm *vm, int p, int end, int have_embedder);
 int bas_check_ticks(bas_vm *vm);          /* before a statement: 1 if one ran */
 int bas_st_onkey(bas_vm *vm, int pc);     /* ON KEY ...; pc at KEY */
 int bas_st_onps2(bas_vm *vm, int pc);     /* ON PS2 ...; pc at PS2 */

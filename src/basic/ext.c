@@ -115,6 +115,13 @@ static void args_init(bas_vm *vm, bas_args *a, int pc, int end)
     a->text = li >= 0 ? vm->text + vm->lines[li].text : "";
 }
 
+int bas_words_at(bas_vm *vm, int pc, int end, const char *words)
+{
+    bas_args a;
+    args_init(vm, &a, pc, end);
+    return bas_arg_words(&a, words) > 0;
+}
+
 void bas_ext_command(bas_vm *vm, int exti, int pc, int end)
 {
     bas_args a;

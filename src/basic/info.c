@@ -72,6 +72,17 @@ void bas_info_free(bas_vm *vm)
     vm->ninfos = vm->capinfos = 0;
 }
 
+/* The manual's properties that only the device can answer (its pins,
+ * peripherals, network and memory map), named in one clear error when no
+ * family registered them; longer names first. */
+static const char *const device_props[] = {
+    "ADC DMA", "ADC", "SYSTEM I2C", "IP ADDRESS", "PIO RX DMA", "PIO TX DMA", "PWM COUNT",
+    "PWM DUTY", "SPI SPEED", "TOUCH", "USB VID", "USB PID", "USB", "VALID CPU", "TCP PORT",
+    "TCP REQUEST", "MAX CONNECTIONS", "WIFI STATUS", "TCPIP STATUS", "LCD320", "LCDPANEL",
+    "SYSTEM HEAP", "SYSTICK", "WRITEBUFF", "FONT ADDRESS", "FONT POINTER", "MODBUFF ADDRESS",
+    "MODBUFF", "PROGRAM", "BATTERY", "CHARGING", "PIN", "CALLTABLE", "FLASHTOP", "HEAPEND",
+};
+
 /* MM.INFO(name ...): the longest registered name that the tokens start
  * with. */
 static bas_value fun_info(bas_vm *vm, bas_args *a, void *ud)
@@ -84,8 +95,12 @@ static bas_value fun_info(bas_vm *vm, bas_args *a, void *ud)
         if (bas_args_match(a, vm->infos[i].name))
             best = i;
     }
-    if (best < 0)
+    if (best < 0) {
+        for (size_t i = 0; i < sizeof device_props / sizeof device_props[0]; i++)
+            if (bas_args_match(a, device_props[i]))
+                bas_raisef(vm, "MM.INFO(%s) needs PicoMite hardware", device_props[i]);
         bas_raise(vm, "Invalid syntax");
+    }
     bas_arg_words(a, vm->infos[best].name);
     return vm->infos[best].fn(vm, a, vm->infos[best].ud);
 }

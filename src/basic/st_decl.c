@@ -592,6 +592,18 @@ static int default_mode(bas_vm *vm, const tok *u)
     return u->k == TK_NAME && u->sub == 0 && u->x == bas_find_sym(vm, "MODE", 4);
 }
 
+static int is_nocheck(bas_vm *vm, const tok *t)
+{
+    return t->k == TK_NAME && t->sub == 0 && t->x == bas_find_sym(vm, "NOCHECK", 7);
+}
+
+/* OPTION DEFAULT COLOURS fc, bc (option_fw.c) */
+static int default_colours(bas_vm *vm, const tok *u)
+{
+    return u->k == TK_NAME && u->sub == 0 &&
+           (u->x == bas_find_sym(vm, "COLOURS", 7) || u->x == bas_find_sym(vm, "COLORS", 6));
+}
+
 static int st_option(bas_vm *vm, int pc)
 {
     int p = pc + 1;
@@ -610,7 +622,7 @@ static int st_option(bas_vm *vm, int pc)
         if (vm->host.console)
             vm->host.console(vm->host.ctx, where);
         return bas_skip_stmt(vm, p + 1);
-    } else if (bas_is_word(t, W_DEFAULT) && !default_mode(vm, t + 1)) {
+    } else if (bas_is_word(t, W_DEFAULT) && !default_mode(vm, t + 1) && !default_colours(vm, t + 1)) {
         const tok *u = &vm->toks[p + 1];
         int ty = type_word(u);
         if (!ty && !bas_is_word(u, W_NONE))
@@ -654,17 +666,27 @@ static int st_option(bas_vm *vm, int pc)
             bas_raise(vm, "Invalid syntax");
         p += 3;
     } else {
-        /* the options the core does not keep (the prompt's saved ones:
-         * LIST, CASE, TAB, ...) go to an embedder's command named OPTION */
+        /* the firmware's other names (option_fw.c), then the prompt's
+         * saved ones (LIST, CASE, TAB, ...): an embedder's command OPTION */
         int sy = bas_find_sym(vm, "OPTION", 6);
-        if (sy >= 0 && vm->syms[sy].ext_cmd >= 0) {
-            int end = p;
-            while (!bas_stmt_end(&vm->toks[end]))
-                end++;
-            bas_ext_command(vm, vm->syms[sy].ext_cmd, p, end);
+        int oc = sy >= 0 ? vm->syms[sy].ext_cmd : -1;
+        int end = p;
+        while (!bas_stmt_end(&vm->toks[end]))
+            end++;
+        if (is_nocheck(vm, t)) {
+            /* ON / OFF; anything else is ignored, as the firmware */
+            const tok *u = t + 1;
+            if (bas_is_kw(u, KW_ON) || bas_is_word(u, W_ON))
+                vm->opt_nocheck = 1;
+            else if (bas_is_word(u, W_OFF))
+                vm->opt_nocheck = 0;
             return end;
         }
-        bas_raise(vm, "Invalid syntax");
+        bas_option_fw(vm, p, end, oc >= 0);
+        if (oc < 0) /* bas_option_fw raised already; kept for safety */
+            bas_raise(vm, "Invalid Option");
+        bas_ext_command(vm, oc, p, end);
+        return end;
     }
     bas_expect_end(vm, p);
     return p;

@@ -370,7 +370,7 @@ static void slow_check(bas_vm *vm, int pc)
             vm->poll_at = vm->budget + 1;
     }
     vm->check_at = vm->poll_at;
-    if (vm->ticks_on && !vm->in_int) {
+    if (vm->ticks_on && !vm->in_int && !vm->opt_nocheck) {
         vm->stmt_pc = pc;
         /* the firmware checks again after the IRETURN statement, so a
          * second routine that is due runs before the program goes on */

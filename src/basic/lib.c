@@ -9,7 +9,7 @@ int bas_lib_register(bas_vm *vm)
         bas_lib_math_register(vm) || bas_lib_mathfn_register(vm) ||
         bas_lib_array_register(vm) || bas_lib_long_register(vm) || bas_lib_pins_register(vm) ||
         bas_lib_mem_register(vm) || bas_eval_register(vm) || bas_lib_struct_register(vm) ||
-        bas_lib_trace_register(vm))
+        bas_lib_trace_register(vm) || bas_lib_astro_register(vm))
         return -1;
     return 0;
 }

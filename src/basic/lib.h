@@ -14,6 +14,7 @@ int bas_lib_register(bas_vm *vm);
 
 int bas_lib_str_register(bas_vm *vm);
 int bas_lib_time_register(bas_vm *vm);
+int bas_lib_astro_register(bas_vm *vm); /* LOCATION (lib_astro.c) */
 int bas_lib_pins_register(bas_vm *vm);
 int bas_lib_mem_register(bas_vm *vm);   /* PEEK, POKE, MEMORY (lib_mem.c) */
 int bas_lib_struct_register(bas_vm *vm); /* STRUCT, STRUCT( (lib_struct.c) */

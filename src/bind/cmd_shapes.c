@@ -157,7 +157,29 @@ static void cmd_rbox(bas_vm *vm, bas_args *a, void *ud)
  * stops at a triangle whose six coordinates are all -1 */
 static void cmd_triangle(bas_vm *vm, bas_args *a, void *ud)
 {
-    gfx_state *gs = &((bind_ctx *)ud)->gfx;
+    bind_ctx *b = ud;
+    gfx_state *gs = &b->gfx;
+    if (bas_arg_word(a, "SAVE")) { /* TRIANGLE SAVE [#]n, x1, y1, x2, y2, x3, y3 */
+        if (bas_arg_count(a) != 7)
+            bas_error(vm, "Invalid syntax");
+        int n = (int)bas_arg_int(a, 0, 1, GFX_BLITS);
+        int p[6];
+        for (int i = 0; i < 6; i++)
+            p[i] = bind_arg_coord(a, i + 1);
+        gfx_status st = gfx_triangle_save(&b->blits, gs, n, p[0], p[1], p[2], p[3], p[4], p[5]);
+        if (st == GFX_ERR_SPRITE_IN_USE)
+            bas_error(vm, "Buffer in use");
+        bind_gfx_check(vm, st);
+        return;
+    }
+    if (bas_arg_word(a, "RESTORE")) { /* TRIANGLE RESTORE [#]n */
+        bas_arg_check(a, 1, 1);
+        gfx_status st = gfx_triangle_restore(&b->blits, gs, (int)bas_arg_int(a, 0, 1, GFX_BLITS));
+        if (st == GFX_ERR_BAD_BUFFER)
+            bas_error(vm, "Invalid buffer for restore");
+        bind_gfx_check(vm, st);
+        return;
+    }
     bas_arg_check(a, 6, 8);
     vec v[6], vc, vf;
     size_t n = SIZE_MAX;

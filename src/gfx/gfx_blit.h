@@ -16,6 +16,8 @@
 typedef struct gfx_blit_buf {
     int w, h;
     uint8_t *p; /* NULL: not in use */
+    bool tri;   /* TRIANGLE SAVE's pixels (w = h = 0: BLIT WRITE draws
+                   nothing), tri_save.c's own record */
 } gfx_blit_buf;
 
 typedef struct gfx_blits {
@@ -40,6 +42,16 @@ gfx_status gfx_blit_close(gfx_blits *bl, int n);
 /* Puts a malloc'd w x h image into empty buffer n (BLIT LOAD). */
 void gfx_blit_install(gfx_blits *bl, int n, int w, int h, uint8_t *p);
 
+/* TRIANGLE SAVE n, x1, y1, x2, y2, x3, y3: keeps the stored values of the
+ * write target's pixels that TRIANGLE's fill covers (collinear corners:
+ * the line between the top and bottom ones), clipped to the target, in
+ * buffer n. GFX_ERR_SPRITE_IN_USE when n holds anything, GFX_ERR_RANGE
+ * for n outside 1..64. TRIANGLE RESTORE n puts them back on the write
+ * target and frees n: GFX_ERR_SPRITE_NOT_IN_USE when empty,
+ * GFX_ERR_BAD_BUFFER when n is not a TRIANGLE SAVE buffer. */
+gfx_status gfx_triangle_save(gfx_blits *bl, gfx_state *gs, int n, int x1, int y1,
+                             int x2, int y2, int x3, int y3);
+gfx_status gfx_triangle_restore(gfx_blits *bl, gfx_state *gs, int n);
 /* BLIT RESIZE from, to, sx, sy, sw, sh, dx, dy, dw, dh, skip: nearest
  * neighbour in the firmware's 16.16 fixed point (source column of
  * destination x: the running sum of (sw << 16) / dw from

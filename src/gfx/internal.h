@@ -121,6 +121,14 @@ uint32_t gfx_fmt_read(gfx_fmt fmt, gfx_ink v);
 /* The colour the screen shows for a stored pixel (gfx_composite_rgb). */
 uint32_t gfx_fmt_show(gfx_fmt fmt, gfx_ink v, const uint8_t pal16[16][3]);
 
+/* TRIANGLE's fill spans (shapes.c): the firmware's edge walk over the
+ * three corners; row(ctx, y, lo, hi) for each row 0..surf_h-1 the
+ * triangle covers (lo, hi not clipped). -1 when out of memory. */
+int gfx_tri_spans(const ray_alloc *mem, int surf_h, long long a0, long long b0,
+                  long long a1, long long b1, long long a2, long long b2,
+                  void (*row)(void *ctx, long long y, long long lo, long long hi),
+                  void *ctx);
+
 /* Font access (text.c). */
 typedef struct gfx_font_info {
     int w, h, first, count;

@@ -163,6 +163,62 @@ static void edge(spans *sp, long long x1, long long y1, long long x2,
     }
 }
 
+int gfx_tri_spans(const ray_alloc *mem, int surf_h, long long a0, long long b0,
+                  long long a1, long long b1, long long a2, long long b2,
+                  void (*row)(void *ctx, long long y, long long lo, long long hi),
+                  void *ctx)
+{
+#define SWAP_PT(a, b, p, q)                                                    \
+    do {                                                                       \
+        long long t_ = a;                                                      \
+        a = b;                                                                 \
+        b = t_;                                                                \
+        t_ = p;                                                                \
+        p = q;                                                                 \
+        q = t_;                                                                \
+    } while (0)
+    if (b0 > b2)
+        SWAP_PT(b0, b2, a0, a2);
+    if (b0 > b1)
+        SWAP_PT(b0, b1, a0, a1);
+    if (b1 > b2)
+        SWAP_PT(b1, b2, a1, a2);
+#undef SWAP_PT
+    long long ymin = b0 < 0 ? 0 : b0, ymax = b2 >= surf_h ? surf_h - 1 : b2;
+    if (ymin >= surf_h || ymax < 0)
+        return 0;
+    spans sp;
+    sp.y0 = ymin;
+    sp.n = ymax - ymin + 1;
+    sp.lo = mem->alloc(mem->ctx, (size_t)sp.n * 2 * sizeof(long long));
+    if (!sp.lo)
+        return -1;
+    sp.hi = sp.lo + sp.n;
+    for (long long i = 0; i < sp.n; i++) {
+        sp.lo[i] = LLONG_MAX;
+        sp.hi[i] = LLONG_MIN;
+    }
+    edge(&sp, a0, b0, a1, b1, surf_h);
+    edge(&sp, a1, b1, a2, b2, surf_h);
+    edge(&sp, a2, b2, a0, b0, surf_h);
+    for (long long i = 0; i < sp.n; i++)
+        if (sp.hi[i] >= sp.lo[i])
+            row(ctx, sp.y0 + i, sp.lo[i], sp.hi[i]);
+    mem->release(mem->ctx, sp.lo);
+    return 0;
+}
+
+typedef struct fill_ctx {
+    const gfx_surf *s;
+    gfx_ink v;
+} fill_ctx;
+
+static void fill_row(void *ctx, long long y, long long lo, long long hi)
+{
+    fill_ctx *f = ctx;
+    gfx_fw_rect(f->s, lo, y, hi, y, f->v);
+}
+
 static long long lim(int v)
 {
     return v > 1000000000 ? 1000000000 : v < -1000000000 ? -1000000000 : v;
@@ -198,35 +254,9 @@ gfx_status gfx_triangle(gfx_state *gs, int ix0, int iy0, int ix1, int iy1,
         return GFX_OK;
     }
     if (fill >= 0) {
-        long long a0 = x0, b0 = y0, a1 = x1, b1 = y1, a2 = x2, b2 = y2;
-        if (b0 > b2)
-            SWAP_PT(b0, b2, a0, a2);
-        if (b0 > b1)
-            SWAP_PT(b0, b1, a0, a1);
-        if (b1 > b2)
-            SWAP_PT(b1, b2, a1, a2);
-        long long ymin = b0 < 0 ? 0 : b0, ymax = b2 >= s.h ? s.h - 1 : b2;
-        if (ymin < s.h && ymax >= 0) {
-            spans sp;
-            sp.y0 = ymin;
-            sp.n = ymax - ymin + 1;
-            sp.lo = gs->mem.alloc(gs->mem.ctx, (size_t)sp.n * 2 * sizeof(long long));
-            if (!sp.lo)
-                return GFX_ERR_NO_MEMORY;
-            sp.hi = sp.lo + sp.n;
-            for (long long i = 0; i < sp.n; i++) {
-                sp.lo[i] = LLONG_MAX;
-                sp.hi[i] = LLONG_MIN;
-            }
-            edge(&sp, a0, b0, a1, b1, s.h);
-            edge(&sp, a1, b1, a2, b2, s.h);
-            edge(&sp, a2, b2, a0, b0, s.h);
-            gfx_ink vf = gfx_surf_colour(&s, fill);
-            for (long long i = 0; i < sp.n; i++)
-                if (sp.hi[i] >= sp.lo[i])
-                    gfx_fw_rect(&s, sp.lo[i], sp.y0 + i, sp.hi[i], sp.y0 + i, vf);
-            gs->mem.release(gs->mem.ctx, sp.lo);
-        }
+        fill_ctx fc = {&s, gfx_surf_colour(&s, fill)};
+        if (gfx_tri_spans(&gs->mem, s.h, x0, y0, x1, y1, x2, y2, fill_row, &fc))
+            return GFX_ERR_NO_MEMORY;
     }
 #undef SWAP_PT
     gfx_fw_drawline1(&s, x0, y0, x1, y1, vc);

@@ -110,11 +110,25 @@ static void cmd_camera(bas_vm *vm, bas_args *a, void *ud)
     bas_error(vm, "CAMERA needs PicoMite hardware (an OV7670 camera module)");
 }
 
+/* REFRESH (the non-VGA builds): writes the buffered screen of the
+ * monochrome panels (N5110, SSD1306, ST7920) under OPTION AUTOREFRESH OFF.
+ * The LCD editions here are colour panels the firmware draws on at once,
+ * where its Display_Refresh returns without doing anything, and so does
+ * REFRESH here (its arguments are not read, as the firmware's). The VGA
+ * and HDMI builds have no such command. */
+static void cmd_refresh(bas_vm *vm, bas_args *a, void *ud)
+{
+    (void)a;
+    if (ctx(ud)->gfx.edition != GFX_ED_LCD)
+        bas_error(vm, "Unknown command");
+}
+
 int bind_display_register(bind_ctx *b, bas_vm *vm)
 {
     if (bas_add_command(vm, "MODE", cmd_mode, b) ||
         bas_add_command(vm, "RESOLUTION", cmd_resolution, b) ||
         bas_add_command(vm, "CAMERA", cmd_camera, b) ||
+        bas_add_command(vm, "REFRESH", cmd_refresh, b) ||
         bas_add_function(vm, "MM.DEVICE$", fun_device, b, BAS_FN_BARE) ||
         bas_add_info(vm, "DEVICE", fun_device, b))
         return -1;

@@ -38,6 +38,11 @@ typedef struct bmp_hdr {
     size_t row;
     uint32_t pal[256];
     const uint8_t *rle; /* RLE: w x h palette indexes, file line order */
+    /* 16 bits: each field's mask, shift and largest value (max 1 for an
+     * empty mask, whose field is then 0) */
+    uint32_t mask[3];
+    int shift[3];
+    uint32_t max[3];
 } bmp_hdr;
 
 /* The firmware's checks of the header, in its order; NULL or its text. */
@@ -66,8 +71,35 @@ static const char *bmp_parse(const uint8_t *d, size_t n, bmp_hdr *b)
         return "Unsupported compression format";
     if (bpp != 1 && bpp != 4 && bpp != 8 && bpp != 16 && bpp != 24)
         return "Unsupported bit depth";
-    if (bpp == 16)
-        return "LOAD BMP of 16-bit files is not supported yet";
+    if (bpp == 16) {
+        /* RGB555 unless BI_BITFIELDS masks follow the info header before
+         * the pixels (the firmware reads them there even after a V4 or
+         * V5 header, which holds masks of its own) */
+        static const uint32_t dflt[3] = {0x7C00, 0x03E0, 0x001F};
+        size_t at = 14 + (size_t)isz;
+        for (int i = 0; i < 3; i++)
+            b->mask[i] = dflt[i];
+        if (comp == 3 && at + 12 <= off) {
+            if (at + 12 > n)
+                return "Failed to read bitfield masks";
+            for (int i = 0; i < 3; i++)
+                b->mask[i] = rd32(d + at + 4 * (size_t)i);
+        }
+        for (int i = 0; i < 3; i++) { /* the lowest run of set bits */
+            uint32_t m = b->mask[i];
+            int sh = 0, bits = 0;
+            while (m && !(m & 1)) {
+                m >>= 1;
+                sh++;
+            }
+            while (m & 1) {
+                m >>= 1;
+                bits++;
+            }
+            b->shift[i] = sh;
+            b->max[i] = bits ? (1u << bits) - 1 : 1;
+        }
+    }
     b->d = d;
     b->n = n;
     b->off = off;
@@ -75,7 +107,7 @@ static const char *bmp_parse(const uint8_t *d, size_t n, bmp_hdr *b)
     b->hs = hs;
     b->h = h;
     b->bpp = bpp;
-    b->comp = comp;
+    b->comp = comp == 3 ? 0 : comp; /* BI_BITFIELDS rows are plain */
     b->rle = NULL;
     memset(b->pal, 0, sizeof b->pal);
     if (bpp <= 8) {
@@ -113,6 +145,12 @@ static uint32_t bmp_pixel(const bmp_hdr *b, const uint8_t *p, int32_t ix)
         return (uint32_t)p[ix * 3 + 2] << 16 | (uint32_t)p[ix * 3 + 1] << 8 | p[ix * 3];
     if (b->bpp == 8)
         return b->pal[p[ix]];
+    if (b->bpp == 16) { /* each field scaled to 0..255, kept to 8 bits */
+        uint32_t v = (uint32_t)p[ix * 2] | (uint32_t)p[ix * 2 + 1] << 8, rgb = 0;
+        for (int i = 0; i < 3; i++)
+            rgb = rgb << 8 | (uint8_t)(((v & b->mask[i]) >> b->shift[i]) * 255u / b->max[i]);
+        return rgb;
+    }
     if (b->bpp == 4)
         return b->pal[(p[ix / 2] >> (ix & 1 ? 0 : 4)) & 15];
     return b->pal[(p[ix / 8] >> (7 - ix % 8)) & 1];

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""LOAD BMP: BMP files of 1, 4, 8 and 24 bits (bottom-up and top-down, odd
+"""LOAD BMP: BMP files of 1, 4, 8, 16 and 24 bits (bottom-up and top-down, odd
 widths, short palettes) built here from the BMP format are loaded in MODE 2
 (and one in MODE 1)
 at positions on and across the screen's edges, some cropped with xr, yr;
@@ -104,6 +104,49 @@ def rle(pixels, bpp, delta_row=None):
     return hdr + info + palb + bytes(data), pal[0]
 
 
+def bmp16(words, comp, masks, isz=40, room=True):
+    """A 16-bit file of the pixel words (rows top first, bottom-up in the
+    file). comp 3 with room: the three masks follow the info header
+    (before the pixels); a V4/V5 header (isz 108/124) holds masks of its
+    own at 54.. which the firmware does not read."""
+    h, w = len(words), len(words[0])
+    row = (16 * w + 31) // 32 * 4
+    data = b""
+    for r in words[::-1]:
+        line = bytearray(row)
+        for x, v in enumerate(r):
+            line[2 * x:2 * x + 2] = struct.pack("<H", v)
+        data += bytes(line)
+    extra = b"\0" * (isz - 40)
+    if isz > 40:  # the V4 header's own masks: blue-only, to be ignored
+        extra = struct.pack("<IIII", 0, 0, 0x1F, 0) + b"\0" * (isz - 56)
+    after = struct.pack("<III", *masks) if comp == 3 and room else b""
+    off = 14 + isz + len(after)
+    hdr = b"BM" + struct.pack("<IHHI", off + len(data), 0, 0, off)
+    info = struct.pack("<IiiHHIIiiII", isz, w, h, 1, 16, comp, len(data),
+                       2835, 2835, 0, 0)
+    return hdr + info + extra + after + data
+
+
+def decode16(v, masks):
+    """The model: each field's lowest run of mask bits, scaled to 0..255
+    by value * 255 // (2^bits - 1) (an empty mask gives 0), kept to 8
+    bits."""
+    out = 0
+    for m in masks:
+        shift = bits = 0
+        mm = m
+        while mm and not mm & 1:
+            mm >>= 1
+            shift += 1
+        while mm & 1:
+            mm >>= 1
+            bits += 1
+        mx = (1 << bits) - 1 if bits else 1
+        out = out << 8 | (((v & m) >> shift) * 255 // mx) & 255
+    return out
+
+
 def two(seed):
     """An image of two colours (for 1-bit files)."""
     return lambda w, h: [[COLOURS[[1, 7][(x // 3 + y // 2 + seed) % 2]] for x in range(w)]
@@ -134,6 +177,9 @@ ERRORS = [
     ("rle", b"BM" + struct.pack("<IHHI", 0, 0, 0, 54) +
      struct.pack("<IiiHHIIiiII", 40, 5, 10, 1, 24, 1, 0, 0, 0, 0, 0),
      "RLE8 compression requires 8-bit color"),
+    ("masks", b"BM" + struct.pack("<IHHI", 0, 0, 0, 66) +
+     struct.pack("<IiiHHIIiiII", 40, 5, 10, 1, 16, 3, 0, 0, 0, 0, 0) + b"\0" * 6,
+     "Failed to read bitfield masks"),
 ]
 
 
@@ -153,6 +199,27 @@ def main():
                     sx, sy = ix - xr + x, iy - yr + y
                     if 0 <= sx < W and 0 <= sy < H:
                         screen[sy][sx] = fwdraw.rgb121(px[iy][ix])
+        # 16 bits: RGB555 by default, BI_BITFIELDS masks after the header
+        # (565, 444), a V4 header whose own masks are not read, a
+        # BI_BITFIELDS file without room for masks (555), all words
+        R555, R565 = (0x7C00, 0x03E0, 0x001F), (0xF800, 0x07E0, 0x001F)
+        for name, w, h, x, y, comp, masks, isz, room, eff in [
+                ("w555", 19, 13, 3, 40, 0, R555, 40, True, R555),
+                ("w565", 22, 9, 290, 100, 3, R565, 40, True, R565),
+                ("w444", 16, 16, 120, 230, 3, (0x0F00, 0x00F0, 0x000F), 40, True,
+                 (0x0F00, 0x00F0, 0x000F)),
+                ("wv4", 11, 12, 250, 5, 3, R565, 108, True, R565),
+                ("wnr", 13, 7, -4, 120, 3, R565, 40, False, R555)]:
+            words = [[(ix * 2731 + iy * 977 + w * 13) & 0xFFFF for ix in range(w)]
+                     for iy in range(h)]
+            with open(os.path.join(d, name + ".bmp"), "wb") as f:
+                f.write(bmp16(words, comp, masks, isz, room))
+            lines.append('LOAD BMP "%s", %d, %d' % (name, x, y))
+            for iy in range(h):
+                for ix in range(w):
+                    sx, sy = ix + x, iy + y
+                    if 0 <= sx < W and 0 <= sy < H:
+                        screen[sy][sx] = fwdraw.rgb121(decode16(words[iy][ix], eff))
         # RLE8 and RLE4: runs, absolute runs, a delta (its pixels keep
         # palette index 0), clipped at the right edge
         for name, bpp, w, h, seed, x, y, dr in [("r8", 8, 29, 15, 4, 20, 150, None),

@@ -1,0 +1,2 @@
+' REFRESH is not a command of the VGA (and HDMI) build
+REFRESH

@@ -119,7 +119,7 @@ def breakout(d):
     reaches_600(d, "Breakout.bas", keys)
     # The ball leaves the paddle upwards into eight full-width rows of
     # bricks (the program's map), so by the time Q quits at least one
-    # brick (1 point each) is gone, and no life can be lost that soon.
+    # brick (1 point each) is gone.
     out, rep = run(d, "Breakout.bas", keys + " 20:Q", tag="quit")
     check("Thanks for playing!" in out, "quit: no 'Thanks for playing!'")
     s = final_score(out)

@@ -295,8 +295,6 @@ int bind_load_image(bind_ctx *b, bas_vm *vm, bas_args *a)
     int dither = (int)bind_arg_int_or(a, 3, -1, 7, -1);
     if (dither == 3 || dither == 7)
         bas_error(vm, "RGB565 dithering not yet supported");
-    if (dither != -1)
-        bas_error(vm, "LOAD BMP dithering is not supported yet");
     int xr = (int)bind_arg_int_or(a, 4, 0, 1919, 0);
     int yr = (int)bind_arg_int_or(a, 5, 0, 1079, 0);
     FILE *f = bind_file_open(b, name, len, "r", ".bmp");
@@ -305,7 +303,7 @@ int bind_load_image(bind_ctx *b, bas_vm *vm, bas_args *a)
     fclose(f);
     if (!d)
         bas_error(vm, "Not enough memory");
-    const char *msg = gfx_bmp_load(&b->gfx, d, n, x, y, xr, yr);
+    const char *msg = gfx_bmp_load_dither(&b->gfx, d, n, x, y, dither, xr, yr);
     free(d);
     if (msg)
         bas_error(vm, "%s", msg);

@@ -13,7 +13,7 @@ target_sources(raymite_gfx PRIVATE tilemap.c draw3d.c blit_mem.c)
 # issue 13: FRAME's character cells
 target_sources(raymite_gfx PRIVATE frame.c fb_lcd.c)
 # issue 13: TRIANGLE SAVE / RESTORE
-target_sources(raymite_gfx PRIVATE tri_save.c)
+target_sources(raymite_gfx PRIVATE tri_save.c dither.c)
 target_include_directories(raymite_gfx PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                               ${CMAKE_CURRENT_SOURCE_DIR}/../../include)
 target_link_libraries(raymite_gfx PUBLIC m PRIVATE raymite_warnings)

@@ -2,6 +2,7 @@
  * 24-bit BMP files drawn as the firmware draws them, each colour through
  * the mode's rule. */
 #include "gfx_bmp.h"
+#include "gfx_dither.h"
 #include "internal.h"
 
 #include <string.h>
@@ -159,6 +160,12 @@ static uint32_t bmp_pixel(const bmp_hdr *b, const uint8_t *p, int32_t ix)
 const char *gfx_bmp_load(gfx_state *gs, const uint8_t *d, size_t n, int x, int y,
                          int xr, int yr)
 {
+    return gfx_bmp_load_dither(gs, d, n, x, y, -1, xr, yr);
+}
+
+const char *gfx_bmp_load_dither(gfx_state *gs, const uint8_t *d, size_t n, int x, int y,
+                                int dither, int xr, int yr)
+{
     bmp_hdr b;
     const char *msg = bmp_parse(d, n, &b);
     if (msg)
@@ -179,6 +186,18 @@ const char *gfx_bmp_load(gfx_state *gs, const uint8_t *d, size_t n, int x, int y
         }
         b.rle = idx;
     }
+    gfx_dither dt;
+    uint32_t *line = NULL;
+    if (dither >= 0) {
+        line = gs->mem.alloc(gs->mem.ctx, (size_t)b.w * sizeof *line);
+        if (!line || gfx_dither_init(&dt, &gs->mem, dither, b.w)) {
+            if (line)
+                gs->mem.release(gs->mem.ctx, line);
+            if (idx)
+                gs->mem.release(gs->mem.ctx, idx);
+            return "BMP: Failed to allocate error buffers";
+        }
+    }
     gfx_surf s = gfx_surf_target(gs);
     for (long long iy = 0; iy < b.h; iy++) {
         const uint8_t *p = bmp_row(&b, iy);
@@ -187,12 +206,27 @@ const char *gfx_bmp_load(gfx_state *gs, const uint8_t *d, size_t n, int x, int y
         long long sy = iy - yr + y;
         if (iy < yr || sy < 0 || sy >= s.h)
             continue;
+        if (line) { /* the whole row is dithered, cropped or not */
+            for (int32_t ix = 0; ix < b.w; ix++)
+                line[ix] = bmp_pixel(&b, p, ix);
+            gfx_dither_row(&dt, line);
+            for (int32_t ix = xr; ix < b.w; ix++) {
+                long long sx = (long long)ix - xr + x;
+                if (sx >= 0 && sx < s.w)
+                    gfx_surf_put(&s, (int)sx, (int)sy, ink(&s, line[ix]));
+            }
+            continue;
+        }
         for (int32_t ix = xr; ix < b.w; ix++) {
             long long sx = (long long)ix - xr + x;
             if (sx < 0 || sx >= s.w)
                 continue;
             gfx_surf_put(&s, (int)sx, (int)sy, ink(&s, bmp_pixel(&b, p, ix)));
         }
+    }
+    if (line) {
+        gfx_dither_free(&dt);
+        gs->mem.release(gs->mem.ctx, line);
     }
     if (idx)
         gs->mem.release(gs->mem.ctx, idx);

@@ -32,6 +32,11 @@ size_t gfx_bmp_save(const gfx_state *gs, int x, int y, int w, int h, uint8_t *ou
  * file cut short draws the rows it has. */
 const char *gfx_bmp_load(gfx_state *gs, const uint8_t *d, size_t n, int x, int y,
                          int xr, int yr);
+/* The same with LOAD BMP's dither mode: -1 none, 0-2 / 4-6 (gfx_dither.h;
+ * the caller refuses 3 and 7): each row drawn is dithered whole, top row
+ * first (rows cropped or off the screen are not, as the firmware's). */
+const char *gfx_bmp_load_dither(gfx_state *gs, const uint8_t *d, size_t n, int x, int y,
+                                int dither, int xr, int yr);
 
 /* The RLE8 (rle4 false) or RLE4 pixel data of a BMP file d (n bytes, the
  * data from offset off) as w x h palette indexes into idx, file line 0

@@ -147,6 +147,56 @@ def decode16(v, masks):
     return out
 
 
+def tdiv(a, b):
+    """C's integer division (towards zero)"""
+    q = abs(a) // b
+    return q if a >= 0 else -q
+
+
+def dither(rows, mode):
+    """The model of LOAD BMP's dither modes, rows top first (every row is
+    drawn here): Floyd-Steinberg (mode 0-2) or Atkinson (4-6) to RGB121,
+    RGB222 or RGB332; the firmware clears the two rows below before each
+    row, so Atkinson's share two rows down is lost."""
+    method, fmt = mode >> 2, mode & 3
+    w = len(rows[0])
+
+    def q(v, steps):
+        return (v * steps + 127) // 255 * 255 // steps
+
+    def quant(c):
+        r, g, b = c
+        if fmt == 0:
+            return (255 if r >= 128 else 0, (g * 3 + 127) // 255 * 85, 255 if b >= 128 else 0)
+        if fmt == 1:
+            return tuple((v * 3 + 127) // 255 * 85 for v in c)
+        return (q(r, 7), q(g, 7), q(b, 3))
+    cur = [[0, 0, 0] for _ in range(w)]
+    out = []
+    for row in rows:
+        nxt = [[0, 0, 0] for _ in range(w)]
+        res = []
+        for x, c in enumerate(row):
+            old = [min(255, max(0, (c >> (16 - 8 * k) & 255) + cur[x][k])) for k in range(3)]
+            new = quant(old)
+            err = [old[k] - new[k] for k in range(3)]
+            if method == 0:
+                share = [(cur, x + 1, 7), (nxt, x - 1, 3), (nxt, x, 5), (nxt, x + 1, 1)]
+                den = 16
+            else:
+                share = [(cur, x + 1, 1), (cur, x + 2, 1), (nxt, x - 1, 1), (nxt, x, 1),
+                         (nxt, x + 1, 1)]
+                den = 8
+            for buf, xx, num in share:
+                if 0 <= xx < w:
+                    for k in range(3):
+                        buf[xx][k] += tdiv(err[k] * num, den)
+            res.append(new[0] << 16 | new[1] << 8 | new[2])
+        out.append(res)
+        cur = nxt
+    return out
+
+
 def two(seed):
     """An image of two colours (for 1-bit files)."""
     return lambda w, h: [[COLOURS[[1, 7][(x // 3 + y // 2 + seed) % 2]] for x in range(w)]
@@ -220,6 +270,27 @@ def main():
                     sx, sy = ix + x, iy + y
                     if 0 <= sx < W and 0 <= sy < H:
                         screen[sy][sx] = fwdraw.rgb121(decode16(words[iy][ix], eff))
+        # dithering: a smooth 24-bit gradient, each mode, one cropped
+        for name, w, h, x, y, mode in [("d0", 30, 14, 10, 60, 0), ("d1", 25, 10, 50, 60, 1),
+                                       ("d2", 21, 12, 90, 60, 2), ("d4", 30, 14, 10, 80, 4),
+                                       ("d5", 25, 10, 50, 80, 5), ("d6", 21, 12, 90, 80, 6)]:
+            px = [[(ix * 255 // w) << 16 | (iy * 255 // h) << 8 | ((ix + iy) * 9 % 256)
+                   for ix in range(w)] for iy in range(h)]
+            with open(os.path.join(d, name + ".bmp"), "wb") as f:
+                f.write(bmp(px, 24))
+            lines.append('LOAD BMP "%s", %d, %d, %d' % (name, x, y, mode))
+            for iy, row in enumerate(dither(px, mode)):
+                for ix, c in enumerate(row):
+                    screen[y + iy][x + ix] = fwdraw.rgb121(c)
+        # cropped (xr 5: the row is still dithered from its first pixel;
+        # yr 3: the first rows are not dithered at all) and off the top
+        px = [[(ix * 37 + iy * 11) % 256 * 0x010101 for ix in range(19)] for iy in range(11)]
+        with open(os.path.join(d, "dc.bmp"), "wb") as f:
+            f.write(bmp(px, 24))
+        lines.append('LOAD BMP "dc", 140, -2, 4, 5, 3')
+        for iy, row in enumerate(dither(px[3 + 2:], 4)):
+            for ix, c in enumerate(row[5:]):
+                screen[iy][140 + ix] = fwdraw.rgb121(c)
         # RLE8 and RLE4: runs, absolute runs, a delta (its pixels keep
         # palette index 0), clipped at the right edge
         for name, bpp, w, h, seed, x, y, dr in [("r8", 8, 29, 15, 4, 20, 150, None),

@@ -146,6 +146,12 @@ void bind_program_start(bind_ctx *b)
 
 void bind_program_end(bind_ctx *b)
 {
+    bind_program_stopped(b);
+    ray_shutdown(&b->ray);
+}
+
+void bind_program_stopped(bind_ctx *b)
+{
     bind_files_close_all(b); /* nothing a program wrote is lost */
     audio_reset(b, false); /* the sound stops with the program */
     gfx_fb_close_all(&b->gfx);
@@ -155,7 +161,6 @@ void bind_program_end(bind_ctx *b)
     gfx_frame_close(&b->frame); /* CloseAllFiles closes the frame too */
     b->merge_on = false;        /* END stops a continuous MERGE */
     gfx_blits_reset(&b->blits);
-    ray_shutdown(&b->ray);
 }
 
 void bind_print(bind_ctx *b, const char *text, size_t len)

@@ -149,6 +149,13 @@ int bind_set_program_text(bind_ctx *b, const char *text, size_t len, const char 
  * unchanged), sprite buffers freed, the raycaster closed. */
 void bind_program_end(bind_ctx *b);
 
+/* A run at the prompt stopped by an error or a break: as bind_program_end
+ * but the RAY engine is kept, as the firmware keeps it until END, RUN, NEW
+ * or LOAD (its CloseAllFiles), so the prompt can read RAY() and CONTINUE
+ * goes on with the map and camera. The engine fetches sprite images at
+ * each render, so the sprite buffers closed here leave nothing dangling. */
+void bind_program_stopped(bind_ctx *b);
+
 /* Screen PRINT: the interpreter's PRINT bytes drawn on the screen console
  * of the current write target ("\n" starts a new line at column 0). */
 void bind_print(bind_ctx *b, const char *text, size_t len);

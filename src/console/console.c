@@ -53,9 +53,20 @@ static void con_error(console *c, const char *msg)
 /* Fresh state for a new or replaced program: variables gone, the program
  * loaded (without running it, its errors unreported until RUN) so that
  * typed lines can call its SUBs. */
+/* The end of a run: a stop by an error or a break keeps the RAY engine
+ * (bind_program_stopped), END and the end of the program close it. */
+static void run_ended(console *c, bas_status st)
+{
+    if (st == BAS_ERROR || st == BAS_BREAK)
+        bind_program_stopped(c->cfg.bind);
+    else
+        bind_program_end(c->cfg.bind);
+}
+
 void con_fresh(console *c)
 {
     bas_vm *vm = c->cfg.vm;
+    bind_program_end(c->cfg.bind); /* NEW, LOAD: the firmware's ClearRuntime */
     c->cfg.host->mute_errors = 1;
     bas_use_library(vm, 0); /* the library's code runs at RUN only */
     bas_load(vm, "", 0, NULL);
@@ -75,7 +86,7 @@ bas_status con_run_program(console *c)
     if (st == BAS_OK)
         st = bas_run(vm);
     c->running = 0;
-    bind_program_end(c->cfg.bind);
+    run_ended(c, st);
     return st;
 }
 
@@ -95,7 +106,7 @@ static bas_status autorun_program(console *c)
     c->running = 1;
     st = bas_run(vm);
     c->running = 0;
-    bind_program_end(c->cfg.bind);
+    run_ended(c, st);
     return st;
 }
 
@@ -546,7 +557,7 @@ static int kept_stop(void *ctx, bas_status why)
     const int was_running = c->running;
     c->running = 0;
     if (was_running)
-        bind_program_end(c->cfg.bind); /* as when a run stops at its top level */
+        run_ended(c, why); /* as when a run stops at its top level */
     plat_clear_break(c->cfg.plat);
     after(c, why); /* END cmd$ */
     for (;;) {
@@ -627,7 +638,7 @@ int console_run(const console_cfg *cfg)
             c->running = 1;
             bas_status st = bas_continue(c->cfg.vm);
             c->running = 0;
-            bind_program_end(c->cfg.bind);
+            run_ended(c, st);
             after(c, st);
         }
     }

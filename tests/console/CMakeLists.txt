@@ -57,3 +57,7 @@ set_tests_properties(console.noecho PROPERTIES TIMEOUT 60)
 add_test(NAME console.edit_scroll COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/edit_scroll.sh
                                           $<TARGET_FILE:raymite> ${CMAKE_CURRENT_BINARY_DIR}/out)
 set_tests_properties(console.edit_scroll PROPERTIES TIMEOUT 90 SKIP_RETURN_CODE 77)
+
+add_test(NAME console.ray_cycle COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/ray_cycle.sh
+                                        $<TARGET_FILE:raymite> ${CMAKE_CURRENT_BINARY_DIR}/out)
+set_tests_properties(console.ray_cycle PROPERTIES TIMEOUT 90 SKIP_RETURN_CODE 77)

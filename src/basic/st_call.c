@@ -467,6 +467,14 @@ int bas_st_name(bas_vm *vm, int pc)
                 bas_call_sub(vm, subi, p + 1, rp);
                 return rp + 1;
             }
+            /* `name(args);`: the firmware's argument splitter ends a
+             * bracketed list at its ')' and ignores what follows (sptools'
+             * tests write a stray ';' there) */
+            if (vm->toks[rp + 1].k == TK_SEMI) {
+                end = stmt_end_pc(vm, rp + 1);
+                bas_call_sub(vm, subi, p + 1, rp);
+                return end;
+            }
         }
         end = stmt_end_pc(vm, p);
         bas_call_sub(vm, subi, p, end);

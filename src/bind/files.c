@@ -216,6 +216,13 @@ int bind_files_set_drives(bind_ctx *b, const char *prog_path, const char *dir_a,
         } /* else A: has no folder: using it says so */
     }
     b->fs.cur = 1;
+    /* a program inside a B: given with --drive starts in its own folder, as
+     * after CHDIR there and RUN: its includes and data files are beside it */
+    size_t pd = strlen(b->prog_dir);
+    if (dir_b && pd > 4 && pd - 3 <= FS_NAME_MAX) {
+        memcpy(b->fs.cwd[1], b->prog_dir + 2, pd - 3);
+        b->fs.cwd[1][pd - 3] = 0;
+    }
     b->current[0] = 0;
     if (prog_path && !r) { /* MM.INFO$(CURRENT): the program's name on B: */
         char *hp = realpath(prog_path, NULL);

@@ -13,6 +13,10 @@ add_test(NAME files.ctrl_c COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/ctrl_c.sh)
 set_tests_properties(files.ctrl_c PROPERTIES ENVIRONMENT
   "RAYMITE=$<TARGET_FILE:raymite>;OUT=${CMAKE_CURRENT_BINARY_DIR}/out")
 
+add_test(NAME files.prog_in_drive COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/prog_in_drive.sh)
+set_tests_properties(files.prog_in_drive PROPERTIES ENVIRONMENT
+  "RAYMITE=$<TARGET_FILE:raymite>;OUT=${CMAKE_CURRENT_BINARY_DIR}/out")
+
 add_test(NAME files.highscore COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/highscore.sh)
 set_tests_properties(files.highscore PROPERTIES ENVIRONMENT
   "RAYMITE=$<TARGET_FILE:raymite>;OUT=${CMAKE_CURRENT_BINARY_DIR}/out;EXAMPLES=${CMAKE_SOURCE_DIR}/examples")

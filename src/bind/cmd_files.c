@@ -619,6 +619,29 @@ static bas_value info_current(bas_vm *vm, bas_args *a, void *ud)
     return bas_string(b->current, strlen(b->current));
 }
 
+/* MM.INFO$(MODIFIED f$): "YYYY-MM-DD HH:MM:SS" of the last change, local
+ * time, seconds rounded down to even as FAT and the firmware's littlefs
+ * attribute keep them; "" when there is no such file (or f$ is a root) */
+static bas_value info_modified(bas_vm *vm, bas_args *a, void *ud)
+{
+    (void)vm;
+    bind_ctx *b = ctx(ud);
+    size_t len;
+    const char *s = bas_arg_str(a, 0, &len);
+    fs_path p;
+    parse_or_fail(b, s, len, &p);
+    fs_info st;
+    if (p.rel[1] == 0 || fs_stat(&b->fs, &p, &st) != FS_OK)
+        return bas_string("", 0);
+    time_t tt = (time_t)st.mtime;
+    struct tm tm;
+    localtime_r(&tt, &tm);
+    char out[48];
+    int n = snprintf(out, sizeof out, "%04d-%02d-%02d %02d:%02d:%02d", tm.tm_year + 1900,
+                     tm.tm_mon + 1, tm.tm_mday, tm.tm_hour, tm.tm_min, tm.tm_sec & ~1);
+    return bas_string(out, (size_t)n);
+}
+
 /* MM.INFO$(SDCARD): B: is the card; the firmware says "Ready" or, when
  * it cannot be used, "Not present" (the manual's upper-case list is not
  * what 6.03 returns) */
@@ -643,7 +666,8 @@ int bind_files_register(bind_ctx *b, bas_vm *vm)
         bas_add_info(vm, "DRIVE", info_drive, b) ||
         bas_add_info(vm, "CURRENT", info_current, b) ||
         bas_add_info(vm, "PATH", info_path, b) ||
-        bas_add_info(vm, "SDCARD", info_sdcard, b))
+        bas_add_info(vm, "SDCARD", info_sdcard, b) ||
+        bas_add_info(vm, "MODIFIED", info_modified, b))
         return -1;
     if (bas_add_command(vm, "DRIVE", cmd_drive, b) ||
         bas_add_function(vm, "CWD$", fun_cwd, b, BAS_FN_BARE) ||

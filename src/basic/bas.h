@@ -468,6 +468,9 @@ void bas_array_set_str(bas_vm *vm, const bas_array *arr, size_t k,
 int bas_arg_interrupt(bas_args *a, int i);
 void bas_post_interrupt(bas_vm *vm, int handle, double due_ms);
 void bas_cancel_interrupt(bas_vm *vm, int handle);
+/* ON PS2's routine as an interrupt handle for bas_post_interrupt (the
+ * embedder sees the keyboard's events), or -1 when ON PS2 is off. */
+int bas_on_ps2(const bas_vm *vm);
 /* The clock due_ms is on: host->now_ms's (ms, any origin). */
 double bas_clock_ms(bas_vm *vm);
 

@@ -444,6 +444,7 @@ struct bas_vm {
         uint8_t on;
     } onkey_any, onkey_one;
     int key_select;      /* ON KEY ascii's code, 1..255 */
+    int ps2_irq;         /* ON PS2's routine: its irq handle + 1, 0 = off */
     int key_hit;         /* that key arrived and its routine has not run */
 
     /* the simulated address space of PEEK / POKE / MEMORY (memmap.c):

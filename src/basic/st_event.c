@@ -297,10 +297,9 @@ int bas_st_onkey(bas_vm *vm, int pc)
     return ends[1];
 }
 
-/* ON PS2 target | ON PS2 0; pc is at PS2. The routine would run on every
- * raw scan code of a PS/2 keyboard wired to the device's pins, which a
- * desktop has not: turning it off is accepted, a target (checked as ON
- * KEY's) is the hardware error. */
+/* ON PS2 target | ON PS2 0; pc is at PS2. The routine runs on every PS/2
+ * keyboard event; the embedder, which sees the keys, posts it
+ * (bas_on_ps2). */
 int bas_st_onps2(bas_vm *vm, int pc)
 {
     int s = pc + 1, e = s, depth = 0;
@@ -312,11 +311,17 @@ int bas_st_onps2(bas_vm *vm, int pc)
     }
     if (s == e)
         bas_raise(vm, "Argument count");
-    if (is_zero(vm, s, e))
+    if (is_zero(vm, s, e)) {
+        vm->ps2_irq = 0;
         return e;
-    int32_t si, tpc;
-    parse_target(vm, s, e, &si, &tpc);
-    bas_raise(vm, "ON PS2 needs PicoMite hardware");
+    }
+    vm->ps2_irq = bas_irq_register(vm, s, e) + 1;
+    return e;
+}
+
+int bas_on_ps2(const bas_vm *vm)
+{
+    return vm->ps2_irq - 1;
 }
 
 int bas_st_event(bas_vm *vm, int kw, int pc)

@@ -501,6 +501,7 @@ static void reset_state(bas_vm *vm, int keep)
     memset(&vm->onkey_any, 0, sizeof vm->onkey_any);
     memset(&vm->onkey_one, 0, sizeof vm->onkey_one);
     vm->key_hit = 0;
+    vm->ps2_irq = 0;
     vm->ticks_on = 0;
     vm->in_int = 0;
     if (vm->host.console)

@@ -190,6 +190,7 @@ plat_stop bind_check_stop(bind_ctx *b)
     bind_pad_poll(b);
     bind_merge_poll(b);
     bind_mouse_poll(b);
+    bind_ps2_poll(b);
     if (b->vm)
         plat_set_break_key(b->plat, bas_break_key(b->vm)); /* OPTION BREAK */
     plat_stop s = plat_stop_reason(b->plat);

@@ -49,6 +49,8 @@ void bind_mouse_poll(bind_ctx *b);
 void bind_mouse_reset(bind_ctx *b);
 int bind_input_register(bind_ctx *b, bas_vm *vm);
 int bind_ps2_register(bind_ctx *b, bas_vm *vm);
+/* ON PS2: posts its routine when a key event happened (cmd_ps2.c) */
+void bind_ps2_poll(bind_ctx *b);
 int bind_ray_register(bind_ctx *b, bas_vm *vm);
 int bind_ray_fun_register(bind_ctx *b, bas_vm *vm);
 int bind_play_register(bind_ctx *b, bas_vm *vm);

@@ -3,7 +3,8 @@
  * press, &HF000 + code of a release, &HE000 / &HE0F000 + code for the
  * extended keys). The desktop has no PS/2 wire, so the events are worked
  * out from the held keys (KEYDOWN's list) each time the value is read: a
- * key pressed and released between two reads is not seen ([compat]). */
+ * key pressed and released between two reads is not seen ([compat]).
+ * ON PS2's routine runs for each event (bind_ps2_poll). */
 #include "bind_int.h"
 
 #include <string.h>
@@ -76,14 +77,14 @@ static bool holds(const int *codes, int n, int c)
     return false;
 }
 
-static bas_value fun_ps2(bas_vm *vm, bas_args *a, void *ud)
+/* Works out the newest event since the last look (a new key, the last in
+ * press order; a new modifier; then a released key or modifier) and keeps
+ * it in s->last; true when there was one. */
+static bool ps2_update(bind_ctx *b)
 {
-    (void)vm;
-    (void)a;
-    bind_ctx *b = ud;
     struct bind_ps2 *s = &b->ps2;
     if (!b->plat)
-        return bas_int(s->last);
+        return false;
     int cur[6], n = plat_keydown(b->plat, 0);
     if (n > 6)
         n = 6;
@@ -92,8 +93,6 @@ static bas_value fun_ps2(bas_vm *vm, bas_args *a, void *ud)
     int mods = plat_keydown(b->plat, 7);
     int make = 0;
     bool release = false;
-    /* the newest change wins: a new key (the last in press order), a new
-     * modifier, then a released key or modifier */
     for (int i = 0; i < n; i++)
         if (!holds(s->held, s->nheld, cur[i]) && ps2_make(cur[i]))
             make = ps2_make(cur[i]);
@@ -115,7 +114,27 @@ static bas_value fun_ps2(bas_vm *vm, bas_args *a, void *ud)
     memcpy(s->held, cur, sizeof cur);
     s->nheld = n;
     s->mods = mods;
-    return bas_int(s->last);
+    return make != 0;
+}
+
+static bas_value fun_ps2(bas_vm *vm, bas_args *a, void *ud)
+{
+    (void)vm;
+    (void)a;
+    bind_ctx *b = ud;
+    ps2_update(b);
+    return bas_int(b->ps2.last);
+}
+
+/* ON PS2: its routine runs once for each event seen. Only with ON PS2 set
+ * are the keys looked at here (as MOUSE INTERRUPT's poll). */
+void bind_ps2_poll(bind_ctx *b)
+{
+    if (!b->vm)
+        return;
+    int h = bas_on_ps2(b->vm);
+    if (h >= 0 && ps2_update(b))
+        bas_post_interrupt(b->vm, h, 0.0);
 }
 
 int bind_ps2_register(bind_ctx *b, bas_vm *vm)

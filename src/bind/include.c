@@ -262,8 +262,8 @@ static int has_directives(const char *src, size_t len)
 }
 
 /* The loader over src; message: CMM2 LOAD's "Importing" lines. */
-static char *prepare(bind_ctx *b, const char *src, size_t len, int message, size_t *out_len,
-                     char *err, size_t errlen);
+static char *prepare(bind_ctx *b, const char *src, size_t len, int message, int beside,
+                     size_t *out_len, char *err, size_t errlen);
 
 char *bind_files_load_text(bind_ctx *b, const char *src, size_t len, size_t *out_len,
                            char *err, size_t errlen)
@@ -281,18 +281,21 @@ char *bind_files_load_text(bind_ctx *b, const char *src, size_t len, size_t *out
         *out_len = len;
         return copy;
     }
-    return prepare(b, src, len, 0, out_len, err, errlen);
+    return prepare(b, src, len, 0, 1, out_len, err, errlen);
 }
 
 char *bind_files_cmm2_text(bind_ctx *b, const char *src, size_t len, int message,
                            size_t *out_len, char *err, size_t errlen)
 {
     err[0] = 0;
-    return prepare(b, src, len, message, out_len, err, errlen);
+    return prepare(b, src, len, message, 0, out_len, err, errlen);
 }
 
-static char *prepare(bind_ctx *b, const char *src, size_t len, int message, size_t *out_len,
-                     char *err, size_t errlen)
+/* beside: includes are relative to the program's folder (b->prog_dir,
+ * RUN and CHAIN), else to the current folder (CMM2 LOAD / RUN, which has
+ * made the program's folder current) */
+static char *prepare(bind_ctx *b, const char *src, size_t len, int message, int beside,
+                     size_t *out_len, char *err, size_t errlen)
 {
     char *copy;
     loader *L = calloc(1, sizeof *L);
@@ -306,6 +309,12 @@ static char *prepare(bind_ctx *b, const char *src, size_t len, int message, size
     L->errlen = errlen;
     fs_path dir = {b->fs.cur, ""};
     strcpy(dir.rel, b->fs.cwd[b->fs.cur]);
+    size_t pd = strlen(b->prog_dir);
+    if (beside && pd >= 3 && b->prog_dir[1] == ':' && b->prog_dir[2] == '/' && pd - 2 < sizeof dir.rel) {
+        dir.drive = b->prog_dir[0] == 'A' ? 0 : 1;
+        memcpy(dir.rel, b->prog_dir + 2, pd - 2);
+        dir.rel[pd - 2 > 1 ? pd - 3 : 1] = 0; /* "/src/" -> "/src", "/" stays */
+    }
     put(&L->out, "", 0);
     int rc = run_text(L, src, len, 0, &dir);
     if (!rc && L->out.oom)

@@ -198,11 +198,11 @@ static void run_routine(bas_vm *vm, int32_t si, int32_t target_pc)
     memcpy(vm->errmsg, msg, sizeof msg);
 }
 
-/* Runs the first routine that is due (one per statement boundary): the
+/* Runs the first routine that is due and returns 1, or returns 0: the
  * embedder's posted interrupts first, then the timers, in the order the
  * firmware's CheckInterrupts tests them (its PLAY interrupt comes before
  * SETTICK). */
-void bas_check_ticks(bas_vm *vm)
+int bas_check_ticks(bas_vm *vm)
 {
     /* the firmware's CheckInterrupts tests the keys first: ON KEY ascii,
      * then ON KEY (a key waiting; the routine should read it, or it runs
@@ -210,11 +210,11 @@ void bas_check_ticks(bas_vm *vm)
     if (vm->onkey_one.on && (vm->key_hit || (bas_con_pending(vm), vm->key_hit))) {
         vm->key_hit = 0;
         run_routine(vm, vm->onkey_one.sub, vm->onkey_one.target_pc);
-        return;
+        return 1;
     }
     if (vm->onkey_any.on && bas_con_pending(vm)) {
         run_routine(vm, vm->onkey_any.sub, vm->onkey_any.target_pc);
-        return;
+        return 1;
     }
     double now = bas_now_ms(vm);
     for (int i = 0; i < vm->nirqs; i++) {
@@ -225,7 +225,7 @@ void bas_check_ticks(bas_vm *vm)
         q->due_ms = now + q->every_ms;
         count_on(vm);
         run_routine(vm, q->sub, q->target_pc);
-        return;
+        return 1;
     }
     for (int i = 0; i < NTICKS; i++) {
         struct tick *tk = &vm->ticks[i];
@@ -233,8 +233,9 @@ void bas_check_ticks(bas_vm *vm)
             continue;
         tk->next_ms = now + tk->period_ms;
         run_routine(vm, tk->sub, tk->target_pc);
-        return;
+        return 1;
     }
+    return 0;
 }
 
 /* 1 if tokens [s, e) are the number 0 (which turns the interrupt off) */
@@ -297,10 +298,9 @@ int bas_st_onkey(bas_vm *vm, int pc)
     return ends[1];
 }
 
-/* ON PS2 target | ON PS2 0; pc is at PS2. The routine would run on every
- * raw scan code of a PS/2 keyboard wired to the device's pins, which a
- * desktop has not: turning it off is accepted, a target (checked as ON
- * KEY's) is the hardware error. */
+/* ON PS2 target | ON PS2 0; pc is at PS2. The routine runs on every PS/2
+ * keyboard event; the embedder, which sees the keys, posts it
+ * (bas_on_ps2). */
 int bas_st_onps2(bas_vm *vm, int pc)
 {
     int s = pc + 1, e = s, depth = 0;
@@ -312,11 +312,17 @@ int bas_st_onps2(bas_vm *vm, int pc)
     }
     if (s == e)
         bas_raise(vm, "Argument count");
-    if (is_zero(vm, s, e))
+    if (is_zero(vm, s, e)) {
+        vm->ps2_irq = 0;
         return e;
-    int32_t si, tpc;
-    parse_target(vm, s, e, &si, &tpc);
-    bas_raise(vm, "ON PS2 needs PicoMite hardware");
+    }
+    vm->ps2_irq = bas_irq_register(vm, s, e) + 1;
+    return e;
+}
+
+int bas_on_ps2(const bas_vm *vm)
+{
+    return vm->ps2_irq - 1;
 }
 
 int bas_st_event(bas_vm *vm, int kw, int pc)

@@ -374,6 +374,44 @@ static void blit_rows_match_a_pixel_by_pixel_copy(void **state)
     gfx_free(&gs);
 }
 
+/* The same in the HDMI edition's 8-bit MODE 5 and 16-bit MODE 4, where
+ * a row copy is one memmove of bpp / 8 bytes a pixel. */
+static void blit_rows_in_8_and_16_bit_modes(void **state)
+{
+    (void)state;
+    for (int mode = 4; mode <= 5; mode++) {
+        gfx_state gs;
+        assert_int_equal(gfx_init(&gs, NULL), GFX_OK);
+        assert_int_equal(gfx_configure(&gs, GFX_ED_HDMI, 640, 480), GFX_OK);
+        assert_int_equal(gfx_mode(&gs, mode), GFX_OK);
+        assert_int_equal(gfx_fb_create(&gs, GFX_BUF_F), GFX_OK);
+        int bp = gs.bpp / 8, w = gs.hres, h = gs.vres;
+        assert_true(bp == 1 || bp == 2);
+        for (int y = 0; y < h; y++)
+            for (int i = 0; i < w * bp; i++) {
+                gs.buf[GFX_BUF_F][(size_t)y * (size_t)gs.stride + (size_t)i] =
+                    (uint8_t)(i * 5 + y * 11 + 1);
+                gs.buf[GFX_BUF_N][(size_t)y * (size_t)gs.stride + (size_t)i] = 0xA5;
+            }
+        /* 7 x 5 from (3, 2) to (w - 4, 10): clipped to 4 columns */
+        assert_int_equal(gfx_blit(&gs, GFX_BUF_F, GFX_BUF_N, 3, 2, w - 4, 10, 7, 5, -1),
+                         GFX_OK);
+        for (int y = 0; y < h; y++)
+            for (int x = 0; x < w; x++)
+                for (int k = 0; k < bp; k++) {
+                    bool in = x >= w - 4 && y >= 10 && y < 15;
+                    int sx = x - (w - 4) + 3, sy = y - 10 + 2;
+                    uint8_t want = in ? (uint8_t)((sx * bp + k) * 5 + sy * 11 + 1) : 0xA5;
+                    uint8_t got = gs.buf[GFX_BUF_N][(size_t)y * (size_t)gs.stride +
+                                                    (size_t)(x * bp + k)];
+                    if (got != want)
+                        fail_msg("MODE %d (%d, %d) byte %d: %d, expected %d", mode,
+                                 x, y, k, got, want);
+                }
+        gfx_free(&gs);
+    }
+}
+
 static void target_view_and_drawn_flag_follow_the_shown_buffers(void **state)
 {
     (void)state;
@@ -421,6 +459,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(boot_mode_is_1_bit_640_by_480_with_font_1),
         cmocka_unit_test(blit_rows_match_a_pixel_by_pixel_copy),
+        cmocka_unit_test(blit_rows_in_8_and_16_bit_modes),
         cmocka_unit_test(mode_resets_buffers_colours_cursor_and_font),
         cmocka_unit_test(mode_outside_1_to_3_is_refused_and_changes_nothing),
         cmocka_unit_test(mode_without_memory_keeps_the_old_display),

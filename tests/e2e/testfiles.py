@@ -70,6 +70,9 @@ def run(d, prog, keys="", frames=0, shot=None, extra=(), tag="run"):
            "--drive", "A=" + os.path.join(d, "A"), "--timeout", "100"]
     if frames:
         cmd += ["--frames", str(frames)]
+    # a program that should end but waits for ever stops within seconds
+    # of wall time, and the check of why it ended fails
+    cmd += ["--seconds", "600"]
     if keys:
         cmd += ["--keys", keys]
     if shot:
@@ -121,6 +124,7 @@ def breakout(d):
     # bricks (the program's map), so by the time Q quits at least one
     # brick (1 point each) is gone.
     out, rep = run(d, "Breakout.bas", keys + " 20:Q", tag="quit")
+    check(rep["why"] == "the program ended", f"quit: {rep['why']}")
     check("Thanks for playing!" in out, "quit: no 'Thanks for playing!'")
     s = final_score(out)
     check(s is not None and s >= 1, f"quit: final score {s}, expected >= 1")
@@ -135,6 +139,7 @@ def platform(d):
     keys = keys_at(1, route[:1]) + " " + keys_at(3, route[1:])
     reaches_600(d, "Platform.bas", keys)
     out, rep = run(d, "Platform.bas", keys + " 30:Q", tag="quit")
+    check(rep["why"] == "the program ended", f"quit: {rep['why']}")
     s = final_score(out)
     check(s == 100, f"quit: final score {s}, expected 100 (one coin)")
 
@@ -246,6 +251,7 @@ def raycaster(d):
     # ESC after those frames (the clock then past their 30 s) ends it
     t = int(rep["clock"] * 60) + 30
     out, rep2 = run(d, "raycaster_demo.bas", f"{t}:ESC", tag="esc")
+    check(rep2["why"] == "the program ended", f"esc: {rep2['why']}")
     check("Raycaster demo ended." in out, "esc: no 'Raycaster demo ended.'")
     check(rep2["frames"] >= 600, f"esc: {rep2['frames']} frames")
 

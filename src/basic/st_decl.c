@@ -680,6 +680,11 @@ static int st_inc(bas_vm *vm, int pc)
     if (vm->toks[p].k == TK_COMMA) {
         p++;
         bas_eval(vm, &p, &by);
+        /* the firmware evaluates the amount with nothing after it checked:
+         * a stray ')' ends it and the rest is unread (splib's twm.inc) */
+        if (vm->toks[p].k == TK_RP)
+            while (!bas_stmt_end(&vm->toks[p]))
+                p++;
     } else {
         if (lv.type == T_STR)
             bas_raise(vm, "Argument count");

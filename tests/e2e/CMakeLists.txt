@@ -67,3 +67,22 @@ foreach(t Breakout Platform example bginterrupt_demo brownian_bg_demo
                        ENVIRONMENT "FIRMWARE_GIT=${RAYMITE_FIRMWARE_GIT}"
                        TIMEOUT 300 SKIP_RETURN_CODE 77 LABELS games)
 endforeach()
+
+# thwill1000's mmbasic-sptools unit tests (sptools.py): programs with their
+# own asserts, written against the PicoMite and MMB4L, read from a clone of
+# that repository, never copied here; skipped (77) without one. The list is
+# the tests raymite passes; the others are in docs/corpus.md with why.
+set(RAYMITE_SPTOOLS_GIT "/work/.mirror/thwill1000+mmbasic-sptools/repo" CACHE STRING
+    "A (bare) git clone of thwill1000/mmbasic-sptools, for its unit tests")
+foreach(t splib/string splib/bits splib/ctrl splib/list splib/map2 splib/math splib/set
+          splib/vt100 splib/array gonzo/gonzo spflow/cmdline spflow/options
+          spgpconfig/spgpconfig sptrans/cmdline sptrans/defines sptrans/options
+          sptrans/symbols)
+  string(REPLACE "/" "." tn ${t})
+  add_test(NAME e2e.sptools.${tn}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sptools.py ${t}
+                   $<TARGET_FILE:raymite> ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(e2e.sptools.${tn} PROPERTIES
+                       ENVIRONMENT "SPTOOLS_GIT=${RAYMITE_SPTOOLS_GIT}"
+                       TIMEOUT 300 SKIP_RETURN_CODE 77 LABELS corpus)
+endforeach()

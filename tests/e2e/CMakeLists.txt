@@ -36,6 +36,10 @@ add_test(NAME e2e.edit_window COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/edit_window
 set_tests_properties(e2e.edit_window PROPERTIES ENVIRONMENT "${E2E_ENV}" TIMEOUT 120
                      LABELS no-sanitize SKIP_RETURN_CODE 77
                      RESOURCE_LOCK xvfb)
+add_test(NAME e2e.ray_window COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/ray_window.sh)
+set_tests_properties(e2e.ray_window PROPERTIES ENVIRONMENT "${E2E_ENV}" TIMEOUT 150
+                     LABELS no-sanitize SKIP_RETURN_CODE 77
+                     RESOURCE_LOCK xvfb)
 add_test(NAME e2e.prompt_window COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/prompt_window.sh)
 set_tests_properties(e2e.prompt_window PROPERTIES ENVIRONMENT "${E2E_ENV}" TIMEOUT 120
                      LABELS no-sanitize SKIP_RETURN_CODE 77

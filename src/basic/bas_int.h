@@ -9,6 +9,7 @@
 #include <setjmp.h>
 #include <signal.h>
 #include <stdint.h>
+#include <string.h>
 
 /* ---- limits (firmware values for the RP2350 VGA/HDMI builds) ---------- */
 #define MAXSTR 255          /* string length */
@@ -245,6 +246,14 @@ typedef struct ext {
     uint8_t suffix;
 } ext;
 
+/* Whether name token t, whose symbol s has the extension function e, is
+ * spelt as that function: the same type suffix, or `$` on MM.INFO. */
+static inline int bas_ext_suffix_fits(const sym *s, const ext *e, const tok *t)
+{
+    return e->suffix == t->sub ||
+           (e->suffix == 0 && t->sub == T_STR && s->len == 7 && !memcmp(s->name, "MM.INFO", 7));
+}
+
 typedef struct line {
     int32_t src_no;   /* 1-based line number in the file; -1 in the
                          library, 0 on a prompt / EVAL line */
@@ -457,6 +466,11 @@ struct bas_vm {
     bas_mem_ext_fn mem_ext; /* the embedder's blocks (bas_set_mem_ext) */
     bas_mem_flash_fn mem_flash; /* the flash, read-only (bas_set_mem_flash) */
     void *mem_flash_ctx;
+    /* PEEK(VARHEADER v): the variables given a 64-byte header in the
+     * firmware's variable-table layout, by their storage (memmap.c) */
+    const void *vh_data[1024];
+    int vh_next;
+    uint8_t vh_buf[64];
     void *mem_ext_ctx;
 
     /* NAME().member arguments of the running command (struct.c): contiguous
@@ -762,6 +776,9 @@ void bas_info_free(bas_vm *vm);
  * block gets an address the first time); raises "Invalid variable" when p
  * is in no variable. */
 uint32_t bas_mem_addr(bas_vm *vm, const void *p);
+/* PEEK(VARHEADER v): the address of v's 64-byte header in the firmware's
+ * variable-table layout, read-only, made afresh from v at every read */
+uint32_t bas_mem_var_header(bas_vm *vm, var *v);
 /* The host bytes [a, a + n) of one block, or the error naming the first
  * address that is not in a variable (hardware ranges say so). */
 uint8_t *bas_mem_host(bas_vm *vm, uint32_t a, size_t n);

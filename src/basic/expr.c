@@ -294,11 +294,11 @@ static void name_operand(bas_vm *vm, int *pc, const tok *t, val *v)
     sym *s = &vm->syms[t->x];
     if (s->ext_fn >= 0) {
         const ext *e = &vm->exts[s->ext_fn];
-        /* map%(0) is an array, not MAP(): a numeric suffix on a name
-         * registered without one makes it a variable, as the firmware's
-         * tokenizer has it ($ stays optional: MM.INFO$) */
+        /* map%(0) and map$(0) are arrays, not MAP(): the firmware's
+         * tokenizer takes a function only as it is spelt (MM.INFO$ is
+         * MM.INFO's other spelling) */
         int br = (e->flags & BAS_FN_BRACKETS) && (t->flags & TF_PAREN) &&
-                 !(e->suffix == 0 && t->sub && t->sub != T_STR);
+                 bas_ext_suffix_fits(s, e, t);
         if (br || ((e->flags & BAS_FN_BARE) && e->suffix == t->sub)) {
             if (++vm->depth > MAXDEPTH)
                 bas_raise(vm, "Expression too complex");

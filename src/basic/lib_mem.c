@@ -166,8 +166,15 @@ static bas_value fn_peek(bas_vm *vm, bas_args *a, void *ud)
         at += (uint32_t)bas_arg_int(a, 1, INT64_MIN, INT64_MAX);
         return bas_int(*bas_mem_host(vm, at, 1));
     }
-    if (bas_arg_word(a, "VARHEADER"))
-        bas_raise(vm, "PEEK(VARHEADER) is the firmware's variable table: not simulated");
+    if (bas_arg_word(a, "VARHEADER")) {
+        if (bas_arg_count(a) != 1)
+            bas_lib_syntax(vm);
+        int pc, end;
+        bas_arg_span(a, 0, &pc, &end);
+        var *v;
+        var_place(vm, pc, end, &v);
+        return bas_int(bas_mem_var_header(vm, v));
+    }
     if (bas_arg_word(a, "CFUNADDR"))
         bas_raise(vm, "PEEK(CFUNADDR) needs a CSUB: CSUB needs PicoMite hardware");
     if (bas_arg_word(a, "STEPPER"))

@@ -14,7 +14,12 @@
  * hundred KB, our variables may take MAXVARMEM, so the range is larger
  * than the chip's (still below the peripherals at 0x40000000) */
 #define MEM_BASE 0x20000000u
-#define MEM_LIMIT ((uint32_t)(MEM_BASE + MAXVARMEM))
+/* the top 64 KB of that range hold the variable headers of PEEK(VARHEADER):
+ * 1024 entries of the RP2350 build's 64-byte struct s_vartbl */
+#define VH_SLOTS 1024
+#define VH_SIZE 64
+#define VH_BASE ((uint32_t)(MEM_BASE + MAXVARMEM) - VH_SLOTS * VH_SIZE)
+#define MEM_LIMIT VH_BASE
 
 static size_t round8(size_t n)
 {
@@ -147,14 +152,15 @@ static uint8_t *lookup(bas_vm *vm, uint32_t a, size_t *avail)
     return NULL;
 }
 
-static const uint8_t *lookup_flash(bas_vm *vm, uint32_t a, size_t *avail);
+static const uint8_t *lookup_ro(bas_vm *vm, uint32_t a, size_t *avail);
 
 uint8_t *bas_mem_host(bas_vm *vm, uint32_t a, size_t n)
 {
     size_t avail = 0;
     uint8_t *p = lookup(vm, a, &avail);
-    if (!p && lookup_flash(vm, a, &avail))
-        bas_raisef(vm, "Address &H%08X is flash: read-only", a);
+    if (!p && lookup_ro(vm, a, &avail))
+        bas_raisef(vm, "Address &H%08X is %s: read-only", a,
+                   a < BAS_MEM_FLASH_END ? "flash" : "the variable table");
     if (!p)
         bas_mem_bad(vm, a);
     if (n > avail)
@@ -177,9 +183,91 @@ void bas_set_mem_flash(bas_vm *vm, bas_mem_flash_fn fn, void *ctx)
     vm->mem_flash_ctx = fn ? ctx : NULL;
 }
 
-/* The flash byte at a (the hook's), or NULL. */
-static const uint8_t *lookup_flash(bas_vm *vm, uint32_t a, size_t *avail)
+/* The live variable whose storage is data, or NULL. */
+static var *var_of_data(bas_vm *vm, const void *data)
 {
+    for (var *v = vm->globals; v; v = v->gnext)
+        if (v->data == data && !(v->flags & V_REF))
+            return v;
+    for (var *v = vm->statics; v; v = v->gnext)
+        if (v->data == data && !(v->flags & V_REF))
+            return v;
+    for (int i = 0; i < vm->nlocals; i++)
+        if (vm->locals[i].data == data && !(vm->locals[i].flags & V_REF))
+            return &vm->locals[i];
+    return NULL;
+}
+
+static void put32(uint8_t *p, uint32_t v)
+{
+    for (int i = 0; i < 4; i++)
+        p[i] = (uint8_t)(v >> (8 * i));
+}
+
+/* v's entry as the firmware's table holds it: name[32] (upper case, as
+ * the tokeniser keeps names), type (1 float, 2 string, 4 integer, | 0x10
+ * no suffix, 0x20 CONST, 0x80 structure), level, size (a string's
+ * LENGTH), namelen, dims[5] (upper bounds; 0 unused) and at 56 the value
+ * of a numeric scalar or the address of the data. */
+static void fill_header(bas_vm *vm, var *v, uint8_t *h)
+{
+    memset(h, 0, VH_SIZE);
+    const sym *s = &vm->syms[v->sym];
+    size_t n = s->len < 32 ? s->len : 32;
+    memcpy(h, s->name, n);
+    int t = v->type == T_FLT ? 1 : v->type == T_STR ? 2 : v->type == T_INT ? 4 : 0x80;
+    if (!(v->flags & V_SUFFIX))
+        t |= 0x10;
+    if (v->flags & V_CONST)
+        t |= 0x20;
+    h[32] = (uint8_t)t;
+    h[33] = (uint8_t)(v->level > 255 ? 255 : v->level);
+    h[34] = v->type == T_STR ? v->cap : 0;
+    h[35] = (uint8_t)n;
+    if (v->flags & V_ARRAY)
+        for (int d = 0; d < v->ndim && d < 5; d++)
+            put32(h + 36 + 4 * d, (uint32_t)(vm->opt_base + v->dim[d] - 1));
+    if (!(v->flags & V_ARRAY) && v->type != T_STR && v->type != T_STRUCT)
+        memcpy(h + 56, &v->inl, 8);
+    else
+        put32(h + 56, bas_mem_addr(vm, v->data));
+}
+
+uint32_t bas_mem_var_header(bas_vm *vm, var *v)
+{
+    int k = -1;
+    for (int i = 0; i < VH_SLOTS; i++)
+        if (vm->vh_data[i] == v->data)
+            k = i;
+    if (k < 0) { /* a new entry, the oldest reused after 1024 */
+        k = vm->vh_next;
+        vm->vh_next = (vm->vh_next + 1) % VH_SLOTS;
+        vm->vh_data[k] = v->data;
+    }
+    return VH_BASE + (uint32_t)k * VH_SIZE;
+}
+
+/* A header byte at a, made afresh from its variable, or NULL. */
+static const uint8_t *lookup_header(bas_vm *vm, uint32_t a, size_t *avail)
+{
+    if (a < VH_BASE || a >= VH_BASE + VH_SLOTS * VH_SIZE)
+        return NULL;
+    uint32_t k = (a - VH_BASE) / VH_SIZE;
+    var *v = vm->vh_data[k] ? var_of_data(vm, vm->vh_data[k]) : NULL;
+    if (!v)
+        return NULL;
+    fill_header(vm, v, vm->vh_buf);
+    uint32_t off = (a - VH_BASE) % VH_SIZE;
+    *avail = VH_SIZE - off;
+    return vm->vh_buf + off;
+}
+
+/* A read-only byte at a (a variable header, the flash hook's), or NULL. */
+static const uint8_t *lookup_ro(bas_vm *vm, uint32_t a, size_t *avail)
+{
+    const uint8_t *h = lookup_header(vm, a, avail);
+    if (h)
+        return h;
     if (a < BAS_MEM_FLASH_BASE || a >= BAS_MEM_FLASH_END || !vm->mem_flash)
         return NULL;
     const uint8_t *p = vm->mem_flash(vm->mem_flash_ctx, a, avail);
@@ -189,7 +277,7 @@ static const uint8_t *lookup_flash(bas_vm *vm, uint32_t a, size_t *avail)
 const uint8_t *bas_mem_read(bas_vm *vm, uint32_t a, size_t n)
 {
     size_t avail = 0;
-    const uint8_t *p = lookup_flash(vm, a, &avail);
+    const uint8_t *p = lookup_ro(vm, a, &avail);
     if (!p)
         return bas_mem_host(vm, a, n);
     if (n > avail)
@@ -199,7 +287,7 @@ const uint8_t *bas_mem_read(bas_vm *vm, uint32_t a, size_t n)
 
 const uint8_t *bas_mem_block_read(bas_vm *vm, int64_t addr, size_t *avail)
 {
-    const uint8_t *p = lookup_flash(vm, (uint32_t)addr, avail);
+    const uint8_t *p = lookup_ro(vm, (uint32_t)addr, avail);
     return p ? p : bas_mem_block(vm, addr, avail);
 }
 

@@ -201,7 +201,8 @@ static int plain_var_arg(bas_vm *vm, int a, int e)
     if (t->k != TK_NAME)
         return 0;
     const sym *s = &vm->syms[t->x];
-    if (s->ext_fn >= 0 || (s->sub >= 0 && vm->subs[s->sub].is_fn && (t->flags & TF_PAREN)))
+    if ((s->ext_fn >= 0 && bas_ext_suffix_fits(s, &vm->exts[s->ext_fn], t)) ||
+        (s->sub >= 0 && vm->subs[s->sub].is_fn && (t->flags & TF_PAREN)))
         return 0;
     if (a + 1 == e)
         return 1;

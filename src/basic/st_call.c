@@ -468,10 +468,10 @@ int bas_st_name(bas_vm *vm, int pc)
                 bas_call_sub(vm, subi, p + 1, rp);
                 return rp + 1;
             }
-            /* `name(args);`: the firmware's argument splitter ends a
-             * bracketed list at its ')' and ignores what follows (sptools'
-             * tests write a stray ';' there) */
-            if (vm->toks[rp + 1].k == TK_SEMI) {
+            /* `name(args);` / `name(args))`: the firmware's argument
+             * splitter ends a bracketed list at its ')' and ignores what
+             * follows (sptools' tests write a stray ';' or ')' there) */
+            if (vm->toks[rp + 1].k == TK_SEMI || vm->toks[rp + 1].k == TK_RP) {
                 end = stmt_end_pc(vm, rp + 1);
                 bas_call_sub(vm, subi, p + 1, rp);
                 return end;
@@ -498,9 +498,21 @@ static int named_routine(bas_vm *vm, int *p, int want_fn)
     val v;
     bas_eval_str(vm, p, &v);
     char up[MAXNAME + 1];
-    if (v.n < 1 || v.n > MAXNAME)
-        bas_raise(vm, unknown);
     int n = v.n;
+    /* "name()" names the routine as "name" does: the firmware's CALL runs
+     * the string as the start of a call (sptools: CALL "tr.process_" + k$ + "()") */
+    while (n > 0 && v.s[n - 1] == ' ')
+        n--;
+    if (n > 2 && v.s[n - 1] == ')') {
+        int k = n - 2;
+        while (k > 0 && v.s[k] == ' ')
+            k--;
+        if (v.s[k] == '(')
+            for (n = k; n > 0 && v.s[n - 1] == ' '; n--) {
+            }
+    }
+    if (n < 1 || n > MAXNAME)
+        bas_raise(vm, unknown);
     if (n > 1 && (v.s[n - 1] == '$' || v.s[n - 1] == '%' || v.s[n - 1] == '!'))
         n--; /* "f$" names FUNCTION f$: the suffix is not in the symbol */
     for (int i = 0; i < n; i++)

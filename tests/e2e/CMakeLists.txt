@@ -78,10 +78,12 @@ endforeach()
 # the tests raymite passes; the others are in docs/corpus.md with why.
 set(RAYMITE_SPTOOLS_GIT "/work/.mirror/thwill1000+mmbasic-sptools/repo" CACHE STRING
     "A (bare) git clone of thwill1000/mmbasic-sptools, for its unit tests")
-foreach(t splib/string splib/bits splib/ctrl splib/list splib/map2 splib/math splib/set
-          splib/vt100 splib/array gonzo/gonzo spflow/cmdline spflow/options
-          spgpconfig/spgpconfig sptrans/cmdline sptrans/defines sptrans/options
-          sptrans/symbols)
+foreach(t splib/string splib/bits splib/ctrl splib/list splib/map splib/map2 splib/math
+          splib/set splib/vt100 splib/array splib/inifile gonzo/gonzo spflow/cmdline
+          spflow/options spflow/process spgpconfig/spgpconfig sptrans/cmdline
+          sptrans/defines sptrans/options sptrans/symbols sptrans/expression
+          sptrans/format sptrans/keywords sptrans/lexer sptrans/output sptrans/symproc
+          sptrans/trans bas2js/bas2js_trans)
   string(REPLACE "/" "." tn ${t})
   add_test(NAME e2e.sptools.${tn}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sptools.py ${t}

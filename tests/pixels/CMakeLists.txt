@@ -100,3 +100,10 @@ if(Python3_Interpreter_FOUND)
                    $<TARGET_FILE:raymite>)
   set_tests_properties(pixels.sprite_paths PROPERTIES TIMEOUT 120)
 endif()
+# the GUI controls against gui.py's model of the firmware's control shapes
+if(Python3_Interpreter_FOUND)
+  add_test(NAME pixels.gui
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/gui.py
+                   $<TARGET_FILE:raymite>)
+  set_tests_properties(pixels.gui PROPERTIES TIMEOUT 120)
+endif()

@@ -256,22 +256,22 @@ static int ctrl_params(bas_vm *vm, bas_args *a, bind_ctx *b, gui_type type)
     }
     if (type == GUI_SPINBOX) {
         if (more(a, i + 1) && given(a, ++i))
-            L->inc = t.inc = (float)bas_arg_float(a, i);
+            L->inc = t.inc = gui_float(bas_arg_float(a, i));
         if (more(a, i + 1) && given(a, ++i))
-            L->min = t.min = (float)bas_arg_float(a, i);
+            L->min = t.min = gui_float(bas_arg_float(a, i));
         if (more(a, i + 1))
-            L->max = t.max = (float)bas_arg_float(a, ++i);
+            L->max = t.max = gui_float(bas_arg_float(a, ++i));
     }
     if (type == GUI_SLIDER) {
         t.min = 0;
         t.max = 100;
         t.inc = 0;
         if (more(a, i + 1) && given(a, ++i))
-            t.min = (float)bas_arg_float(a, i);
+            t.min = gui_float(bas_arg_float(a, i));
         if (more(a, i + 1) && given(a, ++i))
-            t.max = (float)bas_arg_float(a, i);
+            t.max = gui_float(bas_arg_float(a, i));
         if (more(a, i + 1) && given(a, ++i))
-            t.inc = (float)bas_arg_float(a, i);
+            t.inc = gui_float(bas_arg_float(a, i));
     }
     if (more(a, i + 1))
         bas_error(vm, "Argument count");

@@ -63,22 +63,22 @@ static void cmd_ctrlval(bas_vm *vm, bas_args *a, void *ud)
     case GUI_CHECKBOX:
     case GUI_RADIO:
         v = bas_arg_float(a, 1) != 0;
-        if (c->value == (float)v)
+        if (c->value == gui_float(v))
             return; /* unchanged: not redrawn */
-        c->value = (float)v;
+        c->value = gui_float(v);
         break;
     case GUI_LED:
         v = bas_arg_float(a, 1);
         if (v > 1) { /* on for v ms, then off */
-            c->inc = (float)v;
+            c->inc = gui_float(v);
             c->value = 1;
             c->led_off_ms = (b->plat ? plat_now_ms(b->plat) : 0) + v - 1;
         } else {
             c->inc = 0;
             c->led_off_ms = 0;
-            if (c->value == (float)v)
+            if (c->value == gui_float(v))
                 return;
-            c->value = (float)v;
+            c->value = gui_float(v);
         }
         break;
     case GUI_SPINBOX:
@@ -90,9 +90,9 @@ static void cmd_ctrlval(bas_vm *vm, bas_args *a, void *ud)
             v = c->min;
         if (v > c->max)
             v = c->max;
-        if (c->value == (float)v)
+        if (c->value == gui_float(v))
             return;
-        c->value = (float)v;
+        c->value = gui_float(v);
         break;
     case GUI_FRAME:
     case GUI_CAPTION: {

@@ -4,6 +4,7 @@
 #include "gui.h"
 
 #include <float.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -170,6 +171,15 @@ void gui_tick(gui_state *g, gfx_state *gs, double now_ms)
     }
 }
 
+float gui_float(double v)
+{
+    if (v > FLT_MAX)
+        return INFINITY;
+    if (v < -FLT_MAX)
+        return -INFINITY;
+    return (float)v;
+}
+
 double gui_float_value(float v)
 {
     char t[32];
@@ -196,13 +206,14 @@ static float slider_at(const gui_ctrl *c, int x, int y)
     }
     frac = frac < 0 ? 0 : frac > 1 ? 1 : frac;
     double v = c->min + frac * ((double)c->max - c->min);
-    if (c->inc > 0)
-        v = c->min + (double)(long long)((v - c->min) / c->inc + 0.5) * c->inc;
+    double steps = c->inc > 0 ? (v - c->min) / c->inc + 0.5 : 0;
+    if (c->inc > 0 && steps > -9e18 && steps < 9e18) /* NaN and huge: no snap */
+        v = c->min + (double)(long long)steps * c->inc;
     if (v < c->min)
         v = c->min;
     if (v > c->max)
         v = c->max;
-    return (float)v;
+    return gui_float(v);
 }
 
 void gui_touch_down(gui_state *g, gfx_state *gs, int x, int y, double now_ms)

@@ -145,6 +145,10 @@ void gui_print(gfx_state *gs, int x, int y, char h, char v, char o,
 void gui_rbox(gfx_state *gs, int x1, int y1, int x2, int y2, int radius,
               int32_t c, int32_t fill, int state);
 
+/* A double as the firmware's float fields take it: beyond the float
+ * range it becomes an infinity (a C conversion there is undefined). */
+float gui_float(double v);
+
 /* A control value as CTRLVAL() reads it: the float to 7 significant
  * digits (the firmware's FloatToStr at its float precision). */
 double gui_float_value(float v);

@@ -25,7 +25,7 @@ void gui_draw_slider(gfx_state *gs, gui_ctrl *c)
     int32_t groove = gui_bright(fc, GUI_DIM);
     double span = (double)c->max - c->min;
     double frac = span != 0 ? (c->value - c->min) / span : 0;
-    frac = frac < 0 ? 0 : frac > 1 ? 1 : frac;
+    frac = !(frac >= 0) ? 0 : frac > 1 ? 1 : frac; /* NaN (infinite ranges): 0 */
     clear(gs, c, bc);
     if (w >= h) { /* horizontal: the minimum at the left */
         int tw = h, t1 = x1 + tw / 2, t2 = x2 - tw / 2;

@@ -273,10 +273,43 @@ static int ctrl_params(bas_vm *vm, bas_args *a, bind_ctx *b, gui_type type)
         if (more(a, i + 1) && given(a, ++i))
             t.inc = gui_float(bas_arg_float(a, i));
     }
+    if (type == GUI_GAUGE || type == GUI_BARGAUGE) {
+        if (more(a, i + 1) && given(a, ++i))
+            L->min = t.min = gui_float(bas_arg_float(a, i));
+        if (more(a, i + 1) && given(a, ++i))
+            L->max = t.max = gui_float(bas_arg_float(a, i));
+        if (type == GUI_GAUGE && more(a, i + 1) && given(a, ++i))
+            L->inc = t.inc = gui_float(bas_arg_float(a, i)); /* the decimals shown */
+        strcpy(t.s, L->units);
+        if (type == GUI_GAUGE && more(a, i + 1)) {
+            if (given(a, ++i)) {
+                copy_str(a, i, t.s);
+                t.s[GUI_UNITS - 1] = 0;
+                strcpy(L->units, t.s);
+            } else {
+                L->units[0] = t.s[0] = 0;
+            }
+        }
+        t.c1 = -1;
+        t.c2 = t.c3 = t.c4 = gs->fg;
+        t.ta = t.tb = t.tc = t.max;
+        int32_t *cs[4] = {&t.c1, &t.c2, &t.c3, &t.c4};
+        float *ts[3] = {&t.ta, &t.tb, &t.tc};
+        for (int k = 0; k < 7; k++) { /* c1, ta, c2, tb, c3, tc, c4 */
+            if (!(more(a, i + 1) && given(a, ++i)))
+                continue;
+            if (k % 2 == 0)
+                *cs[k / 2] = (int32_t)bas_arg_int(a, i, 0, 0xFFFFFF);
+            else
+                *ts[k / 2] = gui_float(bas_arg_float(a, i));
+        }
+        if (type == GUI_GAUGE)
+            t.y2 = -1; /* the first draw is the whole dial */
+    }
     if (more(a, i + 1))
         bas_error(vm, "Argument count");
     t.type = type;
-    t.value = type == GUI_SLIDER ? t.min : 0;
+    t.value = type == GUI_SLIDER || type == GUI_GAUGE || type == GUI_BARGAUGE ? t.min : 0;
     t.page = g->setup_page;
     t.fcc = gs->fg;
     *c = t;
@@ -331,6 +364,8 @@ static void ref_list(bas_vm *vm, bas_args *a, bind_ctx *b, list_op op)
                     gui_set_state(g, gs, r, 0);
                     break;
                 default:
+                    if (c->type == GUI_GAUGE)
+                        c->y2 = -1; /* the whole dial */
                     gui_update(g, gs, r);
                     break;
                 }
@@ -342,6 +377,8 @@ static void ref_list(bas_vm *vm, bas_args *a, bind_ctx *b, list_op op)
         int r = ref_arg(a, i, GUI_MAX_CTRLS);
         gui_ctrl *c = &g->ctrl[r];
         if (op == L_REDRAW) {
+            if (c->type == GUI_GAUGE)
+                c->y2 = -1;
             gui_update(g, gs, r);
             continue;
         }
@@ -426,7 +463,7 @@ static void interrupt(bas_vm *vm, bas_args *a, bind_ctx *b)
  * firmware's 64-character limit). */
 static const char *const not_built[] = {
     "NUMBERBOX", "TEXTBOX", "FORMATBOX", /* their pop-up keypads */
-    "GAUGE", "BARGAUGE", "LISTBOX",
+    "LISTBOX",
     "CURSOR", "CLICK", "BITMAP",
     "TEST", /* the device's interactive panel tests */
 };
@@ -442,6 +479,7 @@ static void cmd_gui(bas_vm *vm, bas_args *a, void *ud)
         {"RADIO", GUI_RADIO},       {"LED", GUI_LED},         {"FRAME", GUI_FRAME},
         {"SPINBOX", GUI_SPINBOX},   {"DISPLAYBOX", GUI_DISPLAYBOX},
         {"CAPTION", GUI_CAPTION},   {"AREA", GUI_AREA},       {"SLIDER", GUI_SLIDER},
+        {"GAUGE", GUI_GAUGE},       {"BARGAUGE", GUI_BARGAUGE},
     };
     if (bas_arg_word(a, "PAGE")) {
         page(vm, a, b);

@@ -56,9 +56,13 @@ typedef struct gui_ctrl {
     int state;
     int font, scale;     /* the FONT when it was made, used for redraws */
     char s[GUI_STR];     /* caption / text / units */
-    /* GAUGE and BARGAUGE: the colour bands */
+    /* GAUGE and BARGAUGE: the colour bands (c1 < 0: the colour), and what
+     * a GAUGE drew last (it redraws only what changed; y2 holds the state
+     * it was drawn in, -1 for a full draw) */
     float ta, tb, tc;
     int32_t c1, c2, c3, c4;
+    int cval, laststrlen;
+    int32_t lastfc, lastbc;
     double led_off_ms;   /* LED flashing: when it goes off (0: not flashing) */
 } gui_ctrl;
 

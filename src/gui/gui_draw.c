@@ -305,6 +305,8 @@ static void draw_displaybox(gfx_state *gs, gui_ctrl *c)
 }
 
 void gui_draw_slider(gfx_state *gs, gui_ctrl *c); /* gui_slider.c */
+void gui_draw_gauge(gfx_state *gs, gui_ctrl *c); /* gui_gauge.c */
+void gui_draw_bargauge(gfx_state *gs, gui_ctrl *c);
 
 void gui_draw(gui_state *g, gfx_state *gs, int r)
 {
@@ -343,6 +345,12 @@ void gui_draw(gui_state *g, gfx_state *gs, int r)
         break;
     case GUI_CAPTION:
         draw_caption(gs, c);
+        break;
+    case GUI_GAUGE:
+        gui_draw_gauge(gs, c);
+        break;
+    case GUI_BARGAUGE:
+        gui_draw_bargauge(gs, c);
         break;
     case GUI_SLIDER:
         gui_draw_slider(gs, c);

@@ -16,6 +16,7 @@ boxes round boxes of radius 10; the slider's groove, filled part and thumb.
 The shapes themselves come from fwdraw.py's model of the firmware's
 primitives; the brightness arithmetic is done here.
 """
+import math
 import os
 import subprocess
 import sys
@@ -120,11 +121,117 @@ def slider(s, x1, y1, x2, y2, lo, hi, v, fc, bc):
         irbox(s, x1, cy - tw // 2, x2, cy + tw // 2, tw // 3, bright(fc, -20), fc)
 
 
+def toint(v):
+    return int(v)  # C's (int): towards zero
+
+
+def gauge(s, x, y, radius, fc, bc, lo, hi, v, c1=-1, ta=None, c2=None, tb=None, c3=None,
+          tc=None, c4=None):
+    """the dial drawn whole at value v (the ring only; the text in the middle
+    is masked out of the comparison)"""
+    ta = hi if ta is None else ta
+    tb = hi if tb is None else tb
+    tc = hi if tc is None else tc
+    c2 = WHITE if c2 is None else c2
+    c3 = WHITE if c3 is None else c3
+    c4 = WHITE if c4 is None else c4
+    gs, ge = -225, 45
+    sc = lambda t: toint((t - lo) / (hi - lo) * (ge - gs) + gs)
+    vv, a, b, c = sc(v), sc(ta), sc(tb), sc(tc)
+    vv = min(max(vv, gs), ge)
+    if a <= gs:
+        a = gs + 1
+    if b <= a + 1:
+        b = a + 2
+    if c <= b + 1:
+        c = b + 2
+    a, b, c = min(a, ge), min(b, ge), min(c, ge)
+    inner = radius * 0.75
+    f = fwdraw.f32
+    for i in range(gs, ge + 1, 3):
+        r1, r2 = f(i / 57.2957795130823229), f((i + 3) / 57.2957795130823229)
+        ca, sa, cb, sb = f(math.cos(r1)), f(math.sin(r1)), f(math.cos(r2)), f(math.sin(r2))
+        xo1, yo1 = toint(x + ca * radius), toint(y + sa * radius)
+        xo2, yo2 = toint(x + cb * radius), toint(y + sb * radius)
+        xi1, yi1 = toint(x + ca * inner), toint(y + sa * inner)
+        xi2, yi2 = toint(x + cb * inner), toint(y + sb * inner)
+        col = c1 if c1 >= 0 else fc
+        if i > a:
+            col = c2
+        if i > b:
+            col = c3
+        if i > c:
+            col = c4
+        if not (vv > i or vv == ge):
+            col = bright(col, -70)
+            if c1 < 0 or a >= ge:
+                col = bc
+        if col >= 0:
+            for t in ((xo1, yo1, xo2, yo2, xi1, yi1), (xo2, yo2, xi1, yi1, xi2, yi2)):
+                s.triangle(*t, col, col)
+                s.triangle(*t, col, -1)
+        s.line(xo1, yo1, xo2, yo2, 1, fc)
+        s.line(xi1, yi1, xi2, yi2, 1, fc)
+        if i == gs:
+            s.line(xi1, yi1, xo1, yo1, 1, fc)
+        if i == ge:
+            s.line(xi2, yi2, xo2, yo2, 1, fc)
+
+
+def bargauge(s, x1, y1, w, h, fc, bc, lo, hi, v, bands=None, ts=None):
+    """bands: up to four colours, ts the thresholds between them"""
+    bands = (bands or [fc]) + [WHITE] * 4
+    ts = (ts or []) + [hi] * 3
+    vert = w < h
+    x = x1 + 1
+    if vert:
+        y, x2, n = y1 + h - 1, w + x - 2, h - 2
+    else:
+        y, y2, n = y1 + 1, h + y1 + 1 - 2, w - 2
+    sc = lambda t: toint((t - lo) / (hi - lo) * n)
+    vv = min(max(sc(v), 0), n)
+    a, b, c = sc(ts[0]), sc(ts[1]), sc(ts[2])
+    if a <= 0:
+        a = 1
+    if b <= a + 1:
+        b = a + 2
+    if c <= b + 1:
+        c = b + 2
+    a, b, c = min(a, n), min(b, n), min(c, n)
+    for p in ((x1, y1, x1 + w, y1), (x1, y1, x1, y1 + h), (x1, y1 + h, x1 + w, y1 + h),
+              (x1 + w, y1, x1 + w, y1 + h)):
+        s.line(*p, 1, fc)
+
+    def seg(p, q, col):
+        if col < 0:
+            return
+        if vert:
+            ibox(s, x, min(y - p, y - q), x2, max(y - p, y - q), 0, col, col)
+        else:
+            ibox(s, x + min(p, q), y, x + max(p, q), y2, 0, col, col)
+    end = min(vv, a)
+    if end > 0:
+        seg(0, end, bands[0])
+        for k, lim in ((1, b), (2, c), (3, None)):
+            start = end + 1
+            if lim is not None:
+                end = min(vv, lim) if vv <= lim else lim
+            elif vv > c:
+                end = vv
+            if not end > start:
+                break
+            seg(start, end, bands[k])
+    if end < n:
+        seg(end, n, bc)
+
+
 def cases():
     out = []
 
-    def add(name, lines, fn, keys=None):
-        out.append((name, lines, fn, keys))
+    def add(name, lines, fn, keys=None, mask=None):
+        """mask (x, y, r): pixels nearer than r to (x, y) are not compared
+        (a gauge's value text)"""
+        out.append((name, lines, fn, keys, mask))
 
     btn = 'GUI BUTTON #1, "", 20, 20, 60, 30, RGB(WHITE), RGB(BLUE)'
     add("button_up", [btn], lambda s: basic_button(s, 20, 20, 80, 50, True, BLUE))
@@ -200,6 +307,23 @@ def cases():
         lambda s: irbox(s, 30, 80, 150, 110, 10, WHITE, BLUE))
     add("delete", [btn, "GUI DELETE #1", 'GUI BUTTON #1, "", 100, 100, 40, 40'],
         lambda s: basic_button(s, 100, 100, 140, 140, True, BLUE))
+    add("bargauge_h", ['GUI BARGAUGE #2, 20, 100, 200, 20, RGB(WHITE), RGB(BLUE), 0, 100',
+                       "CTRLVAL(#2) = 37"],
+        lambda s: bargauge(s, 20, 100, 200, 20, WHITE, BLUE, 0, 100, 37))
+    for v in (0, 20, 60, 85, 100):
+        add("bargauge_v_%d" % v,
+            ['GUI BARGAUGE #2, 100, 20, 20, 150, RGB(WHITE), RGB(BLUE), 0, 100, RGB(GREEN), 50,'
+             ' RGB(YELLOW), 80, RGB(RED)', "CTRLVAL(#2) = %d" % v],
+            lambda s, v=v: bargauge(s, 100, 20, 20, 150, WHITE, BLUE, 0, 100, v,
+                                    [GREEN, YELLOW, RED], [50, 80]))
+    for v in (0, 33, 100):
+        add("gauge_%d" % v, ['GUI GAUGE #1, 120, 110, 70, RGB(WHITE), RGB(BLUE), 0, 100, 0, ""',
+                             "CTRLVAL(#1) = %d" % v],
+            lambda s, v=v: gauge(s, 120, 110, 70, WHITE, BLUE, 0, 100, v), None, (120, 110, 53))
+    add("gauge_bands", ['GUI GAUGE #1, 120, 110, 70, RGB(WHITE), RGB(BLACK), 0, 100, 1, "V",'
+                        ' RGB(GREEN), 50, RGB(YELLOW), 80, RGB(RED)', "CTRLVAL(#1) = 65.5"],
+        lambda s: gauge(s, 120, 110, 70, WHITE, 0, 0, 100, 65.5, GREEN, 50, YELLOW, 80, RED),
+        None, (120, 110, 53))
     return out
 
 
@@ -207,7 +331,7 @@ def main():
     exe = sys.argv[1]
     failed = total = 0
     with tempfile.TemporaryDirectory() as tmp:
-        for name, lines, fn, keys in cases():
+        for name, lines, fn, keys, mask in cases():
             total += 1
             bas = os.path.join(tmp, name + ".bas")
             png = os.path.join(tmp, name + ".png")
@@ -224,8 +348,10 @@ def main():
             w, h, got = decode_png(png)
             s = fwdraw.Screen(w, h)
             fn(s)
+            keep = (lambda x, y: True) if not mask else \
+                (lambda x, y: (x - mask[0]) ** 2 + (y - mask[1]) ** 2 >= mask[2] ** 2)
             diff = [(x, y, got[y][x], s.px[y][x]) for y in range(h) for x in range(w)
-                    if got[y][x] != s.px[y][x]]
+                    if got[y][x] != s.px[y][x] and keep(x, y)]
             if diff:
                 failed += 1
                 print("%s: %d pixels differ; first: %s" %

@@ -93,6 +93,7 @@ typedef struct bind_ctx {
     int gui_irq_down, gui_irq_up;
     bool gui_used;
     bool gui_modal;      /* a MSGBOX is waiting: the poll leaves the pointer alone */
+    struct bind_gui_list *gui_lists; /* each LISTBOX's bound array (cmd_gui.c); owned */
     /* FRAMEBUFFER MERGE col, R on an LCD edition: the device's second CPU
      * merging F and L onto the panel continuously, here at polls once
      * due_ms is reached (cmd_framebuffer_lcd.c) */

@@ -13,6 +13,7 @@
 
 #include "gui.h"
 
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
@@ -20,6 +21,68 @@
 static bind_ctx *ctx(void *ud)
 {
     return ud;
+}
+
+/* A LISTBOX's array: read live by its name while it is a global string
+ * array of one dimension (the manual's "no copy is made"); an array the
+ * global table does not hold (a STATIC or LOCAL one) is copied when the
+ * control is made, since its storage may go while the control lives. */
+struct bind_gui_list {
+    char name[64];
+    unsigned char *copy; /* NULL: live */
+    size_t count, stride;
+};
+
+static void list_free(bind_ctx *b, int r)
+{
+    if (b->gui_lists) {
+        free(b->gui_lists[r].copy);
+        memset(&b->gui_lists[r], 0, sizeof b->gui_lists[r]);
+    }
+}
+
+/* the items now: the live array, or the copy */
+static bool list_items(bind_ctx *b, int r, const unsigned char **data, size_t *n, size_t *stride)
+{
+    struct bind_gui_list *l = b->gui_lists ? &b->gui_lists[r] : NULL;
+    if (!l || !l->name[0])
+        return false;
+    if (l->copy) {
+        *data = l->copy;
+        *n = l->count;
+        *stride = l->stride;
+        return true;
+    }
+    bas_var v;
+    if (!b->vm || !bas_global_var(b->vm, l->name, strlen(l->name), &v) || v.type != 's' ||
+        v.ndim != 1)
+        return false; /* gone: an empty list, never a stale pointer */
+    *data = v.data;
+    *n = v.count;
+    *stride = (size_t)v.cap + 1;
+    return true;
+}
+
+static int list_count(void *ctx, int r)
+{
+    const unsigned char *d;
+    size_t n, st;
+    return list_items(ctx, r, &d, &n, &st) ? (int)(n > 100000 ? 100000 : n) : 0;
+}
+
+static void list_item(void *ctx, int r, int idx, char *buf, size_t cap)
+{
+    const unsigned char *d;
+    size_t n, st;
+    buf[0] = 0;
+    if (!list_items(ctx, r, &d, &n, &st) || idx < 0 || (size_t)idx >= n)
+        return;
+    const unsigned char *e = d + (size_t)idx * st;
+    size_t len = e[0] < st ? e[0] : st - 1;
+    if (len > cap - 1)
+        len = cap - 1;
+    memcpy(buf, e + 1, len);
+    buf[len] = 0;
 }
 
 void bind_gui_start(bind_ctx *b)
@@ -30,6 +93,11 @@ void bind_gui_start(bind_ctx *b)
             return; /* GUI commands then say "Not enough memory" */
     }
     gui_reset(b->gui, &b->gfx);
+    b->gui->lb_count = list_count;
+    b->gui->lb_item = list_item;
+    b->gui->lb_ctx = b;
+    for (int r = 0; r <= GUI_MAX_CTRLS + 1; r++)
+        list_free(b, r);
     b->gui_irq_down = b->gui_irq_up = 0;
     b->gui_used = false;
     b->gui_modal = false;
@@ -37,8 +105,42 @@ void bind_gui_start(bind_ctx *b)
 
 void bind_gui_free(bind_ctx *b)
 {
+    for (int r = 0; r <= GUI_MAX_CTRLS + 1; r++)
+        list_free(b, r);
+    free(b->gui_lists);
+    b->gui_lists = NULL;
     free(b->gui);
     b->gui = NULL;
+}
+
+/* GUI LISTBOX's second argument: a one-dimensional string array NAME() */
+static void list_bind(bas_vm *vm, bas_args *a, bind_ctx *b, int i, int r)
+{
+    bas_array arr;
+    if (!bas_arg_array(a, i, &arr) || arr.type != BAS_STRING)
+        bind_fail(vm, "Argument % must be a string array", i + 1);
+    if (arr.ndim != 1)
+        bind_fail(vm, "Argument % must be a 1D string array", i + 1);
+    if (!b->gui_lists) {
+        b->gui_lists = calloc(GUI_MAX_CTRLS + 2, sizeof *b->gui_lists);
+        if (!b->gui_lists)
+            bas_error(vm, "Not enough memory");
+    }
+    list_free(b, r);
+    struct bind_gui_list *l = &b->gui_lists[r];
+    snprintf(l->name, sizeof l->name, "%s", arr.name);
+    bas_var v;
+    if (bas_global_var(vm, arr.name, strlen(arr.name), &v) && v.type == 's' && v.ndim == 1 &&
+        v.data == (void *)arr.strings)
+        return; /* live */
+    l->copy = malloc(arr.count * arr.stride + 1);
+    if (!l->copy) {
+        l->name[0] = 0;
+        bas_error(vm, "Not enough memory");
+    }
+    memcpy(l->copy, arr.strings, arr.count * arr.stride);
+    l->count = arr.count;
+    l->stride = arr.stride;
 }
 
 void bind_gui_cls(bind_ctx *b)
@@ -184,6 +286,9 @@ static int ctrl_params(bas_vm *vm, bas_args *a, bind_ctx *b, gui_type type)
     default:
         break;
     }
+    if (type == GUI_LISTBOX)
+        ++i; /* the array: bound below, once the arguments are good */
+    int list_arg = i;
     t.x1 = (int)bas_arg_int(a, ++i, 0, gs->hres);
     t.y1 = (int)bas_arg_int(a, ++i, 0, gs->vres);
     gui_last *L = &g->last;
@@ -262,6 +367,8 @@ static int ctrl_params(bas_vm *vm, bas_args *a, bind_ctx *b, gui_type type)
         if (more(a, i + 1))
             L->max = t.max = gui_float(bas_arg_float(a, ++i));
     }
+    if (type == GUI_LISTBOX && more(a, i + 1) && given(a, ++i))
+        t.lb_maxrows = (int)bas_arg_int(a, i, 1, 100);
     if (type == GUI_SLIDER) {
         t.min = 0;
         t.max = 100;
@@ -312,6 +419,10 @@ static int ctrl_params(bas_vm *vm, bas_args *a, bind_ctx *b, gui_type type)
     t.value = type == GUI_SLIDER || type == GUI_GAUGE || type == GUI_BARGAUGE ? t.min : 0;
     t.page = g->setup_page;
     t.fcc = gs->fg;
+    if (type == GUI_LISTBOX) {
+        list_bind(vm, a, b, list_arg, r);
+        t.value = g->lb_count(g->lb_ctx, r) > 0 ? 0 : -1;
+    }
     *c = t;
     gui_update(g, gs, r);
     return r;
@@ -340,6 +451,7 @@ static void ref_list(bas_vm *vm, bas_args *a, bind_ctx *b, list_op op)
                     continue;
                 if (op == L_DELETE) {
                     gui_delete(g, gs, r);
+                    list_free(b, r);
                     continue;
                 }
                 if (!(g->pages & 1u << c->page))
@@ -387,6 +499,7 @@ static void ref_list(bas_vm *vm, bas_args *a, bind_ctx *b, list_op op)
         switch (op) {
         case L_DELETE:
             gui_delete(g, gs, r);
+            list_free(b, r);
             break;
         case L_DISABLE:
             gui_set_state(g, gs, r, GUI_DISABLED);
@@ -463,7 +576,6 @@ static void interrupt(bas_vm *vm, bas_args *a, bind_ctx *b)
  * firmware's 64-character limit). */
 static const char *const not_built[] = {
     "NUMBERBOX", "TEXTBOX", "FORMATBOX", /* their pop-up keypads */
-    "LISTBOX",
     "CURSOR", "CLICK", "BITMAP",
     "TEST", /* the device's interactive panel tests */
 };
@@ -479,10 +591,17 @@ static void cmd_gui(bas_vm *vm, bas_args *a, void *ud)
         {"RADIO", GUI_RADIO},       {"LED", GUI_LED},         {"FRAME", GUI_FRAME},
         {"SPINBOX", GUI_SPINBOX},   {"DISPLAYBOX", GUI_DISPLAYBOX},
         {"CAPTION", GUI_CAPTION},   {"AREA", GUI_AREA},       {"SLIDER", GUI_SLIDER},
-        {"GAUGE", GUI_GAUGE},       {"BARGAUGE", GUI_BARGAUGE},
+        {"GAUGE", GUI_GAUGE},       {"BARGAUGE", GUI_BARGAUGE},   {"LISTBOX", GUI_LISTBOX},
     };
     if (bas_arg_word(a, "PAGE")) {
         page(vm, a, b);
+        return;
+    }
+    if (bas_arg_words(a, "LISTBOX CANCEL")) {
+        gui_state *g = gui_of(vm, b);
+        if (!bas_arg_empty(a))
+            bas_error(vm, "Invalid syntax");
+        gui_listbox_close(g, &b->gfx); /* no up routine */
         return;
     }
     for (size_t k = 0; k < sizeof made / sizeof made[0]; k++) {

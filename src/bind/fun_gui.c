@@ -94,6 +94,20 @@ static void cmd_ctrlval(bas_vm *vm, bas_args *a, void *ud)
             return;
         c->value = gui_float(v);
         break;
+    case GUI_LISTBOX: {
+        int n = g->lb_count(g->lb_ctx, r);
+        v = bas_arg_float(a, 1); /* the item chosen, limited to the list */
+        if (!(v == v))
+            v = 0;
+        if (n <= 0)
+            v = -1;
+        else
+            v = v < 0 ? 0 : v > n - 1 ? n - 1 : v;
+        if (c->value == gui_float(v))
+            return;
+        c->value = gui_float(v);
+        break;
+    }
     case GUI_FRAME:
     case GUI_CAPTION: {
         size_t n = 0;

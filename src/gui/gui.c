@@ -3,6 +3,9 @@
  * order (controls are searched from #1 up, the first hit takes the touch). */
 #include "gui.h"
 
+void gui_listbox_down(gui_state *g, gfx_state *gs, int x, int y); /* gui_listbox.c */
+void gui_listbox_up(gui_state *g, gfx_state *gs);
+
 #include <float.h>
 #include <math.h>
 #include <stdio.h>
@@ -115,6 +118,8 @@ void gui_page(gui_state *g, gfx_state *gs, uint32_t pages)
 
 void gui_delete(gui_state *g, gfx_state *gs, int r)
 {
+    if (r == g->popup)
+        gui_listbox_close(g, gs); /* its pop-up goes first */
     gui_set_state(g, gs, r, GUI_HIDDEN);
     memset(&g->ctrl[r], 0, sizeof g->ctrl[r]);
 }
@@ -221,6 +226,17 @@ void gui_touch_down(gui_state *g, gfx_state *gs, int x, int y, double now_ms)
     g->touch_x = x;
     g->touch_y = y;
     g->last_ref = g->current_ref = 0;
+    if (g->popup) { /* the open LISTBOX takes the touch, no down routine */
+        gui_listbox_down(g, gs, x, y);
+        if (g->arrow_held) { /* a held arrow scrolls on: 500 ms, then 100 */
+            g->repeat = g->repeat == 0 ? 500 : 100;
+            g->repeat_due = now_ms + g->repeat;
+        } else {
+            g->repeat = 0;
+        }
+        g->int_down = false;
+        return;
+    }
     g->int_down = true; /* a touch anywhere calls the down routine */
     for (int r = 1; r <= GUI_MAX_CTRLS; r++) {
         gui_ctrl *c = &g->ctrl[r];
@@ -278,6 +294,12 @@ void gui_touch_down(gui_state *g, gfx_state *gs, int x, int y, double now_ms)
             g->repeat_due = now_ms + g->repeat;
             break;
         }
+        case GUI_LISTBOX:
+            if (!g->lb_count || g->lb_count(g->lb_ctx, r) <= 0)
+                return; /* nothing to choose from */
+            g->current_ref = r;
+            gui_listbox_open(g, gs, r);
+            return;
         case GUI_SLIDER: {
             float v = slider_at(c, x, y);
             g->repeat = 50;
@@ -304,6 +326,8 @@ void gui_touch_held(gui_state *g, gfx_state *gs, int x, int y, double now_ms)
     if (!g->down || !g->repeat || now_ms < g->repeat_due)
         return;
     int r = g->current_ref;
+    if (g->popup && !g->arrow_held)
+        return;
     if (r && g->ctrl[r].type == GUI_SLIDER)
         gui_touch_down(g, gs, x, y, now_ms); /* the thumb follows the pointer */
     else
@@ -315,6 +339,14 @@ void gui_touch_up(gui_state *g, gfx_state *gs)
     g->repeat = 0;
     g->last_x = g->touch_x;
     g->last_y = g->touch_y;
+    if (g->popup) {
+        gui_listbox_up(g, gs);
+        if (!g->popup)
+            g->int_up = true; /* an item was chosen: the up routine */
+        else
+            g->int_down = false;
+        return;
+    }
     g->int_up = true;
     int r = g->current_ref;
     if (r && g->ctrl[r].type && (g->pages & 1u << g->ctrl[r].page) &&

@@ -63,6 +63,12 @@ typedef struct gui_ctrl {
     int32_t c1, c2, c3, c4;
     int cval, laststrlen;
     int32_t lastfc, lastbc;
+    /* LISTBOX: the pop-up's scroll position, row cap, rectangle, rows of
+     * items shown, the item pressed (-1 none, -2 the opening tap, -3 an
+     * arrow) and whether it has scroll arrows */
+    int lb_top, lb_maxrows;
+    int pop_x1, pop_y1, pop_x2, pop_y2, lb_rows, lb_pend;
+    bool lb_arrows;
     double led_off_ms;   /* LED flashing: when it goes off (0: not flashing) */
 } gui_ctrl;
 
@@ -84,6 +90,15 @@ typedef struct gui_state {
     int touch_x, touch_y;/* where the touch went down */
     bool down;           /* the pen (left button) is down */
     bool int_down, int_up; /* a GUI INTERRUPT is due */
+    int popup;           /* the LISTBOX whose pop-up list is open (0: none):
+                            it takes every touch */
+    bool arrow_held;     /* a pop-up scroll arrow is held (repeats) */
+    /* a LISTBOX's items, from the embedder (bind reads the bound BASIC
+     * array at every use): how many control r has, and item idx's text
+     * into buf (cap bytes, terminated) */
+    int (*lb_count)(void *ctx, int r);
+    void (*lb_item)(void *ctx, int r, int idx, char *buf, size_t cap);
+    void *lb_ctx;
     int repeat;          /* a held SPINBOX / SLIDER touches again every repeat ms */
     double repeat_due;   /* ... from this clock time */
 } gui_state;
@@ -130,6 +145,13 @@ void gui_touch_held(gui_state *g, gfx_state *gs, int x, int y, double now_ms);
 /* Radio buttons: r was switched on; the others of its group (its frame, or
  * the whole page) go off. */
 void gui_radio_group(gui_state *g, gfx_state *gs, int r);
+
+/* The LISTBOX pop-up: opened by a touch on control r, closed (the area
+ * erased, every control redrawn) by GUI LISTBOX CANCEL or a touch outside
+ * it; a touch on an item selects it at its release, which posts the up
+ * routine. */
+void gui_listbox_open(gui_state *g, gfx_state *gs, int r);
+void gui_listbox_close(gui_state *g, gfx_state *gs);
 
 /* LED flashes that are due at now_ms go off. */
 void gui_tick(gui_state *g, gfx_state *gs, double now_ms);

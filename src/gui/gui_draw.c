@@ -307,6 +307,7 @@ static void draw_displaybox(gfx_state *gs, gui_ctrl *c)
 void gui_draw_slider(gfx_state *gs, gui_ctrl *c); /* gui_slider.c */
 void gui_draw_gauge(gfx_state *gs, gui_ctrl *c); /* gui_gauge.c */
 void gui_draw_bargauge(gfx_state *gs, gui_ctrl *c);
+void gui_draw_listbox(gui_state *g, gfx_state *gs, int r); /* gui_listbox.c */
 
 void gui_draw(gui_state *g, gfx_state *gs, int r)
 {
@@ -351,6 +352,9 @@ void gui_draw(gui_state *g, gfx_state *gs, int r)
         break;
     case GUI_BARGAUGE:
         gui_draw_bargauge(gs, c);
+        break;
+    case GUI_LISTBOX:
+        gui_draw_listbox(g, gs, r);
         break;
     case GUI_SLIDER:
         gui_draw_slider(gs, c);

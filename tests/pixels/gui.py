@@ -225,6 +225,25 @@ def bargauge(s, x1, y1, w, h, fc, bc, lo, hi, v, bands=None, ts=None):
         seg(end, n, bc)
 
 
+def listbox(s, x1, y1, x2, y2, fc, bc):
+    h = y2 - y1
+    z, cx = h // 4, x2 - h // 2
+    irbox(s, x1, y1, x2, y2, 10, fc, bc)
+    s.triangle(cx, y2 - z, x2 - h + z, y1 + z, x2 - z, y1 + z, fc, bc)
+    s.triangle(cx, y2 - z, x2 - h + z, y1 + z, x2 - z, y1 + z, fc, -1)
+
+
+def listbox_popup(s, x1, y1, x2, y2, n, sel, fc, bc):
+    """n empty items, no arrows: the rows below the control"""
+    rh = y2 - y1
+    py1, py2 = y2, y2 + n * rh
+    ibox(s, x1, py1, x2, py2, 1, fc, 0)
+    for i in range(n):
+        ry = py1 + i * rh
+        b = fc if i == sel else bc
+        ibox(s, x1 + 1, ry, x2 - 1, ry + rh, 0, b, b)
+
+
 def cases():
     out = []
 
@@ -324,6 +343,12 @@ def cases():
                         ' RGB(GREEN), 50, RGB(YELLOW), 80, RGB(RED)', "CTRLVAL(#1) = 65.5"],
         lambda s: gauge(s, 120, 110, 70, WHITE, 0, 0, 100, 65.5, GREEN, 50, YELLOW, 80, RED),
         None, (120, 110, 53))
+    lb = ["DIM e$(2)", "GUI LISTBOX #1, e$(), 40, 30, 200, 26, RGB(WHITE), RGB(BLUE)"]
+    add("listbox", lb, lambda s: listbox(s, 40, 30, 240, 56, WHITE, BLUE))
+    add("listbox_open", lb + ["CTRLVAL(#1) = 1", "DO : LOOP UNTIL TIMER > 600"],
+        lambda s: (listbox(s, 40, 30, 240, 56, WHITE, BLUE),
+                   listbox_popup(s, 40, 30, 240, 56, 3, 1, WHITE, BLUE)),
+        "10:MOUSE.X=100 10:MOUSE.Y=40 20:MOUSE.L")
     return out
 
 

@@ -419,6 +419,8 @@ static int ctrl_params(bas_vm *vm, bas_args *a, bind_ctx *b, gui_type type)
     t.value = type == GUI_SLIDER || type == GUI_GAUGE || type == GUI_BARGAUGE ? t.min : 0;
     t.page = g->setup_page;
     t.fcc = gs->fg;
+    if (type == GUI_NUMBERBOX)
+        strcpy(t.s, "0");
     if (type == GUI_LISTBOX) {
         list_bind(vm, a, b, list_arg, r);
         t.value = g->lb_count(g->lb_ctx, r) > 0 ? 0 : -1;
@@ -575,10 +577,62 @@ static void interrupt(bas_vm *vm, bas_args *a, bind_ctx *b)
  * error instead of accepting it (the messages are kept under the
  * firmware's 64-character limit). */
 static const char *const not_built[] = {
-    "NUMBERBOX", "TEXTBOX", "FORMATBOX", /* their pop-up keypads */
-    "CURSOR", "CLICK", "BITMAP",
+    "FORMATBOX", /* its format keypad */
+    "CURSOR", "CLICK",
     "TEST", /* the device's interactive panel tests */
 };
+
+/* GUI BITMAP x, y, bits [, width] [, height] [, scale] [, c] [, bc]: the
+ * bits of an integer (its bytes from the lowest, as the RP2350 stores it)
+ * or a string, bit 7 of the first byte first, row after row (the main
+ * manual). [compat] the manual's order is followed where the firmware's
+ * differs (sizes whose bit count is not a multiple of 8), and scale
+ * defaults to FONT's scale as the manual says (the firmware's to 1). */
+static void bitmap(bas_vm *vm, bas_args *a, bind_ctx *b)
+{
+    gfx_state *gs = &b->gfx;
+    int n = bas_arg_count(a);
+    if (n < 3 || n > 8)
+        bas_error(vm, "Argument count");
+    int x = bind_arg_coord(a, 0), y = bind_arg_coord(a, 1);
+    bas_value v = bas_arg_value(a, 2);
+    unsigned char bits[256];
+    size_t nbytes = 8;
+    if (v.type == BAS_FLOAT)
+        bas_error(vm, "Invalid syntax");
+    if (v.type == BAS_INTEGER) {
+        for (int k = 0; k < 8; k++)
+            bits[k] = (unsigned char)((uint64_t)v.i >> (8 * k));
+    } else {
+        nbytes = v.len > sizeof bits ? sizeof bits : v.len;
+        memcpy(bits, v.s, nbytes);
+    }
+    int w = n > 3 && bas_arg_present(a, 3) ? (int)bas_arg_int(a, 3, 1, gs->hres) : 8;
+    int h = n > 4 && bas_arg_present(a, 4) ? (int)bas_arg_int(a, 4, 1, gs->vres) : 8;
+    int sc = n > 5 && bas_arg_present(a, 5) ? (int)bas_arg_int(a, 5, 1, 15) : gs->font_scale;
+    int32_t fc = n > 6 && bas_arg_present(a, 6) ? (int32_t)bas_arg_int(a, 6, 0, 0xFFFFFF) : gs->fg;
+    int32_t bc = n > 7 && bas_arg_present(a, 7) ? (int32_t)bas_arg_int(a, 7, -1, 0xFFFFFF) : gs->bg;
+    if ((int64_t)w * h > (int64_t)nbytes * 8)
+        bas_error(vm, "Not enough data");
+    int lx = gs->last_x, ly = gs->last_y; /* a bitmap is not a graphics position */
+    for (int i = 0; i < h; i++)
+        for (int k = 0; k < w; k++) {
+            int idx = i * w + k;
+            bool on = bits[idx / 8] >> (7 - idx % 8) & 1;
+            int32_t c = on ? fc : bc;
+            if (c < 0)
+                continue;
+            int64_t px = (int64_t)x + (int64_t)k * sc, py = (int64_t)y + (int64_t)i * sc;
+            for (int j = 0; j < sc; j++)
+                for (int m = 0; m < sc; m++) {
+                    int64_t X = px + m, Y = py + j;
+                    if (X >= 0 && X < gs->hres && Y >= 0 && Y < gs->vres)
+                        gfx_pixel(gs, (int)X, (int)Y, c);
+                }
+        }
+    gs->last_x = lx;
+    gs->last_y = ly;
+}
 
 static void cmd_gui(bas_vm *vm, bas_args *a, void *ud)
 {
@@ -591,10 +645,18 @@ static void cmd_gui(bas_vm *vm, bas_args *a, void *ud)
         {"RADIO", GUI_RADIO},       {"LED", GUI_LED},         {"FRAME", GUI_FRAME},
         {"SPINBOX", GUI_SPINBOX},   {"DISPLAYBOX", GUI_DISPLAYBOX},
         {"CAPTION", GUI_CAPTION},   {"AREA", GUI_AREA},       {"SLIDER", GUI_SLIDER},
+        {"NUMBERBOX", GUI_NUMBERBOX}, {"TEXTBOX", GUI_TEXTBOX},
         {"GAUGE", GUI_GAUGE},       {"BARGAUGE", GUI_BARGAUGE},   {"LISTBOX", GUI_LISTBOX},
     };
     if (bas_arg_word(a, "PAGE")) {
         page(vm, a, b);
+        return;
+    }
+    if (bas_arg_words(a, "NUMBERBOX CANCEL") || bas_arg_words(a, "TEXTBOX CANCEL")) {
+        gui_state *g = gui_of(vm, b);
+        if (!bas_arg_empty(a))
+            bas_error(vm, "Invalid syntax");
+        gui_keypad_draw(g, &b->gfx, GUI_KEY_CANCEL); /* no up routine */
         return;
     }
     if (bas_arg_words(a, "LISTBOX CANCEL")) {
@@ -640,6 +702,10 @@ static void cmd_gui(bas_vm *vm, bas_args *a, void *ud)
     }
     if (bas_arg_word(a, "BCOLOUR") || bas_arg_word(a, "BCOLOR")) {
         colours(vm, a, b, false);
+        return;
+    }
+    if (bas_arg_word(a, "BITMAP")) {
+        bitmap(vm, a, b);
         return;
     }
     if (bas_arg_word(a, "INTERRUPT")) {

@@ -7,6 +7,7 @@
 #include "gui.h"
 
 #include <float.h>
+#include <stdlib.h>
 #include <string.h>
 #include <strings.h>
 
@@ -42,6 +43,14 @@ static bas_value fun_ctrlval(bas_vm *vm, bas_args *a, void *ud)
     bas_arg_check(a, 1, 1);
     int r;
     gui_ctrl *c = existing(vm, a, g, &r);
+    if (c->type == GUI_NUMBERBOX) /* while its keypad is up: the old value */
+        return bas_float(r == g->invoking ? atof(g->cancel) : gui_float_value(c->value));
+    if (c->type == GUI_TEXTBOX) {
+        const char *s = r == g->invoking ? g->cancel : c->s;
+        if (c->s[0] == '#' && c->s[1] == '#')
+            s = ""; /* ghost text reads as nothing */
+        return bas_string(s, strlen(s));
+    }
     if (c->type == GUI_DISPLAYBOX || c->type == GUI_CAPTION)
         return bas_string(c->s, strlen(c->s));
     return bas_float(gui_float_value(c->value));
@@ -121,6 +130,27 @@ static void cmd_ctrlval(bas_vm *vm, bas_args *a, void *ud)
         c->s[n] = 0;
         break;
     }
+    case GUI_NUMBERBOX: {
+        size_t tn = 0;
+        const char *t = bas_arg_text(a, 1, &tn);
+        if (tn > 3 && t[0] == '"' && t[1] == '#' && t[2] == '#') { /* "##ghost" */
+            size_t n = 0;
+            const char *s = bas_arg_str(a, 1, &n);
+            if (n > GUI_STR - 1)
+                n = GUI_STR - 1;
+            memcpy(c->s, s, n);
+            c->s[n] = 0;
+            c->value = 0;
+        } else {
+            v = bas_arg_float(a, 1);
+            if (r != g->invoking && c->value == gui_float(v))
+                return;
+            c->value = gui_float(v);
+            gui_fmt(v, GUI_FMT_AUTO, c->s, sizeof c->s); /* from the number given */
+        }
+        break;
+    }
+    case GUI_TEXTBOX:
     case GUI_DISPLAYBOX: {
         size_t n = 0;
         const char *s = bas_arg_str(a, 1, &n);

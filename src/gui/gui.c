@@ -118,6 +118,8 @@ void gui_page(gui_state *g, gfx_state *gs, uint32_t pages)
 
 void gui_delete(gui_state *g, gfx_state *gs, int r)
 {
+    if (r == g->invoking)
+        gui_keypad_draw(g, gs, GUI_KEY_CANCEL); /* its keypad goes first */
     if (r == g->popup)
         gui_listbox_close(g, gs); /* its pop-up goes first */
     gui_set_state(g, gs, r, GUI_HIDDEN);
@@ -226,6 +228,11 @@ void gui_touch_down(gui_state *g, gfx_state *gs, int x, int y, double now_ms)
     g->touch_x = x;
     g->touch_y = y;
     g->last_ref = g->current_ref = 0;
+    if (g->invoking) { /* the keypad takes the touch, no down routine */
+        gui_keypad_draw(g, gs, GUI_KEY_DOWN);
+        g->int_down = false;
+        return;
+    }
     if (g->popup) { /* the open LISTBOX takes the touch, no down routine */
         gui_listbox_down(g, gs, x, y);
         if (g->arrow_held) { /* a held arrow scrolls on: 500 ms, then 100 */
@@ -294,6 +301,10 @@ void gui_touch_down(gui_state *g, gfx_state *gs, int x, int y, double now_ms)
             g->repeat_due = now_ms + g->repeat;
             break;
         }
+        case GUI_NUMBERBOX:
+        case GUI_TEXTBOX:
+            gui_keypad_open(g, gs, r); /* the down routine still runs */
+            return;
         case GUI_LISTBOX:
             if (!g->lb_count || g->lb_count(g->lb_ctx, r) <= 0)
                 return; /* nothing to choose from */
@@ -339,6 +350,11 @@ void gui_touch_up(gui_state *g, gfx_state *gs)
     g->repeat = 0;
     g->last_x = g->touch_x;
     g->last_y = g->touch_y;
+    if (g->invoking) {
+        gui_keypad_draw(g, gs, GUI_KEY_UP);
+        g->int_down = false;
+        return;
+    }
     if (g->popup) {
         gui_listbox_up(g, gs);
         if (!g->popup)
@@ -364,16 +380,3 @@ void gui_touch_up(gui_state *g, gfx_state *gs)
     g->current_ref = 0;
 }
 
-void gui_number(float v, char *out)
-{
-    char t[32];
-    snprintf(t, sizeof t, "%.7G", (double)v);
-    /* "1.5E+07" -> "1.5E+7", the way MMBasic writes exponents */
-    char *e = strchr(t, 'E');
-    if (e) {
-        char *d = e + 2;
-        while (*d == '0' && d[1])
-            memmove(d, d + 1, strlen(d));
-    }
-    strcpy(out, t);
-}

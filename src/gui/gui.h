@@ -14,6 +14,7 @@
 #define RAYMITE_GUI_H
 
 #include <stdbool.h>
+#include <stddef.h>
 #include <stdint.h>
 
 #include "gfx.h"
@@ -36,6 +37,7 @@ typedef enum gui_type {
 #define GUI_HIDDEN 4
 #define GUI_SPINUP 16    /* a SPINBOX arrow is held */
 #define GUI_SPINDOWN 32
+#define GUI_SELECTED 64 /* a NUMBERBOX / TEXTBOX being typed into: drawn inverted */
 
 /* The brightness changes of the firmware's controls, in percent. */
 #define GUI_SIDE_BRIGHT (-25)
@@ -99,6 +101,11 @@ typedef struct gui_state {
     int (*lb_count)(void *ctx, int r);
     void (*lb_item)(void *ctx, int r, int idx, char *buf, size_t cap);
     void *lb_ctx;
+    /* the NUMBERBOX / TEXTBOX whose keypad is up (0: none; it takes
+     * every touch), the key held (-1 none), the keypad's layer (bit 0
+     * symbols, bit 1 lower case) and the entry before, for Can */
+    int invoking, key_down, alt;
+    char cancel[GUI_STR];
     int repeat;          /* a held SPINBOX / SLIDER touches again every repeat ms */
     double repeat_due;   /* ... from this clock time */
 } gui_state;
@@ -178,8 +185,23 @@ float gui_float(double v);
 /* A control value as CTRLVAL() reads it: the float to 7 significant
  * digits (the firmware's FloatToStr at its float precision). */
 double gui_float_value(float v);
-/* The value as a SPINBOX shows it (at most 7 significant digits, no
- * exponent below 1e7 and above 1e-5, no trailing zeros): out >= 32 bytes. */
-void gui_number(float v, char *out);
+/* A number as the firmware's FloatToStr writes it: n decimals, or
+ * GUI_FMT_AUTO (9 significant digits) / GUI_FMT_FLOAT (7) without
+ * trailing zeros and as d.de+XX below 0.0001 and from 1000000 on. */
+#define GUI_FMT_AUTO 999
+#define GUI_FMT_FLOAT 998
+void gui_fmt(double f, int n, char *out, size_t cap);
+
+/* The keypads of NUMBERBOX and TEXTBOX (gui_keypad.c): opened by a touch
+ * on the box; gui_keypad_draw(mode) draws them (OPEN, ALL), takes a key
+ * (DOWN: at touch_x / touch_y; UP) or cancels (CANCEL: the old entry
+ * back, closed, no up routine). */
+#define GUI_KEY_OPEN 1
+#define GUI_KEY_ALL 2
+#define GUI_KEY_DOWN 3
+#define GUI_KEY_UP 4
+#define GUI_KEY_CANCEL 5
+void gui_keypad_open(gui_state *g, gfx_state *gs, int r);
+void gui_keypad_draw(gui_state *g, gfx_state *gs, int mode);
 
 #endif

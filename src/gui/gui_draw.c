@@ -265,7 +265,7 @@ static void draw_spinbox(gfx_state *gs, gui_ctrl *c)
     int h = y2 - y1, z = h / 6, fw = gfx_font_width(gs);
     gui_rbox(gs, x1 + h, y1, x2 - h, y2, 10, c->fc, c->bc, c->state);
     char t[GUI_STR];
-    gui_number(c->value, t);
+    gui_fmt(c->value, GUI_FMT_AUTO, t, sizeof t);
     int keep = fw > 0 ? (x2 - x1 - h * 2) / fw : 0; /* truncated to the box */
     if (keep >= 0 && keep < (int)strlen(t))
         t[keep] = 0;
@@ -295,13 +295,14 @@ static void draw_caption(gfx_state *gs, gui_ctrl *c)
  * is ghost text, drawn dimmed */
 static void draw_displaybox(gfx_state *gs, gui_ctrl *c)
 {
-    gui_rbox(gs, c->x1, c->y1, c->x2, c->y2, 10, c->fc, c->bc, c->state);
+    bool sel = c->state & GUI_SELECTED; /* being typed into: inverted */
+    int32_t fc = sel ? c->bc : c->fc, bc = sel ? c->fc : c->bc;
+    gui_rbox(gs, c->x1, c->y1, c->x2, c->y2, 10, fc, bc, c->state);
     int x = c->x1 + (c->x2 - c->x1) / 2, y = c->y1 + (c->y2 - c->y1) / 2;
     if (strlen(c->s) > 2 && c->s[0] == '#' && c->s[1] == '#')
-        gui_print(gs, x, y, 'C', 'M', 'N', gui_bright(c->fc, GUI_DIM), c->bc, c->s + 2,
-                  c->state);
+        gui_print(gs, x, y, 'C', 'M', 'N', gui_bright(fc, GUI_DIM), bc, c->s + 2, c->state);
     else
-        gui_print(gs, x, y, 'C', 'M', 'N', c->fc, c->bc, c->s, c->state);
+        gui_print(gs, x, y, 'C', 'M', 'N', fc, bc, c->s, c->state);
 }
 
 void gui_draw_slider(gfx_state *gs, gui_ctrl *c); /* gui_slider.c */

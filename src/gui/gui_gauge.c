@@ -129,10 +129,9 @@ void gui_draw_gauge(gfx_state *gs, gui_ctrl *c)
                 line(gs, st, xi2, yi2, xo2, yo2, c->fc);
         }
     }
-    char buf[GUI_UNITS * 2 + 64];
-    int dec = (int)c->inc;
-    dec = dec < 0 ? 0 : dec > 15 ? 15 : dec;
-    snprintf(buf, sizeof buf, "%.*f", dec, (double)c->value);
+    char buf[GUI_UNITS * 2 + 400];
+    int dec = c->inc == c->inc && c->inc >= 0 && c->inc <= 300 ? (int)c->inc : 0;
+    gui_fmt(c->value, dec, buf, sizeof buf - GUI_UNITS - 2);
     if ((int)strlen(buf) < c->laststrlen) { /* a shorter value: the old one erased */
         int32_t b = dimmed(gs, st, c->bc);
         if (c->bc >= 0 || (st & GUI_HIDDEN))

@@ -1,6 +1,7 @@
 ' GUI bad input: the firmware's messages (GUI.c's GetCtrlParams, cmd_gui,
 ' fun_ctrlval, cmd_ctrlval, fun_msgbox; getint's range text), one each.
 MODE 2
+DIM n(3), m$(2, 2), a$(3)
 SUB T(cmd$)
   ON ERROR SKIP 1
   EXECUTE cmd$
@@ -30,8 +31,17 @@ T "GUI PAGE 0"
 T "GUI INTERRUPT a, b, c"
 T "GUI INTERRUPT nosuch"
 T "GUI BEEP 3"
-T "GUI NUMBERBOX #4, 1, 1"
-T "GUI LISTBOX #4, a$(), 1, 1"
+T "GUI FORMATBOX #4, DATE1, 1, 1"
+T "GUI LISTBOX #4, q, 1, 1"
+T "GUI LISTBOX #4, n(), 1, 1"
+T "GUI LISTBOX #4, m$(), 1, 1"
+T "GUI LISTBOX #4, a$(), 1, 1, 50, 20, 0, 0, 101"
+T "GUI BITMAP 1, 1"
+T "GUI BITMAP 1, 1, 1.5"
+T "GUI BITMAP 1, 1, &HFF, 9, 8"
+T "GUI BITMAP 1, 1, " + CHR$(34) + "ab" + CHR$(34) + ", 4, 5"
+T "GUI BITMAP 1, 1, 1, , , 16"
+T "GUI BITMAP 1, 1, 1, , , , , -2"
 T "GUI CURSOR ON"
 T "PRINT CTRLVAL(#4)"
 T "PRINT CTRLVAL(#0)"

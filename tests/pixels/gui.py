@@ -244,6 +244,20 @@ def listbox_popup(s, x1, y1, x2, y2, n, sel, fc, bc):
         ibox(s, x1 + 1, ry, x2 - 1, ry + rh, 0, b, b)
 
 
+def bitmap(s, x, y, data, w, h, sc, fc, bc):
+    """the main manual's order: bit 7 of the first byte first, row by row"""
+    for i in range(h):
+        for k in range(w):
+            idx = i * w + k
+            on = data[idx // 8] >> (7 - idx % 8) & 1
+            c = fc if on else bc
+            if c < 0:
+                continue
+            for j in range(sc):
+                for m in range(sc):
+                    s.pixel(x + k * sc + m, y + i * sc + j, c)
+
+
 def cases():
     out = []
 
@@ -349,6 +363,18 @@ def cases():
         lambda s: (listbox(s, 40, 30, 240, 56, WHITE, BLUE),
                    listbox_popup(s, 40, 30, 240, 56, 3, 1, WHITE, BLUE)),
         "10:MOUSE.X=100 10:MOUSE.Y=40 20:MOUSE.L")
+    bits = 0x8142241818244281
+    le = [(bits >> (8 * k)) & 255 for k in range(8)]  # an integer's bytes, lowest first
+    add("bitmap_int", ["GUI BITMAP 10, 10, &H%X, , , , RGB(RED), RGB(BLUE)" % bits],
+        lambda s: bitmap(s, 10, 10, le, 8, 8, 1, RED, BLUE))
+    add("bitmap_scale", ["GUI BITMAP 30, 20, &H%X, 8, 8, 3, RGB(GREEN), -1" % bits],
+        lambda s: bitmap(s, 30, 20, le, 8, 8, 3, GREEN, -1))
+    add("bitmap_string", ['GUI BITMAP 100, 50, "AZ" + CHR$(255) + CHR$(1), 16, 2, 2, RGB(WHITE), 0'],
+        lambda s: bitmap(s, 100, 50, [65, 90, 255, 1], 16, 2, 2, WHITE, 0))
+    add("bitmap_odd", ['GUI BITMAP 5, 100, CHR$(&HB5) + CHR$(&HC3), 3, 5, 4, RGB(YELLOW), RGB(BLUE)'],
+        lambda s: bitmap(s, 5, 100, [0xB5, 0xC3], 3, 5, 4, YELLOW, BLUE))
+    add("bitmap_clipped", ["GUI BITMAP -10, 230, &H%X, 8, 8, 4, RGB(RED), RGB(BLUE)" % bits],
+        lambda s: bitmap(s, -10, 230, le, 8, 8, 4, RED, BLUE))
     return out
 
 

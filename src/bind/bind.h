@@ -96,6 +96,12 @@ typedef struct bind_ctx {
     bool gui_used;
     bool gui_modal;      /* a MSGBOX is waiting: the poll leaves the pointer alone */
     struct bind_gui_list *gui_lists; /* each LISTBOX's bound array (cmd_gui.c); owned */
+    /* GUI CLICK: a click made by the program at the GUI's pointer
+     * position (gui_cx, gui_cy), held until gui_click_until (0: until
+     * GUI CLICK UP) */
+    bool gui_click;
+    double gui_click_until;
+    int gui_cx, gui_cy;
     /* FRAMEBUFFER MERGE col, R on an LCD edition: the device's second CPU
      * merging F and L onto the panel continuously, here at polls once
      * due_ms is reached (cmd_framebuffer_lcd.c) */

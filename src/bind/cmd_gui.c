@@ -101,6 +101,9 @@ void bind_gui_start(bind_ctx *b)
     b->gui_irq_down = b->gui_irq_up = 0;
     b->gui_used = false;
     b->gui_modal = false;
+    b->gui_click = false;
+    b->gui_cx = b->gfx.hres / 2;
+    b->gui_cy = b->gfx.vres / 2;
 }
 
 void bind_gui_free(bind_ctx *b)
@@ -169,9 +172,16 @@ void bind_gui_poll(bind_ctx *b)
     gui_tick(g, gs, now);
     plat_mouse pm;
     plat_mouse_get(b->plat, &pm);
+    if (b->gui_click && b->gui_click_until > 0 && now >= b->gui_click_until)
+        b->gui_click = false; /* GUI CLICK x, y lets go after 50 ms */
     bool btn = pm.connected && (pm.buttons & 1);
     int x = pm.x < 0 ? 0 : pm.x >= gs->hres ? gs->hres - 1 : pm.x;
     int y = pm.y < 0 ? 0 : pm.y >= gs->vres ? gs->vres - 1 : pm.y;
+    if (b->gui_click && !btn) { /* the program's click, where it put it */
+        btn = true;
+        x = b->gui_cx;
+        y = b->gui_cy;
+    }
     bool posted_down = false;
     if (btn && !g->down) {
         g->down = true;
@@ -288,6 +298,17 @@ static int ctrl_params(bas_vm *vm, bas_args *a, bind_ctx *b, gui_type type)
     }
     if (type == GUI_LISTBOX)
         ++i; /* the array: bound below, once the arguments are good */
+    if (type == GUI_FORMATBOX) { /* DATE1 ... ANGLE1, or a format of its own */
+        size_t fl = 0;
+        const char *ft = bas_arg_text(a, ++i, &fl);
+        const char *named = ft && bas_arg_is_word(a, i) ? gui_fmt_named(ft, fl) : NULL;
+        if (named)
+            snprintf(t.fmt, sizeof t.fmt, "%s", named);
+        else if (ft && fl && ft[0] == '"')
+            copy_str(a, i, t.fmt);
+        else
+            bas_error(vm, "Invalid syntax");
+    }
     int list_arg = i;
     t.x1 = (int)bas_arg_int(a, ++i, 0, gs->hres);
     t.y1 = (int)bas_arg_int(a, ++i, 0, gs->vres);
@@ -577,8 +598,7 @@ static void interrupt(bas_vm *vm, bas_args *a, bind_ctx *b)
  * error instead of accepting it (the messages are kept under the
  * firmware's 64-character limit). */
 static const char *const not_built[] = {
-    "FORMATBOX", /* its format keypad */
-    "CURSOR", "CLICK",
+    "CURSOR",
     "TEST", /* the device's interactive panel tests */
 };
 
@@ -634,6 +654,36 @@ static void bitmap(bas_vm *vm, bas_args *a, bind_ctx *b)
     gs->last_y = ly;
 }
 
+/* GUI CLICK [x, y] / DOWN / UP: a click made by the program (the
+ * firmware's synthetic click): x, y move the GUI's pointer position there
+ * first; the bare form presses for 50 ms, DOWN holds until UP. The press
+ * is taken at once. [compat] the command does not wait out the 50 ms; GUI
+ * CLICK PIN needs a pin. */
+static void click(bas_vm *vm, bas_args *a, bind_ctx *b)
+{
+    gui_of(vm, b);
+    if (bas_arg_word(a, "PIN"))
+        bas_error(vm, "GUI CLICK PIN needs PicoMite hardware");
+    bool down = bas_arg_word(a, "DOWN"), up = !down && bas_arg_word(a, "UP");
+    if (down || up) {
+        if (!bas_arg_empty(a))
+            bas_error(vm, "Invalid syntax");
+        b->gui_click = down;
+        b->gui_click_until = 0;
+    } else {
+        int n = bas_arg_count(a);
+        if (n != 0 && n != 2)
+            bas_error(vm, "Invalid syntax");
+        if (n == 2) {
+            b->gui_cx = (int)bas_arg_int(a, 0, 0, b->gfx.hres - 1);
+            b->gui_cy = (int)bas_arg_int(a, 1, 0, b->gfx.vres - 1);
+        }
+        b->gui_click = true;
+        b->gui_click_until = (b->plat ? plat_now_ms(b->plat) : 0) + 50;
+    }
+    bind_gui_poll(b);
+}
+
 static void cmd_gui(bas_vm *vm, bas_args *a, void *ud)
 {
     bind_ctx *b = ctx(ud);
@@ -645,7 +695,7 @@ static void cmd_gui(bas_vm *vm, bas_args *a, void *ud)
         {"RADIO", GUI_RADIO},       {"LED", GUI_LED},         {"FRAME", GUI_FRAME},
         {"SPINBOX", GUI_SPINBOX},   {"DISPLAYBOX", GUI_DISPLAYBOX},
         {"CAPTION", GUI_CAPTION},   {"AREA", GUI_AREA},       {"SLIDER", GUI_SLIDER},
-        {"NUMBERBOX", GUI_NUMBERBOX}, {"TEXTBOX", GUI_TEXTBOX},
+        {"NUMBERBOX", GUI_NUMBERBOX}, {"TEXTBOX", GUI_TEXTBOX}, {"FORMATBOX", GUI_FORMATBOX},
         {"GAUGE", GUI_GAUGE},       {"BARGAUGE", GUI_BARGAUGE},   {"LISTBOX", GUI_LISTBOX},
     };
     if (bas_arg_word(a, "PAGE")) {
@@ -656,7 +706,16 @@ static void cmd_gui(bas_vm *vm, bas_args *a, void *ud)
         gui_state *g = gui_of(vm, b);
         if (!bas_arg_empty(a))
             bas_error(vm, "Invalid syntax");
-        gui_keypad_draw(g, &b->gfx, GUI_KEY_CANCEL); /* no up routine */
+        if (g->invoking && g->ctrl[g->invoking].type != GUI_FORMATBOX)
+            gui_keypad_draw(g, &b->gfx, GUI_KEY_CANCEL); /* no up routine */
+        return;
+    }
+    if (bas_arg_words(a, "FORMATBOX CANCEL")) {
+        gui_state *g = gui_of(vm, b);
+        if (!bas_arg_empty(a))
+            bas_error(vm, "Invalid syntax");
+        if (g->invoking && g->ctrl[g->invoking].type == GUI_FORMATBOX)
+            gui_fmtbox_key(g, &b->gfx, GUI_KEY_CANCEL);
         return;
     }
     if (bas_arg_words(a, "LISTBOX CANCEL")) {
@@ -702,6 +761,10 @@ static void cmd_gui(bas_vm *vm, bas_args *a, void *ud)
     }
     if (bas_arg_word(a, "BCOLOUR") || bas_arg_word(a, "BCOLOR")) {
         colours(vm, a, b, false);
+        return;
+    }
+    if (bas_arg_word(a, "CLICK")) {
+        click(vm, a, b);
         return;
     }
     if (bas_arg_word(a, "BITMAP")) {

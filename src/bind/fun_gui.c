@@ -45,7 +45,7 @@ static bas_value fun_ctrlval(bas_vm *vm, bas_args *a, void *ud)
     gui_ctrl *c = existing(vm, a, g, &r);
     if (c->type == GUI_NUMBERBOX) /* while its keypad is up: the old value */
         return bas_float(r == g->invoking ? atof(g->cancel) : gui_float_value(c->value));
-    if (c->type == GUI_TEXTBOX) {
+    if (c->type == GUI_TEXTBOX || c->type == GUI_FORMATBOX) {
         const char *s = r == g->invoking ? g->cancel : c->s;
         if (c->s[0] == '#' && c->s[1] == '#')
             s = ""; /* ghost text reads as nothing */
@@ -151,6 +151,7 @@ static void cmd_ctrlval(bas_vm *vm, bas_args *a, void *ud)
         break;
     }
     case GUI_TEXTBOX:
+    case GUI_FORMATBOX:
     case GUI_DISPLAYBOX: {
         size_t n = 0;
         const char *s = bas_arg_str(a, 1, &n);
@@ -177,7 +178,13 @@ static bool pointer(bind_ctx *b, int *x, int *y)
     gfx_state *gs = &b->gfx;
     *x = pm.x < 0 ? 0 : pm.x >= gs->hres ? gs->hres - 1 : pm.x;
     *y = pm.y < 0 ? 0 : pm.y >= gs->vres ? gs->vres - 1 : pm.y;
-    return pm.connected && (pm.buttons & 1);
+    bool btn = pm.connected && (pm.buttons & 1);
+    if (!btn && b->gui_click && !b->gui_modal) { /* GUI CLICK's press */
+        *x = b->gui_cx;
+        *y = b->gui_cy;
+        return true;
+    }
+    return btn;
 }
 
 static bool word_is(const char *t, size_t n, const char *w)

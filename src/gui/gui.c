@@ -118,8 +118,12 @@ void gui_page(gui_state *g, gfx_state *gs, uint32_t pages)
 
 void gui_delete(gui_state *g, gfx_state *gs, int r)
 {
-    if (r == g->invoking)
-        gui_keypad_draw(g, gs, GUI_KEY_CANCEL); /* its keypad goes first */
+    if (r == g->invoking) { /* its keypad goes first */
+        if (g->ctrl[r].type == GUI_FORMATBOX)
+            gui_fmtbox_key(g, gs, GUI_KEY_CANCEL);
+        else
+            gui_keypad_draw(g, gs, GUI_KEY_CANCEL);
+    }
     if (r == g->popup)
         gui_listbox_close(g, gs); /* its pop-up goes first */
     gui_set_state(g, gs, r, GUI_HIDDEN);
@@ -229,7 +233,10 @@ void gui_touch_down(gui_state *g, gfx_state *gs, int x, int y, double now_ms)
     g->touch_y = y;
     g->last_ref = g->current_ref = 0;
     if (g->invoking) { /* the keypad takes the touch, no down routine */
-        gui_keypad_draw(g, gs, GUI_KEY_DOWN);
+        if (g->ctrl[g->invoking].type == GUI_FORMATBOX)
+            gui_fmtbox_key(g, gs, GUI_KEY_DOWN);
+        else
+            gui_keypad_draw(g, gs, GUI_KEY_DOWN);
         g->int_down = false;
         return;
     }
@@ -305,6 +312,9 @@ void gui_touch_down(gui_state *g, gfx_state *gs, int x, int y, double now_ms)
         case GUI_TEXTBOX:
             gui_keypad_open(g, gs, r); /* the down routine still runs */
             return;
+        case GUI_FORMATBOX:
+            gui_fmtbox_open(g, gs, r);
+            return;
         case GUI_LISTBOX:
             if (!g->lb_count || g->lb_count(g->lb_ctx, r) <= 0)
                 return; /* nothing to choose from */
@@ -351,7 +361,10 @@ void gui_touch_up(gui_state *g, gfx_state *gs)
     g->last_x = g->touch_x;
     g->last_y = g->touch_y;
     if (g->invoking) {
-        gui_keypad_draw(g, gs, GUI_KEY_UP);
+        if (g->ctrl[g->invoking].type == GUI_FORMATBOX)
+            gui_fmtbox_key(g, gs, GUI_KEY_UP);
+        else
+            gui_keypad_draw(g, gs, GUI_KEY_UP);
         g->int_down = false;
         return;
     }

@@ -58,6 +58,7 @@ typedef struct gui_ctrl {
     int state;
     int font, scale;     /* the FONT when it was made, used for redraws */
     char s[GUI_STR];     /* caption / text / units */
+    char fmt[GUI_STR];   /* FORMATBOX: its format */
     /* GAUGE and BARGAUGE: the colour bands (c1 < 0: the colour), and what
      * a GAUGE drew last (it redraws only what changed; y2 holds the state
      * it was drawn in, -1 for a full draw) */
@@ -106,6 +107,11 @@ typedef struct gui_state {
      * symbols, bit 1 lower case) and the entry before, for Can */
     int invoking, key_down, alt;
     char cancel[GUI_STR];
+    /* FORMATBOX: where the typing is in the format and in the text, and
+     * the pad's labels and enabled keys for the next character */
+    int fmt_i, fmt_p;
+    const char *fkey_cap[12];
+    bool fkey_on[12];
     int repeat;          /* a held SPINBOX / SLIDER touches again every repeat ms */
     double repeat_due;   /* ... from this clock time */
 } gui_state;
@@ -203,5 +209,18 @@ void gui_fmt(double f, int n, char *out, size_t cap);
 #define GUI_KEY_CANCEL 5
 void gui_keypad_open(gui_state *g, gfx_state *gs, int r);
 void gui_keypad_draw(gui_state *g, gfx_state *gs, int mode);
+/* the number pad's / keyboard's key k: its box, drawing one, erasing all */
+void gui_key_box(const gui_state *g, const gfx_state *gs, int k, bool alpha, int *x1,
+                 int *y1, int *x2, int *y2);
+void gui_draw_key(gfx_state *gs, bool alpha, int x1, int y1, int x2, int y2, const char *s,
+                  int32_t fc, int32_t bc);
+void gui_keypad_erase(gui_state *g, gfx_state *gs, bool alpha);
+
+/* FORMATBOX (gui_fmtbox.c): the format of a name (DATE1 ... ANGLE1, any
+ * case; NULL when unknown), the keypad opened by a touch on the box, and
+ * its keys (GUI_KEY_DOWN at touch_x / touch_y, _UP, _CANCEL). */
+const char *gui_fmt_named(const char *name, size_t len);
+void gui_fmtbox_open(gui_state *g, gfx_state *gs, int r);
+void gui_fmtbox_key(gui_state *g, gfx_state *gs, int mode);
 
 #endif

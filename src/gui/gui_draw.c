@@ -293,12 +293,34 @@ static void draw_caption(gfx_state *gs, gui_ctrl *c)
 
 /* DISPLAYBOX (and the boxes of NUMBERBOX / TEXTBOX / FORMATBOX): "##text"
  * is ghost text, drawn dimmed */
-static void draw_displaybox(gfx_state *gs, gui_ctrl *c)
+/* a FORMATBOX being typed into: the text centred with its 0xFF marker
+ * counted in the width, the character after the marker inverted */
+static bool print_marked(gfx_state *gs, int x, int y, int32_t fc, int32_t bc, const char *s,
+                         int state)
+{
+    const char *m = strchr(s, (char)0xFF);
+    if (!m)
+        return false;
+    int fw = gfx_font_width(gs), fh = gfx_font_height(gs);
+    int x0 = x - (int)strlen(s) * fw / 2, y0 = y - fh / 2;
+    size_t k = (size_t)(m - s);
+    print1(gs, x0, y0, 'L', 'T', 'N', fc, bc, s, k, state);
+    if (m[1]) {
+        print1(gs, x0 + (int)k * fw, y0, 'L', 'T', 'N', bc, fc, m + 1, 1, state);
+        print1(gs, x0 + (int)(k + 1) * fw, y0, 'L', 'T', 'N', fc, bc, m + 2, strlen(m + 2),
+               state);
+    }
+    return true;
+}
+
+static void draw_displaybox(gfx_state *gs, gui_ctrl *c, bool marked)
 {
     bool sel = c->state & GUI_SELECTED; /* being typed into: inverted */
     int32_t fc = sel ? c->bc : c->fc, bc = sel ? c->fc : c->bc;
     gui_rbox(gs, c->x1, c->y1, c->x2, c->y2, 10, fc, bc, c->state);
     int x = c->x1 + (c->x2 - c->x1) / 2, y = c->y1 + (c->y2 - c->y1) / 2;
+    if (marked && print_marked(gs, x, y, fc, bc, c->s, c->state))
+        return;
     if (strlen(c->s) > 2 && c->s[0] == '#' && c->s[1] == '#')
         gui_print(gs, x, y, 'C', 'M', 'N', gui_bright(fc, GUI_DIM), bc, c->s + 2, c->state);
     else
@@ -343,7 +365,7 @@ void gui_draw(gui_state *g, gfx_state *gs, int r)
     case GUI_TEXTBOX:
     case GUI_FORMATBOX:
     case GUI_DISPLAYBOX:
-        draw_displaybox(gs, c);
+        draw_displaybox(gs, c, g->invoking && g->ctrl[g->invoking].type == GUI_FORMATBOX);
         break;
     case GUI_CAPTION:
         draw_caption(gs, c);

@@ -43,8 +43,8 @@ static const char *caption(int k, bool alpha, int alt)
     return alpha ? kbd_caps[k][alt & 3] : pad_caps[k][alt & 1];
 }
 
-static void key_box(const gui_state *g, const gfx_state *gs, int k, bool alpha, int *x1,
-                    int *y1, int *x2, int *y2)
+void gui_key_box(const gui_state *g, const gfx_state *gs, int k, bool alpha, int *x1,
+                 int *y1, int *x2, int *y2)
 {
     const gui_ctrl *c = &g->ctrl[g->invoking];
     int across, w, h, gap, bx, by, H = gs->hres, V = gs->vres;
@@ -73,17 +73,17 @@ static void key_box(const gui_state *g, const gfx_state *gs, int k, bool alpha, 
     *y2 = *y1 + h;
 }
 
-static void erase(gui_state *g, gfx_state *gs, bool alpha)
+void gui_keypad_erase(gui_state *g, gfx_state *gs, bool alpha)
 {
     int x1, y1, x2, y2, j1, j2;
-    key_box(g, gs, alpha ? 22 : 9, alpha, &x1, &y1, &j1, &j2);
-    key_box(g, gs, alpha ? 10 : 2, alpha, &j1, &j2, &x2, &y2);
+    gui_key_box(g, gs, alpha ? 22 : 9, alpha, &x1, &y1, &j1, &j2);
+    gui_key_box(g, gs, alpha ? 10 : 2, alpha, &j1, &j2, &x2, &y2);
     gfx_box(gs, x1, y1, x2 - x1 + 1, y2 - y1 + 1, 0, 0, gs->bg);
     g->key_down = -1;
 }
 
-static void draw_key(gfx_state *gs, bool alpha, int x1, int y1, int x2, int y2, const char *s,
-                     int32_t fc, int32_t bc)
+void gui_draw_key(gfx_state *gs, bool alpha, int x1, int y1, int x2, int y2, const char *s,
+                  int32_t fc, int32_t bc)
 {
     int font = gs->font, scale = gs->font_scale;
     /* a readable font for the screen: font 4, 2 or 1 */
@@ -115,7 +115,7 @@ static void finish(gui_state *g, gfx_state *gs, bool alpha)
         c->value = gui_float(atof(c->s));
         gui_fmt(c->value, t, c->s, sizeof c->s);
     }
-    erase(g, gs, alpha);
+    gui_keypad_erase(g, gs, alpha);
     c->state &= ~GUI_SELECTED;
     gui_popup_dim(g, gs, 0, false);
     g->last_ref = g->invoking;
@@ -130,7 +130,7 @@ void gui_keypad_draw(gui_state *g, gfx_state *gs, int mode)
     bool alpha = c->type == GUI_TEXTBOX;
     int nkeys = alpha ? 33 : 12, x1, y1, x2, y2;
     if (mode == GUI_KEY_OPEN) {
-        erase(g, gs, alpha);
+        gui_keypad_erase(g, gs, alpha);
         mode = GUI_KEY_ALL;
     }
     /* the number pad goes back to digits after a symbol (not after Del
@@ -142,16 +142,16 @@ void gui_keypad_draw(gui_state *g, gfx_state *gs, int mode)
     }
     if (mode == GUI_KEY_ALL) {
         for (int k = 0; k < nkeys; k++) {
-            key_box(g, gs, k, alpha, &x1, &y1, &x2, &y2);
-            draw_key(gs, alpha, x1, y1, x2, y2, caption(k, alpha, g->alt), c->fc, c->bc);
+            gui_key_box(g, gs, k, alpha, &x1, &y1, &x2, &y2);
+            gui_draw_key(gs, alpha, x1, y1, x2, y2, caption(k, alpha, g->alt), c->fc, c->bc);
         }
         g->key_down = -1;
         return;
     }
     if (mode == GUI_KEY_UP) {
         if (g->key_down >= 0) {
-            key_box(g, gs, g->key_down, alpha, &x1, &y1, &x2, &y2);
-            draw_key(gs, alpha, x1, y1, x2, y2, caption(g->key_down, alpha, g->alt), c->fc,
+            gui_key_box(g, gs, g->key_down, alpha, &x1, &y1, &x2, &y2);
+            gui_draw_key(gs, alpha, x1, y1, x2, y2, caption(g->key_down, alpha, g->alt), c->fc,
                      c->bc);
         }
         g->key_down = -1;
@@ -160,7 +160,7 @@ void gui_keypad_draw(gui_state *g, gfx_state *gs, int mode)
     if (mode != GUI_KEY_CANCEL) {
         int tx = g->touch_x, ty = g->touch_y;
         for (int k = 0; k < nkeys; k++) {
-            key_box(g, gs, k, alpha, &x1, &y1, &x2, &y2);
+            gui_key_box(g, gs, k, alpha, &x1, &y1, &x2, &y2);
             if (!(tx > x1 && tx < x2 && ty > y1 && ty < y2))
                 continue;
             if (!alpha && g->alt) { /* keys that do nothing in Alt */
@@ -174,7 +174,7 @@ void gui_keypad_draw(gui_state *g, gfx_state *gs, int mode)
                     return;
             }
             g->key_down = k;
-            draw_key(gs, alpha, x1, y1, x2, y2, caption(k, alpha, g->alt), c->bc, c->fc);
+            gui_draw_key(gs, alpha, x1, y1, x2, y2, caption(k, alpha, g->alt), c->bc, c->fc);
         }
         if (g->key_down == -1)
             return;

@@ -1,0 +1,26 @@
+' GUI CLICK x, y presses at (x, y) for 50 ms, GUI CLICK DOWN / UP hold and
+' let go at the same place; the controls and GUI INTERRUPT see them as a
+' mouse press (the firmware's synthetic click); CLICK() and TOUCH() too.
+MODE 2
+GUI INTERRUPT Down, Up
+GUI CHECKBOX #1, "c", 20, 20, 20
+GUI BUTTON #2, "b", 100, 100, 50, 30
+GUI CLICK 25, 25
+PAUSE 100
+PRINT CTRLVAL(#1)
+GUI CLICK 110, 110
+PRINT CTRLVAL(#2); CLICK(DOWN); CLICK(X)
+PAUSE 100
+PRINT CTRLVAL(#2); CLICK(DOWN); CLICK(X)
+GUI CLICK DOWN
+PAUSE 100
+PRINT CTRLVAL(#2); TOUCH(DOWN)
+GUI CLICK UP
+PAUSE 10
+PRINT CTRLVAL(#2); TOUCH(LASTREF)
+SUB Down
+  PRINT "down"; TOUCH(REF)
+END SUB
+SUB Up
+  PRINT "up"; TOUCH(LASTREF)
+END SUB

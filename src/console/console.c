@@ -288,8 +288,20 @@ static bas_status edit_program(console *c)
 
 /* EDIT FILE: the file named by c->edit_path (a new one when missing);
  * F1 and F2 write it back (the old contents kept as NAME.bak). */
-static bas_status edit_file(console *c)
+/* ".bas" anywhere in the name, in any case */
+static int has_bas(const char *s)
 {
+    for (; *s; s++)
+        if (s[0] == '.' && tolower((unsigned char)s[1]) == 'b' &&
+            tolower((unsigned char)s[2]) == 'a' && tolower((unsigned char)s[3]) == 's')
+            return 1;
+    return 0;
+}
+
+bas_status con_edit_file(console *c)
+{
+    if (c->edit_clear) /* EDIT f$ clears the variables as EDIT does */
+        con_fresh(c);
     FILE *f = fopen(c->edit_path, "rb");
     char *old = NULL;
     size_t olen = 0, cap = 0;
@@ -311,9 +323,40 @@ static bas_status edit_file(console *c)
         }
         fclose(f);
     }
-    char *text;
-    size_t len;
+    char *text = NULL;
+    size_t len = 0;
+    /* a file that is no .bas is edited without colours and without the
+     * 255-character line limit (the firmware's fstrstr(".bas") tests) */
+    const char *base = strrchr(c->edit_path, '/');
+    c->edit_plain = !has_bas(base ? base + 1 : c->edit_path);
+    const int colour = c->opt.colourcode;
+    if (c->edit_plain)
+        c->opt.colourcode = 0;
     int r = con_edit(c, old ? old : "", olen, 0, 0, &text, &len);
+    c->opt.colourcode = colour;
+    c->edit_plain = 0;
+    if (r > 0) {
+        /* the firmware writes lines ending CR LF, without one after the
+         * last line, and nothing (no backup) when the text is unchanged */
+        size_t n = len && text[len - 1] == '\n' ? len - 1 : len, k = 0;
+        char *crlf = malloc(2 * n + 1);
+        if (!crlf) {
+            free(text);
+            free(old);
+            con_error(c, "Not enough memory");
+            return BAS_ERROR;
+        }
+        for (size_t i = 0; i < n; i++) {
+            if (text[i] == '\n')
+                crlf[k++] = '\r';
+            crlf[k++] = text[i];
+        }
+        free(text);
+        text = crlf;
+        len = k;
+        if (old && olen == len && memcmp(old, text, len) == 0)
+            r = 0;
+    }
     if (r > 0) {
         const char *msg = NULL;
         if (old) {
@@ -323,10 +366,10 @@ static bas_status edit_file(console *c)
         }
         if (!msg)
             msg = con_write_file(c->edit_path, text, len);
-        free(text);
         if (msg)
             con_error(c, msg);
     }
+    free(text);
     free(old);
     return r < 0 ? BAS_ERROR : BAS_OK;
 }
@@ -360,7 +403,7 @@ static void after(console *c, bas_status st)
                 st = edit_program(c);
                 break;
             case ACT_EDIT_FILE:
-                st = edit_file(c);
+                st = con_edit_file(c);
                 break;
             case ACT_FM:
                 st = con_fm(c);

@@ -82,6 +82,8 @@ typedef struct console {
     int inj_pos, inj_len;
     size_t edit_line, edit_col; /* where EDIT opens next (0-based) */
     char edit_path[CON_PATH_MAX]; /* EDIT FILE's host file */
+    int edit_clear;          /* EDIT f$ (not EDIT FILE): the variables go, as at EDIT */
+    int edit_plain;          /* the file edited is no .bas: no colours, no line limit */
     struct con_fm *fm;       /* FM's panels, kept for the next FM (fm.c) */
 } console;
 
@@ -235,6 +237,10 @@ char *con_read_program(console *c, const char *name, size_t nlen, size_t *len);
 void con_write_program(console *c, const char *name, size_t nlen);
 /* The sandboxed host path of a file to edit into out (CON_PATH_MAX). */
 void con_file_name(console *c, const char *name, size_t nlen, char *out, size_t cap);
+/* EDIT FILE's file now, from the handler (EDIT FILE in a program: the
+ * program goes on afterwards with its variables, as the firmware's
+ * SaveContext / RestoreContext keep them); BAS_OK or BAS_ERROR. */
+bas_status con_edit_file(console *c);
 /* Writes text to a host path already resolved; NULL, or the firmware's
  * message for the failure. */
 const char *con_write_file(const char *path, const char *text, size_t len);

@@ -702,7 +702,7 @@ static int edit_loop(ed *e)
         }
         case KEY_F1:
         case KEY_F2: {
-            size_t bad = long_line(e);
+            size_t bad = e->c->edit_plain ? 0 : long_line(e);
             if (bad) {
                 snprintf(e->msg, sizeof e->msg, " LINE %zu TOO LONG", bad);
                 break;

@@ -9,6 +9,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 char *con_read_program(console *c, const char *name, size_t nlen, size_t *len)
 {
@@ -42,9 +43,17 @@ void con_write_program(console *c, const char *name, size_t nlen)
 void con_file_name(console *c, const char *name, size_t nlen, char *out, size_t cap)
 {
     char *p = bind_file_path(c->cfg.bind, name, nlen, 0, NULL);
-    int fits = strlen(p) < cap;
-    if (fits)
-        memcpy(out, p, strlen(p) + 1);
+    size_t l = strlen(p);
+    int fits = l + 4 < cap;
+    if (fits) {
+        memcpy(out, p, l + 1);
+        /* a file that is not there and has no extension is NAME.bas, as
+         * the firmware's edit() appends its default extension */
+        const char *base = strrchr(out, '/');
+        base = base ? base + 1 : out;
+        if (access(out, F_OK) != 0 && !strchr(base, '.'))
+            memcpy(out + l, ".bas", 5);
+    }
     free(p);
     if (!fits)
         bas_error(c->cfg.vm, "Pathname > 127 characters");

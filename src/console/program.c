@@ -324,18 +324,30 @@ static void cmd_autosave(bas_vm *vm, bas_args *a, void *ud)
 static void cmd_edit(bas_vm *vm, bas_args *a, void *ud)
 {
     console *c = ud;
-    if (bas_arg_word(a, "FILE")) {
+    if (bas_arg_word(a, "FILE")) { /* also in a program, which goes on after it */
         bas_arg_check(a, 1, 1);
         size_t nlen;
         const char *name = bas_arg_str(a, 0, &nlen);
         con_file_name(c, name, nlen, c->edit_path, sizeof c->edit_path);
+        c->edit_clear = 0;
+        if (c->running) {
+            if (con_edit_file(c) != BAS_OK)
+                bas_error(vm, "Not enough memory");
+            return;
+        }
         stop_for(c, vm, ACT_EDIT_FILE);
         return;
     }
-    if (!bas_arg_empty(a)) {
-        size_t l;
-        const char *t = bas_arg_text(a, 0, &l);
-        bas_error(vm, "Unexpected text: %.*s", (int)l, t ? t : "");
+    if (c->running) /* EDIT and EDIT f$: at the prompt only (manual) */
+        bas_error(vm, "Invalid in a program");
+    if (!bas_arg_empty(a)) { /* EDIT f$: the file, the variables cleared */
+        bas_arg_check(a, 1, 1);
+        size_t nlen;
+        const char *name = bas_arg_str(a, 0, &nlen);
+        con_file_name(c, name, nlen, c->edit_path, sizeof c->edit_path);
+        c->edit_clear = 1;
+        stop_for(c, vm, ACT_EDIT_FILE);
+        return;
     }
     bind_set_current(c->cfg.bind, NULL, 0, NULL);
     stop_for(c, vm, ACT_EDIT);

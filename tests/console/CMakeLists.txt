@@ -61,3 +61,7 @@ set_tests_properties(console.edit_scroll PROPERTIES TIMEOUT 90 SKIP_RETURN_CODE 
 add_test(NAME console.ray_cycle COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/ray_cycle.sh
                                         $<TARGET_FILE:raymite> ${CMAKE_CURRENT_BINARY_DIR}/out)
 set_tests_properties(console.ray_cycle PROPERTIES TIMEOUT 90 SKIP_RETURN_CODE 77)
+
+add_test(NAME console.edit_file COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/edit_file.sh
+                                        $<TARGET_FILE:raymite> ${CMAKE_CURRENT_BINARY_DIR}/out)
+set_tests_properties(console.edit_file PROPERTIES TIMEOUT 90 SKIP_RETURN_CODE 77)

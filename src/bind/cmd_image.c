@@ -4,6 +4,7 @@
  * LOAD BMP / IMAGE here; a program run without the prompt gets these. */
 #include "bind_files.h"
 #include "bind_int.h"
+#include "gfx_dither.h"
 
 #include <ctype.h>
 #include <stdio.h>
@@ -154,6 +155,19 @@ static void load_png(bind_ctx *b, bas_vm *vm, bas_args *a)
  * rows[], each w RGB triples) into out[]: each output pixel the rounded
  * mean of the scale x scale block from column x0 + k * scale, cut at the
  * image's right and bottom edges. */
+/* one decoded row (w RGB byte triples) dithered in place; tmp: w entries */
+static void jpg_dither(gfx_dither *dt, uint8_t *p, int w, uint32_t *tmp)
+{
+    for (int k = 0; k < w; k++)
+        tmp[k] = (uint32_t)p[3 * k] << 16 | (uint32_t)p[3 * k + 1] << 8 | p[3 * k + 2];
+    gfx_dither_row(dt, tmp);
+    for (int k = 0; k < w; k++) {
+        p[3 * k] = (uint8_t)(tmp[k] >> 16);
+        p[3 * k + 1] = (uint8_t)(tmp[k] >> 8);
+        p[3 * k + 2] = (uint8_t)tmp[k];
+    }
+}
+
 static void jpg_bin(const uint8_t *rows, int nrows, int w, int x0, int scale, int nout,
                     uint32_t *out)
 {
@@ -231,8 +245,6 @@ static void load_jpg(bind_ctx *b, bas_vm *vm, bas_args *a)
         snprintf(text, sizeof text, "%lld is invalid (valid is 1 to 8)", (long long)v6), why = text;
     else if (v6 != 1 && v6 != 2 && v6 != 4 && v6 != 8)
         why = "Scale must be 1, 2, 4 or 8";
-    else if (dither >= 0) /* [compat] the firmware dithers */
-        why = "LOAD JPG dithering is not supported yet";
     if (why) {
         plat_jpg_close(j);
         free(d);
@@ -243,6 +255,16 @@ static void load_jpg(bind_ctx *b, bas_vm *vm, bas_args *a)
     uint8_t *rows = malloc(row * (size_t)scale);
     uint32_t *line = malloc((size_t)w * sizeof *line);
     int bad = !rows || !line ? 34 : 0;
+    /* dither modes: every image row in turn, whole, before cropping and
+     * binning (the firmware's dither_image_row over each MCU row) */
+    gfx_dither dt;
+    bool dith = false;
+    if (!bad && dither >= 0) {
+        if (gfx_dither_init(&dt, &gs->mem, dither, w))
+            bad = 34;
+        else
+            dith = true;
+    }
     int nout = (w - xo) / scale;
     if (nout > gs->hres - x)
         nout = gs->hres - x;
@@ -250,8 +272,11 @@ static void load_jpg(bind_ctx *b, bas_vm *vm, bas_args *a)
      * multiples of scale); rows past the screen's bottom are not decoded */
     for (int iy = 0; !bad && iy < h; iy += scale) {
         int nr = 0;
-        for (; nr < scale && iy + nr < h && !bad; nr++)
+        for (; nr < scale && iy + nr < h && !bad; nr++) {
             bad = plat_jpg_row(j, rows + row * (size_t)nr);
+            if (!bad && dith)
+                jpg_dither(&dt, rows + row * (size_t)nr, w, line);
+        }
         if (bad || iy < yo)
             continue;
         int sy = y + (iy - yo) / scale;
@@ -262,6 +287,8 @@ static void load_jpg(bind_ctx *b, bas_vm *vm, bas_args *a)
             gfx_image_draw(gs, x, sy, nout, 1, line);
         }
     }
+    if (dith)
+        gfx_dither_free(&dt);
     free(rows);
     free(line);
     plat_jpg_close(j);

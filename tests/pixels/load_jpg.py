@@ -183,6 +183,16 @@ def main():
             ('LOAD JPG "s", 100, 100, , 1, 2, 8', "s", 100, 100, 1, 2, 8),
             ('LOAD JPG "a", 1, 1, , 36, 20', "a", 1, 1, 36, 20, 1),
         ]
+        # dithering (greyscale files: R = G = B = Y exactly, so the
+        # diffusion starts from known colours): every image row dithered
+        # whole, top first, before cropping and binning
+        from load_bmp import dither
+        for mode in (0, 1, 2, 4, 5, 6):
+            key = "g%d" % mode
+            imgs[key] = dither(imgs["g"], mode)
+            cases.append(('LOAD JPG "g", 5, 6, %d' % mode, key, 5, 6, 0, 0, 1))
+        imgs["gd"] = dither(imgs["g"], 4)
+        cases.append(('LOAD JPG "g", 0, 0, 4, 3, 2, 2', "gd", 0, 0, 3, 2, 2))
         for load, name, x0, y0, xo, yo, sc in cases:
             shot = os.path.join(tmp, "shot.png")
             r = run(exe, ["MODE 2", "CLS &H%06X" % BG, load], tmp, shot)
@@ -227,7 +237,6 @@ def main():
                 ('LOAD JPG "a", 0, 0, , 0, 21', "21 is invalid (valid is 0 to 20)"),
                 ('LOAD JPG "a", 0, 0, , 0, 0, 3', "Scale must be 1, 2, 4 or 8"),
                 ('LOAD JPG "a", 0, 0, , 0, 0, 9', "9 is invalid (valid is 1 to 8)"),
-                ('LOAD JPG "a", 0, 0, 1', "LOAD JPG dithering is not supported yet"),
                 ('LOAD JPG "a", 0, 0, 0, 0, 0, 1, 1', "Argument count"),
                 ('LOAD JPG "nosuch"', "Could not find the file")]:
             r = run(exe, ["MODE 2", line], tmp)

@@ -7,6 +7,7 @@
 #include "gui.h"
 
 #include <float.h>
+#include <stdlib.h>
 #include <string.h>
 #include <strings.h>
 
@@ -42,6 +43,14 @@ static bas_value fun_ctrlval(bas_vm *vm, bas_args *a, void *ud)
     bas_arg_check(a, 1, 1);
     int r;
     gui_ctrl *c = existing(vm, a, g, &r);
+    if (c->type == GUI_NUMBERBOX) /* while its keypad is up: the old value */
+        return bas_float(r == g->invoking ? atof(g->cancel) : gui_float_value(c->value));
+    if (c->type == GUI_TEXTBOX || c->type == GUI_FORMATBOX) {
+        const char *s = r == g->invoking ? g->cancel : c->s;
+        if (c->s[0] == '#' && c->s[1] == '#')
+            s = ""; /* ghost text reads as nothing */
+        return bas_string(s, strlen(s));
+    }
     if (c->type == GUI_DISPLAYBOX || c->type == GUI_CAPTION)
         return bas_string(c->s, strlen(c->s));
     return bas_float(gui_float_value(c->value));
@@ -63,22 +72,22 @@ static void cmd_ctrlval(bas_vm *vm, bas_args *a, void *ud)
     case GUI_CHECKBOX:
     case GUI_RADIO:
         v = bas_arg_float(a, 1) != 0;
-        if (c->value == (float)v)
+        if (c->value == gui_float(v))
             return; /* unchanged: not redrawn */
-        c->value = (float)v;
+        c->value = gui_float(v);
         break;
     case GUI_LED:
         v = bas_arg_float(a, 1);
         if (v > 1) { /* on for v ms, then off */
-            c->inc = (float)v;
+            c->inc = gui_float(v);
             c->value = 1;
             c->led_off_ms = (b->plat ? plat_now_ms(b->plat) : 0) + v - 1;
         } else {
             c->inc = 0;
             c->led_off_ms = 0;
-            if (c->value == (float)v)
+            if (c->value == gui_float(v))
                 return;
-            c->value = (float)v;
+            c->value = gui_float(v);
         }
         break;
     case GUI_SPINBOX:
@@ -90,10 +99,24 @@ static void cmd_ctrlval(bas_vm *vm, bas_args *a, void *ud)
             v = c->min;
         if (v > c->max)
             v = c->max;
-        if (c->value == (float)v)
+        if (c->value == gui_float(v))
             return;
-        c->value = (float)v;
+        c->value = gui_float(v);
         break;
+    case GUI_LISTBOX: {
+        int n = g->lb_count(g->lb_ctx, r);
+        v = bas_arg_float(a, 1); /* the item chosen, limited to the list */
+        if (!(v == v))
+            v = 0;
+        if (n <= 0)
+            v = -1;
+        else
+            v = v < 0 ? 0 : v > n - 1 ? n - 1 : v;
+        if (c->value == gui_float(v))
+            return;
+        c->value = gui_float(v);
+        break;
+    }
     case GUI_FRAME:
     case GUI_CAPTION: {
         size_t n = 0;
@@ -107,6 +130,28 @@ static void cmd_ctrlval(bas_vm *vm, bas_args *a, void *ud)
         c->s[n] = 0;
         break;
     }
+    case GUI_NUMBERBOX: {
+        size_t tn = 0;
+        const char *t = bas_arg_text(a, 1, &tn);
+        if (tn > 3 && t[0] == '"' && t[1] == '#' && t[2] == '#') { /* "##ghost" */
+            size_t n = 0;
+            const char *s = bas_arg_str(a, 1, &n);
+            if (n > GUI_STR - 1)
+                n = GUI_STR - 1;
+            memcpy(c->s, s, n);
+            c->s[n] = 0;
+            c->value = 0;
+        } else {
+            v = bas_arg_float(a, 1);
+            if (r != g->invoking && c->value == gui_float(v))
+                return;
+            c->value = gui_float(v);
+            gui_fmt(v, GUI_FMT_AUTO, c->s, sizeof c->s); /* from the number given */
+        }
+        break;
+    }
+    case GUI_TEXTBOX:
+    case GUI_FORMATBOX:
     case GUI_DISPLAYBOX: {
         size_t n = 0;
         const char *s = bas_arg_str(a, 1, &n);
@@ -133,7 +178,13 @@ static bool pointer(bind_ctx *b, int *x, int *y)
     gfx_state *gs = &b->gfx;
     *x = pm.x < 0 ? 0 : pm.x >= gs->hres ? gs->hres - 1 : pm.x;
     *y = pm.y < 0 ? 0 : pm.y >= gs->vres ? gs->vres - 1 : pm.y;
-    return pm.connected && (pm.buttons & 1);
+    bool btn = pm.connected && (pm.buttons & 1);
+    if (!btn && b->gui_click && !b->gui_modal) { /* GUI CLICK's press */
+        *x = b->gui_cx;
+        *y = b->gui_cy;
+        return true;
+    }
+    return btn;
 }
 
 static bool word_is(const char *t, size_t n, const char *w)

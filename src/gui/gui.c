@@ -3,7 +3,11 @@
  * order (controls are searched from #1 up, the first hit takes the touch). */
 #include "gui.h"
 
+void gui_listbox_down(gui_state *g, gfx_state *gs, int x, int y); /* gui_listbox.c */
+void gui_listbox_up(gui_state *g, gfx_state *gs);
+
 #include <float.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -114,6 +118,14 @@ void gui_page(gui_state *g, gfx_state *gs, uint32_t pages)
 
 void gui_delete(gui_state *g, gfx_state *gs, int r)
 {
+    if (r == g->invoking) { /* its keypad goes first */
+        if (g->ctrl[r].type == GUI_FORMATBOX)
+            gui_fmtbox_key(g, gs, GUI_KEY_CANCEL);
+        else
+            gui_keypad_draw(g, gs, GUI_KEY_CANCEL);
+    }
+    if (r == g->popup)
+        gui_listbox_close(g, gs); /* its pop-up goes first */
     gui_set_state(g, gs, r, GUI_HIDDEN);
     memset(&g->ctrl[r], 0, sizeof g->ctrl[r]);
 }
@@ -170,6 +182,15 @@ void gui_tick(gui_state *g, gfx_state *gs, double now_ms)
     }
 }
 
+float gui_float(double v)
+{
+    if (v > FLT_MAX)
+        return INFINITY;
+    if (v < -FLT_MAX)
+        return -INFINITY;
+    return (float)v;
+}
+
 double gui_float_value(float v)
 {
     char t[32];
@@ -196,13 +217,14 @@ static float slider_at(const gui_ctrl *c, int x, int y)
     }
     frac = frac < 0 ? 0 : frac > 1 ? 1 : frac;
     double v = c->min + frac * ((double)c->max - c->min);
-    if (c->inc > 0)
-        v = c->min + (double)(long long)((v - c->min) / c->inc + 0.5) * c->inc;
+    double steps = c->inc > 0 ? (v - c->min) / c->inc + 0.5 : 0;
+    if (c->inc > 0 && steps > -9e18 && steps < 9e18) /* NaN and huge: no snap */
+        v = c->min + (double)(long long)steps * c->inc;
     if (v < c->min)
         v = c->min;
     if (v > c->max)
         v = c->max;
-    return (float)v;
+    return gui_float(v);
 }
 
 void gui_touch_down(gui_state *g, gfx_state *gs, int x, int y, double now_ms)
@@ -210,6 +232,25 @@ void gui_touch_down(gui_state *g, gfx_state *gs, int x, int y, double now_ms)
     g->touch_x = x;
     g->touch_y = y;
     g->last_ref = g->current_ref = 0;
+    if (g->invoking) { /* the keypad takes the touch, no down routine */
+        if (g->ctrl[g->invoking].type == GUI_FORMATBOX)
+            gui_fmtbox_key(g, gs, GUI_KEY_DOWN);
+        else
+            gui_keypad_draw(g, gs, GUI_KEY_DOWN);
+        g->int_down = false;
+        return;
+    }
+    if (g->popup) { /* the open LISTBOX takes the touch, no down routine */
+        gui_listbox_down(g, gs, x, y);
+        if (g->arrow_held) { /* a held arrow scrolls on: 500 ms, then 100 */
+            g->repeat = g->repeat == 0 ? 500 : 100;
+            g->repeat_due = now_ms + g->repeat;
+        } else {
+            g->repeat = 0;
+        }
+        g->int_down = false;
+        return;
+    }
     g->int_down = true; /* a touch anywhere calls the down routine */
     for (int r = 1; r <= GUI_MAX_CTRLS; r++) {
         gui_ctrl *c = &g->ctrl[r];
@@ -267,6 +308,19 @@ void gui_touch_down(gui_state *g, gfx_state *gs, int x, int y, double now_ms)
             g->repeat_due = now_ms + g->repeat;
             break;
         }
+        case GUI_NUMBERBOX:
+        case GUI_TEXTBOX:
+            gui_keypad_open(g, gs, r); /* the down routine still runs */
+            return;
+        case GUI_FORMATBOX:
+            gui_fmtbox_open(g, gs, r);
+            return;
+        case GUI_LISTBOX:
+            if (!g->lb_count || g->lb_count(g->lb_ctx, r) <= 0)
+                return; /* nothing to choose from */
+            g->current_ref = r;
+            gui_listbox_open(g, gs, r);
+            return;
         case GUI_SLIDER: {
             float v = slider_at(c, x, y);
             g->repeat = 50;
@@ -293,6 +347,8 @@ void gui_touch_held(gui_state *g, gfx_state *gs, int x, int y, double now_ms)
     if (!g->down || !g->repeat || now_ms < g->repeat_due)
         return;
     int r = g->current_ref;
+    if (g->popup && !g->arrow_held)
+        return;
     if (r && g->ctrl[r].type == GUI_SLIDER)
         gui_touch_down(g, gs, x, y, now_ms); /* the thumb follows the pointer */
     else
@@ -304,6 +360,22 @@ void gui_touch_up(gui_state *g, gfx_state *gs)
     g->repeat = 0;
     g->last_x = g->touch_x;
     g->last_y = g->touch_y;
+    if (g->invoking) {
+        if (g->ctrl[g->invoking].type == GUI_FORMATBOX)
+            gui_fmtbox_key(g, gs, GUI_KEY_UP);
+        else
+            gui_keypad_draw(g, gs, GUI_KEY_UP);
+        g->int_down = false;
+        return;
+    }
+    if (g->popup) {
+        gui_listbox_up(g, gs);
+        if (!g->popup)
+            g->int_up = true; /* an item was chosen: the up routine */
+        else
+            g->int_down = false;
+        return;
+    }
     g->int_up = true;
     int r = g->current_ref;
     if (r && g->ctrl[r].type && (g->pages & 1u << g->ctrl[r].page) &&
@@ -321,16 +393,3 @@ void gui_touch_up(gui_state *g, gfx_state *gs)
     g->current_ref = 0;
 }
 
-void gui_number(float v, char *out)
-{
-    char t[32];
-    snprintf(t, sizeof t, "%.7G", (double)v);
-    /* "1.5E+07" -> "1.5E+7", the way MMBasic writes exponents */
-    char *e = strchr(t, 'E');
-    if (e) {
-        char *d = e + 2;
-        while (*d == '0' && d[1])
-            memmove(d, d + 1, strlen(d));
-    }
-    strcpy(out, t);
-}

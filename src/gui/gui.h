@@ -14,6 +14,7 @@
 #define RAYMITE_GUI_H
 
 #include <stdbool.h>
+#include <stddef.h>
 #include <stdint.h>
 
 #include "gfx.h"
@@ -36,6 +37,7 @@ typedef enum gui_type {
 #define GUI_HIDDEN 4
 #define GUI_SPINUP 16    /* a SPINBOX arrow is held */
 #define GUI_SPINDOWN 32
+#define GUI_SELECTED 64 /* a NUMBERBOX / TEXTBOX being typed into: drawn inverted */
 
 /* The brightness changes of the firmware's controls, in percent. */
 #define GUI_SIDE_BRIGHT (-25)
@@ -56,9 +58,20 @@ typedef struct gui_ctrl {
     int state;
     int font, scale;     /* the FONT when it was made, used for redraws */
     char s[GUI_STR];     /* caption / text / units */
-    /* GAUGE and BARGAUGE: the colour bands */
+    char fmt[GUI_STR];   /* FORMATBOX: its format */
+    /* GAUGE and BARGAUGE: the colour bands (c1 < 0: the colour), and what
+     * a GAUGE drew last (it redraws only what changed; y2 holds the state
+     * it was drawn in, -1 for a full draw) */
     float ta, tb, tc;
     int32_t c1, c2, c3, c4;
+    int cval, laststrlen;
+    int32_t lastfc, lastbc;
+    /* LISTBOX: the pop-up's scroll position, row cap, rectangle, rows of
+     * items shown, the item pressed (-1 none, -2 the opening tap, -3 an
+     * arrow) and whether it has scroll arrows */
+    int lb_top, lb_maxrows;
+    int pop_x1, pop_y1, pop_x2, pop_y2, lb_rows, lb_pend;
+    bool lb_arrows;
     double led_off_ms;   /* LED flashing: when it goes off (0: not flashing) */
 } gui_ctrl;
 
@@ -80,6 +93,25 @@ typedef struct gui_state {
     int touch_x, touch_y;/* where the touch went down */
     bool down;           /* the pen (left button) is down */
     bool int_down, int_up; /* a GUI INTERRUPT is due */
+    int popup;           /* the LISTBOX whose pop-up list is open (0: none):
+                            it takes every touch */
+    bool arrow_held;     /* a pop-up scroll arrow is held (repeats) */
+    /* a LISTBOX's items, from the embedder (bind reads the bound BASIC
+     * array at every use): how many control r has, and item idx's text
+     * into buf (cap bytes, terminated) */
+    int (*lb_count)(void *ctx, int r);
+    void (*lb_item)(void *ctx, int r, int idx, char *buf, size_t cap);
+    void *lb_ctx;
+    /* the NUMBERBOX / TEXTBOX whose keypad is up (0: none; it takes
+     * every touch), the key held (-1 none), the keypad's layer (bit 0
+     * symbols, bit 1 lower case) and the entry before, for Can */
+    int invoking, key_down, alt;
+    char cancel[GUI_STR];
+    /* FORMATBOX: where the typing is in the format and in the text, and
+     * the pad's labels and enabled keys for the next character */
+    int fmt_i, fmt_p;
+    const char *fkey_cap[12];
+    bool fkey_on[12];
     int repeat;          /* a held SPINBOX / SLIDER touches again every repeat ms */
     double repeat_due;   /* ... from this clock time */
 } gui_state;
@@ -127,6 +159,13 @@ void gui_touch_held(gui_state *g, gfx_state *gs, int x, int y, double now_ms);
  * the whole page) go off. */
 void gui_radio_group(gui_state *g, gfx_state *gs, int r);
 
+/* The LISTBOX pop-up: opened by a touch on control r, closed (the area
+ * erased, every control redrawn) by GUI LISTBOX CANCEL or a touch outside
+ * it; a touch on an item selects it at its release, which posts the up
+ * routine. */
+void gui_listbox_open(gui_state *g, gfx_state *gs, int r);
+void gui_listbox_close(gui_state *g, gfx_state *gs);
+
 /* LED flashes that are due at now_ms go off. */
 void gui_tick(gui_state *g, gfx_state *gs, double now_ms);
 
@@ -145,11 +184,43 @@ void gui_print(gfx_state *gs, int x, int y, char h, char v, char o,
 void gui_rbox(gfx_state *gs, int x1, int y1, int x2, int y2, int radius,
               int32_t c, int32_t fill, int state);
 
+/* A double as the firmware's float fields take it: beyond the float
+ * range it becomes an infinity (a C conversion there is undefined). */
+float gui_float(double v);
+
 /* A control value as CTRLVAL() reads it: the float to 7 significant
  * digits (the firmware's FloatToStr at its float precision). */
 double gui_float_value(float v);
-/* The value as a SPINBOX shows it (at most 7 significant digits, no
- * exponent below 1e7 and above 1e-5, no trailing zeros): out >= 32 bytes. */
-void gui_number(float v, char *out);
+/* A number as the firmware's FloatToStr writes it: n decimals, or
+ * GUI_FMT_AUTO (9 significant digits) / GUI_FMT_FLOAT (7) without
+ * trailing zeros and as d.de+XX below 0.0001 and from 1000000 on. */
+#define GUI_FMT_AUTO 999
+#define GUI_FMT_FLOAT 998
+void gui_fmt(double f, int n, char *out, size_t cap);
+
+/* The keypads of NUMBERBOX and TEXTBOX (gui_keypad.c): opened by a touch
+ * on the box; gui_keypad_draw(mode) draws them (OPEN, ALL), takes a key
+ * (DOWN: at touch_x / touch_y; UP) or cancels (CANCEL: the old entry
+ * back, closed, no up routine). */
+#define GUI_KEY_OPEN 1
+#define GUI_KEY_ALL 2
+#define GUI_KEY_DOWN 3
+#define GUI_KEY_UP 4
+#define GUI_KEY_CANCEL 5
+void gui_keypad_open(gui_state *g, gfx_state *gs, int r);
+void gui_keypad_draw(gui_state *g, gfx_state *gs, int mode);
+/* the number pad's / keyboard's key k: its box, drawing one, erasing all */
+void gui_key_box(const gui_state *g, const gfx_state *gs, int k, bool alpha, int *x1,
+                 int *y1, int *x2, int *y2);
+void gui_draw_key(gfx_state *gs, bool alpha, int x1, int y1, int x2, int y2, const char *s,
+                  int32_t fc, int32_t bc);
+void gui_keypad_erase(gui_state *g, gfx_state *gs, bool alpha);
+
+/* FORMATBOX (gui_fmtbox.c): the format of a name (DATE1 ... ANGLE1, any
+ * case; NULL when unknown), the keypad opened by a touch on the box, and
+ * its keys (GUI_KEY_DOWN at touch_x / touch_y, _UP, _CANCEL). */
+const char *gui_fmt_named(const char *name, size_t len);
+void gui_fmtbox_open(gui_state *g, gfx_state *gs, int r);
+void gui_fmtbox_key(gui_state *g, gfx_state *gs, int mode);
 
 #endif

@@ -201,7 +201,8 @@ static int plain_var_arg(bas_vm *vm, int a, int e)
     if (t->k != TK_NAME)
         return 0;
     const sym *s = &vm->syms[t->x];
-    if (s->ext_fn >= 0 || (s->sub >= 0 && vm->subs[s->sub].is_fn && (t->flags & TF_PAREN)))
+    if ((s->ext_fn >= 0 && bas_ext_suffix_fits(s, &vm->exts[s->ext_fn], t)) ||
+        (s->sub >= 0 && vm->subs[s->sub].is_fn && (t->flags & TF_PAREN)))
         return 0;
     if (a + 1 == e)
         return 1;
@@ -467,10 +468,10 @@ int bas_st_name(bas_vm *vm, int pc)
                 bas_call_sub(vm, subi, p + 1, rp);
                 return rp + 1;
             }
-            /* `name(args);`: the firmware's argument splitter ends a
-             * bracketed list at its ')' and ignores what follows (sptools'
-             * tests write a stray ';' there) */
-            if (vm->toks[rp + 1].k == TK_SEMI) {
+            /* `name(args);` / `name(args))`: the firmware's argument
+             * splitter ends a bracketed list at its ')' and ignores what
+             * follows (sptools' tests write a stray ';' or ')' there) */
+            if (vm->toks[rp + 1].k == TK_SEMI || vm->toks[rp + 1].k == TK_RP) {
                 end = stmt_end_pc(vm, rp + 1);
                 bas_call_sub(vm, subi, p + 1, rp);
                 return end;
@@ -497,9 +498,21 @@ static int named_routine(bas_vm *vm, int *p, int want_fn)
     val v;
     bas_eval_str(vm, p, &v);
     char up[MAXNAME + 1];
-    if (v.n < 1 || v.n > MAXNAME)
-        bas_raise(vm, unknown);
     int n = v.n;
+    /* "name()" names the routine as "name" does: the firmware's CALL runs
+     * the string as the start of a call (sptools: CALL "tr.process_" + k$ + "()") */
+    while (n > 0 && v.s[n - 1] == ' ')
+        n--;
+    if (n > 2 && v.s[n - 1] == ')') {
+        int k = n - 2;
+        while (k > 0 && v.s[k] == ' ')
+            k--;
+        if (v.s[k] == '(')
+            for (n = k; n > 0 && v.s[n - 1] == ' '; n--) {
+            }
+    }
+    if (n < 1 || n > MAXNAME)
+        bas_raise(vm, unknown);
     if (n > 1 && (v.s[n - 1] == '$' || v.s[n - 1] == '%' || v.s[n - 1] == '!'))
         n--; /* "f$" names FUNCTION f$: the suffix is not in the symbol */
     for (int i = 0; i < n; i++)

@@ -507,6 +507,10 @@ static void reset_state(bas_vm *vm, int keep)
     memset(&vm->onkey_one, 0, sizeof vm->onkey_one);
     vm->key_hit = 0;
     vm->ps2_irq = 0;
+    /* PEEK(VARHEADER) entries are numbered afresh each RUN, as the
+     * firmware's table fills from the start */
+    memset(vm->vh_data, 0, sizeof vm->vh_data);
+    vm->vh_next = 0;
     vm->ticks_on = 0;
     vm->in_int = 0;
     if (vm->host.console)

@@ -785,6 +785,9 @@ uint32_t bas_mem_addr(bas_vm *vm, const void *p);
 /* PEEK(VARHEADER v): the address of v's 64-byte header in the firmware's
  * variable-table layout, read-only, made afresh from v at every read */
 uint32_t bas_mem_var_header(bas_vm *vm, var *v);
+/* The live variable that owns storage data (not a by-reference alias of
+ * it), or NULL (st_decl.c). */
+var *bas_data_owner(bas_vm *vm, const void *data);
 /* The host bytes [a, a + n) of one block, or the error naming the first
  * address that is not in a variable (hardware ranges say so). */
 uint8_t *bas_mem_host(bas_vm *vm, uint32_t a, size_t n);

@@ -183,21 +183,6 @@ void bas_set_mem_flash(bas_vm *vm, bas_mem_flash_fn fn, void *ctx)
     vm->mem_flash_ctx = fn ? ctx : NULL;
 }
 
-/* The live variable whose storage is data, or NULL. */
-static var *var_of_data(bas_vm *vm, const void *data)
-{
-    for (var *v = vm->globals; v; v = v->gnext)
-        if (v->data == data && !(v->flags & V_REF))
-            return v;
-    for (var *v = vm->statics; v; v = v->gnext)
-        if (v->data == data && !(v->flags & V_REF))
-            return v;
-    for (int i = 0; i < vm->nlocals; i++)
-        if (vm->locals[i].data == data && !(vm->locals[i].flags & V_REF))
-            return &vm->locals[i];
-    return NULL;
-}
-
 static void put32(uint8_t *p, uint32_t v)
 {
     for (int i = 0; i < 4; i++)
@@ -253,7 +238,7 @@ static const uint8_t *lookup_header(bas_vm *vm, uint32_t a, size_t *avail)
     if (a < VH_BASE || a >= VH_BASE + VH_SLOTS * VH_SIZE)
         return NULL;
     uint32_t k = (a - VH_BASE) / VH_SIZE;
-    var *v = vm->vh_data[k] ? var_of_data(vm, vm->vh_data[k]) : NULL;
+    var *v = vm->vh_data[k] ? bas_data_owner(vm, vm->vh_data[k]) : NULL;
     if (!v)
         return NULL;
     fill_header(vm, v, vm->vh_buf);

@@ -456,8 +456,7 @@ static int st_erase(bas_vm *vm, int pc)
     }
 }
 
-/* The variable that owns data (not a by-reference alias of it). */
-static var *data_owner(bas_vm *vm, const void *data)
+var *bas_data_owner(bas_vm *vm, const void *data)
 {
     for (var *v = vm->globals; v; v = v->gnext)
         if (v->data == data && !(v->flags & V_REF))
@@ -534,7 +533,7 @@ static int st_redim(bas_vm *vm, int pc)
         if (preserve && v->count > 0 &&
             (ndim != v->ndim || memcmp(dims, v->dim, sizeof(int32_t) * (size_t)(ndim - 1)) != 0))
             bas_raise(vm, "Only the last array index can be changed");
-        var *owner = data_owner(vm, v->data);
+        var *owner = bas_data_owner(vm, v->data);
         if (!owner)
             bas_raise(vm, "Invalid variable");
         size_t es = bas_var_esize(vm, owner);

@@ -126,6 +126,17 @@ void gui_reset(gui_state *g, const gfx_state *gs);
  * itself, clipped to 0..255; pct 0 or a colour <= 0 is returned as it is. */
 int32_t gui_bright(int32_t c, int pct);
 
+/* Puts the corners of a box in order: x1 <= x2 and y1 <= y2, as the
+ * firmware's drawing routines do first. */
+static inline void gui_order(int *x1, int *y1, int *x2, int *y2)
+{
+    int t;
+    if (*x2 < *x1)
+        t = *x1, *x1 = *x2, *x2 = t;
+    if (*y2 < *y1)
+        t = *y1, *y1 = *y2, *y2 = t;
+}
+
 /* Whether control r is on a page being shown and not hidden. */
 bool gui_visible(const gui_state *g, int r);
 

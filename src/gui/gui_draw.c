@@ -46,16 +46,7 @@ static void box(gfx_state *gs, int x1, int y1, int x2, int y2, int w, int32_t c,
                 int32_t fill, int state)
 {
     state_colours(gs, state, &c, &fill);
-    if (x2 < x1) {
-        int t = x1;
-        x1 = x2;
-        x2 = t;
-    }
-    if (y2 < y1) {
-        int t = y1;
-        y1 = y2;
-        y2 = t;
-    }
+    gui_order(&x1, &y1, &x2, &y2);
     gfx_box(gs, x1, y1, x2 - x1 + 1, y2 - y1 + 1, w < 0 ? 0 : w > 100 ? 100 : w, c, fill);
 }
 
@@ -63,16 +54,7 @@ void gui_rbox(gfx_state *gs, int x1, int y1, int x2, int y2, int radius,
               int32_t c, int32_t fill, int state)
 {
     state_colours(gs, state, &c, &fill);
-    if (x2 < x1) {
-        int t = x1;
-        x1 = x2;
-        x2 = t;
-    }
-    if (y2 < y1) {
-        int t = y1;
-        y1 = y2;
-        y2 = t;
-    }
+    gui_order(&x1, &y1, &x2, &y2);
     /* gfx limits the radius to half the shorter side, as DrawRBox does,
      * but refuses more than 100 */
     int half = (x2 - x1 < y2 - y1 ? x2 - x1 : y2 - y1) / 2;

@@ -165,16 +165,7 @@ static void bar(gfx_state *gs, int st, int x1, int y1, int x2, int y2, int32_t c
         f = gui_bright(f, GUI_DIM);
     if (f < 0)
         return;
-    if (x2 < x1) {
-        int t = x1;
-        x1 = x2;
-        x2 = t;
-    }
-    if (y2 < y1) {
-        int t = y1;
-        y1 = y2;
-        y2 = t;
-    }
+    gui_order(&x1, &y1, &x2, &y2);
     gfx_box(gs, x1, y1, x2 - x1 + 1, y2 - y1 + 1, 0, f, f);
 }
 

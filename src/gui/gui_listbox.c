@@ -40,16 +40,7 @@ static void box(gfx_state *gs, int state, int x1, int y1, int x2, int y2, int w,
 {
     c = dim(gs, state, c, false);
     fill = fill < 0 ? fill : dim(gs, state, fill, true);
-    if (x2 < x1) {
-        int t = x1;
-        x1 = x2;
-        x2 = t;
-    }
-    if (y2 < y1) {
-        int t = y1;
-        y1 = y2;
-        y2 = t;
-    }
+    gui_order(&x1, &y1, &x2, &y2);
     gfx_box(gs, x1, y1, x2 - x1 + 1, y2 - y1 + 1, w, c, fill);
 }
 

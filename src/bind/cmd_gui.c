@@ -455,6 +455,22 @@ static int ctrl_params(bas_vm *vm, bas_args *a, bind_ctx *b, gui_type type)
 
 typedef enum { L_DELETE, L_DISABLE, L_HIDE, L_ENABLE, L_SHOW, L_RESTORE, L_REDRAW } list_op;
 
+/* DISABLE, HIDE, ENABLE, SHOW or RESTORE of control r */
+static void set_state(gui_state *g, gfx_state *gs, int r, list_op op)
+{
+    gui_ctrl *c = &g->ctrl[r];
+    if (op == L_DISABLE) {
+        gui_set_state(g, gs, r, GUI_DISABLED);
+    } else if (op == L_HIDE) {
+        gui_set_state(g, gs, r, GUI_HIDDEN);
+    } else {
+        c->state &= ~(op == L_ENABLE ? GUI_DISABLED | GUI_DISABLED2
+                               : op == L_SHOW ? GUI_HIDDEN
+                                              : GUI_DISABLED | GUI_DISABLED2 | GUI_HIDDEN);
+        gui_set_state(g, gs, r, 0);
+    }
+}
+
 static void ref_list(bas_vm *vm, bas_args *a, bind_ctx *b, list_op op)
 {
     gui_state *g = gui_of(vm, b);
@@ -479,30 +495,12 @@ static void ref_list(bas_vm *vm, bas_args *a, bind_ctx *b, list_op op)
                 }
                 if (!(g->pages & 1u << c->page))
                     continue; /* ALL is the pages shown */
-                switch (op) {
-                case L_DISABLE:
-                    gui_set_state(g, gs, r, GUI_DISABLED);
-                    break;
-                case L_HIDE:
-                    gui_set_state(g, gs, r, GUI_HIDDEN);
-                    break;
-                case L_ENABLE:
-                    c->state &= ~(GUI_DISABLED | GUI_DISABLED2);
-                    gui_set_state(g, gs, r, 0);
-                    break;
-                case L_SHOW:
-                    c->state &= ~GUI_HIDDEN;
-                    gui_set_state(g, gs, r, 0);
-                    break;
-                case L_RESTORE:
-                    c->state &= ~(GUI_DISABLED | GUI_DISABLED2 | GUI_HIDDEN);
-                    gui_set_state(g, gs, r, 0);
-                    break;
-                default:
+                if (op == L_REDRAW) {
                     if (c->type == GUI_GAUGE)
                         c->y2 = -1; /* the whole dial */
                     gui_update(g, gs, r);
-                    break;
+                } else {
+                    set_state(g, gs, r, op);
                 }
             }
             return;
@@ -519,29 +517,11 @@ static void ref_list(bas_vm *vm, bas_args *a, bind_ctx *b, list_op op)
         }
         if (!c->type)
             bind_fail(vm, "Control #% does not exist", r);
-        switch (op) {
-        case L_DELETE:
+        if (op == L_DELETE) {
             gui_delete(g, gs, r);
             list_free(b, r);
-            break;
-        case L_DISABLE:
-            gui_set_state(g, gs, r, GUI_DISABLED);
-            break;
-        case L_HIDE:
-            gui_set_state(g, gs, r, GUI_HIDDEN);
-            break;
-        case L_ENABLE:
-            c->state &= ~(GUI_DISABLED | GUI_DISABLED2);
-            gui_set_state(g, gs, r, 0);
-            break;
-        case L_SHOW:
-            c->state &= ~GUI_HIDDEN;
-            gui_set_state(g, gs, r, 0);
-            break;
-        default: /* L_RESTORE */
-            c->state &= ~(GUI_DISABLED | GUI_DISABLED2 | GUI_HIDDEN);
-            gui_set_state(g, gs, r, 0);
-            break;
+        } else {
+            set_state(g, gs, r, op);
         }
     }
 }

@@ -144,9 +144,21 @@ void bind_program_start(bind_ctx *b)
     ray_shutdown(&b->ray);
 }
 
+/* What the firmware's CloseAllFiles closes of the display's state. */
+static void close_display_state(bind_ctx *b)
+{
+    gfx_fb_close_all(&b->gfx);
+    gfx_sprites_reset(&b->sprites);
+    tilemap_reset(b);
+    gfx_3d_close_all(&b->d3);
+    gfx_frame_close(&b->frame);
+    gfx_blits_reset(&b->blits);
+}
+
 void bind_program_end(bind_ctx *b)
 {
     bind_program_stopped(b);
+    close_display_state(b);
     ray_shutdown(&b->ray);
 }
 
@@ -154,14 +166,14 @@ void bind_program_stopped(bind_ctx *b)
 {
     bind_files_close_all(b); /* nothing a program wrote is lost */
     audio_reset(b, false); /* the sound stops with the program */
-    gfx_fb_close_all(&b->gfx);
-    gfx_sprites_reset(&b->sprites);
-    tilemap_reset(b);
-    gfx_3d_close_all(&b->d3); /* the firmware's CloseAllFiles closes them */
-    gfx_frame_close(&b->frame); /* CloseAllFiles closes the frame too */
-    b->merge_on = false;        /* END stops a continuous MERGE */
-    gfx_blits_reset(&b->blits);
+    b->merge_on = false;   /* a continuous MERGE stops too */
+    /* the framebuffers, sprites, tile maps, 3D objects and blit buffers
+     * stay, as the firmware's error and break keep them (only END, RUN,
+     * NEW and LOAD close them: CloseAllFiles), so CONTINUE goes on
+     * drawing; the prompt writes to the screen again */
+    gfx_fb_write(&b->gfx, GFX_BUF_N);
 }
+
 
 void bind_print(bind_ctx *b, const char *text, size_t len)
 {

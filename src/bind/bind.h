@@ -156,11 +156,11 @@ int bind_set_program_text(bind_ctx *b, const char *text, size_t len, const char 
  * unchanged), sprite buffers freed, the raycaster closed. */
 void bind_program_end(bind_ctx *b);
 
-/* A run at the prompt stopped by an error or a break: as bind_program_end
- * but the RAY engine is kept, as the firmware keeps it until END, RUN, NEW
- * or LOAD (its CloseAllFiles), so the prompt can read RAY() and CONTINUE
- * goes on with the map and camera. The engine fetches sprite images at
- * each render, so the sprite buffers closed here leave nothing dangling. */
+/* A run at the prompt stopped by an error or a break: files closed and the
+ * sound stopped, but the RAY engine, framebuffers, sprites, tile maps, 3D
+ * objects and blit buffers are kept, as the firmware keeps them until
+ * END, RUN, NEW or LOAD (its CloseAllFiles), so the prompt can read RAY()
+ * and CONTINUE goes on drawing; writing goes to N (the prompt's screen). */
 void bind_program_stopped(bind_ctx *b);
 
 /* Screen PRINT: the interpreter's PRINT bytes drawn on the screen console
